@@ -1,0 +1,84 @@
+# hyperspring: hyperelliptic potential + virtual spring path optimisation for
+# two-robot cooperative transport. Core C++17 library on Eigen 3.4 (public) and
+# Box2D 2.4.1 (private, only in the simulator's world adapter).
+cmake_minimum_required(VERSION 3.21)
+project(hyperspring VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HYPERSPRING_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
+option(HYPERSPRING_BUILD_PYTHON "Build the pybind11 module hyperspring._core" OFF)
+option(HYPERSPRING_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
+option(HYPERSPRING_BUILD_EXAMPLES "Build the C++ examples in-tree" ${PROJECT_IS_TOP_LEVEL})
+option(HYPERSPRING_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(box2d 2.4 REQUIRED)
+find_package(Threads REQUIRED)
+
+if(HYPERSPRING_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+file(GLOB HYPERSPRING_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
+add_library(hyperspring_core STATIC ${HYPERSPRING_SOURCES})
+add_library(hyperspring::hyperspring ALIAS hyperspring_core)
+set_target_properties(hyperspring_core PROPERTIES
+  OUTPUT_NAME hyperspring
+  POSITION_INDEPENDENT_CODE ON
+  EXPORT_NAME hyperspring)
+target_compile_features(hyperspring_core PUBLIC cxx_std_17)
+target_include_directories(hyperspring_core PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(hyperspring_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE box2d::box2d)
+target_compile_options(hyperspring_core PRIVATE -Wall -Wextra -Wpedantic)
+
+# ---- install + exported CMake package (find_package(hyperspring CONFIG)) ----
+if(NOT SKBUILD)
+  install(TARGETS hyperspring_core EXPORT hyperspringTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(DIRECTORY include/hyperspring DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(EXPORT hyperspringTargets NAMESPACE hyperspring::
+    DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hyperspring)
+  configure_package_config_file(cmake/hyperspringConfig.cmake.in
+    ${PROJECT_BINARY_DIR}/hyperspringConfig.cmake
+    INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hyperspring)
+  write_basic_package_version_file(${PROJECT_BINARY_DIR}/hyperspringConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion)
+  install(FILES ${PROJECT_BINARY_DIR}/hyperspringConfig.cmake
+    ${PROJECT_BINARY_DIR}/hyperspringConfigVersion.cmake
+    DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hyperspring)
+endif()
+
+if(HYPERSPRING_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(cpp_tests)
+endif()
+
+if(HYPERSPRING_BUILD_BENCHMARKS AND EXISTS ${PROJECT_SOURCE_DIR}/benchmarks/CMakeLists.txt)
+  add_subdirectory(benchmarks)
+endif()
+
+if(HYPERSPRING_BUILD_EXAMPLES)
+  # examples/ is also a standalone project built against an installed package.
+  add_subdirectory(examples)
+endif()
+
+if(HYPERSPRING_BUILD_PYTHON)
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.12 CONFIG REQUIRED)
+  file(GLOB HYPERSPRING_BINDINGS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bindings/*.cpp)
+  pybind11_add_module(_core ${HYPERSPRING_BINDINGS})
+  target_link_libraries(_core PRIVATE hyperspring_core)
+  target_compile_definitions(_core PRIVATE HYPERSPRING_VERSION="${PROJECT_VERSION}")
+  install(TARGETS _core LIBRARY DESTINATION hyperspring COMPONENT python)
+endif()

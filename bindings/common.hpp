@@ -1,0 +1,76 @@
+// Shared conversion helpers for the bindings. Array inputs: a C-contiguous
+// float64 (N, 2) array is viewed in place (no copy); any other numeric
+// array-like (lists, float32, Fortran order, ...) is converted once to that
+// layout. Non-numeric input raises TypeError; a wrong shape or a non-finite
+// value raises ValueError naming the argument.
+#pragma once
+
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <string>
+
+#include "hyperspring/types.hpp"
+#include "hyperspring/validation.hpp"
+
+namespace hyperspring::bindings {
+
+namespace py = pybind11;
+using CArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+inline std::string type_name(py::handle obj) { return py::str(py::type::of(obj).attr("__name__")).cast<std::string>(); }
+
+inline std::string shape_string(const CArray& a) {
+  std::string s = "(";
+  for (py::ssize_t i = 0; i < a.ndim(); ++i) s += (i ? ", " : "") + std::to_string(a.shape(i));
+  return s + (a.ndim() == 1 ? ",)" : ")");
+}
+
+/// Converts (or views) `obj` as a C-contiguous float64 array.
+inline CArray to_array(py::handle obj, const char* name) {
+  if (obj.is_none()) throw py::type_error(std::string(name) + " must be a numeric array, got None");
+  CArray a = CArray::ensure(obj);
+  if (!a) throw py::type_error(std::string(name) + " must be a numeric array-like convertible to float64, got " + type_name(obj));
+  return a;
+}
+
+/// An (N, 2) float64 array; the returned array owns (or borrows) the data that `points_view` maps.
+inline CArray to_points(py::handle obj, const char* name) {
+  CArray a = to_array(obj, name);
+  if (a.ndim() != 2 || a.shape(1) != 2)
+    throw py::value_error(std::string(name) + " must have shape (N, 2), got " + shape_string(a));
+  return a;
+}
+
+inline Eigen::Map<const RowMatrixX2d> points_view(const CArray& a) {
+  return Eigen::Map<const RowMatrixX2d>(a.data(), a.shape(0), 2);
+}
+
+/// An (N,) float64 array.
+inline CArray to_vector(py::handle obj, const char* name) {
+  CArray a = to_array(obj, name);
+  if (a.ndim() != 1) throw py::value_error(std::string(name) + " must have shape (N,), got " + shape_string(a));
+  return a;
+}
+
+inline Eigen::Map<const VectorXd> vector_view(const CArray& a) { return Eigen::Map<const VectorXd>(a.data(), a.shape(0)); }
+
+/// A pose (x, y, θ) from any length-3 sequence.
+inline Pose2 to_pose(py::handle obj, const char* name) {
+  CArray a = to_array(obj, name);
+  if (a.size() != 3) throw py::value_error(std::string(name) + " must be (x, y, theta), got shape " + shape_string(a));
+  return Pose2(a.data()[0], a.data()[1], a.data()[2]);
+}
+
+/// Batches at least this large run with the GIL released.
+constexpr Eigen::Index kReleaseGilRows = 512;
+
+void bind_potential(py::module_& m);
+void bind_geometry(py::module_& m);
+void bind_optimizer(py::module_& m);
+void bind_simulator(py::module_& m);
+void bind_planner(py::module_& m);
+
+}  // namespace hyperspring::bindings

@@ -1,0 +1,20 @@
+// hyperspring._core: one bind_<area>() per area, each in its own file.
+#include "common.hpp"
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "hyperspring C++ core: hyperelliptic potential, spring path optimiser, simulator, planner";
+  m.attr("__version__") = HYPERSPRING_VERSION;
+  m.def(
+      "_view_address",
+      [](pybind11::handle points) {
+        auto a = hyperspring::bindings::to_points(points, "points");
+        return reinterpret_cast<std::uintptr_t>(hyperspring::bindings::points_view(a).data());
+      },
+      pybind11::arg("points"),
+      "Address of the data the core sees for `points` (testing aid: equals the array's own address when no copy is made).");
+  hyperspring::bindings::bind_potential(m);
+  hyperspring::bindings::bind_geometry(m);
+  hyperspring::bindings::bind_optimizer(m);
+  hyperspring::bindings::bind_simulator(m);
+  hyperspring::bindings::bind_planner(m);
+}

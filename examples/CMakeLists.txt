@@ -1,0 +1,14 @@
+# The C++ examples. Built in-tree by the top-level project, and on their own
+# against an installed hyperspring (CI does this) to prove find_package works:
+#   cmake -S examples -B build/examples -DCMAKE_PREFIX_PATH=<prefix>
+cmake_minimum_required(VERSION 3.21)
+project(hyperspring_examples LANGUAGES CXX)
+if(NOT TARGET hyperspring::hyperspring)
+  find_package(hyperspring 0.1 CONFIG REQUIRED)
+endif()
+file(GLOB HYPERSPRING_EXAMPLE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(src ${HYPERSPRING_EXAMPLE_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(example_${name} ${src})
+  target_link_libraries(example_${name} PRIVATE hyperspring::hyperspring)
+endforeach()

@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Installs everything a fresh Debian 12 machine lacks to build, test and run
+# hyperspring: the Debian packages, a virtual environment in .venv with the
+# pinned Python tooling, and the hyperspring Python package itself (built by
+# scikit-build-core, incrementally, in build/py-*). Idempotent: a second run
+# only rebuilds what changed.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+
+debs=(build-essential cmake ninja-build pkg-config libeigen3-dev libbox2d-dev
+      libgtest-dev libgmock-dev libbenchmark-dev)
+missing=()
+for p in "${debs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "[setup] installing Debian packages: ${missing[*]}"
+  sudo_cmd=""
+  [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
+  $sudo_cmd apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+python_bin="${PYTHON:-python3}"
+if [ ! -x .venv/bin/python ]; then
+  echo "[setup] creating .venv"
+  "$python_bin" -m venv .venv
+fi
+stamp=.venv/.hyperspring-requirements
+want="$(sha256sum requirements-dev.txt | cut -d' ' -f1)"
+if [ "$(cat "$stamp" 2>/dev/null || true)" != "$want" ]; then
+  echo "[setup] installing Python packages (requirements-dev.txt)"
+  .venv/bin/python -m pip install -q --upgrade pip
+  .venv/bin/python -m pip install -q -r requirements-dev.txt
+  echo "$want" > "$stamp"
+fi
+
+echo "[setup] building and installing the hyperspring Python package"
+.venv/bin/python -m pip install -q --no-build-isolation --no-deps . 2>&1 | grep -v "is neither a file nor a directory" || true
+.venv/bin/python -c "import hyperspring, sys; print('[setup] hyperspring', hyperspring.__version__, 'ready in', sys.prefix)"

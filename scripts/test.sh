@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Runs every test: sets the machine up (scripts/setup.sh), builds the C++ core
+# and its GoogleTest suite (ctest), installs the CMake package and builds the
+# examples against it with find_package(hyperspring), checks the Python stubs,
+# runs pytest, then rebuilds the C++ tests with ASan+UBSan and runs them again.
+# Exits non-zero on the first failure.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+jobs="${HYPERSPRING_JOBS:-2}"
+
+bash scripts/setup.sh
+
+echo "== C++ build + ctest"
+cmake -S . -B build/cpp -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_INSTALL_PREFIX="$root/build/prefix" -DHYPERSPRING_BUILD_BENCHMARKS=ON
+cmake --build build/cpp -j"$jobs"
+ctest --test-dir build/cpp --output-on-failure -j"$jobs"
+
+echo "== install + find_package(hyperspring) from a separate project"
+rm -rf build/prefix build/consumer
+cmake --install build/cpp
+cmake -S examples -B build/consumer -G Ninja -DCMAKE_PREFIX_PATH="$root/build/prefix"
+cmake --build build/consumer -j"$jobs"
+for exe in build/consumer/example_*; do
+  echo "-- running $exe"; "$exe" > /dev/null
+done
+
+echo "== Python stubs in sync"
+.venv/bin/python scripts/check_stubs.py
+
+echo "== pytest"
+.venv/bin/python -m pytest -q
+
+echo "== C++ tests under AddressSanitizer + UndefinedBehaviorSanitizer"
+cmake -S . -B build/asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHYPERSPRING_SANITIZE=ON \
+  -DHYPERSPRING_BUILD_BENCHMARKS=OFF -DHYPERSPRING_BUILD_EXAMPLES=OFF
+cmake --build build/asan -j"$jobs"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir build/asan --output-on-failure -j"$jobs"
+
+echo "== all tests passed"

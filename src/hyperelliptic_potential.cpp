@@ -1,0 +1,196 @@
+// Hyperelliptic potential (Eqs. 1–5). Every power is taken on ratios ≤ 1 (the
+// scaled form of method.md), so no intermediate overflows for finite inputs.
+#include "hyperspring/hyperelliptic_potential.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "hyperspring/validation.hpp"
+
+namespace hyperspring {
+
+Matrix2d rotation(double theta) {
+  const double c = std::cos(theta), s = std::sin(theta);
+  Matrix2d r;
+  r << c, -s, s, c;
+  return r;
+}
+
+HyperellipticPotential::HyperellipticPotential(double length, double width, double robot_distance)
+    : HyperellipticPotential([&] {
+        PotentialParams p;
+        p.length = length;
+        p.width = width;
+        p.robot_distance = robot_distance;
+        return p;
+      }()) {}
+
+HyperellipticPotential::HyperellipticPotential(const PotentialParams& params) : params_(params) {
+  require_positive("length", params.length);
+  require_positive("width", params.width);
+  if (!std::isfinite(params.n) || !(params.n >= 1.0))
+    throw_invalid("n must be finite and >= 1, got " + format_value(params.n));
+  require_non_negative("B", params.B);
+  require_positive("d_max", params.d_max);
+  require_positive("d_min", params.d_min);
+  if (!(params.d_max <= params.d_min))
+    throw_invalid("d_max must be <= d_min (d_max is the inner saturation bound, d_min the outer cut-off), got d_max = " +
+                  format_value(params.d_max) + ", d_min = " + format_value(params.d_min));
+  if (params.s1.has_value() != params.s2.has_value())
+    throw_invalid("s1 and s2 must be given together (or neither, to use robot_distance)");
+  if (params.s1) {
+    require_finite("s1", *params.s1);
+    require_finite("s2", *params.s2);
+    s1_ = *params.s1;
+    s2_ = *params.s2;
+  } else if (params.robot_distance) {
+    require_positive("robot_distance", *params.robot_distance);
+    s1_ = -0.5 * *params.robot_distance;
+    s2_ = 0.5 * *params.robot_distance;
+  } else {
+    s1_ = -0.25 * params.length;
+    s2_ = 0.25 * params.length;
+  }
+  if (!(s1_ < s2_))
+    throw_invalid("s1 must be < s2, got s1 = " + format_value(s1_) + ", s2 = " + format_value(s2_));
+  const double half = 0.5 * params.length;
+  if (s1_ < -half || s2_ > half)
+    throw_invalid("supports must lie on the object, -L/2 <= s1 < s2 <= L/2 with L = " + format_value(params.length) +
+                  ", got s1 = " + format_value(s1_) + ", s2 = " + format_value(s2_));
+  params_.s1 = s1_;
+  params_.s2 = s2_;
+  params_.robot_distance = s2_ - s1_;
+  two_n_ = 2.0 * params.n;
+  const double bulge = std::pow(2.0, 1.0 / two_n_);  // Eq. 2
+  a_ = 0.5 * params.length * bulge;
+  b_ = 0.5 * params.width * bulge;
+  cutoff_m_ = 1.0 + params.d_min;
+}
+
+double HyperellipticPotential::value(const Vector2d& p) const {
+  return std::pow(std::abs(p.x() / a_), two_n_) + std::pow(std::abs(p.y() / b_), two_n_);
+}
+
+Vector2d HyperellipticPotential::gradient(const Vector2d& p) const {
+  const double u = p.x() / a_, v = p.y() / b_;
+  const double gu = std::copysign(std::pow(std::abs(u), two_n_ - 1.0), u);
+  const double gv = std::copysign(std::pow(std::abs(v), two_n_ - 1.0), v);
+  return Vector2d(two_n_ * gu / a_, two_n_ * gv / b_);
+}
+
+double HyperellipticPotential::distance_at(const Vector2d& p) const {
+  const double au = std::abs(p.x() / a_), av = std::abs(p.y() / b_);
+  const double m = std::max(au, av);
+  if (m == 0.0) return -1.0;
+  const double r = std::min(au, av) / m;
+  return m * std::pow(1.0 + std::pow(r, two_n_), 1.0 / two_n_) - 1.0;
+}
+
+VectorXd HyperellipticPotential::distance(const PointsRef& points_local) const {
+  require_finite_points("points_local", points_local);
+  VectorXd d(points_local.rows());
+  for (Eigen::Index i = 0; i < points_local.rows(); ++i) d[i] = distance_at(Vector2d(points_local.row(i).transpose()));
+  return d;
+}
+
+double HyperellipticPotential::magnitude(double d) const {
+  if (std::isnan(d)) throw_invalid("d must not be NaN");
+  if (d < params_.d_max) return params_.B / (params_.d_max * params_.d_max * params_.d_max);
+  if (d <= params_.d_min) return params_.B / (d * d * d);
+  return 0.0;
+}
+
+VectorXd HyperellipticPotential::magnitude(const Eigen::Ref<const VectorXd>& d) const {
+  for (Eigen::Index i = 0; i < d.size(); ++i)
+    if (std::isnan(d[i])) throw_invalid("d must not be NaN, got NaN at index " + std::to_string(i));
+  VectorXd out(d.size());
+  for (Eigen::Index i = 0; i < d.size(); ++i) out[i] = magnitude(d[i]);
+  return out;
+}
+
+Vector2d HyperellipticPotential::unit_gradient_at(const Vector2d& p) const {
+  const double u = p.x() / a_, v = p.y() / b_;
+  const double m = std::max(std::abs(u), std::abs(v));
+  if (m == 0.0) return Vector2d(0.0, 1.0);  // documented convention at the centre
+  // ∇F ∝ (sgn(u)|u/m|^(2n−1)/a, sgn(v)|v/m|^(2n−1)/b): one ratio is 1, so |g| > 0.
+  const double e = two_n_ - 1.0;
+  Vector2d g(std::copysign(std::pow(std::abs(u) / m, e), u) / a_, std::copysign(std::pow(std::abs(v) / m, e), v) / b_);
+  return g / g.norm();
+}
+
+RowMatrixX2d HyperellipticPotential::unit_gradient(const PointsRef& points_local) const {
+  require_finite_points("points_local", points_local);
+  RowMatrixX2d out(points_local.rows(), 2);
+  for (Eigen::Index i = 0; i < points_local.rows(); ++i)
+    out.row(i) = unit_gradient_at(Vector2d(points_local.row(i).transpose())).transpose();
+  return out;
+}
+
+bool HyperellipticPotential::push_local(const Vector2d& p, Vector2d* push, double* d) const {
+  const double m = std::max(std::abs(p.x() / a_), std::abs(p.y() / b_));
+  if (m > cutoff_m_) return false;  // d ≥ m − 1 > d_min: certainly no push
+  const double dist = distance_at(p);
+  *d = dist;
+  const double mag = dist > params_.d_min ? 0.0 : magnitude(dist);
+  *push = mag == 0.0 ? Vector2d::Zero() : Vector2d(-mag * unit_gradient_at(p));
+  return true;
+}
+
+double HyperellipticPotential::lever_share_robot2(double x_local) const {
+  const double half = 0.5 * params_.length;
+  const double s = std::clamp(x_local, -half, half);
+  return (s - s1_) / (s2_ - s1_);
+}
+
+RowMatrixX2d HyperellipticPotential::repulsion(const PointsRef& points_world, const Pose2& pose) const {
+  require_finite_points("points_world", points_world);
+  require_finite_pose("pose", pose);
+  const Matrix2d R = rotation(pose.z());
+  const Vector2d c = pose.head<2>();
+  RowMatrixX2d out = RowMatrixX2d::Zero(points_world.rows(), 2);
+  Vector2d push;
+  double d;
+  for (Eigen::Index i = 0; i < points_world.rows(); ++i) {
+    const Vector2d local = R.transpose() * (Vector2d(points_world.row(i).transpose()) - c);
+    if (push_local(local, &push, &d)) out.row(i) = (R * push).transpose();
+  }
+  return out;
+}
+
+NetRepulsion HyperellipticPotential::net_repulsion(const PointsRef& points_world, const Pose2& pose) const {
+  require_finite_points("points_world", points_world);
+  require_finite_pose("pose", pose);
+  const Matrix2d R = rotation(pose.z());
+  const Vector2d c = pose.head<2>();
+  NetRepulsion out;
+  Vector2d sum = Vector2d::Zero(), share1 = Vector2d::Zero(), share2 = Vector2d::Zero();
+  double torque = 0.0;
+  const double half = 0.5 * params_.length;
+  for (Eigen::Index i = 0; i < points_world.rows(); ++i) {
+    const Vector2d local = R.transpose() * (Vector2d(points_world.row(i).transpose()) - c);
+    const double d = distance_at(local);
+    out.min_distance = std::min(out.min_distance, d);
+    if (d > params_.d_min) continue;
+    ++out.active;
+    const Vector2d push = -magnitude(d) * unit_gradient_at(local);
+    const double w = lever_share_robot2(local.x());
+    sum += push;
+    share1 += (1.0 - w) * push;
+    share2 += w * push;
+    torque += std::clamp(local.x(), -half, half) * push.y();
+  }
+  double denom = 1.0;
+  switch (params_.normalization) {
+    case Normalization::active: denom = out.active > 0 ? out.active : 1.0; break;
+    case Normalization::all_points: denom = points_world.rows() > 0 ? double(points_world.rows()) : 1.0; break;
+    case Normalization::sum: denom = 1.0; break;
+  }
+  out.force = R * (sum / denom);
+  out.torque = torque / denom;
+  out.support_forces.row(0) = (R * (share1 / denom)).transpose();
+  out.support_forces.row(1) = (R * (share2 / denom)).transpose();
+  return out;
+}
+
+}  // namespace hyperspring
