@@ -1,0 +1,53 @@
+// The simulated 2-D laser scanner at each robot's centre: its settings and the
+// scans it returns, in ROS sensor_msgs/LaserScan conventions (REP 117): beam k
+// points at angle_min + k·angle_increment in the sensor frame (counter-clockwise
+// from the robot's x-axis), ranges in metres, +inf for no return within
+// range_max (and for a dropout), −inf for a return closer than range_min.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "hyperspring/types.hpp"
+
+namespace hyperspring {
+
+/// Laser settings. Defaults are the paper's scanner (Sec. IV-A): 360°, 0.36° steps, 4.0 m.
+struct LaserSettings {
+  int beams = 1000;                          ///< number of beams, ≥ 1
+  double angle_min = -3.14159265358979323846;  ///< angle of beam 0 in the sensor frame [rad], finite
+  /// Angle between consecutive beams [rad], > 0, with (beams − 1)·angle_increment < 2π + 1e-9
+  /// (no beam repeats the first). Default 2π/1000 = 0.36°.
+  double angle_increment = 2.0 * 3.14159265358979323846 / 1000.0;
+  double range_min = 0.0;    ///< returns closer than this are reported as −inf [m], ≥ 0, < range_max
+  double range_max = 4.0;    ///< longest return [m], > 0 (the paper's 4000 mm)
+  double noise_std = 0.0;    ///< standard deviation of additive Gaussian range noise [m], ≥ 0 (0: exact)
+  double dropout_probability = 0.0;  ///< chance that a beam returns nothing (+inf), in [0, 1)
+};
+
+/// Throws std::invalid_argument naming the field (prefix `name`, e.g. "laser").
+void validate(const LaserSettings& settings, const char* name = "laser");
+
+/// One scan of one robot, as a ROS LaserScan plus the poses it was taken from.
+struct LaserScan {
+  double time = 0.0;             ///< simulated time of the scan [s]
+  int robot = 0;                 ///< 0: robot 1, 1: robot 2
+  double angle_min = 0.0;        ///< [rad], sensor frame
+  double angle_max = 0.0;        ///< angle of the last beam, angle_min + (beams − 1)·angle_increment [rad]
+  double angle_increment = 0.0;  ///< [rad]
+  double range_min = 0.0;        ///< [m]
+  double range_max = 0.0;        ///< [m]
+  VectorXd ranges;               ///< one range per beam [m]; +inf no return, −inf too close
+  Pose2 pose_true = Pose2::Zero();      ///< sensor pose the beams were cast from (world frame)
+  Pose2 pose_believed = Pose2::Zero();  ///< sensor pose the robot believes it had (localisation)
+
+  /// Returns with range_min ≤ r ≤ range_max (finite), placed in the world with `sensor_pose`
+  /// (x, y, θ) [m]: p = (x, y) + r·(cos(θ + α_k), sin(θ + α_k)). K×2, beam order.
+  RowMatrixX2d points_world(const Pose2& sensor_pose) const;
+  /// points_world(pose_believed): where the robot thinks the hits are.
+  RowMatrixX2d points_believed() const { return points_world(pose_believed); }
+  /// Number of finite returns.
+  Eigen::Index valid_returns() const;
+};
+
+}  // namespace hyperspring
