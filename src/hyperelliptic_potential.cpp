@@ -163,33 +163,56 @@ NetRepulsion HyperellipticPotential::net_repulsion(const PointsRef& points_world
   require_finite_pose("pose", pose);
   const Matrix2d R = rotation(pose.z());
   const Vector2d c = pose.head<2>();
-  NetRepulsion out;
-  Vector2d sum = Vector2d::Zero(), share1 = Vector2d::Zero(), share2 = Vector2d::Zero();
-  double torque = 0.0;
-  const double half = 0.5 * params_.length;
-  for (Eigen::Index i = 0; i < points_world.rows(); ++i) {
-    const Vector2d local = R.transpose() * (Vector2d(points_world.row(i).transpose()) - c);
-    const double d = distance_at(local);
-    out.min_distance = std::min(out.min_distance, d);
-    if (d > params_.d_min) continue;
-    ++out.active;
-    const Vector2d push = -magnitude(d) * unit_gradient_at(local);
-    const double w = lever_share_robot2(local.x());
-    sum += push;
-    share1 += (1.0 - w) * push;
-    share2 += w * push;
-    torque += std::clamp(local.x(), -half, half) * push.y();
+  RepulsionAccumulator acc(*this);
+  for (Eigen::Index i = 0; i < points_world.rows(); ++i)
+    acc.add_local(R.transpose() * (Vector2d(points_world.row(i).transpose()) - c), true);
+  return acc.finish(pose.z(), points_world.rows());
+}
+
+void RepulsionAccumulator::reset() {
+  sum_.setZero();
+  share1_.setZero();
+  share2_.setZero();
+  torque_ = 0.0;
+  min_distance_ = std::numeric_limits<double>::infinity();
+  active_ = 0;
+}
+
+void RepulsionAccumulator::add_local(const Vector2d& local, bool exact_min_distance) {
+  Vector2d push;
+  double d;
+  if (!pot_->push_local(local, &push, &d)) {
+    if (exact_min_distance) min_distance_ = std::min(min_distance_, pot_->distance_at(local));
+    return;
   }
+  min_distance_ = std::min(min_distance_, d);
+  if (d > pot_->d_min()) return;
+  ++active_;
+  // Lever rule (method.md): the push acts at the point's projection on the long
+  // axis; robot 2 takes w, robot 1 takes 1 − w. Torque of the normal component.
+  const double half = 0.5 * pot_->length();
+  const double w = pot_->lever_share_robot2(local.x());
+  sum_ += push;
+  share1_ += (1.0 - w) * push;
+  share2_ += w * push;
+  torque_ += std::clamp(local.x(), -half, half) * push.y();
+}
+
+NetRepulsion RepulsionAccumulator::finish(double theta, Eigen::Index total_points) const {
   double denom = 1.0;
-  switch (params_.normalization) {
-    case Normalization::active: denom = out.active > 0 ? out.active : 1.0; break;
-    case Normalization::all_points: denom = points_world.rows() > 0 ? double(points_world.rows()) : 1.0; break;
+  switch (pot_->normalization()) {
+    case Normalization::active: denom = active_ > 0 ? active_ : 1.0; break;
+    case Normalization::all_points: denom = total_points > 0 ? double(total_points) : 1.0; break;
     case Normalization::sum: denom = 1.0; break;
   }
-  out.force = R * (sum / denom);
-  out.torque = torque / denom;
-  out.support_forces.row(0) = (R * (share1 / denom)).transpose();
-  out.support_forces.row(1) = (R * (share2 / denom)).transpose();
+  const Matrix2d R = rotation(theta);
+  NetRepulsion out;
+  out.force = R * (sum_ / denom);
+  out.torque = torque_ / denom;
+  out.support_forces.row(0) = (R * (share1_ / denom)).transpose();
+  out.support_forces.row(1) = (R * (share2_ / denom)).transpose();
+  out.active = active_;
+  out.min_distance = min_distance_;
   return out;
 }
 

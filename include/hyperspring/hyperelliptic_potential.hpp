@@ -119,6 +119,29 @@ class HyperellipticPotential {
   double cutoff_m_ = 2.25;  // 1 + d_min: beyond this scaled max-norm there is no push
 };
 
+/// Accumulates the pushes of obstacle points on one object pose (the body of
+/// net_repulsion, shared with the optimiser's culled inner loop). No allocation.
+class RepulsionAccumulator {
+ public:
+  explicit RepulsionAccumulator(const HyperellipticPotential& potential) : pot_(&potential) {}
+  void reset();
+  /// Adds one obstacle point in the object's local frame [m]. Points that the
+  /// cheap bound rules out cost two divisions; with `exact_min_distance` their
+  /// d is still computed so that min_distance is exact over every point.
+  void add_local(const Vector2d& point_local, bool exact_min_distance);
+  /// The normalised result in the world frame of an object with heading θ;
+  /// `total_points` is the divisor of Normalization::all_points.
+  NetRepulsion finish(double theta, Eigen::Index total_points) const;
+  int active() const { return active_; }
+
+ private:
+  const HyperellipticPotential* pot_;
+  Vector2d sum_ = Vector2d::Zero(), share1_ = Vector2d::Zero(), share2_ = Vector2d::Zero();
+  double torque_ = 0.0;
+  double min_distance_ = std::numeric_limits<double>::infinity();
+  int active_ = 0;
+};
+
 /// Rotation by θ (object-local → world).
 Matrix2d rotation(double theta);
 

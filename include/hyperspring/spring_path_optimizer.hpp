@@ -5,7 +5,7 @@
 // post-springs plus robot 1's share of the push; robot 2 follows at the fixed
 // distance C, Q_i = P_i + C(cos θ_i, sin θ_i) (Eq. 8), θ_i corrected by a 1-D
 // Newton step on robot 2's springs plus robot 2's share of the push (Eq. 9).
-// Units: metres, radians; spring constants in 1/m... see OptimizerSettings.
+// Units: metres and radians; energies in m² (k is non-dimensional).
 // Every choice the paper leaves open follows ../docs/method.md.
 #pragma once
 
@@ -58,8 +58,8 @@ struct OptimizerResult {
   double spring_energy = 0.0;      ///< final Σ U over robot 1's and robot 2's springs [m²]
   double max_move_last_sweep = 0.0;///< largest |ΔP| or C|Δθ| in the last sweep [m]
   bool converged = false;          ///< max_move_last_sweep ≤ tolerance
-  int active_points = 0;           ///< obstacle points with a push on the final path (any pose)
-  double smallest_distance = 0.0;  ///< min over min_distance
+  int active_points = 0;           ///< most obstacle points with d ≤ d_min at any one final pose
+  double smallest_distance = 0.0;  ///< min over min_distance (+inf if no point is in range)
 };
 
 class SpringPathOptimizer {

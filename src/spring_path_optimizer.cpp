@@ -1,0 +1,313 @@
+// The virtual-spring optimiser (Eqs. 6–9) with the hyperelliptic push (Eqs. 1–5)
+// or the compression-spring baseline. One update of interior point i:
+//   1. Newton step on robot 1's springs (Eq. 7) with the safeguarded Hessian,
+//      then a 1-D Newton step on robot 2's springs for θ_i (Eq. 9) at the new P_i;
+//      the pair is backtracked until the local spring energy does not rise;
+//   2. the push at the object pose of (P_i, θ_i), split by the lever rule:
+//      robot 1's share moves P_i, robot 2's share turns θ_i along Q's circle.
+#include "hyperspring/spring_path_optimizer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "hyperspring/point_grid.hpp"
+#include "hyperspring/validation.hpp"
+
+namespace hyperspring {
+
+void validate(const OptimizerSettings& s) {
+  require_positive("k", s.k);
+  if (s.iterations < 1) throw_invalid("iterations must be >= 1, got " + std::to_string(s.iterations));
+  require_positive("levenberg", s.levenberg);
+  require_positive("max_step", s.max_step);
+  require_positive("max_dtheta", s.max_dtheta);
+  require_non_negative("tolerance", s.tolerance);
+  require_positive("baseline_radius", s.baseline_radius);
+  require_non_negative("baseline_k", s.baseline_k);
+}
+
+SpringPathOptimizer::SpringPathOptimizer(const HyperellipticPotential& potential, const OptimizerSettings& settings)
+    : potential_(potential), settings_(settings) {
+  validate(settings_);
+}
+
+namespace {
+
+inline Vector2d heading_vector(double theta) { return Vector2d(std::cos(theta), std::sin(theta)); }
+
+// Below this length a spring has no direction: it contributes no gradient and
+// an isotropic stiffness k (method.md: coincident points must not divide by zero).
+constexpr double kTinyLength = 1e-12;
+
+/// ½k(|X − R| − l0)².
+inline double spring_energy(double k, const Vector2d& X, const Vector2d& R, double l0) {
+  const double e = (X - R).norm() - l0;
+  return 0.5 * k * e * e;
+}
+
+/// Adds one spring's gradient k(l − l0)u and safeguarded Hessian
+/// k[uuᵀ + max(0, 1 − l0/l)(I − uuᵀ)] at X (neighbour R, rest length l0).
+inline void add_spring(double k, const Vector2d& X, const Vector2d& R, double l0, Vector2d* g, Matrix2d* H) {
+  const Vector2d diff = X - R;
+  const double l = diff.norm();
+  if (l < kTinyLength) {
+    *H += k * Matrix2d::Identity();
+    return;
+  }
+  const Vector2d u = diff / l;
+  *g += k * (l - l0) * u;
+  const Matrix2d uu = u * u.transpose();
+  const double transverse = std::max(0.0, 1.0 - l0 / l);
+  *H += k * (uu + transverse * (Matrix2d::Identity() - uu));
+}
+
+/// U'(θ) and U''(θ) of one spring between Q(θ) = P + C e(θ) and R.
+inline void add_angular_spring(double k, double C, const Vector2d& P, double theta, const Vector2d& R, double l0,
+                               double* d1, double* d2) {
+  const Vector2d e = heading_vector(theta);
+  const Vector2d dQ(-C * e.y(), C * e.x());  // dQ/dθ = C t
+  const Vector2d Q = P + C * e;
+  const Vector2d diff = Q - R;
+  const double l = diff.norm();
+  if (l < kTinyLength) {
+    *d2 += k * C * C;
+    return;
+  }
+  const Vector2d u = diff / l;
+  const double ldot = u.dot(dQ);                                     // dl/dθ
+  const double lddot = (C * C - ldot * ldot) / l - C * u.dot(e);     // d²l/dθ², with d²Q/dθ² = −C e
+  *d1 += k * (l - l0) * ldot;
+  *d2 += k * (ldot * ldot + (l - l0) * lddot);
+}
+
+struct Workspace {
+  RowMatrixX2d P;
+  VectorXd theta;
+  VectorXd l0p, l0q;
+};
+
+}  // namespace
+
+OptimizerResult SpringPathOptimizer::optimize(const PointsRef& P_in, const Eigen::Ref<const VectorXd>& theta_in,
+                                              const PointsRef& obstacles, const std::optional<VectorXd>& rest_p,
+                                              const std::optional<VectorXd>& rest_q) const {
+  const Eigen::Index N = P_in.rows();
+  if (N < 2) throw_invalid("P must be N×2 with N >= 2, got " + std::to_string(N) + "×2");
+  if (theta_in.size() != N)
+    throw_invalid("theta must have one entry per pathway point (" + std::to_string(N) + "), got " +
+                  std::to_string(theta_in.size()));
+  require_finite_points("P", P_in);
+  require_finite_vector("theta", theta_in);
+  require_finite_points("obstacles", obstacles);
+  for (Eigen::Index i = 0; i + 1 < N; ++i)
+    if (std::abs(theta_in[i + 1] - theta_in[i]) > M_PI)
+      throw_invalid("theta must be continuous (|θ[i+1] − θ[i]| ≤ π; use unwrap_angles), got a jump of " +
+                    format_value(theta_in[i + 1] - theta_in[i]) + " rad at index " + std::to_string(i));
+
+  const OptimizerSettings& s = settings_;
+  const double k = s.k;
+  const double C = potential_.robot_distance();
+  const double s1 = potential_.s1();
+  const double lambda = s.levenberg * k;
+
+  Workspace w;
+  w.P = P_in;
+  w.theta = theta_in;
+  auto Q_of = [&](Eigen::Index i) -> Vector2d { return Vector2d(w.P.row(i).transpose()) + C * heading_vector(w.theta[i]); };
+
+  // Rest lengths: the preplanned segments (method.md), or the caller's.
+  auto check_rest = [&](const std::optional<VectorXd>& r, const char* name) {
+    if (!r) return;
+    if (r->size() != N - 1)
+      throw_invalid(std::string(name) + " must have N − 1 = " + std::to_string(N - 1) + " entries, got " +
+                    std::to_string(r->size()));
+    for (Eigen::Index j = 0; j < r->size(); ++j)
+      if (!std::isfinite((*r)[j]) || (*r)[j] < 0.0)
+        throw_invalid(std::string(name) + " must be finite and >= 0, got " + format_value((*r)[j]) + " at index " +
+                      std::to_string(j));
+  };
+  check_rest(rest_p, "rest_lengths_p");
+  check_rest(rest_q, "rest_lengths_q");
+  w.l0p.resize(N - 1);
+  w.l0q.resize(N - 1);
+  for (Eigen::Index j = 0; j + 1 < N; ++j) {
+    w.l0p[j] = rest_p ? (*rest_p)[j] : (w.P.row(j + 1) - w.P.row(j)).norm();
+    w.l0q[j] = rest_q ? (*rest_q)[j] : (Q_of(j + 1) - Q_of(j)).norm();
+  }
+
+  // Obstacle index: a query box around the object's cut-off rectangle
+  // |x| ≤ (1 + d_min)a, |y| ≤ (1 + d_min)b (the region where d ≤ d_min is possible).
+  const double reach_x = (1.0 + potential_.d_min()) * potential_.a();
+  const double reach_y = (1.0 + potential_.d_min()) * potential_.b();
+  const bool hyper = s.model == ObstacleModel::hyperelliptic;
+  const bool baseline = s.model == ObstacleModel::compression_spring;
+  const double cell = hyper ? std::max(reach_y, 1e-3) : std::max(s.baseline_radius, 1e-3);
+  // Built for every model: the result's diagnostics (repulsion, min_distance) need it.
+  const PointGrid grid = obstacles.rows() > 0 ? PointGrid(obstacles, cell) : PointGrid();
+  const Eigen::Index M = obstacles.rows();
+
+  RepulsionAccumulator acc(potential_);
+  // Normalised push on the object at (P, θ): returns robot 1's and robot 2's shares.
+  auto hyper_push = [&](const Vector2d& P, double theta, Vector2d* f1, Vector2d* f2) -> NetRepulsion {
+    const Vector2d e = heading_vector(theta);
+    const Vector2d c = P - s1 * e;
+    const double ex = std::abs(reach_x * e.x()) + std::abs(reach_y * e.y());
+    const double ey = std::abs(reach_x * e.y()) + std::abs(reach_y * e.x());
+    const Vector2d half(ex, ey);
+    acc.reset();
+    grid.for_each_in_box(c - half, c + half, [&](const Vector2d& o, int) {
+      const Vector2d rel = o - c;
+      acc.add_local(Vector2d(e.x() * rel.x() + e.y() * rel.y(), -e.y() * rel.x() + e.x() * rel.y()), false);
+    });
+    NetRepulsion r = acc.finish(theta, M);
+    *f1 = r.support_forces.row(0).transpose();
+    *f2 = r.support_forces.row(1).transpose();
+    return r;
+  };
+  // Baseline: compression springs k_c(r0 − r) on each robot point, normalised alike.
+  auto spring_push = [&](const Vector2d& X) -> Vector2d {
+    const double r0 = s.baseline_radius;
+    Vector2d sum = Vector2d::Zero();
+    int active = 0;
+    grid.for_each_in_box(X.array() - r0, X.array() + r0, [&](const Vector2d& o, int) {
+      const Vector2d diff = X - o;
+      const double r = diff.norm();
+      if (r > r0) return;
+      ++active;
+      // A point exactly at X has no direction: push along +y by convention.
+      sum += s.baseline_k * (r0 - r) * (r > kTinyLength ? Vector2d(diff / r) : Vector2d(0.0, 1.0));
+    });
+    double denom = 1.0;
+    switch (potential_.normalization()) {
+      case Normalization::active: denom = active > 0 ? active : 1.0; break;
+      case Normalization::all_points: denom = M > 0 ? double(M) : 1.0; break;
+      case Normalization::sum: break;
+    }
+    return sum / denom;
+  };
+
+  auto local_energy = [&](Eigen::Index i, const Vector2d& P, double theta) {
+    const Vector2d Q = P + C * heading_vector(theta);
+    return spring_energy(k, P, w.P.row(i - 1).transpose(), w.l0p[i - 1]) +
+           spring_energy(k, P, w.P.row(i + 1).transpose(), w.l0p[i]) +
+           spring_energy(k, Q, Q_of(i - 1), w.l0q[i - 1]) + spring_energy(k, Q, Q_of(i + 1), w.l0q[i]);
+  };
+
+  OptimizerResult out;
+  // One update of interior point i; returns the move max(|ΔP|, C|Δθ|) [m].
+  auto update = [&](Eigen::Index i) -> double {
+    const Vector2d P0 = w.P.row(i).transpose();
+    const double th0 = w.theta[i];
+    const Vector2d Pm = w.P.row(i - 1).transpose(), Pp = w.P.row(i + 1).transpose();
+    const Vector2d Qm = Q_of(i - 1), Qp = Q_of(i + 1);
+
+    // Eq. 7, spring part: ΔP = −H⁻¹∇U with the safeguarded Hessian.
+    Vector2d g = Vector2d::Zero();
+    Matrix2d H = lambda * Matrix2d::Identity();
+    add_spring(k, P0, Pm, w.l0p[i - 1], &g, &H);
+    add_spring(k, P0, Pp, w.l0p[i], &g, &H);
+    // H is symmetric positive definite with eigenvalues ≥ λ > 0: solve in closed form.
+    const double det = H(0, 0) * H(1, 1) - H(0, 1) * H(1, 0);
+    Vector2d dP(-(H(1, 1) * g.x() - H(0, 1) * g.y()) / det, -(H(0, 0) * g.y() - H(1, 0) * g.x()) / det);
+    if (dP.norm() > s.max_step) dP *= s.max_step / dP.norm();
+    // Eq. 9 at the new P: Newton on U_Q(θ), or a bounded gradient step where U'' ≤ 0.
+    auto theta_step = [&](const Vector2d& P) {
+      double d1 = 0.0, d2 = 0.0;
+      add_angular_spring(k, C, P, th0, Qm, w.l0q[i - 1], &d1, &d2);
+      add_angular_spring(k, C, P, th0, Qp, w.l0q[i], &d1, &d2);
+      const double curvature_floor = lambda * C * C;
+      double dth = d2 > curvature_floor ? -d1 / d2 : -d1 / (k * C * C);
+      return std::clamp(dth, -s.max_dtheta, s.max_dtheta);
+    };
+    double dth = theta_step(P0 + dP);
+    // Backtrack the spring step until the local spring energy does not rise.
+    const double e0 = local_energy(i, P0, th0);
+    double alpha = 1.0;
+    int halvings = 0;
+    while (local_energy(i, P0 + alpha * dP, th0 + alpha * dth) > e0) {
+      if (++halvings > 30) {
+        alpha = 0.0;
+        break;
+      }
+      alpha *= 0.5;
+    }
+    Vector2d P1 = P0 + alpha * dP;
+    double th1 = th0 + alpha * dth;
+
+    // Obstacle push (Eq. 7's F term; robot 2's share along its circle, method.md).
+    if (hyper || baseline) {
+      Vector2d f1 = Vector2d::Zero(), f2 = Vector2d::Zero();
+      if (hyper) {
+        hyper_push(P1, th1, &f1, &f2);
+      } else {
+        f1 = spring_push(P1);
+        f2 = spring_push(P1 + C * heading_vector(th1));
+      }
+      if (f1.norm() > s.max_step) f1 *= s.max_step / f1.norm();
+      const Vector2d t(-std::sin(th1), std::cos(th1));
+      const double dth_push = std::clamp(f2.dot(t) / C, -s.max_dtheta, s.max_dtheta);
+      P1 += f1;
+      th1 += dth_push;
+    }
+    w.P.row(i) = P1.transpose();
+    w.theta[i] = th1;
+    ++out.updates;
+    return std::max((P1 - P0).norm(), C * std::abs(th1 - th0));
+  };
+
+  double last_sweep_move = 0.0;
+  if (N > 2) {
+    if (s.order == IterationOrder::sweep_major) {
+      for (int sweep = 0; sweep < s.iterations; ++sweep) {
+        double move = 0.0;
+        for (Eigen::Index i = 1; i + 1 < N; ++i) move = std::max(move, update(i));
+        ++out.sweeps;
+        last_sweep_move = move;
+        if (move <= s.tolerance) break;
+      }
+    } else {
+      // Point-major: the last "sweep" is the final iteration on each point.
+      for (Eigen::Index i = 1; i + 1 < N; ++i) {
+        double move = 0.0;
+        for (int it = 0; it < s.iterations; ++it) {
+          move = update(i);
+          if (move <= s.tolerance) break;
+        }
+        last_sweep_move = std::max(last_sweep_move, move);
+      }
+      out.sweeps = s.iterations;
+    }
+  }
+
+  // Results.
+  out.P = w.P;
+  out.theta = w.theta;
+  out.Q.resize(N, 2);
+  out.object_poses.resize(N, 3);
+  out.repulsion = RowMatrixX2d::Zero(N, 2);
+  out.min_distance.resize(N);
+  out.spring_energy = 0.0;
+  out.active_points = 0;
+  for (Eigen::Index i = 0; i < N; ++i) {
+    const Vector2d e = heading_vector(w.theta[i]);
+    out.Q.row(i) = (Vector2d(w.P.row(i).transpose()) + C * e).transpose();
+    const Vector2d c = Vector2d(w.P.row(i).transpose()) - s1 * e;
+    out.object_poses.row(i) << c.x(), c.y(), w.theta[i];
+    Vector2d f1, f2;
+    const NetRepulsion r = hyper_push(w.P.row(i).transpose(), w.theta[i], &f1, &f2);
+    out.repulsion.row(i) = r.force.transpose();
+    out.min_distance[i] = r.min_distance;
+    out.active_points = std::max(out.active_points, r.active);
+  }
+  for (Eigen::Index j = 0; j + 1 < N; ++j) {
+    out.spring_energy += spring_energy(k, out.P.row(j + 1).transpose(), out.P.row(j).transpose(), w.l0p[j]);
+    out.spring_energy += spring_energy(k, out.Q.row(j + 1).transpose(), out.Q.row(j).transpose(), w.l0q[j]);
+  }
+  out.smallest_distance = out.min_distance.minCoeff();
+  out.max_move_last_sweep = last_sweep_move;
+  out.converged = last_sweep_move <= s.tolerance;
+  return out;
+}
+
+}  // namespace hyperspring
