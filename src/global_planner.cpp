@@ -1,0 +1,276 @@
+// Global planner: A* over the inflated occupancy grid, greedy line-of-sight
+// shortcutting with supercover segment tests, arc-length resampling and
+// headings. Search costs are in cells (1 and √2); the result is in metres.
+#include "hyperspring/global_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <string>
+#include <vector>
+
+#include "hyperspring/validation.hpp"
+
+namespace hyperspring {
+
+namespace {
+
+constexpr double kSqrt2 = 1.4142135623730951;
+constexpr double kPi = 3.141592653589793;
+
+std::string point_string(const Vector2d& p) { return "(" + format_value(p.x()) + ", " + format_value(p.y()) + ")"; }
+
+// ---- private path helpers (to be replaced by path_utils' resample_polyline / path_headings) ----
+
+VectorXd cumulative_length(const RowMatrixX2d& poly) {
+  VectorXd s(poly.rows());
+  if (poly.rows() == 0) return s;
+  s[0] = 0.0;
+  for (Eigen::Index i = 1; i < poly.rows(); ++i) s[i] = s[i - 1] + (poly.row(i) - poly.row(i - 1)).norm();
+  return s;
+}
+
+// `count` ≥ 2 points equally spaced by arc length along `poly` (total length > 0); exact ends.
+RowMatrixX2d resample_by_arc_length(const RowMatrixX2d& poly, Eigen::Index count) {
+  const VectorXd s = cumulative_length(poly);
+  const double total = s[s.size() - 1];
+  RowMatrixX2d out(count, 2);
+  Eigen::Index seg = 0;
+  for (Eigen::Index k = 0; k < count; ++k) {
+    const double t = total * double(k) / double(count - 1);
+    while (seg + 2 < poly.rows() && s[seg + 1] < t) ++seg;
+    const double len = s[seg + 1] - s[seg];
+    const double w = len > 0.0 ? std::clamp((t - s[seg]) / len, 0.0, 1.0) : 0.0;
+    out.row(k) = (1.0 - w) * poly.row(seg) + w * poly.row(seg + 1);
+  }
+  out.row(0) = poly.row(0);
+  out.row(count - 1) = poly.row(poly.rows() - 1);
+  return out;
+}
+
+// Each entry moved by a multiple of 2π to lie within π of its predecessor.
+void unwrap_in_place(VectorXd& h) {
+  for (Eigen::Index i = 1; i < h.size(); ++i) h[i] = h[i - 1] + std::remainder(h[i] - h[i - 1], 2.0 * kPi);
+}
+
+VectorXd headings_along(const RowMatrixX2d& path, HeadingRule rule, std::optional<double> start_heading,
+                        std::optional<double> goal_heading) {
+  const Eigen::Index n = path.rows();
+  VectorXd h(n);
+  if (rule == HeadingRule::interpolate) {
+    const VectorXd s = cumulative_length(path);
+    const double total = s[n - 1];
+    for (Eigen::Index i = 0; i < n; ++i) h[i] = *start_heading + (*goal_heading - *start_heading) * s[i] / total;
+    h[n - 1] = *goal_heading;
+    return h;
+  }
+  for (Eigen::Index i = 0; i < n; ++i) {
+    Eigen::RowVector2d d = path.row(std::min(i + 1, n - 1)) - path.row(std::max<Eigen::Index>(i - 1, 0));
+    if (d.squaredNorm() == 0.0 && i + 1 < n) d = path.row(i + 1) - path.row(i);  // exact reversal
+    h[i] = std::atan2(d.y(), d.x());
+  }
+  if (start_heading) h[0] = *start_heading;
+  unwrap_in_place(h);
+  if (goal_heading) h[n - 1] = h[n - 2] + std::remainder(*goal_heading - h[n - 2], 2.0 * kPi);
+  return h;
+}
+
+// ---- search ---------------------------------------------------------------------------------
+
+struct Node {
+  double f, h;
+  int index;
+  // Min-heap order: lower f, then lower h (nearer the goal), then lower index.
+  bool operator>(const Node& o) const {
+    if (f != o.f) return f > o.f;
+    if (h != o.h) return h > o.h;
+    return index > o.index;
+  }
+};
+
+double heuristic(int r, int c, int gr, int gc, bool diagonal) {
+  const double dr = std::abs(r - gr), dc = std::abs(c - gc);
+  if (!diagonal) return dr + dc;
+  return std::max(dr, dc) + (kSqrt2 - 1.0) * std::min(dr, dc);  // octile
+}
+
+// A* cell path from start to goal (inclusive), or empty when none exists.
+std::vector<int> astar(const OccupancyGrid& g, bool unknown_is_occupied, bool diagonal, int start, int goal,
+                       Eigen::Index* expanded) {
+  const int cols = g.cols;
+  const std::size_t n = g.cells.size();
+  std::vector<double> cost(n, std::numeric_limits<double>::infinity());
+  std::vector<int> parent(n, -1);
+  std::vector<char> closed(n, 0);
+  std::priority_queue<Node, std::vector<Node>, std::greater<Node>> open;
+  const int gr = goal / cols, gc = goal % cols;
+  cost[std::size_t(start)] = 0.0;
+  open.push({heuristic(start / cols, start % cols, gr, gc, diagonal), 0.0, start});
+  static const int kDr[8] = {0, 1, 0, -1, 1, 1, -1, -1};
+  static const int kDc[8] = {1, 0, -1, 0, 1, -1, -1, 1};
+  const int moves = diagonal ? 8 : 4;
+  *expanded = 0;
+  while (!open.empty()) {
+    const Node node = open.top();
+    open.pop();
+    if (closed[std::size_t(node.index)]) continue;
+    closed[std::size_t(node.index)] = 1;
+    ++*expanded;
+    if (node.index == goal) break;
+    const int r = node.index / cols, c = node.index % cols;
+    for (int k = 0; k < moves; ++k) {
+      const int rr = r + kDr[k], cc = c + kDc[k];
+      if (g.blocked(rr, cc, unknown_is_occupied)) continue;
+      // No corner cutting: a diagonal step needs both orthogonal neighbours free, so the
+      // straight move between the two centres stays inside free cells.
+      if (k >= 4 && (g.blocked(r, cc, unknown_is_occupied) || g.blocked(rr, c, unknown_is_occupied))) continue;
+      const int next = rr * cols + cc;
+      if (closed[std::size_t(next)]) continue;
+      const double step = k >= 4 ? kSqrt2 : 1.0;
+      const double tentative = cost[std::size_t(node.index)] + step;
+      if (tentative < cost[std::size_t(next)]) {
+        cost[std::size_t(next)] = tentative;
+        parent[std::size_t(next)] = node.index;
+        const double h = heuristic(rr, cc, gr, gc, diagonal);
+        open.push({tentative + h, h, next});
+      }
+    }
+  }
+  if (!closed[std::size_t(goal)]) return {};
+  std::vector<int> cells;
+  for (int v = goal; v != -1; v = parent[std::size_t(v)]) cells.push_back(v);
+  std::reverse(cells.begin(), cells.end());
+  return cells;
+}
+
+// Greedy line of sight: from each anchor, extend to the farthest vertex reachable in a straight
+// segment. When `preferred` is given, segments free in it are tried first (they keep a margin
+// for the resampled chords); otherwise (or where it admits no step) segments free in `base`.
+RowMatrixX2d shortcut_path(const RowMatrixX2d& verts, const OccupancyGrid& base, const OccupancyGrid* preferred,
+                           bool unknown_is_occupied) {
+  const Eigen::Index n = verts.rows();
+  std::vector<Eigen::Index> keep{0};
+  Eigen::Index i = 0;
+  auto reach = [&](const OccupancyGrid& g, Eigen::Index from) {
+    Eigen::Index j = from + 1;
+    while (j + 1 < n && segment_free(g, verts.row(from).transpose(), verts.row(j + 1).transpose(), unknown_is_occupied))
+      ++j;
+    return j;
+  };
+  while (i < n - 1) {
+    Eigen::Index j = i + 1;
+    if (preferred && segment_free(*preferred, verts.row(i).transpose(), verts.row(i + 1).transpose(), unknown_is_occupied))
+      j = reach(*preferred, i);
+    else
+      j = reach(base, i);
+    keep.push_back(j);
+    i = j;
+  }
+  RowMatrixX2d out(static_cast<Eigen::Index>(keep.size()), 2);
+  for (std::size_t k = 0; k < keep.size(); ++k) out.row(Eigen::Index(k)) = verts.row(keep[k]);
+  return out;
+}
+
+// Number of resampled points or chords not entirely in free cells.
+int blocked_pieces(const RowMatrixX2d& path, const OccupancyGrid& g, bool unknown_is_occupied) {
+  int bad = 0;
+  for (Eigen::Index i = 0; i + 1 < path.rows(); ++i)
+    if (!segment_free(g, path.row(i).transpose(), path.row(i + 1).transpose(), unknown_is_occupied)) ++bad;
+  return bad;
+}
+
+void check_endpoint(const char* name, const Vector2d& p, const OccupancyGrid& inflated, bool unknown_is_occupied,
+                    double clearance) {
+  const Eigen::Vector2i cell = inflated.cell_of(p);
+  if (!inflated.in_bounds(cell.x(), cell.y())) {
+    const Vector2d hi = inflated.origin + inflated.extent();
+    throw_invalid(std::string(name) + " " + point_string(p) + " is outside the grid, which covers x in [" +
+                  format_value(inflated.origin.x()) + ", " + format_value(hi.x()) + "), y in [" +
+                  format_value(inflated.origin.y()) + ", " + format_value(hi.y()) + ") [m]");
+  }
+  if (inflated.blocked(cell.x(), cell.y(), unknown_is_occupied))
+    throw_invalid(std::string(name) + " " + point_string(p) + " lies in cell (" + std::to_string(cell.x()) + ", " +
+                  std::to_string(cell.y()) + "), which is blocked after inflating the map by clearance = " +
+                  format_value(clearance) + " m");
+}
+
+}  // namespace
+
+void PlannerSettings::validate() const {
+  require_non_negative("clearance", clearance);
+  if (points < 2) throw_invalid("points must be >= 2, got " + std::to_string(points));
+  if (heading_rule != HeadingRule::tangent && heading_rule != HeadingRule::interpolate)
+    throw_invalid("heading_rule must be tangent or interpolate, got " + std::to_string(int(heading_rule)));
+}
+
+PlannerResult plan_path(const OccupancyGrid& grid, const Vector2d& start, const Vector2d& goal,
+                        const PlannerSettings& settings, std::optional<double> start_heading,
+                        std::optional<double> goal_heading) {
+  grid.validate();
+  settings.validate();
+  if (!start.allFinite()) throw_invalid("start must be finite, got " + point_string(start));
+  if (!goal.allFinite()) throw_invalid("goal must be finite, got " + point_string(goal));
+  if (start_heading) require_finite("start_heading", *start_heading);
+  if (goal_heading) require_finite("goal_heading", *goal_heading);
+  if (settings.heading_rule == HeadingRule::interpolate && !(start_heading && goal_heading))
+    throw_invalid(std::string("heading_rule interpolate needs both start_heading and goal_heading, got ") +
+                  (start_heading ? "" : "no start_heading") + (!start_heading && !goal_heading ? " and " : "") +
+                  (goal_heading ? "" : "no goal_heading"));
+  if (start == goal) throw_invalid("goal must differ from start, got both " + point_string(start));
+
+  const bool unk = settings.unknown_is_occupied;
+  PlannerResult result;
+  result.inflated = inflate(grid, settings.clearance, unk);
+  const OccupancyGrid& g = result.inflated;
+  check_endpoint("start", start, g, unk, settings.clearance);
+  check_endpoint("goal", goal, g, unk, settings.clearance);
+
+  const Eigen::Vector2i sc = g.cell_of(start), gc = g.cell_of(goal);
+  const int s_idx = sc.x() * g.cols + sc.y(), g_idx = gc.x() * g.cols + gc.y();
+  const std::vector<int> cells = astar(g, unk, settings.diagonal, s_idx, g_idx, &result.expanded);
+  if (cells.empty())
+    throw NoPathError("no path from start " + point_string(start) + " to goal " + point_string(goal) +
+                      " in the map inflated by clearance = " + format_value(settings.clearance) + " m (" +
+                      std::to_string(result.expanded) + " cells reachable from start)");
+
+  // Cell centres, with the start and goal cells' centres replaced by the exact points: the segment
+  // from a point of a cell to a neighbour's centre stays in the two cells (or in a free 2×2 block
+  // for a diagonal step), so the polyline keeps to free cells.
+  const Eigen::Index m = std::max<Eigen::Index>(2, Eigen::Index(cells.size()));
+  result.grid_path.resize(m, 2);
+  for (std::size_t k = 0; k < cells.size(); ++k)
+    result.grid_path.row(Eigen::Index(k)) = g.cell_center(cells[k] / g.cols, cells[k] % g.cols).transpose();
+  result.grid_path.row(0) = start.transpose();
+  result.grid_path.row(m - 1) = goal.transpose();
+
+  // Shortcut, resample, and verify the resampled chords. Chords cut the corners of the shortcut
+  // by up to half a spacing, so when one crosses a blocked cell, shortcut again preferring
+  // segments that keep a margin of half a spacing plus a cell diagonal, then verify again.
+  auto attempt = [&](const OccupancyGrid* preferred) {
+    result.shortcut = settings.shortcut ? shortcut_path(result.grid_path, g, preferred, unk) : result.grid_path;
+    result.path = resample_by_arc_length(result.shortcut, settings.points);
+    return blocked_pieces(result.path, g, unk);
+  };
+  int bad = attempt(nullptr);
+  if (bad > 0 && settings.shortcut) {
+    const double spacing = cumulative_length(result.shortcut)[result.shortcut.rows() - 1] / double(settings.points - 1);
+    const double margin = 0.625 * spacing + kSqrt2 * grid.resolution;
+    const OccupancyGrid wide = inflate(grid, settings.clearance + margin, unk);
+    const RowMatrixX2d first_shortcut = result.shortcut, first_path = result.path;
+    const int bad_wide = attempt(&wide);
+    if (bad_wide > bad) {  // keep the better of the two
+      result.shortcut = first_shortcut;
+      result.path = first_path;
+    } else {
+      bad = bad_wide;
+    }
+  }
+  result.path_clear = bad == 0;
+  const VectorXd s = cumulative_length(result.path);
+  result.length = s[s.size() - 1];
+  result.headings = headings_along(result.path, settings.heading_rule, start_heading, goal_heading);
+  return result;
+}
+
+}  // namespace hyperspring
