@@ -1,6 +1,284 @@
-// Bindings for the planner area (not yet written).
+// Bindings for the planner area: OccupancyGrid and its operations, HeadingRule (unless another
+// area registered it first), PlannerSettings, PlannerResult, plan_path and NoPathError.
+// Cells cross the boundary as (rows, cols) int8 arrays, copied (so every value is validated).
+#include <cstring>
+#include <optional>
+#include <string>
+
 #include "common.hpp"
+#include "hyperspring/global_planner.hpp"
+#include "hyperspring/occupancy_grid.hpp"
 
 namespace hyperspring::bindings {
-void bind_planner(py::module_& /*m*/) {}
+
+namespace {
+
+using Int64Array = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>;
+
+Vector2d to_point(py::handle obj, const char* name) {
+  CArray a = to_array(obj, name);
+  if (a.size() != 2) throw py::value_error(std::string(name) + " must be (x, y), got shape " + shape_string(a));
+  return Vector2d(a.data()[0], a.data()[1]);
+}
+
+// Validated int8 cells from an integer or boolean (rows, cols) array (True → 100).
+std::vector<std::int8_t> to_cells(py::handle obj, int* rows, int* cols) {
+  if (obj.is_none()) throw py::type_error("cells must be an integer array of shape (rows, cols), got None");
+  py::array raw = py::array::ensure(obj);
+  if (!raw) throw py::type_error("cells must be an integer array of shape (rows, cols), got " + type_name(obj));
+  const char kind = raw.dtype().kind();
+  if (kind != 'i' && kind != 'u' && kind != 'b')
+    throw py::type_error("cells must have an integer or bool dtype (values 0, 100, -1), got dtype " +
+                         py::str(raw.dtype()).cast<std::string>());
+  if (raw.ndim() != 2) throw py::value_error("cells must have shape (rows, cols), got ndim " + std::to_string(raw.ndim()));
+  Int64Array a = Int64Array::ensure(raw);
+  *rows = int(a.shape(0));
+  *cols = int(a.shape(1));
+  std::vector<std::int8_t> cells(std::size_t(a.size()));
+  const std::int64_t* v = a.data();
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const std::int64_t x = kind == 'b' ? (v[i] ? 100 : 0) : v[i];
+    if (x != 0 && x != 100 && x != -1)
+      throw py::value_error("cells must be 0 (free), 100 (occupied) or -1 (unknown), got " + std::to_string(x) +
+                            " at (row, col) = (" + std::to_string(i / std::size_t(*cols)) + ", " +
+                            std::to_string(i % std::size_t(*cols)) + ")");
+    cells[i] = std::int8_t(x);
+  }
+  return cells;
+}
+
+py::array_t<std::int8_t> cells_array(const OccupancyGrid& g) {
+  py::array_t<std::int8_t> out({py::ssize_t(g.rows), py::ssize_t(g.cols)});
+  if (!g.cells.empty()) std::memcpy(out.mutable_data(), g.cells.data(), g.cells.size());
+  return out;
+}
+
+OccupancyGrid make_grid(py::handle cells, double resolution, py::handle origin) {
+  OccupancyGrid g;
+  g.cells = to_cells(cells, &g.rows, &g.cols);
+  g.resolution = resolution;
+  g.origin = to_point(origin, "origin");
+  g.validate();
+  return g;
+}
+
+}  // namespace
+
+void bind_planner(py::module_& m) {
+  py::class_<OccupancyGrid>(m, "OccupancyGrid", R"doc(
+Occupancy grid in the world frame (ROS OccupancyGrid semantics).
+
+Cell (r, c) covers [x0 + c*res, x0 + (c+1)*res) x [y0 + r*res, y0 + (r+1)*res);
+row 0 is the lowest y. Values: 0 free, 100 occupied, -1 unknown.
+
+Parameters
+----------
+cells : (rows, cols) integer or bool array
+    Cell values 0 / 100 / -1 (bool: True = occupied). Copied.
+resolution : float
+    Cell size [m], > 0.
+origin : (2,) array-like
+    World position of cell (0, 0)'s lower-left corner [m].
+)doc")
+      .def(py::init(&make_grid), py::arg("cells"), py::arg("resolution"), py::arg("origin"))
+      .def_static("filled", &OccupancyGrid::filled, py::arg("rows"), py::arg("cols"), py::arg("resolution"),
+                  py::arg("origin"), py::arg("value") = OccupancyGrid::kFree,
+                  "A rows x cols grid of cell size resolution [m] with every cell set to value (0, 100 or -1).")
+      .def_readonly_static("kFree", &OccupancyGrid::kFree)
+      .def_readonly_static("kOccupied", &OccupancyGrid::kOccupied)
+      .def_readonly_static("kUnknown", &OccupancyGrid::kUnknown)
+      .def_readonly("rows", &OccupancyGrid::rows, "cells along y")
+      .def_readonly("cols", &OccupancyGrid::cols, "cells along x")
+      .def_property(
+          "resolution", [](const OccupancyGrid& g) { return g.resolution; },
+          [](OccupancyGrid& g, double r) {
+            require_positive("resolution", r);
+            g.resolution = r;
+          },
+          "cell size [m], > 0")
+      .def_property(
+          "origin", [](const OccupancyGrid& g) { return g.origin; },
+          [](OccupancyGrid& g, py::handle o) {
+            const Vector2d p = to_point(o, "origin");
+            if (!p.allFinite()) throw py::value_error("origin must be finite");
+            g.origin = p;
+          },
+          "(2,) world position of cell (0, 0)'s lower-left corner [m]")
+      .def_property(
+          "cells", &cells_array,
+          [](OccupancyGrid& g, py::handle cells) {
+            int rows = 0, cols = 0;
+            std::vector<std::int8_t> v = to_cells(cells, &rows, &cols);
+            if (rows != g.rows || cols != g.cols)
+              throw py::value_error("cells must have shape (rows, cols) = (" + std::to_string(g.rows) + ", " +
+                                    std::to_string(g.cols) + "), got (" + std::to_string(rows) + ", " +
+                                    std::to_string(cols) + ")");
+            g.cells = std::move(v);
+          },
+          "(rows, cols) int8 copy of the cells, row 0 at the lowest y; assign an array of the same shape to change them")
+      .def("validate", &OccupancyGrid::validate, "Raises ValueError if the grid is inconsistent.")
+      .def(
+          "cell_of",
+          [](const OccupancyGrid& g, py::handle point) {
+            const Eigen::Vector2i c = g.cell_of(to_point(point, "point"));
+            return py::make_tuple(c.x(), c.y());
+          },
+          py::arg("point"), "(row, col) of the cell containing a world point [m]; may be out of bounds.")
+      .def("cell_center", &OccupancyGrid::cell_center, py::arg("row"), py::arg("col"),
+           "(2,) world position of a cell's centre [m].")
+      .def("in_bounds", &OccupancyGrid::in_bounds, py::arg("row"), py::arg("col"))
+      .def("blocked", &OccupancyGrid::blocked, py::arg("row"), py::arg("col"), py::arg("unknown_is_occupied") = true,
+           "True for occupied cells and cells outside the grid; unknown ones too when unknown_is_occupied.")
+      .def("extent", &OccupancyGrid::extent, "(2,) width and height of the grid [m].")
+      .def("__repr__", [](const OccupancyGrid& g) {
+        return "OccupancyGrid(rows=" + std::to_string(g.rows) + ", cols=" + std::to_string(g.cols) +
+               ", resolution=" + format_value(g.resolution) + ", origin=(" + format_value(g.origin.x()) + ", " +
+               format_value(g.origin.y()) + "))";
+      });
+
+  m.def("merge_occupied_boxes", &merge_occupied_boxes, py::arg("grid"), py::arg("unknown_is_occupied") = false,
+        py::call_guard<py::gil_scoped_release>(),
+        "Blocked cells merged greedily into disjoint boxes covering exactly them: (K, 4) float64 "
+        "(x_min, y_min, x_max, y_max) [m].");
+  m.def(
+      "merge_occupied_cells",
+      [](const OccupancyGrid& grid, bool unknown_is_occupied) {
+        BoxMatrix boxes;
+        {
+          py::gil_scoped_release release;
+          boxes = merge_occupied_boxes(grid, unknown_is_occupied);
+        }
+        py::array_t<double> out({py::ssize_t(boxes.rows()), py::ssize_t(4), py::ssize_t(2)});
+        auto v = out.mutable_unchecked<3>();
+        for (Eigen::Index i = 0; i < boxes.rows(); ++i) {
+          const double xs[4] = {boxes(i, 0), boxes(i, 2), boxes(i, 2), boxes(i, 0)};
+          const double ys[4] = {boxes(i, 1), boxes(i, 1), boxes(i, 3), boxes(i, 3)};
+          for (int k = 0; k < 4; ++k) {
+            v(i, k, 0) = xs[k];
+            v(i, k, 1) = ys[k];
+          }
+        }
+        return out;
+      },
+      py::arg("grid"), py::arg("unknown_is_occupied") = false,
+      "merge_occupied_boxes as polygons: (K, 4, 2) float64 counter-clockwise box vertices [m], from (x_min, y_min).");
+  m.def("occupied_boundary_points", &occupied_boundary_points, py::arg("grid"), py::arg("unknown_is_occupied") = false,
+        py::call_guard<py::gil_scoped_release>(),
+        "(M, 2) float64 centres [m] of blocked cells with a non-blocked 8-neighbour, row-major order.");
+  m.def("inflate", &inflate, py::arg("grid"), py::arg("radius"), py::arg("unknown_is_occupied") = true,
+        py::call_guard<py::gil_scoped_release>(),
+        "The grid with every cell whose square comes strictly closer than radius [m] (>= 0) to a blocked "
+        "cell marked occupied (Euclidean disc dilation).");
+  m.def(
+      "segment_free",
+      [](const OccupancyGrid& grid, py::handle a, py::handle b, bool unknown_is_occupied) {
+        return segment_free(grid, to_point(a, "a"), to_point(b, "b"), unknown_is_occupied);
+      },
+      py::arg("grid"), py::arg("a"), py::arg("b"), py::arg("unknown_is_occupied") = true,
+      "True when every cell the segment a -> b [m] passes through (supercover) is in bounds and not blocked.");
+
+  if (!py::detail::get_type_info(typeid(HeadingRule))) {  // path_utils' bindings may register it first
+    py::enum_<HeadingRule>(m, "HeadingRule", "How headings along a path are derived.")
+        .value("tangent", HeadingRule::tangent, "direction of the path (central differences)")
+        .value("interpolate", HeadingRule::interpolate, "start heading to goal heading, linear in arc length");
+  }
+
+  py::register_exception<NoPathError>(m, "NoPathError", PyExc_RuntimeError);
+
+  py::class_<PlannerSettings>(m, "PlannerSettings", "Settings of plan_path; every field is a keyword.")
+      .def(py::init([](double clearance, bool unknown_is_occupied, bool diagonal, bool shortcut, Eigen::Index points,
+                       HeadingRule heading_rule) {
+             PlannerSettings s;
+             s.clearance = clearance;
+             s.unknown_is_occupied = unknown_is_occupied;
+             s.diagonal = diagonal;
+             s.shortcut = shortcut;
+             s.points = points;
+             s.heading_rule = heading_rule;
+             s.validate();
+             return s;
+           }),
+           py::kw_only(), py::arg("clearance") = PlannerSettings{}.clearance,
+           py::arg("unknown_is_occupied") = PlannerSettings{}.unknown_is_occupied,
+           py::arg("diagonal") = PlannerSettings{}.diagonal, py::arg("shortcut") = PlannerSettings{}.shortcut,
+           py::arg("points") = PlannerSettings{}.points, py::arg("heading_rule") = PlannerSettings{}.heading_rule)
+      .def_property(
+          "clearance", [](const PlannerSettings& s) { return s.clearance; },
+          [](PlannerSettings& s, double v) {
+            require_non_negative("clearance", v);
+            s.clearance = v;
+          },
+          "inflation radius around blocked cells [m], >= 0")
+      .def_readwrite("unknown_is_occupied", &PlannerSettings::unknown_is_occupied, "treat unknown cells as obstacles")
+      .def_readwrite("diagonal", &PlannerSettings::diagonal, "8-connected (True) or 4-connected search")
+      .def_readwrite("shortcut", &PlannerSettings::shortcut, "line-of-sight shortcutting of the grid path")
+      .def_property(
+          "points", [](const PlannerSettings& s) { return s.points; },
+          [](PlannerSettings& s, Eigen::Index v) {
+            if (v < 2) throw py::value_error("points must be >= 2, got " + std::to_string(v));
+            s.points = v;
+          },
+          "N, points of the resampled path, >= 2")
+      .def_readwrite("heading_rule", &PlannerSettings::heading_rule, "how headings are derived")
+      .def("__repr__", [](const PlannerSettings& s) {
+        return "PlannerSettings(clearance=" + format_value(s.clearance) +
+               ", unknown_is_occupied=" + (s.unknown_is_occupied ? "True" : "False") +
+               ", diagonal=" + (s.diagonal ? "True" : "False") + ", shortcut=" + (s.shortcut ? "True" : "False") +
+               ", points=" + std::to_string(s.points) + ")";
+      });
+
+  py::class_<PlannerResult>(m, "PlannerResult", "Output of plan_path (read-only; arrays are float64, metres).")
+      .def_readonly("grid_path", &PlannerResult::grid_path,
+                    "(M, 2) A* cell centres, first and last replaced by the exact start and goal [m]")
+      .def_readonly("shortcut", &PlannerResult::shortcut, "(K, 2) after line-of-sight shortcutting [m]")
+      .def_readonly("path", &PlannerResult::path, "(N, 2) points equally spaced by arc length, exact ends [m]")
+      .def_readonly("headings", &PlannerResult::headings, "(N,) unwrapped headings [rad]")
+      .def_readonly("length", &PlannerResult::length, "polyline length of path [m]")
+      .def_readonly("expanded", &PlannerResult::expanded, "A* node expansions")
+      .def_readonly("path_clear", &PlannerResult::path_clear,
+                    "True when every point and chord of path crosses only free cells of the inflated grid")
+      .def_readonly("inflated", &PlannerResult::inflated, "the grid the search ran on (map inflated by clearance)")
+      .def("__repr__", [](const PlannerResult& r) {
+        return "PlannerResult(points=" + std::to_string(r.path.rows()) + ", length=" + format_value(r.length) +
+               ", expanded=" + std::to_string(r.expanded) + ", path_clear=" + (r.path_clear ? "True" : "False") + ")";
+      });
+
+  m.def(
+      "plan_path",
+      [](const OccupancyGrid& grid, py::handle start, py::handle goal, const PlannerSettings& settings,
+         std::optional<double> start_heading, std::optional<double> goal_heading) {
+        const Vector2d s = to_point(start, "start"), g = to_point(goal, "goal");
+        py::gil_scoped_release release;
+        return plan_path(grid, s, g, settings, start_heading, goal_heading);
+      },
+      py::arg("grid"), py::arg("start"), py::arg("goal"), py::arg("settings") = PlannerSettings{},
+      py::arg("start_heading") = py::none(), py::arg("goal_heading") = py::none(), R"doc(
+Plan a path for the object's centre from start to goal on the grid inflated by settings.clearance.
+
+A* (8-connected without corner cutting and octile heuristic, or 4-connected), deterministic ties,
+line-of-sight shortcut (supercover segment tests), resampled to settings.points points equally
+spaced by arc length with the exact start and goal as ends, headings per settings.heading_rule.
+
+Parameters
+----------
+grid : OccupancyGrid
+start, goal : (2,) array-like
+    World points [m], finite, distinct.
+settings : PlannerSettings
+start_heading, goal_heading : float, optional
+    Headings [rad] that replace the first / last entries; interpolate needs both.
+
+Returns
+-------
+PlannerResult
+
+Raises
+------
+ValueError
+    Bad input; start or goal outside the grid or blocked after inflation (named).
+NoPathError
+    Start and goal are not connected in the inflated grid.
+)doc");
+}
+
 }  // namespace hyperspring::bindings

@@ -78,6 +78,6 @@ OccupancyGrid inflate(const OccupancyGrid& grid, double radius, bool unknown_is_
 /// True when every cell the segment a→b [m] passes through (supercover: every cell containing
 /// a point of the segment, found by walking the columns it crosses, widened by 1e−9 cell to be
 /// safe against rounding) is in bounds and not blocked.
-bool segment_free(const OccupancyGrid& grid, const Vector2d& a, const Vector2d& b, bool unknown_is_occupied);
+bool segment_free(const OccupancyGrid& grid, const Vector2d& a, const Vector2d& b, bool unknown_is_occupied = true);
 
 }  // namespace hyperspring
