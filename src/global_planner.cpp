@@ -95,9 +95,15 @@ double heuristic(int r, int c, int gr, int gc, bool diagonal) {
   return std::max(dr, dc) + (kSqrt2 - 1.0) * std::min(dr, dc);  // octile
 }
 
-// A* cell path from start to goal (inclusive), or empty when none exists.
-std::vector<int> astar(const OccupancyGrid& g, bool unknown_is_occupied, bool diagonal, int start, int goal,
-                       Eigen::Index* expanded) {
+// Step-cost factor for entering a cell inside the margin zone (free in g, blocked in `margin`).
+constexpr double kMarginPenalty = 4.0;
+
+// A* cell path from start to goal (inclusive), or empty when none exists. With `margin`, steps into
+// its blocked-but-free-in-g cells cost (1 + kMarginPenalty) times more: the path keeps away from
+// obstacles where there is room and still passes narrow gaps. Costs only grow, so the octile
+// heuristic stays admissible.
+std::vector<int> astar(const OccupancyGrid& g, const OccupancyGrid* margin, bool unknown_is_occupied, bool diagonal,
+                       int start, int goal, Eigen::Index* expanded) {
   const int cols = g.cols;
   const std::size_t n = g.cells.size();
   std::vector<double> cost(n, std::numeric_limits<double>::infinity());
@@ -110,7 +116,6 @@ std::vector<int> astar(const OccupancyGrid& g, bool unknown_is_occupied, bool di
   static const int kDr[8] = {0, 1, 0, -1, 1, 1, -1, -1};
   static const int kDc[8] = {1, 0, -1, 0, 1, -1, -1, 1};
   const int moves = diagonal ? 8 : 4;
-  *expanded = 0;
   while (!open.empty()) {
     const Node node = open.top();
     open.pop();
@@ -127,7 +132,8 @@ std::vector<int> astar(const OccupancyGrid& g, bool unknown_is_occupied, bool di
       if (k >= 4 && (g.blocked(r, cc, unknown_is_occupied) || g.blocked(rr, c, unknown_is_occupied))) continue;
       const int next = rr * cols + cc;
       if (closed[std::size_t(next)]) continue;
-      const double step = k >= 4 ? kSqrt2 : 1.0;
+      double step = k >= 4 ? kSqrt2 : 1.0;
+      if (margin && margin->blocked(rr, cc, unknown_is_occupied)) step *= 1.0 + kMarginPenalty;
       const double tentative = cost[std::size_t(node.index)] + step;
       if (tentative < cost[std::size_t(next)]) {
         cost[std::size_t(next)] = tentative;
@@ -228,44 +234,54 @@ PlannerResult plan_path(const OccupancyGrid& grid, const Vector2d& start, const 
 
   const Eigen::Vector2i sc = g.cell_of(start), gc = g.cell_of(goal);
   const int s_idx = sc.x() * g.cols + sc.y(), g_idx = gc.x() * g.cols + gc.y();
-  const std::vector<int> cells = astar(g, unk, settings.diagonal, s_idx, g_idx, &result.expanded);
-  if (cells.empty())
-    throw NoPathError("no path from start " + point_string(start) + " to goal " + point_string(goal) +
-                      " in the map inflated by clearance = " + format_value(settings.clearance) + " m (" +
-                      std::to_string(result.expanded) + " cells reachable from start)");
 
-  // Cell centres, with the start and goal cells' centres replaced by the exact points: the segment
-  // from a point of a cell to a neighbour's centre stays in the two cells (or in a free 2×2 block
-  // for a diagonal step), so the polyline keeps to free cells.
-  const Eigen::Index m = std::max<Eigen::Index>(2, Eigen::Index(cells.size()));
-  result.grid_path.resize(m, 2);
-  for (std::size_t k = 0; k < cells.size(); ++k)
-    result.grid_path.row(Eigen::Index(k)) = g.cell_center(cells[k] / g.cols, cells[k] % g.cols).transpose();
-  result.grid_path.row(0) = start.transpose();
-  result.grid_path.row(m - 1) = goal.transpose();
-
-  // Shortcut, resample, and verify the resampled chords. Chords cut the corners of the shortcut
-  // by up to half a spacing, so when one crosses a blocked cell, shortcut again preferring
-  // segments that keep a margin of half a spacing plus a cell diagonal, then verify again.
-  auto attempt = [&](const OccupancyGrid* preferred) {
-    result.shortcut = settings.shortcut ? shortcut_path(result.grid_path, g, preferred, unk) : result.grid_path;
-    result.path = resample_by_arc_length(result.shortcut, settings.points);
-    return blocked_pieces(result.path, g, unk);
+  // One attempt: search (optionally keeping a margin), shortcut, resample, count blocked chords.
+  struct Attempt {
+    RowMatrixX2d grid_path, shortcut, path;
+    int bad = 0;
   };
-  int bad = attempt(nullptr);
-  if (bad > 0 && settings.shortcut) {
-    const double spacing = cumulative_length(result.shortcut)[result.shortcut.rows() - 1] / double(settings.points - 1);
-    const double margin = 0.625 * spacing + kSqrt2 * grid.resolution;
-    const OccupancyGrid wide = inflate(grid, settings.clearance + margin, unk);
-    const RowMatrixX2d first_shortcut = result.shortcut, first_path = result.path;
-    const int bad_wide = attempt(&wide);
-    if (bad_wide > bad) {  // keep the better of the two
-      result.shortcut = first_shortcut;
-      result.path = first_path;
-    } else {
-      bad = bad_wide;
+  auto run = [&](const OccupancyGrid* margin) {
+    Attempt a;
+    const std::vector<int> cells = astar(g, margin, unk, settings.diagonal, s_idx, g_idx, &result.expanded);
+    if (cells.empty())
+      throw NoPathError("no path from start " + point_string(start) + " to goal " + point_string(goal) +
+                        " in the map inflated by clearance = " + format_value(settings.clearance) + " m (" +
+                        std::to_string(result.expanded) + " cells reachable from start)");
+    // Cell centres, with the start and goal cells' centres replaced by the exact points: the segment
+    // from a point of a cell to a neighbour's centre stays in the two cells (or in a free 2×2 block
+    // for a diagonal step), so the polyline keeps to free cells.
+    const Eigen::Index m = std::max<Eigen::Index>(2, Eigen::Index(cells.size()));
+    a.grid_path.resize(m, 2);
+    for (std::size_t k = 0; k < cells.size(); ++k)
+      a.grid_path.row(Eigen::Index(k)) = g.cell_center(cells[k] / g.cols, cells[k] % g.cols).transpose();
+    a.grid_path.row(0) = start.transpose();
+    a.grid_path.row(m - 1) = goal.transpose();
+    a.shortcut = settings.shortcut ? shortcut_path(a.grid_path, g, margin, unk) : a.grid_path;
+    a.path = resample_by_arc_length(a.shortcut, settings.points);
+    a.bad = blocked_pieces(a.path, g, unk);
+    return a;
+  };
+
+  // The first attempt is the shortest grid path. The resampled chords cut the shortcut's corners
+  // by up to half a spacing; when one crosses a blocked cell, search again keeping a margin of
+  // (a fraction of) half a spacing plus a cell diagonal where there is room, and shortcut
+  // preferring segments that keep it. The first clear attempt (else the one with the fewest
+  // blocked chords, earliest first) is returned.
+  Attempt best = run(nullptr);
+  if (best.bad > 0) {
+    const double spacing = cumulative_length(best.shortcut)[best.shortcut.rows() - 1] / double(settings.points - 1);
+    const double full = 0.625 * spacing + kSqrt2 * grid.resolution;
+    for (double fraction : {1.0, 0.5, 0.25}) {
+      const OccupancyGrid wide = inflate(grid, settings.clearance + fraction * full, unk);
+      Attempt a = run(&wide);
+      if (a.bad < best.bad) best = std::move(a);
+      if (best.bad == 0) break;
     }
   }
+  const int bad = best.bad;
+  result.grid_path = std::move(best.grid_path);
+  result.shortcut = std::move(best.shortcut);
+  result.path = std::move(best.path);
   result.path_clear = bad == 0;
   const VectorXd s = cumulative_length(result.path);
   result.length = s[s.size() - 1];

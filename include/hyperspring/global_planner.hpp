@@ -42,7 +42,7 @@ struct PlannerResult {
   RowMatrixX2d path;        ///< N points equally spaced by arc length along `shortcut`, exact ends [m]
   VectorXd headings;        ///< N headings [rad], unwrapped; start and goal honoured when given
   double length = 0.0;      ///< polyline length of `path` [m]
-  Eigen::Index expanded = 0;///< A* node expansions
+  Eigen::Index expanded = 0;///< A* node expansions, summed over the attempts (see path_clear)
   /// True when every point of `path` and every chord between consecutive points crosses only
   /// free cells of the inflated grid. False only when N is too small for the passage (the chords
   /// cut the corners of `shortcut`): raise `points` or lower `clearance`.
