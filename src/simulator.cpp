@@ -201,6 +201,7 @@ struct Simulator::Impl {
   bool finished = false;
   std::atomic<bool> stop_requested{false};
   bool object_in_collision = false;
+  bool collision_stop = false;  // stop_on_collision fired in the last physics period
   std::array<bool, 2> robot_in_collision{{false, false}};
   std::size_t last_closest_polygon = 0;
   SimulationState st;
@@ -470,7 +471,8 @@ void Simulator::Impl::replan() {
       if (spacing > 0.0) {
         const std::int64_t cx = static_cast<std::int64_t>(std::floor(q.x() / spacing));
         const std::int64_t cy = static_cast<std::int64_t>(std::floor(q.y() / spacing));
-        if (!cells.insert(cx * 73856093LL ^ cy * 19349663LL).second) continue;
+        const std::int64_t key = static_cast<std::int64_t>((static_cast<std::uint64_t>(cx) << 32) ^ (static_cast<std::uint64_t>(cy) & 0xffffffffull));
+        if (!cells.insert(key).second) continue;
       }
       scan_points.row(count++) = q.transpose();
     }
@@ -627,6 +629,12 @@ void Simulator::Impl::physics_period(double* clear, double* rclear, double* form
       robot_in_collision[static_cast<std::size_t>(i)] = d <= 0.0;
     }
 
+    // A collision that ends the run takes precedence over what it does to the joints.
+    if (m.stop_on_collision && (c <= 0.0 || *rclear <= 0.0)) {
+      collision_stop = true;
+      break;
+    }
+
     // Formation and joint load: past a threshold the object falls off.
     if (world->attached()) {
       const double fe = std::abs((world->robot_position(1) - world->robot_position(0)).norm() - C);
@@ -757,7 +765,7 @@ bool Simulator::step() {
   const bool collided_now = clear <= 0.0 || rclear <= 0.0;
   if (s.res.dropped) {
     s.finish(EventKind::dropped, obj.head<2>(), form, /*add_event=*/false);  // recorded where it happened
-  } else if (collided_now && s.scene.simulation.stop_on_collision) {
+  } else if (s.collision_stop || (collided_now && s.scene.simulation.stop_on_collision)) {
     s.finish(EventKind::stopped, obj.head<2>(), std::min(clear, rclear));
   } else {
     const Pose2 bel = s.object_believed();

@@ -79,7 +79,7 @@ struct LocalizationSettings {
 /// Tracking of the pathway points (see docs/simulator.md, "Tracking").
 struct ControllerSettings {
   double control_rate = 20.0;   ///< control period 1/control_rate [Hz], > 0, ≤ physics_rate
-  double replan_rate = 2.0;     ///< scans + path corrections per second [Hz], > 0, ≤ control_rate
+  double replan_rate = 1.0;     ///< scans + path corrections per second [Hz], > 0, ≤ control_rate
   /// Speed of the reference along the path, measured at the faster robot [m/s], > 0, ≤ robot.max_speed.
   double cruise_speed = 0.4;
   double kp = 2.0;              ///< position gain of each robot's P-controller [1/s], > 0
@@ -91,8 +91,9 @@ struct ControllerSettings {
   /// pathway pose cannot push it and are dropped before the optimiser; `cull_margin` widens that [m], ≥ 0.
   double cull_margin = 0.1;
   /// Scan points are thinned to at most one per `point_spacing` × `point_spacing` cell
-  /// (first in beam order) before the optimiser [m], ≥ 0; 0 keeps every return.
-  double point_spacing = 0.0;
+  /// (first in beam order, robot 1 first) before the optimiser [m], ≥ 0; 0 keeps every return.
+  /// Default 2 cm: the beam spacing of the paper's laser at 3 m, so only the dense near returns are thinned.
+  double point_spacing = 0.02;
 };
 
 /// Physics rate, termination, drop thresholds.
@@ -102,8 +103,12 @@ struct SimulationSettings {
   int position_iterations = 3;   ///< ≥ 1
   double timeout = 120.0;        ///< simulated time limit [s], > 0
   /// Past either threshold the object counts as dropped: the joints are removed and the run fails.
+  /// Box2D's revolute joints are stiff, so robots that fight each other or an obstacle show up
+  /// mostly as joint force; the formation error catches what the joints let through.
   double max_formation_error = 0.1;  ///< | |r1 − r2| − C | [m], > 0
-  double max_joint_force = 2000.0;   ///< reaction force of a support joint [N], > 0
+  /// Reaction force of a support joint [N], > 0. Default 500 N: 50× the 10 N that accelerating the
+  /// default 10 kg object at 1 m/s² takes, well under the ~1.8 kN of robots pushing it into a wall.
+  double max_joint_force = 500.0;
   bool stop_on_collision = false;    ///< end the run at the first object or robot collision
 };
 
