@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['HyperellipticPotential', 'IterationOrder', 'NetRepulsion', 'Normalization', 'ObstacleModel', 'OptimizerResult', 'OptimizerSettings', 'SpringPathOptimizer']
+__all__: list[str] = ['HeadingRule', 'HyperellipticPotential', 'IterationOrder', 'NetRepulsion', 'NoPathError', 'Normalization', 'ObstacleModel', 'OccupancyGrid', 'OptimizerResult', 'OptimizerSettings', 'PlannerResult', 'PlannerSettings', 'SpringPathOptimizer', 'inflate', 'merge_occupied_boxes', 'merge_occupied_cells', 'occupied_boundary_points', 'plan_path', 'segment_free']
 class Normalization:
     """
     How the summed push of the obstacle points is normalised.
@@ -488,8 +488,291 @@ class SpringPathOptimizer:
     @property
     def settings(self) -> OptimizerSettings:
         ...
+class OccupancyGrid:
+    """
+    Occupancy grid in the world frame (ROS OccupancyGrid semantics).
+    
+    Cell (r, c) covers [x0 + c*res, x0 + (c+1)*res) x [y0 + r*res, y0 + (r+1)*res);
+    row 0 is the lowest y. Values: 0 free, 100 occupied, -1 unknown.
+    
+    Parameters
+    ----------
+    cells : (rows, cols) integer or bool array
+        Cell values 0 / 100 / -1 (bool: True = occupied). Copied.
+    resolution : float
+        Cell size [m], > 0.
+    origin : (2,) array-like
+        World position of cell (0, 0)'s lower-left corner [m].
+    """
+    kFree: typing.ClassVar[int] = 0
+    kOccupied: typing.ClassVar[int] = 100
+    kUnknown: typing.ClassVar[int] = -1
+    @staticmethod
+    def filled(rows: typing.SupportsInt | typing.SupportsIndex, cols: typing.SupportsInt | typing.SupportsIndex, resolution: typing.SupportsFloat | typing.SupportsIndex, origin: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], value: typing.SupportsInt | typing.SupportsIndex = 0) -> OccupancyGrid:
+        """
+        A rows x cols grid of cell size resolution [m] with every cell set to value (0, 100 or -1).
+        """
+    def __init__(self, cells: typing.Any, resolution: typing.SupportsFloat | typing.SupportsIndex, origin: typing.Any) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def blocked(self, row: typing.SupportsInt | typing.SupportsIndex, col: typing.SupportsInt | typing.SupportsIndex, unknown_is_occupied: bool = True) -> bool:
+        """
+        True for occupied cells and cells outside the grid; unknown ones too when unknown_is_occupied.
+        """
+    def cell_center(self, row: typing.SupportsInt | typing.SupportsIndex, col: typing.SupportsInt | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        (2,) world position of a cell's centre [m].
+        """
+    def cell_of(self, point: typing.Any) -> tuple[int, int]:
+        """
+        (row, col) of the cell containing a world point [m]; may be out of bounds.
+        """
+    def extent(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        (2,) width and height of the grid [m].
+        """
+    def in_bounds(self, row: typing.SupportsInt | typing.SupportsIndex, col: typing.SupportsInt | typing.SupportsIndex) -> bool:
+        ...
+    def validate(self) -> None:
+        """
+        Raises ValueError if the grid is inconsistent.
+        """
+    @property
+    def cells(self) -> numpy.typing.NDArray[numpy.int8]:
+        """
+        (rows, cols) int8 copy of the cells, row 0 at the lowest y; assign an array of the same shape to change them
+        """
+    @cells.setter
+    def cells(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def cols(self) -> int:
+        """
+        cells along x
+        """
+    @property
+    def origin(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        (2,) world position of cell (0, 0)'s lower-left corner [m]
+        """
+    @origin.setter
+    def origin(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def resolution(self) -> float:
+        """
+        cell size [m], > 0
+        """
+    @resolution.setter
+    def resolution(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def rows(self) -> int:
+        """
+        cells along y
+        """
+class HeadingRule:
+    """
+    How headings along a path are derived.
+    
+    Members:
+    
+      tangent : direction of the path (central differences)
+    
+      interpolate : start heading to goal heading, linear in arc length
+    """
+    __members__: typing.ClassVar[dict[str, HeadingRule]]
+    interpolate: typing.ClassVar[HeadingRule]
+    tangent: typing.ClassVar[HeadingRule]
+    @typing.overload
+    def __eq__(self, other: HeadingRule) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: HeadingRule) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class NoPathError(RuntimeError):
+    pass
+class PlannerSettings:
+    """
+    Settings of plan_path; every field is a keyword.
+    """
+    def __init__(self, *, clearance: typing.SupportsFloat | typing.SupportsIndex = 0.3, unknown_is_occupied: bool = True, diagonal: bool = True, shortcut: bool = True, points: typing.SupportsInt | typing.SupportsIndex = 30, heading_rule: HeadingRule = ...) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def clearance(self) -> float:
+        """
+        inflation radius around blocked cells [m], >= 0
+        """
+    @clearance.setter
+    def clearance(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def diagonal(self) -> bool:
+        """
+        8-connected (True) or 4-connected search
+        """
+    @diagonal.setter
+    def diagonal(self, arg0: bool) -> None:
+        ...
+    @property
+    def heading_rule(self) -> HeadingRule:
+        """
+        how headings are derived
+        """
+    @heading_rule.setter
+    def heading_rule(self, arg0: HeadingRule) -> None:
+        ...
+    @property
+    def points(self) -> int:
+        """
+        N, points of the resampled path, >= 2
+        """
+    @points.setter
+    def points(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def shortcut(self) -> bool:
+        """
+        line-of-sight shortcutting of the grid path
+        """
+    @shortcut.setter
+    def shortcut(self, arg0: bool) -> None:
+        ...
+    @property
+    def unknown_is_occupied(self) -> bool:
+        """
+        treat unknown cells as obstacles
+        """
+    @unknown_is_occupied.setter
+    def unknown_is_occupied(self, arg0: bool) -> None:
+        ...
+class PlannerResult:
+    """
+    Output of plan_path (read-only; arrays are float64, metres).
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def expanded(self) -> int:
+        """
+        A* node expansions
+        """
+    @property
+    def grid_path(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        """
+        (M, 2) A* cell centres, first and last replaced by the exact start and goal [m]
+        """
+    @property
+    def headings(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (N,) unwrapped headings [rad]
+        """
+    @property
+    def inflated(self) -> OccupancyGrid:
+        """
+        the grid the search ran on (map inflated by clearance)
+        """
+    @property
+    def length(self) -> float:
+        """
+        polyline length of path [m]
+        """
+    @property
+    def path(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        """
+        (N, 2) points equally spaced by arc length, exact ends [m]
+        """
+    @property
+    def path_clear(self) -> bool:
+        """
+        True when every point and chord of path crosses only free cells of the inflated grid
+        """
+    @property
+    def shortcut(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        """
+        (K, 2) after line-of-sight shortcutting [m]
+        """
 def _view_address(points: typing.Any) -> int:
     """
     Address of the data the core sees for `points` (testing aid: equals the array's own address when no copy is made).
+    """
+def inflate(grid: OccupancyGrid, radius: typing.SupportsFloat | typing.SupportsIndex, unknown_is_occupied: bool = True) -> OccupancyGrid:
+    """
+    The grid with every cell whose square comes strictly closer than radius [m] (>= 0) to a blocked cell marked occupied (Euclidean disc dilation).
+    """
+def merge_occupied_boxes(grid: OccupancyGrid, unknown_is_occupied: bool = False) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 4]"]:
+    """
+    Blocked cells merged greedily into disjoint boxes covering exactly them: (K, 4) float64 (x_min, y_min, x_max, y_max) [m].
+    """
+def merge_occupied_cells(grid: OccupancyGrid, unknown_is_occupied: bool = False) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    merge_occupied_boxes as polygons: (K, 4, 2) float64 counter-clockwise box vertices [m], from (x_min, y_min).
+    """
+def occupied_boundary_points(grid: OccupancyGrid, unknown_is_occupied: bool = False) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+    """
+    (M, 2) float64 centres [m] of blocked cells with a non-blocked 8-neighbour, row-major order.
+    """
+def plan_path(grid: OccupancyGrid, start: typing.Any, goal: typing.Any, settings: PlannerSettings = ..., start_heading: typing.SupportsFloat | typing.SupportsIndex | None = None, goal_heading: typing.SupportsFloat | typing.SupportsIndex | None = None) -> PlannerResult:
+    """
+    Plan a path for the object's centre from start to goal on the grid inflated by settings.clearance.
+    
+    A* (8-connected without corner cutting and octile heuristic, or 4-connected), deterministic ties,
+    line-of-sight shortcut (supercover segment tests), resampled to settings.points points equally
+    spaced by arc length with the exact start and goal as ends, headings per settings.heading_rule.
+    
+    Parameters
+    ----------
+    grid : OccupancyGrid
+    start, goal : (2,) array-like
+        World points [m], finite, distinct.
+    settings : PlannerSettings
+    start_heading, goal_heading : float, optional
+        Headings [rad] that replace the first / last entries; interpolate needs both.
+    
+    Returns
+    -------
+    PlannerResult
+    
+    Raises
+    ------
+    ValueError
+        Bad input; start or goal outside the grid or blocked after inflation (named).
+    NoPathError
+        Start and goal are not connected in the inflated grid.
+    """
+def segment_free(grid: OccupancyGrid, a: typing.Any, b: typing.Any, unknown_is_occupied: bool = True) -> bool:
+    """
+    True when every cell the segment a -> b [m] passes through (supercover) is in bounds and not blocked.
     """
 __version__: str = '0.1.0'
