@@ -501,7 +501,13 @@ void Simulator::Impl::advance_carrot() {
   double lag = 0.0;
   for (int i = 0; i < 2; ++i) lag = std::max(lag, (robot_setpoint(ref, i) - robot_believed(i).head<2>()).norm());
   if (lag > scene.controller.lookahead) return;  // wait for the robots
-  double budget = scene.controller.cruise_speed * dt;
+  // Brake toward the end: the carrot is never faster than a robot that decelerates at half
+  // its limit could stop within the remaining path, so the robots do not overshoot the goal.
+  double remaining = 0.0;
+  for (Eigen::Index j = static_cast<Eigen::Index>(std::floor(sigma)); j + 1 < m; ++j)
+    remaining += seg_len[j] * (j == static_cast<Eigen::Index>(std::floor(sigma)) ? 1.0 - (sigma - std::floor(sigma)) : 1.0);
+  const double v_stop = std::sqrt(scene.robot.max_acceleration * remaining);
+  double budget = std::min(scene.controller.cruise_speed, std::max(v_stop, 0.02)) * dt;
   while (budget > 0.0 && sigma < static_cast<double>(m - 1)) {
     const Eigen::Index j = static_cast<Eigen::Index>(std::floor(sigma));
     const double f = sigma - static_cast<double>(j);
