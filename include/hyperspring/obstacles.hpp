@@ -3,6 +3,7 @@
 // world frame. Polygons are convex with vertices counter-clockwise.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "hyperspring/types.hpp"
@@ -26,6 +27,18 @@ struct Obstacles {
 };
 
 /// An axis-aligned box as a ConvexPolygon (counter-clockwise), optionally rotated by θ about its centre.
+/// center [m] finite; size_x, size_y [m] > 0 (full side lengths along the box's own x and y);
+/// theta [rad] finite. Vertices start at the local (−x, −y) corner. For θ = 0 the
+/// vertices are exactly center ± size/2 (no rotation rounding).
 ConvexPolygon make_box(const Vector2d& center, double size_x, double size_y, double theta = 0.0);
+
+/// Throws std::invalid_argument unless the polygon has K ≥ 3 finite vertices, no
+/// zero-length edge, every turn counter-clockwise or straight (cross ≥ 0), positive
+/// area and a single winding (convex, CCW). `name` prefixes the message, e.g. "polygons[2]".
+void validate_polygon(const ConvexPolygon& polygon, const std::string& name = "polygon");
+
+/// Throws std::invalid_argument naming the first bad entry: points finite,
+/// every polygon valid (validate_polygon), every circle with a finite centre and radius > 0.
+void validate_obstacles(const Obstacles& obstacles);
 
 }  // namespace hyperspring
