@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['HeadingRule', 'HyperellipticPotential', 'IterationOrder', 'NetRepulsion', 'NoPathError', 'Normalization', 'ObstacleModel', 'OccupancyGrid', 'OptimizerResult', 'OptimizerSettings', 'PlannerResult', 'PlannerSettings', 'SpringPathOptimizer', 'inflate', 'merge_occupied_boxes', 'merge_occupied_cells', 'occupied_boundary_points', 'plan_path', 'segment_free']
+__all__: list[str] = ['CertificateResult', 'CertificateSettings', 'Circle', 'ConvexPolygon', 'HeadingRule', 'HyperellipticPotential', 'IterationOrder', 'NetRepulsion', 'NoPathError', 'Normalization', 'ObstacleModel', 'Obstacles', 'OccupancyGrid', 'OptimizerResult', 'OptimizerSettings', 'PlannerResult', 'PlannerSettings', 'SpringPathOptimizer', 'arc_length', 'certify_path', 'inflate', 'make_box', 'merge_occupied_boxes', 'merge_occupied_cells', 'occupied_boundary_points', 'path_headings', 'plan_path', 'rectangle_circle_clearance', 'rectangle_point_clearance', 'rectangle_polygon_clearance', 'resample_polyline', 'segment_free', 'unwrap_angles']
 class Normalization:
     """
     How the summed push of the obstacle points is normalised.
@@ -204,6 +204,229 @@ class HyperellipticPotential:
         """
         H [m]
         """
+class ConvexPolygon:
+    """
+    A convex polygon obstacle, vertices counter-clockwise, world frame.
+    
+    Parameters
+    ----------
+    vertices : array_like, shape (K, 2), float64
+        K >= 3 finite vertices [m], counter-clockwise, convex (collinear vertices allowed).
+        Raises ValueError otherwise.
+    """
+    def __init__(self, vertices: typing.Any) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def vertices(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        """
+        (K, 2) float64 vertices [m], counter-clockwise (a copy; assign to change).
+        """
+    @vertices.setter
+    def vertices(self, arg1: typing.Any) -> None:
+        ...
+class Circle:
+    """
+    A circular obstacle (a disc), world frame.
+    
+    Parameters
+    ----------
+    center : array_like, shape (2,)
+        Centre (x, y) [m], finite.
+    radius : float
+        Radius [m], > 0.
+    """
+    def __init__(self, center: typing.Any, radius: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def center(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        (2,) centre [m].
+        """
+    @center.setter
+    def center(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def radius(self) -> float:
+        """
+        Radius [m], > 0.
+        """
+    @radius.setter
+    def radius(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class Obstacles:
+    """
+    A set of obstacles of mixed kinds, world frame [m].
+    
+    Parameters
+    ----------
+    points : array_like, shape (M, 2), optional
+        Obstacle points [m], finite (e.g. laser returns). None: no points.
+    polygons : sequence of ConvexPolygon or (K, 2) arrays, optional
+        Convex counter-clockwise polygons.
+    circles : sequence of Circle or (x, y, radius), optional
+        Discs.
+    
+    Notes
+    -----
+    The properties return copies: assign a new value to change one.
+    """
+    def __init__(self, points: typing.Any = None, polygons: typing.Any = None, circles: typing.Any = None) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def circles(self) -> list[Circle]:
+        """
+        list of Circle (a copy).
+        """
+    @circles.setter
+    def circles(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def points(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        """
+        (M, 2) float64 obstacle points [m] (a copy).
+        """
+    @points.setter
+    def points(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def polygons(self) -> list[ConvexPolygon]:
+        """
+        list of ConvexPolygon (a copy).
+        """
+    @polygons.setter
+    def polygons(self, arg1: typing.Any) -> None:
+        ...
+class CertificateSettings:
+    """
+    Settings of certify_path.
+    
+    Parameters
+    ----------
+    corner_tolerance : float
+        Largest motion of any point of the rectangle between two checked poses [m], > 0.
+        Anywhere between checks the true clearance is >= min_clearance - corner_tolerance/2.
+    max_checks : int
+        Upper bound on the poses to check, >= 1; a path needing more raises ValueError.
+    """
+    def __init__(self, *, corner_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.002, max_checks: typing.SupportsInt | typing.SupportsIndex = 10000000) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def corner_tolerance(self) -> float:
+        """
+        [m], > 0
+        """
+    @corner_tolerance.setter
+    def corner_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_checks(self) -> int:
+        """
+        >= 1
+        """
+    @max_checks.setter
+    def max_checks(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+class CertificateResult:
+    """
+    Outcome of certify_path (read-only).
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def checks(self) -> int:
+        """
+        poses evaluated (given and interpolated)
+        """
+    @property
+    def clearance_lower_bound(self) -> float:
+        """
+        rigorous lower bound on the clearance over the whole continuous motion [m]
+        """
+    @property
+    def collision_free(self) -> bool:
+        """
+        min_clearance > 0
+        """
+    @property
+    def fraction(self) -> float:
+        """
+        ... at this fraction of that motion, in [0, 1]
+        """
+    @property
+    def min_clearance(self) -> float:
+        """
+        smallest signed clearance over every checked pose [m]; +inf without obstacles
+        """
+    @property
+    def segment(self) -> int:
+        """
+        the worst pose lies between poses[segment] and poses[segment + 1] (0 for one pose)
+        """
+    @property
+    def witness_point(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        (2,) obstacle point closest to (or deepest in) the object there [m]; NaN without obstacles
+        """
+    @property
+    def worst_pose(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        (3,) pose (x [m], y [m], theta [rad]) there
+        """
+class HeadingRule:
+    """
+    How path_headings derives headings.
+    
+    Members:
+    
+      tangent : direction of the path (central differences): the object travels lengthwise
+    
+      interpolate : start heading to goal heading, linear in arc length
+    """
+    __members__: typing.ClassVar[dict[str, HeadingRule]]
+    interpolate: typing.ClassVar[HeadingRule]
+    tangent: typing.ClassVar[HeadingRule]
+    @typing.overload
+    def __eq__(self, other: HeadingRule) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: HeadingRule) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
 class ObstacleModel:
     """
     What pushes the pathway points away from obstacle points.
@@ -572,53 +795,6 @@ class OccupancyGrid:
         """
         cells along y
         """
-class HeadingRule:
-    """
-    How headings along a path are derived.
-    
-    Members:
-    
-      tangent : direction of the path (central differences)
-    
-      interpolate : start heading to goal heading, linear in arc length
-    """
-    __members__: typing.ClassVar[dict[str, HeadingRule]]
-    interpolate: typing.ClassVar[HeadingRule]
-    tangent: typing.ClassVar[HeadingRule]
-    @typing.overload
-    def __eq__(self, other: HeadingRule) -> bool:
-        ...
-    @typing.overload
-    def __eq__(self, other: typing.Any) -> bool:
-        ...
-    def __getstate__(self) -> int:
-        ...
-    def __hash__(self) -> int:
-        ...
-    def __index__(self) -> int:
-        ...
-    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __int__(self) -> int:
-        ...
-    @typing.overload
-    def __ne__(self, other: HeadingRule) -> bool:
-        ...
-    @typing.overload
-    def __ne__(self, other: typing.Any) -> bool:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __str__(self) -> str:
-        ...
-    @property
-    def name(self) -> str:
-        ...
-    @property
-    def value(self) -> int:
-        ...
 class NoPathError(RuntimeError):
     pass
 class PlannerSettings:
@@ -727,9 +903,114 @@ def _view_address(points: typing.Any) -> int:
     """
     Address of the data the core sees for `points` (testing aid: equals the array's own address when no copy is made).
     """
+def arc_length(polyline: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    """
+    Arc-length parameter of each vertex.
+    
+    Parameters
+    ----------
+    polyline : array_like, shape (N, 2), float64
+        N >= 1 finite vertices [m].
+    
+    Returns
+    -------
+    ndarray, shape (N,)
+        Cumulative length from 0 [m].
+    """
+@typing.overload
+def certify_path(poses: typing.Any, length: typing.SupportsFloat | typing.SupportsIndex, width: typing.SupportsFloat | typing.SupportsIndex, obstacles: Obstacles, settings: CertificateSettings = ...) -> CertificateResult:
+    """
+    Certifies a sequence of object poses against obstacles on exact geometry.
+    
+    Checks every pose and the motion between consecutive ones (x, y and theta interpolated
+    linearly, theta NOT wrapped: poses are a continuous sequence), sub-sampled so no point
+    of the rectangle moves more than corner_tolerance between checks. Releases the GIL.
+    
+    Parameters
+    ----------
+    poses : array_like, shape (N, 3), float64
+        N >= 1 object poses (x [m], y [m], theta [rad]) of the rectangle's centre.
+    length, width : float
+        L along the object's local x and H [m], > 0.
+    obstacles : Obstacles
+        (first form) the obstacles.
+    settings : CertificateSettings
+        (first form) tolerance and check budget.
+    points : array_like, shape (M, 2), optional
+        (keyword form) obstacle points [m].
+    polygons : sequence of ConvexPolygon or (K, 2) arrays, optional
+        (keyword form) convex polygons.
+    circles : sequence of Circle or (x, y, radius), optional
+        (keyword form) discs.
+    corner_tolerance : float
+        (keyword form) [m], > 0.
+    
+    Returns
+    -------
+    CertificateResult
+        min_clearance [m] (+inf without obstacles), collision_free = min_clearance > 0,
+        clearance_lower_bound, where (segment, fraction, worst_pose, witness_point), checks.
+    
+    Raises
+    ------
+    ValueError
+        Bad shapes, non-finite values, length/width/tolerance <= 0, invalid polygons or circles.
+    """
+@typing.overload
+def certify_path(poses: typing.Any, length: typing.SupportsFloat | typing.SupportsIndex, width: typing.SupportsFloat | typing.SupportsIndex, *, points: typing.Any = None, polygons: typing.Any = None, circles: typing.Any = None, corner_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.002) -> CertificateResult:
+    """
+    Certifies a sequence of object poses against obstacles on exact geometry.
+    
+    Checks every pose and the motion between consecutive ones (x, y and theta interpolated
+    linearly, theta NOT wrapped: poses are a continuous sequence), sub-sampled so no point
+    of the rectangle moves more than corner_tolerance between checks. Releases the GIL.
+    
+    Parameters
+    ----------
+    poses : array_like, shape (N, 3), float64
+        N >= 1 object poses (x [m], y [m], theta [rad]) of the rectangle's centre.
+    length, width : float
+        L along the object's local x and H [m], > 0.
+    obstacles : Obstacles
+        (first form) the obstacles.
+    settings : CertificateSettings
+        (first form) tolerance and check budget.
+    points : array_like, shape (M, 2), optional
+        (keyword form) obstacle points [m].
+    polygons : sequence of ConvexPolygon or (K, 2) arrays, optional
+        (keyword form) convex polygons.
+    circles : sequence of Circle or (x, y, radius), optional
+        (keyword form) discs.
+    corner_tolerance : float
+        (keyword form) [m], > 0.
+    
+    Returns
+    -------
+    CertificateResult
+        min_clearance [m] (+inf without obstacles), collision_free = min_clearance > 0,
+        clearance_lower_bound, where (segment, fraction, worst_pose, witness_point), checks.
+    
+    Raises
+    ------
+    ValueError
+        Bad shapes, non-finite values, length/width/tolerance <= 0, invalid polygons or circles.
+    """
 def inflate(grid: OccupancyGrid, radius: typing.SupportsFloat | typing.SupportsIndex, unknown_is_occupied: bool = True) -> OccupancyGrid:
     """
     The grid with every cell whose square comes strictly closer than radius [m] (>= 0) to a blocked cell marked occupied (Euclidean disc dilation).
+    """
+def make_box(center: typing.Any, size_x: typing.SupportsFloat | typing.SupportsIndex, size_y: typing.SupportsFloat | typing.SupportsIndex, theta: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> ConvexPolygon:
+    """
+    A box as a counter-clockwise ConvexPolygon.
+    
+    Parameters
+    ----------
+    center : array_like, shape (2,)
+        Centre [m].
+    size_x, size_y : float
+        Full side lengths along the box's own x and y [m], > 0.
+    theta : float
+        Rotation about the centre [rad]. For 0 the vertices are exactly center +- size/2.
     """
 def merge_occupied_boxes(grid: OccupancyGrid, unknown_is_occupied: bool = False) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 4]"]:
     """
@@ -742,6 +1023,27 @@ def merge_occupied_cells(grid: OccupancyGrid, unknown_is_occupied: bool = False)
 def occupied_boundary_points(grid: OccupancyGrid, unknown_is_occupied: bool = False) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
     """
     (M, 2) float64 centres [m] of blocked cells with a non-blocked 8-neighbour, row-major order.
+    """
+def path_headings(path: typing.Any, rule: HeadingRule = ..., start_heading: typing.SupportsFloat | typing.SupportsIndex | None = None, goal_heading: typing.SupportsFloat | typing.SupportsIndex | None = None) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    """
+    Continuous headings along a path.
+    
+    Parameters
+    ----------
+    path : array_like, shape (N, 2), float64
+        N >= 2 finite points [m], total length > 0.
+    rule : HeadingRule
+        tangent (default): atan2 of central differences (one-sided at the ends);
+        interpolate: start_heading to goal_heading linear in arc length (both required,
+        used literally, so their difference sets the turn).
+    start_heading, goal_heading : float, optional
+        [rad]. With tangent they replace the first (exactly) and last (up to whole turns)
+        entries and the sequence is unwrapped around them.
+    
+    Returns
+    -------
+    ndarray, shape (N,)
+        Headings [rad]; consecutive entries differ by at most pi.
     """
 def plan_path(grid: OccupancyGrid, start: typing.Any, goal: typing.Any, settings: PlannerSettings = ..., start_heading: typing.SupportsFloat | typing.SupportsIndex | None = None, goal_heading: typing.SupportsFloat | typing.SupportsIndex | None = None) -> PlannerResult:
     """
@@ -771,8 +1073,87 @@ def plan_path(grid: OccupancyGrid, start: typing.Any, goal: typing.Any, settings
     NoPathError
         Start and goal are not connected in the inflated grid.
     """
+def rectangle_circle_clearance(pose: typing.Any, length: typing.SupportsFloat | typing.SupportsIndex, width: typing.SupportsFloat | typing.SupportsIndex, circle: typing.Any) -> float:
+    """
+    Signed clearance between the rectangle and a circle [m]: the centre's point clearance minus the radius.
+    
+    Parameters
+    ----------
+    pose : array_like, shape (3,)
+        (x [m], y [m], theta [rad]).
+    length, width : float
+        L and H [m], > 0.
+    circle : Circle or array_like (x, y, radius)
+        The disc [m].
+    """
+def rectangle_point_clearance(pose: typing.Any, length: typing.SupportsFloat | typing.SupportsIndex, width: typing.SupportsFloat | typing.SupportsIndex, point: typing.Any) -> float:
+    """
+    Signed clearance between the rectangle and a point [m].
+    
+    Parameters
+    ----------
+    pose : array_like, shape (3,)
+        Rectangle centre and heading (x [m], y [m], theta [rad]).
+    length, width : float
+        L along the rectangle's local x and H [m], > 0.
+    point : array_like, shape (2,)
+        Obstacle point [m].
+    
+    Returns
+    -------
+    float
+        Distance when outside, -(distance to the nearest edge) inside, 0 on the boundary [m].
+    """
+def rectangle_polygon_clearance(pose: typing.Any, length: typing.SupportsFloat | typing.SupportsIndex, width: typing.SupportsFloat | typing.SupportsIndex, polygon: typing.Any) -> float:
+    """
+    Signed clearance between the rectangle and a convex polygon [m].
+    
+    Parameters
+    ----------
+    pose : array_like, shape (3,)
+        (x [m], y [m], theta [rad]).
+    length, width : float
+        L and H [m], > 0.
+    polygon : ConvexPolygon or array_like, shape (K, 2)
+        Convex counter-clockwise polygon [m].
+    
+    Returns
+    -------
+    float
+        Distance when apart, minus the separating-axis penetration depth when overlapping [m].
+    """
+def resample_polyline(polyline: typing.Any, count: typing.SupportsInt | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+    """
+    Points equally spaced by arc length along a polyline.
+    
+    Parameters
+    ----------
+    polyline : array_like, shape (N, 2), float64
+        N >= 2 finite vertices [m], total length > 0; repeated vertices are fine.
+    count : int
+        Number of output points, >= 2.
+    
+    Returns
+    -------
+    ndarray, shape (count, 2)
+        Resampled points [m]; the first and last equal the polyline's ends bit for bit.
+    """
 def segment_free(grid: OccupancyGrid, a: typing.Any, b: typing.Any, unknown_is_occupied: bool = True) -> bool:
     """
     True when every cell the segment a -> b [m] passes through (supercover) is in bounds and not blocked.
+    """
+def unwrap_angles(angles: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    """
+    Shifts angles by whole turns so consecutive entries differ by at most pi.
+    
+    Parameters
+    ----------
+    angles : array_like, shape (N,), float64
+        Finite angles [rad].
+    
+    Returns
+    -------
+    ndarray, shape (N,)
+        Unwrapped angles [rad]; the first entry is unchanged.
     """
 __version__: str = '0.1.0'
