@@ -1,0 +1,312 @@
+"""Figures of the paper and of runs, with matplotlib's headless Agg backend.
+
+Fig. 3 (hyperellipses for several n against the rectangle), Fig. 4 (|F| against
+d, Eq. 4), Fig. 7 (trajectory of the carried object: footprints at intervals,
+true and prior obstacles, collisions marked), clearance and formation error over
+time for several methods, and an animated GIF of a run (robots, object, laser
+hits, current pathway points). Every function returns the saved path(s).
+Lengths in metres, time in seconds.
+"""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Dict, Iterable, List, Mapping, Optional, Sequence, Union
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.patches import Circle as CirclePatch  # noqa: E402
+from matplotlib.patches import Polygon as PolygonPatch  # noqa: E402
+from matplotlib.patches import Rectangle  # noqa: E402
+
+PathLike = Union[str, Path]
+
+METHOD_STYLE = {
+    "none": {"color": "tab:red", "label": "preplanned path (no avoidance)"},
+    "baseline": {"color": "tab:orange", "label": "baseline (compression springs)"},
+    "hyperelliptic": {"color": "tab:blue", "label": "hyperelliptic potential (paper)"},
+}
+
+__all__ = [
+    "METHOD_STYLE", "rectangle_corners", "plot_hyperellipses", "plot_repulsion", "plot_trajectory",
+    "plot_time_series", "draw_obstacles", "animate_run",
+]
+
+
+def rectangle_corners(pose: Sequence[float], length: float, width: float) -> np.ndarray:
+    """(4, 2) corners [m] of the L×H rectangle at pose (x, y, θ), counter-clockwise."""
+    x, y, th = pose
+    hx, hy = length / 2.0, width / 2.0
+    local = np.array([[-hx, -hy], [hx, -hy], [hx, hy], [-hx, hy]])
+    c, s = math.cos(th), math.sin(th)
+    return local @ np.array([[c, s], [-s, c]]) + np.array([x, y])
+
+
+def _save(fig, path: PathLike, dpi: int = 110) -> Path:
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=dpi, bbox_inches="tight")
+    plt.close(fig)
+    return path
+
+
+# --------------------------------------------------------------------------- Fig. 3, Fig. 4
+def plot_hyperellipses(path: PathLike, length: float = 2.0, width: float = 0.4,
+                       ns: Iterable[float] = (1, 2, 5, 10)) -> Path:
+    """Fig. 3: the hyperellipse (x/a)^2n + (y/b)^2n = 1 (Eqs. 1, 2) for several n against the L×H rectangle.
+
+    Left: the whole object; right: a zoom on one end, where the curves differ.
+    """
+    ns = list(ns)
+    fig, axes = plt.subplots(1, 2, figsize=(10, 3.6), gridspec_kw={"width_ratios": [2.2, 1]})
+    t = np.linspace(0, 2 * np.pi, 721)
+    cmap = plt.get_cmap("viridis")
+    for ax in axes:
+        ax.add_patch(Rectangle((-length / 2, -width / 2), length, width, fill=False, lw=2.2, ec="k",
+                               label=f"object {length:g} m × {width:g} m"))
+        for i, n in enumerate(ns):
+            a = length / 2 * 2 ** (1 / (2 * n))
+            b = width / 2 * 2 ** (1 / (2 * n))
+            # |cos|^(1/n) parametrisation of the superellipse (x/a)^2n + (y/b)^2n = 1
+            x = a * np.sign(np.cos(t)) * np.abs(np.cos(t)) ** (1 / n)
+            y = b * np.sign(np.sin(t)) * np.abs(np.sin(t)) ** (1 / n)
+            ax.plot(x, y, color=cmap(i / max(1, len(ns) - 1)), lw=1.4, label=f"n = {n:g}")
+        ax.set_aspect("equal")
+        ax.set_xlabel("object x [m]")
+        ax.set_ylabel("object y [m]")
+        ax.grid(alpha=0.3)
+    a1 = length / 2 * 2 ** 0.5
+    axes[0].set_xlim(-a1 * 1.05, a1 * 1.05)
+    axes[0].set_title("Fig. 3: hyperelliptic curves through the corners (Eq. 2)")
+    axes[1].set_xlim(length / 2 - 1.2 * width, length / 2 * 2 ** 0.5 + 0.05)
+    axes[1].set_ylim(-width * 0.9, width * 0.9)
+    axes[1].set_title("zoom on the object's end")
+    axes[0].legend(loc="upper center", bbox_to_anchor=(0.5, -0.38), ncol=len(ns) + 1, fontsize=8)
+    return _save(fig, path)
+
+
+def plot_repulsion(path: PathLike, B: float = 0.020, d_max: float = 1.0, d_min: float = 1.25) -> Path:
+    """Fig. 4: magnitude of the push |F| against the pseudo-distance d (Eq. 4)."""
+    from ._core import HyperellipticPotential
+
+    pot = HyperellipticPotential(2.0, 0.4, B=B, d_max=d_max, d_min=d_min)
+    d = np.linspace(-0.2, d_min * 1.4, 800)
+    f = np.asarray(pot.magnitude(d)) * 1000.0
+    fig, ax = plt.subplots(figsize=(6, 3.6))
+    ax.plot(d, f, lw=2, color="tab:blue", label=f"|F|, B = {B * 1000:g} mm")
+    ax.axvline(d_max, ls="--", color="gray", lw=1)
+    ax.axvline(d_min, ls=":", color="gray", lw=1)
+    ax.axvline(0.0, ls="-", color="k", lw=0.8)
+    top = B / d_max ** 3 * 1000
+    ax.annotate("d_max: push saturates\nat B/d_max³", (d_max, top), xytext=(d_max - 0.95, top * 0.55),
+                arrowprops={"arrowstyle": "->", "color": "gray"}, fontsize=8)
+    ax.annotate("d_min: cut-off", (d_min, B / d_min ** 3 * 1000), xytext=(d_min + 0.05, top * 0.8),
+                arrowprops={"arrowstyle": "->", "color": "gray"}, fontsize=8)
+    ax.text(0.02, top * 0.35, "object\nboundary\n(d = 0)", fontsize=8)
+    ax.set_xlabel("pseudo-distance d (Eq. 3) [–]")
+    ax.set_ylabel("|F| [mm per update]")
+    ax.set_ylim(0, top * 1.15)
+    ax.set_title("Fig. 4: repulsion magnitude (Eq. 4)")
+    ax.grid(alpha=0.3)
+    ax.legend(loc="upper right", fontsize=8)
+    return _save(fig, path)
+
+
+# --------------------------------------------------------------------------- scenes
+def draw_obstacles(ax, scenario, show_prior: bool = True, map_alpha: float = 0.8) -> None:
+    """True obstacles (filled grey), prior-map obstacles (dashed outline), maps as images, walls."""
+    from .scenario import shape_polygons
+
+    for m in scenario.obstacles.maps:
+        g = m["grid"]
+        cells = np.array(g.cells)
+        img = np.where(cells == 100, 0.25, np.where(cells == -1, 0.75, 1.0))
+        o = np.asarray(g.origin, dtype=float)
+        ax.imshow(img, origin="lower", cmap="gray", vmin=0, vmax=1, alpha=map_alpha, interpolation="nearest",
+                  extent=(o[0], o[0] + g.cols * g.resolution, o[1], o[1] + g.rows * g.resolution), zorder=0)
+    first = True
+    for v in shape_polygons(scenario.obstacles):
+        ax.add_patch(PolygonPatch(v, closed=True, fc="0.55", ec="0.25", lw=0.8, zorder=1,
+                                  label="true obstacle" if first else None))
+        first = False
+    for c in scenario.obstacles.circles:
+        ax.add_patch(CirclePatch(c["center"], c["radius"], fc="0.55", ec="0.25", lw=0.8, zorder=1,
+                                 label="true obstacle" if first else None))
+        first = False
+    if show_prior:
+        first = True
+        for v in shape_polygons(scenario.prior_map):
+            ax.add_patch(PolygonPatch(v, closed=True, fill=False, ec="tab:purple", ls="--", lw=1.3, zorder=2,
+                                      label="prior map" if first else None))
+            first = False
+        for c in scenario.prior_map.circles:
+            ax.add_patch(CirclePatch(c["center"], c["radius"], fill=False, ec="tab:purple", ls="--", lw=1.3,
+                                     zorder=2, label="prior map" if first else None))
+            first = False
+    ws = scenario.workspace
+    (x0, y0), (x1, y1) = ws["lower"], ws["upper"]
+    ax.add_patch(Rectangle((x0, y0), x1 - x0, y1 - y0, fill=False, ec="k", lw=2.5 if ws["walls"] else 0.8,
+                           ls="-" if ws["walls"] else ":", zorder=2))
+
+
+def _scene_axes(ax, scenario, margin: float = 0.3) -> None:
+    ws = scenario.workspace
+    (x0, y0), (x1, y1) = ws["lower"], ws["upper"]
+    ax.set_xlim(x0 - margin, x1 + margin)
+    ax.set_ylim(y0 - margin, y1 + margin)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+
+
+def _draw_object(ax, pose, scenario, color, alpha=0.35, lw=0.8, label=None, zorder=3):
+    L, H = scenario.object["length"], scenario.object["width"]
+    ax.add_patch(PolygonPatch(rectangle_corners(pose, L, H), closed=True, fc=color, ec=color, alpha=alpha, lw=lw,
+                              zorder=zorder, label=label))
+
+
+def plot_trajectory(ax, scenario, object_poses: np.ndarray, *, method: str, title: str,
+                    clearance: Optional[np.ndarray] = None, footprints: int = 14,
+                    planned: Optional[np.ndarray] = None, collisions: Optional[np.ndarray] = None,
+                    show_legend: bool = True) -> None:
+    """Fig. 7: the carried object along a trajectory.
+
+    Parameters
+    ----------
+    object_poses : (T, 3) float64
+        Object centre and heading [m, m, rad] over time (or along a path).
+    clearance : (T,) float64, optional
+        Exact clearance at each pose [m]; footprints with clearance ≤ 0 are drawn red.
+    planned : (N, 3) float64, optional
+        The preplanned object poses, drawn as a dashed centre line.
+    collisions : (K, 2) float64, optional
+        Contact points to mark with crosses [m].
+    """
+    style = METHOD_STYLE.get(method, {"color": "tab:green", "label": method})
+    draw_obstacles(ax, scenario)
+    poses = np.asarray(object_poses, dtype=float)
+    if planned is not None:
+        ax.plot(planned[:, 0], planned[:, 1], "--", color="0.4", lw=1, label="preplanned centre path", zorder=4)
+    ax.plot(poses[:, 0], poses[:, 1], "-", color=style["color"], lw=1.8, label="object centre", zorder=5)
+    idx = np.unique(np.linspace(0, len(poses) - 1, max(2, footprints)).round().astype(int))
+    hit_drawn = ok_drawn = False
+    for i in idx:
+        bad = clearance is not None and clearance[i] <= 0
+        col = "tab:red" if bad else style["color"]
+        lab = None
+        if bad and not hit_drawn:
+            lab, hit_drawn = "object footprint in collision", True
+        elif not bad and not ok_drawn:
+            lab, ok_drawn = "object footprint", True
+        _draw_object(ax, poses[i], scenario, col, alpha=0.45 if bad else 0.25, label=lab)
+    if clearance is not None and np.any(clearance <= 0):
+        # every colliding pose, thinly, so that no contact hides between footprints
+        for i in np.flatnonzero(clearance <= 0)[:: max(1, int(np.sum(clearance <= 0) // 25))]:
+            _draw_object(ax, poses[i], scenario, "tab:red", alpha=0.08, lw=0.3)
+    if collisions is not None and len(collisions):
+        ax.plot(collisions[:, 0], collisions[:, 1], "x", color="red", ms=9, mew=2.2, label="collision", zorder=7)
+    ax.plot(*scenario.start[:2], "o", color="k", ms=6, zorder=6, label="start")
+    ax.plot(*scenario.goal[:2], "*", color="k", ms=11, zorder=6, label="goal")
+    _scene_axes(ax, scenario)
+    ax.set_title(title, fontsize=10)
+    if show_legend:
+        ax.legend(loc="upper left", fontsize=7, framealpha=0.85)
+
+
+def plot_time_series(path: PathLike, series: Mapping[str, Mapping[str, np.ndarray]],
+                     max_formation_error: Optional[float] = None) -> Path:
+    """Clearance and formation error over time, side by side, one line per method.
+
+    series: method -> {"t": (T,), "clearance": (T,), "formation_error": (T,)} [s, m, m].
+    """
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 3.8))
+    for m, s in series.items():
+        st = METHOD_STYLE.get(m, {"color": None, "label": m})
+        clr = np.asarray(s["clearance"], dtype=float)
+        a1.plot(s["t"], np.minimum(clr, 5.0), color=st["color"], lw=1.5, label=st["label"])
+        a2.plot(s["t"], np.asarray(s["formation_error"]) * 1000.0, color=st["color"], lw=1.5, label=st["label"])
+    a1.axhline(0.0, color="k", lw=0.9)
+    a1.set_xlabel("time [s]")
+    a1.set_ylabel("object clearance (exact) [m]")
+    a1.set_title("clearance to the true obstacles (≤ 0: collision)", fontsize=10)
+    a2.set_xlabel("time [s]")
+    a2.set_ylabel("formation error | |r1 − r2| − C | [mm]")
+    a2.set_title("formation error", fontsize=10)
+    if max_formation_error is not None:
+        a2.axhline(max_formation_error * 1000.0, color="gray", ls="--", lw=1, label="drop threshold")
+    for a in (a1, a2):
+        a.grid(alpha=0.3)
+        a.legend(fontsize=8)
+    return _save(fig, path)
+
+
+# --------------------------------------------------------------------------- animation
+def animate_run(path: PathLike, scenario, result, *, method: str = "", max_frames: int = 120, fps: int = 10,
+                dpi: int = 60) -> Path:
+    """An animated GIF of a simulated run: robots, object, laser hits, current pathway points.
+
+    ``result`` is a ``SimulationResult`` (or a :class:`~hyperspring.results.SavedResult`)
+    with the time series, ``replans_log`` and, optionally, scans (``scan_times``,
+    ``scan_points``) saved by :func:`hyperspring.results.record_scans`.
+    """
+    from matplotlib.animation import PillowWriter
+
+    t = np.asarray(result.t)
+    obj = np.asarray(result.object_true)
+    r1 = np.asarray(result.robot1_true)
+    r2 = np.asarray(result.robot2_true)
+    clr = np.asarray(result.clearance)
+    frames = np.unique(np.linspace(0, len(t) - 1, min(max_frames, len(t))).round().astype(int))
+    replan_t = np.array([r.time for r in result.replans_log]) if len(result.replans_log) else np.zeros(0)
+    scan_t = np.asarray(getattr(result, "scan_times", np.zeros(0)))
+    scan_pts = list(getattr(result, "scan_points", []))
+    pre = result.preplanned
+
+    fig, ax = plt.subplots(figsize=(5.6, 5.6))
+    draw_obstacles(ax, scenario)
+    ax.plot(np.asarray(pre.object_poses)[:, 0], np.asarray(pre.object_poses)[:, 1], "--", color="0.5", lw=0.8,
+            label="preplanned centre path")
+    _scene_axes(ax, scenario)
+    style = METHOD_STYLE.get(method, {"color": "tab:green", "label": method})
+    L, H = scenario.object["length"], scenario.object["width"]
+    body = PolygonPatch(rectangle_corners(obj[0], L, H), closed=True, fc=style["color"], ec="k", alpha=0.6, zorder=5)
+    ax.add_patch(body)
+    rad = scenario.robots["radius"]
+    rob = [CirclePatch(r1[0, :2], rad, fc="0.2", ec="k", zorder=6), CirclePatch(r2[0, :2], rad, fc="0.2", ec="k", zorder=6)]
+    for c in rob:
+        ax.add_patch(c)
+    (hits,) = ax.plot([], [], ".", color="tab:red", ms=2, label="laser hits", zorder=4)
+    (pp,) = ax.plot([], [], "o-", color="tab:green", ms=2.5, lw=0.8, label="current pathway points (P)", zorder=7)
+    (qq,) = ax.plot([], [], "o-", color="tab:olive", ms=2.5, lw=0.8, label="current pathway points (Q)", zorder=7)
+    (trail,) = ax.plot([], [], "-", color=style["color"], lw=1.2, zorder=4)
+    txt = ax.text(0.02, 0.02, "", transform=ax.transAxes, fontsize=8, va="bottom",
+                  bbox={"fc": "white", "alpha": 0.8, "lw": 0})
+    ax.legend(loc="upper left", fontsize=6, framealpha=0.85)
+    ax.set_title(f"{scenario.name}: {style['label']}", fontsize=9)
+
+    writer = PillowWriter(fps=fps)
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with writer.saving(fig, str(path), dpi):
+        for i in frames:
+            body.set_xy(rectangle_corners(obj[i], L, H))
+            body.set_facecolor("tab:red" if clr[i] <= 0 else style["color"])
+            rob[0].center = tuple(r1[i, :2])
+            rob[1].center = tuple(r2[i, :2])
+            trail.set_data(obj[: i + 1, 0], obj[: i + 1, 1])
+            k = np.searchsorted(replan_t, t[i], side="right") - 1
+            if k >= 0:
+                rec = result.replans_log[k]
+                pp.set_data(np.asarray(rec.P)[:, 0], np.asarray(rec.P)[:, 1])
+                qq.set_data(np.asarray(rec.Q)[:, 0], np.asarray(rec.Q)[:, 1])
+            j = np.searchsorted(scan_t, t[i], side="right") - 1
+            if j >= 0 and scan_pts:
+                sp = np.asarray(scan_pts[j])
+                hits.set_data(sp[:, 0], sp[:, 1])
+            txt.set_text(f"t = {t[i]:5.1f} s   clearance = {clr[i]:+.3f} m")
+            writer.grab_frame()
+    plt.close(fig)
+    return path
