@@ -1,19 +1,354 @@
-"""The `hyperspring` command line."""
+"""The `hyperspring` command line: run scenarios, the paper's demo, figures, the optimiser alone.
+
+Exit codes: 0 success; 1 the run failed its goal (collided, dropped, timed out;
+for `optimize`: the optimised path is not collision-free); 2 usage or scenario error.
+"""
 from __future__ import annotations
 
 import argparse
+import json
 import sys
+import time
+from pathlib import Path
+from typing import Dict, List, Optional
+
+import numpy as np
+
+EXIT_OK, EXIT_FAILED, EXIT_USAGE = 0, 1, 2
+METHODS = ("hyperelliptic", "baseline", "none")
+
+EPILOG = """exit codes:
+  0  success (the run reached its goal without collision or drop; optimize: path certified collision-free)
+  1  the run failed its goal (collided, dropped or timed out; optimize: the path is not collision-free)
+  2  usage error or invalid scenario file (the message names the file and the key)
+
+scenario files: docs/scenarios.md (format hyperspring-scenario/1). SI units."""
 
 
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="hyperspring", description=__doc__)
-    sub = parser.add_subparsers(dest="command", required=True)
+def packaged_scenario(name: str = "paper") -> Path:
+    """A scenario file shipped inside the package (the demo works from a fresh install)."""
+    return Path(__file__).resolve().parent / "scenarios" / f"{name}.yaml"
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):  # usage errors exit 2, as argparse does, with our prog prefix
+        self.print_usage(sys.stderr)
+        self.exit(EXIT_USAGE, f"{self.prog}: error: {message}\n")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = _Parser(prog="hyperspring", description=__doc__.splitlines()[0], epilog=EPILOG,
+                formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser, metavar="COMMAND")
+
+    d = sub.add_parser("demo", help="the paper's scenario with the method off, on, and the baseline",
+                       description="Run the paper's scenario (Sec. IV) with no avoidance, the compression-spring "
+                       "baseline and the hyperelliptic method; write Fig. 3, 4, 7(a)/(b), the time series, an "
+                       "animated GIF and metrics.json to DIR and print a summary table. Exit 0 when the "
+                       "hyperelliptic run reaches the goal without collision.",
+                       epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
+    d.add_argument("--out", metavar="DIR", default="out/demo", help="output folder (default: out/demo)")
+    d.add_argument("--quick", action="store_true",
+                   help="reduced settings from the scenario's `quick:` section (fewer beams, coarser "
+                   "physics), a short low-resolution GIF: for tests and a fast look")
+    d.add_argument("--scenario", metavar="FILE", default=None,
+                   help="another scenario instead of the packaged paper.yaml")
+    d.add_argument("--no-gif", action="store_true", help="skip the animation")
+
+    r = sub.add_parser("run", help="simulate one scenario with one method",
+                       description="Simulate SCENARIO.yaml in closed loop and write result.npz, metrics.json and "
+                       "figures (trajectory, time series; --gif: animation) to DIR.",
+                       epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
+    r.add_argument("scenario", metavar="SCENARIO.yaml", help="scenario file")
+    r.add_argument("--method", choices=METHODS, default=None,
+                   help="path correction: hyperelliptic (the paper), baseline (compression springs) or none "
+                   "(track the preplanned path); default: the file's method.default")
+    r.add_argument("--seed", type=int, default=None, metavar="N", help="override the file's seed (noise, drift)")
+    r.add_argument("--out", metavar="DIR", default=None, help="output folder (default: out/<name>-<method>)")
+    r.add_argument("--quick", action="store_true", help="apply the file's `quick:` reduced settings")
+    r.add_argument("--gif", action="store_true", help="also write an animated GIF of the run")
+
+    pl = sub.add_parser("plot", help="re-plot a saved result",
+                        description="Re-draw the figures of a result.npz written by `run` (the scenario file "
+                        "it names must still exist).", epilog=EPILOG,
+                        formatter_class=argparse.RawDescriptionHelpFormatter)
+    pl.add_argument("result", metavar="RESULT.npz", help="a result written by `hyperspring run`")
+    pl.add_argument("--out", metavar="DIR", default=None, help="output folder (default: beside RESULT)")
+    pl.add_argument("--gif", action="store_true", help="also write the animated GIF")
+
+    o = sub.add_parser("optimize", help="the path optimiser alone (no physics), with the exact certificate",
+                       description="Optimise the scenario's preplanned path against obstacle points and certify "
+                       "the result on the exact true geometry. Points: by default sampled from the true "
+                       "obstacles' boundaries (and walls) within laser range (sensor.laser.range_max) of the "
+                       "preplanned path; or read from --points. Writes path.csv (object poses and both robots' "
+                       "points), certificate.json and optimize.png to DIR.",
+                       epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
+    o.add_argument("scenario", metavar="SCENARIO.yaml", help="scenario file")
+    o.add_argument("--points", metavar="FILE", default=None,
+                   help="obstacle points [m], world frame: .csv (two columns x,y; '#' comments) or .npy (M×2)")
+    o.add_argument("--method", choices=METHODS, default=None, help="obstacle model (default: the file's)")
+    o.add_argument("--spacing", type=float, default=0.02, metavar="M",
+                   help="spacing of the sampled boundary points [m] (default 0.02)")
+    o.add_argument("--out", metavar="DIR", default=None, help="output folder (default: out/<name>-optimize)")
+
     sub.add_parser("version", help="print the version")
-    args = parser.parse_args(argv)
-    if args.command == "version":
-        from . import __version__
-        print(__version__)
-    return 0
+    return p
+
+
+def main(argv: Optional[List[str]] = None) -> int:
+    args = build_parser().parse_args(argv)
+    from .scenario import ScenarioError
+
+    try:
+        if args.command == "version":
+            from . import __version__
+
+            print(__version__)
+            return EXIT_OK
+        return {"demo": cmd_demo, "run": cmd_run, "plot": cmd_plot, "optimize": cmd_optimize}[args.command](args)
+    except ScenarioError as e:
+        print(f"hyperspring: scenario error: {e}", file=sys.stderr)
+        return EXIT_USAGE
+    except (FileNotFoundError, ValueError) as e:
+        print(f"hyperspring: error: {e}", file=sys.stderr)
+        return EXIT_USAGE
+
+
+# --------------------------------------------------------------------------- helpers
+def _log(msg: str) -> None:
+    print(msg, file=sys.stderr, flush=True)
+
+
+def _table(rows: Dict[str, dict]) -> str:
+    head = f"{'method':<15}{'collided':>9}{'reached':>9}{'min clear [m]':>15}{'time [s]':>10}" \
+           f"{'path [m]':>10}{'max form. err [mm]':>20}"
+    lines = [head, "-" * len(head)]
+    for m, r in rows.items():
+        t = f"{r['time']:.1f}" if r["reached_goal"] else "—"
+        lines.append(f"{m:<15}{'yes' if r['collided'] else 'no':>9}{'yes' if r['reached_goal'] else 'no':>9}"
+                     f"{r['min_clearance']:>+15.3f}{t:>10}{r['path_length']:>10.2f}"
+                     f"{r['max_formation_error'] * 1000:>20.1f}")
+    return "\n".join(lines)
+
+
+def _collision_points(result) -> np.ndarray:
+    pts = [e.position for e in result.events if e.kind in ("object_collision",)]
+    return np.asarray(pts, dtype=float).reshape(-1, 2)
+
+
+def write_run_figures(out: Path, scenario, result, method: str, gif: bool = False, quick: bool = False) -> List[Path]:
+    """Trajectory (Fig. 7 style) and time-series figures of one run; optionally the GIF."""
+    import matplotlib.pyplot as plt
+
+    from . import plotting
+
+    files = []
+    fig, ax = plt.subplots(figsize=(6.4, 6.4))
+    status = "collided" if result.collided else "no collision"
+    status += ", reached goal" if result.reached_goal else ", goal NOT reached"
+    plotting.plot_trajectory(ax, scenario, result.object_true, method=method, clearance=result.clearance,
+                             planned=result.preplanned.object_poses, collisions=_collision_points(result),
+                             title=f"{scenario.name}, {plotting.METHOD_STYLE[method]['label']}\n"
+                                   f"{status}; min clearance {result.min_clearance:+.3f} m")
+    files.append(plotting._save(fig, out / f"trajectory_{method}.png"))
+    files.append(plotting.plot_time_series(out / f"time_series_{method}.png", {method: _series(result)},
+                                           scenario.simulation["max_formation_error"]))
+    if gif:
+        files.append(plotting.animate_run(out / f"run_{method}.gif", scenario, result, method=method,
+                                          max_frames=60 if quick else 120, dpi=50 if quick else 60))
+    return files
+
+
+def _series(result) -> dict:
+    return {"t": result.t, "clearance": result.clearance, "formation_error": result.formation_error}
+
+
+# --------------------------------------------------------------------------- commands
+def cmd_demo(args) -> int:
+    import matplotlib.pyplot as plt
+
+    from . import plotting
+    from .runs import metrics, run_scenario, save_result, succeeded
+    from .scenario import load_scenario
+
+    path = Path(args.scenario) if args.scenario else packaged_scenario("paper")
+    base = load_scenario(path)
+    sc = base.with_overrides(quick=args.quick)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    _log(f"hyperspring demo: scenario {base.name!r} ({path}){' [quick]' if args.quick else ''} -> {out}/")
+    results, table = {}, {}
+    for m in ("none", "baseline", "hyperelliptic"):
+        _log(f"  running method {m} ...")
+        t0 = time.perf_counter()
+        res = run_scenario(sc, m, progress=sys.stderr,
+                           record_scans=0 if (args.no_gif or m != "hyperelliptic") else (60 if args.quick else 120))
+        _log(f"  {m}: done in {time.perf_counter() - t0:.1f} s wall, {res.time:.1f} s simulated")
+        results[m] = res
+        table[m] = metrics(res, base, m)
+        save_result(out / f"result_{m}.npz", res)
+
+    plotting.plot_hyperellipses(out / "fig3_hyperellipses.png", sc.object["length"], sc.object["width"])
+    plotting.plot_repulsion(out / "fig4_repulsion.png", sc.potential["B"], sc.potential["d_max"], sc.potential["d_min"])
+    for m, fname, label in (("none", "fig7a_preplanned.png", "Fig. 7(a): preplanned path"),
+                            ("hyperelliptic", "fig7b_hyperelliptic.png", "Fig. 7(b): with the proposed method"),
+                            ("baseline", "fig7c_baseline.png", "baseline: compression springs")):
+        r = results[m]
+        fig, ax = plt.subplots(figsize=(6.4, 6.4))
+        status = ("COLLIDED" if r.collided else "no collision") + (", reached goal" if r.reached_goal else
+                                                                   ", goal not reached")
+        plotting.plot_trajectory(ax, sc, r.object_true, method=m, clearance=r.clearance,
+                                 planned=r.preplanned.object_poses, collisions=_collision_points(r),
+                                 title=f"{label}\n{status}; min clearance {r.min_clearance:+.3f} m (exact)")
+        plotting._save(fig, out / fname)
+    plotting.plot_time_series(out / "time_series.png", {m: _series(r) for m, r in results.items()},
+                              sc.simulation["max_formation_error"])
+    if not args.no_gif:
+        plotting.animate_run(out / "run_hyperelliptic.gif", sc, results["hyperelliptic"], method="hyperelliptic",
+                             max_frames=60 if args.quick else 120, dpi=50 if args.quick else 60)
+    summary = {"scenario": base.name, "scenario_file": str(path), "quick": bool(args.quick), "methods": table}
+    (out / "metrics.json").write_text(json.dumps(summary, indent=2))
+    print(_table(table))
+    print(f"\nfigures, animation and metrics.json in {out}/")
+    return EXIT_OK if succeeded(results["hyperelliptic"]) else EXIT_FAILED
+
+
+def cmd_run(args) -> int:
+    from .runs import metrics, run_scenario, save_result, succeeded
+    from .scenario import load_scenario
+
+    base = load_scenario(args.scenario)
+    sc = base.with_overrides(method=args.method, seed=args.seed, quick=args.quick)
+    m = sc.method
+    out = Path(args.out) if args.out else Path("out") / f"{sc.name}-{m}"
+    out.mkdir(parents=True, exist_ok=True)
+    _log(f"hyperspring run: {sc.name!r} method {m} seed {sc.seed} -> {out}/")
+    res = run_scenario(sc, m, progress=sys.stderr, record_scans=120 if args.gif else 0)
+    res.meta["quick"] = bool(args.quick)
+    save_result(out / "result.npz", res)
+    met = metrics(res, base, m)
+    (out / "metrics.json").write_text(json.dumps({"scenario": sc.name, "method": m, "seed": sc.seed, **met}, indent=2))
+    write_run_figures(out, sc, res, m, gif=args.gif, quick=args.quick)
+    print(_table({m: met}))
+    return EXIT_OK if succeeded(res) else EXIT_FAILED
+
+
+def cmd_plot(args) -> int:
+    from .runs import load_result, scenario_of, succeeded
+
+    res = load_result(args.result)
+    base = scenario_of(res)
+    sc = base.with_overrides(seed=res.meta.get("seed"), quick=bool(res.meta.get("quick", False)))
+    out = Path(args.out) if args.out else Path(args.result).resolve().parent
+    files = write_run_figures(out, sc, res, res.meta["method"], gif=args.gif)
+    for f in files:
+        print(f)
+    return EXIT_OK if succeeded(res) else EXIT_FAILED
+
+
+def read_points(path: str) -> np.ndarray:
+    """Obstacle points from a .csv (x,y per row) or .npy (M×2) file [m]."""
+    p = Path(path)
+    if not p.is_file():
+        raise FileNotFoundError(f"points file {str(p)!r} does not exist")
+    if p.suffix == ".npy":
+        pts = np.load(p, allow_pickle=False)
+    else:
+        pts = np.loadtxt(p, delimiter=",", comments="#", ndmin=2)
+    pts = np.asarray(pts, dtype=np.float64)
+    if pts.ndim != 2 or pts.shape[1] != 2 or not np.all(np.isfinite(pts)):
+        raise ValueError(f"{p}: expected M×2 finite obstacle points (x, y), got shape {pts.shape}")
+    return np.ascontiguousarray(pts)
+
+
+def optimize_scenario(sc, method: Optional[str] = None, points: Optional[np.ndarray] = None, spacing: float = 0.02):
+    """Optimise the scenario's preplanned path once and certify it (no physics).
+
+    Returns a dict with the preplanned and optimised object poses (N×3), P, Q (N×2), the
+    obstacle points used (M×2) and both certificates (``CertificateResult``) on the truth.
+    """
+    from . import _core
+    from .scenario import exact_obstacles, obstacle_boundary_points
+
+    m = method or sc.method
+    scene = sc.scene(m)
+    pre = scene.preplanned_path()
+    if points is None:
+        pts = obstacle_boundary_points(sc.obstacles, sc.workspace, spacing)
+        P, Q = np.asarray(pre.P), np.asarray(pre.Q)
+        rng = sc.laser["range_max"]
+        near = np.zeros(len(pts), dtype=bool)
+        for robot in (P, Q):  # the lasers sit at the robots' centres
+            for chunk in np.array_split(np.arange(len(pts)), max(1, len(pts) // 20000)):
+                dd = np.min(np.linalg.norm(pts[chunk, None, :] - robot[None, :, :], axis=2), axis=1)
+                near[chunk] |= dd <= rng
+        points = np.ascontiguousarray(pts[near])
+    opt = _core.SpringPathOptimizer(sc.potential_object(), sc.optimizer_settings(m))
+    res = opt.optimize(np.ascontiguousarray(pre.P), np.ascontiguousarray(pre.theta), points)
+    truth = exact_obstacles(sc.obstacles, sc.workspace)
+    L, H = sc.object["length"], sc.object["width"]
+    cert_pre = _core.certify_path(np.ascontiguousarray(pre.object_poses), L, H, truth)
+    cert_opt = _core.certify_path(np.ascontiguousarray(res.object_poses), L, H, truth)
+    return {"method": m, "preplanned": np.asarray(pre.object_poses), "optimized": np.asarray(res.object_poses),
+            "P": np.asarray(res.P), "Q": np.asarray(res.Q), "points": points, "result": res,
+            "certificate_preplanned": cert_pre, "certificate": cert_opt}
+
+
+def _cert_dict(c) -> dict:
+    return {"collision_free": bool(c.collision_free), "min_clearance": float(c.min_clearance),
+            "segment": int(c.segment), "fraction": float(c.fraction),
+            "worst_pose": [float(x) for x in np.asarray(c.worst_pose)],
+            "witness_point": [float(x) for x in np.asarray(c.witness_point)], "checks": int(c.checks)}
+
+
+def cmd_optimize(args) -> int:
+    import matplotlib.pyplot as plt
+
+    from . import plotting
+    from .scenario import load_scenario
+
+    sc = load_scenario(args.scenario)
+    m = args.method or sc.method
+    points = read_points(args.points) if args.points else None
+    out = Path(args.out) if args.out else Path("out") / f"{sc.name}-optimize"
+    out.mkdir(parents=True, exist_ok=True)
+    r = optimize_scenario(sc, m, points, args.spacing)
+    c0, c1 = r["certificate_preplanned"], r["certificate"]
+    header = "x,y,theta,p_x,p_y,q_x,q_y"
+    np.savetxt(out / "path.csv", np.column_stack([r["optimized"], r["P"], r["Q"]]), delimiter=",", header=header,
+               comments="# ", fmt="%.9g")
+    res = r["result"]
+    report = {"scenario": sc.name, "method": m, "obstacle_points": int(len(r["points"])),
+              "certificate_preplanned": _cert_dict(c0), "certificate": _cert_dict(c1),
+              "optimizer": {"updates": int(res.updates), "sweeps": int(res.sweeps), "converged": bool(res.converged),
+                            "spring_energy": float(res.spring_energy), "active_points": int(res.active_points),
+                            "smallest_distance": float(res.smallest_distance)}}
+    (out / "certificate.json").write_text(json.dumps(report, indent=2))
+    fig, axes = plt.subplots(1, 2, figsize=(12, 6))
+    for ax, poses, cert, label, meth in ((axes[0], r["preplanned"], c0, "preplanned path", "none"),
+                                         (axes[1], r["optimized"], c1, f"optimised ({m})", m)):
+        plotting.plot_trajectory(ax, sc, poses, method=meth, footprints=len(poses),
+                                 clearance=_pose_clearances(sc, poses),
+                                 planned=r["preplanned"] if meth != "none" else None,
+                                 title=f"{sc.name}: {label}\ncertified min clearance {cert.min_clearance:+.3f} m "
+                                       f"({'collision-free' if cert.collision_free else 'COLLISION'})")
+        ax.plot(r["points"][:, 0], r["points"][:, 1], ".", color="tab:red", ms=1, zorder=3)
+    plotting._save(fig, out / "optimize.png")
+    print(f"preplanned: min clearance {c0.min_clearance:+.4f} m "
+          f"({'collision-free' if c0.collision_free else 'collides'})")
+    print(f"optimised ({m}): min clearance {c1.min_clearance:+.4f} m "
+          f"({'collision-free' if c1.collision_free else 'collides'}), {len(r['points'])} obstacle points")
+    print(f"written: {out}/path.csv, certificate.json, optimize.png")
+    return EXIT_OK if c1.collision_free else EXIT_FAILED
+
+
+def _pose_clearances(sc, poses: np.ndarray) -> np.ndarray:
+    from . import _core
+    from .scenario import exact_obstacles
+
+    truth = exact_obstacles(sc.obstacles, sc.workspace)
+    L, H = sc.object["length"], sc.object["width"]
+    return np.array([_core.certify_path(np.ascontiguousarray(p[None, :]), L, H, truth).min_clearance for p in poses])
 
 
 if __name__ == "__main__":
