@@ -271,8 +271,7 @@ def optimize_scenario(sc, method: Optional[str] = None, points: Optional[np.ndar
     from .scenario import exact_obstacles, obstacle_boundary_points
 
     m = method or sc.method
-    scene = sc.scene(m)
-    pre = scene.preplanned_path()
+    pre = sc.preplanned()
     if points is None:
         pts = obstacle_boundary_points(sc.obstacles, sc.workspace, spacing)
         P, Q = np.asarray(pre.P), np.asarray(pre.Q)
@@ -332,7 +331,8 @@ def cmd_optimize(args) -> int:
                                  planned=r["preplanned"] if meth != "none" else None,
                                  title=f"{sc.name}: {label}\ncertified min clearance {cert.min_clearance:+.3f} m "
                                        f"({'collision-free' if cert.collision_free else 'COLLISION'})")
-        ax.plot(r["points"][:, 0], r["points"][:, 1], ".", color="tab:red", ms=1, zorder=3)
+        ax.plot(r["points"][:, 0], r["points"][:, 1], ".", color="tab:red", ms=1, zorder=3,
+                label="obstacle points given to the optimiser")
     plotting._save(fig, out / "optimize.png")
     print(f"preplanned: min clearance {c0.min_clearance:+.4f} m "
           f"({'collision-free' if c0.collision_free else 'collides'})")

@@ -213,7 +213,7 @@ def plot_trajectory(ax, scenario, object_poses: np.ndarray, *, method: str, titl
     _scene_axes(ax, scenario)
     ax.set_title(title, fontsize=10)
     if show_legend:
-        ax.legend(loc="upper left", fontsize=7, framealpha=0.85)
+        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=3, fontsize=7, framealpha=0.85)
 
 
 def plot_time_series(path: PathLike, series: Mapping[str, Mapping[str, np.ndarray]],

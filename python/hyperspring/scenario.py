@@ -226,8 +226,9 @@ class ObstacleSpec:
 class Expected:
     """The outcome a scenario's author claims for one method (asserted by the tests)."""
 
-    collided: Optional[bool] = None
-    reached_goal: Optional[bool] = None
+    collided: Optional[bool] = None        # closed-loop run (simulator): any collision
+    reached_goal: Optional[bool] = None    # closed-loop run: reached the goal
+    optimize_collision_free: Optional[bool] = None  # `hyperspring optimize`: certified collision-free
     note: str = ""
 
 
@@ -533,6 +534,32 @@ class Scenario:
             raise ScenarioError(f"{self.source}: path.planner: {e}") from None
         self.planner_result = res
         return np.ascontiguousarray(res.path, dtype=np.float64)
+
+    def preplanned(self):
+        """The preplanned path, as ``Scene.preplanned_path()`` builds it (same library calls).
+
+        Returns a namespace with ``object_poses`` (N×3 [m, m, rad]), ``P``, ``Q`` (N×2 [m],
+        robot 1 and 2 at s1, s2) and ``theta`` (N [rad]).
+        """
+        from types import SimpleNamespace
+
+        from . import _core
+
+        poly = [np.array(self.start[:2])]
+        for w in self.waypoints():
+            if np.linalg.norm(w - poly[-1]) > 1e-9:
+                poly.append(np.array(w))
+        g = np.array(self.goal[:2])
+        if np.linalg.norm(g - poly[-1]) > 1e-9:
+            poly.append(g)
+        else:
+            poly[-1] = g
+        centres = np.asarray(_core.resample_polyline(np.ascontiguousarray(np.vstack(poly)), self.path["points"]))
+        theta = np.asarray(_core.path_headings(centres, getattr(_core.HeadingRule, self.path["heading_rule"]),
+                                               self.start[2], self.goal[2]))
+        u = np.column_stack([np.cos(theta), np.sin(theta)])
+        return SimpleNamespace(object_poses=np.column_stack([centres, theta]), P=centres + self.supports[0] * u,
+                               Q=centres + self.supports[1] * u, theta=theta)
 
     def scene(self, method: Optional[str] = None):
         """The C++ ``hyperspring.Scene`` for this scenario (``method`` overrides the default)."""
@@ -887,13 +914,15 @@ def _expected(ctx: _Ctx, raw: Any) -> Dict[str, Expected]:
     out = {}
     for m, v in d.items():
         path = _join("expected", m)
-        e = _mapping(ctx, v, path, ("collided", "reached_goal", "note"))
+        e = _mapping(ctx, v, path, ("collided", "reached_goal", "optimize_collision_free", "note"))
         note = e.get("note", "")
         if not isinstance(note, str):
             raise ctx.fail(_join(path, "note"), "a string", note)
         out[m] = Expected(
             collided=_bool(ctx, e["collided"], _join(path, "collided")) if "collided" in e else None,
             reached_goal=_bool(ctx, e["reached_goal"], _join(path, "reached_goal")) if "reached_goal" in e else None,
+            optimize_collision_free=(_bool(ctx, e["optimize_collision_free"], _join(path, "optimize_collision_free"))
+                                     if "optimize_collision_free" in e else None),
             note=note.strip(),
         )
     return out

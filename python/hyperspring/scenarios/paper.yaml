@@ -1,0 +1,54 @@
+format: hyperspring-scenario/1
+name: paper
+description: >
+  Reconstruction of Sec. IV: a 9 x 9 m workspace, start (0, 0), goal (6, 6), a
+  2.0 m x 0.4 m object carried lengthwise along the diagonal by two robots 1.5 m
+  apart, through a 45-degree passage between two pallet stacks. The prior map
+  has the lower-right stack 0.60 m further from the path than it really is: the
+  preplanned path (the centre line of the mapped 1.4 m passage, 0.50 m clearance
+  on each side) cuts 0.10 m into the real stack, and the real passage is 0.8 m. Sizes and the map error are ours
+  (the paper's figures are lost); docs/scenarios.md says why.
+seed: 0
+workspace: {lower: [-1.5, -1.5], upper: [7.5, 7.5], walls: true, wall_thickness: 0.2}
+obstacles:
+  boxes:
+    # the passage, axis along the diagonal (45 deg); size [along, across] [m]
+    - {center: [2.1515, 3.8485], size: [1.2, 1.0], theta: 45deg}   # upper-left stack
+    - {center: [3.4243, 2.5757], size: [1.2, 1.0], theta: 45deg}   # lower-right stack (truth)
+    # clutter off the path
+    - {center: [5.6, 1.2], size: [1.2, 0.8]}
+    - {center: [0.6, 5.8], size: [0.8, 1.4]}
+  circles:
+    - {center: [1.0, 3.0], radius: 0.35}
+    - {center: [6.2, 3.6], radius: 0.3}
+prior_map:
+  moved:
+    boxes:
+      - {index: 1, offset: [0.4243, -0.4243]}   # mapped 0.60 m away from the path
+object: {length: 2.0, width: 0.4, mass: 10.0}
+supports: {robot_distance: 1.5}
+robots: {radius: 0.2, mass: 30.0, max_speed: 0.5, max_acceleration: 1.0}
+start: [0.0, 0.0, 45deg]
+goal: [6.0, 6.0, 45deg]
+path:
+  points: 30
+  heading_rule: interpolate
+  waypoints: []          # the planner's path on the prior map: the passage's centre line
+method:
+  default: hyperelliptic
+  potential: {n: 10, B: 0.020, d_max: 1.0, d_min: 1.25, normalization: active}
+  optimizer: {k: 3.0, iterations: 30, order: sweep_major}
+  baseline: {radius: 0.6, k: 0.05}
+sensor:
+  laser: {beams: 1000, angle_min: -180deg, angle_increment: 0.36deg, range_max: 4.0}
+localization: {drift_xy: 0.0, drift_theta: 0.0}
+controller: {control_rate: 20, replan_rate: 2, cruise_speed: 0.4}
+simulation: {physics_rate: 120, timeout: 60}
+quick:
+  laser: {beams: 360, angle_increment: 1deg}
+  controller: {point_spacing: 0.03}
+  simulation: {physics_rate: 60}
+expected:   # optimize_collision_free: measured with `hyperspring optimize` (exact certificate)
+  none: {optimize_collision_free: false}
+  baseline: {optimize_collision_free: false}
+  hyperelliptic: {optimize_collision_free: true}

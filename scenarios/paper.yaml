@@ -1,0 +1,1 @@
+../python/hyperspring/scenarios/paper.yaml

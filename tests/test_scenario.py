@@ -1,0 +1,187 @@
+"""Scenario files: every shipped file loads; bad files fail naming the file, the key path and what was expected."""
+from __future__ import annotations
+
+import math
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+import hyperspring as hs
+from hyperspring.scenario import ScenarioError, load_scenario, obstacle_boundary_points, rasterize
+
+ROOT = Path(__file__).resolve().parents[1]
+SCENARIOS = sorted((ROOT / "scenarios").glob("*.yaml"))
+
+
+def test_shipped_scenarios_exist():
+    names = {p.stem for p in SCENARIOS}
+    assert {"paper", "doorway", "corridor_turn", "slalom", "depot"} <= names
+
+
+@pytest.mark.parametrize("path", SCENARIOS, ids=lambda p: p.stem)
+def test_shipped_scenario_loads(path):
+    sc = load_scenario(path)
+    assert sc.name == path.stem
+    assert set(sc.expected) == {"none", "baseline", "hyperelliptic"}
+    pre = sc.preplanned()
+    assert pre.object_poses.shape == (sc.path["points"], 3)
+    np.testing.assert_allclose(pre.object_poses[0], sc.start, atol=1e-9)
+    np.testing.assert_allclose(pre.object_poses[-1, :2], sc.goal[:2], atol=1e-9)
+    # |P − Q| = C at every point (Eq. 8)
+    np.testing.assert_allclose(np.linalg.norm(pre.Q - pre.P, axis=1), sc.robot_distance, atol=1e-12)
+
+
+def test_packaged_paper_is_the_shipped_one():
+    from hyperspring.cli import packaged_scenario
+
+    assert packaged_scenario("paper").read_text() == (ROOT / "scenarios" / "paper.yaml").read_text()
+
+
+def test_paper_matches_section_iv():
+    sc = load_scenario(ROOT / "scenarios" / "paper.yaml")
+    assert sc.workspace["upper"][0] - sc.workspace["lower"][0] == pytest.approx(9.0)
+    assert sc.workspace["upper"][1] - sc.workspace["lower"][1] == pytest.approx(9.0)
+    assert sc.start[:2] == (0.0, 0.0) and sc.goal[:2] == (6.0, 6.0)
+    assert sc.laser["beams"] == 1000 and sc.laser["range_max"] == 4.0
+    assert sc.laser["angle_increment"] == pytest.approx(math.radians(0.36))
+    assert sc.path["points"] == 30 and sc.optimizer["iterations"] == 30
+    p = sc.potential
+    assert (p["n"], p["B"], p["d_max"], p["d_min"]) == (10, 0.020, 1.0, 1.25)
+    assert sc.optimizer["k"] == 3.0
+
+
+def test_degree_angles_and_prior_differences():
+    sc = load_scenario(ROOT / "scenarios" / "paper.yaml")
+    assert sc.start[2] == pytest.approx(math.pi / 4)
+    moved = np.subtract(sc.prior_map.boxes[1]["center"], sc.obstacles.boxes[1]["center"])
+    np.testing.assert_allclose(moved, [0.4243, -0.4243])
+    assert sc.prior_map.boxes[0] == sc.obstacles.boxes[0]
+
+
+# --------------------------------------------------------------------------- bad files
+def _write(tmp_path, doc, name="bad.yaml"):
+    p = tmp_path / name
+    p.write_text(yaml.safe_dump(doc, sort_keys=False))
+    return p
+
+
+def _base():
+    return yaml.safe_load((ROOT / "scenarios" / "paper.yaml").read_text())
+
+
+def test_typo_key_is_named(tmp_path):
+    doc = _base()
+    doc["obstacles"]["boxes"][0]["sizee"] = doc["obstacles"]["boxes"][0].pop("size")
+    with pytest.raises(ScenarioError, match=re.escape("bad.yaml: obstacles.boxes[0].sizee: unknown key "
+                                                      "(did you mean 'size'?)")):
+        load_scenario(_write(tmp_path, doc))
+
+
+def test_unknown_top_level_key(tmp_path):
+    doc = _base()
+    doc["controler"] = {}
+    with pytest.raises(ScenarioError, match=r"bad\.yaml: controler: unknown key \(did you mean 'controller'\?\)"):
+        load_scenario(_write(tmp_path, doc))
+
+
+def test_wrong_size_message(tmp_path):
+    doc = _base()
+    doc["obstacles"]["boxes"][2]["size"] = [1, -2]
+    with pytest.raises(ScenarioError, match=re.escape(
+            "bad.yaml: obstacles.boxes[2].size: expected a list of 2 positive numbers, got [1, -2]")):
+        load_scenario(_write(tmp_path, doc))
+
+
+@pytest.mark.parametrize("edit, message", [
+    (lambda d: d["method"]["potential"].update(n="ten"), r"method\.potential\.n: expected a number >= 1, got 'ten'"),
+    (lambda d: d["method"]["potential"].update(d_max=2.0), r"method\.potential\.d_max: expected <= d_min = 1\.25"),
+    (lambda d: d["method"].update(default="magic"), r"method\.default: expected one of hyperelliptic, baseline, none"),
+    (lambda d: d["sensor"]["laser"].update(beams=10.5), r"sensor\.laser\.beams: expected an integer >= 1, got 10\.5"),
+    (lambda d: d.update(start=[0, 0, "45 degrees"]), r"start\[2\]: expected an angle in radians or a string like"),
+    (lambda d: d["object"].update(width=0), r"object\.width: expected a positive number, got 0"),
+    (lambda d: d["controller"].update(cruise_speed=2.0), r"controller\.cruise_speed: expected <= robots\.max_speed"),
+    (lambda d: d["prior_map"]["moved"]["boxes"][0].update(index=9), r"prior_map\.moved\.boxes\[0\]\.index: expected an index"),
+    (lambda d: d["workspace"].update(walls="yes"), r"workspace\.walls: expected true or false, got 'yes'"),
+    (lambda d: d.update(format="hyperspring-scenario/2"), r"format: expected 'hyperspring-scenario/1'"),
+    (lambda d: d["expected"]["none"].update(collided="maybe"), r"expected\.none\.collided: expected true or false"),
+    (lambda d: d["obstacles"]["polygons"] if False else d["obstacles"].update(
+        polygons=[{"vertices": [[0, 0], [0, 1], [1, 0]]}]),
+     r"obstacles\.polygons\[0\]\.vertices: expected a convex polygon with vertices counter-clockwise"),
+    (lambda d: d.pop("goal"), r"bad\.yaml: goal: missing required key"),
+])
+def test_bad_values(tmp_path, edit, message):
+    doc = _base()
+    edit(doc)
+    with pytest.raises(ScenarioError, match=message):
+        load_scenario(_write(tmp_path, doc))
+
+
+def test_scenario_error_is_value_error():
+    assert issubclass(ScenarioError, ValueError)
+
+
+def test_missing_map_file_is_named(tmp_path):
+    doc = _base()
+    doc["obstacles"]["maps"] = [{"file": "maps/nowhere/map.yaml"}]
+    with pytest.raises(ScenarioError, match=r"bad\.yaml: obstacles\.maps\[0\]\.file: map file '.*nowhere/map\.yaml' "
+                                            r"does not exist"):
+        load_scenario(_write(tmp_path, doc))
+
+
+def test_missing_scenario_file(tmp_path):
+    with pytest.raises(ScenarioError, match="does not exist"):
+        load_scenario(tmp_path / "nope.yaml")
+
+
+def test_not_yaml(tmp_path):
+    p = tmp_path / "broken.yaml"
+    p.write_text("format: [unclosed\n")
+    with pytest.raises(ScenarioError, match=r"broken\.yaml: not valid YAML"):
+        load_scenario(p)
+
+
+# --------------------------------------------------------------------------- maps and rasterising
+def test_depot_map_is_used():
+    sc = load_scenario(ROOT / "scenarios" / "depot.yaml")
+    assert len(sc.obstacles.maps) == 1
+    g = sc.obstacles.maps[0]["grid"]
+    assert (g.rows, g.cols) == (307, 604) and g.resolution == pytest.approx(0.05)
+    # the A* path on the prior map avoids the prior map's occupied cells by the planner clearance
+    pre = sc.preplanned()
+    grid = rasterize(sc.prior_map, sc.workspace, sc.path["planner"]["resolution"])
+    cells = np.array(grid.cells)
+    occ = np.argwhere(cells == 100)
+    centres = np.asarray(grid.origin) + (occ[:, ::-1] + 0.5) * grid.resolution
+    d = np.min(np.linalg.norm(pre.object_poses[:, None, :2] - centres[None], axis=2), axis=1)
+    assert np.all(d >= sc.path["planner"]["clearance"] - grid.resolution)
+
+
+def test_rasterize_marks_shapes(tmp_path):
+    sc = load_scenario(ROOT / "scenarios" / "paper.yaml")
+    grid = rasterize(sc.prior_map, sc.workspace, 0.05)
+    cells = np.array(grid.cells)
+    assert cells.shape == (180, 180)
+
+    def at(x, y):
+        r, c = grid.cell_of((x, y))
+        return cells[r, c]
+
+    assert at(*sc.prior_map.boxes[1]["center"]) == 100   # where the map puts it
+    assert at(1.0, 3.0) == 100                            # the pillar
+    assert at(3.0, 3.0) == 0                              # the passage
+
+
+def test_boundary_points_lie_on_obstacles():
+    sc = load_scenario(ROOT / "scenarios" / "paper.yaml")
+    pts = obstacle_boundary_points(sc.obstacles, None, 0.02)
+    truth = hs.Obstacles(polygons=[hs.make_box(np.array(b["center"]), b["size_x"], b["size_y"], b["theta"])
+                                   for b in sc.obstacles.boxes],
+                         circles=[hs.Circle(center=np.array(c["center"]), radius=c["radius"])
+                                  for c in sc.obstacles.circles])
+    # every sampled point touches an obstacle: a tiny rectangle there has clearance ~0
+    for p in pts[:: max(1, len(pts) // 50)]:
+        c = hs.certify_path(np.array([[p[0], p[1], 0.0]]), 1e-4, 1e-4, truth).min_clearance
+        assert c <= 1e-4
