@@ -6,7 +6,7 @@ description: >
   line than it is; in reality each one reaches 0.1 m into the object's swept
   band along the straight preplanned path, so the object must weave between them.
 seed: 0
-workspace: {lower: [-1.5, -1.6], upper: [9.5, 1.6], walls: true}
+workspace: {lower: [-1.5, -1.6], upper: [10.0, 1.6], walls: true}
 obstacles:
   boxes:
     - {center: [2.5, 0.5], size: [0.8, 0.8]}

@@ -323,7 +323,7 @@ def cmd_optimize(args) -> int:
                             "spring_energy": float(res.spring_energy), "active_points": int(res.active_points),
                             "smallest_distance": float(res.smallest_distance)}}
     (out / "certificate.json").write_text(json.dumps(report, indent=2))
-    fig, axes = plt.subplots(1, 2, figsize=(12, 6))
+    fig, axes = plotting.side_by_side(sc, 2)
     for ax, poses, cert, label, meth in ((axes[0], r["preplanned"], c0, "preplanned path", "none"),
                                          (axes[1], r["optimized"], c1, f"optimised ({m})", m)):
         plotting.plot_trajectory(ax, sc, poses, method=meth, footprints=len(poses),

@@ -31,7 +31,7 @@ METHOD_STYLE = {
 }
 
 __all__ = [
-    "METHOD_STYLE", "rectangle_corners", "plot_hyperellipses", "plot_repulsion", "plot_trajectory",
+    "METHOD_STYLE", "side_by_side", "rectangle_corners", "plot_hyperellipses", "plot_repulsion", "plot_trajectory",
     "plot_time_series", "draw_obstacles", "animate_run",
 ]
 
@@ -168,6 +168,18 @@ def _draw_object(ax, pose, scenario, color, alpha=0.35, lw=0.8, label=None, zord
                               zorder=zorder, label=label))
 
 
+def side_by_side(scenario, count: int):
+    """A figure with `count` scene panels: side by side for squarish scenes,
+    stacked for wide ones, with room on the right of each for its legend."""
+    (x0, y0), (x1, y1) = scenario.workspace["lower"], scenario.workspace["upper"]
+    aspect = float((x1 - x0) / max(y1 - y0, 1e-9))
+    if aspect > 1.6:
+        fig, axes = plt.subplots(count, 1, figsize=(10, count * max(2.6, 8.0 / aspect)), gridspec_kw={"hspace": 0.7})
+    else:
+        fig, axes = plt.subplots(1, count, figsize=(6.6 * count, 5.6), gridspec_kw={"wspace": 0.75})
+    return fig, np.atleast_1d(axes)
+
+
 def plot_trajectory(ax, scenario, object_poses: np.ndarray, *, method: str, title: str,
                     clearance: Optional[np.ndarray] = None, footprints: int = 14,
                     planned: Optional[np.ndarray] = None, collisions: Optional[np.ndarray] = None,
@@ -213,7 +225,7 @@ def plot_trajectory(ax, scenario, object_poses: np.ndarray, *, method: str, titl
     _scene_axes(ax, scenario)
     ax.set_title(title, fontsize=10)
     if show_legend:
-        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=3, fontsize=7, framealpha=0.85)
+        ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), ncol=1, fontsize=7, framealpha=0.85, borderaxespad=0.0)
 
 
 def plot_time_series(path: PathLike, series: Mapping[str, Mapping[str, np.ndarray]],
