@@ -10,6 +10,7 @@ cd "$root"
 jobs="${HYPERSPRING_JOBS:-2}"
 
 bash scripts/setup.sh
+export PATH="$root/.venv/bin:$PATH"
 
 echo "== C++ build + ctest"
 cmake -S . -B build/cpp -G Ninja -DCMAKE_BUILD_TYPE=Release \
