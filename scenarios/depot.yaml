@@ -34,7 +34,8 @@ quick:
   laser: {beams: 360, angle_increment: 1deg}
   controller: {point_spacing: 0.03}
   simulation: {physics_rate: 60}
-expected:   # optimize_collision_free: measured with `hyperspring optimize` (exact certificate)
-  none: {optimize_collision_free: false}
-  baseline: {optimize_collision_free: false}
-  hyperelliptic: {optimize_collision_free: true}
+expected:   # measured: optimize_collision_free with `hyperspring optimize` (exact certificate);
+            # collided / reached_goal with the closed loop on the quick: settings (tests/test_cli.py)
+  none: {optimize_collision_free: false, collided: true, reached_goal: false}
+  baseline: {optimize_collision_free: false, collided: true, reached_goal: true}
+  hyperelliptic: {optimize_collision_free: true, collided: false, reached_goal: true}
