@@ -20,18 +20,7 @@ void positive(const std::string& name, double v) { require_positive(name.c_str()
 void non_negative(const std::string& name, double v) { require_non_negative(name.c_str(), v); }
 void finite(const std::string& name, double v) { require_finite(name.c_str(), v); }
 
-ConvexPolygon box_polygon(const BoxObstacle& b) {
-  const double c = std::cos(b.theta), s = std::sin(b.theta);
-  const double hx = b.size_x / 2.0, hy = b.size_y / 2.0;
-  ConvexPolygon p;
-  p.vertices.resize(4, 2);
-  const double local[4][2] = {{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}};  // counter-clockwise
-  for (int i = 0; i < 4; ++i) {
-    p.vertices(i, 0) = b.center.x() + c * local[i][0] - s * local[i][1];
-    p.vertices(i, 1) = b.center.y() + s * local[i][0] + c * local[i][1];
-  }
-  return p;
-}
+ConvexPolygon box_polygon(const BoxObstacle& b) { return make_box(b.center, b.size_x, b.size_y, b.theta); }
 
 void validate_polygon(const std::string& name, const ConvexPolygon& polygon) {
   const RowMatrixX2d& v = polygon.vertices;

@@ -531,6 +531,10 @@ double Simulator::Impl::object_clearance(const Pose2& pose, Vector2d* witness) {
   const auto try_polygon = [&](std::size_t k) {
     const Bound& b = polygon_bounds[k];
     if ((pose.head<2>() - b.center).norm() - object_radius - b.radius >= best) return;
+    // Tighter for long walls, whose bounding circles are large: the clearance is at least
+    // the centre's distance to the polygon minus the object's half-diagonal.
+    if (detail::point_polygon_signed_distance(pose.head<2>(), truth.polygons[k].vertices, nullptr) - object_radius >= best)
+      return;
     const double d = rectangle_polygon_clearance(pose, L, H, truth.polygons[k]);
     if (d < best) {
       best = d;
