@@ -6,7 +6,6 @@
 // scene and seed. Rates and conventions: docs/simulator.md.
 #pragma once
 
-#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
