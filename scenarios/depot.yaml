@@ -35,7 +35,7 @@ quick:
   controller: {point_spacing: 0.03}
   simulation: {physics_rate: 60}
 expected:   # measured: optimize_collision_free with `hyperspring optimize` (exact certificate);
-            # collided / reached_goal with the closed loop on the quick: settings (tests/test_cli.py)
+            # collided / reached_goal with the closed loop, full settings (tests/test_cli.py)
   none: {optimize_collision_free: false, collided: true, reached_goal: false}
   baseline: {optimize_collision_free: false, collided: true, reached_goal: true}
   hyperelliptic: {optimize_collision_free: true, collided: false, reached_goal: true}

@@ -34,7 +34,7 @@ quick:
   controller: {point_spacing: 0.03}
   simulation: {physics_rate: 60}
 expected:   # measured: optimize_collision_free with `hyperspring optimize` (exact certificate);
-            # collided / reached_goal with the closed loop on the quick: settings (tests/test_cli.py)
+            # collided / reached_goal with the closed loop, full settings (tests/test_cli.py)
   none: {optimize_collision_free: false, collided: true, reached_goal: false}
   baseline: {optimize_collision_free: false, collided: true, reached_goal: false}
   hyperelliptic: {optimize_collision_free: false, collided: true, reached_goal: false, note: 'measured: the pushes of pallets ahead and behind fight each other; no method clears all three (optimiser alone)'}

@@ -121,7 +121,7 @@ def test_closed_loop_outcome_matches_file(path, method):
     exp = sc.expected[method]
     if exp.collided is None and exp.reached_goal is None:
         pytest.skip(f"{path.name}: no closed-loop outcome recorded for {method}")
-    res = run_scenario(sc.with_overrides(quick=True), method)
+    res = run_scenario(sc, method)  # the full settings: the outcomes docs/results.md reports
     if exp.collided is not None:
         assert res.collided == exp.collided, f"min clearance {res.min_clearance:+.4f} m"
     if exp.reached_goal is not None:

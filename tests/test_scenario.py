@@ -57,7 +57,7 @@ def test_degree_angles_and_prior_differences():
     sc = load_scenario(ROOT / "scenarios" / "paper.yaml")
     assert sc.start[2] == pytest.approx(math.pi / 4)
     moved = np.subtract(sc.prior_map.boxes[1]["center"], sc.obstacles.boxes[1]["center"])
-    np.testing.assert_allclose(moved, [0.4243, -0.4243])
+    np.testing.assert_allclose(moved, [0.4950, -0.4950])
     assert sc.prior_map.boxes[0] == sc.obstacles.boxes[0]
 
 

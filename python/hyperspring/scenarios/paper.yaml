@@ -4,16 +4,19 @@ description: >
   Reconstruction of Sec. IV: a 9 x 9 m workspace, start (0, 0), goal (6, 6), a
   2.0 m x 0.4 m object carried lengthwise along the diagonal by two robots 1.5 m
   apart, through a 45-degree passage between two pallet stacks. The prior map
-  has the lower-right stack 0.60 m further from the path than it really is: the
-  preplanned path (the centre line of the mapped 1.4 m passage, 0.50 m clearance
-  on each side) cuts 0.10 m into the real stack, and the real passage is 0.8 m. Sizes and the map error are ours
+  has the lower-right stack 0.70 m further from the path than it really is: the
+  preplanned path (the centre line of the mapped 1.6 m passage, 0.60 m clearance
+  on each side) cuts 0.10 m into the real stack, and the real passage is 0.9 m. Sizes and the map error are ours
   (the paper's figures are lost); docs/scenarios.md says why.
 seed: 0
-workspace: {lower: [-1.5, -1.5], upper: [7.5, 7.5], walls: true, wall_thickness: 0.2}
+# No boundary walls: the paper gives a 9 x 9 m working space, not walls; with walls the
+# corner behind the goal lies inside the potential's long reach (1 + d_min)a = 2.3 m
+# and folds the last pathway points (measured: longer path, 0.067 m clearance).
+workspace: {lower: [-1.5, -1.5], upper: [7.5, 7.5], walls: false}
 obstacles:
   boxes:
     # the passage, axis along the diagonal (45 deg); size [along, across] [m]
-    - {center: [2.1515, 3.8485], size: [1.2, 1.0], theta: 45deg}   # upper-left stack
+    - {center: [2.0808, 3.9192], size: [1.2, 1.0], theta: 45deg}   # upper-left stack
     - {center: [3.4243, 2.5757], size: [1.2, 1.0], theta: 45deg}   # lower-right stack (truth)
     # clutter off the path
     - {center: [5.6, 1.2], size: [1.2, 0.8]}
@@ -24,7 +27,7 @@ obstacles:
 prior_map:
   moved:
     boxes:
-      - {index: 1, offset: [0.4243, -0.4243]}   # mapped 0.60 m away from the path
+      - {index: 1, offset: [0.4950, -0.4950]}   # mapped 0.70 m away from the path
 object: {length: 2.0, width: 0.4, mass: 10.0}
 supports: {robot_distance: 1.5}
 robots: {radius: 0.2, mass: 30.0, max_speed: 0.5, max_acceleration: 1.0}
@@ -49,7 +52,7 @@ quick:
   controller: {point_spacing: 0.03}
   simulation: {physics_rate: 60}
 expected:   # measured: optimize_collision_free with `hyperspring optimize` (exact certificate);
-            # collided / reached_goal with the closed loop on the quick: settings (tests/test_cli.py)
+            # collided / reached_goal with the closed loop, full settings (tests/test_cli.py)
   none: {optimize_collision_free: false, collided: true, reached_goal: false}
-  baseline: {optimize_collision_free: false, collided: true, reached_goal: true, note: 'quick settings (360 beams) graze the stack by 3 mm; the full 1000-beam run clears it by +0.113 m (docs/results.md)'}
+  baseline: {optimize_collision_free: false, collided: false, reached_goal: true, note: 'closed loop with the full settings; with the quick settings (360 beams) it grazes the stack by 4 mm'}
   hyperelliptic: {optimize_collision_free: true, collided: false, reached_goal: true}
