@@ -243,10 +243,11 @@ range_max [m] > range_min; noise_std [m] >= 0 (Gaussian); dropout_probability in
       .HS_RW(ControllerSettings, goal_heading_tolerance, "[rad], > 0")
       .HS_RW(ControllerSettings, cull_margin, "extra reach when culling scan points [m], >= 0")
       .HS_RW(ControllerSettings, point_spacing, "thin scan points to one per cell of this size [m], >= 0 (0: all)")
+      .HS_RW(ControllerSettings, warm_start, "replan from the last corrected path (True) or the preplanned one (False)")
       .def("__repr__", [](const ControllerSettings& c) {
         return fields_repr(c, "ControllerSettings",
                            {"control_rate", "replan_rate", "cruise_speed", "kp", "lookahead", "goal_tolerance",
-                            "goal_heading_tolerance", "cull_margin", "point_spacing"});
+                            "goal_heading_tolerance", "cull_margin", "point_spacing", "warm_start"});
       });
 
   py::class_<SimulationSettings>(m, "SimulationSettings", "Physics rate, time limit, drop thresholds.")

@@ -4,7 +4,6 @@
 // random scenes (seeded), and every kind of bad input.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <iostream>
 #include <cmath>
 #include <limits>
@@ -338,7 +337,7 @@ TEST_P(CertifyBruteForce, MatchesBruteForceAtEveryCheckedPose) {
 
 INSTANTIATE_TEST_SUITE_P(Seeds, CertifyBruteForce, ::testing::Range(1, 41));
 
-TEST(CertifyPath, ThousandsOfPointsAndHundredsOfPosesIsFast) {
+TEST(CertifyPath, ThousandsOfPointsAndHundredsOfPosesCullNothing) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> pos(-4.5, 4.5);
   Obstacles o;
@@ -346,12 +345,9 @@ TEST(CertifyPath, ThousandsOfPointsAndHundredsOfPosesIsFast) {
   for (Eigen::Index i = 0; i < 5000; ++i) o.points.row(i) << pos(rng), pos(rng);
   PoseMatrix poses(300, 3);
   for (Eigen::Index i = 0; i < 300; ++i) poses.row(i) << -4.0 + 8.0 * i / 299.0, 0.5 * std::sin(i * 0.05), 0.01 * i;
-  const auto t0 = std::chrono::steady_clock::now();
+  // Speed is measured by benchmarks, never asserted here; this checks that the culling drops nothing.
   const CertificateResult r = certify_path(poses, 1.0, 0.3, o);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_GT(r.checks, 4000);
-  EXPECT_LT(seconds, 2.0);  // milliseconds in Release; generous for sanitizer builds
-  std::cout << "certify_path: " << r.checks << " checks against 5000 points in " << seconds * 1e3 << " ms\n";
   double at_poses = kInf;
   for (Eigen::Index i = 0; i < 300; ++i) at_poses = std::min(at_poses, brute_force(poses.row(i).transpose(), 1.0, 0.3, o));
   EXPECT_LE(r.min_clearance, at_poses);

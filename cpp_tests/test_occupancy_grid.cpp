@@ -2,7 +2,6 @@
 // depot map), boundary points, disc inflation against brute force, supercover segments.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <random>
@@ -211,13 +210,10 @@ TEST(OccupancyGrid, InflateMatchesBruteForce) {
   }
 }
 
-TEST(OccupancyGrid, InflateIsQuickOnTheDepotMap) {
+TEST(OccupancyGrid, InflateOnTheDepotMapKeepsTheRadius) {
   const OccupancyGrid g = read_trinary_pgm(HYPERSPRING_SCENARIO_DIR "/maps/depot/map.pgm", 0.05, Vector2d::Zero(),
                                            0.65, 0.25);
-  const auto t0 = std::chrono::steady_clock::now();
   const OccupancyGrid big = inflate(g, 0.5);
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_LT(ms, 500.0);
   // Every free cell left is at least 0.5 m (as squares) from every occupied boundary cell.
   const RowMatrixX2d occ = occupied_boundary_points(g, true);
   int checked = 0;

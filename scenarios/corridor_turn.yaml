@@ -35,6 +35,6 @@ quick:
   simulation: {physics_rate: 60}
 expected:   # measured: optimize_collision_free with `hyperspring optimize` (exact certificate);
             # collided / reached_goal with the closed loop, full settings (tests/test_cli.py)
-  none: {optimize_collision_free: false, collided: true, reached_goal: true}
-  baseline: {optimize_collision_free: false, collided: true, reached_goal: true}
+  none: {optimize_collision_free: false, collided: true, reached_goal: false}
+  baseline: {optimize_collision_free: false, collided: true, reached_goal: false}
   hyperelliptic: {optimize_collision_free: false, collided: true, reached_goal: false, note: 'measured: no method clears the unmapped cabinet with the paper coefficients (optimiser alone)'}

@@ -37,5 +37,5 @@ quick:
 expected:   # measured: optimize_collision_free with `hyperspring optimize` (exact certificate);
             # collided / reached_goal with the closed loop, full settings (tests/test_cli.py)
   none: {optimize_collision_free: false, collided: true, reached_goal: false}
-  baseline: {optimize_collision_free: false, collided: true, reached_goal: true}
+  baseline: {optimize_collision_free: false, collided: false, reached_goal: true}
   hyperelliptic: {optimize_collision_free: true, collided: false, reached_goal: true}

@@ -439,9 +439,15 @@ void Simulator::Impl::replan() {
   theta[0] = ref_here.z() + wrap_angle(th_b - ref_here.z());
   pre_index[0] = pre_now;
   for (Eigen::Index i = 1; i < n; ++i) {
-    P.row(i) = path_P.row(K + i - 1);
-    theta[i] = path_poses(K + i - 1, 2);
     pre_index[i] = path_pre_index[K + i - 1];
+    if (scene.controller.warm_start) {
+      P.row(i) = path_P.row(K + i - 1);
+      theta[i] = path_poses(K + i - 1, 2);
+    } else {  // cold: points K ≥ 1 sit on whole preplanned indices
+      const Eigen::Index idx = static_cast<Eigen::Index>(std::lround(pre_index[i]));
+      P.row(i) = pre.P.row(idx);
+      theta[i] = pre.theta[idx];
+    }
   }
   for (Eigen::Index i = 0; i + 1 < n; ++i) {
     l0p[i] = pre_arc(arc_P, pre_index[i + 1]) - pre_arc(arc_P, pre_index[i]);

@@ -204,7 +204,7 @@ def test_doorway_none_collides_hyperelliptic_passes():
     # The corrected path through the door is shifted toward the true doorway (y = 0.4).
     near_door = np.abs(r1.object_true[:, 0] - 3.15) < 0.2
     assert np.all(r1.object_true[near_door, 1] > 0.15)
-    assert r1.real_time_factor > 10.0  # the >= 100x claim is measured in the C++ suite and docs
+    assert r1.real_time_factor > 0.0  # speed itself is measured by benchmarks/, never asserted in tests
 
 
 def test_same_seed_same_hash_and_different_seed_differs():
@@ -266,3 +266,15 @@ def test_run_releases_the_gil():
         stop.set()
         t.join()
     assert len(ticks) > 5
+
+
+def test_cold_start_replans_from_the_preplanned_points():
+    warm = doorway_scene(0.4, 0.0)
+    warm.method = hs.ObstacleModel.hyperelliptic
+    cold = doorway_scene(0.4, 0.0)
+    cold.method = hs.ObstacleModel.hyperelliptic
+    cold.controller.warm_start = False
+    assert warm.controller.warm_start and not cold.controller.warm_start
+    rw, rc = hs.simulate(warm), hs.simulate(cold)
+    assert rc.reached_goal and not rc.collided and rc.clearance.min() > 0.0
+    assert rw.hash() != rc.hash()  # the option changes the run

@@ -94,6 +94,11 @@ struct ControllerSettings {
   /// (first in beam order, robot 1 first) before the optimiser [m], ≥ 0; 0 keeps every return.
   /// Default 2 cm: the beam spacing of the paper's laser at 3 m, so only the dense near returns are thinned.
   double point_spacing = 0.02;
+  /// Where each replan starts: true (warm) from the path corrected at the last replan,
+  /// false (cold) from the preplanned points, as the paper words it ("adjusts the
+  /// preplanned pathway points"). Warm keeps corrections made from earlier scans; cold
+  /// lets a correction made from stale or sparse returns disappear (docs/simulator.md).
+  bool warm_start = true;
 };
 
 /// Physics rate, termination, drop thresholds.

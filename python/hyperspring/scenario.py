@@ -22,6 +22,8 @@ from typing import Any, Callable, Dict, List, Optional, Tuple, Union
 import numpy as np
 import yaml
 
+from . import _core
+
 FORMAT = "hyperspring-scenario/1"
 METHODS = ("hyperelliptic", "baseline", "none")
 PathLike = Union[str, "os.PathLike[str]"]
@@ -431,6 +433,7 @@ _FIELDS = {
         "control_rate": (_positive, 20.0), "replan_rate": (_positive, 2.0), "cruise_speed": (_positive, 0.4),
         "kp": (_positive, 2.0), "lookahead": (_positive, 0.15), "goal_tolerance": (_positive, 0.05),
         "goal_heading_tolerance": (_positive, 0.05), "cull_margin": (_nonneg, 0.1), "point_spacing": (_nonneg, 0.0),
+        "warm_start": (_bool, True),
     },
     "simulation": lambda: {
         "physics_rate": (_positive, 120.0),
@@ -442,6 +445,33 @@ _FIELDS = {
         "stop_on_collision": (_bool, False),
     },
 }
+
+# Defaults come from the C++ structs themselves (one source of truth): every key
+# that names a field of the matching core class takes that field's default value.
+_CORE_CLASS = {"workspace": "Workspace", "object": "ObjectSpec", "robots": "RobotSpec",
+               "localization": "LocalizationSettings", "controller": "ControllerSettings",
+               "simulation": "SimulationSettings"}
+
+
+def _with_core_defaults(cls_name: str, fields: dict) -> dict:
+    obj = getattr(_core, cls_name)()
+    out = {}
+    for key, (check, default) in fields.items():
+        if hasattr(obj, key):
+            value = getattr(obj, key)
+            default = tuple(float(x) for x in value) if isinstance(value, np.ndarray) else value
+        out[key] = (check, default)
+    return out
+
+
+for _name, _cls in _CORE_CLASS.items():
+    _FIELDS[_name] = (lambda cls=_cls, make=_FIELDS[_name]: _with_core_defaults(cls, make()))
+_fields_laser_literal = _fields_laser
+
+
+def _fields_laser():  # noqa: F811 - the literal table with the core's defaults
+    return _with_core_defaults("LaserSettings", _fields_laser_literal())
+
 
 _TOP_KEYS = ("format", "name", "description", "seed", "workspace", "obstacles", "prior_map", "object", "supports",
              "robots", "start", "goal", "path", "method", "sensor", "localization", "controller", "simulation",
@@ -519,7 +549,6 @@ class Scenario:
         return self._waypoints_cache
 
     def _plan(self) -> np.ndarray:
-        from . import _core
 
         p = self.path["planner"]
         grid = rasterize(self.prior_map, self.workspace, p["resolution"])
@@ -543,7 +572,6 @@ class Scenario:
         """
         from types import SimpleNamespace
 
-        from . import _core
 
         poly = [np.array(self.start[:2])]
         for w in self.waypoints():
@@ -563,7 +591,6 @@ class Scenario:
 
     def scene(self, method: Optional[str] = None):
         """The C++ ``hyperspring.Scene`` for this scenario (``method`` overrides the default)."""
-        from . import _core
 
         m = method or self.method
         scene = _core.Scene(
@@ -589,7 +616,6 @@ class Scenario:
         return scene
 
     def potential_params(self):
-        from . import _core
 
         p = self.potential
         return _core.PotentialParams(length=self.object["length"], width=self.object["width"], n=p["n"], B=p["B"],
@@ -598,7 +624,6 @@ class Scenario:
 
     def potential_object(self):
         """The ``HyperellipticPotential`` of the carried object with this scenario's coefficients."""
-        from . import _core
 
         p = self.potential
         return _core.HyperellipticPotential(self.object["length"], self.object["width"], n=p["n"], B=p["B"],
@@ -607,7 +632,6 @@ class Scenario:
                                             normalization=getattr(_core.Normalization, p["normalization"]))
 
     def optimizer_settings(self, method: Optional[str] = None):
-        from . import _core
 
         m = method or self.method
         model = {"hyperelliptic": "hyperelliptic", "baseline": "compression_spring", "none": "none"}[m]
@@ -620,7 +644,6 @@ class Scenario:
 
 def to_obstacle_set(spec: ObstacleSpec):
     """The C++ ``ObstacleSet`` of an :class:`ObstacleSpec`."""
-    from . import _core
 
     return _core.ObstacleSet(
         boxes=[_core.BoxObstacle(center=np.array(b["center"]), size_x=b["size_x"], size_y=b["size_y"],
@@ -668,7 +691,6 @@ def rasterize(spec: ObstacleSpec, workspace: dict, resolution: float):
     occupied when any obstacle comes within half a cell diagonal of its centre (so thin
     obstacles are never lost). Unknown cells are kept as unknown (-1).
     """
-    from . import _core
 
     if spec.maps:
         base = spec.maps[0]["grid"]
@@ -758,7 +780,6 @@ def obstacle_boundary_points(spec: ObstacleSpec, workspace: Optional[dict] = Non
 
 def exact_obstacles(spec: ObstacleSpec, workspace: Optional[dict] = None):
     """The ``hyperspring.Obstacles`` (exact polygons and circles) of a set; walls added when on."""
-    from . import _core
 
     polys = [_core.ConvexPolygon(np.ascontiguousarray(v)) for v in shape_polygons(spec)]
     for m in spec.maps:

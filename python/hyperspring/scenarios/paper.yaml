@@ -54,5 +54,5 @@ quick:
 expected:   # measured: optimize_collision_free with `hyperspring optimize` (exact certificate);
             # collided / reached_goal with the closed loop, full settings (tests/test_cli.py)
   none: {optimize_collision_free: false, collided: true, reached_goal: false}
-  baseline: {optimize_collision_free: false, collided: false, reached_goal: true, note: 'closed loop with the full settings; with the quick settings (360 beams) it grazes the stack by 4 mm'}
+  baseline: {optimize_collision_free: false, collided: false, reached_goal: true, note: 'the closed loop, replanning twice a second, clears what the optimiser alone does not'}
   hyperelliptic: {optimize_collision_free: true, collided: false, reached_goal: true}
