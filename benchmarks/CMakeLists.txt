@@ -1,0 +1,14 @@
+# Google Benchmark programs (Debian's libbenchmark-dev). Built with the project,
+# never run by ctest: run benchmarks/run_all.sh, which writes results/*.csv.
+find_package(benchmark REQUIRED)
+
+foreach(name bench_potential bench_optimizer)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE hyperspring::hyperspring benchmark::benchmark)
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+endforeach()
+
+# Not a benchmark: prints a hash of the bits of many optimiser results, so that a
+# change to the core can be checked to leave every result bit-identical.
+add_executable(result_fingerprint result_fingerprint.cpp)
+target_link_libraries(result_fingerprint PRIVATE hyperspring::hyperspring)
