@@ -75,6 +75,17 @@ int main() {
       run(name, HyperellipticPotential(p), s, d.P, d.theta, d.obstacles);
     }
   }
+  // Far points (a warehouse map): the doorway scans plus points ≥ 5 m from the path.
+  for (Eigen::Index extra : {1000, 100000}) {
+    const RowMatrixX2d far = bench::far_points(extra, 200.0, 5.0, 42);
+    RowMatrixX2d all(d.obstacles.rows() + extra, 2);
+    all << d.obstacles, far;
+    char name[64];
+    std::snprintf(name, sizeof name, "doorway + %ld far points", static_cast<long>(extra));
+    run(name, d.potential, s, d.P, d.theta, all);
+    std::snprintf(name, sizeof name, "doorway + %ld far points, baseline", static_cast<long>(extra));
+    run(name, d.potential, bl, d.P, d.theta, all);
+  }
   // Random paths and clouds around them (as the property tests draw them).
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);

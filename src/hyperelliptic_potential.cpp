@@ -84,7 +84,7 @@ double HyperellipticPotential::distance_at(const Vector2d& p) const {
   const double m = std::max(au, av);
   if (m == 0.0) return -1.0;
   const double r = std::min(au, av) / m;
-  return m * std::pow(1.0 + std::pow(r, two_n_), 1.0 / two_n_) - 1.0;
+  return distance_scaled(m, r);
 }
 
 VectorXd HyperellipticPotential::distance(const PointsRef& points_local) const {
@@ -111,11 +111,17 @@ VectorXd HyperellipticPotential::magnitude(const Eigen::Ref<const VectorXd>& d) 
 
 Vector2d HyperellipticPotential::unit_gradient_at(const Vector2d& p) const {
   const double u = p.x() / a_, v = p.y() / b_;
-  const double m = std::max(std::abs(u), std::abs(v));
+  const double au = std::abs(u), av = std::abs(v);
+  const double m = std::max(au, av);
   if (m == 0.0) return Vector2d(0.0, 1.0);  // documented convention at the centre
-  // ∇F ∝ (sgn(u)|u/m|^(2n−1)/a, sgn(v)|v/m|^(2n−1)/b): one ratio is 1, so |g| > 0.
-  const double e = two_n_ - 1.0;
-  Vector2d g(std::copysign(std::pow(std::abs(u) / m, e), u) / a_, std::copysign(std::pow(std::abs(v) / m, e), v) / b_);
+  return unit_gradient_scaled(u, v, au >= av, std::min(au, av) / m);
+}
+
+Vector2d HyperellipticPotential::unit_gradient_scaled(double u, double v, bool u_is_max, double r) const {
+  // ∇F ∝ (sgn(u)|u/m|^(2n−1)/a, sgn(v)|v/m|^(2n−1)/b) with m = max(|u|, |v|): the
+  // larger ratio is exactly 1 (and 1^(2n−1) = 1), the other is r, so |g| > 0.
+  const double pr = pow_2n_minus_1(r);
+  Vector2d g(std::copysign(u_is_max ? 1.0 : pr, u) / a_, std::copysign(u_is_max ? pr : 1.0, v) / b_);
   return g / g.norm();
 }
 
@@ -128,12 +134,22 @@ RowMatrixX2d HyperellipticPotential::unit_gradient(const PointsRef& points_local
 }
 
 bool HyperellipticPotential::push_local(const Vector2d& p, Vector2d* push, double* d) const {
-  const double m = std::max(std::abs(p.x() / a_), std::abs(p.y() / b_));
+  // distance_at and unit_gradient_at fused: the scaled coordinates are shared.
+  const double u = p.x() / a_, v = p.y() / b_;
+  const double au = std::abs(u), av = std::abs(v);
+  const double m = std::max(au, av);
   if (m > cutoff_m_) return false;  // d ≥ m − 1 > d_min: certainly no push
-  const double dist = distance_at(p);
+  if (m == 0.0) {  // the centre: d = −1, push along −y (convention of unit_gradient_at)
+    *d = -1.0;
+    const double mag = -1.0 > params_.d_min ? 0.0 : magnitude(-1.0);
+    *push = mag == 0.0 ? Vector2d::Zero() : Vector2d(-mag * Vector2d(0.0, 1.0));
+    return true;
+  }
+  const double r = std::min(au, av) / m;
+  const double dist = distance_scaled(m, r);
   *d = dist;
   const double mag = dist > params_.d_min ? 0.0 : magnitude(dist);
-  *push = mag == 0.0 ? Vector2d::Zero() : Vector2d(-mag * unit_gradient_at(p));
+  *push = mag == 0.0 ? Vector2d::Zero() : Vector2d(-mag * unit_gradient_scaled(u, v, au >= av, r));
   return true;
 }
 

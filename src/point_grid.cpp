@@ -1,16 +1,40 @@
-// Uniform grid over points: counting sort by cell, row-major, contiguous.
+// Uniform grid over points: counting sort by cell, row-major, contiguous. A
+// windowed grid is the grid of the kept points alone (its lattice follows them).
 #include "hyperspring/point_grid.hpp"
 
 #include "hyperspring/validation.hpp"
 
 namespace hyperspring {
 
-PointGrid::PointGrid(const PointsRef& points, double cell) {
+PointGrid::PointGrid(const PointsRef& points, double cell) { build(points, cell, nullptr, nullptr); }
+
+PointGrid::PointGrid(const PointsRef& points, double cell, const Vector2d& window_lo, const Vector2d& window_hi) {
+  build(points, cell, &window_lo, &window_hi);
+}
+
+void PointGrid::build(const PointsRef& points, double cell, const Vector2d* window_lo, const Vector2d* window_hi) {
   require_positive("cell", cell);
-  const Eigen::Index m = points.rows();
+  // The kept points: all, or those inside the window (one pass, two comparisons each).
+  std::vector<int> kept;
+  Eigen::Index m = points.rows();
+  if (window_lo) {
+    const double x0 = window_lo->x(), x1 = window_hi->x(), y0 = window_lo->y(), y1 = window_hi->y();
+    kept.reserve(static_cast<std::size_t>(std::min<Eigen::Index>(m, 4096)));
+    const double* p = points.data();
+    const Eigen::Index stride = points.outerStride();
+    for (Eigen::Index i = 0; i < m; ++i, p += stride)
+      if (p[0] >= x0 && p[0] <= x1 && p[1] >= y0 && p[1] <= y1) kept.push_back(static_cast<int>(i));
+    m = static_cast<Eigen::Index>(kept.size());
+  }
   if (m == 0) return;
-  origin_ = points.colwise().minCoeff().transpose();
-  max_ = points.colwise().maxCoeff().transpose();
+  auto row = [&](Eigen::Index j) -> Eigen::Index { return window_lo ? kept[j] : j; };
+  origin_ = Vector2d(points(row(0), 0), points(row(0), 1));
+  max_ = origin_;
+  for (Eigen::Index j = 1; j < m; ++j) {
+    const Eigen::Index i = row(j);
+    origin_ = origin_.cwiseMin(Vector2d(points(i, 0), points(i, 1)));
+    max_ = max_.cwiseMax(Vector2d(points(i, 0), points(i, 1)));
+  }
   const Vector2d extent = (max_ - origin_).cwiseMax(1e-9);
   const double max_cells = std::max<double>(4096.0, 4.0 * double(m));
   cell_ = std::max(cell, std::sqrt(extent.x() * extent.y() / max_cells));
@@ -21,18 +45,20 @@ PointGrid::PointGrid(const PointsRef& points, double cell) {
   ny_ = std::max(1, static_cast<int>(std::floor(extent.y() * inv_cell_)) + 1);
   std::vector<int> cell_of(static_cast<std::size_t>(m));
   start_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
-  for (Eigen::Index i = 0; i < m; ++i) {
+  for (Eigen::Index j = 0; j < m; ++j) {
+    const Eigen::Index i = row(j);
     const int cx = clamp_cell((points(i, 0) - origin_.x()) * inv_cell_, nx_);
     const int cy = clamp_cell((points(i, 1) - origin_.y()) * inv_cell_, ny_);
-    cell_of[i] = cy * nx_ + cx;
-    ++start_[cell_of[i] + 1];
+    cell_of[j] = cy * nx_ + cx;
+    ++start_[cell_of[j] + 1];
   }
   for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
   std::vector<int> fill(start_.begin(), start_.end() - 1);
   points_.resize(static_cast<std::size_t>(m));
   index_.resize(static_cast<std::size_t>(m));
-  for (Eigen::Index i = 0; i < m; ++i) {
-    const int k = fill[cell_of[i]]++;
+  for (Eigen::Index j = 0; j < m; ++j) {
+    const Eigen::Index i = row(j);
+    const int k = fill[cell_of[j]]++;
     points_[k] = points.row(i).transpose();
     index_[k] = static_cast<int>(i);
   }

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "hyperspring/point_grid.hpp"
 #include "hyperspring/validation.hpp"
@@ -62,10 +63,9 @@ inline void add_spring(double k, const Vector2d& X, const Vector2d& R, double l0
   *H += k * (uu + transverse * (Matrix2d::Identity() - uu));
 }
 
-/// U'(θ) and U''(θ) of one spring between Q(θ) = P + C e(θ) and R.
-inline void add_angular_spring(double k, double C, const Vector2d& P, double theta, const Vector2d& R, double l0,
+/// U'(θ) and U''(θ) of one spring between Q(θ) = P + C e(θ) and R; e = e(θ) = (cos θ, sin θ).
+inline void add_angular_spring(double k, double C, const Vector2d& P, const Vector2d& e, const Vector2d& R, double l0,
                                double* d1, double* d2) {
-  const Vector2d e = heading_vector(theta);
   const Vector2d dQ(-C * e.y(), C * e.x());  // dQ/dθ = C t
   const Vector2d Q = P + C * e;
   const Vector2d diff = Q - R;
@@ -85,6 +85,9 @@ struct Workspace {
   RowMatrixX2d P;
   VectorXd theta;
   VectorXd l0p, l0q;
+  // Caches, kept equal to the bit to what they replace: E[i] = e(θ_i) and
+  // Qc[i] = P_i + C e(θ_i), refreshed whenever point i is written.
+  std::vector<Vector2d> E, Qc;
 };
 
 }  // namespace
@@ -99,7 +102,8 @@ OptimizerResult SpringPathOptimizer::optimize(const PointsRef& P_in, const Eigen
                   std::to_string(theta_in.size()));
   require_finite_points("P", P_in);
   require_finite_vector("theta", theta_in);
-  require_finite_points("obstacles", obstacles);
+  // Vectorised check first; the row-by-row one names the bad row (same message).
+  if (!obstacles.allFinite()) require_finite_points("obstacles", obstacles);
   for (Eigen::Index i = 0; i + 1 < N; ++i)
     if (std::abs(theta_in[i + 1] - theta_in[i]) > M_PI)
       throw_invalid("theta must be continuous (|θ[i+1] − θ[i]| ≤ π; use unwrap_angles), got a jump of " +
@@ -114,7 +118,13 @@ OptimizerResult SpringPathOptimizer::optimize(const PointsRef& P_in, const Eigen
   Workspace w;
   w.P = P_in;
   w.theta = theta_in;
-  auto Q_of = [&](Eigen::Index i) -> Vector2d { return Vector2d(w.P.row(i).transpose()) + C * heading_vector(w.theta[i]); };
+  w.E.resize(static_cast<std::size_t>(N));
+  w.Qc.resize(static_cast<std::size_t>(N));
+  auto refresh = [&](Eigen::Index i) {
+    w.E[i] = heading_vector(w.theta[i]);
+    w.Qc[i] = Vector2d(w.P.row(i).transpose()) + C * w.E[i];
+  };
+  for (Eigen::Index i = 0; i < N; ++i) refresh(i);
 
   // Rest lengths: the preplanned segments (method.md), or the caller's.
   auto check_rest = [&](const std::optional<VectorXd>& r, const char* name) {
@@ -133,7 +143,7 @@ OptimizerResult SpringPathOptimizer::optimize(const PointsRef& P_in, const Eigen
   w.l0q.resize(N - 1);
   for (Eigen::Index j = 0; j + 1 < N; ++j) {
     w.l0p[j] = rest_p ? (*rest_p)[j] : (w.P.row(j + 1) - w.P.row(j)).norm();
-    w.l0q[j] = rest_q ? (*rest_q)[j] : (Q_of(j + 1) - Q_of(j)).norm();
+    w.l0q[j] = rest_q ? (*rest_q)[j] : (w.Qc[j + 1] - w.Qc[j]).norm();
   }
 
   // Obstacle index: a query box around the object's cut-off rectangle
@@ -144,21 +154,33 @@ OptimizerResult SpringPathOptimizer::optimize(const PointsRef& P_in, const Eigen
   const bool baseline = s.model == ObstacleModel::compression_spring;
   const double cell = hyper ? std::max(reach_y, 1e-3) : std::max(s.baseline_radius, 1e-3);
   // Built for every model: the result's diagnostics (repulsion, min_distance) need it.
-  const PointGrid grid = obstacles.rows() > 0 ? PointGrid(obstacles, cell) : PointGrid();
+  // Only points that some update could ever see are kept. A point P_i moves at most
+  // 2·max_step per update (spring step + push, each bounded) and is updated at most
+  // `iterations` times; the object's centre lies |s1| from P_i and the hyperelliptic
+  // query reaches hypot(reach_x, reach_y) from it, the baseline C + r0 from P_i.
+  // Dropping the others changes nothing: the grid keeps the whole set's lattice.
+  const double travel = 2.0 * s.max_step * s.iterations;
+  const double reach = std::max(std::abs(s1) + std::hypot(reach_x, reach_y), baseline ? C + s.baseline_radius : 0.0);
+  const double inflate = (travel + reach) * (1.0 + 1e-9) + 1e-9;
+  const Vector2d window_lo = P_in.colwise().minCoeff().transpose().array() - inflate;
+  const Vector2d window_hi = P_in.colwise().maxCoeff().transpose().array() + inflate;
+  const PointGrid grid = obstacles.rows() > 0 ? PointGrid(obstacles, cell, window_lo, window_hi) : PointGrid();
   const Eigen::Index M = obstacles.rows();
+  // A point outside the (slightly padded) cut-off rectangle is one push_local rejects
+  // by its bound max(|x|/a, |y|/b) > 1 + d_min: skip it here with two comparisons.
+  const double cull_x = reach_x * (1.0 + 1e-9), cull_y = reach_y * (1.0 + 1e-9);
 
   RepulsionAccumulator acc(potential_);
   // Normalised push on the object at (P, θ): returns robot 1's and robot 2's shares.
-  auto hyper_push = [&](const Vector2d& P, double theta, Vector2d* f1, Vector2d* f2) -> NetRepulsion {
-    const Vector2d e = heading_vector(theta);
+  // e = e(θ) is passed in (it is cached).
+  auto hyper_push = [&](const Vector2d& P, double theta, const Vector2d& e, Vector2d* f1, Vector2d* f2) -> NetRepulsion {
     const Vector2d c = P - s1 * e;
-    const double ex = std::abs(reach_x * e.x()) + std::abs(reach_y * e.y());
-    const double ey = std::abs(reach_x * e.y()) + std::abs(reach_y * e.x());
-    const Vector2d half(ex, ey);
     acc.reset();
-    grid.for_each_in_box(c - half, c + half, [&](const Vector2d& o, int) {
+    grid.for_each_in_rectangle(c, e, reach_x, reach_y, [&](const Vector2d& o, int) {
       const Vector2d rel = o - c;
-      acc.add_local(Vector2d(e.x() * rel.x() + e.y() * rel.y(), -e.y() * rel.x() + e.x() * rel.y()), false);
+      const Vector2d local(e.x() * rel.x() + e.y() * rel.y(), -e.y() * rel.x() + e.x() * rel.y());
+      if (std::abs(local.x()) > cull_x || std::abs(local.y()) > cull_y) return;
+      acc.add_local(local, false);
     });
     NetRepulsion r = acc.finish(theta, M);
     *f1 = r.support_forces.row(0).transpose();
@@ -187,11 +209,13 @@ OptimizerResult SpringPathOptimizer::optimize(const PointsRef& P_in, const Eigen
     return sum / denom;
   };
 
-  auto local_energy = [&](Eigen::Index i, const Vector2d& P, double theta) {
-    const Vector2d Q = P + C * heading_vector(theta);
+  auto local_energy_q = [&](Eigen::Index i, const Vector2d& P, const Vector2d& Q) {
     return spring_energy(k, P, w.P.row(i - 1).transpose(), w.l0p[i - 1]) +
            spring_energy(k, P, w.P.row(i + 1).transpose(), w.l0p[i]) +
-           spring_energy(k, Q, Q_of(i - 1), w.l0q[i - 1]) + spring_energy(k, Q, Q_of(i + 1), w.l0q[i]);
+           spring_energy(k, Q, w.Qc[i - 1], w.l0q[i - 1]) + spring_energy(k, Q, w.Qc[i + 1], w.l0q[i]);
+  };
+  auto local_energy = [&](Eigen::Index i, const Vector2d& P, double theta) {
+    return local_energy_q(i, P, P + C * heading_vector(theta));
   };
 
   OptimizerResult out;
@@ -200,7 +224,8 @@ OptimizerResult SpringPathOptimizer::optimize(const PointsRef& P_in, const Eigen
     const Vector2d P0 = w.P.row(i).transpose();
     const double th0 = w.theta[i];
     const Vector2d Pm = w.P.row(i - 1).transpose(), Pp = w.P.row(i + 1).transpose();
-    const Vector2d Qm = Q_of(i - 1), Qp = Q_of(i + 1);
+    const Vector2d Qm = w.Qc[i - 1], Qp = w.Qc[i + 1];
+    const Vector2d e0 = w.E[i];
 
     // Eq. 7, spring part: ΔP = −H⁻¹∇U with the safeguarded Hessian.
     Vector2d g = Vector2d::Zero();
@@ -214,18 +239,18 @@ OptimizerResult SpringPathOptimizer::optimize(const PointsRef& P_in, const Eigen
     // Eq. 9 at the new P: Newton on U_Q(θ), or a bounded gradient step where U'' ≤ 0.
     auto theta_step = [&](const Vector2d& P) {
       double d1 = 0.0, d2 = 0.0;
-      add_angular_spring(k, C, P, th0, Qm, w.l0q[i - 1], &d1, &d2);
-      add_angular_spring(k, C, P, th0, Qp, w.l0q[i], &d1, &d2);
+      add_angular_spring(k, C, P, e0, Qm, w.l0q[i - 1], &d1, &d2);
+      add_angular_spring(k, C, P, e0, Qp, w.l0q[i], &d1, &d2);
       const double curvature_floor = lambda * C * C;
       double dth = d2 > curvature_floor ? -d1 / d2 : -d1 / (k * C * C);
       return std::clamp(dth, -s.max_dtheta, s.max_dtheta);
     };
     double dth = theta_step(P0 + dP);
     // Backtrack the spring step until the local spring energy does not rise.
-    const double e0 = local_energy(i, P0, th0);
+    const double u0 = local_energy_q(i, P0, w.Qc[i]);
     double alpha = 1.0;
     int halvings = 0;
-    while (local_energy(i, P0 + alpha * dP, th0 + alpha * dth) > e0) {
+    while (local_energy(i, P0 + alpha * dP, th0 + alpha * dth) > u0) {
       if (++halvings > 30) {
         alpha = 0.0;
         break;
@@ -238,20 +263,22 @@ OptimizerResult SpringPathOptimizer::optimize(const PointsRef& P_in, const Eigen
     // Obstacle push (Eq. 7's F term; robot 2's share along its circle, method.md).
     if (hyper || baseline) {
       Vector2d f1 = Vector2d::Zero(), f2 = Vector2d::Zero();
+      const Vector2d e1 = heading_vector(th1);
       if (hyper) {
-        hyper_push(P1, th1, &f1, &f2);
+        hyper_push(P1, th1, e1, &f1, &f2);
       } else {
         f1 = spring_push(P1);
-        f2 = spring_push(P1 + C * heading_vector(th1));
+        f2 = spring_push(P1 + C * e1);
       }
       if (f1.norm() > s.max_step) f1 *= s.max_step / f1.norm();
-      const Vector2d t(-std::sin(th1), std::cos(th1));
+      const Vector2d t(-e1.y(), e1.x());
       const double dth_push = std::clamp(f2.dot(t) / C, -s.max_dtheta, s.max_dtheta);
       P1 += f1;
       th1 += dth_push;
     }
     w.P.row(i) = P1.transpose();
     w.theta[i] = th1;
+    refresh(i);
     ++out.updates;
     return std::max((P1 - P0).norm(), C * std::abs(th1 - th0));
   };
@@ -290,12 +317,12 @@ OptimizerResult SpringPathOptimizer::optimize(const PointsRef& P_in, const Eigen
   out.spring_energy = 0.0;
   out.active_points = 0;
   for (Eigen::Index i = 0; i < N; ++i) {
-    const Vector2d e = heading_vector(w.theta[i]);
+    const Vector2d& e = w.E[i];
     out.Q.row(i) = (Vector2d(w.P.row(i).transpose()) + C * e).transpose();
     const Vector2d c = Vector2d(w.P.row(i).transpose()) - s1 * e;
     out.object_poses.row(i) << c.x(), c.y(), w.theta[i];
     Vector2d f1, f2;
-    const NetRepulsion r = hyper_push(w.P.row(i).transpose(), w.theta[i], &f1, &f2);
+    const NetRepulsion r = hyper_push(w.P.row(i).transpose(), w.theta[i], w.E[i], &f1, &f2);
     out.repulsion.row(i) = r.force.transpose();
     out.min_distance[i] = r.min_distance;
     out.active_points = std::max(out.active_points, r.active);

@@ -8,6 +8,7 @@
 // its length L. See ../docs/method.md for the choices the paper leaves open.
 #pragma once
 
+#include <cmath>
 #include <limits>
 #include <optional>
 
@@ -117,6 +118,15 @@ class HyperellipticPotential {
   double a_ = 0.0, b_ = 0.0;
   double two_n_ = 20.0;
   double cutoff_m_ = 2.25;  // 1 + d_min: beyond this scaled max-norm there is no push
+
+  // The scaled forms (method.md), for m = max(|x|/a, |y|/b) > 0 and r = min/m ∈ [0, 1]:
+  // d = m(1 + r^2n)^(1/2n) − 1, and the unit gradient from u = x/a, v = y/b.
+  double distance_scaled(double m, double r) const {
+    return m * std::pow(1.0 + pow_2n(r), 1.0 / two_n_) - 1.0;
+  }
+  Vector2d unit_gradient_scaled(double u, double v, bool u_is_max, double r) const;
+  double pow_2n(double r) const { return std::pow(r, two_n_); }
+  double pow_2n_minus_1(double r) const { return std::pow(r, two_n_ - 1.0); }
 };
 
 /// Accumulates the pushes of obstacle points on one object pose (the body of

@@ -1,6 +1,8 @@
 // A uniform grid over a fixed set of 2-D points for box queries: built once
 // (O(M), counting sort into contiguous cells), queried without allocation.
 // The optimiser uses it so that obstacle points far from the object cost nothing.
+// A `window` keeps only the points inside a box, so that points which can never
+// be queried cost one comparison at build time and nothing after.
 #pragma once
 
 #include <algorithm>
@@ -17,18 +19,74 @@ class PointGrid {
   /// `cell` [m] > 0 is the preferred cell size; it grows when the points' extent
   /// would need more than max(4096, 4·M) cells, so memory stays O(M).
   PointGrid(const PointsRef& points, double cell);
+  /// The grid of the points with window_lo ≤ point ≤ window_hi only (component-wise):
+  /// queries see no other point. Beyond one pass over all points, memory and build
+  /// time are those of a grid over the kept points; `index` still names input rows.
+  PointGrid(const PointsRef& points, double cell, const Vector2d& window_lo, const Vector2d& window_hi);
 
   /// Calls f(point, index) for every point with lo ≤ point ≤ hi (component-wise)
-  /// — and possibly a few more near the box, which f must tolerate.
+  /// — and possibly a few more near the box, which f must tolerate. Cells are
+  /// visited row by row (increasing y), each row by increasing x, the points of a
+  /// cell in input order.
   template <class F>
   void for_each_in_box(const Vector2d& lo, const Vector2d& hi, F&& f) const {
     if (points_.empty()) return;
+    if (hi.x() < origin_.x() || hi.y() < origin_.y() || lo.x() > max_.x() || lo.y() > max_.y()) return;
     const int cx0 = clamp_cell((lo.x() - origin_.x()) * inv_cell_, nx_), cx1 = clamp_cell((hi.x() - origin_.x()) * inv_cell_, nx_);
     const int cy0 = clamp_cell((lo.y() - origin_.y()) * inv_cell_, ny_), cy1 = clamp_cell((hi.y() - origin_.y()) * inv_cell_, ny_);
-    if (hi.x() < origin_.x() || hi.y() < origin_.y() || lo.x() > max_.x() || lo.y() > max_.y()) return;
     for (int cy = cy0; cy <= cy1; ++cy) {
       const int row = cy * nx_;
       for (int k = start_[row + cx0]; k < start_[row + cx1 + 1]; ++k) f(points_[k], index_[k]);
+    }
+  }
+
+  /// Calls f(point, index) for every point in the rectangle centred at `center`
+  /// with unit axis `axis` (and its normal), half-sizes half_x along it and half_y
+  /// across [m] — and possibly a few more near it. Visits only the cells that
+  /// overlap the rectangle (a rotated rectangle's bounding box holds up to twice
+  /// its area), in the order of for_each_in_box over its bounding box: the points
+  /// both visit inside the rectangle come in the same sequence.
+  template <class F>
+  void for_each_in_rectangle(const Vector2d& center, const Vector2d& axis, double half_x, double half_y,
+                             F&& f) const {
+    if (points_.empty()) return;
+    const Vector2d u = half_x * axis, v = half_y * Vector2d(-axis.y(), axis.x());
+    const Vector2d half(std::abs(u.x()) + std::abs(v.x()), std::abs(u.y()) + std::abs(v.y()));
+    const Vector2d lo = center - half, hi = center + half;
+    if (hi.x() < origin_.x() || hi.y() < origin_.y() || lo.x() > max_.x() || lo.y() > max_.y()) return;
+    const int cx0 = clamp_cell((lo.x() - origin_.x()) * inv_cell_, nx_), cx1 = clamp_cell((hi.x() - origin_.x()) * inv_cell_, nx_);
+    const int cy0 = clamp_cell((lo.y() - origin_.y()) * inv_cell_, ny_), cy1 = clamp_cell((hi.y() - origin_.y()) * inv_cell_, ny_);
+    const Vector2d corners[4] = {center + u + v, center - u + v, center - u - v, center + u - v};
+    // Slack for rounding in the cell assignment and the corners [m].
+    const double pad = 1e-9 * (cell_ + half.x() + half.y() + std::abs(center.x()) + std::abs(center.y()));
+    for (int cy = cy0; cy <= cy1; ++cy) {
+      // x-range of the rectangle within this cell row's band (padded): its
+      // corners inside the band and its edges' crossings of the band's lines.
+      const double y0 = origin_.y() + cy * cell_ - pad, y1 = origin_.y() + (cy + 1) * cell_ + pad;
+      double xmin = hi.x(), xmax = lo.x();
+      for (int c = 0; c < 4; ++c) {
+        const Vector2d& p = corners[c];
+        const Vector2d& q = corners[(c + 1) % 4];
+        if (p.y() >= y0 && p.y() <= y1) xmin = std::min(xmin, p.x()), xmax = std::max(xmax, p.x());
+        for (double yl : {y0, y1}) {
+          if ((p.y() - yl) * (q.y() - yl) < 0.0) {
+            const double x = p.x() + (q.x() - p.x()) * ((yl - p.y()) / (q.y() - p.y()));
+            xmin = std::min(xmin, x), xmax = std::max(xmax, x);
+          }
+        }
+      }
+      if (xmin > xmax) {
+        if (cy == cy0 || cy == cy1) {  // band beyond the rectangle's extent after clamping: whole box row
+          xmin = lo.x(), xmax = hi.x();
+        } else {
+          continue;
+        }
+      }
+      const int ca = std::max(clamp_cell((xmin - pad - origin_.x()) * inv_cell_, nx_), cx0);
+      const int cb = std::min(clamp_cell((xmax + pad - origin_.x()) * inv_cell_, nx_), cx1);
+      if (ca > cb) continue;
+      const int row = cy * nx_;
+      for (int k = start_[row + ca]; k < start_[row + cb + 1]; ++k) f(points_[k], index_[k]);
     }
   }
 
@@ -41,11 +99,12 @@ class PointGrid {
     if (v >= n - 1) return n - 1;
     return static_cast<int>(v);
   }
+  void build(const PointsRef& points, double cell, const Vector2d* window_lo, const Vector2d* window_hi);
   double cell_ = 1.0, inv_cell_ = 1.0;
   Vector2d origin_ = Vector2d::Zero(), max_ = Vector2d::Zero();
   int nx_ = 1, ny_ = 1;
   std::vector<int> start_;          // (nx·ny + 1) offsets into points_, row-major cells
-  std::vector<Vector2d> points_;    // points sorted by cell
+  std::vector<Vector2d> points_;    // kept points sorted by cell
   std::vector<int> index_;          // original row of each sorted point
 };
 
