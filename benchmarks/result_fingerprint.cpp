@@ -1,7 +1,9 @@
 // Prints one line per case: a 64-bit FNV-1a hash over the bytes of every output
 // of SpringPathOptimizer::optimize (P, Q, θ, poses, repulsion, min_distance and
 // the scalar diagnostics), then a hash over all cases. Run it before and after a
-// change to the core: equal hashes mean bit-identical results.
+// change to the core: equal hashes mean bit-identical results. With a file
+// argument it also writes every case's P and θ (%.17g), so that two builds can
+// be compared numerically (benchmarks/compare_fingerprints.py).
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -40,7 +42,8 @@ std::uint64_t fingerprint(const OptimizerResult& r) {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  std::FILE* dump = argc > 1 ? std::fopen(argv[1], "w") : nullptr;
   Fnv all;
   int cases = 0;
   auto run = [&](const char* name, const HyperellipticPotential& pot, const OptimizerSettings& s, const RowMatrixX2d& P,
@@ -50,6 +53,11 @@ int main() {
     all.num(static_cast<double>(h));
     all.bytes(&h, sizeof h);
     ++cases;
+    if (dump) {
+      std::fprintf(dump, "%s", name);
+      for (Eigen::Index i = 0; i < r.P.rows(); ++i) std::fprintf(dump, " %.17g %.17g %.17g", r.P(i, 0), r.P(i, 1), r.theta[i]);
+      std::fprintf(dump, "\n");
+    }
     std::printf("%-40s %016llx  E=%.17g dmin=%.17g\n", name, static_cast<unsigned long long>(h), r.spring_energy,
                 r.smallest_distance);
   };
@@ -116,6 +124,7 @@ int main() {
     std::snprintf(name, sizeof name, "random %d (N=%d, M=%d)", c, n, m);
     run(name, HyperellipticPotential(p), rs, P, th, obs);
   }
+  if (dump) std::fclose(dump);
   std::printf("ALL %d cases %016llx\n", cases, static_cast<unsigned long long>(all.h));
   return 0;
 }

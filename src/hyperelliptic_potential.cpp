@@ -66,6 +66,15 @@ HyperellipticPotential::HyperellipticPotential(const PotentialParams& params) : 
   a_ = 0.5 * params.length * bulge;
   b_ = 0.5 * params.width * bulge;
   cutoff_m_ = 1.0 + params.d_min;
+  int_e_ = (two_n_ == std::floor(two_n_) && two_n_ <= kMaxIntegerPower) ? static_cast<int>(two_n_) - 1 : 0;
+  saturated_ = params_.B / (params_.d_max * params_.d_max * params_.d_max);
+  if (int_e_ > 0) {
+    const double inner = std::pow(1.0 + params.d_max, two_n_), outer = std::pow(1.0 + params.d_min, two_n_);
+    if (std::isfinite(4.0 * outer)) {  // F ≤ 2·outer inside the bound: no overflow
+      f_inner_ = inner * (1.0 - 1e-12);
+      f_outer_ = outer * (1.0 + 1e-12);
+    }
+  }
 }
 
 double HyperellipticPotential::value(const Vector2d& p) const {
@@ -153,6 +162,36 @@ bool HyperellipticPotential::push_local(const Vector2d& p, Vector2d* push, doubl
   return true;
 }
 
+bool HyperellipticPotential::push_only_local(const Vector2d& p, Vector2d* push) const {
+  if (f_outer_ == 0.0) {  // general path
+    double d;
+    return push_local(p, push, &d) && !(d > params_.d_min);
+  }
+  const double u = p.x() / a_, v = p.y() / b_;
+  const double au = std::abs(u), av = std::abs(v);
+  const double m = std::max(au, av);
+  if (m > cutoff_m_) return false;
+  if (m == 0.0) {
+    double d;
+    return push_local(p, push, &d) && !(d > params_.d_min);
+  }
+  const double r = std::min(au, av) / m;
+  // Scaled F = m^2n (1 + r^2n), within ~2n ulp: far from both thresholds it decides
+  // what d would; near them the root does, exactly as push_local.
+  const double F = pow_2n(m) * (1.0 + pow_2n(r));
+  if (F > f_outer_) return false;
+  double mag;
+  if (F < f_inner_) {
+    mag = saturated_;  // d < d_max: magnitude(d) = B/d_max³
+  } else {
+    const double dist = distance_scaled(m, r);
+    if (dist > params_.d_min) return false;
+    mag = magnitude(dist);
+  }
+  *push = mag == 0.0 ? Vector2d::Zero() : Vector2d(-mag * unit_gradient_scaled(u, v, au >= av, r));
+  return true;
+}
+
 double HyperellipticPotential::lever_share_robot2(double x_local) const {
   const double half = 0.5 * params_.length;
   const double s = std::clamp(x_local, -half, half);
@@ -206,6 +245,18 @@ void RepulsionAccumulator::add_local(const Vector2d& local, bool exact_min_dista
   ++active_;
   // Lever rule (method.md): the push acts at the point's projection on the long
   // axis; robot 2 takes w, robot 1 takes 1 − w. Torque of the normal component.
+  const double half = 0.5 * pot_->length();
+  const double w = pot_->lever_share_robot2(local.x());
+  sum_ += push;
+  share1_ += (1.0 - w) * push;
+  share2_ += w * push;
+  torque_ += std::clamp(local.x(), -half, half) * push.y();
+}
+
+void RepulsionAccumulator::add_local_push_only(const Vector2d& local) {
+  Vector2d push;
+  if (!pot_->push_only_local(local, &push)) return;
+  ++active_;
   const double half = 0.5 * pot_->length();
   const double w = pot_->lever_share_robot2(local.x());
   sum_ += push;

@@ -152,13 +152,17 @@ OptimizerResult SpringPathOptimizer::optimize(const PointsRef& P_in, const Eigen
   const double reach_y = (1.0 + potential_.d_min()) * potential_.b();
   const bool hyper = s.model == ObstacleModel::hyperelliptic;
   const bool baseline = s.model == ObstacleModel::compression_spring;
-  const double cell = hyper ? std::max(reach_y, 1e-3) : std::max(s.baseline_radius, 1e-3);
+  // Cell size: half of the query's short half-size. The query's rectangle is
+  // reach_x × reach_y (hyperelliptic) or a 2r0 square (baseline); smaller cells
+  // visit fewer points outside it at a small cost per cell. The result does not
+  // depend on it: pushes are summed in input order (below).
+  const double cell = std::max(0.5 * (hyper ? reach_y : s.baseline_radius), 1e-3);
   // Built for every model: the result's diagnostics (repulsion, min_distance) need it.
   // Only points that some update could ever see are kept. A point P_i moves at most
   // 2·max_step per update (spring step + push, each bounded) and is updated at most
   // `iterations` times; the object's centre lies |s1| from P_i and the hyperelliptic
   // query reaches hypot(reach_x, reach_y) from it, the baseline C + r0 from P_i.
-  // Dropping the others changes nothing: the grid keeps the whole set's lattice.
+  // Dropping the others changes nothing.
   const double travel = 2.0 * s.max_step * s.iterations;
   const double reach = std::max(std::abs(s1) + std::hypot(reach_x, reach_y), baseline ? C + s.baseline_radius : 0.0);
   const double inflate = (travel + reach) * (1.0 + 1e-9) + 1e-9;
@@ -171,17 +175,39 @@ OptimizerResult SpringPathOptimizer::optimize(const PointsRef& P_in, const Eigen
   const double cull_x = reach_x * (1.0 + 1e-9), cull_y = reach_y * (1.0 + 1e-9);
 
   RepulsionAccumulator acc(potential_);
+  // The points a query finds, sorted by input row before they are summed: the sum's
+  // order (and so every bit of the result) is the input order, as in net_repulsion,
+  // whatever the grid's cells and whatever points outside the window were dropped.
+  // Reserved once: a query never finds more than the grid holds, so no allocation.
+  struct Hit {
+    int index;
+    double x, y;
+  };
+  std::vector<Hit> hits;
+  hits.reserve(grid.size());
+  auto sort_hits = [&] {
+    std::sort(hits.begin(), hits.end(), [](const Hit& p, const Hit& q) { return p.index < q.index; });
+  };
   // Normalised push on the object at (P, θ): returns robot 1's and robot 2's shares.
   // e = e(θ) is passed in (it is cached).
-  auto hyper_push = [&](const Vector2d& P, double theta, const Vector2d& e, Vector2d* f1, Vector2d* f2) -> NetRepulsion {
+  // With `need_distance` false (the updates) min_distance is left out and most roots are skipped.
+  auto hyper_push = [&](const Vector2d& P, double theta, const Vector2d& e, Vector2d* f1, Vector2d* f2,
+                        bool need_distance) -> NetRepulsion {
     const Vector2d c = P - s1 * e;
-    acc.reset();
-    grid.for_each_in_rectangle(c, e, reach_x, reach_y, [&](const Vector2d& o, int) {
+    hits.clear();
+    grid.for_each_in_rectangle(c, e, reach_x, reach_y, [&](const Vector2d& o, int index) {
       const Vector2d rel = o - c;
       const Vector2d local(e.x() * rel.x() + e.y() * rel.y(), -e.y() * rel.x() + e.x() * rel.y());
       if (std::abs(local.x()) > cull_x || std::abs(local.y()) > cull_y) return;
-      acc.add_local(local, false);
+      hits.push_back({index, local.x(), local.y()});
     });
+    sort_hits();
+    acc.reset();
+    if (need_distance) {
+      for (const Hit& h : hits) acc.add_local(Vector2d(h.x, h.y), false);
+    } else {
+      for (const Hit& h : hits) acc.add_local_push_only(Vector2d(h.x, h.y));
+    }
     NetRepulsion r = acc.finish(theta, M);
     *f1 = r.support_forces.row(0).transpose();
     *f2 = r.support_forces.row(1).transpose();
@@ -192,14 +218,20 @@ OptimizerResult SpringPathOptimizer::optimize(const PointsRef& P_in, const Eigen
     const double r0 = s.baseline_radius;
     Vector2d sum = Vector2d::Zero();
     int active = 0;
-    grid.for_each_in_box(X.array() - r0, X.array() + r0, [&](const Vector2d& o, int) {
+    hits.clear();
+    grid.for_each_in_box(X.array() - r0, X.array() + r0, [&](const Vector2d& o, int index) {
       const Vector2d diff = X - o;
+      if (diff.norm() > r0) return;
+      hits.push_back({index, diff.x(), diff.y()});
+    });
+    sort_hits();
+    for (const Hit& h : hits) {
+      const Vector2d diff(h.x, h.y);
       const double r = diff.norm();
-      if (r > r0) return;
       ++active;
       // A point exactly at X has no direction: push along +y by convention.
       sum += s.baseline_k * (r0 - r) * (r > kTinyLength ? Vector2d(diff / r) : Vector2d(0.0, 1.0));
-    });
+    }
     double denom = 1.0;
     switch (potential_.normalization()) {
       case Normalization::active: denom = active > 0 ? active : 1.0; break;
@@ -265,7 +297,7 @@ OptimizerResult SpringPathOptimizer::optimize(const PointsRef& P_in, const Eigen
       Vector2d f1 = Vector2d::Zero(), f2 = Vector2d::Zero();
       const Vector2d e1 = heading_vector(th1);
       if (hyper) {
-        hyper_push(P1, th1, e1, &f1, &f2);
+        hyper_push(P1, th1, e1, &f1, &f2, false);
       } else {
         f1 = spring_push(P1);
         f2 = spring_push(P1 + C * e1);
@@ -322,7 +354,7 @@ OptimizerResult SpringPathOptimizer::optimize(const PointsRef& P_in, const Eigen
     const Vector2d c = Vector2d(w.P.row(i).transpose()) - s1 * e;
     out.object_poses.row(i) << c.x(), c.y(), w.theta[i];
     Vector2d f1, f2;
-    const NetRepulsion r = hyper_push(w.P.row(i).transpose(), w.theta[i], w.E[i], &f1, &f2);
+    const NetRepulsion r = hyper_push(w.P.row(i).transpose(), w.theta[i], w.E[i], &f1, &f2, true);
     out.repulsion.row(i) = r.force.transpose();
     out.min_distance[i] = r.min_distance;
     out.active_points = std::max(out.active_points, r.active);

@@ -93,6 +93,12 @@ class HyperellipticPotential {
   /// bound (max(|x|/a, |y|/b) > 1 + d_min) proves d > d_min; otherwise writes d
   /// and the push (object-local, [m], zero when d > d_min) and returns true.
   bool push_local(const Vector2d& point_local, Vector2d* push, double* d) const;
+  /// push_local without d: returns true and writes the push exactly when push_local
+  /// would return true with d ≤ d_min, bit for bit the same push. For integer 2n it
+  /// decides most points by comparing the scaled F = m^2n(1 + r^2n) with
+  /// (1 + d_max)^2n and (1 + d_min)^2n (with a 1e-12 margin; the root decides
+  /// the rest), so the root is only taken where B/d³ needs d.
+  bool push_only_local(const Vector2d& point_local, Vector2d* push) const;
 
   /// Lever rule (method.md): robot 2's share w = (clamp(x, −L/2, L/2) − s1)/C of a
   /// push at local x; robot 1's share is 1 − w.
@@ -125,8 +131,27 @@ class HyperellipticPotential {
     return m * std::pow(1.0 + pow_2n(r), 1.0 / two_n_) - 1.0;
   }
   Vector2d unit_gradient_scaled(double u, double v, bool u_is_max, double r) const;
-  double pow_2n(double r) const { return std::pow(r, two_n_); }
-  double pow_2n_minus_1(double r) const { return std::pow(r, two_n_ - 1.0); }
+  // push_only_local's thresholds on F: below f_inner_ certainly d < d_max, above
+  // f_outer_ certainly d > d_min; both 0 (shortcut off) unless 2n is an integer and they are finite.
+  double f_inner_ = 0.0, f_outer_ = 0.0;
+  double saturated_ = 0.0;  // B/d_max³
+  // r^(2n−1) and r^2n. When 2n is a whole number ≤ kMaxIntegerPower (n = 10: 2n = 20)
+  // they are products by binary exponentiation, r^2n = r^(2n−1)·r: 5–7 multiplications
+  // instead of two std::pow calls, within a few ulp of them (docs/performance.md).
+  // Otherwise std::pow, the general path.
+  static constexpr int kMaxIntegerPower = 128;
+  static double ipow(double x, int e) {
+    double result = 1.0;
+    for (;;) {
+      if (e & 1) result *= x;
+      e >>= 1;
+      if (!e) return result;
+      x *= x;
+    }
+  }
+  double pow_2n(double r) const { return int_e_ > 0 ? ipow(r, int_e_) * r : std::pow(r, two_n_); }
+  double pow_2n_minus_1(double r) const { return int_e_ > 0 ? ipow(r, int_e_) : std::pow(r, two_n_ - 1.0); }
+  int int_e_ = 19;  // 2n − 1 when 2n is a whole number ≤ kMaxIntegerPower, else 0
 };
 
 /// Accumulates the pushes of obstacle points on one object pose (the body of
@@ -139,6 +164,9 @@ class RepulsionAccumulator {
   /// cheap bound rules out cost two divisions; with `exact_min_distance` their
   /// d is still computed so that min_distance is exact over every point.
   void add_local(const Vector2d& point_local, bool exact_min_distance);
+  /// As add_local(point, false) for the push, torque, shares and active count (the
+  /// same bits), but min_distance is not updated: for loops that need only the push.
+  void add_local_push_only(const Vector2d& point_local);
   /// The normalised result in the world frame of an object with heading θ;
   /// `total_points` is the divisor of Normalization::all_points.
   NetRepulsion finish(double theta, Eigen::Index total_points) const;

@@ -56,32 +56,32 @@ class PointGrid {
     if (hi.x() < origin_.x() || hi.y() < origin_.y() || lo.x() > max_.x() || lo.y() > max_.y()) return;
     const int cx0 = clamp_cell((lo.x() - origin_.x()) * inv_cell_, nx_), cx1 = clamp_cell((hi.x() - origin_.x()) * inv_cell_, nx_);
     const int cy0 = clamp_cell((lo.y() - origin_.y()) * inv_cell_, ny_), cy1 = clamp_cell((hi.y() - origin_.y()) * inv_cell_, ny_);
-    const Vector2d corners[4] = {center + u + v, center - u + v, center - u - v, center + u - v};
-    // Slack for rounding in the cell assignment and the corners [m].
+    // Per cell row, the x-range where the row's band [y0, y1] meets both slabs
+    // |e·d| ≤ half_x and |e⊥·d| ≤ half_y (d = point − center): each slab's x-range
+    // is linear in y, so over the band it is spanned by its values at y0 and y1.
+    // The intersection of the two spans holds the rectangle's part in the band.
+    const double ex = axis.x(), ey = axis.y();
+    constexpr double kTiny = 1e-12;
+    const bool slab_a = std::abs(ex) > kTiny, slab_b = std::abs(ey) > kTiny;
+    const double ka = slab_a ? -ey / ex : 0.0, wa = slab_a ? half_x / std::abs(ex) : 0.0;
+    const double kb = slab_b ? ex / ey : 0.0, wb = slab_b ? half_y / std::abs(ey) : 0.0;
+    // Slack for rounding in the cell assignment and in these bounds [m].
     const double pad = 1e-9 * (cell_ + half.x() + half.y() + std::abs(center.x()) + std::abs(center.y()));
     for (int cy = cy0; cy <= cy1; ++cy) {
-      // x-range of the rectangle within this cell row's band (padded): its
-      // corners inside the band and its edges' crossings of the band's lines.
-      const double y0 = origin_.y() + cy * cell_ - pad, y1 = origin_.y() + (cy + 1) * cell_ + pad;
-      double xmin = hi.x(), xmax = lo.x();
-      for (int c = 0; c < 4; ++c) {
-        const Vector2d& p = corners[c];
-        const Vector2d& q = corners[(c + 1) % 4];
-        if (p.y() >= y0 && p.y() <= y1) xmin = std::min(xmin, p.x()), xmax = std::max(xmax, p.x());
-        for (double yl : {y0, y1}) {
-          if ((p.y() - yl) * (q.y() - yl) < 0.0) {
-            const double x = p.x() + (q.x() - p.x()) * ((yl - p.y()) / (q.y() - p.y()));
-            xmin = std::min(xmin, x), xmax = std::max(xmax, x);
-          }
-        }
+      const double dy0 = origin_.y() + cy * cell_ - pad - center.y();
+      const double dy1 = origin_.y() + (cy + 1) * cell_ + pad - center.y();
+      double xmin = lo.x(), xmax = hi.x();
+      if (slab_a) {
+        const double t0 = ka * dy0, t1 = ka * dy1;
+        xmin = std::max(xmin, center.x() + std::min(t0, t1) - wa);
+        xmax = std::min(xmax, center.x() + std::max(t0, t1) + wa);
       }
-      if (xmin > xmax) {
-        if (cy == cy0 || cy == cy1) {  // band beyond the rectangle's extent after clamping: whole box row
-          xmin = lo.x(), xmax = hi.x();
-        } else {
-          continue;
-        }
+      if (slab_b) {
+        const double t0 = kb * dy0, t1 = kb * dy1;
+        xmin = std::max(xmin, center.x() + std::min(t0, t1) - wb);
+        xmax = std::min(xmax, center.x() + std::max(t0, t1) + wb);
       }
+      if (xmin > xmax + pad) continue;
       const int ca = std::max(clamp_cell((xmin - pad - origin_.x()) * inv_cell_, nx_), cx0);
       const int cb = std::min(clamp_cell((xmax + pad - origin_.x()) * inv_cell_, nx_), cx1);
       if (ca > cb) continue;
