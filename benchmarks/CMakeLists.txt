@@ -2,7 +2,7 @@
 # never run by ctest: run benchmarks/run_all.sh, which writes results/*.csv.
 find_package(benchmark REQUIRED)
 
-foreach(name bench_potential bench_optimizer)
+foreach(name bench_potential bench_optimizer bench_simulator)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE hyperspring::hyperspring benchmark::benchmark)
   target_compile_options(${name} PRIVATE -Wall -Wextra)

@@ -17,4 +17,5 @@ PYBIND11_MODULE(_core, m) {
   hyperspring::bindings::bind_optimizer(m);
   hyperspring::bindings::bind_simulator(m);
   hyperspring::bindings::bind_planner(m);
+  hyperspring::bindings::bind_batch(m);
 }

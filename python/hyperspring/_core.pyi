@@ -2,10 +2,11 @@
 hyperspring C++ core: hyperelliptic potential, spring path optimiser, simulator, planner
 """
 from __future__ import annotations
+import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['CertificateResult', 'CertificateSettings', 'Circle', 'ConvexPolygon', 'HeadingRule', 'HyperellipticPotential', 'IterationOrder', 'NetRepulsion', 'NoPathError', 'Normalization', 'ObstacleModel', 'Obstacles', 'OccupancyGrid', 'OptimizerResult', 'OptimizerSettings', 'PlannerResult', 'PlannerSettings', 'SpringPathOptimizer', 'arc_length', 'certify_path', 'inflate', 'make_box', 'merge_occupied_boxes', 'merge_occupied_cells', 'occupied_boundary_points', 'path_headings', 'plan_path', 'rectangle_circle_clearance', 'rectangle_point_clearance', 'rectangle_polygon_clearance', 'resample_polyline', 'segment_free', 'unwrap_angles']
+__all__: list[str] = ['BoxObstacle', 'CertificateResult', 'CertificateSettings', 'Circle', 'ControllerSettings', 'ConvexPolygon', 'EventKind', 'HeadingRule', 'HyperellipticPotential', 'IterationOrder', 'LaserScan', 'LaserSettings', 'LocalizationSettings', 'NetRepulsion', 'NoPathError', 'Normalization', 'ObjectSpec', 'ObstacleModel', 'ObstacleSet', 'Obstacles', 'OccupancyGrid', 'OdometryDrift', 'OptimizerResult', 'OptimizerSettings', 'PlannerResult', 'PlannerSettings', 'PotentialParams', 'PreplannedPath', 'ReplanRecord', 'RobotSpec', 'Scene', 'SimulationEvent', 'SimulationResult', 'SimulationSettings', 'SimulationState', 'Simulator', 'SpringPathOptimizer', 'Workspace', 'arc_length', 'certify_path', 'inflate', 'make_box', 'merge_occupied_boxes', 'merge_occupied_cells', 'occupied_boundary_points', 'optimize_batch', 'path_headings', 'plan_path', 'rectangle_circle_clearance', 'rectangle_point_clearance', 'rectangle_polygon_clearance', 'resample_polyline', 'run_batch', 'segment_free', 'simulate', 'unwrap_angles']
 class Normalization:
     """
     How the summed push of the obstacle points is normalised.
@@ -711,6 +712,1336 @@ class SpringPathOptimizer:
     @property
     def settings(self) -> OptimizerSettings:
         ...
+class PotentialParams:
+    """
+    Parameters of the hyperelliptic potential (Eqs. 1-5); keywords set fields. Defaults are the paper's.
+    
+    Attributes: length, width [m] > 0; n >= 1; B [m] >= 0; 0 < d_max <= d_min; s1, s2, robot_distance
+    (optional, [m]); normalization (Normalization). In a Scene, length, width, s1, s2 and
+    robot_distance are taken from Scene.object.
+    """
+    def __init__(self, **kwargs) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def B(self) -> float:
+        """
+        push coefficient (Eq. 4) [m], >= 0
+        """
+    @B.setter
+    def B(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def d_max(self) -> float:
+        """
+        saturation bound of d (Eq. 4), > 0
+        """
+    @d_max.setter
+    def d_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def d_min(self) -> float:
+        """
+        cut-off of d (Eq. 4), >= d_max
+        """
+    @d_min.setter
+    def d_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def length(self) -> float:
+        """
+        L [m], > 0
+        """
+    @length.setter
+    def length(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def n(self) -> float:
+        """
+        shape exponent (Eq. 1), >= 1
+        """
+    @n.setter
+    def n(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def normalization(self) -> Normalization:
+        """
+        Normalization
+        """
+    @normalization.setter
+    def normalization(self, arg0: Normalization) -> None:
+        ...
+    @property
+    def robot_distance(self) -> float | None:
+        """
+        C [m] or None
+        """
+    @robot_distance.setter
+    def robot_distance(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
+        ...
+    @property
+    def s1(self) -> float | None:
+        """
+        support of robot 1 [m] or None
+        """
+    @s1.setter
+    def s1(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
+        ...
+    @property
+    def s2(self) -> float | None:
+        """
+        support of robot 2 [m] or None
+        """
+    @s2.setter
+    def s2(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
+        ...
+    @property
+    def width(self) -> float:
+        """
+        H [m], > 0
+        """
+    @width.setter
+    def width(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class Workspace:
+    """
+    Rectangular workspace [m]; with walls, four boxes just outside it are obstacles.
+    """
+    def __init__(self, **kwargs) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def lower(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        (2,) lower-left corner [m]
+        """
+    @lower.setter
+    def lower(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def upper(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        (2,) upper-right corner [m], > lower
+        """
+    @upper.setter
+    def upper(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def wall_thickness(self) -> float:
+        """
+        [m], >= 0.05
+        """
+    @wall_thickness.setter
+    def wall_thickness(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def walls(self) -> bool:
+        """
+        bool: add physical walls around the workspace
+        """
+    @walls.setter
+    def walls(self, arg0: bool) -> None:
+        ...
+class BoxObstacle:
+    """
+    A box obstacle: centre (2,) [m], full sizes size_x, size_y [m] > 0, rotation theta [rad].
+    """
+    def __init__(self, center: typing.Any, size_x: typing.SupportsFloat | typing.SupportsIndex, size_y: typing.SupportsFloat | typing.SupportsIndex, theta: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def center(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        (2,) centre [m]
+        """
+    @center.setter
+    def center(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def size_x(self) -> float:
+        """
+        full size along the box's x-axis [m], > 0
+        """
+    @size_x.setter
+    def size_x(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def size_y(self) -> float:
+        """
+        full size along the box's y-axis [m], > 0
+        """
+    @size_y.setter
+    def size_y(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def theta(self) -> float:
+        """
+        rotation about the centre [rad]
+        """
+    @theta.setter
+    def theta(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class ObstacleSet:
+    """
+    One set of obstacles: boxes, circles, convex polygons and occupancy grids.
+    
+    The list fields return copies: assign a whole list (``s.boxes = [...]``) or use the add_* methods.
+    Occupied grid cells are merged into boxes (merge_occupied_cells).
+    """
+    def __init__(self, **kwargs) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def add_box(self, center: typing.Any, size_x: typing.SupportsFloat | typing.SupportsIndex, size_y: typing.SupportsFloat | typing.SupportsIndex, theta: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        """
+        Appends a box [m, rad].
+        """
+    def add_circle(self, center: typing.Any, radius: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        """
+        Appends a circle [m].
+        """
+    def add_grid(self, grid: ...) -> None:
+        """
+        Appends an occupancy grid (copied).
+        """
+    def add_polygon(self, vertices: typing.Any) -> None:
+        """
+        Appends a convex polygon, (K, 2) counter-clockwise vertices [m].
+        """
+    @property
+    def boxes(self) -> list[BoxObstacle]:
+        """
+        list[BoxObstacle]
+        """
+    @boxes.setter
+    def boxes(self, arg0: collections.abc.Sequence[BoxObstacle]) -> None:
+        ...
+    @property
+    def circles(self) -> list[Circle]:
+        """
+        list[Circle]
+        """
+    @circles.setter
+    def circles(self, arg0: collections.abc.Sequence[Circle]) -> None:
+        ...
+    @property
+    def grid_unknown_is_occupied(self) -> bool:
+        """
+        bool: unknown grid cells count as obstacles
+        """
+    @grid_unknown_is_occupied.setter
+    def grid_unknown_is_occupied(self, arg0: bool) -> None:
+        ...
+    @property
+    def grids(self) -> list[...]:
+        """
+        list[OccupancyGrid]
+        """
+    @grids.setter
+    def grids(self, arg0: collections.abc.Sequence[...]) -> None:
+        ...
+    @property
+    def polygons(self) -> list[ConvexPolygon]:
+        """
+        list[ConvexPolygon] (convex, counter-clockwise; > 8 vertices are split into fans)
+        """
+    @polygons.setter
+    def polygons(self, arg0: collections.abc.Sequence[ConvexPolygon]) -> None:
+        ...
+class ObjectSpec:
+    """
+    The carried L x H rectangle and its supports s1 < s2 on its x-axis [m].
+    """
+    def __init__(self, **kwargs) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def length(self) -> float:
+        """
+        L [m], > 0
+        """
+    @length.setter
+    def length(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def mass(self) -> float:
+        """
+        [kg], > 0
+        """
+    @mass.setter
+    def mass(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def s1(self) -> float:
+        """
+        support of robot 1 [m], in [-L/2, L/2]
+        """
+    @s1.setter
+    def s1(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def s2(self) -> float:
+        """
+        support of robot 2 [m], s1 < s2 <= L/2
+        """
+    @s2.setter
+    def s2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def width(self) -> float:
+        """
+        H [m], > 0
+        """
+    @width.setter
+    def width(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class RobotSpec:
+    """
+    Both robots: omnidirectional discs.
+    """
+    def __init__(self, **kwargs) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def mass(self) -> float:
+        """
+        [kg], > 0
+        """
+    @mass.setter
+    def mass(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_acceleration(self) -> float:
+        """
+        [m/s^2], > 0
+        """
+    @max_acceleration.setter
+    def max_acceleration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_speed(self) -> float:
+        """
+        [m/s], > 0
+        """
+    @max_speed.setter
+    def max_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def radius(self) -> float:
+        """
+        footprint radius [m], > 0
+        """
+    @radius.setter
+    def radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class LaserSettings:
+    """
+    The laser at each robot's centre (ROS LaserScan conventions). Defaults: the paper's 360 deg,
+    1000 beams (0.36 deg), 4.0 m, no noise.
+    
+    Attributes: beams (>= 1); angle_min [rad]; angle_increment [rad] > 0; range_min [m] >= 0;
+    range_max [m] > range_min; noise_std [m] >= 0 (Gaussian); dropout_probability in [0, 1).
+    """
+    def __init__(self, **kwargs) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def angle_increment(self) -> float:
+        """
+        [rad], > 0; (beams - 1) * angle_increment < 2 pi
+        """
+    @angle_increment.setter
+    def angle_increment(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def angle_min(self) -> float:
+        """
+        angle of beam 0, sensor frame [rad]
+        """
+    @angle_min.setter
+    def angle_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def beams(self) -> int:
+        """
+        number of beams, >= 1
+        """
+    @beams.setter
+    def beams(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def dropout_probability(self) -> float:
+        """
+        chance of no return per beam, in [0, 1)
+        """
+    @dropout_probability.setter
+    def dropout_probability(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def noise_std(self) -> float:
+        """
+        Gaussian range noise [m], >= 0
+        """
+    @noise_std.setter
+    def noise_std(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def range_max(self) -> float:
+        """
+        [m], > range_min; no return is +inf
+        """
+    @range_max.setter
+    def range_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def range_min(self) -> float:
+        """
+        [m], >= 0; closer returns are -inf
+        """
+    @range_min.setter
+    def range_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class LocalizationSettings:
+    """
+    Odometry drift: random walk in x, y, theta with std sigma*sqrt(distance). Zero: exact.
+    """
+    def __init__(self, **kwargs) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def drift_theta(self) -> float:
+        """
+        sigma for theta [rad/sqrt(m)], >= 0
+        """
+    @drift_theta.setter
+    def drift_theta(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def drift_xy(self) -> float:
+        """
+        sigma for x and y [m/sqrt(m)], >= 0
+        """
+    @drift_xy.setter
+    def drift_xy(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class ControllerSettings:
+    """
+    Tracking, replanning and goal tolerances (docs/simulator.md).
+    """
+    def __init__(self, **kwargs) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def control_rate(self) -> float:
+        """
+        [Hz], > 0, <= simulation.physics_rate
+        """
+    @control_rate.setter
+    def control_rate(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def cruise_speed(self) -> float:
+        """
+        reference speed at the faster robot [m/s], <= robot.max_speed
+        """
+    @cruise_speed.setter
+    def cruise_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def cull_margin(self) -> float:
+        """
+        extra reach when culling scan points [m], >= 0
+        """
+    @cull_margin.setter
+    def cull_margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def goal_heading_tolerance(self) -> float:
+        """
+        [rad], > 0
+        """
+    @goal_heading_tolerance.setter
+    def goal_heading_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def goal_tolerance(self) -> float:
+        """
+        [m], > 0
+        """
+    @goal_tolerance.setter
+    def goal_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def kp(self) -> float:
+        """
+        position gain [1/s], > 0
+        """
+    @kp.setter
+    def kp(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def lookahead(self) -> float:
+        """
+        the reference waits while a robot lags more than this [m], > 0
+        """
+    @lookahead.setter
+    def lookahead(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def point_spacing(self) -> float:
+        """
+        thin scan points to one per cell of this size [m], >= 0 (0: all)
+        """
+    @point_spacing.setter
+    def point_spacing(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def replan_rate(self) -> float:
+        """
+        scans + path corrections per second [Hz], <= control_rate
+        """
+    @replan_rate.setter
+    def replan_rate(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class SimulationSettings:
+    """
+    Physics rate, time limit, drop thresholds.
+    """
+    def __init__(self, **kwargs) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def max_formation_error(self) -> float:
+        """
+        drop threshold on | |r1 - r2| - C | [m], > 0
+        """
+    @max_formation_error.setter
+    def max_formation_error(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_joint_force(self) -> float:
+        """
+        drop threshold on a support's reaction force [N], > 0
+        """
+    @max_joint_force.setter
+    def max_joint_force(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def physics_rate(self) -> float:
+        """
+        [Hz], >= controller.control_rate
+        """
+    @physics_rate.setter
+    def physics_rate(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def position_iterations(self) -> int:
+        """
+        >= 1
+        """
+    @position_iterations.setter
+    def position_iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def stop_on_collision(self) -> bool:
+        """
+        bool: end the run at the first collision
+        """
+    @stop_on_collision.setter
+    def stop_on_collision(self, arg0: bool) -> None:
+        ...
+    @property
+    def timeout(self) -> float:
+        """
+        simulated time limit [s], > 0
+        """
+    @timeout.setter
+    def timeout(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def velocity_iterations(self) -> int:
+        """
+        Box2D solver iterations, >= 1
+        """
+    @velocity_iterations.setter
+    def velocity_iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+class PreplannedPath:
+    """
+    The preplanned path of a scene (read-only).
+    """
+    @property
+    def P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        """
+        (N, 2) robot 1's pathway points [m]
+        """
+    @property
+    def Q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        """
+        (N, 2) robot 2's pathway points [m]
+        """
+    @property
+    def object_poses(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
+        """
+        (N, 3) object centre and heading [m, rad]
+        """
+    @property
+    def theta(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (N,) headings [rad]
+        """
+class Scene:
+    """
+    A simulation scene. Every field is a keyword of the constructor and read/write.
+    
+    Nested settings are returned by reference (``scene.object.length = 2.5`` works); list fields
+    of ObstacleSet are copies. ``method`` is an alias of ``optimizer.model``.
+    
+    Attributes
+    ----------
+    workspace : Workspace
+    obstacles : ObstacleSet
+        The truth: what the robots hit and the laser sees.
+    prior_map : ObstacleSet
+        What the planner believed.
+    object : ObjectSpec
+    robot : RobotSpec
+    start, goal : (3,) float64
+        Object centre and heading (x [m], y [m], theta [rad]).
+    waypoints : (K, 2) float64
+        Via-points of the object's centre [m]; empty: straight line start -> goal.
+    path_points : int
+        N, points of the resampled preplanned path, >= 2 (paper: 30).
+    heading_rule : HeadingRule
+    potential : PotentialParams
+        n, B, d_max, d_min, normalization (the object gives L, H, s1, s2).
+    optimizer : OptimizerSettings
+        optimizer.model: hyperelliptic, compression_spring or none (track the preplanned path).
+    laser, localization, controller, simulation : settings
+    seed : int
+        Seeds every random draw.
+    """
+    def __copy__(self) -> Scene:
+        ...
+    def __deepcopy__(self, memo: dict) -> Scene:
+        ...
+    def __init__(self, **kwargs) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def preplanned_path(self) -> PreplannedPath:
+        """
+        The preplanned path (waypoints resampled to N points).
+        """
+    def validate(self) -> None:
+        """
+        Raises ValueError naming the first bad field.
+        """
+    @property
+    def controller(self) -> ControllerSettings:
+        """
+        ControllerSettings
+        """
+    @controller.setter
+    def controller(self, arg0: ControllerSettings) -> None:
+        ...
+    @property
+    def goal(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        (3,) goal pose of the object
+        """
+    @goal.setter
+    def goal(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def heading_rule(self) -> HeadingRule:
+        """
+        HeadingRule along the preplanned path
+        """
+    @heading_rule.setter
+    def heading_rule(self, arg0: HeadingRule) -> None:
+        ...
+    @property
+    def laser(self) -> LaserSettings:
+        """
+        LaserSettings
+        """
+    @laser.setter
+    def laser(self, arg0: LaserSettings) -> None:
+        ...
+    @property
+    def localization(self) -> LocalizationSettings:
+        """
+        LocalizationSettings
+        """
+    @localization.setter
+    def localization(self, arg0: LocalizationSettings) -> None:
+        ...
+    @property
+    def method(self) -> ObstacleModel:
+        """
+        alias of optimizer.model
+        """
+    @method.setter
+    def method(self, arg1: ObstacleModel) -> None:
+        ...
+    @property
+    def object(self) -> ObjectSpec:
+        """
+        ObjectSpec
+        """
+    @object.setter
+    def object(self, arg0: ObjectSpec) -> None:
+        ...
+    @property
+    def obstacles(self) -> ObstacleSet:
+        """
+        ObstacleSet: the true obstacles
+        """
+    @obstacles.setter
+    def obstacles(self, arg0: ObstacleSet) -> None:
+        ...
+    @property
+    def optimizer(self) -> OptimizerSettings:
+        """
+        OptimizerSettings (model chooses the method)
+        """
+    @optimizer.setter
+    def optimizer(self, arg0: OptimizerSettings) -> None:
+        ...
+    @property
+    def path_points(self) -> int:
+        """
+        N, >= 2
+        """
+    @path_points.setter
+    def path_points(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def potential(self) -> PotentialParams:
+        """
+        PotentialParams
+        """
+    @potential.setter
+    def potential(self, arg0: PotentialParams) -> None:
+        ...
+    @property
+    def prior_map(self) -> ObstacleSet:
+        """
+        ObstacleSet: the prior map
+        """
+    @prior_map.setter
+    def prior_map(self, arg0: ObstacleSet) -> None:
+        ...
+    @property
+    def robot(self) -> RobotSpec:
+        """
+        RobotSpec
+        """
+    @robot.setter
+    def robot(self, arg0: RobotSpec) -> None:
+        ...
+    @property
+    def seed(self) -> int:
+        """
+        int >= 0
+        """
+    @seed.setter
+    def seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def simulation(self) -> SimulationSettings:
+        """
+        SimulationSettings
+        """
+    @simulation.setter
+    def simulation(self, arg0: SimulationSettings) -> None:
+        ...
+    @property
+    def start(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        (3,) start pose of the object (x [m], y [m], theta [rad])
+        """
+    @start.setter
+    def start(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def waypoints(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        """
+        (K, 2) via-points of the object's centre [m]
+        """
+    @waypoints.setter
+    def waypoints(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def workspace(self) -> Workspace:
+        """
+        Workspace
+        """
+    @workspace.setter
+    def workspace(self, arg0: Workspace) -> None:
+        ...
+class LaserScan:
+    """
+    One scan (ROS LaserScan conventions): +inf no return, -inf too close.
+    """
+    def points_believed(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        """
+        (K, 2) returns placed with pose_believed [m].
+        """
+    def points_world(self, pose: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        """
+        (K, 2) finite returns placed in the world with the sensor pose (x, y, theta) [m].
+        """
+    def valid_returns(self) -> int:
+        """
+        number of finite returns
+        """
+    @property
+    def angle_increment(self) -> float:
+        """
+        [rad]
+        """
+    @property
+    def angle_max(self) -> float:
+        """
+        [rad]
+        """
+    @property
+    def angle_min(self) -> float:
+        """
+        [rad]
+        """
+    @property
+    def pose_believed(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        (3,) sensor pose the robot believes
+        """
+    @property
+    def pose_true(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        (3,) sensor pose the beams were cast from
+        """
+    @property
+    def range_max(self) -> float:
+        """
+        [m]
+        """
+    @property
+    def range_min(self) -> float:
+        """
+        [m]
+        """
+    @property
+    def ranges(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (beams,) float64 [m]
+        """
+    @property
+    def robot(self) -> int:
+        """
+        0: robot 1, 1: robot 2
+        """
+    @property
+    def time(self) -> float:
+        """
+        [s]
+        """
+class OdometryDrift:
+    """
+    Random-walk drift of one believed pose (std sigma*sqrt(distance)).
+    """
+    def __init__(self, settings: LocalizationSettings, seed: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def advance(self, distance: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        Adds the drift for a travelled distance [m] >= 0; returns the error (dx, dy, dtheta).
+        """
+    def believed(self, true_pose: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        true pose + accumulated error
+        """
+    @property
+    def error(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        (3,) accumulated error
+        """
+class EventKind:
+    """
+    What happened at a SimulationEvent.
+    
+    Members:
+    
+      object_collision : object clearance fell to <= 0
+    
+      robot_collision : a robot's clearance fell to <= 0
+    
+      dropped : formation error or joint force past its threshold
+    
+      goal_reached : the robots believe the object is at the goal
+    
+      timeout : simulated time ran out
+    
+      stopped : request_stop() or stop_on_collision
+    """
+    __members__: typing.ClassVar[dict[str, EventKind]]
+    dropped: typing.ClassVar[EventKind]
+    goal_reached: typing.ClassVar[EventKind]
+    object_collision: typing.ClassVar[EventKind]
+    robot_collision: typing.ClassVar[EventKind]
+    stopped: typing.ClassVar[EventKind]
+    timeout: typing.ClassVar[EventKind]
+    @typing.overload
+    def __eq__(self, other: EventKind) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: EventKind) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class SimulationEvent:
+    """
+    An event: time [s], kind, position (2,) [m], robot (-1: none), value.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def kind(self) -> EventKind:
+        """
+        EventKind
+        """
+    @property
+    def position(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        (2,) witness point or object centre [m]
+        """
+    @property
+    def robot(self) -> int:
+        """
+        0 or 1 for robot events, else -1
+        """
+    @property
+    def time(self) -> float:
+        """
+        [s]
+        """
+    @property
+    def value(self) -> float:
+        """
+        clearance [m], formation error [m] or force [N] that triggered it
+        """
+class SimulationState:
+    """
+    Snapshot after a control step (poses (3,) as x [m], y [m], theta [rad]).
+    """
+    @property
+    def clearance(self) -> float:
+        """
+        smallest exact object clearance in the period [m]
+        """
+    @property
+    def collided(self) -> bool:
+        ...
+    @property
+    def dropped(self) -> bool:
+        ...
+    @property
+    def finished(self) -> bool:
+        ...
+    @property
+    def formation_error(self) -> float:
+        """
+        [m]
+        """
+    @property
+    def joint_force(self) -> float:
+        """
+        [N]
+        """
+    @property
+    def object_believed(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        (3,)
+        """
+    @property
+    def object_reference(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        (3,) the carrot
+        """
+    @property
+    def object_true(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        (3,)
+        """
+    @property
+    def progress(self) -> float:
+        """
+        carrot position on the current path, in points
+        """
+    @property
+    def reached_goal(self) -> bool:
+        ...
+    @property
+    def replans(self) -> int:
+        ...
+    @property
+    def robot1_believed(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        (3,)
+        """
+    @property
+    def robot1_true(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        (3,)
+        """
+    @property
+    def robot2_believed(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        (3,)
+        """
+    @property
+    def robot2_true(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        (3,)
+        """
+    @property
+    def robot_clearance(self) -> float:
+        """
+        [m]
+        """
+    @property
+    def step(self) -> int:
+        """
+        control steps done
+        """
+    @property
+    def time(self) -> float:
+        """
+        [s]
+        """
+class ReplanRecord:
+    """
+    One path correction.
+    """
+    @property
+    def P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        """
+        (M, 2) robot 1's pathway points [m]
+        """
+    @property
+    def Q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        """
+        (M, 2) robot 2's pathway points [m]
+        """
+    @property
+    def active_points(self) -> int:
+        """
+        points with a push on the final path
+        """
+    @property
+    def obstacle_points(self) -> int:
+        """
+        scan points given to the optimiser
+        """
+    @property
+    def theta(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (M,) headings [rad]
+        """
+    @property
+    def time(self) -> float:
+        """
+        [s]
+        """
+    @property
+    def wall_time(self) -> float:
+        """
+        optimiser wall time [s]
+        """
+class SimulationResult:
+    """
+    Result of a run. Time series have one row per control step (row 0: t = 0), float64:
+    t (T,) [s]; object_true, object_believed, object_reference, robot1_true, robot2_true,
+    robot1_believed, robot2_believed (T, 3) [m, m, rad]; clearance, robot_clearance (T,) [m]
+    (smallest exact clearance in each period); formation_error (T,) [m]; joint_force (T,) [N].
+    """
+    def hash(self) -> int:
+        """
+        FNV-1a 64-bit over the time series, replans and events (wall times excluded).
+        """
+    def summary(self) -> dict:
+        """
+        dict of the summary metrics
+        """
+    @property
+    def clearance(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (T,) [m]
+        """
+    @property
+    def collided(self) -> bool:
+        """
+        any exact clearance <= 0 (object or robot)
+        """
+    @property
+    def dropped(self) -> bool:
+        ...
+    @property
+    def events(self) -> list[SimulationEvent]:
+        """
+        list[SimulationEvent]
+        """
+    @property
+    def formation_error(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (T,) [m]
+        """
+    @property
+    def goal_heading_error(self) -> float:
+        """
+        [rad]
+        """
+    @property
+    def goal_position_error(self) -> float:
+        """
+        [m]
+        """
+    @property
+    def joint_force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (T,) [N]
+        """
+    @property
+    def max_formation_error(self) -> float:
+        """
+        [m]
+        """
+    @property
+    def max_joint_force(self) -> float:
+        """
+        [N]
+        """
+    @property
+    def min_clearance(self) -> float:
+        """
+        [m]
+        """
+    @property
+    def min_robot_clearance(self) -> float:
+        """
+        [m]
+        """
+    @property
+    def object_believed(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
+        """
+        (T, 3)
+        """
+    @property
+    def object_collided(self) -> bool:
+        ...
+    @property
+    def object_reference(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
+        """
+        (T, 3)
+        """
+    @property
+    def object_robot_contacts(self) -> int:
+        """
+        Box2D contacts object-robots (filtered: 0)
+        """
+    @property
+    def object_true(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
+        """
+        (T, 3)
+        """
+    @property
+    def optimizer_wall_time(self) -> float:
+        """
+        [s]
+        """
+    @property
+    def path_length(self) -> float:
+        """
+        length travelled by the object's centre [m]
+        """
+    @property
+    def preplanned(self) -> PreplannedPath:
+        """
+        PreplannedPath
+        """
+    @property
+    def preplanned_clearance_prior(self) -> float:
+        """
+        certified clearance of the preplanned path, prior map [m]
+        """
+    @property
+    def preplanned_clearance_true(self) -> float:
+        """
+        ... against the truth [m]
+        """
+    @property
+    def reached_goal(self) -> bool:
+        """
+        the true object pose ended within the goal tolerances
+        """
+    @property
+    def real_time_factor(self) -> float:
+        """
+        simulated time / wall time
+        """
+    @property
+    def replan_paths(self) -> list:
+        """
+        list of (M, 2) arrays: robot 1's pathway points in use after each replan [m]
+        """
+    @property
+    def replan_times(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (R,) time of each replan [s]
+        """
+    @property
+    def replan_wall_times(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (R,) optimiser wall time [s]
+        """
+    @property
+    def replans(self) -> int:
+        ...
+    @property
+    def replans_log(self) -> list[ReplanRecord]:
+        """
+        list[ReplanRecord]
+        """
+    @property
+    def robot1_believed(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
+        """
+        (T, 3)
+        """
+    @property
+    def robot1_true(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
+        """
+        (T, 3)
+        """
+    @property
+    def robot2_believed(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
+        """
+        (T, 3)
+        """
+    @property
+    def robot2_true(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
+        """
+        (T, 3)
+        """
+    @property
+    def robot_clearance(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (T,) [m]
+        """
+    @property
+    def robot_collided(self) -> bool:
+        ...
+    @property
+    def stopped(self) -> bool:
+        ...
+    @property
+    def t(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (T,) [s]
+        """
+    @property
+    def time(self) -> float:
+        """
+        simulated duration [s]
+        """
+    @property
+    def timed_out(self) -> bool:
+        ...
+    @property
+    def wall_time(self) -> float:
+        """
+        [s]
+        """
+class Simulator:
+    """
+    The closed-loop simulator of one scene (validated: ValueError names the bad field).
+    
+    step() advances one control period and returns False once finished; run(callback=None)
+    steps to the end, calling callback(state) after every control step (returning False stops).
+    Both release the GIL.
+    """
+    def __init__(self, scene: Scene) -> None:
+        ...
+    def request_stop(self) -> None:
+        """
+        End the run at the next step (thread-safe).
+        """
+    def result(self) -> SimulationResult:
+        """
+        SimulationResult so far
+        """
+    def run(self, callback: typing.Any = None) -> SimulationResult:
+        """
+        Runs to the end; returns SimulationResult.
+        """
+    def scan(self, robot: typing.SupportsInt | typing.SupportsIndex) -> LaserScan:
+        """
+        LaserScan of robot 0 or 1 now (does not change the run).
+        """
+    def set_formation_offset(self, offset: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        """
+        Test hook: command the robots `offset` [m] further apart than C.
+        """
+    def state(self) -> SimulationState:
+        """
+        SimulationState after the last step
+        """
+    def step(self) -> bool:
+        """
+        One control period; False once finished.
+        """
+    @property
+    def finished(self) -> bool:
+        ...
+    @property
+    def scene(self) -> Scene:
+        """
+        a copy of the scene
+        """
 class OccupancyGrid:
     """
     Occupancy grid in the world frame (ROS OccupancyGrid semantics).
@@ -1024,6 +2355,31 @@ def occupied_boundary_points(grid: OccupancyGrid, unknown_is_occupied: bool = Fa
     """
     (M, 2) float64 centres [m] of blocked cells with a non-blocked 8-neighbour, row-major order.
     """
+def optimize_batch(optimizer: SpringPathOptimizer, problems: collections.abc.Sequence, *, threads: typing.SupportsInt | typing.SupportsIndex = 0) -> list[OptimizerResult]:
+    """
+    Optimise many independent problems in parallel (std::threads, GIL released).
+    
+    Parameters
+    ----------
+    optimizer : SpringPathOptimizer
+        Used for every problem.
+    problems : sequence of tuples
+        Each (P, theta), (P, theta, obstacles) or (P, theta, obstacles, rest_lengths_p,
+        rest_lengths_q), with the shapes, dtypes and units of SpringPathOptimizer.optimize
+        (obstacles and rest lengths may be None).
+    threads : int
+        Worker threads, >= 0; 0 uses one per hardware thread. Never more than problems.
+    
+    Returns
+    -------
+    list of OptimizerResult
+        results[i] is bit-identical to optimizer.optimize(*problems[i]), whatever `threads`.
+    
+    Raises
+    ------
+    ValueError
+        For threads < 0 and for the first invalid problem ("problems[i]: ...").
+    """
 def path_headings(path: typing.Any, rule: HeadingRule = ..., start_heading: typing.SupportsFloat | typing.SupportsIndex | None = None, goal_heading: typing.SupportsFloat | typing.SupportsIndex | None = None) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
     """
     Continuous headings along a path.
@@ -1138,9 +2494,33 @@ def resample_polyline(polyline: typing.Any, count: typing.SupportsInt | typing.S
     ndarray, shape (count, 2)
         Resampled points [m]; the first and last equal the polyline's ends bit for bit.
     """
+def run_batch(scenes: collections.abc.Sequence[Scene], *, threads: typing.SupportsInt | typing.SupportsIndex = 0) -> list[SimulationResult]:
+    """
+    Simulate many scenes in parallel (std::threads, GIL released), no callback.
+    
+    Parameters
+    ----------
+    scenes : list of Scene
+    threads : int
+        Worker threads, >= 0; 0 uses one per hardware thread. Never more than scenes.
+    
+    Returns
+    -------
+    list of SimulationResult
+        results[i] equals simulate(scenes[i]) (same hash()), whatever `threads`.
+    
+    Raises
+    ------
+    ValueError
+        For threads < 0 and for the first invalid scene ("scenes[i]: ..."), before any run starts.
+    """
 def segment_free(grid: OccupancyGrid, a: typing.Any, b: typing.Any, unknown_is_occupied: bool = True) -> bool:
     """
     True when every cell the segment a -> b [m] passes through (supercover) is in bounds and not blocked.
+    """
+def simulate(scene: Scene, callback: typing.Any = None) -> SimulationResult:
+    """
+    Simulator(scene).run(callback).
     """
 def unwrap_angles(angles: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
     """

@@ -1,0 +1,103 @@
+// Benchmarks of the simulator on the paper scene (scenarios/paper.yaml, rebuilt
+// here in C++): one 1000-beam laser scan, one Box2D physics step, one control
+// period with and without replanning, and the whole closed-loop run, reported
+// with its real-time factor (simulated time / wall time).
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+
+#include "../src/box2d_world.hpp"  // private adapter: a physics step without the controller
+#include "hyperspring/simulator.hpp"
+
+using namespace hyperspring;
+
+namespace {
+
+/// scenarios/paper.yaml: 9 × 9 m walled workspace, a 45° passage between two
+/// pallet stacks (the lower-right one mapped 0.60 m too far away), clutter, an
+/// L = 2.0 m, H = 0.4 m object with C = 1.5 m, start (0, 0, 45°), goal (6, 6, 45°).
+Scene paper_scene() {
+  Scene s;
+  const double q = M_PI / 4;
+  s.obstacles.boxes = {{Vector2d(2.1515, 3.8485), 1.2, 1.0, q},
+                       {Vector2d(3.4243, 2.5757), 1.2, 1.0, q},
+                       {Vector2d(5.6, 1.2), 1.2, 0.8, 0.0},
+                       {Vector2d(0.6, 5.8), 0.8, 1.4, 0.0}};
+  s.obstacles.circles = {{Vector2d(1.0, 3.0), 0.35}, {Vector2d(6.2, 3.6), 0.3}};
+  s.prior_map = s.obstacles;
+  s.prior_map.boxes[1].center += Vector2d(0.4243, -0.4243);
+  s.object.length = 2.0;
+  s.object.width = 0.4;
+  s.object.mass = 10.0;
+  s.object.s1 = -0.75;
+  s.object.s2 = 0.75;
+  s.start = Pose2(0.0, 0.0, q);
+  s.goal = Pose2(6.0, 6.0, q);
+  s.path_points = 30;
+  s.heading_rule = HeadingRule::interpolate;
+  s.simulation.timeout = 60.0;
+  return s;
+}
+
+void BM_LaserScan(benchmark::State& state) {
+  const Scene scene = paper_scene();
+  Simulator sim(scene);
+  for (int i = 0; i < 40; ++i) sim.step();  // into the passage: many short returns
+  LaserScan scan;
+  for (auto _ : state) {
+    scan = sim.scan(0);
+    benchmark::DoNotOptimize(scan.ranges.data());
+  }
+  state.counters["beams"] = double(scan.ranges.size());
+  state.counters["returns"] = double(scan.valid_returns());
+}
+BENCHMARK(BM_LaserScan)->Unit(benchmark::kMicrosecond);
+
+void BM_PhysicsStep(benchmark::State& state) {
+  const Scene scene = paper_scene();
+  detail::WorldConfig cfg;
+  cfg.obstacles = scene.true_obstacles();
+  cfg.object_pose = scene.start;
+  detail::Box2dWorld world(cfg);
+  const double dt = 1.0 / scene.simulation.physics_rate;
+  for (auto _ : state) {
+    world.set_robot_velocity(0, Vector2d(0.1, 0.1));
+    world.set_robot_velocity(1, Vector2d(0.1, 0.1));
+    world.step(dt, scene.simulation.velocity_iterations, scene.simulation.position_iterations);
+  }
+}
+BENCHMARK(BM_PhysicsStep)->Unit(benchmark::kMicrosecond);
+
+// One control period (1/20 s: 6 physics steps, clearances, controller) without scans.
+void BM_ControlStepNoReplan(benchmark::State& state) {
+  Scene scene = paper_scene();
+  scene.optimizer.model = ObstacleModel::none;
+  scene.simulation.timeout = 1e6;
+  Simulator sim(scene);
+  for (auto _ : state)
+    if (!sim.step()) state.SkipWithError("run finished");
+}
+BENCHMARK(BM_ControlStepNoReplan)->Unit(benchmark::kMicrosecond);
+
+// The whole closed loop with the paper's method; counters: simulated time, real-time factor.
+void BM_ClosedLoopPaper(benchmark::State& state) {
+  const Scene scene = paper_scene();
+  SimulationResult r;
+  double wall = 0.0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    r = simulate(scene);
+    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  state.counters["sim_time_s"] = r.time;
+  state.counters["replans"] = r.replans;
+  state.counters["reached_goal"] = r.reached_goal;
+  state.counters["collided"] = r.collided;
+  state.counters["real_time_factor"] = r.time * double(state.iterations()) / wall;
+  state.counters["optimizer_share"] = r.optimizer_wall_time / r.wall_time;
+}
+BENCHMARK(BM_ClosedLoopPaper)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+}  // namespace
+
+BENCHMARK_MAIN();
