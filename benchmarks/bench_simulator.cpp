@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <memory>
 
 #include "../src/box2d_world.hpp"  // private adapter: a physics step without the controller
 #include "hyperspring/simulator.hpp"
@@ -73,9 +74,14 @@ void BM_ControlStepNoReplan(benchmark::State& state) {
   Scene scene = paper_scene();
   scene.optimizer.model = ObstacleModel::none;
   scene.simulation.timeout = 1e6;
-  Simulator sim(scene);
-  for (auto _ : state)
-    if (!sim.step()) state.SkipWithError("run finished");
+  auto sim = std::make_unique<Simulator>(scene);
+  for (auto _ : state) {
+    if (!sim->step()) {  // goal reached: start over (not timed)
+      state.PauseTiming();
+      sim = std::make_unique<Simulator>(scene);
+      state.ResumeTiming();
+    }
+  }
 }
 BENCHMARK(BM_ControlStepNoReplan)->Unit(benchmark::kMicrosecond);
 
