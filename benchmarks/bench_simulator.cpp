@@ -14,19 +14,20 @@ using namespace hyperspring;
 
 namespace {
 
-/// scenarios/paper.yaml: 9 × 9 m walled workspace, a 45° passage between two
-/// pallet stacks (the lower-right one mapped 0.60 m too far away), clutter, an
+/// scenarios/paper.yaml (as of 1d74483): 9 × 9 m workspace without walls, a 45° passage
+/// between two pallet stacks (the lower-right one mapped 0.70 m too far away), clutter, an
 /// L = 2.0 m, H = 0.4 m object with C = 1.5 m, start (0, 0, 45°), goal (6, 6, 45°).
 Scene paper_scene() {
   Scene s;
   const double q = M_PI / 4;
-  s.obstacles.boxes = {{Vector2d(2.1515, 3.8485), 1.2, 1.0, q},
+  s.obstacles.boxes = {{Vector2d(2.0808, 3.9192), 1.2, 1.0, q},
                        {Vector2d(3.4243, 2.5757), 1.2, 1.0, q},
                        {Vector2d(5.6, 1.2), 1.2, 0.8, 0.0},
                        {Vector2d(0.6, 5.8), 0.8, 1.4, 0.0}};
   s.obstacles.circles = {{Vector2d(1.0, 3.0), 0.35}, {Vector2d(6.2, 3.6), 0.3}};
   s.prior_map = s.obstacles;
-  s.prior_map.boxes[1].center += Vector2d(0.4243, -0.4243);
+  s.prior_map.boxes[1].center += Vector2d(0.4950, -0.4950);
+  s.workspace.walls = false;
   s.object.length = 2.0;
   s.object.width = 0.4;
   s.object.mass = 10.0;
