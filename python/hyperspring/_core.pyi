@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['BoxObstacle', 'CertificateResult', 'CertificateSettings', 'Circle', 'ControllerSettings', 'ConvexPolygon', 'EventKind', 'HeadingRule', 'HyperellipticPotential', 'IterationOrder', 'LaserScan', 'LaserSettings', 'LocalizationSettings', 'NetRepulsion', 'NoPathError', 'Normalization', 'ObjectSpec', 'ObstacleModel', 'ObstacleSet', 'Obstacles', 'OccupancyGrid', 'OdometryDrift', 'OptimizerResult', 'OptimizerSettings', 'PlannerResult', 'PlannerSettings', 'PotentialParams', 'PreplannedPath', 'ReplanRecord', 'RobotSpec', 'Scene', 'SimulationEvent', 'SimulationResult', 'SimulationSettings', 'SimulationState', 'Simulator', 'SpringPathOptimizer', 'Workspace', 'arc_length', 'certify_path', 'inflate', 'make_box', 'merge_occupied_boxes', 'merge_occupied_cells', 'occupied_boundary_points', 'path_headings', 'plan_path', 'rectangle_circle_clearance', 'rectangle_point_clearance', 'rectangle_polygon_clearance', 'resample_polyline', 'segment_free', 'simulate', 'unwrap_angles']
+__all__: list[str] = ['BoxObstacle', 'CertificateResult', 'CertificateSettings', 'Circle', 'ControllerSettings', 'ConvexPolygon', 'EventKind', 'HeadingRule', 'HyperellipticPotential', 'IterationOrder', 'LaserScan', 'LaserSettings', 'LocalizationSettings', 'NetRepulsion', 'NoPathError', 'Normalization', 'ObjectSpec', 'ObstacleModel', 'ObstacleSet', 'Obstacles', 'OccupancyGrid', 'OdometryDrift', 'OptimizerResult', 'OptimizerSettings', 'PlannerResult', 'PlannerSettings', 'PotentialParams', 'PreplannedPath', 'ReplanRecord', 'RobotSpec', 'Scene', 'SimulationEvent', 'SimulationResult', 'SimulationSettings', 'SimulationState', 'Simulator', 'SpringPathOptimizer', 'Workspace', 'arc_length', 'certify_path', 'inflate', 'make_box', 'merge_occupied_boxes', 'merge_occupied_cells', 'occupied_boundary_points', 'optimize_batch', 'path_headings', 'plan_path', 'rectangle_circle_clearance', 'rectangle_point_clearance', 'rectangle_polygon_clearance', 'resample_polyline', 'run_batch', 'segment_free', 'simulate', 'unwrap_angles']
 class Normalization:
     """
     How the summed push of the obstacle points is normalised.
@@ -1211,14 +1211,6 @@ class ControllerSettings:
     @replan_rate.setter
     def replan_rate(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
-    @property
-    def warm_start(self) -> bool:
-        """
-        replan from the last corrected path (True) or the preplanned one (False)
-        """
-    @warm_start.setter
-    def warm_start(self, arg0: bool) -> None:
-        ...
 class SimulationSettings:
     """
     Physics rate, time limit, drop thresholds.
@@ -2363,6 +2355,31 @@ def occupied_boundary_points(grid: OccupancyGrid, unknown_is_occupied: bool = Fa
     """
     (M, 2) float64 centres [m] of blocked cells with a non-blocked 8-neighbour, row-major order.
     """
+def optimize_batch(optimizer: SpringPathOptimizer, problems: collections.abc.Sequence, *, threads: typing.SupportsInt | typing.SupportsIndex = 0) -> list[OptimizerResult]:
+    """
+    Optimise many independent problems in parallel (std::threads, GIL released).
+    
+    Parameters
+    ----------
+    optimizer : SpringPathOptimizer
+        Used for every problem.
+    problems : sequence of tuples
+        Each (P, theta), (P, theta, obstacles) or (P, theta, obstacles, rest_lengths_p,
+        rest_lengths_q), with the shapes, dtypes and units of SpringPathOptimizer.optimize
+        (obstacles and rest lengths may be None).
+    threads : int
+        Worker threads, >= 0; 0 uses one per hardware thread. Never more than problems.
+    
+    Returns
+    -------
+    list of OptimizerResult
+        results[i] is bit-identical to optimizer.optimize(*problems[i]), whatever `threads`.
+    
+    Raises
+    ------
+    ValueError
+        For threads < 0 and for the first invalid problem ("problems[i]: ...").
+    """
 def path_headings(path: typing.Any, rule: HeadingRule = ..., start_heading: typing.SupportsFloat | typing.SupportsIndex | None = None, goal_heading: typing.SupportsFloat | typing.SupportsIndex | None = None) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
     """
     Continuous headings along a path.
@@ -2476,6 +2493,26 @@ def resample_polyline(polyline: typing.Any, count: typing.SupportsInt | typing.S
     -------
     ndarray, shape (count, 2)
         Resampled points [m]; the first and last equal the polyline's ends bit for bit.
+    """
+def run_batch(scenes: collections.abc.Sequence[Scene], *, threads: typing.SupportsInt | typing.SupportsIndex = 0) -> list[SimulationResult]:
+    """
+    Simulate many scenes in parallel (std::threads, GIL released), no callback.
+    
+    Parameters
+    ----------
+    scenes : list of Scene
+    threads : int
+        Worker threads, >= 0; 0 uses one per hardware thread. Never more than scenes.
+    
+    Returns
+    -------
+    list of SimulationResult
+        results[i] equals simulate(scenes[i]) (same hash()), whatever `threads`.
+    
+    Raises
+    ------
+    ValueError
+        For threads < 0 and for the first invalid scene ("scenes[i]: ..."), before any run starts.
     """
 def segment_free(grid: OccupancyGrid, a: typing.Any, b: typing.Any, unknown_is_occupied: bool = True) -> bool:
     """
