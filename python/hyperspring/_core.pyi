@@ -1211,6 +1211,14 @@ class ControllerSettings:
     @replan_rate.setter
     def replan_rate(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+    @property
+    def warm_start(self) -> bool:
+        """
+        replan from the last corrected path (True) or the preplanned one (False)
+        """
+    @warm_start.setter
+    def warm_start(self, arg0: bool) -> None:
+        ...
 class SimulationSettings:
     """
     Physics rate, time limit, drop thresholds.
