@@ -22,6 +22,16 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
+# Runs a command, hiding pip's harmless warnings about this machine's missing
+# local index folders, and returns the command's own exit status.
+quiet() {
+  set +e
+  "$@" 2>&1 | grep -v "is neither a file nor a directory"
+  local status=${PIPESTATUS[0]}
+  set -e
+  return "$status"
+}
+
 python_bin="${PYTHON:-python3}"
 if [ ! -x .venv/bin/python ]; then
   echo "[setup] creating .venv"
@@ -31,11 +41,12 @@ stamp=.venv/.hyperspring-requirements
 want="$(sha256sum requirements-dev.txt | cut -d' ' -f1)"
 if [ "$(cat "$stamp" 2>/dev/null || true)" != "$want" ]; then
   echo "[setup] installing Python packages (requirements-dev.txt)"
-  .venv/bin/python -m pip install -q --upgrade pip
-  .venv/bin/python -m pip install -q -r requirements-dev.txt
+  quiet .venv/bin/python -m pip install -q --upgrade pip
+  quiet .venv/bin/python -m pip install -q -r requirements-dev.txt
+  .venv/bin/python -c "import pybind11, scikit_build_core, numpy, pytest, hypothesis, matplotlib, yaml, PIL, pybind11_stubgen"
   echo "$want" > "$stamp"
 fi
 
 echo "[setup] building and installing the hyperspring Python package"
-.venv/bin/python -m pip install -q --no-build-isolation --no-deps . 2>&1 | grep -v "is neither a file nor a directory" || true
+quiet .venv/bin/python -m pip install -q --no-build-isolation --no-deps .
 .venv/bin/python -c "import hyperspring, sys; print('[setup] hyperspring', hyperspring.__version__, 'ready in', sys.prefix)"
