@@ -242,27 +242,25 @@ void RepulsionAccumulator::add_local(const Vector2d& local, bool exact_min_dista
   }
   min_distance_ = std::min(min_distance_, d);
   if (d > pot_->d_min()) return;
-  ++active_;
-  // Lever rule (method.md): the push acts at the point's projection on the long
-  // axis; robot 2 takes w, robot 1 takes 1 − w. Torque of the normal component.
-  const double half = 0.5 * pot_->length();
-  const double w = pot_->lever_share_robot2(local.x());
-  sum_ += push;
-  share1_ += (1.0 - w) * push;
-  share2_ += w * push;
-  torque_ += std::clamp(local.x(), -half, half) * push.y();
+  accumulate(local.x(), push);
 }
 
 void RepulsionAccumulator::add_local_push_only(const Vector2d& local) {
   Vector2d push;
   if (!pot_->push_only_local(local, &push)) return;
+  accumulate(local.x(), push);
+}
+
+void RepulsionAccumulator::accumulate(double x_local, const Vector2d& push) {
   ++active_;
+  // Lever rule (method.md): the push acts at the point's projection on the long
+  // axis; robot 2 takes w, robot 1 takes 1 − w. Torque of the normal component.
   const double half = 0.5 * pot_->length();
-  const double w = pot_->lever_share_robot2(local.x());
+  const double w = pot_->lever_share_robot2(x_local);
   sum_ += push;
   share1_ += (1.0 - w) * push;
   share2_ += w * push;
-  torque_ += std::clamp(local.x(), -half, half) * push.y();
+  torque_ += std::clamp(x_local, -half, half) * push.y();
 }
 
 NetRepulsion RepulsionAccumulator::finish(double theta, Eigen::Index total_points) const {

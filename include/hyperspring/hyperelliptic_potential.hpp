@@ -173,6 +173,8 @@ class RepulsionAccumulator {
   int active() const { return active_; }
 
  private:
+  /// Adds one in-range point's push (object-local, [m]) at local x with the lever-rule split.
+  void accumulate(double x_local, const Vector2d& push);
   const HyperellipticPotential* pot_;
   Vector2d sum_ = Vector2d::Zero(), share1_ = Vector2d::Zero(), share2_ = Vector2d::Zero();
   double torque_ = 0.0;
