@@ -32,7 +32,7 @@ constexpr std::uint16_t kLaserBit = 0x0008;
 // Fixture user data: (index << 2) | kind.
 constexpr std::uintptr_t kKindContact = 1;      // contact-only obstacle piece (inset)
 constexpr std::uintptr_t kKindLaserPiece = 2;   // exact polygon piece, laser only
-constexpr std::uintptr_t kKindLaserCircle = 3;  // obstacle circle: contact and laser
+constexpr std::uintptr_t kKindLaserCircle = 3;  // exact obstacle circle, laser only
 
 b2Vec2 to_b2(const Vector2d& v) { return b2Vec2(static_cast<float>(v.x()), static_cast<float>(v.y())); }
 Vector2d from_b2(const b2Vec2& v) { return Vector2d(static_cast<double>(v.x), static_cast<double>(v.y)); }
@@ -117,6 +117,11 @@ double ray_circle(const Circle& c, const Vector2d& o, const Vector2d& d, double 
 struct Box2dWorld::Impl : public b2ContactListener {
   b2World world{b2Vec2(0.0f, 0.0f)};  // top view: no gravity in the plane
   b2Body* obstacles = nullptr;
+  // The laser's own world: only the exact obstacle shapes, never stepped. Ray casts
+  // then walk a tree without robots, object or contact pieces, and the physics
+  // broad phase never sees the laser shapes.
+  b2World laser_world{b2Vec2(0.0f, 0.0f)};
+  b2Body* laser_body = nullptr;
   b2Body* object = nullptr;
   std::array<b2Body*, 2> robots{{nullptr, nullptr}};
   std::array<b2RevoluteJoint*, 2> joints{{nullptr, nullptr}};
@@ -176,13 +181,13 @@ void Box2dWorld::Impl::add_polygon(const ConvexPolygon& polygon) {
         fd.filter.categoryBits = kObstacleBit;
         fd.filter.maskBits = kRobotBit | kObjectBit;
         fd.userData.pointer = (static_cast<std::uintptr_t>(laser_pieces.size()) << 2) | kKindContact;
+        obstacles->CreateFixture(&fd);
       } else {
-        fd.isSensor = true;
         fd.filter.categoryBits = kLaserBit;
         fd.filter.maskBits = 0;  // collides with nothing; found only by ray casts
         fd.userData.pointer = (static_cast<std::uintptr_t>(laser_pieces.size()) << 2) | kKindLaserPiece;
+        laser_body->CreateFixture(&fd);
       }
-      obstacles->CreateFixture(&fd);
     }
     laser_pieces.push_back(piece);
     k = last;
@@ -198,8 +203,12 @@ void Box2dWorld::Impl::add_circle(const Circle& circle) {
   fd.friction = 0.3f;
   fd.filter.categoryBits = kObstacleBit;
   fd.filter.maskBits = kRobotBit | kObjectBit;
-  fd.userData.pointer = (static_cast<std::uintptr_t>(laser_circles.size()) << 2) | kKindLaserCircle;
+  fd.userData.pointer = (static_cast<std::uintptr_t>(laser_circles.size()) << 2) | kKindContact;
   obstacles->CreateFixture(&fd);
+  fd.filter.categoryBits = kLaserBit;
+  fd.filter.maskBits = 0;
+  fd.userData.pointer = (static_cast<std::uintptr_t>(laser_circles.size()) << 2) | kKindLaserCircle;
+  laser_body->CreateFixture(&fd);
   laser_circles.push_back(circle);
 }
 
@@ -211,6 +220,7 @@ Box2dWorld::Box2dWorld(const WorldConfig& c) : impl_(std::make_unique<Impl>()) {
   b2BodyDef ground;
   ground.type = b2_staticBody;
   w.obstacles = w.world.CreateBody(&ground);
+  w.laser_body = w.laser_world.CreateBody(&ground);
   for (const ConvexPolygon& p : c.obstacles.polygons) w.add_polygon(p);
   for (const Circle& circle : c.obstacles.circles) w.add_circle(circle);
 
@@ -319,7 +329,7 @@ double Box2dWorld::ray_cast(const Vector2d& origin, const Vector2d& direction, d
       double t;
       if (kind == kKindLaserPiece) t = ray_polygon(w->laser_pieces[index], o, d, max_range);
       else if (kind == kKindLaserCircle) t = ray_circle(w->laser_circles[index], o, d, max_range);
-      else return -1.0f;  // robots, the object, inset contact pieces: ignore and continue
+      else return -1.0f;  // nothing else lives in the laser world; ignore and continue
       // Box2D saw a hit the double test missed (a grazing ray): keep Box2D's float answer.
       if (!std::isfinite(t)) t = static_cast<double>(fraction) * max_range;
       best = std::min(best, t);
@@ -331,7 +341,7 @@ double Box2dWorld::ray_cast(const Vector2d& origin, const Vector2d& direction, d
   cb.d = direction;
   cb.max_range = max_range;
   const Vector2d end = origin + max_range * direction;
-  impl_->world.RayCast(&cb, to_b2(origin), to_b2(end));
+  impl_->laser_world.RayCast(&cb, to_b2(origin), to_b2(end));
   return cb.best <= max_range ? cb.best : std::numeric_limits<double>::infinity();
 }
 
