@@ -213,6 +213,65 @@ OptimizerResult SpringPathOptimizer::optimize(const PointsRef& P_in, const Eigen
     *f2 = r.support_forces.row(1).transpose();
     return r;
   };
+  // Per-point candidate (Verlet) lists for the updates' pushes. The list of point i
+  // holds, in input order, the obstacle points within the cut-off rectangle grown by
+  // `margin` around the pose it was built at; it stays valid while that pose has moved
+  // |Δc| + R|Δθ| ≤ margin (R the rectangle's half-diagonal), because no point can then
+  // have entered the cut-off rectangle from outside the grown one. The pushes are
+  // accumulated from it in the same order and with the same arithmetic as from a grid
+  // query, so the results do not change by a bit; only the traversal is cheaper.
+  // Storage is reserved at a list's first build (in the first sweep); a later list
+  // that would not fit falls back to the grid query, so no update allocates.
+  struct Candidate {
+    int index;
+    Vector2d point;
+  };
+  const double margin = 0.5 * s.max_step;  // measured best on the doorway benchmark (0.1–4 max_step tried)
+  const double turn_arm = std::hypot(cull_x, cull_y) * (1.0 + 1e-9);
+  std::vector<std::vector<Candidate>> lists(hyper ? static_cast<std::size_t>(N) : 0);
+  std::vector<Vector2d> list_centre(lists.size(), Vector2d::Zero());
+  std::vector<double> list_theta(lists.size(), 0.0);
+  std::vector<char> list_valid(lists.size(), 0), list_reserved(lists.size(), 0);
+  auto hyper_push_listed = [&](Eigen::Index i, const Vector2d& P, double theta, const Vector2d& e, Vector2d* f1,
+                               Vector2d* f2) {
+    const Vector2d c = P - s1 * e;
+    const std::size_t li = static_cast<std::size_t>(i);
+    std::vector<Candidate>& list = lists[li];
+    if (!list_valid[li] || (c - list_centre[li]).norm() + turn_arm * std::abs(theta - list_theta[li]) > margin) {
+      hits.clear();
+      grid.for_each_in_rectangle(c, e, reach_x + margin, reach_y + margin, [&](const Vector2d& o, int index) {
+        const Vector2d rel = o - c;
+        const Vector2d local(e.x() * rel.x() + e.y() * rel.y(), -e.y() * rel.x() + e.x() * rel.y());
+        if (std::abs(local.x()) > cull_x + margin || std::abs(local.y()) > cull_y + margin) return;
+        hits.push_back({index, o.x(), o.y()});
+      });
+      sort_hits();
+      if (!list_reserved[li]) {
+        list.reserve(std::min(grid.size(), 2 * hits.size() + 64));
+        list_reserved[li] = 1;
+      }
+      if (hits.size() > list.capacity()) {
+        list_valid[li] = 0;
+        hyper_push(P, theta, e, f1, f2, false);
+        return;
+      }
+      list.clear();
+      for (const Hit& h : hits) list.push_back({h.index, Vector2d(h.x, h.y)});
+      list_centre[li] = c;
+      list_theta[li] = theta;
+      list_valid[li] = 1;
+    }
+    acc.reset();
+    for (const Candidate& cand : list) {
+      const Vector2d rel = cand.point - c;
+      const Vector2d local(e.x() * rel.x() + e.y() * rel.y(), -e.y() * rel.x() + e.x() * rel.y());
+      if (std::abs(local.x()) > cull_x || std::abs(local.y()) > cull_y) continue;
+      acc.add_local_push_only(local);
+    }
+    const NetRepulsion r = acc.finish(theta, M);
+    *f1 = r.support_forces.row(0).transpose();
+    *f2 = r.support_forces.row(1).transpose();
+  };
   // Baseline: compression springs k_c(r0 − r) on each robot point, normalised alike.
   auto spring_push = [&](const Vector2d& X) -> Vector2d {
     const double r0 = s.baseline_radius;
@@ -297,7 +356,7 @@ OptimizerResult SpringPathOptimizer::optimize(const PointsRef& P_in, const Eigen
       Vector2d f1 = Vector2d::Zero(), f2 = Vector2d::Zero();
       const Vector2d e1 = heading_vector(th1);
       if (hyper) {
-        hyper_push(P1, th1, e1, &f1, &f2, false);
+        hyper_push_listed(i, P1, th1, e1, &f1, &f2);
       } else {
         f1 = spring_push(P1);
         f2 = spring_push(P1 + C * e1);
