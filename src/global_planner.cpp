@@ -17,64 +17,8 @@ namespace hyperspring {
 namespace {
 
 constexpr double kSqrt2 = 1.4142135623730951;
-constexpr double kPi = 3.141592653589793;
 
 std::string point_string(const Vector2d& p) { return "(" + format_value(p.x()) + ", " + format_value(p.y()) + ")"; }
-
-// ---- private path helpers (to be replaced by path_utils' resample_polyline / path_headings) ----
-
-VectorXd cumulative_length(const RowMatrixX2d& poly) {
-  VectorXd s(poly.rows());
-  if (poly.rows() == 0) return s;
-  s[0] = 0.0;
-  for (Eigen::Index i = 1; i < poly.rows(); ++i) s[i] = s[i - 1] + (poly.row(i) - poly.row(i - 1)).norm();
-  return s;
-}
-
-// `count` ≥ 2 points equally spaced by arc length along `poly` (total length > 0); exact ends.
-RowMatrixX2d resample_by_arc_length(const RowMatrixX2d& poly, Eigen::Index count) {
-  const VectorXd s = cumulative_length(poly);
-  const double total = s[s.size() - 1];
-  RowMatrixX2d out(count, 2);
-  Eigen::Index seg = 0;
-  for (Eigen::Index k = 0; k < count; ++k) {
-    const double t = total * double(k) / double(count - 1);
-    while (seg + 2 < poly.rows() && s[seg + 1] < t) ++seg;
-    const double len = s[seg + 1] - s[seg];
-    const double w = len > 0.0 ? std::clamp((t - s[seg]) / len, 0.0, 1.0) : 0.0;
-    out.row(k) = (1.0 - w) * poly.row(seg) + w * poly.row(seg + 1);
-  }
-  out.row(0) = poly.row(0);
-  out.row(count - 1) = poly.row(poly.rows() - 1);
-  return out;
-}
-
-// Each entry moved by a multiple of 2π to lie within π of its predecessor.
-void unwrap_in_place(VectorXd& h) {
-  for (Eigen::Index i = 1; i < h.size(); ++i) h[i] = h[i - 1] + std::remainder(h[i] - h[i - 1], 2.0 * kPi);
-}
-
-VectorXd headings_along(const RowMatrixX2d& path, HeadingRule rule, std::optional<double> start_heading,
-                        std::optional<double> goal_heading) {
-  const Eigen::Index n = path.rows();
-  VectorXd h(n);
-  if (rule == HeadingRule::interpolate) {
-    const VectorXd s = cumulative_length(path);
-    const double total = s[n - 1];
-    for (Eigen::Index i = 0; i < n; ++i) h[i] = *start_heading + (*goal_heading - *start_heading) * s[i] / total;
-    h[n - 1] = *goal_heading;
-    return h;
-  }
-  for (Eigen::Index i = 0; i < n; ++i) {
-    Eigen::RowVector2d d = path.row(std::min(i + 1, n - 1)) - path.row(std::max<Eigen::Index>(i - 1, 0));
-    if (d.squaredNorm() == 0.0 && i + 1 < n) d = path.row(i + 1) - path.row(i);  // exact reversal
-    h[i] = std::atan2(d.y(), d.x());
-  }
-  if (start_heading) h[0] = *start_heading;
-  unwrap_in_place(h);
-  if (goal_heading) h[n - 1] = h[n - 2] + std::remainder(*goal_heading - h[n - 2], 2.0 * kPi);
-  return h;
-}
 
 // ---- search ---------------------------------------------------------------------------------
 
@@ -257,7 +201,7 @@ PlannerResult plan_path(const OccupancyGrid& grid, const Vector2d& start, const 
     a.grid_path.row(0) = start.transpose();
     a.grid_path.row(m - 1) = goal.transpose();
     a.shortcut = settings.shortcut ? shortcut_path(a.grid_path, g, margin, unk) : a.grid_path;
-    a.path = resample_by_arc_length(a.shortcut, settings.points);
+    a.path = resample_polyline(a.shortcut, settings.points);
     a.bad = blocked_pieces(a.path, g, unk);
     return a;
   };
@@ -269,7 +213,8 @@ PlannerResult plan_path(const OccupancyGrid& grid, const Vector2d& start, const 
   // blocked chords, earliest first) is returned.
   Attempt best = run(nullptr);
   if (best.bad > 0) {
-    const double spacing = cumulative_length(best.shortcut)[best.shortcut.rows() - 1] / double(settings.points - 1);
+    const VectorXd along = arc_length(best.shortcut);
+    const double spacing = along[along.size() - 1] / double(settings.points - 1);
     const double full = 0.625 * spacing + kSqrt2 * grid.resolution;
     for (double fraction : {1.0, 0.5, 0.25}) {
       const OccupancyGrid wide = inflate(grid, settings.clearance + fraction * full, unk);
@@ -283,9 +228,9 @@ PlannerResult plan_path(const OccupancyGrid& grid, const Vector2d& start, const 
   result.shortcut = std::move(best.shortcut);
   result.path = std::move(best.path);
   result.path_clear = bad == 0;
-  const VectorXd s = cumulative_length(result.path);
+  const VectorXd s = arc_length(result.path);
   result.length = s[s.size() - 1];
-  result.headings = headings_along(result.path, settings.heading_rule, start_heading, goal_heading);
+  result.headings = path_headings(result.path, settings.heading_rule, start_heading, goal_heading);
   return result;
 }
 
