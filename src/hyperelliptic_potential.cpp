@@ -162,40 +162,9 @@ bool HyperellipticPotential::push_local(const Vector2d& p, Vector2d* push, doubl
   return true;
 }
 
-bool HyperellipticPotential::push_only_local(const Vector2d& p, Vector2d* push) const {
-  if (f_outer_ == 0.0) {  // general path
-    double d;
-    return push_local(p, push, &d) && !(d > params_.d_min);
-  }
-  const double u = p.x() / a_, v = p.y() / b_;
-  const double au = std::abs(u), av = std::abs(v);
-  const double m = std::max(au, av);
-  if (m > cutoff_m_) return false;
-  if (m == 0.0) {
-    double d;
-    return push_local(p, push, &d) && !(d > params_.d_min);
-  }
-  const double r = std::min(au, av) / m;
-  // Scaled F = m^2n (1 + r^2n), within ~2n ulp: far from both thresholds it decides
-  // what d would; near them the root does, exactly as push_local.
-  const double F = pow_2n(m) * (1.0 + pow_2n(r));
-  if (F > f_outer_) return false;
-  double mag;
-  if (F < f_inner_) {
-    mag = saturated_;  // d < d_max: magnitude(d) = B/d_max³
-  } else {
-    const double dist = distance_scaled(m, r);
-    if (dist > params_.d_min) return false;
-    mag = magnitude(dist);
-  }
-  *push = mag == 0.0 ? Vector2d::Zero() : Vector2d(-mag * unit_gradient_scaled(u, v, au >= av, r));
-  return true;
-}
-
-double HyperellipticPotential::lever_share_robot2(double x_local) const {
-  const double half = 0.5 * params_.length;
-  const double s = std::clamp(x_local, -half, half);
-  return (s - s1_) / (s2_ - s1_);
+bool HyperellipticPotential::push_only_local_general(const Vector2d& p, Vector2d* push) const {
+  double d;
+  return push_local(p, push, &d) && !(d > params_.d_min);
 }
 
 RowMatrixX2d HyperellipticPotential::repulsion(const PointsRef& points_world, const Pose2& pose) const {
@@ -245,32 +214,19 @@ void RepulsionAccumulator::add_local(const Vector2d& local, bool exact_min_dista
   accumulate(local.x(), push);
 }
 
-void RepulsionAccumulator::add_local_push_only(const Vector2d& local) {
-  Vector2d push;
-  if (!pot_->push_only_local(local, &push)) return;
-  accumulate(local.x(), push);
-}
-
-void RepulsionAccumulator::accumulate(double x_local, const Vector2d& push) {
-  ++active_;
-  // Lever rule (method.md): the push acts at the point's projection on the long
-  // axis; robot 2 takes w, robot 1 takes 1 − w. Torque of the normal component.
-  const double half = 0.5 * pot_->length();
-  const double w = pot_->lever_share_robot2(x_local);
-  sum_ += push;
-  share1_ += (1.0 - w) * push;
-  share2_ += w * push;
-  torque_ += std::clamp(x_local, -half, half) * push.y();
-}
-
 NetRepulsion RepulsionAccumulator::finish(double theta, Eigen::Index total_points) const {
+  return finish(Vector2d(std::cos(theta), std::sin(theta)), total_points);
+}
+
+NetRepulsion RepulsionAccumulator::finish(const Vector2d& heading, Eigen::Index total_points) const {
   double denom = 1.0;
   switch (pot_->normalization()) {
     case Normalization::active: denom = active_ > 0 ? active_ : 1.0; break;
     case Normalization::all_points: denom = total_points > 0 ? double(total_points) : 1.0; break;
     case Normalization::sum: denom = 1.0; break;
   }
-  const Matrix2d R = rotation(theta);
+  Matrix2d R;
+  R << heading.x(), -heading.y(), heading.y(), heading.x();  // rotation(θ)
   NetRepulsion out;
   out.force = R * (sum_ / denom);
   out.torque = torque_ / denom;

@@ -208,7 +208,7 @@ OptimizerResult SpringPathOptimizer::optimize(const PointsRef& P_in, const Eigen
     } else {
       for (const Hit& h : hits) acc.add_local_push_only(Vector2d(h.x, h.y));
     }
-    NetRepulsion r = acc.finish(theta, M);
+    NetRepulsion r = acc.finish(e, M);
     *f1 = r.support_forces.row(0).transpose();
     *f2 = r.support_forces.row(1).transpose();
     return r;
@@ -268,7 +268,7 @@ OptimizerResult SpringPathOptimizer::optimize(const PointsRef& P_in, const Eigen
       if (std::abs(local.x()) > cull_x || std::abs(local.y()) > cull_y) continue;
       acc.add_local_push_only(local);
     }
-    const NetRepulsion r = acc.finish(theta, M);
+    const NetRepulsion r = acc.finish(e, M);
     *f1 = r.support_forces.row(0).transpose();
     *f2 = r.support_forces.row(1).transpose();
   };
@@ -305,8 +305,10 @@ OptimizerResult SpringPathOptimizer::optimize(const PointsRef& P_in, const Eigen
            spring_energy(k, P, w.P.row(i + 1).transpose(), w.l0p[i]) +
            spring_energy(k, Q, w.Qc[i - 1], w.l0q[i - 1]) + spring_energy(k, Q, w.Qc[i + 1], w.l0q[i]);
   };
-  auto local_energy = [&](Eigen::Index i, const Vector2d& P, double theta) {
-    return local_energy_q(i, P, P + C * heading_vector(theta));
+  // Also returns e(θ) in *e, so that the caller need not take sin and cos again.
+  auto local_energy = [&](Eigen::Index i, const Vector2d& P, double theta, Vector2d* e) {
+    *e = heading_vector(theta);
+    return local_energy_q(i, P, P + C * *e);
   };
 
   OptimizerResult out;
@@ -341,9 +343,11 @@ OptimizerResult SpringPathOptimizer::optimize(const PointsRef& P_in, const Eigen
     const double u0 = local_energy_q(i, P0, w.Qc[i]);
     double alpha = 1.0;
     int halvings = 0;
-    while (local_energy(i, P0 + alpha * dP, th0 + alpha * dth) > u0) {
+    Vector2d e1;  // e(th1), from the accepted trial
+    while (local_energy(i, P0 + alpha * dP, th0 + alpha * dth, &e1) > u0) {
       if (++halvings > 30) {
         alpha = 0.0;
+        e1 = heading_vector(th0 + alpha * dth);
         break;
       }
       alpha *= 0.5;
@@ -354,7 +358,6 @@ OptimizerResult SpringPathOptimizer::optimize(const PointsRef& P_in, const Eigen
     // Obstacle push (Eq. 7's F term; robot 2's share along its circle, method.md).
     if (hyper || baseline) {
       Vector2d f1 = Vector2d::Zero(), f2 = Vector2d::Zero();
-      const Vector2d e1 = heading_vector(th1);
       if (hyper) {
         hyper_push_listed(i, P1, th1, e1, &f1, &f2);
       } else {

@@ -8,6 +8,7 @@
 // its length L. See ../docs/method.md for the choices the paper leaves open.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -98,6 +99,7 @@ class HyperellipticPotential {
   /// decides most points by comparing the scaled F = m^2n(1 + r^2n) with
   /// (1 + d_max)^2n and (1 + d_min)^2n (with a 1e-12 margin; the root decides
   /// the rest), so the root is only taken where B/d³ needs d.
+  /// Defined inline below: it is the optimiser's innermost kernel.
   bool push_only_local(const Vector2d& point_local, Vector2d* push) const;
 
   /// Lever rule (method.md): robot 2's share w = (clamp(x, −L/2, L/2) − s1)/C of a
@@ -152,6 +154,7 @@ class HyperellipticPotential {
   double pow_2n(double r) const { return int_e_ > 0 ? ipow(r, int_e_) * r : std::pow(r, two_n_); }
   double pow_2n_minus_1(double r) const { return int_e_ > 0 ? ipow(r, int_e_) : std::pow(r, two_n_ - 1.0); }
   int int_e_ = 19;  // 2n − 1 when 2n is a whole number ≤ kMaxIntegerPower, else 0
+  bool push_only_local_general(const Vector2d& point_local, Vector2d* push) const;
 };
 
 /// Accumulates the pushes of obstacle points on one object pose (the body of
@@ -166,15 +169,30 @@ class RepulsionAccumulator {
   void add_local(const Vector2d& point_local, bool exact_min_distance);
   /// As add_local(point, false) for the push, torque, shares and active count (the
   /// same bits), but min_distance is not updated: for loops that need only the push.
-  void add_local_push_only(const Vector2d& point_local);
+  void add_local_push_only(const Vector2d& point_local) {
+    Vector2d push;
+    if (pot_->push_only_local(point_local, &push)) accumulate(point_local.x(), push);
+  }
   /// The normalised result in the world frame of an object with heading θ;
   /// `total_points` is the divisor of Normalization::all_points.
   NetRepulsion finish(double theta, Eigen::Index total_points) const;
+  /// finish() with the heading given as (cos θ, sin θ), for callers that have it.
+  NetRepulsion finish(const Vector2d& heading, Eigen::Index total_points) const;
   int active() const { return active_; }
 
  private:
   /// Adds one in-range point's push (object-local, [m]) at local x with the lever-rule split.
-  void accumulate(double x_local, const Vector2d& push);
+  void accumulate(double x_local, const Vector2d& push) {
+    ++active_;
+    // Lever rule (method.md): the push acts at the point's projection on the long
+    // axis; robot 2 takes w, robot 1 takes 1 − w. Torque of the normal component.
+    const double half = 0.5 * pot_->length();
+    const double w = pot_->lever_share_robot2(x_local);
+    sum_ += push;
+    share1_ += (1.0 - w) * push;
+    share2_ += w * push;
+    torque_ += std::clamp(x_local, -half, half) * push.y();
+  }
   const HyperellipticPotential* pot_;
   Vector2d sum_ = Vector2d::Zero(), share1_ = Vector2d::Zero(), share2_ = Vector2d::Zero();
   double torque_ = 0.0;
@@ -184,5 +202,47 @@ class RepulsionAccumulator {
 
 /// Rotation by θ (object-local → world).
 Matrix2d rotation(double theta);
+
+// ---- inline kernels -------------------------------------------------------------
+
+inline double HyperellipticPotential::lever_share_robot2(double x_local) const {
+  const double half = 0.5 * params_.length;
+  const double s = std::clamp(x_local, -half, half);
+  return (s - s1_) / (s2_ - s1_);
+}
+
+inline bool HyperellipticPotential::push_only_local(const Vector2d& p, Vector2d* push) const {
+  if (f_outer_ == 0.0) return push_only_local_general(p, push);
+  const double u = p.x() / a_, v = p.y() / b_;
+  const double au = std::abs(u), av = std::abs(v);
+  const double m = std::max(au, av);
+  if (m > cutoff_m_) return false;
+  if (m == 0.0) return push_only_local_general(p, push);
+  const double r = std::min(au, av) / m;
+  // Scaled F = m^2n (1 + r^2n), within ~2n ulp: far from both thresholds it decides
+  // what d would; near them the root does, exactly as push_local. r^(2n−1) is
+  // kept for the unit gradient (r^2n = r^(2n−1)·r, the same bits as pow_2n).
+  const double r_2n_minus_1 = ipow(r, int_e_);
+  const double r_2n = r_2n_minus_1 * r;
+  const double F = pow_2n(m) * (1.0 + r_2n);
+  if (F > f_outer_) return false;
+  double mag;
+  if (F < f_inner_) {
+    mag = saturated_;  // d < d_max: magnitude(d) = B/d_max³
+  } else {
+    const double dist = m * std::pow(1.0 + r_2n, 1.0 / two_n_) - 1.0;  // distance_scaled(m, r)
+    if (dist > params_.d_min) return false;
+    mag = dist < params_.d_max ? saturated_ : params_.B / (dist * dist * dist);  // magnitude(dist)
+  }
+  if (mag == 0.0) {
+    *push = Vector2d::Zero();
+    return true;
+  }
+  // unit_gradient_scaled(u, v, au >= av, r) with r^(2n−1) reused.
+  const bool u_is_max = au >= av;
+  Vector2d g(std::copysign(u_is_max ? 1.0 : r_2n_minus_1, u) / a_, std::copysign(u_is_max ? r_2n_minus_1 : 1.0, v) / b_);
+  *push = -mag * (g / g.norm());
+  return true;
+}
 
 }  // namespace hyperspring
