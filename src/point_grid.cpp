@@ -2,6 +2,8 @@
 // windowed grid is the grid of the kept points alone (its lattice follows them).
 #include "hyperspring/point_grid.hpp"
 
+#include <algorithm>
+
 #include "hyperspring/validation.hpp"
 
 namespace hyperspring {
@@ -28,13 +30,18 @@ void PointGrid::build(const PointsRef& points, double cell, const Vector2d* wind
   }
   if (m == 0) return;
   auto row = [&](Eigen::Index j) -> Eigen::Index { return window_lo ? kept[j] : j; };
-  origin_ = Vector2d(points(row(0), 0), points(row(0), 1));
-  max_ = origin_;
+  // Bounds in locals (the members would be stored back on every iteration).
+  double x_lo = points(row(0), 0), y_lo = points(row(0), 1), x_hi = x_lo, y_hi = y_lo;
   for (Eigen::Index j = 1; j < m; ++j) {
     const Eigen::Index i = row(j);
-    origin_ = origin_.cwiseMin(Vector2d(points(i, 0), points(i, 1)));
-    max_ = max_.cwiseMax(Vector2d(points(i, 0), points(i, 1)));
+    const double x = points(i, 0), y = points(i, 1);
+    x_lo = std::min(x_lo, x);
+    x_hi = std::max(x_hi, x);
+    y_lo = std::min(y_lo, y);
+    y_hi = std::max(y_hi, y);
   }
+  origin_ = Vector2d(x_lo, y_lo);
+  max_ = Vector2d(x_hi, y_hi);
   const Vector2d extent = (max_ - origin_).cwiseMax(1e-9);
   const double max_cells = std::max<double>(4096.0, 4.0 * double(m));
   cell_ = std::max(cell, std::sqrt(extent.x() * extent.y() / max_cells));

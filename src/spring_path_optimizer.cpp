@@ -272,6 +272,28 @@ OptimizerResult SpringPathOptimizer::optimize(const PointsRef& P_in, const Eigen
     *f1 = r.support_forces.row(0).transpose();
     *f2 = r.support_forces.row(1).transpose();
   };
+  // The result's diagnostics at point i (push, min_distance): from i's candidate list
+  // while it still holds every point of the cut-off rectangle (the same points in
+  // the same order as the grid query, so the same bits), else from the grid.
+  auto diagnostic_push = [&](Eigen::Index i, const Vector2d& P, double theta, const Vector2d& e, Vector2d* f1,
+                             Vector2d* f2) -> NetRepulsion {
+    const Vector2d c = P - s1 * e;
+    const std::size_t li = static_cast<std::size_t>(i);
+    if (li >= lists.size() || !list_valid[li] ||
+        (c - list_centre[li]).norm() + turn_arm * std::abs(theta - list_theta[li]) > margin)
+      return hyper_push(P, theta, e, f1, f2, true);
+    acc.reset();
+    for (const Candidate& cand : lists[li]) {
+      const Vector2d rel = cand.point - c;
+      const Vector2d local(e.x() * rel.x() + e.y() * rel.y(), -e.y() * rel.x() + e.x() * rel.y());
+      if (std::abs(local.x()) > cull_x || std::abs(local.y()) > cull_y) continue;
+      acc.add_local(local, false);
+    }
+    NetRepulsion r = acc.finish(e, M);
+    *f1 = r.support_forces.row(0).transpose();
+    *f2 = r.support_forces.row(1).transpose();
+    return r;
+  };
   // Baseline: compression springs k_c(r0 − r) on each robot point, normalised alike.
   auto spring_push = [&](const Vector2d& X) -> Vector2d {
     const double r0 = s.baseline_radius;
@@ -354,6 +376,7 @@ OptimizerResult SpringPathOptimizer::optimize(const PointsRef& P_in, const Eigen
     }
     Vector2d P1 = P0 + alpha * dP;
     double th1 = th0 + alpha * dth;
+    const double th_accepted = th1;
 
     // Obstacle push (Eq. 7's F term; robot 2's share along its circle, method.md).
     if (hyper || baseline) {
@@ -371,8 +394,11 @@ OptimizerResult SpringPathOptimizer::optimize(const PointsRef& P_in, const Eigen
       th1 += dth_push;
     }
     w.P.row(i) = P1.transpose();
+    // refresh(i), reusing e(th1) when the push did not change th1's bits.
+    if (th1 != th_accepted) e1 = heading_vector(th1);
     w.theta[i] = th1;
-    refresh(i);
+    w.E[i] = e1;
+    w.Qc[i] = P1 + C * e1;
     ++out.updates;
     return std::max((P1 - P0).norm(), C * std::abs(th1 - th0));
   };
@@ -416,7 +442,7 @@ OptimizerResult SpringPathOptimizer::optimize(const PointsRef& P_in, const Eigen
     const Vector2d c = Vector2d(w.P.row(i).transpose()) - s1 * e;
     out.object_poses.row(i) << c.x(), c.y(), w.theta[i];
     Vector2d f1, f2;
-    const NetRepulsion r = hyper_push(w.P.row(i).transpose(), w.theta[i], w.E[i], &f1, &f2, true);
+    const NetRepulsion r = diagnostic_push(i, w.P.row(i).transpose(), w.theta[i], w.E[i], &f1, &f2);
     out.repulsion.row(i) = r.force.transpose();
     out.min_distance[i] = r.min_distance;
     out.active_points = std::max(out.active_points, r.active);
