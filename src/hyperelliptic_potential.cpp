@@ -68,11 +68,18 @@ HyperellipticPotential::HyperellipticPotential(const PotentialParams& params) : 
   cutoff_m_ = 1.0 + params.d_min;
   int_e_ = (two_n_ == std::floor(two_n_) && two_n_ <= kMaxIntegerPower) ? static_cast<int>(two_n_) - 1 : 0;
   saturated_ = params_.B / (params_.d_max * params_.d_max * params_.d_max);
+  inv_a_ = 1.0 / a_;
+  inv_b_ = 1.0 / b_;
+  inv_two_n_ = 1.0 / two_n_;
+  inv_c_ = 1.0 / (s2_ - s1_);
   if (int_e_ > 0) {
     const double inner = std::pow(1.0 + params.d_max, two_n_), outer = std::pow(1.0 + params.d_min, two_n_);
     if (std::isfinite(4.0 * outer)) {  // F ≤ 2·outer inside the bound: no overflow
       f_inner_ = inner * (1.0 - 1e-12);
       f_outer_ = outer * (1.0 + 1e-12);
+      // The direct form needs m^2n ≥ 1e-280 (a normal number with room to spare).
+      direct_min_m_ = std::pow(1e-280, inv_two_n_);
+      root_2n_ = detail::IntegerRoot(int_e_ + 1);
     }
   }
 }
@@ -89,11 +96,11 @@ Vector2d HyperellipticPotential::gradient(const Vector2d& p) const {
 }
 
 double HyperellipticPotential::distance_at(const Vector2d& p) const {
-  const double au = std::abs(p.x() / a_), av = std::abs(p.y() / b_);
+  const double au = std::abs(p.x() * inv_a_), av = std::abs(p.y() * inv_b_);
   const double m = std::max(au, av);
   if (m == 0.0) return -1.0;
-  const double r = std::min(au, av) / m;
-  return distance_scaled(m, r);
+  if (direct(m)) return root_2n_(ipow(au, int_e_) * au + ipow(av, int_e_) * av) - 1.0;  // as kernel()
+  return distance_scaled(m, std::min(au, av) / m);
 }
 
 VectorXd HyperellipticPotential::distance(const PointsRef& points_local) const {
@@ -119,10 +126,14 @@ VectorXd HyperellipticPotential::magnitude(const Eigen::Ref<const VectorXd>& d) 
 }
 
 Vector2d HyperellipticPotential::unit_gradient_at(const Vector2d& p) const {
-  const double u = p.x() / a_, v = p.y() / b_;
+  const double u = p.x() * inv_a_, v = p.y() * inv_b_;
   const double au = std::abs(u), av = std::abs(v);
   const double m = std::max(au, av);
   if (m == 0.0) return Vector2d(0.0, 1.0);  // documented convention at the centre
+  if (direct(m)) {  // as kernel()
+    const Vector2d g(std::copysign(ipow(au, int_e_), u) * inv_a_, std::copysign(ipow(av, int_e_), v) * inv_b_);
+    return g / g.norm();
+  }
   return unit_gradient_scaled(u, v, au >= av, std::min(au, av) / m);
 }
 
@@ -130,7 +141,7 @@ Vector2d HyperellipticPotential::unit_gradient_scaled(double u, double v, bool u
   // ∇F ∝ (sgn(u)|u/m|^(2n−1)/a, sgn(v)|v/m|^(2n−1)/b) with m = max(|u|, |v|): the
   // larger ratio is exactly 1 (and 1^(2n−1) = 1), the other is r, so |g| > 0.
   const double pr = pow_2n_minus_1(r);
-  Vector2d g(std::copysign(u_is_max ? 1.0 : pr, u) / a_, std::copysign(u_is_max ? pr : 1.0, v) / b_);
+  Vector2d g(std::copysign(u_is_max ? 1.0 : pr, u) * inv_a_, std::copysign(u_is_max ? pr : 1.0, v) * inv_b_);
   return g / g.norm();
 }
 
@@ -142,29 +153,26 @@ RowMatrixX2d HyperellipticPotential::unit_gradient(const PointsRef& points_local
   return out;
 }
 
-bool HyperellipticPotential::push_local(const Vector2d& p, Vector2d* push, double* d) const {
-  // distance_at and unit_gradient_at fused: the scaled coordinates are shared.
-  const double u = p.x() / a_, v = p.y() / b_;
-  const double au = std::abs(u), av = std::abs(v);
-  const double m = std::max(au, av);
-  if (m > cutoff_m_) return false;  // d ≥ m − 1 > d_min: certainly no push
-  if (m == 0.0) {  // the centre: d = −1, push along −y (convention of unit_gradient_at)
-    *d = -1.0;
-    const double mag = -1.0 > params_.d_min ? 0.0 : magnitude(-1.0);
-    *push = mag == 0.0 ? Vector2d::Zero() : Vector2d(-mag * Vector2d(0.0, 1.0));
+bool HyperellipticPotential::kernel_scaled(double u, double v, double au, double av, double m, Vector2d* push,
+                                           double* d) const {
+  // kernel()'s scaled form: m ≤ 1 + d_min here. d == nullptr: push_only_local.
+  double dist = -1.0;
+  Vector2d unit(0.0, 1.0);  // the centre: d = −1, push along −y (convention of unit_gradient_at)
+  double r = 0.0;
+  if (m > 0.0) {
+    r = std::min(au, av) / m;
+    dist = distance_scaled(m, r);
+  }
+  if (d) *d = dist;
+  if (dist > params_.d_min) {
+    if (!d) return false;
+    *push = Vector2d::Zero();
     return true;
   }
-  const double r = std::min(au, av) / m;
-  const double dist = distance_scaled(m, r);
-  *d = dist;
-  const double mag = dist > params_.d_min ? 0.0 : magnitude(dist);
-  *push = mag == 0.0 ? Vector2d::Zero() : Vector2d(-mag * unit_gradient_scaled(u, v, au >= av, r));
+  const double mag = magnitude(dist);
+  if (m > 0.0) unit = unit_gradient_scaled(u, v, au >= av, r);
+  *push = mag == 0.0 ? Vector2d::Zero() : Vector2d(-mag * unit);
   return true;
-}
-
-bool HyperellipticPotential::push_only_local_general(const Vector2d& p, Vector2d* push) const {
-  double d;
-  return push_local(p, push, &d) && !(d > params_.d_min);
 }
 
 RowMatrixX2d HyperellipticPotential::repulsion(const PointsRef& points_world, const Pose2& pose) const {
@@ -228,10 +236,11 @@ NetRepulsion RepulsionAccumulator::finish(const Vector2d& heading, Eigen::Index 
   Matrix2d R;
   R << heading.x(), -heading.y(), heading.y(), heading.x();  // rotation(θ)
   NetRepulsion out;
-  out.force = R * (sum_ / denom);
-  out.torque = torque_ / denom;
-  out.support_forces.row(0) = (R * (share1_ / denom)).transpose();
-  out.support_forces.row(1) = (R * (share2_ / denom)).transpose();
+  const double inv = 1.0 / denom;
+  out.force = R * (sum_ * inv);
+  out.torque = torque_ * inv;
+  out.support_forces.row(0) = (R * (share1_ * inv)).transpose();
+  out.support_forces.row(1) = (R * (share2_ * inv)).transpose();
   out.active = active_;
   out.min_distance = min_distance_;
   return out;

@@ -56,10 +56,11 @@ inline void add_spring(double k, const Vector2d& X, const Vector2d& R, double l0
     *H += k * Matrix2d::Identity();
     return;
   }
-  const Vector2d u = diff / l;
+  const double inv_l = 1.0 / l;
+  const Vector2d u = diff * inv_l;
   *g += k * (l - l0) * u;
   const Matrix2d uu = u * u.transpose();
-  const double transverse = std::max(0.0, 1.0 - l0 / l);
+  const double transverse = std::max(0.0, 1.0 - l0 * inv_l);
   *H += k * (uu + transverse * (Matrix2d::Identity() - uu));
 }
 
@@ -74,9 +75,10 @@ inline void add_angular_spring(double k, double C, const Vector2d& P, const Vect
     *d2 += k * C * C;
     return;
   }
-  const Vector2d u = diff / l;
+  const double inv_l = 1.0 / l;
+  const Vector2d u = diff * inv_l;
   const double ldot = u.dot(dQ);                                     // dl/dθ
-  const double lddot = (C * C - ldot * ldot) / l - C * u.dot(e);     // d²l/dθ², with d²Q/dθ² = −C e
+  const double lddot = (C * C - ldot * ldot) * inv_l - C * u.dot(e);  // d²l/dθ², with d²Q/dθ² = −C e
   *d1 += k * (l - l0) * ldot;
   *d2 += k * (ldot * ldot + (l - l0) * lddot);
 }
@@ -183,8 +185,17 @@ OptimizerResult SpringPathOptimizer::optimize(const PointsRef& P_in, const Eigen
     int index;
     double x, y;
   };
-  std::vector<Hit> hits;
-  hits.reserve(grid.size());
+  // A query never finds more points than the grid holds: sized once, no allocation after.
+  struct HitBuffer {
+    std::vector<Hit> storage;
+    std::size_t n = 0;
+    void clear() { n = 0; }
+    void push_back(const Hit& h) { storage[n++] = h; }
+    Hit* begin() { return storage.data(); }
+    Hit* end() { return storage.data() + n; }
+    std::size_t size() const { return n; }
+  } hits;
+  hits.storage.resize(grid.size());
   auto sort_hits = [&] {
     std::sort(hits.begin(), hits.end(), [](const Hit& p, const Hit& q) { return p.index < q.index; });
   };
@@ -215,55 +226,70 @@ OptimizerResult SpringPathOptimizer::optimize(const PointsRef& P_in, const Eigen
   };
   // Per-point candidate (Verlet) lists for the updates' pushes. The list of point i
   // holds, in input order, the obstacle points within the cut-off rectangle grown by
-  // `margin` around the pose it was built at; it stays valid while that pose has moved
-  // |Δc| + R|Δθ| ≤ margin (R the rectangle's half-diagonal), because no point can then
-  // have entered the cut-off rectangle from outside the grown one. The pushes are
-  // accumulated from it in the same order and with the same arithmetic as from a grid
-  // query, so the results do not change by a bit; only the traversal is cheaper.
+  // (margin_x, margin_y) around the pose it was built at. It stays valid while the
+  // current cut-off rectangle lies inside that grown one (the test below is exact for
+  // rectangles, with a small slack for rounding): no point can then have entered the
+  // cut-off rectangle from outside the list. The pushes are accumulated from it in the
+  // same order and with the same arithmetic as from a grid query, so the results do
+  // not change by a bit; only the traversal is cheaper. Margins of 0.25–3 max_step
+  // along and across were tried: a larger one walks more points for fewer rebuilds,
+  // and the cost was flat between 0.25 and 1 (docs/performance.md).
   // Storage is reserved at a list's first build (in the first sweep); a later list
   // that would not fit falls back to the grid query, so no update allocates.
   struct Candidate {
+    double x, y;
     int index;
-    Vector2d point;
   };
-  const double margin = 0.5 * s.max_step;  // measured best on the doorway benchmark (0.1–4 max_step tried)
-  const double turn_arm = std::hypot(cull_x, cull_y) * (1.0 + 1e-9);
-  std::vector<std::vector<Candidate>> lists(hyper ? static_cast<std::size_t>(N) : 0);
-  std::vector<Vector2d> list_centre(lists.size(), Vector2d::Zero());
-  std::vector<double> list_theta(lists.size(), 0.0);
-  std::vector<char> list_valid(lists.size(), 0), list_reserved(lists.size(), 0);
+  struct PointList {
+    std::vector<Candidate> points;  // sized at the first build; the first n are the list
+    std::size_t n = 0;
+    Vector2d c = Vector2d::Zero(), e = Vector2d(1.0, 0.0);  // the pose it was built at
+    bool valid = false;
+  };
+  const double margin_x = 0.5 * s.max_step, margin_y = 0.5 * s.max_step;
+  std::vector<PointList> lists(hyper ? static_cast<std::size_t>(N) : 0);
+  // Is the cut-off rectangle at (c, e) inside the list's grown rectangle? In the list's
+  // frame the current one is centred at d with axes turned by Δ (cos Δ = e·e0,
+  // sin Δ = e0 × e); its extent along x is |d_x| + cull_x|cos Δ| + cull_y|sin Δ|.
+  auto covers = [&](const PointList& L, const Vector2d& c, const Vector2d& e) {
+    if (!L.valid) return false;
+    const Vector2d rel = c - L.c;
+    const double dx = L.e.x() * rel.x() + L.e.y() * rel.y(), dy = -L.e.y() * rel.x() + L.e.x() * rel.y();
+    const double cosd = std::abs(L.e.x() * e.x() + L.e.y() * e.y()), sind = std::abs(L.e.x() * e.y() - L.e.y() * e.x());
+    const double slack = 1e-9 * (1.0 + cull_x + cull_y + std::abs(c.x()) + std::abs(c.y()));
+    return std::abs(dx) + cull_x * cosd + cull_y * sind <= cull_x + margin_x - slack &&
+           std::abs(dy) + cull_x * sind + cull_y * cosd <= cull_y + margin_y - slack;
+  };
   auto hyper_push_listed = [&](Eigen::Index i, const Vector2d& P, double theta, const Vector2d& e, Vector2d* f1,
                                Vector2d* f2) {
     const Vector2d c = P - s1 * e;
-    const std::size_t li = static_cast<std::size_t>(i);
-    std::vector<Candidate>& list = lists[li];
-    if (!list_valid[li] || (c - list_centre[li]).norm() + turn_arm * std::abs(theta - list_theta[li]) > margin) {
+    PointList& L = lists[static_cast<std::size_t>(i)];
+    if (!covers(L, c, e)) {
       hits.clear();
-      grid.for_each_in_rectangle(c, e, reach_x + margin, reach_y + margin, [&](const Vector2d& o, int index) {
+      grid.for_each_in_rectangle(c, e, reach_x + margin_x, reach_y + margin_y, [&](const Vector2d& o, int index) {
         const Vector2d rel = o - c;
         const Vector2d local(e.x() * rel.x() + e.y() * rel.y(), -e.y() * rel.x() + e.x() * rel.y());
-        if (std::abs(local.x()) > cull_x + margin || std::abs(local.y()) > cull_y + margin) return;
+        if (std::abs(local.x()) > cull_x + margin_x || std::abs(local.y()) > cull_y + margin_y) return;
         hits.push_back({index, o.x(), o.y()});
       });
       sort_hits();
-      if (!list_reserved[li]) {
-        list.reserve(std::min(grid.size(), 2 * hits.size() + 64));
-        list_reserved[li] = 1;
-      }
-      if (hits.size() > list.capacity()) {
-        list_valid[li] = 0;
+      if (L.points.empty()) L.points.resize(std::min(grid.size(), 2 * hits.size() + 64));  // first build
+      if (hits.size() > L.points.size()) {
+        L.valid = false;
         hyper_push(P, theta, e, f1, f2, false);
         return;
       }
-      list.clear();
-      for (const Hit& h : hits) list.push_back({h.index, Vector2d(h.x, h.y)});
-      list_centre[li] = c;
-      list_theta[li] = theta;
-      list_valid[li] = 1;
+      L.n = hits.size();
+      Candidate* out = L.points.data();
+      for (const Hit& h : hits) *out++ = {h.x, h.y, h.index};
+      L.c = c;
+      L.e = e;
+      L.valid = true;
     }
     acc.reset();
-    for (const Candidate& cand : list) {
-      const Vector2d rel = cand.point - c;
+    for (const Candidate* cand_it = L.points.data(); cand_it != L.points.data() + L.n; ++cand_it) {
+      const Candidate& cand = *cand_it;
+      const Vector2d rel = Vector2d(cand.x, cand.y) - c;
       const Vector2d local(e.x() * rel.x() + e.y() * rel.y(), -e.y() * rel.x() + e.x() * rel.y());
       if (std::abs(local.x()) > cull_x || std::abs(local.y()) > cull_y) continue;
       acc.add_local_push_only(local);
@@ -279,12 +305,12 @@ OptimizerResult SpringPathOptimizer::optimize(const PointsRef& P_in, const Eigen
                              Vector2d* f2) -> NetRepulsion {
     const Vector2d c = P - s1 * e;
     const std::size_t li = static_cast<std::size_t>(i);
-    if (li >= lists.size() || !list_valid[li] ||
-        (c - list_centre[li]).norm() + turn_arm * std::abs(theta - list_theta[li]) > margin)
-      return hyper_push(P, theta, e, f1, f2, true);
+    if (li >= lists.size() || !covers(lists[li], c, e)) return hyper_push(P, theta, e, f1, f2, true);
     acc.reset();
-    for (const Candidate& cand : lists[li]) {
-      const Vector2d rel = cand.point - c;
+    const PointList& L = lists[li];
+    for (const Candidate* cand_it = L.points.data(); cand_it != L.points.data() + L.n; ++cand_it) {
+      const Candidate& cand = *cand_it;
+      const Vector2d rel = Vector2d(cand.x, cand.y) - c;
       const Vector2d local(e.x() * rel.x() + e.y() * rel.y(), -e.y() * rel.x() + e.x() * rel.y());
       if (std::abs(local.x()) > cull_x || std::abs(local.y()) > cull_y) continue;
       acc.add_local(local, false);

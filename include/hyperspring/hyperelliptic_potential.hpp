@@ -13,6 +13,7 @@
 #include <limits>
 #include <optional>
 
+#include "hyperspring/detail/integer_root.hpp"
 #include "hyperspring/types.hpp"
 
 namespace hyperspring {
@@ -93,13 +94,13 @@ class HyperellipticPotential {
   /// Per-point kernel for hot loops. Returns false, touching nothing, when a cheap
   /// bound (max(|x|/a, |y|/b) > 1 + d_min) proves d > d_min; otherwise writes d
   /// and the push (object-local, [m], zero when d > d_min) and returns true.
+  /// Defined inline below, as is push_only_local: they are the optimiser's innermost loop.
   bool push_local(const Vector2d& point_local, Vector2d* push, double* d) const;
   /// push_local without d: returns true and writes the push exactly when push_local
   /// would return true with d ≤ d_min, bit for bit the same push. For integer 2n it
-  /// decides most points by comparing the scaled F = m^2n(1 + r^2n) with
-  /// (1 + d_max)^2n and (1 + d_min)^2n (with a 1e-12 margin; the root decides
-  /// the rest), so the root is only taken where B/d³ needs d.
-  /// Defined inline below: it is the optimiser's innermost kernel.
+  /// decides most points by comparing F with (1 + d_max)^2n and (1 + d_min)^2n
+  /// (with a 1e-12 margin; the root decides the rest), so the root is only taken
+  /// where B/d³ needs d.
   bool push_only_local(const Vector2d& point_local, Vector2d* push) const;
 
   /// Lever rule (method.md): robot 2's share w = (clamp(x, −L/2, L/2) − s1)/C of a
@@ -127,12 +128,28 @@ class HyperellipticPotential {
   double two_n_ = 20.0;
   double cutoff_m_ = 2.25;  // 1 + d_min: beyond this scaled max-norm there is no push
 
-  // The scaled forms (method.md), for m = max(|x|/a, |y|/b) > 0 and r = min/m ∈ [0, 1]:
-  // d = m(1 + r^2n)^(1/2n) − 1, and the unit gradient from u = x/a, v = y/b.
+  // Two evaluations of d and ∇F, with u = x/a, v = y/b (taken as x·(1/a), y·(1/b)),
+  // m = max(|u|, |v|) and, for integer 2n, p_u = |u|^(2n−1), p_v = |v|^(2n−1):
+  //  * direct, for integer 2n and direct_min_m_ ≤ m ≤ 1 + d_min: F = p_u|u| + p_v|v|,
+  //    d = F^(1/2n) − 1, ∇F ∝ (sgn(u) p_u/a, sgn(v) p_v/b). In that range F is at most
+  //    2(1 + d_min)^2n (checked finite) and m^2n ≥ 1e-280, so nothing overflows and the
+  //    larger power is a normal number (the smaller may underflow: it is then below
+  //    1e-280 of the larger, which is far below rounding). No division but the last;
+//    the root is detail::IntegerRoot (within 3 ulp, about 4× cheaper than std::pow).
+  //  * scaled (method.md), everywhere else: r = min/m ∈ [0, 1], d = m(1 + r^2n)^(1/2n) − 1,
+  //    ∇F ∝ the same with the larger ratio replaced by exactly 1: finite for every input.
   double distance_scaled(double m, double r) const {
-    return m * std::pow(1.0 + pow_2n(r), 1.0 / two_n_) - 1.0;
+    return m * std::pow(1.0 + pow_2n(r), inv_two_n_) - 1.0;
   }
   Vector2d unit_gradient_scaled(double u, double v, bool u_is_max, double r) const;
+  bool direct(double m) const { return m >= direct_min_m_ && m <= cutoff_m_; }
+  // The kernel shared by push_local (kNeedDistance) and push_only_local.
+  template <bool kNeedDistance>
+  bool kernel(const Vector2d& p, Vector2d* push, double* d) const;
+  bool kernel_scaled(double u, double v, double au, double av, double m, Vector2d* push, double* d) const;
+  double inv_a_ = 1.0, inv_b_ = 1.0, inv_two_n_ = 0.05, inv_c_ = 1.0;  // 1/a, 1/b, 1/2n, 1/C
+  double direct_min_m_ = std::numeric_limits<double>::infinity();  // +inf: direct form off
+  detail::IntegerRoot root_2n_{1};  // F^(1/2n) of the direct form (2n when it is on)
   // push_only_local's thresholds on F: below f_inner_ certainly d < d_max, above
   // f_outer_ certainly d > d_min; both 0 (shortcut off) unless 2n is an integer and they are finite.
   double f_inner_ = 0.0, f_outer_ = 0.0;
@@ -151,10 +168,39 @@ class HyperellipticPotential {
       x *= x;
     }
   }
+  // ipow(x, e) and ipow(y, e) at once, two lanes of the same multiplications (the
+  // same bits as two ipow calls). E > 0 fixes the exponent at compile time so that
+  // the loop unrolls; E = 0 takes it from `e`.
+  template <int E>
+  static Eigen::Array2d ipow_pair(Eigen::Array2d x, int e) {
+    if (E > 0) e = E;
+    Eigen::Array2d result(1.0, 1.0);
+    for (;;) {
+      if (e & 1) result *= x;
+      e >>= 1;
+      if (!e) return result;
+      x *= x;
+    }
+  }
+  /// (|u|^(2n−1), |v|^(2n−1)) for the direct form; common 2n unrolled.
+  Eigen::Array2d direct_powers(double au, double av) const {
+    const Eigen::Array2d x(au, av);
+    switch (int_e_) {
+      case 19: return ipow_pair<19>(x, 0);  // n = 10, the paper's
+      case 3: return ipow_pair<3>(x, 0);
+      case 5: return ipow_pair<5>(x, 0);
+      case 7: return ipow_pair<7>(x, 0);
+      case 9: return ipow_pair<9>(x, 0);
+      case 11: return ipow_pair<11>(x, 0);
+      case 15: return ipow_pair<15>(x, 0);
+      case 29: return ipow_pair<29>(x, 0);
+      case 39: return ipow_pair<39>(x, 0);
+      default: return ipow_pair<0>(x, int_e_);
+    }
+  }
   double pow_2n(double r) const { return int_e_ > 0 ? ipow(r, int_e_) * r : std::pow(r, two_n_); }
   double pow_2n_minus_1(double r) const { return int_e_ > 0 ? ipow(r, int_e_) : std::pow(r, two_n_ - 1.0); }
   int int_e_ = 19;  // 2n − 1 when 2n is a whole number ≤ kMaxIntegerPower, else 0
-  bool push_only_local_general(const Vector2d& point_local, Vector2d* push) const;
 };
 
 /// Accumulates the pushes of obstacle points on one object pose (the body of
@@ -208,41 +254,52 @@ Matrix2d rotation(double theta);
 inline double HyperellipticPotential::lever_share_robot2(double x_local) const {
   const double half = 0.5 * params_.length;
   const double s = std::clamp(x_local, -half, half);
-  return (s - s1_) / (s2_ - s1_);
+  return (s - s1_) * inv_c_;
 }
 
-inline bool HyperellipticPotential::push_only_local(const Vector2d& p, Vector2d* push) const {
-  if (f_outer_ == 0.0) return push_only_local_general(p, push);
-  const double u = p.x() / a_, v = p.y() / b_;
+template <bool kNeedDistance>
+inline bool HyperellipticPotential::kernel(const Vector2d& p, Vector2d* push, double* d) const {
+  const double u = p.x() * inv_a_, v = p.y() * inv_b_;
   const double au = std::abs(u), av = std::abs(v);
   const double m = std::max(au, av);
-  if (m > cutoff_m_) return false;
-  if (m == 0.0) return push_only_local_general(p, push);
-  const double r = std::min(au, av) / m;
-  // Scaled F = m^2n (1 + r^2n), within ~2n ulp: far from both thresholds it decides
-  // what d would; near them the root does, exactly as push_local. r^(2n−1) is
-  // kept for the unit gradient (r^2n = r^(2n−1)·r, the same bits as pow_2n).
-  const double r_2n_minus_1 = ipow(r, int_e_);
-  const double r_2n = r_2n_minus_1 * r;
-  const double F = pow_2n(m) * (1.0 + r_2n);
-  if (F > f_outer_) return false;
-  double mag;
-  if (F < f_inner_) {
-    mag = saturated_;  // d < d_max: magnitude(d) = B/d_max³
-  } else {
-    const double dist = m * std::pow(1.0 + r_2n, 1.0 / two_n_) - 1.0;  // distance_scaled(m, r)
-    if (dist > params_.d_min) return false;
-    mag = dist < params_.d_max ? saturated_ : params_.B / (dist * dist * dist);  // magnitude(dist)
+  if (m > cutoff_m_) return false;  // d ≥ m − 1 > d_min: certainly no push
+  if (!(m >= direct_min_m_)) return kernel_scaled(u, v, au, av, m, push, kNeedDistance ? d : nullptr);
+  // The direct form (see the members' comment).
+  const Eigen::Array2d powers = direct_powers(au, av);
+  const double pu = powers[0], pv = powers[1];
+  const double F = pu * au + pv * av;
+  // |push| = num/den before the normalisation of ∇F.
+  double num = saturated_, den = 1.0;
+  if (kNeedDistance || !(F < f_inner_)) {  // below f_inner_: d < d_max without the root
+    if (!kNeedDistance && F > f_outer_) return false;
+    const double dist = root_2n_(F) - 1.0;
+    if (kNeedDistance) *d = dist;
+    if (dist > params_.d_min) {
+      if (!kNeedDistance) return false;
+      *push = Vector2d::Zero();
+      return true;
+    }
+    if (!(dist < params_.d_max)) {
+      num = params_.B;
+      den = dist * dist * dist;
+    }
   }
-  if (mag == 0.0) {
+  if (num == 0.0) {
     *push = Vector2d::Zero();
     return true;
   }
-  // unit_gradient_scaled(u, v, au >= av, r) with r^(2n−1) reused.
-  const bool u_is_max = au >= av;
-  Vector2d g(std::copysign(u_is_max ? 1.0 : r_2n_minus_1, u) / a_, std::copysign(u_is_max ? r_2n_minus_1 : 1.0, v) / b_);
-  *push = -mag * (g / g.norm());
+  const double gx = std::copysign(pu, u) * inv_a_, gy = std::copysign(pv, v) * inv_b_;
+  const double scale = num / (den * std::sqrt(gx * gx + gy * gy));  // |push| / |∇F|, one division
+  *push = Vector2d(-scale * gx, -scale * gy);
   return true;
+}
+
+inline bool HyperellipticPotential::push_local(const Vector2d& p, Vector2d* push, double* d) const {
+  return kernel<true>(p, push, d);
+}
+
+inline bool HyperellipticPotential::push_only_local(const Vector2d& p, Vector2d* push) const {
+  return kernel<false>(p, push, nullptr);
 }
 
 }  // namespace hyperspring
