@@ -73,12 +73,16 @@ HyperellipticPotential::HyperellipticPotential(const PotentialParams& params) : 
   inv_two_n_ = 1.0 / two_n_;
   inv_c_ = 1.0 / (s2_ - s1_);
   if (int_e_ > 0) {
-    const double inner = std::pow(1.0 + params.d_max, two_n_), outer = std::pow(1.0 + params.d_min, two_n_);
-    if (std::isfinite(4.0 * outer)) {  // F ≤ 2·outer inside the bound: no overflow
-      f_inner_ = inner * (1.0 - 1e-12);
-      f_outer_ = outer * (1.0 + 1e-12);
-      // The direct form needs m^2n ≥ 1e-280 (a normal number with room to spare).
-      direct_min_m_ = std::pow(1e-280, inv_two_n_);
+    // The direct form works on m ≤ 1 + d_min with F ≤ 2(1 + d_min)^2n and
+    // |∇F|² ≤ 2((1 + d_min)^(2n−1)/min(a, b))²: both must stay below 1e290. From
+    // below, F ≥ m^2n and |∇F|² ≥ (m^(2n−1)/max(a, b))² must stay above 1e-280, so it
+    // starts at the m where both hold (log10 throughout: nothing here overflows).
+    const double k = two_n_, log_cut = std::log10(1.0 + params.d_min);
+    const double log_inv_max = std::log10(std::max(inv_a_, inv_b_)), log_inv_min = std::log10(std::min(inv_a_, inv_b_));
+    if (k * log_cut <= 290.0 && (k - 1.0) * log_cut + log_inv_max <= 145.0) {
+      f_inner_ = std::pow(1.0 + params.d_max, two_n_) * (1.0 - 1e-12);
+      f_outer_ = std::pow(1.0 + params.d_min, two_n_) * (1.0 + 1e-12);
+      direct_min_m_ = std::pow(10.0, std::max(-280.0 / k, (-140.0 - log_inv_min) / (k - 1.0)));
       root_2n_ = detail::IntegerRoot(int_e_ + 1);
     }
   }

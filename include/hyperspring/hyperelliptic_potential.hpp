@@ -132,9 +132,10 @@ class HyperellipticPotential {
   // m = max(|u|, |v|) and, for integer 2n, p_u = |u|^(2n−1), p_v = |v|^(2n−1):
   //  * direct, for integer 2n and direct_min_m_ ≤ m ≤ 1 + d_min: F = p_u|u| + p_v|v|,
   //    d = F^(1/2n) − 1, ∇F ∝ (sgn(u) p_u/a, sgn(v) p_v/b). In that range F is at most
-  //    2(1 + d_min)^2n (checked finite) and m^2n ≥ 1e-280, so nothing overflows and the
-  //    larger power is a normal number (the smaller may underflow: it is then below
-  //    1e-280 of the larger, which is far below rounding). No division but the last;
+  //    2(1 + d_min)^2n and |∇F|² at most 2((1 + d_min)^(2n−1)/min(a, b))², both
+  //    checked below 1e290, and direct_min_m_ keeps F and |∇F|² above 1e-280, so
+  //    nothing overflows and the larger term is a normal number (the smaller may
+  //    underflow: it is then far below rounding of the larger). No division but the last;
 //    the root is detail::IntegerRoot (within 3 ulp, about 4× cheaper than std::pow).
   //  * scaled (method.md), everywhere else: r = min/m ∈ [0, 1], d = m(1 + r^2n)^(1/2n) − 1,
   //    ∇F ∝ the same with the larger ratio replaced by exactly 1: finite for every input.
