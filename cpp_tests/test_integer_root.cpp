@@ -51,8 +51,9 @@ TEST(IntegerRoot, RejectsNonPositiveK) {
   EXPECT_THROW(detail::IntegerRoot(-3), std::invalid_argument);
 }
 
-// push_only_local is push_local without d: the same decision and the same bits,
-// for integer 2n (the direct form with its F shortcuts) and otherwise.
+// push_only_local is push_local without d, and push_only_pair two push_only_local
+// calls: the same decisions and the same bits, for integer 2n (the direct form with
+// its F shortcuts) and otherwise.
 TEST(HyperellipticPotential, PushOnlyLocalIsPushLocalBitForBit) {
   std::mt19937_64 rng(11);
   for (double n : {1.0, 2.5, 10.0, 50.0, 64.0}) {
@@ -78,6 +79,20 @@ TEST(HyperellipticPotential, PushOnlyLocalIsPushLocalBitForBit) {
         ASSERT_EQ(a.y(), b.y()) << "n = " << n;
         ASSERT_EQ(d, pot.distance_at(q)) << "n = " << n;
         ++pushed;
+      }
+      // Two at a time: the same decisions and bits as one at a time.
+      const Vector2d q2(ux(rng), uy(rng));
+      Vector2d c(7, 7), e(7, 7), f(7, 7);
+      const int mask = pot.push_only_pair(q, q2, &c, &e);
+      ASSERT_EQ((mask & 1) != 0, in_range) << "n = " << n;
+      ASSERT_EQ((mask & 2) != 0, pot.push_only_local(q2, &f)) << "n = " << n;
+      if (mask & 1) {
+        ASSERT_EQ(c.x(), a.x());
+        ASSERT_EQ(c.y(), a.y());
+      }
+      if (mask & 2) {
+        ASSERT_EQ(e.x(), f.x());
+        ASSERT_EQ(e.y(), f.y());
       }
     }
     EXPECT_GT(pushed, 5000) << "n = " << n;

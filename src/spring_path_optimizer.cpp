@@ -287,13 +287,22 @@ OptimizerResult SpringPathOptimizer::optimize(const PointsRef& P_in, const Eigen
       L.valid = true;
     }
     acc.reset();
+    // The kernel takes the points inside the cut-off rectangle two at a time, in list order.
+    Vector2d pending;
+    bool have_pending = false;
     for (const Candidate* cand_it = L.points.data(); cand_it != L.points.data() + L.n; ++cand_it) {
       const Candidate& cand = *cand_it;
       const Vector2d rel = Vector2d(cand.x, cand.y) - c;
       const Vector2d local(e.x() * rel.x() + e.y() * rel.y(), -e.y() * rel.x() + e.x() * rel.y());
       if (std::abs(local.x()) > cull_x || std::abs(local.y()) > cull_y) continue;
-      acc.add_local_push_only(local);
+      if (have_pending) {
+        acc.add_pair_push_only(pending, local);
+      } else {
+        pending = local;
+      }
+      have_pending = !have_pending;
     }
+    if (have_pending) acc.add_local_push_only(pending);
     const NetRepulsion r = acc.finish(e, M);
     *f1 = r.support_forces.row(0).transpose();
     *f2 = r.support_forces.row(1).transpose();

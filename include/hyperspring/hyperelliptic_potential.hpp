@@ -102,6 +102,11 @@ class HyperellipticPotential {
   /// (with a 1e-12 margin; the root decides the rest), so the root is only taken
   /// where B/d³ needs d.
   bool push_only_local(const Vector2d& point_local, Vector2d* push) const;
+  /// push_only_local of two points at once (bit 0: the first was pushed, bit 1: the
+  /// second), bit for bit the same pushes: both points go through the direct form's
+  /// powers, square root and division side by side; a point outside it sends both
+  /// to push_only_local.
+  int push_only_pair(const Vector2d& p0, const Vector2d& p1, Vector2d* push0, Vector2d* push1) const;
 
   /// Lever rule (method.md): robot 2's share w = (clamp(x, −L/2, L/2) − s1)/C of a
   /// push at local x; robot 1's share is 1 − w.
@@ -172,10 +177,10 @@ class HyperellipticPotential {
   // ipow(x, e) and ipow(y, e) at once, two lanes of the same multiplications (the
   // same bits as two ipow calls). E > 0 fixes the exponent at compile time so that
   // the loop unrolls; E = 0 takes it from `e`.
-  template <int E>
-  static Eigen::Array2d ipow_pair(Eigen::Array2d x, int e) {
+  template <int E, class A = Eigen::Array2d>
+  static A ipow_pair(A x, int e) {
     if (E > 0) e = E;
-    Eigen::Array2d result(1.0, 1.0);
+    A result = A::Ones();
     for (;;) {
       if (e & 1) result *= x;
       e >>= 1;
@@ -183,20 +188,20 @@ class HyperellipticPotential {
       x *= x;
     }
   }
-  /// (|u|^(2n−1), |v|^(2n−1)) for the direct form; common 2n unrolled.
-  Eigen::Array2d direct_powers(double au, double av) const {
-    const Eigen::Array2d x(au, av);
+  /// Every lane of x to the power 2n − 1 for the direct form; common 2n unrolled.
+  template <class A>
+  A direct_powers(const A& x) const {
     switch (int_e_) {
-      case 19: return ipow_pair<19>(x, 0);  // n = 10, the paper's
-      case 3: return ipow_pair<3>(x, 0);
-      case 5: return ipow_pair<5>(x, 0);
-      case 7: return ipow_pair<7>(x, 0);
-      case 9: return ipow_pair<9>(x, 0);
-      case 11: return ipow_pair<11>(x, 0);
-      case 15: return ipow_pair<15>(x, 0);
-      case 29: return ipow_pair<29>(x, 0);
-      case 39: return ipow_pair<39>(x, 0);
-      default: return ipow_pair<0>(x, int_e_);
+      case 19: return ipow_pair<19, A>(x, 0);  // n = 10, the paper's
+      case 3: return ipow_pair<3, A>(x, 0);
+      case 5: return ipow_pair<5, A>(x, 0);
+      case 7: return ipow_pair<7, A>(x, 0);
+      case 9: return ipow_pair<9, A>(x, 0);
+      case 11: return ipow_pair<11, A>(x, 0);
+      case 15: return ipow_pair<15, A>(x, 0);
+      case 29: return ipow_pair<29, A>(x, 0);
+      case 39: return ipow_pair<39, A>(x, 0);
+      default: return ipow_pair<0, A>(x, int_e_);
     }
   }
   double pow_2n(double r) const { return int_e_ > 0 ? ipow(r, int_e_) * r : std::pow(r, two_n_); }
@@ -219,6 +224,13 @@ class RepulsionAccumulator {
   void add_local_push_only(const Vector2d& point_local) {
     Vector2d push;
     if (pot_->push_only_local(point_local, &push)) accumulate(point_local.x(), push);
+  }
+  /// add_local_push_only(p0) then add_local_push_only(p1), the same bits, faster.
+  void add_pair_push_only(const Vector2d& p0, const Vector2d& p1) {
+    Vector2d push0, push1;
+    const int pushed = pot_->push_only_pair(p0, p1, &push0, &push1);
+    if (pushed & 1) accumulate(p0.x(), push0);
+    if (pushed & 2) accumulate(p1.x(), push1);
   }
   /// The normalised result in the world frame of an object with heading θ;
   /// `total_points` is the divisor of Normalization::all_points.
@@ -266,7 +278,7 @@ inline bool HyperellipticPotential::kernel(const Vector2d& p, Vector2d* push, do
   if (m > cutoff_m_) return false;  // d ≥ m − 1 > d_min: certainly no push
   if (!(m >= direct_min_m_)) return kernel_scaled(u, v, au, av, m, push, kNeedDistance ? d : nullptr);
   // The direct form (see the members' comment).
-  const Eigen::Array2d powers = direct_powers(au, av);
+  const Eigen::Array2d powers = direct_powers(Eigen::Array2d(au, av));
   const double pu = powers[0], pv = powers[1];
   const double F = pu * au + pv * av;
   // |push| = num/den before the normalisation of ∇F.
@@ -293,6 +305,42 @@ inline bool HyperellipticPotential::kernel(const Vector2d& p, Vector2d* push, do
   const double scale = num / (den * std::sqrt(gx * gx + gy * gy));  // |push| / |∇F|, one division
   *push = Vector2d(-scale * gx, -scale * gy);
   return true;
+}
+
+inline int HyperellipticPotential::push_only_pair(const Vector2d& p0, const Vector2d& p1, Vector2d* push0,
+                                                  Vector2d* push1) const {
+  // kernel<false> on two points, lane by lane the same operations.
+  const Eigen::Array4d inv(inv_a_, inv_b_, inv_a_, inv_b_);
+  const Eigen::Array4d uv = Eigen::Array4d(p0.x(), p0.y(), p1.x(), p1.y()) * inv;
+  const Eigen::Array4d au = uv.abs();
+  if (!direct(std::max(au[0], au[1])) || !direct(std::max(au[2], au[3])))
+    return int(push_only_local(p0, push0)) | (int(push_only_local(p1, push1)) << 1);
+  const Eigen::Array4d pw = direct_powers(au);
+  const double F[2] = {pw[0] * au[0] + pw[1] * au[1], pw[2] * au[2] + pw[3] * au[3]};
+  double num[2] = {saturated_, saturated_}, den[2] = {1.0, 1.0};
+  bool ok[2];
+  for (int l = 0; l < 2; ++l) {
+    ok[l] = !(F[l] > f_outer_);
+    if (ok[l] && !(F[l] < f_inner_)) {
+      const double dist = root_2n_(F[l]) - 1.0;
+      if (dist > params_.d_min) {
+        ok[l] = false;
+      } else if (!(dist < params_.d_max)) {
+        num[l] = params_.B;
+        den[l] = dist * dist * dist;
+      }
+    }
+  }
+  if (!ok[0] && !ok[1]) return 0;
+  const Eigen::Array4d g(std::copysign(pw[0], uv[0]), std::copysign(pw[1], uv[1]), std::copysign(pw[2], uv[2]),
+                         std::copysign(pw[3], uv[3]));
+  const Eigen::Array4d gs = g * inv;
+  const Eigen::Array4d g2 = gs * gs;
+  const Eigen::Array2d norm = Eigen::Array2d(g2[0] + g2[1], g2[2] + g2[3]).sqrt();
+  const Eigen::Array2d scale = Eigen::Array2d(num[0], num[1]) / (Eigen::Array2d(den[0], den[1]) * norm);
+  if (ok[0]) *push0 = num[0] == 0.0 ? Vector2d::Zero() : Vector2d(-scale[0] * gs[0], -scale[0] * gs[1]);
+  if (ok[1]) *push1 = num[1] == 0.0 ? Vector2d::Zero() : Vector2d(-scale[1] * gs[2], -scale[1] * gs[3]);
+  return int(ok[0]) | (int(ok[1]) << 1);
 }
 
 inline bool HyperellipticPotential::push_local(const Vector2d& p, Vector2d* push, double* d) const {
