@@ -20,6 +20,15 @@ double ulps(double y, long double ref) {
   return static_cast<double>(std::fabs(static_cast<long double>(y) - ref) / spacing);
 }
 
+// The benchmark's object (L = 2 m, H = 0.4 m) with shape exponent n.
+PotentialParams benchmark_object(double n) {
+  PotentialParams p;
+  p.length = 2.0;
+  p.width = 0.4;
+  p.n = n;
+  return p;
+}
+
 }  // namespace
 
 TEST(IntegerRoot, WithinThreeUlpOfTheLongDoubleRoot) {
@@ -57,10 +66,7 @@ TEST(IntegerRoot, RejectsNonPositiveK) {
 TEST(HyperellipticPotential, PushOnlyLocalIsPushLocalBitForBit) {
   std::mt19937_64 rng(11);
   for (double n : {1.0, 2.5, 10.0, 50.0, 64.0}) {
-    PotentialParams p;
-    p.length = 2.0;
-    p.width = 0.4;
-    p.n = n;
+    const PotentialParams p = benchmark_object(n);
     const HyperellipticPotential pot(p);
     std::uniform_real_distribution<double> ux(-2.5 * pot.a(), 2.5 * pot.a()), uy(-2.5 * pot.b(), 2.5 * pot.b());
     int pushed = 0;
@@ -103,10 +109,7 @@ TEST(HyperellipticPotential, PushOnlyLocalIsPushLocalBitForBit) {
 TEST(HyperellipticPotential, DistanceMatchesEq3InLongDouble) {
   std::mt19937_64 rng(13);
   for (double n : {1.0, 2.5, 10.0, 64.0}) {
-    PotentialParams p;
-    p.length = 2.0;
-    p.width = 0.4;
-    p.n = n;
+    const PotentialParams p = benchmark_object(n);
     const HyperellipticPotential pot(p);
     std::uniform_real_distribution<double> ux(-3 * pot.a(), 3 * pot.a()), uy(-3 * pot.b(), 3 * pot.b());
     for (int i = 0; i < 5000; ++i) {
