@@ -12,3 +12,8 @@ endforeach()
 # change to the core can be checked to leave every result bit-identical.
 add_executable(result_fingerprint result_fingerprint.cpp)
 target_link_libraries(result_fingerprint PRIVATE hyperspring::hyperspring)
+
+# Not a benchmark either: the timer that ab_compare.sh builds per revision (built
+# here too so that it keeps compiling).
+add_executable(optimize_timer optimize_timer.cpp)
+target_link_libraries(optimize_timer PRIVATE hyperspring::hyperspring)

@@ -25,9 +25,10 @@ void report(benchmark::State& state, const OptimizerResult& r, Eigen::Index poin
   state.counters["active"] = r.active_points;
 }
 
-void BM_OptimizeDoorway(benchmark::State& state) {
+// One optimisation of the doorway problem with the given settings.
+void optimize_doorway(benchmark::State& state, const OptimizerSettings& settings) {
   const auto& d = problem();
-  const SpringPathOptimizer opt(d.potential);
+  const SpringPathOptimizer opt(d.potential, settings);
   OptimizerResult r;
   for (auto _ : state) {
     r = opt.optimize(d.P, d.theta, d.obstacles);
@@ -35,28 +36,22 @@ void BM_OptimizeDoorway(benchmark::State& state) {
   }
   report(state, r, d.obstacles.rows());
 }
+
+void BM_OptimizeDoorway(benchmark::State& state) { optimize_doorway(state, OptimizerSettings()); }
 BENCHMARK(BM_OptimizeDoorway)->Unit(benchmark::kMicrosecond);
 
 // The same with the iteration order point-major and with the baseline model.
 void BM_OptimizeDoorwayPointMajor(benchmark::State& state) {
-  const auto& d = problem();
   OptimizerSettings s;
   s.order = IterationOrder::point_major;
-  const SpringPathOptimizer opt(d.potential, s);
-  OptimizerResult r;
-  for (auto _ : state) benchmark::DoNotOptimize((r = opt.optimize(d.P, d.theta, d.obstacles)).P.data());
-  report(state, r, d.obstacles.rows());
+  optimize_doorway(state, s);
 }
 BENCHMARK(BM_OptimizeDoorwayPointMajor)->Unit(benchmark::kMicrosecond);
 
 void BM_OptimizeDoorwayBaseline(benchmark::State& state) {
-  const auto& d = problem();
   OptimizerSettings s;
   s.model = ObstacleModel::compression_spring;
-  const SpringPathOptimizer opt(d.potential, s);
-  OptimizerResult r;
-  for (auto _ : state) benchmark::DoNotOptimize((r = opt.optimize(d.P, d.theta, d.obstacles)).P.data());
-  report(state, r, d.obstacles.rows());
+  optimize_doorway(state, s);
 }
 BENCHMARK(BM_OptimizeDoorwayBaseline)->Unit(benchmark::kMicrosecond);
 

@@ -3,6 +3,10 @@
 // the doorway scene, with the object at the pose the scans were taken from.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
 #include "bench_scene.hpp"
 
 using namespace hyperspring;
@@ -85,6 +89,38 @@ void BM_NetRepulsion(benchmark::State& state) {
   state.counters["active"] = d.potential.net_repulsion(d.obstacles, kAtDoor).active;
 }
 BENCHMARK(BM_NetRepulsion);
+
+// The band root F^(1/2n), n = 10, over F in the band [2^20, 2.25^20]:
+// detail::IntegerRoot against std::pow(F, 1/20), 1024 roots per iteration.
+std::vector<double> band_values() {
+  std::vector<double> F(1024);
+  for (std::size_t i = 0; i < F.size(); ++i) F[i] = std::ldexp(1.0, 20) * (1.0 + 9.0 * double(i) / double(F.size()));
+  return F;
+}
+
+void BM_BandRootIntegerRoot(benchmark::State& state) {
+  const std::vector<double> F = band_values();
+  const detail::IntegerRoot root(20);
+  for (auto _ : state) {
+    double sum = 0.0;
+    for (double f : F) sum += root(f);
+    benchmark::DoNotOptimize(sum);
+  }
+  state.SetItemsProcessed(state.iterations() * std::int64_t(F.size()));
+}
+BENCHMARK(BM_BandRootIntegerRoot);
+
+void BM_BandRootStdPow(benchmark::State& state) {
+  const std::vector<double> F = band_values();
+  const double inv = 1.0 / 20.0;
+  for (auto _ : state) {
+    double sum = 0.0;
+    for (double f : F) sum += std::pow(f, inv);
+    benchmark::DoNotOptimize(sum);
+  }
+  state.SetItemsProcessed(state.iterations() * std::int64_t(F.size()));
+}
+BENCHMARK(BM_BandRootStdPow);
 
 }  // namespace
 

@@ -39,27 +39,32 @@ inline double point_polygon_signed_distance(const Vector2d& p, const RowMatrixX2
   return inside ? -best : best;
 }
 
+/// Exact signed clearance of a disc (centre, radius) against one circle [m];
+/// `witness` gets the circle's point closest to the disc.
+inline double disc_circle_clearance(const Vector2d& center, double radius, const Circle& c, Vector2d* witness) {
+  const Vector2d diff = center - c.center;
+  const double len = diff.norm();
+  *witness = len > 0.0 ? Vector2d(c.center + diff * (c.radius / len)) : c.center;
+  return len - c.radius - radius;
+}
+
+/// Keeps the smaller of `best` and d, with its witness.
+inline void keep_closest(double d, const Vector2d& q, double* best, Vector2d* witness) {
+  if (d < *best) {
+    *best = d;
+    if (witness) *witness = q;
+  }
+}
+
 /// Exact signed clearance of a disc (centre, radius) against every polygon and
 /// circle of `obstacles` [m] (points ignored); `witness` gets the closest obstacle point.
 inline double disc_clearance(const Vector2d& center, double radius, const Obstacles& obstacles, Vector2d* witness) {
   double best = std::numeric_limits<double>::infinity();
-  for (const ConvexPolygon& p : obstacles.polygons) {
-    Vector2d q;
-    const double d = point_polygon_signed_distance(center, p.vertices, &q) - radius;
-    if (d < best) {
-      best = d;
-      if (witness) *witness = q;
-    }
-  }
-  for (const Circle& c : obstacles.circles) {
-    const Vector2d diff = center - c.center;
-    const double len = diff.norm();
-    const double d = len - c.radius - radius;
-    if (d < best) {
-      best = d;
-      if (witness) *witness = len > 0.0 ? Vector2d(c.center + diff * (c.radius / len)) : c.center;
-    }
-  }
+  Vector2d q;
+  for (const ConvexPolygon& p : obstacles.polygons)
+    keep_closest(point_polygon_signed_distance(center, p.vertices, &q) - radius, q, &best, witness);
+  for (const Circle& c : obstacles.circles)
+    keep_closest(disc_circle_clearance(center, radius, c, &q), q, &best, witness);
   return best;
 }
 

@@ -574,27 +574,16 @@ double Simulator::Impl::object_clearance(const Pose2& pose, Vector2d* witness) {
 
 double Simulator::Impl::robot_clearance(const Vector2d& center, Vector2d* witness) const {
   const double r = scene.robot.radius;
+  // detail::disc_clearance, with the polygons' bounding circles skipping the far ones.
   double best = kInf;
+  Vector2d q;
   for (std::size_t k = 0; k < polygon_bounds.size(); ++k) {
     const Bound& b = polygon_bounds[k];
     if ((center - b.center).norm() - r - b.radius >= best) continue;
-    Vector2d q;
-    const double d = detail::point_polygon_signed_distance(center, truth.polygons[k].vertices, &q) - r;
-    if (d < best) {
-      best = d;
-      if (witness) *witness = q;
-    }
+    detail::keep_closest(detail::point_polygon_signed_distance(center, truth.polygons[k].vertices, &q) - r, q, &best,
+                         witness);
   }
-  for (std::size_t k = 0; k < circle_bounds.size(); ++k) {
-    const Circle& c = truth.circles[k];
-    const Vector2d diff = center - c.center;
-    const double len = diff.norm();
-    const double d = len - c.radius - r;
-    if (d < best) {
-      best = d;
-      if (witness) *witness = len > 0.0 ? Vector2d(c.center + diff * (c.radius / len)) : c.center;
-    }
-  }
+  for (const Circle& c : truth.circles) detail::keep_closest(detail::disc_circle_clearance(center, r, c, &q), q, &best, witness);
   return best;
 }
 

@@ -199,18 +199,25 @@ OptimizerResult SpringPathOptimizer::optimize(const PointsRef& P_in, const Eigen
   auto sort_hits = [&] {
     std::sort(hits.begin(), hits.end(), [](const Hit& p, const Hit& q) { return p.index < q.index; });
   };
-  // Normalised push on the object at (P, θ): returns robot 1's and robot 2's shares.
-  // e = e(θ) is passed in (it is cached).
-  // With `need_distance` false (the updates) min_distance is left out and most roots are skipped.
-  auto hyper_push = [&](const Vector2d& P, double theta, const Vector2d& e, Vector2d* f1, Vector2d* f2,
-                        bool need_distance) -> NetRepulsion {
+  // An obstacle point in the frame of the object centred at c with heading e, and
+  // whether it lies in the cut-off rectangle grown by (grow_x, grow_y). Every query
+  // below uses these same expressions, so a point gets the same bits on every path.
+  auto to_local = [](const Vector2d& o, const Vector2d& c, const Vector2d& e) {
+    const Vector2d rel = o - c;
+    return Vector2d(e.x() * rel.x() + e.y() * rel.y(), -e.y() * rel.x() + e.x() * rel.y());
+  };
+  auto inside = [&](const Vector2d& local, double grow_x, double grow_y) {
+    return std::abs(local.x()) <= cull_x + grow_x && std::abs(local.y()) <= cull_y + grow_y;
+  };
+  // Normalised push on the object at (P, e = e(θ)), from a grid query; its support
+  // forces are robot 1's and robot 2's shares. With `need_distance` false (the
+  // updates) min_distance is left out and most roots are skipped.
+  auto hyper_push = [&](const Vector2d& P, const Vector2d& e, bool need_distance) -> NetRepulsion {
     const Vector2d c = P - s1 * e;
     hits.clear();
     grid.for_each_in_rectangle(c, e, reach_x, reach_y, [&](const Vector2d& o, int index) {
-      const Vector2d rel = o - c;
-      const Vector2d local(e.x() * rel.x() + e.y() * rel.y(), -e.y() * rel.x() + e.x() * rel.y());
-      if (std::abs(local.x()) > cull_x || std::abs(local.y()) > cull_y) return;
-      hits.push_back({index, local.x(), local.y()});
+      const Vector2d local = to_local(o, c, e);
+      if (inside(local, 0.0, 0.0)) hits.push_back({index, local.x(), local.y()});
     });
     sort_hits();
     acc.reset();
@@ -219,10 +226,7 @@ OptimizerResult SpringPathOptimizer::optimize(const PointsRef& P_in, const Eigen
     } else {
       for (const Hit& h : hits) acc.add_local_push_only(Vector2d(h.x, h.y));
     }
-    NetRepulsion r = acc.finish(e, M);
-    *f1 = r.support_forces.row(0).transpose();
-    *f2 = r.support_forces.row(1).transpose();
-    return r;
+    return acc.finish(e, M);
   };
   // Per-point candidate (Verlet) lists for the updates' pushes. The list of point i
   // holds, in input order, the obstacle points within the cut-off rectangle grown by
@@ -260,24 +264,27 @@ OptimizerResult SpringPathOptimizer::optimize(const PointsRef& P_in, const Eigen
     return std::abs(dx) + cull_x * cosd + cull_y * sind <= cull_x + margin_x - slack &&
            std::abs(dy) + cull_x * sind + cull_y * cosd <= cull_y + margin_y - slack;
   };
-  auto hyper_push_listed = [&](Eigen::Index i, const Vector2d& P, double theta, const Vector2d& e, Vector2d* f1,
-                               Vector2d* f2) {
+  // Calls f(local) for the points of list L inside the cut-off rectangle at (c, e), in list order.
+  auto for_each_listed = [&](const PointList& L, const Vector2d& c, const Vector2d& e, auto&& f) {
+    for (const Candidate* it = L.points.data(); it != L.points.data() + L.n; ++it) {
+      const Vector2d local = to_local(Vector2d(it->x, it->y), c, e);
+      if (inside(local, 0.0, 0.0)) f(local);
+    }
+  };
+  // The updates' push at point i, from its candidate list (rebuilt when it no longer covers the pose).
+  auto hyper_push_listed = [&](Eigen::Index i, const Vector2d& P, const Vector2d& e) -> NetRepulsion {
     const Vector2d c = P - s1 * e;
     PointList& L = lists[static_cast<std::size_t>(i)];
     if (!covers(L, c, e)) {
       hits.clear();
       grid.for_each_in_rectangle(c, e, reach_x + margin_x, reach_y + margin_y, [&](const Vector2d& o, int index) {
-        const Vector2d rel = o - c;
-        const Vector2d local(e.x() * rel.x() + e.y() * rel.y(), -e.y() * rel.x() + e.x() * rel.y());
-        if (std::abs(local.x()) > cull_x + margin_x || std::abs(local.y()) > cull_y + margin_y) return;
-        hits.push_back({index, o.x(), o.y()});
+        if (inside(to_local(o, c, e), margin_x, margin_y)) hits.push_back({index, o.x(), o.y()});
       });
       sort_hits();
       if (L.points.empty()) L.points.resize(std::min(grid.size(), 2 * hits.size() + 64));  // first build
       if (hits.size() > L.points.size()) {
         L.valid = false;
-        hyper_push(P, theta, e, f1, f2, false);
-        return;
+        return hyper_push(P, e, false);
       }
       L.n = hits.size();
       Candidate* out = L.points.data();
@@ -287,47 +294,27 @@ OptimizerResult SpringPathOptimizer::optimize(const PointsRef& P_in, const Eigen
       L.valid = true;
     }
     acc.reset();
-    // The kernel takes the points inside the cut-off rectangle two at a time, in list order.
+    // The kernel takes the points two at a time, in list order.
     Vector2d pending;
     bool have_pending = false;
-    for (const Candidate* cand_it = L.points.data(); cand_it != L.points.data() + L.n; ++cand_it) {
-      const Candidate& cand = *cand_it;
-      const Vector2d rel = Vector2d(cand.x, cand.y) - c;
-      const Vector2d local(e.x() * rel.x() + e.y() * rel.y(), -e.y() * rel.x() + e.x() * rel.y());
-      if (std::abs(local.x()) > cull_x || std::abs(local.y()) > cull_y) continue;
-      if (have_pending) {
-        acc.add_pair_push_only(pending, local);
-      } else {
-        pending = local;
-      }
+    for_each_listed(L, c, e, [&](const Vector2d& local) {
+      if (have_pending) acc.add_pair_push_only(pending, local);
+      else pending = local;
       have_pending = !have_pending;
-    }
+    });
     if (have_pending) acc.add_local_push_only(pending);
-    const NetRepulsion r = acc.finish(e, M);
-    *f1 = r.support_forces.row(0).transpose();
-    *f2 = r.support_forces.row(1).transpose();
+    return acc.finish(e, M);
   };
   // The result's diagnostics at point i (push, min_distance): from i's candidate list
   // while it still holds every point of the cut-off rectangle (the same points in
   // the same order as the grid query, so the same bits), else from the grid.
-  auto diagnostic_push = [&](Eigen::Index i, const Vector2d& P, double theta, const Vector2d& e, Vector2d* f1,
-                             Vector2d* f2) -> NetRepulsion {
+  auto diagnostic_push = [&](Eigen::Index i, const Vector2d& P, const Vector2d& e) -> NetRepulsion {
     const Vector2d c = P - s1 * e;
     const std::size_t li = static_cast<std::size_t>(i);
-    if (li >= lists.size() || !covers(lists[li], c, e)) return hyper_push(P, theta, e, f1, f2, true);
+    if (li >= lists.size() || !covers(lists[li], c, e)) return hyper_push(P, e, true);
     acc.reset();
-    const PointList& L = lists[li];
-    for (const Candidate* cand_it = L.points.data(); cand_it != L.points.data() + L.n; ++cand_it) {
-      const Candidate& cand = *cand_it;
-      const Vector2d rel = Vector2d(cand.x, cand.y) - c;
-      const Vector2d local(e.x() * rel.x() + e.y() * rel.y(), -e.y() * rel.x() + e.x() * rel.y());
-      if (std::abs(local.x()) > cull_x || std::abs(local.y()) > cull_y) continue;
-      acc.add_local(local, false);
-    }
-    NetRepulsion r = acc.finish(e, M);
-    *f1 = r.support_forces.row(0).transpose();
-    *f2 = r.support_forces.row(1).transpose();
-    return r;
+    for_each_listed(lists[li], c, e, [&](const Vector2d& local) { acc.add_local(local, false); });
+    return acc.finish(e, M);
   };
   // Baseline: compression springs k_c(r0 − r) on each robot point, normalised alike.
   auto spring_push = [&](const Vector2d& X) -> Vector2d {
@@ -415,9 +402,11 @@ OptimizerResult SpringPathOptimizer::optimize(const PointsRef& P_in, const Eigen
 
     // Obstacle push (Eq. 7's F term; robot 2's share along its circle, method.md).
     if (hyper || baseline) {
-      Vector2d f1 = Vector2d::Zero(), f2 = Vector2d::Zero();
+      Vector2d f1, f2;
       if (hyper) {
-        hyper_push_listed(i, P1, th1, e1, &f1, &f2);
+        const NetRepulsion r = hyper_push_listed(i, P1, e1);
+        f1 = r.support_forces.row(0).transpose();
+        f2 = r.support_forces.row(1).transpose();
       } else {
         f1 = spring_push(P1);
         f2 = spring_push(P1 + C * e1);
@@ -476,8 +465,7 @@ OptimizerResult SpringPathOptimizer::optimize(const PointsRef& P_in, const Eigen
     out.Q.row(i) = (Vector2d(w.P.row(i).transpose()) + C * e).transpose();
     const Vector2d c = Vector2d(w.P.row(i).transpose()) - s1 * e;
     out.object_poses.row(i) << c.x(), c.y(), w.theta[i];
-    Vector2d f1, f2;
-    const NetRepulsion r = diagnostic_push(i, w.P.row(i).transpose(), w.theta[i], w.E[i], &f1, &f2);
+    const NetRepulsion r = diagnostic_push(i, w.P.row(i).transpose(), e);
     out.repulsion.row(i) = r.force.transpose();
     out.min_distance[i] = r.min_distance;
     out.active_points = std::max(out.active_points, r.active);

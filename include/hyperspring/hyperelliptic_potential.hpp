@@ -153,6 +153,10 @@ class HyperellipticPotential {
   template <bool kNeedDistance>
   bool kernel(const Vector2d& p, Vector2d* push, double* d) const;
   bool kernel_scaled(double u, double v, double au, double av, double m, Vector2d* push, double* d) const;
+  // The direct form's magnitude from F: |push| = num/den before ∇F is normalised.
+  // False when d > d_min (no push). With d, the root is always taken and d written;
+  // without, F's thresholds skip it where they decide.
+  bool direct_magnitude(double F, double* num, double* den, double* d) const;
   double inv_a_ = 1.0, inv_b_ = 1.0, inv_two_n_ = 0.05, inv_c_ = 1.0;  // 1/a, 1/b, 1/2n, 1/C
   double direct_min_m_ = std::numeric_limits<double>::infinity();  // +inf: direct form off
   detail::IntegerRoot root_2n_{1};  // F^(1/2n) of the direct form (2n when it is on)
@@ -280,22 +284,11 @@ inline bool HyperellipticPotential::kernel(const Vector2d& p, Vector2d* push, do
   // The direct form (see the members' comment).
   const Eigen::Array2d powers = direct_powers(Eigen::Array2d(au, av));
   const double pu = powers[0], pv = powers[1];
-  const double F = pu * au + pv * av;
-  // |push| = num/den before the normalisation of ∇F.
-  double num = saturated_, den = 1.0;
-  if (kNeedDistance || !(F < f_inner_)) {  // below f_inner_: d < d_max without the root
-    if (!kNeedDistance && F > f_outer_) return false;
-    const double dist = root_2n_(F) - 1.0;
-    if (kNeedDistance) *d = dist;
-    if (dist > params_.d_min) {
-      if (!kNeedDistance) return false;
-      *push = Vector2d::Zero();
-      return true;
-    }
-    if (!(dist < params_.d_max)) {
-      num = params_.B;
-      den = dist * dist * dist;
-    }
+  double num, den;
+  if (!direct_magnitude(pu * au + pv * av, &num, &den, kNeedDistance ? d : nullptr)) {
+    if (!kNeedDistance) return false;
+    *push = Vector2d::Zero();
+    return true;
   }
   if (num == 0.0) {
     *push = Vector2d::Zero();
@@ -304,6 +297,21 @@ inline bool HyperellipticPotential::kernel(const Vector2d& p, Vector2d* push, do
   const double gx = std::copysign(pu, u) * inv_a_, gy = std::copysign(pv, v) * inv_b_;
   const double scale = num / (den * std::sqrt(gx * gx + gy * gy));  // |push| / |∇F|, one division
   *push = Vector2d(-scale * gx, -scale * gy);
+  return true;
+}
+
+inline bool HyperellipticPotential::direct_magnitude(double F, double* num, double* den, double* d) const {
+  *num = saturated_;
+  *den = 1.0;
+  if (!d && F < f_inner_) return true;  // d < d_max without the root
+  if (!d && F > f_outer_) return false;
+  const double dist = root_2n_(F) - 1.0;
+  if (d) *d = dist;
+  if (dist > params_.d_min) return false;
+  if (!(dist < params_.d_max)) {
+    *num = params_.B;
+    *den = dist * dist * dist;
+  }
   return true;
 }
 
@@ -316,21 +324,9 @@ inline int HyperellipticPotential::push_only_pair(const Vector2d& p0, const Vect
   if (!direct(std::max(au[0], au[1])) || !direct(std::max(au[2], au[3])))
     return int(push_only_local(p0, push0)) | (int(push_only_local(p1, push1)) << 1);
   const Eigen::Array4d pw = direct_powers(au);
-  const double F[2] = {pw[0] * au[0] + pw[1] * au[1], pw[2] * au[2] + pw[3] * au[3]};
-  double num[2] = {saturated_, saturated_}, den[2] = {1.0, 1.0};
-  bool ok[2];
-  for (int l = 0; l < 2; ++l) {
-    ok[l] = !(F[l] > f_outer_);
-    if (ok[l] && !(F[l] < f_inner_)) {
-      const double dist = root_2n_(F[l]) - 1.0;
-      if (dist > params_.d_min) {
-        ok[l] = false;
-      } else if (!(dist < params_.d_max)) {
-        num[l] = params_.B;
-        den[l] = dist * dist * dist;
-      }
-    }
-  }
+  double num[2], den[2];
+  const bool ok[2] = {direct_magnitude(pw[0] * au[0] + pw[1] * au[1], &num[0], &den[0], nullptr),
+                      direct_magnitude(pw[2] * au[2] + pw[3] * au[3], &num[1], &den[1], nullptr)};
   if (!ok[0] && !ok[1]) return 0;
   const Eigen::Array4d g(std::copysign(pw[0], uv[0]), std::copysign(pw[1], uv[1]), std::copysign(pw[2], uv[2]),
                          std::copysign(pw[3], uv[3]));
