@@ -26,7 +26,7 @@ if(HYPERSPRING_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-file(GLOB HYPERSPRING_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
+file(GLOB_RECURSE HYPERSPRING_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
 add_library(hyperspring_core STATIC ${HYPERSPRING_SOURCES})
 add_library(hyperspring::hyperspring ALIAS hyperspring_core)
 set_target_properties(hyperspring_core PROPERTIES
@@ -37,6 +37,14 @@ target_compile_features(hyperspring_core PUBLIC cxx_std_17)
 target_include_directories(hyperspring_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# Private headers (kernels, point grid, validation helpers) live in src/ only.
+# FIXME(layout): PUBLIC until the potential's inline kernel leaves the public header.
+target_include_directories(hyperspring_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
+# In-tree consumers that test or bind internals (cpp_tests, benchmarks, bindings)
+# link this too; it is never installed.
+add_library(hyperspring_private INTERFACE)
+target_include_directories(hyperspring_private INTERFACE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(hyperspring_private INTERFACE hyperspring_core)
 target_link_libraries(hyperspring_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE box2d::box2d)
 target_compile_options(hyperspring_core PRIVATE -Wall -Wextra -Wpedantic)
 
@@ -78,7 +86,7 @@ if(HYPERSPRING_BUILD_PYTHON)
   find_package(pybind11 2.12 CONFIG REQUIRED)
   file(GLOB HYPERSPRING_BINDINGS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bindings/*.cpp)
   pybind11_add_module(_core ${HYPERSPRING_BINDINGS})
-  target_link_libraries(_core PRIVATE hyperspring_core)
+  target_link_libraries(_core PRIVATE hyperspring_core hyperspring_private)
   target_compile_definitions(_core PRIVATE HYPERSPRING_VERSION="${PROJECT_VERSION}")
   install(TARGETS _core LIBRARY DESTINATION hyperspring COMPONENT python)
 endif()

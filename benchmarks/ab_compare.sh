@@ -22,7 +22,7 @@ build() {  # build REV OUT
     git -C "$root" archive "$1" include src benchmarks | tar -x -C "$src"
   fi
   g++ -O3 -DNDEBUG -std=c++17 -I"$src/include" -I"$src/benchmarks" -I"$src/src" -I/usr/include/eigen3 \
-    "$root/benchmarks/optimize_timer.cpp" "$src"/src/*.cpp -lbox2d -lpthread -o "$tmp/$2"
+    "$root/benchmarks/optimize_timer.cpp" $(find "$src/src" -name "*.cpp") -lbox2d -lpthread -o "$tmp/$2"
 }
 echo "building $1 and $2 ..." >&2
 build "$1" A

@@ -7,7 +7,7 @@
 #include <map>
 
 #include "bench_scene.hpp"
-#include "hyperspring/point_grid.hpp"
+#include "geometry/point_grid.hpp"
 
 using namespace hyperspring;
 

@@ -10,8 +10,8 @@
 #include <random>
 #include <vector>
 
-#include "hyperspring/path_utils.hpp"
-#include "hyperspring/spring_path_optimizer.hpp"
+#include "hyperspring/geometry/path_utils.hpp"
+#include "hyperspring/method/spring_path_optimizer.hpp"
 
 namespace hyperspring::bench {
 

@@ -7,8 +7,8 @@
 #include <chrono>
 #include <memory>
 
-#include "../src/box2d_world.hpp"  // private adapter: a physics step without the controller
-#include "hyperspring/simulator.hpp"
+#include "sim/box2d_world.hpp"  // private adapter: a physics step without the controller
+#include "hyperspring/sim/simulator.hpp"
 
 using namespace hyperspring;
 

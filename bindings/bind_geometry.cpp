@@ -7,9 +7,9 @@
 #include <string>
 
 #include "common.hpp"
-#include "hyperspring/collision_certificate.hpp"
-#include "hyperspring/obstacles.hpp"
-#include "hyperspring/path_utils.hpp"
+#include "hyperspring/geometry/collision_certificate.hpp"
+#include "hyperspring/geometry/obstacles.hpp"
+#include "hyperspring/geometry/path_utils.hpp"
 
 namespace hyperspring::bindings {
 

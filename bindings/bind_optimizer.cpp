@@ -1,6 +1,6 @@
 // Bindings for SpringPathOptimizer, its settings and result.
 #include "common.hpp"
-#include "hyperspring/spring_path_optimizer.hpp"
+#include "hyperspring/method/spring_path_optimizer.hpp"
 
 namespace hyperspring::bindings {
 

@@ -6,8 +6,8 @@
 #include <string>
 
 #include "common.hpp"
-#include "hyperspring/global_planner.hpp"
-#include "hyperspring/occupancy_grid.hpp"
+#include "hyperspring/planning/global_planner.hpp"
+#include "hyperspring/planning/occupancy_grid.hpp"
 
 namespace hyperspring::bindings {
 

@@ -1,6 +1,6 @@
 // Bindings for HyperellipticPotential, NetRepulsion and Normalization.
 #include "common.hpp"
-#include "hyperspring/hyperelliptic_potential.hpp"
+#include "hyperspring/method/hyperelliptic_potential.hpp"
 
 #include <optional>
 

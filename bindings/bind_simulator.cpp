@@ -6,9 +6,9 @@
 #include <string>
 
 #include "common.hpp"
-#include "hyperspring/laser_scan.hpp"
-#include "hyperspring/scene.hpp"
-#include "hyperspring/simulator.hpp"
+#include "hyperspring/sim/laser_scan.hpp"
+#include "hyperspring/sim/scene.hpp"
+#include "hyperspring/sim/simulator.hpp"
 
 namespace hyperspring::bindings {
 

@@ -13,7 +13,7 @@
 #include <string>
 
 #include "hyperspring/types.hpp"
-#include "hyperspring/validation.hpp"
+#include "common/validation.hpp"
 
 namespace hyperspring::bindings {
 

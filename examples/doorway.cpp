@@ -10,11 +10,11 @@
 #include <cstdio>
 #include <vector>
 
-#include "hyperspring/collision_certificate.hpp"
-#include "hyperspring/hyperelliptic_potential.hpp"
-#include "hyperspring/obstacles.hpp"
-#include "hyperspring/path_utils.hpp"
-#include "hyperspring/spring_path_optimizer.hpp"
+#include "hyperspring/geometry/collision_certificate.hpp"
+#include "hyperspring/method/hyperelliptic_potential.hpp"
+#include "hyperspring/geometry/obstacles.hpp"
+#include "hyperspring/geometry/path_utils.hpp"
+#include "hyperspring/method/spring_path_optimizer.hpp"
 
 using namespace hyperspring;
 

@@ -1,6 +1,6 @@
 // The paper's potential on a 2 m × 0.5 m object: pseudo-distance and push of a
 // few obstacle points, and how the push splits between the two robots.
-#include <hyperspring/hyperelliptic_potential.hpp>
+#include <hyperspring/method/hyperelliptic_potential.hpp>
 
 #include <iostream>
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <thread>
 
-#include "hyperspring/validation.hpp"
+#include "common/validation.hpp"
 
 namespace hyperspring {
 

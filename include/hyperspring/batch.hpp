@@ -8,9 +8,9 @@
 #include <optional>
 #include <vector>
 
-#include "hyperspring/scene.hpp"
-#include "hyperspring/simulator.hpp"
-#include "hyperspring/spring_path_optimizer.hpp"
+#include "hyperspring/sim/scene.hpp"
+#include "hyperspring/sim/simulator.hpp"
+#include "hyperspring/method/spring_path_optimizer.hpp"
 #include "hyperspring/types.hpp"
 
 namespace hyperspring {

@@ -1,0 +1,171 @@
+// A simulation scene: the true world (workspace, obstacles), the prior map the
+// planner believes, the carried object and its two robots, start and goal, the
+// preplanned path, the path-correction method and the sensor, localisation,
+// controller and timing settings, plus one seed for every random draw.
+// SI units throughout (metres, radians, seconds, kilograms, newtons); world
+// frame x right, y up, angles counter-clockwise; poses (x, y, θ).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "hyperspring/method/hyperelliptic_potential.hpp"
+#include "hyperspring/sim/laser_scan.hpp"
+#include "hyperspring/geometry/obstacles.hpp"
+#include "hyperspring/planning/occupancy_grid.hpp"
+#include "hyperspring/geometry/path_utils.hpp"
+#include "hyperspring/method/spring_path_optimizer.hpp"
+#include "hyperspring/types.hpp"
+
+namespace hyperspring {
+
+/// The rectangular workspace. With `walls`, four boxes of `wall_thickness` just
+/// outside it are added to the true obstacles (physical, seen by the laser,
+/// counted in the clearance) and to the prior map.
+struct Workspace {
+  Vector2d lower = Vector2d(-1.5, -1.5);  ///< lower-left corner [m]
+  Vector2d upper = Vector2d(7.5, 7.5);    ///< upper-right corner [m], > lower (9 × 9 m as in Sec. IV-A)
+  bool walls = true;
+  double wall_thickness = 0.2;  ///< [m], > 0.05
+};
+
+/// A box obstacle: centre, full sizes along its own axes, rotation about the centre.
+struct BoxObstacle {
+  Vector2d center = Vector2d::Zero();  ///< [m]
+  double size_x = 1.0;                 ///< full size along the box's x-axis [m], > 0
+  double size_y = 1.0;                 ///< full size along the box's y-axis [m], > 0
+  double theta = 0.0;                  ///< rotation [rad]
+};
+
+/// One set of obstacles of every kind the scene supports.
+struct ObstacleSet {
+  std::vector<BoxObstacle> boxes;
+  std::vector<Circle> circles;           ///< radius > 0
+  /// Convex, counter-clockwise, ≥ 3 vertices, no edge shorter than 5 mm. Box2D
+  /// allows 8 vertices per polygon: larger ones are split into fans in the world adapter.
+  std::vector<ConvexPolygon> polygons;
+  /// Occupancy grids: occupied cells (unknown cells too when `grid_unknown_is_occupied`)
+  /// become boxes via merge_occupied_cells, not one body per cell.
+  std::vector<OccupancyGrid> grids;
+  bool grid_unknown_is_occupied = false;
+};
+
+/// The carried L × H rectangle and where the robots hold it (method.md: s1 < s2 on the local x-axis).
+struct ObjectSpec {
+  double length = 2.0;  ///< L along the object's x-axis [m], > 0
+  double width = 0.4;   ///< H [m], > 0
+  double mass = 10.0;   ///< [kg], > 0
+  double s1 = -0.75;    ///< support of robot 1 on the local x-axis [m], in [−L/2, L/2]
+  double s2 = 0.75;     ///< support of robot 2 [m], s1 < s2 ≤ L/2; C = s2 − s1
+};
+
+/// Both robots (identical): omnidirectional discs.
+struct RobotSpec {
+  double radius = 0.2;             ///< footprint radius [m], > 0
+  double mass = 30.0;              ///< [kg], > 0
+  double max_speed = 0.5;          ///< bound on |v| [m/s], > 0
+  double max_acceleration = 1.0;   ///< bound on |dv/dt| [m/s²], > 0
+};
+
+/// Odometry-like drift of each robot's believed pose: an independent random walk
+/// in x, y and θ whose increment over a travelled distance δ has standard
+/// deviation σ·sqrt(δ), so the error after distance D has std σ·sqrt(D).
+/// Both zero: believed == true exactly.
+struct LocalizationSettings {
+  double drift_xy = 0.0;     ///< σ for x and y [m/sqrt(m)], ≥ 0
+  double drift_theta = 0.0;  ///< σ for θ [rad/sqrt(m)], ≥ 0
+};
+
+/// Tracking of the pathway points (see docs/simulator.md, "Tracking").
+struct ControllerSettings {
+  double control_rate = 20.0;   ///< control period 1/control_rate [Hz], > 0, ≤ physics_rate
+  double replan_rate = 1.0;     ///< scans + path corrections per second [Hz], > 0, ≤ control_rate
+  /// Speed of the reference along the path, measured at the faster robot [m/s], > 0, ≤ robot.max_speed.
+  double cruise_speed = 0.4;
+  double kp = 2.0;              ///< position gain of each robot's P-controller [1/s], > 0
+  /// The reference stops advancing while a robot is farther than this from its setpoint [m], > 0.
+  double lookahead = 0.15;
+  double goal_tolerance = 0.05;          ///< believed centre within this of the goal [m], > 0
+  double goal_heading_tolerance = 0.05;  ///< and believed heading within this [rad], > 0
+  /// Scan points farther than (1 + d_min)·sqrt(a² + b²) (+ baseline reach) from every remaining
+  /// pathway pose cannot push it and are dropped before the optimiser; `cull_margin` widens that [m], ≥ 0.
+  double cull_margin = 0.1;
+  /// Scan points are thinned to at most one per `point_spacing` × `point_spacing` cell
+  /// (first in beam order, robot 1 first) before the optimiser [m], ≥ 0; 0 keeps every return.
+  /// Default 2 cm: the beam spacing of the paper's laser at 3 m, so only the dense near returns are thinned.
+  double point_spacing = 0.02;
+  /// Where each replan starts: true (warm) from the path corrected at the last replan,
+  /// false (cold) from the preplanned points, as the paper words it ("adjusts the
+  /// preplanned pathway points"). Warm keeps corrections made from earlier scans; cold
+  /// lets a correction made from stale or sparse returns disappear (docs/simulator.md).
+  bool warm_start = true;
+};
+
+/// Physics rate, termination, drop thresholds.
+struct SimulationSettings {
+  double physics_rate = 120.0;   ///< Box2D steps per second [Hz], > 0; rounded to a whole number per control period
+  int velocity_iterations = 8;   ///< Box2D solver iterations, ≥ 1
+  int position_iterations = 3;   ///< ≥ 1
+  double timeout = 120.0;        ///< simulated time limit [s], > 0
+  /// Past either threshold the object counts as dropped: the joints are removed and the run fails.
+  /// Box2D's revolute joints are stiff, so robots that fight each other or an obstacle show up
+  /// mostly as joint force; the formation error catches what the joints let through.
+  double max_formation_error = 0.1;  ///< | |r1 − r2| − C | [m], > 0
+  /// Reaction force of a support joint [N], > 0. Default 500 N: 50× the 10 N that accelerating the
+  /// default 10 kg object at 1 m/s² takes, well under the ~1.8 kN of robots pushing it into a wall.
+  double max_joint_force = 500.0;
+  bool stop_on_collision = false;    ///< end the run at the first object or robot collision
+};
+
+/// The preplanned path derived from a scene: object poses and both robots' pathway points.
+struct PreplannedPath {
+  PoseMatrix object_poses;  ///< N×3 object centre and heading [m, rad]
+  RowMatrixX2d P;           ///< N×2 robot 1's points, centre + s1(cos θ, sin θ) [m]
+  RowMatrixX2d Q;           ///< N×2 robot 2's points, centre + s2(cos θ, sin θ) [m]
+  VectorXd theta;           ///< N headings, continuous [rad]
+};
+
+struct Scene {
+  Workspace workspace;
+  ObstacleSet obstacles;  ///< the truth: what the robots hit and the laser sees
+  ObstacleSet prior_map;  ///< what the planner believed (missing, moved or added obstacles)
+  ObjectSpec object;
+  RobotSpec robot;
+  Pose2 start = Pose2(0.0, 0.0, 0.0);  ///< object centre and heading at t = 0
+  Pose2 goal = Pose2(6.0, 6.0, 0.0);   ///< object pose to reach
+  /// Via-points of the object's centre (K×2, may be empty: straight line start → goal).
+  /// The start and goal centres are added at the ends unless already there (within 1e-9 m).
+  RowMatrixX2d waypoints = RowMatrixX2d(0, 2);
+  int path_points = 30;  ///< N, points of the resampled preplanned path (Sec. IV-A: 30), ≥ 2
+  HeadingRule heading_rule = HeadingRule::interpolate;  ///< headings along the preplanned path
+  /// The potential's shape parameters (n, B, d_max, d_min, normalization). Its length,
+  /// width, s1, s2 and robot_distance are ignored: they are taken from `object`.
+  PotentialParams potential;
+  /// The path correction. optimizer.model chooses the method: hyperelliptic (the paper),
+  /// compression_spring (the baseline) or none (track the preplanned path unchanged; no scans).
+  OptimizerSettings optimizer;
+  LaserSettings laser;
+  LocalizationSettings localization;
+  ControllerSettings controller;
+  SimulationSettings simulation;
+  std::uint64_t seed = 0;  ///< seeds every random draw (noise, dropouts, drift)
+
+  /// Throws std::invalid_argument naming the first bad field.
+  void validate() const;
+  /// Exact geometry of the true obstacles (boxes, grid cells and walls as polygons).
+  Obstacles true_obstacles() const;
+  /// Exact geometry of the prior map.
+  Obstacles prior_obstacles() const;
+  /// The potential the optimiser uses: `potential` with the object's L, H, s1, s2.
+  PotentialParams potential_params() const;
+  /// The preplanned path: waypoints resampled to N points by arc length, headings by heading_rule.
+  PreplannedPath preplanned_path() const;
+};
+
+/// Exact geometry of an obstacle set (boxes and merged grid cells become polygons).
+Obstacles to_obstacles(const ObstacleSet& set);
+
+/// Object pose → the two robots' positions, centre + s_i(cos θ, sin θ) [m].
+Vector2d support_position(const Pose2& object_pose, double s);
+
+}  // namespace hyperspring

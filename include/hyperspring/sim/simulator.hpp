@@ -1,0 +1,168 @@
+// The closed-loop simulator: two omnidirectional robots carry the object through
+// the true world (Box2D physics, exact clearances), scan it with their lasers,
+// localise with drifting odometry, correct the remaining preplanned path with
+// the SpringPathOptimizer at the replan rate and track the corrected pathway
+// points. All time is simulated time [s]; SI units; deterministic for a given
+// scene and seed. Rates and conventions: docs/simulator.md.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "hyperspring/sim/laser_scan.hpp"
+#include "hyperspring/sim/scene.hpp"
+#include "hyperspring/types.hpp"
+
+namespace hyperspring {
+
+/// Odometry-like drift of one robot's believed pose (LocalizationSettings): each
+/// call adds independent N(0, σ²·δ) increments to the x, y and θ errors for a
+/// travelled distance δ. With both σ zero the error stays exactly zero and no
+/// random numbers are drawn.
+class OdometryDrift {
+ public:
+  OdometryDrift(const LocalizationSettings& settings, std::uint64_t seed);
+  /// Adds the drift for a travelled distance [m] (≥ 0) and returns the accumulated error (dx, dy, dθ).
+  const Pose2& advance(double distance);
+  /// Believed pose: true pose + accumulated error.
+  Pose2 believed(const Pose2& true_pose) const { return true_pose + error_; }
+  const Pose2& error() const { return error_; }
+
+ private:
+  LocalizationSettings settings_;
+  std::mt19937_64 rng_;
+  Pose2 error_ = Pose2::Zero();
+};
+
+enum class EventKind {
+  object_collision,  ///< exact clearance object–true obstacles fell to ≤ 0 (start of a contact episode)
+  robot_collision,   ///< a robot's exact clearance fell to ≤ 0
+  dropped,           ///< formation error or joint force past its threshold: joints removed, run failed
+  goal_reached,      ///< the robots believe the object is at the goal; the run ends
+  timeout,           ///< simulated time reached simulation.timeout
+  stopped,           ///< request_stop() or a stop on collision
+};
+
+struct SimulationEvent {
+  double time = 0.0;                     ///< [s]
+  EventKind kind = EventKind::timeout;
+  Vector2d position = Vector2d::Zero();  ///< where: the witness point of a collision, else the object centre [m]
+  int robot = -1;                        ///< 0 or 1 for robot events, else −1
+  double value = 0.0;                    ///< clearance [m], formation error [m] or force [N] that triggered it
+};
+
+/// A snapshot after a control step (what the observer sees).
+struct SimulationState {
+  double time = 0.0;                 ///< [s]
+  long step = 0;                     ///< control steps done
+  Pose2 object_true = Pose2::Zero();      ///< object centre and heading in the physics world
+  Pose2 object_believed = Pose2::Zero();  ///< implied by the believed robot positions (Eq. 8)
+  Pose2 object_reference = Pose2::Zero(); ///< the carrot on the path being tracked
+  Pose2 robot1_true = Pose2::Zero(), robot2_true = Pose2::Zero();
+  Pose2 robot1_believed = Pose2::Zero(), robot2_believed = Pose2::Zero();
+  double clearance = 0.0;        ///< smallest exact object clearance over this control period [m]
+  double robot_clearance = 0.0;  ///< smallest exact clearance of either robot over this period [m]
+  double formation_error = 0.0;  ///< largest | |r1 − r2| − C | over this period [m]
+  double joint_force = 0.0;      ///< largest support-joint reaction force over this period [N]
+  double progress = 0.0;         ///< position of the carrot on the current path, in points (0 … N − 1)
+  int replans = 0;               ///< path corrections so far
+  bool finished = false;
+  bool reached_goal = false, collided = false, dropped = false;
+};
+
+/// The corrected path of one replan, as the robots tracked it.
+struct ReplanRecord {
+  double time = 0.0;        ///< [s]
+  RowMatrixX2d P, Q;        ///< M×2 pathway points of robots 1 and 2 (M ≤ N: the remaining path) [m]
+  VectorXd theta;           ///< M headings [rad]
+  int obstacle_points = 0;  ///< scan points given to the optimiser (after culling/thinning)
+  int active_points = 0;    ///< of those, points with a non-zero push on the final path
+  double wall_time = 0.0;   ///< optimiser wall time [s] (not part of hash())
+};
+
+struct SimulationResult {
+  // ---- time series, one row per control step (row 0: t = 0, before moving) ----
+  VectorXd t;                                  ///< [s]
+  PoseMatrix object_true, object_believed, object_reference;  ///< T×3
+  PoseMatrix robot1_true, robot2_true, robot1_believed, robot2_believed;  ///< T×3
+  VectorXd clearance;        ///< T, smallest exact object clearance in the period ending at t [m]
+  VectorXd robot_clearance;  ///< T, smallest exact robot clearance [m]
+  VectorXd formation_error;  ///< T, largest | |r1 − r2| − C | [m]
+  VectorXd joint_force;      ///< T, largest joint reaction force [N]
+  // ---- paths ----
+  PreplannedPath preplanned;
+  std::vector<ReplanRecord> replans_log;  ///< one per replan, in order
+  std::vector<SimulationEvent> events;
+  // ---- summary ----
+  bool reached_goal = false;   ///< the true object pose ended within the goal tolerances
+  bool collided = false;       ///< any object or robot clearance ≤ 0
+  bool object_collided = false, robot_collided = false;
+  bool dropped = false, timed_out = false, stopped = false;
+  double time = 0.0;                 ///< simulated duration [s]
+  double path_length = 0.0;          ///< length travelled by the true object centre [m]
+  double min_clearance = 0.0;        ///< smallest exact object clearance of the whole run [m]
+  double min_robot_clearance = 0.0;  ///< [m]
+  double max_formation_error = 0.0;  ///< [m]
+  double max_joint_force = 0.0;      ///< [N]
+  double goal_position_error = 0.0;  ///< |true centre − goal| at the end [m]
+  double goal_heading_error = 0.0;   ///< |true heading − goal heading| at the end [rad]
+  /// Certified clearance of the preplanned path (object poses, motion between them
+  /// included) against the prior map and against the truth [m].
+  double preplanned_clearance_prior = 0.0, preplanned_clearance_true = 0.0;
+  int replans = 0;
+  long object_robot_contacts = 0;  ///< Box2D contacts between the object and its robots (filtered: 0)
+  double wall_time = 0.0;          ///< [s] (not part of hash())
+  double optimizer_wall_time = 0.0;///< total over replans [s]
+  double real_time_factor = 0.0;   ///< time / wall_time
+
+  /// Optimiser wall time of each replan [s].
+  VectorXd replan_wall_times() const;
+  /// FNV-1a (64-bit) over the bytes of the time series, the replanned paths and
+  /// the events: equal for equal runs (wall times excluded).
+  std::uint64_t hash() const;
+};
+
+/// Called after every control step with the new state.
+using SimulationObserver = std::function<void(const SimulationState&)>;
+
+class Simulator {
+ public:
+  /// Validates the scene (std::invalid_argument naming the field) and builds the world.
+  explicit Simulator(const Scene& scene);
+  ~Simulator();
+  Simulator(const Simulator&) = delete;
+  Simulator& operator=(const Simulator&) = delete;
+
+  /// Advances one control period (1/controller.control_rate). Returns false once
+  /// the run has finished (goal, drop, timeout, stop); then it does nothing.
+  bool step();
+  /// Steps until finished, calling `observer` (if set) after every control step.
+  SimulationResult run(const SimulationObserver& observer = {});
+  /// A scan of robot `robot` (0 or 1) from its current true pose, placed with its believed
+  /// pose. Noise and dropouts use a stream of their own, so calling this does not change
+  /// the run. Throws std::out_of_range for another index.
+  LaserScan scan(int robot) const;
+  SimulationState state() const;
+  /// Ends the run at the next step (thread-safe; callable from the observer).
+  void request_stop();
+  bool finished() const;
+  /// The result so far (complete once finished()).
+  SimulationResult result() const;
+  const Scene& scene() const;
+
+  /// Test hook: adds `offset` [m] to the setpoint distance between the robots
+  /// (robot 1 backwards, robot 2 forwards along the object's axis), to provoke a drop.
+  void set_formation_offset(double offset);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// One-shot: Simulator(scene).run(observer).
+SimulationResult simulate(const Scene& scene, const SimulationObserver& observer = {});
+
+}  // namespace hyperspring

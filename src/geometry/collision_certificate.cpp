@@ -1,0 +1,419 @@
+// Collision certificate: exact signed clearances of the rectangle against
+// points, convex polygons and circles, and the path check that sub-samples the
+// motion between poses. Every kernel works in the rectangle's local frame, where
+// it is the box [−L/2, L/2]×[−H/2, H/2]. Culling uses one fact: an obstacle inside
+// a disc of radius r about m has clearance ≥ |m − c| − R − r from the rectangle
+// centred at c with half-diagonal R (inside or out), so it cannot beat the
+// current best once that bound exceeds it.
+#include "hyperspring/geometry/collision_certificate.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "common/validation.hpp"
+
+namespace hyperspring {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// The rectangle at one pose: centre, rotation and half-sizes.
+struct Frame {
+  double cx, cy, c, s, hx, hy;
+  Frame(const Pose2& pose, double half_x, double half_y)
+      : cx(pose.x()), cy(pose.y()), c(std::cos(pose.z())), s(std::sin(pose.z())), hx(half_x), hy(half_y) {}
+  // World → local: Rᵀ(p − c). θ = 0 gives c = 1, s = 0, so no rounding beyond p − c.
+  void to_local(double px, double py, double* lx, double* ly) const {
+    const double dx = px - cx, dy = py - cy;
+    *lx = c * dx + s * dy;
+    *ly = c * dy - s * dx;
+  }
+  Vector2d to_world(double lx, double ly) const { return Vector2d(cx + (c * lx - s * ly), cy + (s * lx + c * ly)); }
+};
+
+/// Signed clearance of a local point from the box: distance outside, −(distance to
+/// the nearest edge) inside. Face regions return the exact coordinate difference.
+inline double box_point(double hx, double hy, double lx, double ly) {
+  const double ex = std::abs(lx) - hx, ey = std::abs(ly) - hy;
+  if (ex > 0.0 && ey > 0.0) return std::hypot(ex, ey);
+  return std::max(ex, ey);
+}
+
+double box_circle(const Frame& f, const Circle& circle, Vector2d* witness) {
+  double lx, ly;
+  f.to_local(circle.center.x(), circle.center.y(), &lx, &ly);
+  const double r = circle.radius;
+  const double ex = std::abs(lx) - f.hx, ey = std::abs(ly) - f.hy;
+  const double d = box_point(f.hx, f.hy, lx, ly);
+  double wx, wy;
+  if (d > 0.0) {
+    // Nearest point of the circle: from its centre towards the box's nearest point.
+    const double nx = std::clamp(lx, -f.hx, f.hx), ny = std::clamp(ly, -f.hy, f.hy);
+    wx = lx + r * (nx - lx) / d;
+    wy = ly + r * (ny - ly) / d;
+  } else if (ex >= ey) {  // deepest point: opposite the nearest edge's outward normal
+    wx = lx - r * (lx >= 0.0 ? 1.0 : -1.0);
+    wy = ly;
+  } else {
+    wx = lx;
+    wy = ly - r * (ly >= 0.0 ? 1.0 : -1.0);
+  }
+  if (witness) *witness = f.to_world(wx, wy);
+  return d - r;
+}
+
+/// Rectangle–convex polygon clearance. Separation along an outward edge normal n of
+/// one shape = min over the other's vertices of n·(w − v_edge); the largest over the
+/// edges of both is −(penetration depth) when ≤ 0 (the Minkowski difference's facets
+/// are exactly these normals). When > 0 the shapes are apart and the exact distance is
+/// the smallest vertex–boundary distance in either direction. `q` is scratch (2K).
+double box_polygon(const Frame& f, const RowMatrixX2d& vertices, std::vector<double>& q, Vector2d* witness) {
+  const Eigen::Index K = vertices.rows();
+  q.resize(static_cast<std::size_t>(2 * K));
+  Eigen::Index i_minx = 0, i_maxx = 0, i_miny = 0, i_maxy = 0;
+  for (Eigen::Index k = 0; k < K; ++k) {
+    f.to_local(vertices(k, 0), vertices(k, 1), &q[2 * k], &q[2 * k + 1]);
+    if (q[2 * k] < q[2 * i_minx]) i_minx = k;
+    if (q[2 * k] > q[2 * i_maxx]) i_maxx = k;
+    if (q[2 * k + 1] < q[2 * i_miny + 1]) i_miny = k;
+    if (q[2 * k + 1] > q[2 * i_maxy + 1]) i_maxy = k;
+  }
+  const double hx = f.hx, hy = f.hy;
+  // Box faces (+x, −x, +y, −y): the polygon's vertex deepest along the inward direction.
+  double sep = q[2 * i_minx] - hx;
+  Eigen::Index deep_vertex = i_minx, deep_edge = -1;
+  double nx_best = 0.0, ny_best = 0.0;
+  auto face = [&](double value, Eigen::Index idx) {
+    if (value > sep) sep = value, deep_vertex = idx;
+  };
+  face(-q[2 * i_maxx] - hx, i_maxx);
+  face(q[2 * i_miny + 1] - hy, i_miny);
+  face(-q[2 * i_maxy + 1] - hy, i_maxy);
+  // Polygon edges: outward normal of a CCW edge e is (e_y, −e_x)/|e|; the box's
+  // deepest corner along −n sits at −(|n_x| hx + |n_y| hy).
+  for (Eigen::Index k = 0; k < K; ++k) {
+    const Eigen::Index j = (k + 1) % K;
+    const double ex = q[2 * j] - q[2 * k], ey = q[2 * j + 1] - q[2 * k + 1];
+    const double len = std::hypot(ex, ey);
+    const double nx = ey / len, ny = -ex / len;
+    const double value = -(std::abs(nx) * hx + std::abs(ny) * hy) - (nx * q[2 * k] + ny * q[2 * k + 1]);
+    if (value > sep) sep = value, deep_edge = k, nx_best = nx, ny_best = ny;
+  }
+  if (sep <= 0.0) {
+    if (witness) {
+      if (deep_edge < 0) {
+        *witness = f.to_world(q[2 * deep_vertex], q[2 * deep_vertex + 1]);
+      } else {  // the deepest box corner, projected onto the penetrated polygon edge
+        const double wx = -std::copysign(hx, nx_best), wy = -std::copysign(hy, ny_best);
+        *witness = f.to_world(wx - sep * nx_best, wy - sep * ny_best);
+      }
+    }
+    return sep;
+  }
+  // Apart: polygon vertices against the box, then box corners against polygon edges.
+  double best = kInf, wx = 0.0, wy = 0.0;
+  for (Eigen::Index k = 0; k < K; ++k) {
+    const double d = box_point(hx, hy, q[2 * k], q[2 * k + 1]);
+    if (d < best) best = d, wx = q[2 * k], wy = q[2 * k + 1];
+  }
+  const double corners[4][2] = {{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}};
+  for (Eigen::Index k = 0; k < K; ++k) {
+    const Eigen::Index j = (k + 1) % K;
+    const double ax = q[2 * k], ay = q[2 * k + 1];
+    const double ex = q[2 * j] - ax, ey = q[2 * j + 1] - ay;
+    const double ee = ex * ex + ey * ey;
+    for (const auto& w : corners) {
+      const double t = std::clamp(((w[0] - ax) * ex + (w[1] - ay) * ey) / ee, 0.0, 1.0);
+      const double px = ax + t * ex, py = ay + t * ey;
+      const double d = std::hypot(w[0] - px, w[1] - py);
+      if (d < best) best = d, wx = px, wy = py;
+    }
+  }
+  if (witness) *witness = f.to_world(wx, wy);
+  return std::max(best, sep);  // the true distance is ≥ the separation; guards rounding
+}
+
+void check_box(double length, double width) {
+  require_positive("length", length);
+  require_positive("width", width);
+}
+
+/// Uniform grid over the obstacle points, stored cell by cell (row-major cells),
+/// so a rectangle of cells maps to one contiguous index range per cell row.
+class PointGrid {
+ public:
+  void build(const RowMatrixX2d& points, double cell_hint) {
+    const Eigen::Index m = points.rows();
+    xy_.resize(static_cast<std::size_t>(2 * m));
+    if (m == 0) return;
+    x0_ = points.col(0).minCoeff();
+    y0_ = points.col(1).minCoeff();
+    const double w = points.col(0).maxCoeff() - x0_, h = points.col(1).maxCoeff() - y0_;
+    nx_ = ny_ = 1;
+    cell_ = kInf;
+    if (std::isfinite(w) && std::isfinite(h)) {
+      // Cells about the half-diagonal, but never more than ~4 per point.
+      const double max_cells = 4.0 * static_cast<double>(m) + 16.0;
+      double c = cell_hint;
+      for (;;) {
+        const double cx = std::floor(w / c) + 1.0, cy = std::floor(h / c) + 1.0;
+        if (cx * cy <= max_cells) {
+          nx_ = static_cast<Eigen::Index>(cx);
+          ny_ = static_cast<Eigen::Index>(cy);
+          break;
+        }
+        c *= std::sqrt(cx * cy / max_cells) * 1.01;
+      }
+      cell_ = c;
+    }
+    start_.assign(static_cast<std::size_t>(nx_ * ny_ + 1), 0);
+    cell_of_.resize(static_cast<std::size_t>(m));
+    for (Eigen::Index i = 0; i < m; ++i) {
+      const Eigen::Index cell = index_y(points(i, 1)) * nx_ + index_x(points(i, 0));
+      cell_of_[static_cast<std::size_t>(i)] = cell;
+      ++start_[static_cast<std::size_t>(cell + 1)];
+    }
+    for (std::size_t k = 1; k < start_.size(); ++k) start_[k] += start_[k - 1];
+    std::vector<Eigen::Index> fill(start_.begin(), start_.end() - 1);
+    for (Eigen::Index i = 0; i < m; ++i) {
+      const std::size_t slot = static_cast<std::size_t>(fill[static_cast<std::size_t>(cell_of_[i])]++);
+      xy_[2 * slot] = points(i, 0);
+      xy_[2 * slot + 1] = points(i, 1);
+    }
+  }
+
+  /// Replaces `out` with the (grid-order) indices of the points within `radius` of
+  /// the segment a–b (radius may be +inf: every point).
+  void gather(double ax, double ay, double bx, double by, double radius, std::vector<Eigen::Index>& out) const {
+    out.clear();
+    if (xy_.empty() || !(radius >= 0.0)) return;
+    const Eigen::Index ix0 = index_x(std::min(ax, bx) - radius), ix1 = index_x(std::max(ax, bx) + radius);
+    const Eigen::Index iy0 = index_y(std::min(ay, by) - radius), iy1 = index_y(std::max(ay, by) + radius);
+    const double ex = bx - ax, ey = by - ay, ee = ex * ex + ey * ey;
+    const double r2 = radius * radius;
+    for (Eigen::Index iy = iy0; iy <= iy1; ++iy) {
+      const Eigen::Index first = start_[static_cast<std::size_t>(iy * nx_ + ix0)];
+      const Eigen::Index last = start_[static_cast<std::size_t>(iy * nx_ + ix1 + 1)];
+      for (Eigen::Index k = first; k < last; ++k) {
+        const double px = xy_[2 * k] - ax, py = xy_[2 * k + 1] - ay;
+        const double t = ee > 0.0 ? std::clamp((px * ex + py * ey) / ee, 0.0, 1.0) : 0.0;
+        const double dx = px - t * ex, dy = py - t * ey;
+        if (dx * dx + dy * dy <= r2) out.push_back(k);
+      }
+    }
+  }
+
+  double x(Eigen::Index k) const { return xy_[static_cast<std::size_t>(2 * k)]; }
+  double y(Eigen::Index k) const { return xy_[static_cast<std::size_t>(2 * k + 1)]; }
+
+ private:
+  // Clamped in double before the cast, so ±inf and far queries are safe.
+  Eigen::Index index_of(double v, double origin, Eigen::Index n) const {
+    if (n == 1) return 0;
+    const double c = std::floor((v - origin) / cell_);
+    return static_cast<Eigen::Index>(std::clamp(c, 0.0, static_cast<double>(n - 1)));
+  }
+  Eigen::Index index_x(double x) const { return index_of(x, x0_, nx_); }
+  Eigen::Index index_y(double y) const { return index_of(y, y0_, ny_); }
+
+  std::vector<double> xy_;
+  std::vector<Eigen::Index> start_, cell_of_;
+  double x0_ = 0.0, y0_ = 0.0, cell_ = kInf;
+  Eigen::Index nx_ = 1, ny_ = 1;
+};
+
+/// Keeps the running minimum over all checked poses, ties resolved towards the
+/// earlier place on the path so the answer does not depend on the checking order.
+class Evaluator {
+ public:
+  Evaluator(const Obstacles& obstacles, double hx, double hy)
+      : obstacles_(obstacles), hx_(hx), hy_(hy), R_(std::hypot(hx, hy)) {
+    grid_.build(obstacles.points, R_);
+    for (const ConvexPolygon& p : obstacles.polygons) {
+      const Vector2d m = p.vertices.colwise().mean().transpose();
+      const double r = (p.vertices.rowwise() - m.transpose()).rowwise().norm().maxCoeff();
+      bounds_.push_back({m, r});
+    }
+  }
+
+  /// Prepares the point candidates for poses whose centres lie on the segment a–b.
+  void gather(const Pose2& a, const Pose2& b) { grid_.gather(a.x(), a.y(), b.x(), b.y(), best_ + R_, candidates_); }
+
+  void evaluate(const Pose2& pose, Eigen::Index segment, double fraction) {
+    const Frame f(pose, hx_, hy_);
+    double rho = best_ + R_;
+    for (const Eigen::Index k : candidates_) {
+      const double px = grid_.x(k), py = grid_.y(k);
+      const double dx = px - f.cx, dy = py - f.cy;
+      // rho < 0: every point has clearance ≥ −R > best, nothing here can win.
+      if (rho < 0.0 || dx * dx + dy * dy > rho * rho) continue;
+      const double clearance = box_point(hx_, hy_, f.c * dx + f.s * dy, f.c * dy - f.s * dx);
+      if (better(clearance, segment, fraction)) {
+        record(clearance, segment, fraction, pose, Vector2d(px, py));
+        rho = best_ + R_;
+      }
+    }
+    Vector2d witness;
+    for (std::size_t i = 0; i < obstacles_.polygons.size(); ++i) {
+      const double lower = std::hypot(bounds_[i].center.x() - f.cx, bounds_[i].center.y() - f.cy) - R_ -
+                           bounds_[i].radius;
+      if (lower > best_) continue;
+      const double clearance = box_polygon(f, obstacles_.polygons[i].vertices, scratch_, &witness);
+      if (better(clearance, segment, fraction)) record(clearance, segment, fraction, pose, witness);
+    }
+    for (const Circle& c : obstacles_.circles) {
+      const double lower = std::hypot(c.center.x() - f.cx, c.center.y() - f.cy) - R_ - c.radius;
+      if (lower > best_) continue;
+      const double clearance = box_circle(f, c, &witness);
+      if (better(clearance, segment, fraction)) record(clearance, segment, fraction, pose, witness);
+    }
+  }
+
+  double best() const { return best_; }
+  void fill(CertificateResult* r) const {
+    r->min_clearance = best_;
+    r->segment = segment_;
+    r->fraction = fraction_;
+    r->worst_pose = pose_;
+    r->witness_point = witness_;
+  }
+
+ private:
+  bool better(double clearance, Eigen::Index segment, double fraction) const {
+    if (clearance != best_) return clearance < best_;
+    return segment < segment_ || (segment == segment_ && fraction < fraction_);
+  }
+  void record(double clearance, Eigen::Index segment, double fraction, const Pose2& pose, const Vector2d& witness) {
+    best_ = clearance;
+    segment_ = segment;
+    fraction_ = fraction;
+    pose_ = pose;
+    witness_ = witness;
+  }
+
+  struct Bound {
+    Vector2d center;
+    double radius;
+  };
+  const Obstacles& obstacles_;
+  double hx_, hy_, R_;
+  PointGrid grid_;
+  std::vector<Bound> bounds_;
+  std::vector<Eigen::Index> candidates_;
+  std::vector<double> scratch_;
+  double best_ = kInf;
+  Eigen::Index segment_ = std::numeric_limits<Eigen::Index>::max();
+  double fraction_ = 0.0;
+  Pose2 pose_ = Pose2::Zero();
+  Vector2d witness_ = Vector2d(kNaN, kNaN);
+};
+
+}  // namespace
+
+double rectangle_point_clearance(const Pose2& pose, double length, double width, const Vector2d& point) {
+  require_finite_pose("pose", pose);
+  check_box(length, width);
+  if (!point.allFinite())
+    throw_invalid("point must be finite, got (" + format_value(point.x()) + ", " + format_value(point.y()) + ")");
+  const Frame f(pose, 0.5 * length, 0.5 * width);
+  double lx, ly;
+  f.to_local(point.x(), point.y(), &lx, &ly);
+  return box_point(f.hx, f.hy, lx, ly);
+}
+
+double rectangle_polygon_clearance(const Pose2& pose, double length, double width, const ConvexPolygon& polygon) {
+  require_finite_pose("pose", pose);
+  check_box(length, width);
+  validate_polygon(polygon, "polygon");
+  std::vector<double> scratch;
+  return box_polygon(Frame(pose, 0.5 * length, 0.5 * width), polygon.vertices, scratch, nullptr);
+}
+
+double rectangle_circle_clearance(const Pose2& pose, double length, double width, const Circle& circle) {
+  require_finite_pose("pose", pose);
+  check_box(length, width);
+  if (!circle.center.allFinite())
+    throw_invalid("circle.center must be finite, got (" + format_value(circle.center.x()) + ", " +
+                  format_value(circle.center.y()) + ")");
+  if (!std::isfinite(circle.radius) || !(circle.radius > 0.0))
+    throw_invalid("circle.radius must be finite and > 0, got " + format_value(circle.radius));
+  return box_circle(Frame(pose, 0.5 * length, 0.5 * width), circle, nullptr);
+}
+
+CertificateResult certify_path(const PosesRef& poses, double length, double width, const Obstacles& obstacles,
+                               const CertificateSettings& settings) {
+  const Eigen::Index n = poses.rows();
+  if (n < 1) throw_invalid("poses must be N×3 with N ≥ 1, got 0×3");
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (!poses.row(i).allFinite())
+      throw_invalid("poses must be finite, got (" + format_value(poses(i, 0)) + ", " + format_value(poses(i, 1)) +
+                    ", " + format_value(poses(i, 2)) + ") at row " + std::to_string(i));
+  check_box(length, width);
+  require_positive("settings.corner_tolerance", settings.corner_tolerance);
+  if (settings.max_checks < 1)
+    throw_invalid("settings.max_checks must be >= 1, got " + std::to_string(settings.max_checks));
+  validate_obstacles(obstacles);
+
+  const double hx = 0.5 * length, hy = 0.5 * width, R = std::hypot(hx, hy);
+  const double tol = settings.corner_tolerance;
+  // Checks per motion: no point of the rectangle moves more than |Δc| + R|Δθ| over it.
+  auto motion = [&](Eigen::Index i) {
+    return std::hypot(poses(i + 1, 0) - poses(i, 0), poses(i + 1, 1) - poses(i, 1)) +
+           R * std::abs(poses(i + 1, 2) - poses(i, 2));
+  };
+  auto steps = [&](Eigen::Index i) { return std::max(1.0, std::ceil(motion(i) / tol)); };
+  double total = static_cast<double>(n), largest_step = 0.0;
+  for (Eigen::Index i = 0; i + 1 < n; ++i) {
+    const double m = steps(i);
+    total += m - 1.0;
+    largest_step = std::max(largest_step, motion(i) / m);
+  }
+  if (!(total <= static_cast<double>(settings.max_checks)))
+    throw_invalid("poses need " + format_value(total) + " checks at settings.corner_tolerance = " + format_value(tol) +
+                  " m, more than settings.max_checks = " + std::to_string(settings.max_checks) +
+                  " (poses too far apart, or raise the tolerance)");
+
+  CertificateResult result;
+  result.worst_pose = poses.row(0).transpose();
+  const bool empty = obstacles.points.rows() == 0 && obstacles.polygons.empty() && obstacles.circles.empty();
+  if (empty) {
+    result.min_clearance = result.clearance_lower_bound = kInf;
+    result.collision_free = true;
+    result.witness_point = Vector2d(kNaN, kNaN);
+    return result;
+  }
+
+  Evaluator ev(obstacles, hx, hy);
+  // The given poses first: they set a good bound early, so the motions cull hard.
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Pose2 p = poses.row(i).transpose();
+    ev.gather(p, p);
+    if (i + 1 < n || n == 1) ev.evaluate(p, i, 0.0);
+    else ev.evaluate(p, n - 2, 1.0);
+  }
+  Eigen::Index checks = n;
+  for (Eigen::Index i = 0; i + 1 < n; ++i) {
+    const Eigen::Index m = static_cast<Eigen::Index>(steps(i));
+    if (m < 2) continue;
+    const Pose2 a = poses.row(i).transpose(), b = poses.row(i + 1).transpose();
+    ev.gather(a, b);
+    const Pose2 delta = b - a;
+    for (Eigen::Index k = 1; k < m; ++k) {
+      const double t = static_cast<double>(k) / static_cast<double>(m);
+      ev.evaluate(a + t * delta, i, t);
+    }
+    checks += m - 1;
+  }
+  ev.fill(&result);
+  result.checks = checks;
+  result.collision_free = result.min_clearance > 0.0;
+  result.clearance_lower_bound = result.min_clearance - 0.5 * largest_step;
+  return result;
+}
+
+}  // namespace hyperspring

@@ -1,0 +1,350 @@
+// The Box2D world adapter: the single translation unit that includes Box2D. It
+// converts double ↔ float at the boundary and keeps Box2D's polygon skin out of
+// every number the rest of the library sees:
+//  - contact fixtures of polygons are inset by b2_polygonRadius along their
+//    boundary edges, so the skinned shape Box2D collides with lies inside the
+//    exact polygon (a contact then means exact clearance ≤ 0, never > 0);
+//  - the laser casts against separate exact-geometry fixtures that collide with
+//    nothing, and each hit is recomputed in double on the exact shape.
+#include "sim/box2d_world.hpp"
+
+#include <box2d/box2d.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace hyperspring::detail {
+
+namespace {
+
+// Collision categories (Box2D filter bits).
+constexpr double kPi = 3.14159265358979323846;
+
+constexpr std::uint16_t kObstacleBit = 0x0001;
+constexpr std::uint16_t kRobotBit = 0x0002;
+constexpr std::uint16_t kObjectBit = 0x0004;
+constexpr std::uint16_t kLaserBit = 0x0008;
+
+// Fixture user data: (index << 2) | kind.
+constexpr std::uintptr_t kKindContact = 1;      // contact-only obstacle piece (inset)
+constexpr std::uintptr_t kKindLaserPiece = 2;   // exact polygon piece, laser only
+constexpr std::uintptr_t kKindLaserCircle = 3;  // exact obstacle circle, laser only
+
+b2Vec2 to_b2(const Vector2d& v) { return b2Vec2(static_cast<float>(v.x()), static_cast<float>(v.y())); }
+Vector2d from_b2(const b2Vec2& v) { return Vector2d(static_cast<double>(v.x), static_cast<double>(v.y)); }
+
+double cross(const Vector2d& a, const Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+// Outward unit normal of the edge a → b of a counter-clockwise polygon.
+Vector2d outward_normal(const Vector2d& a, const Vector2d& b) {
+  const Vector2d e = b - a;
+  return Vector2d(e.y(), -e.x()).normalized();
+}
+
+// True if the vertices form a strictly convex counter-clockwise polygon whose
+// edges are all longer than `min_edge` [m] (what b2PolygonShape::Set needs).
+bool strictly_convex_ccw(const std::vector<Vector2d>& v, double min_edge) {
+  const std::size_t n = v.size();
+  if (n < 3) return false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vector2d& a = v[i];
+    const Vector2d& b = v[(i + 1) % n];
+    const Vector2d& c = v[(i + 2) % n];
+    if ((b - a).norm() <= min_edge) return false;
+    if (cross(b - a, c - b) <= 1e-12) return false;
+  }
+  return true;
+}
+
+// Moves each edge j inward by offset[j] [m] and intersects neighbouring edges.
+// Returns an empty vector if the result is degenerate.
+std::vector<Vector2d> inset_polygon(const std::vector<Vector2d>& v, const std::vector<double>& offset) {
+  const std::size_t n = v.size();
+  std::vector<Vector2d> out(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t prev = (i + n - 1) % n;  // edge prev: v[prev] → v[i]; edge i: v[i] → v[i+1]
+    const Vector2d n0 = outward_normal(v[prev], v[i]);
+    const Vector2d n1 = outward_normal(v[i], v[(i + 1) % n]);
+    // Solve x·n0 = v_i·n0 − o_prev, x·n1 = v_i·n1 − o_i.
+    const double det = n0.x() * n1.y() - n0.y() * n1.x();
+    if (std::abs(det) < 1e-9) return {};
+    const double r0 = v[i].dot(n0) - offset[prev];
+    const double r1 = v[i].dot(n1) - offset[i];
+    out[i] = Vector2d((r0 * n1.y() - r1 * n0.y()) / det, (n0.x() * r1 - n1.x() * r0) / det);
+  }
+  return out;
+}
+
+// Exact ray–convex-polygon intersection (Cyrus–Beck) in double. Returns the
+// entry distance in [0, max_range] (0 if the origin is inside) or +inf.
+double ray_polygon(const std::vector<Vector2d>& v, const Vector2d& o, const Vector2d& d, double max_range) {
+  double t_enter = 0.0, t_exit = max_range;
+  const std::size_t n = v.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vector2d normal = outward_normal(v[i], v[(i + 1) % n]);
+    const double num = normal.dot(v[i] - o);  // > 0: origin on the inner side of this edge
+    const double den = normal.dot(d);
+    if (den == 0.0) {
+      if (num < 0.0) return std::numeric_limits<double>::infinity();
+      continue;
+    }
+    const double t = num / den;
+    if (den < 0.0) t_enter = std::max(t_enter, t);
+    else t_exit = std::min(t_exit, t);
+    if (t_enter > t_exit) return std::numeric_limits<double>::infinity();
+  }
+  return t_enter;
+}
+
+double ray_circle(const Circle& c, const Vector2d& o, const Vector2d& d, double max_range) {
+  const Vector2d m = o - c.center;
+  const double b = m.dot(d);
+  const double cc = m.squaredNorm() - c.radius * c.radius;
+  if (cc <= 0.0) return 0.0;
+  const double disc = b * b - cc;
+  if (disc < 0.0) return std::numeric_limits<double>::infinity();
+  const double t = -b - std::sqrt(disc);
+  if (t < 0.0 || t > max_range) return std::numeric_limits<double>::infinity();
+  return t;
+}
+
+}  // namespace
+
+struct Box2dWorld::Impl : public b2ContactListener {
+  b2World world{b2Vec2(0.0f, 0.0f)};  // top view: no gravity in the plane
+  b2Body* obstacles = nullptr;
+  // The laser's own world: only the exact obstacle shapes, never stepped. Ray casts
+  // then walk a tree without robots, object or contact pieces, and the physics
+  // broad phase never sees the laser shapes.
+  b2World laser_world{b2Vec2(0.0f, 0.0f)};
+  b2Body* laser_body = nullptr;
+  b2Body* object = nullptr;
+  std::array<b2Body*, 2> robots{{nullptr, nullptr}};
+  std::array<b2RevoluteJoint*, 2> joints{{nullptr, nullptr}};
+  std::vector<std::vector<Vector2d>> laser_pieces;  // exact polygon pieces (≤ 8 vertices), double
+  std::vector<Circle> laser_circles;
+  ContactCounts counts;
+
+  void add_polygon(const ConvexPolygon& polygon);
+  void add_circle(const Circle& circle);
+
+  // b2ContactListener
+  void BeginContact(b2Contact* contact) override {
+    const std::uint16_t a = contact->GetFixtureA()->GetFilterData().categoryBits;
+    const std::uint16_t b = contact->GetFixtureB()->GetFilterData().categoryBits;
+    const auto pair = [&](std::uint16_t x, std::uint16_t y) { return (a == x && b == y) || (a == y && b == x); };
+    if (pair(kObjectBit, kObstacleBit)) ++counts.object_obstacle;
+    else if (pair(kRobotBit, kObstacleBit)) ++counts.robot_obstacle;
+    else if (pair(kObjectBit, kRobotBit)) ++counts.object_robot;
+    else if (pair(kRobotBit, kRobotBit)) ++counts.robot_robot;
+  }
+};
+
+void Box2dWorld::Impl::add_polygon(const ConvexPolygon& polygon) {
+  const Eigen::Index n = polygon.vertices.rows();
+  std::vector<Vector2d> all(static_cast<std::size_t>(n));
+  for (Eigen::Index i = 0; i < n; ++i) all[static_cast<std::size_t>(i)] = polygon.vertices.row(i).transpose();
+  // Fan from vertex 0 into pieces of ≤ b2_maxPolygonVertices vertices: piece
+  // (v0, v_k, ..., v_{k+m}) shares the edges v0–v_k and v0–v_{k+m} with its neighbours.
+  const std::size_t max_v = b2_maxPolygonVertices;
+  std::size_t k = 1;
+  while (k + 1 < all.size()) {
+    const std::size_t last = std::min(all.size() - 1, k + max_v - 2);
+    std::vector<Vector2d> piece;
+    piece.push_back(all[0]);
+    for (std::size_t j = k; j <= last; ++j) piece.push_back(all[j]);
+    // Which edges of the piece lie on the polygon's boundary (inset those only).
+    const std::size_t m = piece.size();
+    std::vector<double> offset(m, static_cast<double>(b2_polygonRadius));
+    if (k != 1) offset[0] = 0.0;                       // v0 → v_k is an interior fan edge
+    if (last != all.size() - 1) offset[m - 1] = 0.0;   // v_last → v0 is interior
+    std::vector<Vector2d> contact = inset_polygon(piece, offset);
+    const double min_edge = 2.0 * static_cast<double>(b2_linearSlop);
+    if (contact.empty() || !strictly_convex_ccw(contact, min_edge)) {
+      // Too thin to inset: collide with the exact shape (the skin then adds ~1 cm).
+      contact = piece;
+    }
+    for (int pass = 0; pass < 2; ++pass) {
+      const std::vector<Vector2d>& verts = pass == 0 ? contact : piece;
+      b2Vec2 pts[b2_maxPolygonVertices];
+      for (std::size_t j = 0; j < verts.size(); ++j) pts[j] = to_b2(verts[j]);
+      b2PolygonShape shape;
+      shape.Set(pts, static_cast<int32>(verts.size()));
+      b2FixtureDef fd;
+      fd.shape = &shape;
+      fd.friction = 0.3f;
+      if (pass == 0) {
+        fd.filter.categoryBits = kObstacleBit;
+        fd.filter.maskBits = kRobotBit | kObjectBit;
+        fd.userData.pointer = (static_cast<std::uintptr_t>(laser_pieces.size()) << 2) | kKindContact;
+        obstacles->CreateFixture(&fd);
+      } else {
+        fd.filter.categoryBits = kLaserBit;
+        fd.filter.maskBits = 0;  // collides with nothing; found only by ray casts
+        fd.userData.pointer = (static_cast<std::uintptr_t>(laser_pieces.size()) << 2) | kKindLaserPiece;
+        laser_body->CreateFixture(&fd);
+      }
+    }
+    laser_pieces.push_back(piece);
+    k = last;
+  }
+}
+
+void Box2dWorld::Impl::add_circle(const Circle& circle) {
+  b2CircleShape shape;  // circles have no skin: m_radius is the exact radius
+  shape.m_p = to_b2(circle.center);
+  shape.m_radius = static_cast<float>(circle.radius);
+  b2FixtureDef fd;
+  fd.shape = &shape;
+  fd.friction = 0.3f;
+  fd.filter.categoryBits = kObstacleBit;
+  fd.filter.maskBits = kRobotBit | kObjectBit;
+  fd.userData.pointer = (static_cast<std::uintptr_t>(laser_circles.size()) << 2) | kKindContact;
+  obstacles->CreateFixture(&fd);
+  fd.filter.categoryBits = kLaserBit;
+  fd.filter.maskBits = 0;
+  fd.userData.pointer = (static_cast<std::uintptr_t>(laser_circles.size()) << 2) | kKindLaserCircle;
+  laser_body->CreateFixture(&fd);
+  laser_circles.push_back(circle);
+}
+
+Box2dWorld::Box2dWorld(const WorldConfig& c) : impl_(std::make_unique<Impl>()) {
+  Impl& w = *impl_;
+  w.world.SetAllowSleeping(false);
+  w.world.SetContactListener(&w);
+
+  b2BodyDef ground;
+  ground.type = b2_staticBody;
+  w.obstacles = w.world.CreateBody(&ground);
+  w.laser_body = w.laser_world.CreateBody(&ground);
+  for (const ConvexPolygon& p : c.obstacles.polygons) w.add_polygon(p);
+  for (const Circle& circle : c.obstacles.circles) w.add_circle(circle);
+
+  // The object: a dynamic box inset by the skin, with the exact rectangle's mass and inertia.
+  b2BodyDef od;
+  od.type = b2_dynamicBody;
+  od.position = to_b2(c.object_pose.head<2>());
+  od.angle = static_cast<float>(c.object_pose.z());
+  w.object = w.world.CreateBody(&od);
+  {
+    const float r = b2_polygonRadius;
+    const float hx = std::max(static_cast<float>(c.object_length / 2.0) - r, 0.5f * static_cast<float>(c.object_length / 2.0));
+    const float hy = std::max(static_cast<float>(c.object_width / 2.0) - r, 0.5f * static_cast<float>(c.object_width / 2.0));
+    b2PolygonShape box;
+    box.SetAsBox(hx, hy);
+    b2FixtureDef fd;
+    fd.shape = &box;
+    fd.density = 1.0f;
+    fd.friction = 0.3f;
+    fd.filter.categoryBits = kObjectBit;
+    fd.filter.maskBits = kObstacleBit;  // never its own robots
+    w.object->CreateFixture(&fd);
+    b2MassData md;
+    md.mass = static_cast<float>(c.object_mass);
+    md.center = b2Vec2(0.0f, 0.0f);
+    md.I = static_cast<float>(c.object_mass * (c.object_length * c.object_length + c.object_width * c.object_width) / 12.0);
+    w.object->SetMassData(&md);
+  }
+
+  const std::array<double, 2> supports{{c.s1, c.s2}};
+  const Vector2d u(std::cos(c.object_pose.z()), std::sin(c.object_pose.z()));
+  for (int i = 0; i < 2; ++i) {
+    const Vector2d p = c.object_pose.head<2>() + supports[static_cast<std::size_t>(i)] * u;
+    b2BodyDef rd;
+    rd.type = b2_dynamicBody;
+    rd.position = to_b2(p);
+    rd.angle = static_cast<float>(c.object_pose.z());
+    rd.fixedRotation = true;  // omnidirectional: the object turns on the revolute joint, the robot does not
+    b2Body* robot = w.world.CreateBody(&rd);
+    b2CircleShape disc;
+    disc.m_radius = static_cast<float>(c.robot_radius);
+    b2FixtureDef fd;
+    fd.shape = &disc;
+    fd.density = static_cast<float>(c.robot_mass / (kPi * c.robot_radius * c.robot_radius));
+    fd.friction = 0.3f;
+    fd.filter.categoryBits = kRobotBit;
+    fd.filter.maskBits = kObstacleBit | kRobotBit;  // never the object
+    robot->CreateFixture(&fd);
+    w.robots[static_cast<std::size_t>(i)] = robot;
+
+    b2RevoluteJointDef jd;
+    jd.Initialize(w.object, robot, to_b2(p));
+    jd.collideConnected = false;
+    w.joints[static_cast<std::size_t>(i)] = static_cast<b2RevoluteJoint*>(w.world.CreateJoint(&jd));
+  }
+}
+
+Box2dWorld::~Box2dWorld() = default;
+
+void Box2dWorld::set_robot_velocity(int robot, const Vector2d& v) {
+  impl_->robots.at(static_cast<std::size_t>(robot))->SetLinearVelocity(to_b2(v));
+}
+
+Vector2d Box2dWorld::robot_position(int robot) const {
+  return from_b2(impl_->robots.at(static_cast<std::size_t>(robot))->GetPosition());
+}
+
+Vector2d Box2dWorld::robot_velocity(int robot) const {
+  return from_b2(impl_->robots.at(static_cast<std::size_t>(robot))->GetLinearVelocity());
+}
+
+Pose2 Box2dWorld::object_pose() const {
+  const b2Vec2 p = impl_->object->GetPosition();
+  return Pose2(static_cast<double>(p.x), static_cast<double>(p.y), static_cast<double>(impl_->object->GetAngle()));
+}
+
+void Box2dWorld::step(double dt, int velocity_iterations, int position_iterations) {
+  impl_->world.Step(static_cast<float>(dt), velocity_iterations, position_iterations);
+}
+
+double Box2dWorld::joint_force(int robot, double inv_dt) const {
+  const b2RevoluteJoint* j = impl_->joints.at(static_cast<std::size_t>(robot));
+  if (j == nullptr) return 0.0;
+  return static_cast<double>(j->GetReactionForce(static_cast<float>(inv_dt)).Length());
+}
+
+void Box2dWorld::detach() {
+  for (b2RevoluteJoint*& j : impl_->joints) {
+    if (j != nullptr) impl_->world.DestroyJoint(j);
+    j = nullptr;
+  }
+}
+
+bool Box2dWorld::attached() const { return impl_->joints[0] != nullptr; }
+
+double Box2dWorld::ray_cast(const Vector2d& origin, const Vector2d& direction, double max_range) const {
+  struct Callback : public b2RayCastCallback {
+    const Impl* w = nullptr;
+    Vector2d o, d;
+    double max_range = 0.0;
+    double best = std::numeric_limits<double>::infinity();
+    float ReportFixture(b2Fixture* fixture, const b2Vec2& /*point*/, const b2Vec2& /*normal*/, float fraction) override {
+      const std::uintptr_t u = fixture->GetUserData().pointer;
+      const std::uintptr_t kind = u & 3u;
+      const std::size_t index = static_cast<std::size_t>(u >> 2);
+      double t;
+      if (kind == kKindLaserPiece) t = ray_polygon(w->laser_pieces[index], o, d, max_range);
+      else if (kind == kKindLaserCircle) t = ray_circle(w->laser_circles[index], o, d, max_range);
+      else return -1.0f;  // nothing else lives in the laser world; ignore and continue
+      // Box2D saw a hit the double test missed (a grazing ray): keep Box2D's float answer.
+      if (!std::isfinite(t)) t = static_cast<double>(fraction) * max_range;
+      best = std::min(best, t);
+      return fraction;  // clip: only closer fixtures are reported from now on
+    }
+  } cb;
+  cb.w = impl_.get();
+  cb.o = origin;
+  cb.d = direction;
+  cb.max_range = max_range;
+  const Vector2d end = origin + max_range * direction;
+  impl_->laser_world.RayCast(&cb, to_b2(origin), to_b2(end));
+  return cb.best <= max_range ? cb.best : std::numeric_limits<double>::infinity();
+}
+
+const ContactCounts& Box2dWorld::contacts() const { return impl_->counts; }
+
+}  // namespace hyperspring::detail

@@ -1,0 +1,66 @@
+// Private adapter around a Box2D world: the only code that knows Box2D. Everything
+// here is double in metres; the conversion to Box2D's float happens inside
+// box2d_world.cpp, the one file that includes <box2d/box2d.h>. Holds static
+// obstacles (contact shapes inset by Box2D's polygon skin, plus exact-geometry
+// fixtures that only the laser sees), the carried object and the two robots
+// joined to it by revolute joints at the supports.
+#pragma once
+
+#include <array>
+#include <memory>
+
+#include "hyperspring/geometry/obstacles.hpp"
+#include "hyperspring/types.hpp"
+
+namespace hyperspring::detail {
+
+struct WorldConfig {
+  Obstacles obstacles;  ///< exact polygons (any vertex count, convex CCW) and circles; points ignored
+  double object_length = 2.0, object_width = 0.4, object_mass = 10.0;  ///< [m], [m], [kg]
+  double s1 = -0.75, s2 = 0.75;                                        ///< supports [m]
+  double robot_radius = 0.2, robot_mass = 30.0;                        ///< [m], [kg]
+  Pose2 object_pose = Pose2::Zero();                                   ///< initial object pose
+};
+
+/// Counts of contacts that began, by pair of bodies (from the contact listener).
+struct ContactCounts {
+  long object_obstacle = 0;
+  long robot_obstacle = 0;
+  long object_robot = 0;  ///< must stay 0: collision filtering keeps the object off its robots
+  long robot_robot = 0;
+};
+
+class Box2dWorld {
+ public:
+  explicit Box2dWorld(const WorldConfig& config);
+  ~Box2dWorld();
+  Box2dWorld(const Box2dWorld&) = delete;
+  Box2dWorld& operator=(const Box2dWorld&) = delete;
+
+  /// Sets robot i's (0 or 1) linear velocity [m/s] for the next step.
+  void set_robot_velocity(int robot, const Vector2d& velocity);
+  Vector2d robot_position(int robot) const;  ///< [m]
+  Vector2d robot_velocity(int robot) const;  ///< [m/s]
+  Pose2 object_pose() const;                 ///< centre and heading [m, rad]
+
+  /// Advances the world by dt [s] (> 0).
+  void step(double dt, int velocity_iterations, int position_iterations);
+  /// Magnitude of the reaction force of support joint i over the last step [N]; 0 once detached.
+  double joint_force(int robot, double inv_dt) const;
+  /// Removes both support joints (the object is dropped).
+  void detach();
+  bool attached() const;
+
+  /// Distance from `origin` along the unit `direction` to the closest obstacle
+  /// within max_range [m], or +inf. Box2D finds the fixture; the hit is then
+  /// recomputed in double on the exact shape. Robots and the object are never hit.
+  double ray_cast(const Vector2d& origin, const Vector2d& direction, double max_range) const;
+
+  const ContactCounts& contacts() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace hyperspring::detail

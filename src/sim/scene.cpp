@@ -1,0 +1,310 @@
+// Scene validation and the geometry and preplanned path derived from a scene.
+// Every message names the field as a Python user writes it: "object.length",
+// "obstacles.polygons[2]", "start".
+#include "hyperspring/sim/scene.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "hyperspring/geometry/collision_certificate.hpp"
+#include "common/validation.hpp"
+#include "sim/sim_geometry.hpp"
+
+namespace hyperspring {
+
+namespace {
+
+std::string idx(const std::string& base, std::size_t i) { return base + "[" + std::to_string(i) + "]"; }
+
+void positive(const std::string& name, double v) { require_positive(name.c_str(), v); }
+void non_negative(const std::string& name, double v) { require_non_negative(name.c_str(), v); }
+void finite(const std::string& name, double v) { require_finite(name.c_str(), v); }
+
+ConvexPolygon box_polygon(const BoxObstacle& b) { return make_box(b.center, b.size_x, b.size_y, b.theta); }
+
+void validate_polygon(const std::string& name, const ConvexPolygon& polygon) {
+  const RowMatrixX2d& v = polygon.vertices;
+  if (v.rows() < 3) throw_invalid(name + " must have >= 3 vertices, got " + std::to_string(v.rows()));
+  require_finite_points(name.c_str(), v);
+  const Eigen::Index n = v.rows();
+  double area2 = 0.0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Vector2d a = v.row(i).transpose();
+    const Vector2d b = v.row((i + 1) % n).transpose();
+    const Vector2d c = v.row((i + 2) % n).transpose();
+    if ((b - a).norm() < 0.005)
+      throw_invalid(name + ": edge " + std::to_string(i) + " is shorter than 5 mm (" + format_value((b - a).norm()) +
+                    " m); Box2D cannot represent it");
+    const double turn = detail::cross2(b - a, c - b);
+    if (!(turn > 0.0))
+      throw_invalid(name + " must be convex with counter-clockwise vertices, but the turn at vertex " +
+                    std::to_string((i + 1) % n) + " is " + (turn < 0.0 ? "clockwise" : "straight") +
+                    " (cross product " + format_value(turn) + ")");
+    area2 += detail::cross2(a, b);
+  }
+  // A star-shaped vertex order can turn left everywhere and still wind twice.
+  double winding = 0.0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Vector2d a = v.row(i).transpose() - v.row((i + n - 1) % n).transpose();
+    const Vector2d b = v.row((i + 1) % n).transpose() - v.row(i).transpose();
+    winding += std::atan2(detail::cross2(a, b), a.dot(b));
+  }
+  if (std::abs(winding - 2.0 * 3.14159265358979323846) > 1e-6 || !(area2 > 0.0))
+    throw_invalid(name + " must be convex (its vertices wind " + format_value(winding / (2.0 * 3.14159265358979323846)) +
+                  " times)");
+}
+
+void validate_set(const std::string& name, const ObstacleSet& set) {
+  for (std::size_t i = 0; i < set.boxes.size(); ++i) {
+    const std::string b = idx(name + ".boxes", i);
+    finite(b + ".center.x", set.boxes[i].center.x());
+    finite(b + ".center.y", set.boxes[i].center.y());
+    positive(b + ".size_x", set.boxes[i].size_x);
+    positive(b + ".size_y", set.boxes[i].size_y);
+    finite(b + ".theta", set.boxes[i].theta);
+    if (std::min(set.boxes[i].size_x, set.boxes[i].size_y) < 0.005)
+      throw_invalid(b + " must be at least 5 mm in each size, got " + format_value(set.boxes[i].size_x) + " x " +
+                    format_value(set.boxes[i].size_y));
+  }
+  for (std::size_t i = 0; i < set.circles.size(); ++i) {
+    const std::string c = idx(name + ".circles", i);
+    finite(c + ".center.x", set.circles[i].center.x());
+    finite(c + ".center.y", set.circles[i].center.y());
+    positive(c + ".radius", set.circles[i].radius);
+  }
+  for (std::size_t i = 0; i < set.polygons.size(); ++i) validate_polygon(idx(name + ".polygons", i), set.polygons[i]);
+  for (std::size_t i = 0; i < set.grids.size(); ++i) {
+    try {
+      set.grids[i].validate();
+    } catch (const std::invalid_argument& e) {
+      throw_invalid(idx(name + ".grids", i) + ": " + e.what());
+    }
+  }
+}
+
+void add_walls(const Workspace& w, Obstacles* out) {
+  if (!w.walls) return;
+  const double t = w.wall_thickness;
+  const Vector2d lo = w.lower, hi = w.upper;
+  const Vector2d mid = (lo + hi) / 2.0;
+  const double sx = hi.x() - lo.x() + 2.0 * t, sy = hi.y() - lo.y() + 2.0 * t;
+  const BoxObstacle walls[4] = {
+      {Vector2d(mid.x(), lo.y() - t / 2.0), sx, t, 0.0},
+      {Vector2d(mid.x(), hi.y() + t / 2.0), sx, t, 0.0},
+      {Vector2d(lo.x() - t / 2.0, mid.y()), t, sy, 0.0},
+      {Vector2d(hi.x() + t / 2.0, mid.y()), t, sy, 0.0},
+  };
+  for (const BoxObstacle& b : walls) out->polygons.push_back(box_polygon(b));
+}
+
+bool inside_workspace(const Workspace& w, const Vector2d& p) {
+  return p.x() >= w.lower.x() && p.x() <= w.upper.x() && p.y() >= w.lower.y() && p.y() <= w.upper.y();
+}
+
+// The object's corners at `pose` must lie in the workspace; its exact clearance and
+// the robots' against the true obstacles must be > 0.
+void validate_pose_free(const std::string& name, const Scene& s, const Pose2& pose, const Obstacles& truth) {
+  require_finite_pose(name.c_str(), pose);
+  const double c = std::cos(pose.z()), sn = std::sin(pose.z());
+  const double hx = s.object.length / 2.0, hy = s.object.width / 2.0;
+  const double corners[4][2] = {{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}};
+  for (const auto& k : corners) {
+    const Vector2d p(pose.x() + c * k[0] - sn * k[1], pose.y() + sn * k[0] + c * k[1]);
+    if (!inside_workspace(s.workspace, p))
+      throw_invalid(name + " is outside the workspace: object corner (" + format_value(p.x()) + ", " +
+                    format_value(p.y()) + ") not in [" + format_value(s.workspace.lower.x()) + ", " +
+                    format_value(s.workspace.upper.x()) + "] x [" + format_value(s.workspace.lower.y()) + ", " +
+                    format_value(s.workspace.upper.y()) + "]");
+  }
+  PoseMatrix one(1, 3);
+  one.row(0) = pose.transpose();
+  const CertificateResult cert = certify_path(one, s.object.length, s.object.width, truth);
+  if (!(cert.min_clearance > 0.0))
+    throw_invalid(name + ": the object overlaps a true obstacle there (exact clearance " +
+                  format_value(cert.min_clearance) + " m at (" + format_value(cert.witness_point.x()) + ", " +
+                  format_value(cert.witness_point.y()) + "))");
+  const double supports[2] = {s.object.s1, s.object.s2};
+  for (int i = 0; i < 2; ++i) {
+    Vector2d w;
+    const double d = detail::disc_clearance(support_position(pose, supports[i]), s.robot.radius, truth, &w);
+    if (!(d > 0.0))
+      throw_invalid(name + ": robot " + std::to_string(i + 1) + " overlaps a true obstacle there (clearance " +
+                    format_value(d) + " m at (" + format_value(w.x()) + ", " + format_value(w.y()) + "))");
+  }
+}
+
+}  // namespace
+
+Vector2d support_position(const Pose2& pose, double s) {
+  return Vector2d(pose.x() + s * std::cos(pose.z()), pose.y() + s * std::sin(pose.z()));
+}
+
+Obstacles to_obstacles(const ObstacleSet& set) {
+  Obstacles out;
+  for (const BoxObstacle& b : set.boxes) out.polygons.push_back(box_polygon(b));
+  out.polygons.insert(out.polygons.end(), set.polygons.begin(), set.polygons.end());
+  out.circles = set.circles;
+  for (const OccupancyGrid& g : set.grids) {
+    std::vector<ConvexPolygon> cells = merge_occupied_cells(g, set.grid_unknown_is_occupied);
+    out.polygons.insert(out.polygons.end(), cells.begin(), cells.end());
+  }
+  return out;
+}
+
+Obstacles Scene::true_obstacles() const {
+  Obstacles o = to_obstacles(obstacles);
+  add_walls(workspace, &o);
+  return o;
+}
+
+Obstacles Scene::prior_obstacles() const {
+  Obstacles o = to_obstacles(prior_map);
+  add_walls(workspace, &o);
+  return o;
+}
+
+PotentialParams Scene::potential_params() const {
+  PotentialParams p = potential;
+  p.length = object.length;
+  p.width = object.width;
+  p.s1 = object.s1;
+  p.s2 = object.s2;
+  p.robot_distance.reset();
+  return p;
+}
+
+PreplannedPath Scene::preplanned_path() const {
+  RowMatrixX2d poly(waypoints.rows() + 2, 2);
+  Eigen::Index k = 0;
+  poly.row(k++) = start.head<2>().transpose();
+  for (Eigen::Index i = 0; i < waypoints.rows(); ++i) {
+    if ((waypoints.row(i) - poly.row(k - 1)).norm() <= 1e-9) continue;
+    poly.row(k++) = waypoints.row(i);
+  }
+  if ((goal.head<2>().transpose() - poly.row(k - 1)).norm() > 1e-9) poly.row(k++) = goal.head<2>().transpose();
+  else poly.row(k - 1) = goal.head<2>().transpose();
+  const RowMatrixX2d centres = resample_polyline(poly.topRows(k), path_points);
+  PreplannedPath out;
+  out.theta = path_headings(centres, heading_rule, start.z(), goal.z());
+  const Eigen::Index n = centres.rows();
+  out.object_poses.resize(n, 3);
+  out.P.resize(n, 2);
+  out.Q.resize(n, 2);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Pose2 pose(centres(i, 0), centres(i, 1), out.theta[i]);
+    out.object_poses.row(i) = pose.transpose();
+    out.P.row(i) = support_position(pose, object.s1).transpose();
+    out.Q.row(i) = support_position(pose, object.s2).transpose();
+  }
+  return out;
+}
+
+void Scene::validate() const {
+  // ---- workspace ----
+  finite("workspace.lower.x", workspace.lower.x());
+  finite("workspace.lower.y", workspace.lower.y());
+  finite("workspace.upper.x", workspace.upper.x());
+  finite("workspace.upper.y", workspace.upper.y());
+  if (!(workspace.upper.x() > workspace.lower.x()) || !(workspace.upper.y() > workspace.lower.y()))
+    throw_invalid("workspace.upper must exceed workspace.lower in x and y, got lower (" +
+                  format_value(workspace.lower.x()) + ", " + format_value(workspace.lower.y()) + "), upper (" +
+                  format_value(workspace.upper.x()) + ", " + format_value(workspace.upper.y()) + ")");
+  positive("workspace.wall_thickness", workspace.wall_thickness);
+  if (workspace.wall_thickness < 0.05)
+    throw_invalid("workspace.wall_thickness must be >= 0.05 m, got " + format_value(workspace.wall_thickness));
+
+  // ---- obstacles ----
+  validate_set("obstacles", obstacles);
+  validate_set("prior_map", prior_map);
+
+  // ---- object and robots ----
+  positive("object.length", object.length);
+  positive("object.width", object.width);
+  positive("object.mass", object.mass);
+  finite("object.s1", object.s1);
+  finite("object.s2", object.s2);
+  if (!(object.s1 < object.s2))
+    throw_invalid("object.s1 must be < object.s2, got " + format_value(object.s1) + " >= " + format_value(object.s2));
+  if (object.s1 < -object.length / 2.0 || object.s2 > object.length / 2.0)
+    throw_invalid("object.s1 and object.s2 must lie in [-length/2, length/2] = [" + format_value(-object.length / 2.0) +
+                  ", " + format_value(object.length / 2.0) + "], got " + format_value(object.s1) + ", " +
+                  format_value(object.s2));
+  if (object.s2 - object.s1 <= 2.0 * robot.radius)
+    throw_invalid("object.s2 - object.s1 (robot distance C = " + format_value(object.s2 - object.s1) +
+                  " m) must exceed 2 * robot.radius so the robots do not overlap");
+  positive("robot.radius", robot.radius);
+  positive("robot.mass", robot.mass);
+  positive("robot.max_speed", robot.max_speed);
+  positive("robot.max_acceleration", robot.max_acceleration);
+
+  // ---- path ----
+  if (path_points < 2) throw_invalid("path_points must be >= 2, got " + std::to_string(path_points));
+  require_finite_points("waypoints", waypoints);
+  for (Eigen::Index i = 0; i < waypoints.rows(); ++i)
+    if (!inside_workspace(workspace, waypoints.row(i).transpose()))
+      throw_invalid("waypoints row " + std::to_string(i) + " (" + format_value(waypoints(i, 0)) + ", " +
+                    format_value(waypoints(i, 1)) + ") is outside the workspace");
+  require_finite_pose("start", start);
+  require_finite_pose("goal", goal);
+  if ((goal.head<2>() - start.head<2>()).norm() < 1e-6)
+    throw_invalid("goal must be at least 1e-6 m from start, got " + format_value((goal.head<2>() - start.head<2>()).norm()));
+
+  // ---- method ----
+  try {
+    HyperellipticPotential check(potential_params());
+    (void)check;
+  } catch (const std::invalid_argument& e) {
+    throw_invalid(std::string("potential: ") + e.what());
+  }
+  try {
+    hyperspring::validate(optimizer);
+  } catch (const std::invalid_argument& e) {
+    throw_invalid(std::string("optimizer: ") + e.what());
+  }
+
+  // ---- sensors, localisation, control, timing ----
+  hyperspring::validate(laser, "laser");
+  non_negative("localization.drift_xy", localization.drift_xy);
+  non_negative("localization.drift_theta", localization.drift_theta);
+  const ControllerSettings& c = controller;
+  positive("controller.control_rate", c.control_rate);
+  positive("controller.replan_rate", c.replan_rate);
+  if (c.replan_rate > c.control_rate)
+    throw_invalid("controller.replan_rate must be <= controller.control_rate, got " + format_value(c.replan_rate) +
+                  " > " + format_value(c.control_rate));
+  positive("controller.cruise_speed", c.cruise_speed);
+  if (c.cruise_speed > robot.max_speed)
+    throw_invalid("controller.cruise_speed must be <= robot.max_speed, got " + format_value(c.cruise_speed) + " > " +
+                  format_value(robot.max_speed));
+  positive("controller.kp", c.kp);
+  positive("controller.lookahead", c.lookahead);
+  positive("controller.goal_tolerance", c.goal_tolerance);
+  positive("controller.goal_heading_tolerance", c.goal_heading_tolerance);
+  non_negative("controller.cull_margin", c.cull_margin);
+  non_negative("controller.point_spacing", c.point_spacing);
+  const SimulationSettings& m = simulation;
+  positive("simulation.physics_rate", m.physics_rate);
+  if (m.physics_rate < c.control_rate)
+    throw_invalid("simulation.physics_rate must be >= controller.control_rate, got " + format_value(m.physics_rate) +
+                  " < " + format_value(c.control_rate));
+  if (m.physics_rate / c.control_rate > 1000.0)
+    throw_invalid("simulation.physics_rate / controller.control_rate must be <= 1000 physics steps per control step, got " +
+                  format_value(m.physics_rate / c.control_rate));
+  if (m.velocity_iterations < 1)
+    throw_invalid("simulation.velocity_iterations must be >= 1, got " + std::to_string(m.velocity_iterations));
+  if (m.position_iterations < 1)
+    throw_invalid("simulation.position_iterations must be >= 1, got " + std::to_string(m.position_iterations));
+  positive("simulation.timeout", m.timeout);
+  if (m.timeout * c.control_rate > 1e8)
+    throw_invalid("simulation.timeout * controller.control_rate must be <= 1e8 control steps, got " +
+                  format_value(m.timeout * c.control_rate));
+  positive("simulation.max_formation_error", m.max_formation_error);
+  positive("simulation.max_joint_force", m.max_joint_force);
+
+  // ---- start and goal against the truth (exact geometry) ----
+  const Obstacles truth = true_obstacles();
+  validate_pose_free("start", *this, start, truth);
+  validate_pose_free("goal", *this, goal, truth);
+}
+
+}  // namespace hyperspring
