@@ -30,7 +30,7 @@ RowMatrixX2d local_points(const Pose2& pose) {
 
 // The preplanned pose in front of the door (centre (2.5, 2.5), heading π/4): it
 // collides with the door's lower post, many points lie within the cut-off.
-const Pose2 kAtDoor(2.5, 2.5, M_PI / 4);
+const Pose2 kAtDoor(2.5, 2.5, kPi / 4);
 
 void BM_PushLocal(benchmark::State& state) {
   const auto& pot = problem().potential;

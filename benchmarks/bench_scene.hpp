@@ -59,7 +59,7 @@ inline double ray_cast(const std::vector<AxisBox>& boxes, const Vector2d& o, con
 inline void scan_points(const std::vector<AxisBox>& boxes, const Vector2d& o, int beams, double range_max,
                         std::vector<Vector2d>* out) {
   for (int k = 0; k < beams; ++k) {
-    const double a = -M_PI + 2.0 * M_PI * k / beams;
+    const double a = -kPi + 2.0 * kPi * k / beams;
     const Vector2d dir(std::cos(a), std::sin(a));
     const double r = ray_cast(boxes, o, dir, range_max);
     if (std::isfinite(r)) out->push_back(o + r * dir);
@@ -85,16 +85,16 @@ struct DoorwayProblem {
   RowMatrixX2d P;          ///< 30×2 robot 1's preplanned points
   VectorXd theta;          ///< 30 headings (π/4)
   RowMatrixX2d obstacles;  ///< two 1000-beam scans
-  Pose2 scan_pose = Pose2(1.8, 1.8, M_PI / 4);  ///< object pose the two scans are taken from
+  Pose2 scan_pose = Pose2(1.8, 1.8, kPi / 4);  ///< object pose the two scans are taken from
 };
 
 /// Builds the problem: object centre on the straight line (0, 0) → (6, 6), N points,
 /// heading π/4; scans from both robots with the object at `scan_pose`.
 inline DoorwayProblem doorway_problem(int N = 30, int beams = 1000) {
   DoorwayProblem d;
-  const Vector2d e(std::cos(M_PI / 4), std::sin(M_PI / 4));
+  const Vector2d e(std::cos(kPi / 4), std::sin(kPi / 4));
   d.P.resize(N, 2);
-  d.theta = VectorXd::Constant(N, M_PI / 4);
+  d.theta = VectorXd::Constant(N, kPi / 4);
   for (int i = 0; i < N; ++i) {
     const Vector2d c = (6.0 * i / (N - 1)) * Vector2d(1.0, 1.0);
     d.P.row(i) = (c + d.potential.s1() * e).transpose();

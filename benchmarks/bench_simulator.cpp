@@ -19,7 +19,7 @@ namespace {
 /// L = 2.0 m, H = 0.4 m object with C = 1.5 m, start (0, 0, 45°), goal (6, 6, 45°).
 Scene paper_scene() {
   Scene s;
-  const double q = M_PI / 4;
+  const double q = kPi / 4;
   s.obstacles.boxes = {{Vector2d(2.0808, 3.9192), 1.2, 1.0, q},
                        {Vector2d(3.4243, 2.5757), 1.2, 1.0, q},
                        {Vector2d(5.6, 1.2), 1.2, 0.8, 0.0},

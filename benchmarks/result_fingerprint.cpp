@@ -101,7 +101,7 @@ int main(int argc, char** argv) {
     const int n = 3 + c % 37;
     RowMatrixX2d P(n, 2);
     VectorXd th(n);
-    double heading = u(rng) * M_PI;
+    double heading = u(rng) * kPi;
     Vector2d x(u(rng) * 5, u(rng) * 5);
     for (int i = 0; i < n; ++i) {
       P.row(i) = x.transpose();

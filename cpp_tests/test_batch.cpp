@@ -20,7 +20,7 @@ std::vector<OptimizationProblem> random_problems(int count) {
     OptimizationProblem p;
     p.P.resize(n, 2);
     p.theta.resize(n);
-    double heading = u(rng) * M_PI;
+    double heading = u(rng) * kPi;
     Vector2d x(u(rng) * 5, u(rng) * 5);
     for (int i = 0; i < n; ++i) {
       p.P.row(i) = x.transpose();

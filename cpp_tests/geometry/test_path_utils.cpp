@@ -14,7 +14,6 @@ using namespace hyperspring;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 RowMatrixX2d polyline(std::initializer_list<std::pair<double, double>> list) {

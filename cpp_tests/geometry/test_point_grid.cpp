@@ -36,7 +36,7 @@ TEST_P(PointGridQueries, RectangleAndBoxFindEveryPointInside) {
   const PointGrid grid(pts, cell);
   for (int q = 0; q < 50; ++q) {
     const Vector2d c(u(rng) * spread, u(rng) * spread);
-    const double th = u(rng) * M_PI;
+    const double th = u(rng) * kPi;
     const Vector2d e(std::cos(th), std::sin(th));
     const double hx = std::abs(u(rng)) * spread, hy = std::abs(u(rng)) * 0.5 * spread;
     std::set<int> found;

@@ -44,7 +44,7 @@ TEST(HyperellipticPotential, KnownValues) {
   EXPECT_NEAR(pot.distance_at(Vector2d(3 * pot.a(), 0)), 2.0, 1e-14);
   // Points on the curve, parametrised by angle.
   for (int k = 0; k < 64; ++k) {
-    const double t = 2 * M_PI * k / 64.0;
+    const double t = 2 * kPi * k / 64.0;
     const double c = std::cos(t), s = std::sin(t);
     const Vector2d p(pot.a() * std::copysign(std::pow(std::abs(c), 0.1), c),
                      pot.b() * std::copysign(std::pow(std::abs(s), 0.1), s));
@@ -100,7 +100,7 @@ TEST(HyperellipticPotential, UnitGradientIsTheCurvesOutwardNormal) {
     return Vector2d(pot.a() * std::copysign(std::pow(std::abs(c), 0.1), c),
                     pot.b() * std::copysign(std::pow(std::abs(s), 0.1), s));
   };
-  for (double t : {0.0, 0.3, 0.7, 1.2, M_PI / 2, 2.0, 3.0, 4.0, 5.5}) {
+  for (double t : {0.0, 0.3, 0.7, 1.2, kPi / 2, 2.0, 3.0, 4.0, 5.5}) {
     const Vector2d p = curve(t);
     const Vector2d tangent = (curve(t + 1e-7) - curve(t - 1e-7)).normalized();
     const Vector2d nrm = pot.unit_gradient_at(p);
@@ -114,7 +114,7 @@ TEST(HyperellipticPotential, UnitGradientIsTheCurvesOutwardNormal) {
 TEST(HyperellipticPotential, RepulsionIsRotationAndTranslationEquivariant) {
   HyperellipticPotential pot(paper());
   std::mt19937 rng(11);
-  std::uniform_real_distribution<double> u(-2.5, 2.5), ang(-M_PI, M_PI);
+  std::uniform_real_distribution<double> u(-2.5, 2.5), ang(-kPi, kPi);
   RowMatrixX2d pts(50, 2);
   for (int i = 0; i < 50; ++i) pts.row(i) << u(rng), 0.4 * u(rng);
   const RowMatrixX2d base = pot.repulsion(pts, Pose2(0, 0, 0));

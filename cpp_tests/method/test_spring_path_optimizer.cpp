@@ -39,7 +39,7 @@ TEST_P(OptimizerInvariants, FixedEndsExactDistanceFiniteContinuous) {
   const int n = 5 + GetParam() % 30;
   RowMatrixX2d P(n, 2);
   VectorXd th(n);
-  double heading = u(rng) * M_PI;
+  double heading = u(rng) * kPi;
   Vector2d x(u(rng) * 5, u(rng) * 5);
   for (int i = 0; i < n; ++i) {
     P.row(i) = x.transpose();
@@ -69,7 +69,7 @@ TEST_P(OptimizerInvariants, FixedEndsExactDistanceFiniteContinuous) {
     // Object centre = P − s1 e(θ).
     const Vector2d c = r.P.row(i).transpose() + 0.75 * Vector2d(std::cos(r.theta[i]), std::sin(r.theta[i]));
     EXPECT_NEAR((c - r.object_poses.row(i).head<2>().transpose()).norm(), 0.0, 1e-12);
-    if (i + 1 < n) EXPECT_LE(std::abs(r.theta[i + 1] - r.theta[i]), M_PI);
+    if (i + 1 < n) EXPECT_LE(std::abs(r.theta[i + 1] - r.theta[i]), kPi);
   }
   EXPECT_GT(r.updates, 0);
 }

@@ -13,7 +13,6 @@ using namespace hyperspring;
 
 namespace {
 
-constexpr double kPi = 3.141592653589793;
 
 OccupancyGrid empty_map(int rows = 40, int cols = 60, double res = 0.1) {
   return OccupancyGrid::filled(rows, cols, res, Vector2d(-1.0, -2.0));

@@ -16,7 +16,7 @@ inline Scene open_scene() {
   s.goal = Pose2(3.0, 0.0, 0.0);
   s.optimizer.model = ObstacleModel::none;
   s.laser.beams = 360;
-  s.laser.angle_increment = 2.0 * 3.14159265358979323846 / 360.0;
+  s.laser.angle_increment = kTwoPi / 360.0;
   s.simulation.timeout = 30.0;
   return s;
 }

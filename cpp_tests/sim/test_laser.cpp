@@ -16,7 +16,6 @@ using hs::testing::open_scene;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // Robot 2 sits at (0.75, 0); a 1 × 4 m box has its left face at x = 2.0 (y in [−2, 2]).
 hs::Scene wall_scene() {
@@ -44,9 +43,9 @@ TEST(Laser, RangesToAWallAreExactDespiteFloat) {
   hs::Simulator sim(wall_scene());
   const hs::LaserScan scan = sim.scan(1);
   ASSERT_EQ(scan.ranges.size(), 1000);
-  EXPECT_DOUBLE_EQ(scan.angle_min, -kPi);
-  EXPECT_NEAR(scan.angle_increment, 0.36 * kPi / 180.0, 1e-15);
-  EXPECT_NEAR(scan.angle_max, kPi - scan.angle_increment, 1e-12);
+  EXPECT_DOUBLE_EQ(scan.angle_min, -hs::kPi);
+  EXPECT_NEAR(scan.angle_increment, 0.36 * hs::kPi / 180.0, 1e-15);
+  EXPECT_NEAR(scan.angle_max, hs::kPi - scan.angle_increment, 1e-12);
   EXPECT_EQ(scan.pose_true.head<2>(), hs::Vector2d(0.75, 0.0));
   // Beam 500 points along +x: the face is 1.25 m away.
   EXPECT_NEAR(scan.ranges[500], 1.25, 1e-4);
@@ -56,7 +55,7 @@ TEST(Laser, RangesToAWallAreExactDespiteFloat) {
     if (std::abs(a) < std::atan2(2.0, 1.25) - 0.01) {
       EXPECT_NEAR(scan.ranges[k], 1.25 / std::cos(a), 1e-4) << "beam " << k;
       ++checked;
-    } else if (std::abs(a) > std::atan2(2.0, 1.25) + 0.01 && std::abs(a) < kPi - 0.01) {
+    } else if (std::abs(a) > std::atan2(2.0, 1.25) + 0.01 && std::abs(a) < hs::kPi - 0.01) {
       // Beams that miss the box return nothing; beams pointing back (−x) see only
       // robot 1 and the object, which the laser never hits.
       EXPECT_EQ(scan.ranges[k], std::numeric_limits<double>::infinity()) << "beam " << k;

@@ -114,7 +114,7 @@ TEST(Scene, PolygonsMustBeConvexCounterClockwise) {
   hs::ConvexPolygon star;
   star.vertices.resize(5, 2);
   for (int i = 0; i < 5; ++i) {
-    const double a = 2.0 * 3.14159265358979323846 * (2 * i) / 5.0;
+    const double a = hyperspring::kTwoPi * (2 * i) / 5.0;
     star.vertices.row(i) << 6.0 + std::cos(a), 1.5 + std::sin(a);
   }
   s.obstacles.polygons[0] = star;
@@ -126,7 +126,7 @@ TEST(Scene, LargeConvexPolygonsAreAccepted) {
   hs::ConvexPolygon p;
   p.vertices.resize(20, 2);  // > 8 vertices: split into fans in the world
   for (int i = 0; i < 20; ++i) {
-    const double a = 2.0 * 3.14159265358979323846 * i / 20.0;
+    const double a = hyperspring::kTwoPi * i / 20.0;
     p.vertices.row(i) << 5.0 + 0.8 * std::cos(a), 1.5 + 0.8 * std::sin(a);
   }
   s.obstacles.polygons.push_back(p);

@@ -46,7 +46,7 @@ TEST(Physics, ObjectFollowsTheRobotsToTheGoal) {
     const double th = std::atan2(r2.y() - r1.y(), r2.x() - r1.x());
     const Eigen::Vector2d centre = r1 - s.object.s1 * Eigen::Vector2d(std::cos(th), std::sin(th));
     EXPECT_LT((r.object_true.row(i).head<2>().transpose() - centre).norm(), 5e-3) << "t = " << r.t[i];
-    EXPECT_LT(std::abs(std::remainder(r.object_true(i, 2) - th, 2.0 * M_PI)), 5e-3);
+    EXPECT_LT(std::abs(std::remainder(r.object_true(i, 2) - th, 2.0 * hs::kPi)), 5e-3);
     EXPECT_NEAR((r2 - r1).norm(), C, 0.01);
   }
   // Speed limit: no robot moved faster than max_speed (+ rounding).

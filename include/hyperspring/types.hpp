@@ -18,6 +18,10 @@ using Eigen::Matrix2d;
 using Eigen::Vector2d;
 using Eigen::VectorXd;
 
+/// π, the library's one spelling of it.
+inline constexpr double kPi = 3.14159265358979323846;
+inline constexpr double kTwoPi = 2.0 * kPi;
+
 }  // namespace hyperspring
 
 namespace hyperspring {

@@ -10,7 +10,6 @@
 namespace hyperspring {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 }  // namespace
 
 ConvexPolygon make_box(const Vector2d& center, double size_x, double size_y, double theta) {

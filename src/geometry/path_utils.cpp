@@ -13,8 +13,6 @@ namespace hyperspring {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kTwoPi = 2.0 * kPi;
 
 void require_vertices(const char* name, const PointsRef& points, Eigen::Index at_least) {
   if (points.rows() < at_least)

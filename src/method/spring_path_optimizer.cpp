@@ -107,7 +107,7 @@ OptimizerResult SpringPathOptimizer::optimize(const PointsRef& P_in, const Eigen
   // Vectorised check first; the row-by-row one names the bad row (same message).
   if (!obstacles.allFinite()) require_finite_points("obstacles", obstacles);
   for (Eigen::Index i = 0; i + 1 < N; ++i)
-    if (std::abs(theta_in[i + 1] - theta_in[i]) > M_PI)
+    if (std::abs(theta_in[i + 1] - theta_in[i]) > kPi)
       throw_invalid("theta must be continuous (|θ[i+1] − θ[i]| ≤ π; use unwrap_angles), got a jump of " +
                     format_value(theta_in[i + 1] - theta_in[i]) + " rad at index " + std::to_string(i));
 

@@ -22,7 +22,6 @@ namespace hyperspring::detail {
 namespace {
 
 // Collision categories (Box2D filter bits).
-constexpr double kPi = 3.14159265358979323846;
 
 constexpr std::uint16_t kObstacleBit = 0x0001;
 constexpr std::uint16_t kRobotBit = 0x0002;

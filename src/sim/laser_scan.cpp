@@ -14,7 +14,7 @@ void validate(const LaserSettings& s, const char* name) {
   require_finite((p + "angle_min").c_str(), s.angle_min);
   require_positive((p + "angle_increment").c_str(), s.angle_increment);
   const double span = (s.beams - 1) * s.angle_increment;
-  if (span >= 2.0 * 3.14159265358979323846 + 1e-9)
+  if (span >= kTwoPi + 1e-9)
     throw_invalid(p + "angle_increment: (beams - 1) * angle_increment must be < 2*pi (no repeated beam), got " +
                   format_value(span) + " rad");
   require_non_negative((p + "range_min").c_str(), s.range_min);

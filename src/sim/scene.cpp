@@ -49,8 +49,8 @@ void validate_polygon(const std::string& name, const ConvexPolygon& polygon) {
     const Vector2d b = v.row((i + 1) % n).transpose() - v.row(i).transpose();
     winding += std::atan2(detail::cross2(a, b), a.dot(b));
   }
-  if (std::abs(winding - 2.0 * 3.14159265358979323846) > 1e-6 || !(area2 > 0.0))
-    throw_invalid(name + " must be convex (its vertices wind " + format_value(winding / (2.0 * 3.14159265358979323846)) +
+  if (std::abs(winding - kTwoPi) > 1e-6 || !(area2 > 0.0))
+    throw_invalid(name + " must be convex (its vertices wind " + format_value(winding / (kTwoPi)) +
                   " times)");
 }
 
@@ -134,10 +134,6 @@ void validate_pose_free(const std::string& name, const Scene& s, const Pose2& po
 }
 
 }  // namespace
-
-Vector2d support_position(const Pose2& pose, double s) {
-  return Vector2d(pose.x() + s * std::cos(pose.z()), pose.y() + s * std::sin(pose.z()));
-}
 
 Obstacles to_obstacles(const ObstacleSet& set) {
   Obstacles out;

@@ -23,7 +23,6 @@ namespace hyperspring {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 double wrap_angle(double a) { return std::remainder(a, 2.0 * kPi); }

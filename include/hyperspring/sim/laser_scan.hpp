@@ -15,10 +15,10 @@ namespace hyperspring {
 /// Laser settings. Defaults are the paper's scanner (Sec. IV-A): 360°, 0.36° steps, 4.0 m.
 struct LaserSettings {
   int beams = 1000;                          ///< number of beams, ≥ 1
-  double angle_min = -3.14159265358979323846;  ///< angle of beam 0 in the sensor frame [rad], finite
+  double angle_min = -kPi;  ///< angle of beam 0 in the sensor frame [rad], finite
   /// Angle between consecutive beams [rad], > 0, with (beams − 1)·angle_increment < 2π + 1e-9
   /// (no beam repeats the first). Default 2π/1000 = 0.36°.
-  double angle_increment = 2.0 * 3.14159265358979323846 / 1000.0;
+  double angle_increment = kTwoPi / 1000.0;
   double range_min = 0.0;    ///< returns closer than this are reported as −inf [m], ≥ 0, < range_max
   double range_max = 4.0;    ///< longest return [m], > 0 (the paper's 4000 mm)
   double noise_std = 0.0;    ///< standard deviation of additive Gaussian range noise [m], ≥ 0 (0: exact)

@@ -15,6 +15,7 @@
 #include "hyperspring/planning/occupancy_grid.hpp"
 #include "hyperspring/geometry/path_utils.hpp"
 #include "hyperspring/method/spring_path_optimizer.hpp"
+#include "hyperspring/formation.hpp"
 #include "hyperspring/types.hpp"
 
 namespace hyperspring {
@@ -165,7 +166,6 @@ struct Scene {
 /// Exact geometry of an obstacle set (boxes and merged grid cells become polygons).
 Obstacles to_obstacles(const ObstacleSet& set);
 
-/// Object pose → the two robots' positions, centre + s_i(cos θ, sin θ) [m].
-Vector2d support_position(const Pose2& object_pose, double s);
+// support_position (object pose → a robot's position): hyperspring/formation.hpp.
 
 }  // namespace hyperspring
