@@ -14,61 +14,6 @@ namespace hyperspring::bindings {
 
 namespace {
 
-Vector2d to_xy(py::handle obj, const char* name) {
-  CArray a = to_array(obj, name);
-  if (a.size() != 2) throw py::value_error(std::string(name) + " must be (x, y), got shape " + shape_string(a));
-  return Vector2d(a.data()[0], a.data()[1]);
-}
-
-RowMatrixX2d to_rows(py::handle obj, const char* name) {
-  CArray a = to_array(obj, name);
-  if (a.ndim() == 1 && a.shape(0) == 0) return RowMatrixX2d(0, 2);
-  if (a.ndim() != 2 || a.shape(1) != 2)
-    throw py::value_error(std::string(name) + " must have shape (N, 2), got " + shape_string(a));
-  return RowMatrixX2d(points_view(a));
-}
-
-/// T() with every keyword set through its Python property (so each setter's checks apply).
-template <class T>
-T from_kwargs(const py::kwargs& kwargs, const char* cls) {
-  T value{};
-  {
-    py::object self = py::cast(&value, py::return_value_policy::reference);
-    py::object type = py::type::of(self);
-    for (const auto& item : kwargs) {
-      const std::string key = py::str(item.first);
-      const bool is_field = py::hasattr(type, key.c_str()) &&
-                            PyObject_IsInstance(type.attr(key.c_str()).ptr(), reinterpret_cast<PyObject*>(&PyProperty_Type)) == 1;
-      if (!is_field) throw py::type_error(std::string(cls) + "() got an unexpected keyword argument '" + key + "'");
-      self.attr(key.c_str()) = item.second;
-    }
-  }
-  return value;
-}
-
-template <class T>
-std::string fields_repr(const T& value, const char* cls, std::initializer_list<const char*> names) {
-  py::object self = py::cast(value);
-  std::string s = std::string(cls) + "(";
-  bool first = true;
-  for (const char* n : names) {
-    s += (first ? "" : ", ") + std::string(n) + "=" + py::repr(self.attr(n)).cast<std::string>();
-    first = false;
-  }
-  return s + ")";
-}
-
-#define HS_RW(cls, field, doc) def_readwrite(#field, &cls::field, doc)
-#define HS_XY(cls, field, doc)                                                                            \
-  def_property(                                                                                           \
-      #field, [](const cls& o) { return o.field; },                                                       \
-      [](cls& o, py::handle v) { o.field = to_xy(v, #field); }, doc)
-#define HS_POSE(cls, field, doc)                                                                          \
-  def_property(                                                                                           \
-      #field, [](const cls& o) { return o.field; },                                                       \
-      [](cls& o, py::handle v) { o.field = to_pose(v, #field); }, doc)
-#define HS_RO(cls, field, doc) def_readonly(#field, &cls::field, doc)
-
 void bind_foreign_types(py::module_& m) {
   if (!py::detail::get_type_info(typeid(Circle))) {
     py::class_<Circle>(m, "Circle", "A circular obstacle: centre (2,) [m], radius [m] > 0.")
