@@ -1,6 +1,6 @@
 // Private geometry helpers of the scene and the simulator, in double: the exact
 // clearance of a disc (a robot's footprint) against obstacles, bounding circles
-// for culling, and the polygon checks the scene validation needs.
+// for culling, angle wrapping, and the polygon checks the scene validation needs.
 #pragma once
 
 #include <algorithm>
@@ -11,6 +11,9 @@
 #include "hyperspring/types.hpp"
 
 namespace hyperspring::detail {
+
+/// Angle wrapped to [−π, π] (std::remainder by 2π) [rad].
+inline double wrap_angle(double a) { return std::remainder(a, 2.0 * kPi); }
 
 inline double cross2(const Vector2d& a, const Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
@@ -60,7 +63,7 @@ inline void keep_closest(double d, const Vector2d& q, double* best, Vector2d* wi
 /// circle of `obstacles` [m] (points ignored); `witness` gets the closest obstacle point.
 inline double disc_clearance(const Vector2d& center, double radius, const Obstacles& obstacles, Vector2d* witness) {
   double best = std::numeric_limits<double>::infinity();
-  Vector2d q;
+  Vector2d q = Vector2d::Zero();
   for (const ConvexPolygon& p : obstacles.polygons)
     keep_closest(point_polygon_signed_distance(center, p.vertices, &q) - radius, q, &best, witness);
   for (const Circle& c : obstacles.circles)

@@ -1,0 +1,137 @@
+// The recorder (time series, events, replans) and SimulationResult's own methods.
+#include "sim/recorder.hpp"
+
+#include <utility>
+
+namespace hyperspring {
+
+namespace {
+
+struct Fnv1a {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  void bytes(const void* data, std::size_t n) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < n; ++i) {
+      h ^= p[i];
+      h *= 0x100000001b3ull;
+    }
+  }
+  template <class T>
+  void value(const T& v) {
+    bytes(&v, sizeof(T));
+  }
+  template <class Derived>
+  void matrix(const Eigen::DenseBase<Derived>& m) {
+    const Eigen::Index r = m.rows(), c = m.cols();
+    value(r);
+    value(c);
+    for (Eigen::Index i = 0; i < r; ++i)
+      for (Eigen::Index j = 0; j < c; ++j) value(static_cast<double>(m(i, j)));
+  }
+};
+
+}  // namespace
+
+VectorXd SimulationResult::replan_wall_times() const {
+  VectorXd w(static_cast<Eigen::Index>(replans_log.size()));
+  for (std::size_t i = 0; i < replans_log.size(); ++i) w[static_cast<Eigen::Index>(i)] = replans_log[i].wall_time;
+  return w;
+}
+
+std::uint64_t SimulationResult::hash() const {
+  Fnv1a f;
+  f.matrix(t);
+  for (const PoseMatrix* p : {&object_true, &object_believed, &object_reference, &robot1_true, &robot2_true,
+                              &robot1_believed, &robot2_believed})
+    f.matrix(*p);
+  for (const VectorXd* v : {&clearance, &robot_clearance, &formation_error, &joint_force}) f.matrix(*v);
+  for (const ReplanRecord& r : replans_log) {
+    f.value(r.time);
+    f.matrix(r.P);
+    f.matrix(r.Q);
+    f.matrix(r.theta);
+    f.value(r.obstacle_points);
+    f.value(r.active_points);
+  }
+  for (const SimulationEvent& e : events) {
+    f.value(e.time);
+    f.value(static_cast<int>(e.kind));
+    f.value(e.position.x());
+    f.value(e.position.y());
+    f.value(e.robot);
+    f.value(e.value);
+  }
+  const bool flags[6] = {reached_goal, collided, dropped, timed_out, stopped, object_collided};
+  for (bool b : flags) f.value(static_cast<unsigned char>(b));
+  return f.h;
+}
+
+namespace detail {
+
+Recorder::Recorder(std::size_t expected_rows) {
+  for (std::vector<double>* b : {&t_, &clear_, &rclear_, &form_, &force_}) b->reserve(expected_rows);
+  for (std::vector<double>* b : {&obj_true_, &obj_bel_, &obj_ref_, &r1t_, &r2t_, &r1b_, &r2b_})
+    b->reserve(3 * expected_rows);
+}
+
+void Recorder::record(const SimulationState& st) {
+  const auto pose = [](std::vector<double>& b, const Pose2& p) {
+    b.push_back(p.x());
+    b.push_back(p.y());
+    b.push_back(p.z());
+  };
+  t_.push_back(st.time);
+  pose(obj_true_, st.object_true);
+  pose(obj_bel_, st.object_believed);
+  pose(obj_ref_, st.object_reference);
+  pose(r1t_, st.robot1_true);
+  pose(r2t_, st.robot2_true);
+  pose(r1b_, st.robot1_believed);
+  pose(r2b_, st.robot2_believed);
+  clear_.push_back(st.clearance);
+  rclear_.push_back(st.robot_clearance);
+  form_.push_back(st.formation_error);
+  force_.push_back(st.joint_force);
+}
+
+void Recorder::add_event(const SimulationEvent& event) {
+  summary_.events.push_back(event);
+  switch (event.kind) {
+    case EventKind::object_collision: summary_.object_collided = true; break;
+    case EventKind::robot_collision: summary_.robot_collided = true; break;
+    case EventKind::dropped: summary_.dropped = true; break;
+    case EventKind::timeout: summary_.timed_out = true; break;
+    case EventKind::stopped: summary_.stopped = true; break;
+    case EventKind::goal_reached: break;  // reached_goal is judged on the true pose at the end
+  }
+}
+
+void Recorder::add_replan(ReplanRecord record) {
+  summary_.optimizer_wall_time += record.wall_time;
+  summary_.replans_log.push_back(std::move(record));
+  ++summary_.replans;
+}
+
+SimulationResult Recorder::result() const {
+  SimulationResult r = summary_;
+  const Eigen::Index T = static_cast<Eigen::Index>(t_.size());
+  const auto vec = [&](const std::vector<double>& b) { return VectorXd(Eigen::Map<const VectorXd>(b.data(), T)); };
+  const auto poses = [&](const std::vector<double>& b) { return PoseMatrix(Eigen::Map<const PoseMatrix>(b.data(), T, 3)); };
+  r.t = vec(t_);
+  r.object_true = poses(obj_true_);
+  r.object_believed = poses(obj_bel_);
+  r.object_reference = poses(obj_ref_);
+  r.robot1_true = poses(r1t_);
+  r.robot2_true = poses(r2t_);
+  r.robot1_believed = poses(r1b_);
+  r.robot2_believed = poses(r2b_);
+  r.clearance = vec(clear_);
+  r.robot_clearance = vec(rclear_);
+  r.formation_error = vec(form_);
+  r.joint_force = vec(force_);
+  r.collided = r.object_collided || r.robot_collided;
+  return r;
+}
+
+}  // namespace detail
+}  // namespace hyperspring

@@ -1,0 +1,39 @@
+// Private: what a run leaves behind. One time-series row per control step, the
+// events (each sets its summary flag), the replan records, and the summary
+// extrema; result() assembles the SimulationResult. SimulationResult::hash() (the
+// run's fingerprint) lives in recorder.cpp next to what it hashes.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "hyperspring/sim/simulator.hpp"
+
+namespace hyperspring::detail {
+
+class Recorder {
+ public:
+  /// Reserves room for `expected_rows` time-series rows.
+  explicit Recorder(std::size_t expected_rows);
+
+  /// Appends one time-series row from the state.
+  void record(const SimulationState& state);
+  /// Appends an event and sets its flag: object_collided, robot_collided, dropped, timed_out or stopped.
+  void add_event(const SimulationEvent& event);
+  /// Appends a replan record and counts it (replans, optimizer_wall_time).
+  void add_replan(ReplanRecord record);
+
+  /// The summary part of the result (flags, extrema, preplanned path); time series stay in the buffers.
+  SimulationResult& summary() { return summary_; }
+  const SimulationResult& summary() const { return summary_; }
+  /// The summary with the time series filled in (time, wall time and contacts are the caller's).
+  SimulationResult result() const;
+  std::size_t rows() const { return t_.size(); }
+
+ private:
+  SimulationResult summary_;
+  std::vector<double> t_, obj_true_, obj_bel_, obj_ref_, r1t_, r2t_, r1b_, r2b_;
+  std::vector<double> clear_, rclear_, form_, force_;
+};
+
+}  // namespace hyperspring::detail

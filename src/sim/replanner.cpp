@@ -1,0 +1,160 @@
+// The replanner: remaining path, scan points, optimiser call, splice.
+#include "sim/replanner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "hyperspring/formation.hpp"
+#include "sim/sim_geometry.hpp"
+
+namespace hyperspring::detail {
+
+double preplanned_arc(const VectorXd& arc, double x) {
+  const Eigen::Index n = arc.size();
+  if (x <= 0.0) return 0.0;
+  if (x >= static_cast<double>(n - 1)) return arc[n - 1];
+  const Eigen::Index j = static_cast<Eigen::Index>(std::floor(x));
+  return arc[j] + (x - static_cast<double>(j)) * (arc[j + 1] - arc[j]);
+}
+
+Replanner::Replanner(const Scene& scene, const PreplannedPath& preplanned)
+    : s1_(scene.object.s1), controller_(scene.controller), pre_(preplanned) {
+  const HyperellipticPotential potential(scene.potential_params());
+  if (scene.optimizer.model != ObstacleModel::none) optimizer_.emplace(potential, scene.optimizer);
+  const double reach_h = (1.0 + potential.d_min()) * std::hypot(potential.a(), potential.b());
+  const double reach_b = scene.optimizer.baseline_radius + std::max(std::abs(scene.object.s1), std::abs(scene.object.s2));
+  cull_radius_ = (scene.optimizer.model == ObstacleModel::compression_spring ? reach_b : reach_h) + controller_.cull_margin;
+  scan_points_.resize(2 * scene.laser.beams, 2);
+
+  const Eigen::Index n = pre_.P.rows();
+  arc_P_ = VectorXd::Zero(n);
+  arc_Q_ = VectorXd::Zero(n);
+  for (Eigen::Index i = 1; i < n; ++i) {
+    arc_P_[i] = arc_P_[i - 1] + (pre_.P.row(i) - pre_.P.row(i - 1)).norm();
+    arc_Q_[i] = arc_Q_[i - 1] + (pre_.Q.row(i) - pre_.Q.row(i - 1)).norm();
+  }
+}
+
+double Replanner::locate(const PathTracker& tracker, const Vector2d& p) {
+  const RowMatrixX2d& path_P = tracker.P();
+  const Eigen::Index m = path_P.rows();
+  // Project onto the segments around the carrot.
+  const Eigen::Index j_hi = std::min<Eigen::Index>(m - 2, static_cast<Eigen::Index>(std::floor(tracker.sigma())));
+  const Eigen::Index j_lo = std::max<Eigen::Index>(0, j_hi - 2);
+  double best = std::numeric_limits<double>::infinity(), s_robot = 0.0;
+  for (Eigen::Index j = j_lo; j <= j_hi; ++j) {
+    const Vector2d a = path_P.row(j).transpose(), b = path_P.row(j + 1).transpose();
+    const double len2 = (b - a).squaredNorm();
+    const double f = len2 > 0.0 ? std::clamp((p - a).dot(b - a) / len2, 0.0, 1.0) : 0.0;
+    const double d = (a + f * (b - a) - p).norm();
+    if (d < best) {
+      best = d;
+      s_robot = static_cast<double>(j) + f;
+    }
+  }
+  return s_robot;
+}
+
+RemainingPath Replanner::remaining_path(const PathTracker& tracker, double s_robot, const Pose2& r1b,
+                                        const Pose2& r2b) const {
+  const VectorXd& path_pre_index = tracker.pre_index();
+  const Eigen::Index m = tracker.poses().rows();
+  const Eigen::Index j = std::min<Eigen::Index>(m - 2, static_cast<Eigen::Index>(std::floor(s_robot)));
+  const double f = s_robot - static_cast<double>(j);
+  const double pre_now = (1.0 - f) * path_pre_index[j] + f * path_pre_index[j + 1];
+  Eigen::Index K = std::min<Eigen::Index>(m - 1, static_cast<Eigen::Index>(std::floor(s_robot)) + 1);
+  // Nearly at point K: aim past it (a spring of almost zero rest length helps nobody).
+  // Points K ≥ 1 of a tracked path sit on whole preplanned indices (only point 0 is fractional).
+  if (K < m - 1) {
+    const Eigen::Index idx = static_cast<Eigen::Index>(std::lround(path_pre_index[K]));
+    const double whole = idx > 0 ? arc_P_[idx] - arc_P_[idx - 1] : 0.0;
+    if (arc_P_[idx] - preplanned_arc(arc_P_, pre_now) < 0.25 * whole) ++K;
+  }
+
+  // The believed pose, then the tracked path's points K … m − 1.
+  const Eigen::Index n = 1 + (m - K);
+  RemainingPath out{RowMatrixX2d(n, 2), VectorXd(n), VectorXd(n), VectorXd(n - 1), VectorXd(n - 1)};
+  const Pose2 ref_here = tracker.reference_pose(s_robot);
+  const double th_b = formation_heading(r1b.head<2>(), r2b.head<2>());
+  out.P.row(0) = r1b.head<2>().transpose();
+  out.theta[0] = ref_here.z() + wrap_angle(th_b - ref_here.z());
+  out.pre_index[0] = pre_now;
+  for (Eigen::Index i = 1; i < n; ++i) {
+    out.pre_index[i] = path_pre_index[K + i - 1];
+    if (controller_.warm_start) {
+      out.P.row(i) = tracker.P().row(K + i - 1);
+      out.theta[i] = tracker.poses()(K + i - 1, 2);
+    } else {  // cold: points K ≥ 1 sit on whole preplanned indices
+      const Eigen::Index idx = static_cast<Eigen::Index>(std::lround(out.pre_index[i]));
+      out.P.row(i) = pre_.P.row(idx);
+      out.theta[i] = pre_.theta[idx];
+    }
+  }
+  for (Eigen::Index i = 0; i + 1 < n; ++i) {
+    out.l0p[i] = preplanned_arc(arc_P_, out.pre_index[i + 1]) - preplanned_arc(arc_P_, out.pre_index[i]);
+    out.l0q[i] = preplanned_arc(arc_Q_, out.pre_index[i + 1]) - preplanned_arc(arc_Q_, out.pre_index[i]);
+  }
+  return out;
+}
+
+void Replanner::gather(const LaserScan& scan, const RemainingPath& path) {
+  const double spacing = controller_.point_spacing;
+  const double cull2 = cull_radius_ * cull_radius_;
+  const Eigen::Index n = path.P.rows();
+  const Pose2& pose = scan.pose_believed;
+  for (Eigen::Index k = 0; k < scan.ranges.size(); ++k) {
+    const double range = scan.ranges[k];
+    if (!std::isfinite(range)) continue;
+    const double a = pose.z() + scan.angle_min + static_cast<double>(k) * scan.angle_increment;
+    const Vector2d q(pose.x() + range * std::cos(a), pose.y() + range * std::sin(a));
+    bool near = false;
+    for (Eigen::Index i = 0; i < n && !near; ++i) {
+      const Vector2d centre = centre_from_support(path.P.row(i).transpose(), heading_vector(path.theta[i]), s1_);
+      near = (q - centre).squaredNorm() <= cull2;
+    }
+    if (!near) continue;
+    if (spacing > 0.0) {
+      const std::int64_t cx = static_cast<std::int64_t>(std::floor(q.x() / spacing));
+      const std::int64_t cy = static_cast<std::int64_t>(std::floor(q.y() / spacing));
+      const std::int64_t key = static_cast<std::int64_t>((static_cast<std::uint64_t>(cx) << 32) ^
+                                                         (static_cast<std::uint64_t>(cy) & 0xffffffffull));
+      if (!cells_.insert(key).second) continue;
+    }
+    scan_points_.row(count_++) = q.transpose();
+  }
+}
+
+void Replanner::replan(double time, const std::array<Pose2, 2>& pose_true, const std::array<Pose2, 2>& pose_believed,
+                       const Box2dWorld& world, LaserSensor& laser, PathTracker& tracker, Recorder& recorder) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const Pose2& r1b = pose_believed[0];
+  const double s_robot = locate(tracker, r1b.head<2>());
+  const RemainingPath path = remaining_path(tracker, s_robot, r1b, pose_believed[1]);
+
+  // Scan with both robots (robot 1 first); keep believed-world points that can reach a remaining pose.
+  count_ = 0;
+  cells_.clear();
+  for (int r = 0; r < 2; ++r) {
+    const std::size_t rr = static_cast<std::size_t>(r);
+    gather(laser.scan(world, r, time, pose_true[rr], pose_believed[rr]), path);
+  }
+
+  const OptimizerResult out = optimizer_->optimize(path.P, path.theta, scan_points_.topRows(count_), path.l0p, path.l0q);
+  const auto wall1 = std::chrono::steady_clock::now();
+
+  tracker.set_path(out.object_poses, out.P, out.Q, path.pre_index);
+  ReplanRecord rec;
+  rec.time = time;
+  rec.P = out.P;
+  rec.Q = out.Q;
+  rec.theta = out.theta;
+  rec.obstacle_points = static_cast<int>(count_);
+  rec.active_points = out.active_points;
+  rec.wall_time = std::chrono::duration<double>(wall1 - wall0).count();
+  recorder.add_replan(std::move(rec));
+}
+
+}  // namespace hyperspring::detail

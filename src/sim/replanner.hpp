@@ -1,0 +1,72 @@
+// Private: the path correction at the replan rate (docs/simulator.md, "Tracking",
+// step 1). Locates robot 1 on the tracked path, builds the remaining path (the
+// believed pose, then the tracked points ahead, rest lengths from the preplanned
+// arc lengths), gathers both robots' scans placed with the believed poses
+// (culled to what can push a remaining pose, thinned to one point per cell),
+// calls the SpringPathOptimizer and splices the corrected path into the tracker.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <unordered_set>
+
+#include "hyperspring/method/spring_path_optimizer.hpp"
+#include "hyperspring/sim/scene.hpp"
+#include "hyperspring/sim/simulator.hpp"
+#include "hyperspring/types.hpp"
+#include "sim/box2d_world.hpp"
+#include "sim/laser_sensor.hpp"
+#include "sim/path_tracker.hpp"
+#include "sim/recorder.hpp"
+
+namespace hyperspring::detail {
+
+/// The optimiser's start: the remaining path with its rest lengths.
+struct RemainingPath {
+  RowMatrixX2d P;      ///< n×2 robot 1's points [m]
+  VectorXd theta;      ///< n headings [rad]
+  VectorXd pre_index;  ///< n fractional preplanned indices
+  VectorXd l0p, l0q;   ///< n − 1 rest lengths of P and Q [m]
+};
+
+/// Preplanned arc length [m] at fractional index x of a cumulative arc table (clamped).
+double preplanned_arc(const VectorXd& arc, double x);
+
+class Replanner {
+ public:
+  Replanner(const Scene& scene, const PreplannedPath& preplanned);
+  Replanner(const Replanner&) = delete;
+  Replanner& operator=(const Replanner&) = delete;
+
+  /// False for optimizer.model none: no scans, no corrections.
+  bool enabled() const { return optimizer_.has_value(); }
+
+  /// One replan at `time` (robots' true and believed poses as now): scans with both
+  /// lasers, corrects the remaining path, hands it to the tracker, records it.
+  void replan(double time, const std::array<Pose2, 2>& pose_true, const std::array<Pose2, 2>& pose_believed,
+              const Box2dWorld& world, LaserSensor& laser, PathTracker& tracker, Recorder& recorder);
+
+  /// Robot 1's believed position projected onto the tracked path near the carrot, as a path parameter.
+  static double locate(const PathTracker& tracker, const Vector2d& p);
+  /// The remaining path from robot parameter s_robot, starting at the believed robot 1 pose.
+  RemainingPath remaining_path(const PathTracker& tracker, double s_robot, const Pose2& r1b, const Pose2& r2b) const;
+  /// Adds the returns of `scan` that can reach a remaining pose to the points (no repeat per cell).
+  void gather(const LaserScan& scan, const RemainingPath& path);
+  /// The points gathered since the last replan started.
+  Eigen::Index points() const { return count_; }
+  double cull_radius() const { return cull_radius_; }
+
+ private:
+  double s1_;
+  ControllerSettings controller_;
+  PreplannedPath pre_;
+  VectorXd arc_P_, arc_Q_;  // cumulative segment lengths of the preplanned P and Q [m]
+  std::optional<SpringPathOptimizer> optimizer_;
+  double cull_radius_ = 0.0;  // scan points farther than this from every remaining pose are dropped [m]
+  RowMatrixX2d scan_points_;  // scratch, 2 scans' worth (no allocation per beam)
+  Eigen::Index count_ = 0;
+  std::unordered_set<std::int64_t> cells_;
+};
+
+}  // namespace hyperspring::detail

@@ -1,0 +1,64 @@
+// Private: the robot model, the simulator's plug-in seam for how a robot drives.
+// The tracker decides where each support point should go (SupportCommand); the
+// robot model turns that into the body command the Box2D adapter applies, once
+// per physics step, and knows the robot's footprint (the adapter builds the body
+// from it, the clearance monitor checks it against the truth).
+//
+// A new model (issue 16: differential drive with the support ahead of the axle)
+// is one new file src/sim/<name>_robot.cpp with a class derived from RobotModel
+// and one line in the registry in robot_model.cpp. The omnidirectional disc
+// (omni_disc_robot.cpp, "omni") is today's only model and the default.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hyperspring/sim/scene.hpp"
+#include "hyperspring/types.hpp"
+#include "sim/box2d_world.hpp"
+
+namespace hyperspring::detail {
+
+/// A robot's body as the adapter and the clearance monitor see it: a disc.
+struct RobotFootprint {
+  double radius = 0.2;  ///< [m]
+  double mass = 30.0;   ///< [kg]
+};
+
+/// What the tracker asks of both robots for one control period (world frame).
+struct SupportCommand {
+  std::array<Vector2d, 2> setpoint{{Vector2d::Zero(), Vector2d::Zero()}};  ///< support setpoints [m]
+  /// Commanded support velocities: feed-forward + kp·(setpoint − believed support) [m/s].
+  std::array<Vector2d, 2> velocity{{Vector2d::Zero(), Vector2d::Zero()}};
+};
+
+class RobotModel {
+ public:
+  virtual ~RobotModel() = default;
+  /// The name a scene selects the model by (e.g. "omni").
+  virtual const char* name() const = 0;
+  virtual RobotFootprint footprint() const = 0;
+  /// True pose of robot i (0 or 1): its support point and its sensor heading.
+  virtual Pose2 true_pose(const Box2dWorld& world, int robot) const = 0;
+  /// Once per control period, before the physics steps: the tracker's command and
+  /// both robots' believed poses (what the robots know).
+  virtual void command(const SupportCommand& command, const std::array<Pose2, 2>& believed) = 0;
+  /// Once per physics step of dt [s]: applies the body command to the world
+  /// (limits applied here; nothing is driven once the object is detached).
+  virtual void apply(Box2dWorld& world, double dt) = 0;
+};
+
+/// The model named `drive` for the scene's robots (RobotSpec); std::invalid_argument
+/// naming the known models for an unknown name. Scenes have no drive field yet, so
+/// the simulator passes kDefaultRobotModel ("omni"); issue 16 adds robot.drive.
+std::unique_ptr<RobotModel> make_robot_model(const Scene& scene, const std::string& drive);
+inline constexpr const char* kDefaultRobotModel = "omni";
+/// Names of the registered models, in registry order.
+std::vector<std::string> robot_model_names();
+
+/// The omnidirectional disc (omni_disc_robot.cpp).
+std::unique_ptr<RobotModel> make_omni_disc_robot(const Scene& scene);
+
+}  // namespace hyperspring::detail
