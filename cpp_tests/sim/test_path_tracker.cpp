@@ -62,7 +62,9 @@ TEST(PathTracker, CarrotBrakesNearTheEndAndStopsThere) {
   for (int k = 0; k < 1000 && !t.at_end(); ++k) {
     const double before = t.sigma();
     t.advance_carrot(on_setpoints(t));
-    if (t.sigma() > 1.9) EXPECT_LE(t.sigma() - before, last_step + 1e-12);  // not faster toward the end
+    if (t.sigma() > 1.9) {
+      EXPECT_LE(t.sigma() - before, last_step + 1e-12);  // not faster toward the end
+    }
     last_step = t.sigma() - before;
   }
   EXPECT_TRUE(t.at_end());
