@@ -15,7 +15,7 @@ import sys
 from pathlib import Path
 
 import hyperspring as hs
-from hyperspring.cli import optimize_scenario
+from hyperspring.optimize import optimize_scenario
 from hyperspring.scenario import METHODS, load_scenario
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -33,11 +33,11 @@ def main() -> int:
         sc = load_scenario(path)
         for m in METHODS:
             print(f"{sc.name} / {m} ...", file=sys.stderr, flush=True)
-            r = optimize_scenario(sc, m)
+            opt = optimize_scenario(sc, m)
             row = {"scenario": sc.name, "method": m,
-                   "preplanned_clearance": r["certificate_preplanned"].min_clearance,
-                   "optimized_clearance": r["certificate"].min_clearance,
-                   "optimized_collision_free": r["certificate"].collision_free,
+                   "preplanned_clearance": opt.certificate_preplanned.min_clearance,
+                   "optimized_clearance": opt.certificate.min_clearance,
+                   "optimized_collision_free": opt.certificate.collision_free,
                    "expected_collision_free": sc.expected[m].optimize_collision_free}
             if sim:
                 from hyperspring.runs import run_scenario

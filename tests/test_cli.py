@@ -4,6 +4,7 @@ from __future__ import annotations
 import json
 import shutil
 import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -12,6 +13,7 @@ import yaml
 
 import hyperspring as hs
 from hyperspring import cli
+from hyperspring.optimize import OptimizeOutcome, optimize_scenario
 from hyperspring.scenario import load_scenario
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -25,14 +27,15 @@ def test_optimize_outcome_matches_file(path, method, tmp_path):
     sc = load_scenario(path)
     exp = sc.expected[method].optimize_collision_free
     assert exp is not None, f"{path.name}: expected.{method}.optimize_collision_free not recorded"
-    r = cli.optimize_scenario(sc, method)
-    cert = r["certificate"]
+    r = optimize_scenario(sc, method)
+    assert isinstance(r, OptimizeOutcome) and r.method == method
+    cert = r.certificate
     assert cert.collision_free == exp, f"{path.name}/{method}: min clearance {cert.min_clearance:+.4f} m"
     # the preplanned path collides on the truth in every shipped scene (that is the point of them)
-    assert not r["certificate_preplanned"].collision_free
+    assert not r.certificate_preplanned.collision_free
     # start and goal fixed, |P - Q| = C
-    np.testing.assert_allclose(r["optimized"][[0, -1]], r["preplanned"][[0, -1]], atol=1e-12)
-    np.testing.assert_allclose(np.linalg.norm(r["Q"] - r["P"], axis=1), sc.robot_distance, atol=1e-9)
+    np.testing.assert_allclose(r.optimized[[0, -1]], r.preplanned[[0, -1]], atol=1e-12)
+    np.testing.assert_allclose(np.linalg.norm(r.Q - r.P, axis=1), sc.robot_distance, atol=1e-9)
 
 
 def test_optimize_command_writes_files(tmp_path, capsys):
@@ -49,7 +52,7 @@ def test_optimize_command_writes_files(tmp_path, capsys):
 
 def test_optimize_with_points_file(tmp_path):
     sc = load_scenario(ROOT / "scenarios" / "doorway.yaml")
-    pts = cli.optimize_scenario(sc)["points"]
+    pts = optimize_scenario(sc).points
     np.save(tmp_path / "pts.npy", pts)
     np.savetxt(tmp_path / "pts.csv", pts, delimiter=",", header="x,y")
     for f in ("pts.npy", "pts.csv"):
@@ -98,17 +101,74 @@ def test_entry_point_installed():
         pytest.skip("the hyperspring entry point is not on PATH")
     out = subprocess.run([exe, "version"], capture_output=True, text=True, check=True).stdout
     assert out.strip() == hs.__version__
+    out = subprocess.run([exe, "--version"], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == f"hyperspring {hs.__version__}"
+
+
+def test_python_dash_m():
+    done = subprocess.run([sys.executable, "-m", "hyperspring", "--version"], capture_output=True, text=True)
+    assert done.returncode == 0 and done.stdout.strip() == f"hyperspring {hs.__version__}"
+    done = subprocess.run([sys.executable, "-m", "hyperspring", "run"], capture_output=True, text=True)
+    assert done.returncode == 2 and "SCENARIO.yaml" in done.stderr
+
+
+def test_epilog_documents_every_exit_code(capsys):
+    with pytest.raises(SystemExit):
+        cli.main(["--help"])
+    out = capsys.readouterr().out
+    for code in (cli.EXIT_OK, cli.EXIT_FAILED, cli.EXIT_USAGE, cli.EXIT_UNEXPECTED):
+        assert f"\n  {code}  " in out
 
 
 @pytest.mark.skipif(not HAS_SIM, reason="the closed-loop simulator (hyperspring.Simulator) is not in this build")
-def test_demo_quick(tmp_path):
+def test_demo_quick(tmp_path, capsys):
     rc = cli.main(["demo", "--quick", "--out", str(tmp_path)])
     for f in ("fig3_hyperellipses.png", "fig4_repulsion.png", "fig7a_preplanned.png", "fig7b_hyperelliptic.png",
               "time_series.png", "run_hyperelliptic.gif", "metrics.json"):
         assert (tmp_path / f).is_file(), f
     m = json.loads((tmp_path / "metrics.json").read_text())["methods"]
     assert set(m) == {"none", "baseline", "hyperelliptic"}
-    assert rc == (0 if (m["hyperelliptic"]["reached_goal"] and not m["hyperelliptic"]["collided"]) else 1)
+    err = capsys.readouterr().err
+    off = [k for k, v in m.items() if not v.get("matches_expected", True)]
+    for k in off:  # every run that departs from the file's expectation is named in a warning
+        assert f"WARNING: paper/{k}: outcome differs" in err
+    if off:
+        assert rc == cli.EXIT_UNEXPECTED
+    else:
+        assert "WARNING" not in err
+        assert rc == (0 if (m["hyperelliptic"]["reached_goal"] and not m["hyperelliptic"]["collided"]) else 1)
+    # the progress line reports a share of the path, never the old "points over the original count"
+    assert "% of the path" in err and "m to the goal" in err
+
+
+def _doorway_expecting(tmp_path, collided):
+    doc = yaml.safe_load((ROOT / "scenarios" / "doorway.yaml").read_text())
+    doc["expected"]["none"]["collided"] = collided
+    tmp_path.mkdir(parents=True, exist_ok=True)
+    p = tmp_path / "doorway_expect.yaml"
+    p.write_text(yaml.safe_dump(doc))
+    return p
+
+
+@pytest.mark.skipif(not HAS_SIM, reason="the closed-loop simulator (hyperspring.Simulator) is not in this build")
+def test_run_exit_codes_and_plot(tmp_path, capsys):
+    # the doorway without avoidance collides, as its file expects: the run failed its goal (1), no warning
+    rc = cli.main(["run", str(_doorway_expecting(tmp_path, True)), "--method", "none", "--out", str(tmp_path / "a")])
+    err = capsys.readouterr().err
+    assert rc == cli.EXIT_FAILED and "WARNING" not in err
+    # the same run against a file expecting no collision: warning and exit 3
+    rc = cli.main(["run", str(_doorway_expecting(tmp_path / "b", False)), "--method", "none",
+                   "--out", str(tmp_path / "b")])
+    err = capsys.readouterr().err
+    assert rc == cli.EXIT_UNEXPECTED
+    assert "WARNING: doorway/none: outcome differs from the scenario's expected section" in err
+    assert json.loads((tmp_path / "b" / "metrics.json").read_text())["matches_expected"] is False
+    # plot exits 0 once the figures are written, and says that the plotted run failed
+    rc = cli.main(["plot", str(tmp_path / "a" / "result.npz"), "--out", str(tmp_path / "p")])
+    out = capsys.readouterr().out
+    assert rc == cli.EXIT_OK
+    assert (tmp_path / "p" / "trajectory_none.png").stat().st_size > 10_000
+    assert "plotted run: doorway/none FAILED (collided" in out
 
 
 @pytest.mark.skipif(not HAS_SIM, reason="the closed-loop simulator (hyperspring.Simulator) is not in this build")

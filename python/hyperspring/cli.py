@@ -1,7 +1,10 @@
 """The `hyperspring` command line: run scenarios, the paper's demo, figures, the optimiser alone.
 
-Exit codes: 0 success; 1 the run failed its goal (collided, dropped, timed out;
-for `optimize`: the optimised path is not collision-free); 2 usage or scenario error.
+Exit codes (also in every ``--help``): 0 success; 1 the run failed its goal
+(collided, dropped, timed out; for `optimize`: the optimised path is not
+collision-free); 2 usage or scenario error; 3 a run's outcome differs from the
+scenario's ``expected:`` section (a warning names the run). ``plot`` exits 0
+once it has written its figures and prints the plotted run's status.
 """
 from __future__ import annotations
 
@@ -10,17 +13,23 @@ import json
 import sys
 import time
 from pathlib import Path
-from typing import Dict, List, Optional
+from typing import Any, Dict, List, Mapping, Optional
 
 import numpy as np
 
-EXIT_OK, EXIT_FAILED, EXIT_USAGE = 0, 1, 2
+from .optimize import certificate_dict, optimize_scenario, pose_clearances, read_points
+
+EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_UNEXPECTED = 0, 1, 2, 3
 METHODS = ("hyperelliptic", "baseline", "none")
 
 EPILOG = """exit codes:
-  0  success (the run reached its goal without collision or drop; optimize: path certified collision-free)
-  1  the run failed its goal (collided, dropped or timed out; optimize: the path is not collision-free)
+  0  success (the run reached its goal without collision or drop; optimize: path certified collision-free;
+     plot: the figures were written, whatever the plotted run's outcome, which is printed)
+  1  the run failed its goal (collided, dropped or timed out; optimize: the path is not collision-free;
+     demo: the hyperelliptic run failed)
   2  usage error or invalid scenario file (the message names the file and the key)
+  3  demo, run: a run's outcome (collided, reached goal) differs from the scenario's `expected:` section,
+     e.g. under --quick's reduced settings; a WARNING on stderr names the run
 
 scenario files: docs/scenarios.md (format hyperspring-scenario/1). SI units."""
 
@@ -31,14 +40,17 @@ def packaged_scenario(name: str = "paper") -> Path:
 
 
 class _Parser(argparse.ArgumentParser):
-    def error(self, message):  # usage errors exit 2, as argparse does, with our prog prefix
+    def error(self, message: str) -> Any:  # usage errors exit 2, as argparse does, with our prog prefix
         self.print_usage(sys.stderr)
         self.exit(EXIT_USAGE, f"{self.prog}: error: {message}\n")
 
 
 def build_parser() -> argparse.ArgumentParser:
-    p = _Parser(prog="hyperspring", description=__doc__.splitlines()[0], epilog=EPILOG,
+    from . import __version__
+
+    p = _Parser(prog="hyperspring", description=(__doc__ or "").splitlines()[0], epilog=EPILOG,
                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--version", action="version", version=f"hyperspring {__version__}")
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser, metavar="COMMAND")
 
     d = sub.add_parser("demo", help="the paper's scenario with the method off, on, and the baseline",
@@ -70,7 +82,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     pl = sub.add_parser("plot", help="re-plot a saved result",
                         description="Re-draw the figures of a result.npz written by `run` (the scenario file "
-                        "it names must still exist).", epilog=EPILOG,
+                        "it names must still exist). Exits 0 once the figures are written and prints the "
+                        "plotted run's outcome (succeeded or FAILED).", epilog=EPILOG,
                         formatter_class=argparse.RawDescriptionHelpFormatter)
     pl.add_argument("result", metavar="RESULT.npz", help="a result written by `hyperspring run`")
     pl.add_argument("--out", metavar="DIR", default=None, help="output folder (default: beside RESULT)")
@@ -96,6 +109,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Optional[List[str]] = None) -> int:
+    """Run the command line with ``argv`` (default: ``sys.argv[1:]``); returns the exit code."""
     args = build_parser().parse_args(argv)
     from .scenario import ScenarioError
 
@@ -131,12 +145,34 @@ def _table(rows: Dict[str, dict]) -> str:
     return "\n".join(lines)
 
 
-def _collision_points(result) -> np.ndarray:
-    pts = [e.position for e in result.events if e.kind in ("object_collision",)]
+def _collision_points(result: Any) -> np.ndarray:
+    from ._core import EventKind
+
+    pts = [e.position for e in result.events if e.kind == EventKind.object_collision]
     return np.asarray(pts, dtype=float).reshape(-1, 2)
 
 
-def write_run_figures(out: Path, scenario, result, method: str, gif: bool = False, quick: bool = False) -> List[Path]:
+def _status(result: Any) -> str:
+    s = "collided" if result.collided else "no collision"
+    s += ", dropped" if result.dropped else ""
+    return s + (", reached goal" if result.reached_goal else ", goal NOT reached")
+
+
+def _check_expected(name: str, method: str, met: Mapping[str, Any], quick: bool = False) -> bool:
+    """False, after a WARNING on stderr, when a run's metrics differ from the scenario's expectation."""
+    if met.get("matches_expected", True):
+        return True
+    exp = met["expected"]
+    want = ", ".join(f"{k} {v}" for k, v in exp.items() if v is not None)
+    got = ", ".join(f"{k} {met[k]}" for k, v in exp.items() if v is not None)
+    why = " (with --quick's reduced settings; `expected` records the full settings' outcome)" if quick else ""
+    _log(f"WARNING: {name}/{method}: outcome differs from the scenario's expected section: expected {want}, "
+         f"got {got}{why}")
+    return False
+
+
+def write_run_figures(out: Path, scenario: Any, result: Any, method: str, gif: bool = False,
+                      quick: bool = False) -> List[Path]:
     """Trajectory (Fig. 7 style) and time-series figures of one run; optionally the GIF."""
     import matplotlib.pyplot as plt
 
@@ -144,8 +180,7 @@ def write_run_figures(out: Path, scenario, result, method: str, gif: bool = Fals
 
     files = []
     fig, ax = plt.subplots(figsize=(6.4, 6.4))
-    status = "collided" if result.collided else "no collision"
-    status += ", reached goal" if result.reached_goal else ", goal NOT reached"
+    status = _status(result)
     plotting.plot_trajectory(ax, scenario, result.object_true, method=method, clearance=result.clearance,
                              planned=result.preplanned.object_poses, collisions=_collision_points(result),
                              title=f"{scenario.name}, {plotting.METHOD_STYLE[method]['label']}\n"
@@ -159,15 +194,42 @@ def write_run_figures(out: Path, scenario, result, method: str, gif: bool = Fals
     return files
 
 
-def _series(result) -> dict:
+def _series(result: Any) -> Dict[str, np.ndarray]:
     return {"t": result.t, "clearance": result.clearance, "formation_error": result.formation_error}
 
 
 # --------------------------------------------------------------------------- commands
-def cmd_demo(args) -> int:
+def _exit_code(succeeded_goal: bool, as_expected: bool) -> int:
+    if not as_expected:
+        return EXIT_UNEXPECTED
+    return EXIT_OK if succeeded_goal else EXIT_FAILED
+
+
+def _demo_figures(out: Path, sc: Any, results: Mapping[str, Any], gif: bool, quick: bool) -> None:
     import matplotlib.pyplot as plt
 
     from . import plotting
+
+    plotting.plot_hyperellipses(out / "fig3_hyperellipses.png", sc.object["length"], sc.object["width"])
+    plotting.plot_repulsion(out / "fig4_repulsion.png", sc.potential["B"], sc.potential["d_max"], sc.potential["d_min"])
+    for m, fname, label in (("none", "fig7a_preplanned.png", "Fig. 7(a): preplanned path"),
+                            ("hyperelliptic", "fig7b_hyperelliptic.png", "Fig. 7(b): with the proposed method"),
+                            ("baseline", "fig7c_baseline.png", "baseline: compression springs")):
+        r = results[m]
+        fig, ax = plt.subplots(figsize=(6.4, 6.4))
+        plotting.plot_trajectory(ax, sc, r.object_true, method=m, clearance=r.clearance,
+                                 planned=r.preplanned.object_poses, collisions=_collision_points(r),
+                                 title=f"{label}\n{_status(r)}; min clearance {r.min_clearance:+.3f} m (exact)")
+        plotting._save(fig, out / fname)
+    plotting.plot_time_series(out / "time_series.png", {m: _series(r) for m, r in results.items()},
+                              sc.simulation["max_formation_error"])
+    if gif:
+        plotting.animate_run(out / "run_hyperelliptic.gif", sc, results["hyperelliptic"], method="hyperelliptic",
+                             max_frames=60 if quick else 120, dpi=50 if quick else 60)
+
+
+def cmd_demo(args: argparse.Namespace) -> int:
+    """``hyperspring demo``: the paper's scene with the three methods, figures, GIF, metrics.json, a table."""
     from .runs import metrics, run_scenario, save_result, succeeded
     from .scenario import load_scenario
 
@@ -184,36 +246,21 @@ def cmd_demo(args) -> int:
         res = run_scenario(sc, m, progress=sys.stderr,
                            record_scans=0 if (args.no_gif or m != "hyperelliptic") else (60 if args.quick else 120))
         _log(f"  {m}: done in {time.perf_counter() - t0:.1f} s wall, {res.time:.1f} s simulated")
+        res.meta["quick"] = bool(args.quick)
         results[m] = res
         table[m] = metrics(res, base, m)
         save_result(out / f"result_{m}.npz", res)
-
-    plotting.plot_hyperellipses(out / "fig3_hyperellipses.png", sc.object["length"], sc.object["width"])
-    plotting.plot_repulsion(out / "fig4_repulsion.png", sc.potential["B"], sc.potential["d_max"], sc.potential["d_min"])
-    for m, fname, label in (("none", "fig7a_preplanned.png", "Fig. 7(a): preplanned path"),
-                            ("hyperelliptic", "fig7b_hyperelliptic.png", "Fig. 7(b): with the proposed method"),
-                            ("baseline", "fig7c_baseline.png", "baseline: compression springs")):
-        r = results[m]
-        fig, ax = plt.subplots(figsize=(6.4, 6.4))
-        status = ("COLLIDED" if r.collided else "no collision") + (", reached goal" if r.reached_goal else
-                                                                   ", goal not reached")
-        plotting.plot_trajectory(ax, sc, r.object_true, method=m, clearance=r.clearance,
-                                 planned=r.preplanned.object_poses, collisions=_collision_points(r),
-                                 title=f"{label}\n{status}; min clearance {r.min_clearance:+.3f} m (exact)")
-        plotting._save(fig, out / fname)
-    plotting.plot_time_series(out / "time_series.png", {m: _series(r) for m, r in results.items()},
-                              sc.simulation["max_formation_error"])
-    if not args.no_gif:
-        plotting.animate_run(out / "run_hyperelliptic.gif", sc, results["hyperelliptic"], method="hyperelliptic",
-                             max_frames=60 if args.quick else 120, dpi=50 if args.quick else 60)
+    _demo_figures(out, sc, results, gif=not args.no_gif, quick=args.quick)
     summary = {"scenario": base.name, "scenario_file": str(path), "quick": bool(args.quick), "methods": table}
     (out / "metrics.json").write_text(json.dumps(summary, indent=2))
     print(_table(table))
     print(f"\nfigures, animation and metrics.json in {out}/")
-    return EXIT_OK if succeeded(results["hyperelliptic"]) else EXIT_FAILED
+    as_expected = all([_check_expected(base.name, m, met, args.quick) for m, met in table.items()])
+    return _exit_code(succeeded(results["hyperelliptic"]), as_expected)
 
 
-def cmd_run(args) -> int:
+def cmd_run(args: argparse.Namespace) -> int:
+    """``hyperspring run``: one scenario, one method; result.npz, metrics.json, figures."""
     from .runs import metrics, run_scenario, save_result, succeeded
     from .scenario import load_scenario
 
@@ -230,10 +277,11 @@ def cmd_run(args) -> int:
     (out / "metrics.json").write_text(json.dumps({"scenario": sc.name, "method": m, "seed": sc.seed, **met}, indent=2))
     write_run_figures(out, sc, res, m, gif=args.gif, quick=args.quick)
     print(_table({m: met}))
-    return EXIT_OK if succeeded(res) else EXIT_FAILED
+    return _exit_code(succeeded(res), _check_expected(sc.name, m, met, args.quick))
 
 
-def cmd_plot(args) -> int:
+def cmd_plot(args: argparse.Namespace) -> int:
+    """``hyperspring plot``: re-draw a saved run's figures; exit 0 once written (the run's status is printed)."""
     from .runs import load_result, scenario_of, succeeded
 
     res = load_result(args.result)
@@ -243,67 +291,30 @@ def cmd_plot(args) -> int:
     files = write_run_figures(out, sc, res, res.meta["method"], gif=args.gif)
     for f in files:
         print(f)
-    return EXIT_OK if succeeded(res) else EXIT_FAILED
+    verdict = "succeeded" if succeeded(res) else "FAILED"
+    print(f"plotted run: {res.meta.get('scenario', sc.name)}/{res.meta['method']} {verdict} ({_status(res)}; "
+          f"min clearance {res.min_clearance:+.3f} m)")
+    return EXIT_OK
 
 
-def read_points(path: str) -> np.ndarray:
-    """Obstacle points from a .csv (x,y per row) or .npy (M×2) file [m]."""
-    p = Path(path)
-    if not p.is_file():
-        raise FileNotFoundError(f"points file {str(p)!r} does not exist")
-    if p.suffix == ".npy":
-        pts = np.load(p, allow_pickle=False)
-    else:
-        pts = np.loadtxt(p, delimiter=",", comments="#", ndmin=2)
-    pts = np.asarray(pts, dtype=np.float64)
-    if pts.ndim != 2 or pts.shape[1] != 2 or not np.all(np.isfinite(pts)):
-        raise ValueError(f"{p}: expected M×2 finite obstacle points (x, y), got shape {pts.shape}")
-    return np.ascontiguousarray(pts)
-
-
-def optimize_scenario(sc, method: Optional[str] = None, points: Optional[np.ndarray] = None, spacing: float = 0.02):
-    """Optimise the scenario's preplanned path once and certify it (no physics).
-
-    Returns a dict with the preplanned and optimised object poses (N×3), P, Q (N×2), the
-    obstacle points used (M×2) and both certificates (``CertificateResult``) on the truth.
-    """
-    from . import _core
-    from .scenario import exact_obstacles, obstacle_boundary_points
-
-    m = method or sc.method
-    pre = sc.preplanned()
-    if points is None:
-        pts = obstacle_boundary_points(sc.obstacles, sc.workspace, spacing)
-        P, Q = np.asarray(pre.P), np.asarray(pre.Q)
-        rng = sc.laser["range_max"]
-        near = np.zeros(len(pts), dtype=bool)
-        for robot in (P, Q):  # the lasers sit at the robots' centres
-            for chunk in np.array_split(np.arange(len(pts)), max(1, len(pts) // 20000)):
-                dd = np.min(np.linalg.norm(pts[chunk, None, :] - robot[None, :, :], axis=2), axis=1)
-                near[chunk] |= dd <= rng
-        points = np.ascontiguousarray(pts[near])
-    opt = _core.SpringPathOptimizer(sc.potential_object(), sc.optimizer_settings(m))
-    res = opt.optimize(np.ascontiguousarray(pre.P), np.ascontiguousarray(pre.theta), points)
-    truth = exact_obstacles(sc.obstacles, sc.workspace)
-    L, H = sc.object["length"], sc.object["width"]
-    cert_pre = _core.certify_path(np.ascontiguousarray(pre.object_poses), L, H, truth)
-    cert_opt = _core.certify_path(np.ascontiguousarray(res.object_poses), L, H, truth)
-    return {"method": m, "preplanned": np.asarray(pre.object_poses), "optimized": np.asarray(res.object_poses),
-            "P": np.asarray(res.P), "Q": np.asarray(res.Q), "points": points, "result": res,
-            "certificate_preplanned": cert_pre, "certificate": cert_opt}
-
-
-def _cert_dict(c) -> dict:
-    return {"collision_free": bool(c.collision_free), "min_clearance": float(c.min_clearance),
-            "segment": int(c.segment), "fraction": float(c.fraction),
-            "worst_pose": [float(x) for x in np.asarray(c.worst_pose)],
-            "witness_point": [float(x) for x in np.asarray(c.witness_point)], "checks": int(c.checks)}
-
-
-def cmd_optimize(args) -> int:
-    import matplotlib.pyplot as plt
-
+def _optimize_figure(path: Path, sc: Any, r: Any) -> None:
     from . import plotting
+
+    fig, axes = plotting.side_by_side(sc, 2)
+    for ax, poses, cert, label, meth in ((axes[0], r.preplanned, r.certificate_preplanned, "preplanned path", "none"),
+                                         (axes[1], r.optimized, r.certificate, f"optimised ({r.method})", r.method)):
+        plotting.plot_trajectory(ax, sc, poses, method=meth, footprints=len(poses),
+                                 clearance=pose_clearances(sc, poses),
+                                 planned=r.preplanned if meth != "none" else None,
+                                 title=f"{sc.name}: {label}\ncertified min clearance {cert.min_clearance:+.3f} m "
+                                       f"({'collision-free' if cert.collision_free else 'COLLISION'})")
+        ax.plot(r.points[:, 0], r.points[:, 1], ".", color="tab:red", ms=1, zorder=3,
+                label="obstacle points given to the optimiser")
+    plotting._save(fig, path)
+
+
+def cmd_optimize(args: argparse.Namespace) -> int:
+    """``hyperspring optimize``: the optimiser alone, certified; path.csv, certificate.json, optimize.png."""
     from .scenario import load_scenario
 
     sc = load_scenario(args.scenario)
@@ -312,43 +323,24 @@ def cmd_optimize(args) -> int:
     out = Path(args.out) if args.out else Path("out") / f"{sc.name}-optimize"
     out.mkdir(parents=True, exist_ok=True)
     r = optimize_scenario(sc, m, points, args.spacing)
-    c0, c1 = r["certificate_preplanned"], r["certificate"]
+    c0, c1 = r.certificate_preplanned, r.certificate
     header = "x,y,theta,p_x,p_y,q_x,q_y"
-    np.savetxt(out / "path.csv", np.column_stack([r["optimized"], r["P"], r["Q"]]), delimiter=",", header=header,
+    np.savetxt(out / "path.csv", np.column_stack([r.optimized, r.P, r.Q]), delimiter=",", header=header,
                comments="# ", fmt="%.9g")
-    res = r["result"]
-    report = {"scenario": sc.name, "method": m, "obstacle_points": int(len(r["points"])),
-              "certificate_preplanned": _cert_dict(c0), "certificate": _cert_dict(c1),
+    res = r.result
+    report = {"scenario": sc.name, "method": m, "obstacle_points": int(len(r.points)),
+              "certificate_preplanned": certificate_dict(c0), "certificate": certificate_dict(c1),
               "optimizer": {"updates": int(res.updates), "sweeps": int(res.sweeps), "converged": bool(res.converged),
                             "spring_energy": float(res.spring_energy), "active_points": int(res.active_points),
                             "smallest_distance": float(res.smallest_distance)}}
     (out / "certificate.json").write_text(json.dumps(report, indent=2))
-    fig, axes = plotting.side_by_side(sc, 2)
-    for ax, poses, cert, label, meth in ((axes[0], r["preplanned"], c0, "preplanned path", "none"),
-                                         (axes[1], r["optimized"], c1, f"optimised ({m})", m)):
-        plotting.plot_trajectory(ax, sc, poses, method=meth, footprints=len(poses),
-                                 clearance=_pose_clearances(sc, poses),
-                                 planned=r["preplanned"] if meth != "none" else None,
-                                 title=f"{sc.name}: {label}\ncertified min clearance {cert.min_clearance:+.3f} m "
-                                       f"({'collision-free' if cert.collision_free else 'COLLISION'})")
-        ax.plot(r["points"][:, 0], r["points"][:, 1], ".", color="tab:red", ms=1, zorder=3,
-                label="obstacle points given to the optimiser")
-    plotting._save(fig, out / "optimize.png")
+    _optimize_figure(out / "optimize.png", sc, r)
     print(f"preplanned: min clearance {c0.min_clearance:+.4f} m "
           f"({'collision-free' if c0.collision_free else 'collides'})")
     print(f"optimised ({m}): min clearance {c1.min_clearance:+.4f} m "
-          f"({'collision-free' if c1.collision_free else 'collides'}), {len(r['points'])} obstacle points")
+          f"({'collision-free' if c1.collision_free else 'collides'}), {len(r.points)} obstacle points")
     print(f"written: {out}/path.csv, certificate.json, optimize.png")
     return EXIT_OK if c1.collision_free else EXIT_FAILED
-
-
-def _pose_clearances(sc, poses: np.ndarray) -> np.ndarray:
-    from . import _core
-    from .scenario import exact_obstacles
-
-    truth = exact_obstacles(sc.obstacles, sc.workspace)
-    L, H = sc.object["length"], sc.object["width"]
-    return np.array([_core.certify_path(np.ascontiguousarray(p[None, :]), L, H, truth).min_clearance for p in poses])
 
 
 if __name__ == "__main__":

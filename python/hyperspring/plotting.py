@@ -9,7 +9,6 @@ Lengths in metres, time in seconds.
 """
 from __future__ import annotations
 
-import math
 from pathlib import Path
 from typing import Dict, Iterable, List, Mapping, Optional, Sequence, Union
 
@@ -37,12 +36,11 @@ __all__ = [
 
 
 def rectangle_corners(pose: Sequence[float], length: float, width: float) -> np.ndarray:
-    """(4, 2) corners [m] of the L×H rectangle at pose (x, y, θ), counter-clockwise."""
-    x, y, th = pose
-    hx, hy = length / 2.0, width / 2.0
-    local = np.array([[-hx, -hy], [hx, -hy], [hx, hy], [-hx, hy]])
-    c, s = math.cos(th), math.sin(th)
-    return local @ np.array([[c, s], [-s, c]]) + np.array([x, y])
+    """(4, 2) corners [m] of the L×H rectangle at pose (x, y, θ), counter-clockwise (``hyperspring.make_box``)."""
+    from ._core import make_box
+
+    x, y, th = (float(v) for v in pose)
+    return np.asarray(make_box(np.array([x, y]), float(length), float(width), th).vertices)
 
 
 def _save(fig, path: PathLike, dpi: int = 110) -> Path:
@@ -60,6 +58,8 @@ def plot_hyperellipses(path: PathLike, length: float = 2.0, width: float = 0.4,
 
     Left: the whole object; right: a zoom on one end, where the curves differ.
     """
+    from ._core import HyperellipticPotential
+
     ns = list(ns)
     fig, axes = plt.subplots(1, 2, figsize=(10, 3.6), gridspec_kw={"width_ratios": [2.2, 1]})
     t = np.linspace(0, 2 * np.pi, 721)
@@ -68,8 +68,8 @@ def plot_hyperellipses(path: PathLike, length: float = 2.0, width: float = 0.4,
         ax.add_patch(Rectangle((-length / 2, -width / 2), length, width, fill=False, lw=2.2, ec="k",
                                label=f"object {length:g} m × {width:g} m"))
         for i, n in enumerate(ns):
-            a = length / 2 * 2 ** (1 / (2 * n))
-            b = width / 2 * 2 ** (1 / (2 * n))
+            pot = HyperellipticPotential(length, width, n=n)  # semi-axes a, b through the corners (Eq. 2)
+            a, b = pot.a, pot.b
             # |cos|^(1/n) parametrisation of the superellipse (x/a)^2n + (y/b)^2n = 1
             x = a * np.sign(np.cos(t)) * np.abs(np.cos(t)) ** (1 / n)
             y = b * np.sign(np.sin(t)) * np.abs(np.sin(t)) ** (1 / n)
@@ -78,10 +78,10 @@ def plot_hyperellipses(path: PathLike, length: float = 2.0, width: float = 0.4,
         ax.set_xlabel("object x [m]")
         ax.set_ylabel("object y [m]")
         ax.grid(alpha=0.3)
-    a1 = length / 2 * 2 ** 0.5
+    a1 = HyperellipticPotential(length, width, n=1).a
     axes[0].set_xlim(-a1 * 1.05, a1 * 1.05)
     axes[0].set_title("Fig. 3: hyperelliptic curves through the corners (Eq. 2)")
-    axes[1].set_xlim(length / 2 - 1.2 * width, length / 2 * 2 ** 0.5 + 0.05)
+    axes[1].set_xlim(length / 2 - 1.2 * width, a1 + 0.05)
     axes[1].set_ylim(-width * 0.9, width * 0.9)
     axes[1].set_title("zoom on the object's end")
     axes[0].legend(loc="upper center", bbox_to_anchor=(0.5, -0.38), ncol=len(ns) + 1, fontsize=8)
@@ -260,9 +260,9 @@ def animate_run(path: PathLike, scenario, result, *, method: str = "", max_frame
                 dpi: int = 60) -> Path:
     """An animated GIF of a simulated run: robots, object, laser hits, current pathway points.
 
-    ``result`` is a ``SimulationResult`` (or a :class:`~hyperspring.results.SavedResult`)
+    ``result`` is a ``SimulationResult`` (or a :class:`~hyperspring.runs.SavedResult`)
     with the time series, ``replans_log`` and, optionally, scans (``scan_times``,
-    ``scan_points``) saved by :func:`hyperspring.results.record_scans`.
+    ``scan_points``) kept by :func:`hyperspring.runs.run_scenario` with ``record_scans``.
     """
     from matplotlib.animation import PillowWriter
 

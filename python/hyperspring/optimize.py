@@ -1,0 +1,138 @@
+"""The path optimiser alone (no physics), with the exact collision certificate.
+
+:func:`optimize_scenario` runs the scenario's ``SpringPathOptimizer`` once on its
+preplanned path against obstacle points (by default sampled from the true
+obstacles' boundaries within laser range of the robots) and certifies the
+preplanned and the optimised path on the exact true geometry. It backs
+``hyperspring optimize`` and ``scripts/results_table.py``. SI units: metres, radians.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING, Any, Dict, Optional, Union
+
+import numpy as np
+
+from . import _core
+from .scenario import Scenario, exact_obstacles, obstacle_boundary_points
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike, NDArray
+
+__all__ = ["OptimizeOutcome", "optimize_scenario", "points_within_range", "read_points", "pose_clearances",
+           "certificate_dict"]
+
+
+@dataclass
+class OptimizeOutcome:
+    """What :func:`optimize_scenario` returns.
+
+    Attributes
+    ----------
+    method : str
+        The obstacle model used ("hyperelliptic", "baseline" or "none").
+    preplanned, optimized : (N, 3) float64
+        Object poses (x [m], y [m], theta [rad]) before and after the optimisation.
+    P, Q : (N, 2) float64
+        Both robots' optimised pathway points [m].
+    points : (M, 2) float64
+        The obstacle points given to the optimiser [m].
+    result : OptimizerResult
+        The optimiser's own result (updates, sweeps, diagnostics).
+    certificate_preplanned, certificate : CertificateResult
+        Exact certificates of the preplanned and the optimised path against the truth (walls included).
+    """
+
+    method: str
+    preplanned: "NDArray[np.float64]"
+    optimized: "NDArray[np.float64]"
+    P: "NDArray[np.float64]"
+    Q: "NDArray[np.float64]"
+    points: "NDArray[np.float64]"
+    result: _core.OptimizerResult
+    certificate_preplanned: _core.CertificateResult
+    certificate: _core.CertificateResult
+
+
+def points_within_range(points: "ArrayLike", robots: "ArrayLike", rng: float) -> "NDArray[np.float64]":
+    """The points (M, 2) [m] within ``rng`` [m] of any of the robot positions (K, 2) [m]."""
+    pts = np.asarray(points, dtype=float).reshape(-1, 2)
+    rob = np.asarray(robots, dtype=float).reshape(-1, 2)
+    near = np.zeros(len(pts), dtype=bool)
+    for chunk in np.array_split(np.arange(len(pts)), max(1, len(pts) // 20000)):
+        dd = np.min(np.linalg.norm(pts[chunk, None, :] - rob[None, :, :], axis=2), axis=1)
+        near[chunk] = dd <= rng
+    return np.ascontiguousarray(pts[near])
+
+
+def optimize_scenario(sc: Scenario, method: Optional[str] = None, points: Optional["ArrayLike"] = None,
+                      spacing: float = 0.02) -> OptimizeOutcome:
+    """Optimise the scenario's preplanned path once and certify it (no physics).
+
+    Parameters
+    ----------
+    sc : Scenario
+    method : {"hyperelliptic", "baseline", "none"}, optional
+        The obstacle model; default: the scenario's ``method.default``.
+    points : array_like, shape (M, 2), optional
+        Obstacle points [m], world frame. Default: the true obstacles' boundaries (and the
+        walls) sampled every ``spacing`` [m], kept within the laser's ``range_max`` of either
+        robot's preplanned pathway points (the lasers sit at the robots' centres).
+    spacing : float
+        Spacing of the sampled boundary points [m].
+
+    Returns
+    -------
+    OptimizeOutcome
+    """
+    m = method or sc.method
+    pre = sc.preplanned()
+    if points is None:
+        sampled = obstacle_boundary_points(sc.obstacles, sc.workspace, spacing)
+        pts = points_within_range(sampled, np.vstack([np.asarray(pre.P), np.asarray(pre.Q)]), sc.laser["range_max"])
+    else:
+        pts = np.ascontiguousarray(np.asarray(points, dtype=np.float64).reshape(-1, 2))
+    opt = _core.SpringPathOptimizer(sc.potential_object(), sc.optimizer_settings(m))
+    res = opt.optimize(np.ascontiguousarray(pre.P), np.ascontiguousarray(pre.theta), pts)
+    truth = exact_obstacles(sc.obstacles, sc.workspace)
+    L, H = sc.object["length"], sc.object["width"]
+    cert_pre = _core.certify_path(np.ascontiguousarray(pre.object_poses), L, H, truth)
+    cert_opt = _core.certify_path(np.ascontiguousarray(res.object_poses), L, H, truth)
+    return OptimizeOutcome(method=m, preplanned=np.asarray(pre.object_poses), optimized=np.asarray(res.object_poses),
+                           P=np.asarray(res.P), Q=np.asarray(res.Q), points=pts, result=res,
+                           certificate_preplanned=cert_pre, certificate=cert_opt)
+
+
+def pose_clearances(sc: Scenario, poses: "ArrayLike") -> "NDArray[np.float64]":
+    """Exact clearance [m] of the object at each pose (N, 3) against the scenario's truth (walls included)."""
+    truth = exact_obstacles(sc.obstacles, sc.workspace)
+    L, H = sc.object["length"], sc.object["width"]
+    arr = np.asarray(poses, dtype=float).reshape(-1, 3)
+    return np.array([_core.certify_path(np.ascontiguousarray(p[None, :]), L, H, truth).min_clearance for p in arr])
+
+
+def read_points(path: Union[str, Path]) -> "NDArray[np.float64]":
+    """Obstacle points from a .csv (x,y per row, '#' comments) or .npy (M×2) file [m].
+
+    Raises FileNotFoundError for a missing file and ValueError for one that is not M×2 finite numbers.
+    """
+    p = Path(path)
+    if not p.is_file():
+        raise FileNotFoundError(f"points file {str(p)!r} does not exist")
+    if p.suffix == ".npy":
+        pts = np.load(p, allow_pickle=False)
+    else:
+        pts = np.loadtxt(p, delimiter=",", comments="#", ndmin=2)
+    pts = np.asarray(pts, dtype=np.float64)
+    if pts.ndim != 2 or pts.shape[1] != 2 or not np.all(np.isfinite(pts)):
+        raise ValueError(f"{p}: expected M×2 finite obstacle points (x, y), got shape {pts.shape}")
+    return np.ascontiguousarray(pts)
+
+
+def certificate_dict(c: _core.CertificateResult) -> Dict[str, Any]:
+    """A ``CertificateResult`` as plain JSON-ready values."""
+    return {"collision_free": bool(c.collision_free), "min_clearance": float(c.min_clearance),
+            "segment": int(c.segment), "fraction": float(c.fraction),
+            "worst_pose": [float(x) for x in np.asarray(c.worst_pose)],
+            "witness_point": [float(x) for x in np.asarray(c.witness_point)], "checks": int(c.checks)}

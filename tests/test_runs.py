@@ -1,0 +1,115 @@
+"""Saved results: real EventKind members, save/load round trip, metrics identical on core and saved results."""
+from __future__ import annotations
+
+import dataclasses
+import io
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import hyperspring as hs
+from hyperspring import runs
+from hyperspring.scenario import load_scenario
+
+ROOT = Path(__file__).resolve().parents[1]
+pytestmark = pytest.mark.skipif(not hasattr(hs, "Simulator"), reason="no closed-loop simulator in this build")
+
+
+@pytest.fixture(scope="module")
+def doorway_none():
+    """The doorway without avoidance: the object hits the door jamb (the file expects a collision)."""
+    sc = load_scenario(ROOT / "scenarios" / "doorway.yaml")
+    assert sc.expected["none"].collided is True
+    core = hs.Simulator(sc.scene("none")).run()
+    return sc, core
+
+
+def test_saved_result_has_every_series_and_summary_field():
+    names = {f.name for f in dataclasses.fields(runs.SavedResult)}
+    assert set(runs.SERIES) <= names and set(runs.SUMMARY) <= names
+    core_names = set(dir(hs.SimulationResult))
+    assert set(runs.SERIES) <= core_names and set(runs.SUMMARY) <= core_names
+
+
+def test_metrics_equal_on_core_saved_and_loaded(doorway_none, tmp_path):
+    sc, core = doorway_none
+    assert core.collided
+    saved = runs.from_simulation(core, sc, "none")
+    loaded = runs.load_result(runs.save_result(tmp_path / "r.npz", saved))
+    m_core, m_saved, m_loaded = (runs.metrics(r, sc, "none") for r in (core, saved, loaded))
+    assert m_core == m_saved == m_loaded
+    assert m_core["collided"] and m_core["matches_expected"]
+    assert m_core["collision_events"], "a run that collided lists its collision events"
+    assert {e["kind"] for e in m_core["collision_events"]} <= {"object_collision", "robot_collision"}
+    n_collisions = sum(e.kind in runs.COLLISION_KINDS for e in core.events)
+    assert len(m_core["collision_events"]) == min(20, n_collisions)
+
+
+def test_event_kinds_stay_enum_members(doorway_none, tmp_path):
+    sc, core = doorway_none
+    saved = runs.from_simulation(core, sc, "none")
+    loaded = runs.load_result(runs.save_result(tmp_path / "r.npz", saved))
+    for r in (saved, loaded):
+        assert len(r.events) == len(core.events) > 0
+        for e, c in zip(r.events, core.events):
+            assert isinstance(e.kind, hs.EventKind) and e.kind == c.kind
+            assert e.time == c.time and e.robot == c.robot and e.value == c.value
+            np.testing.assert_array_equal(e.position, c.position)
+    # stored by name in the file (no pickles), restored to the enum on load
+    with np.load(tmp_path / "r.npz", allow_pickle=False) as z:
+        assert set(z["event_kind"]) <= set(hs.EventKind.__members__)
+
+
+def test_round_trip_keeps_series_replans_and_meta(doorway_none, tmp_path):
+    sc, core = doorway_none
+    saved = runs.from_simulation(core, sc, "none")
+    saved.meta["quick"] = True
+    loaded = runs.load_result(runs.save_result(tmp_path / "r.npz", saved))
+    for k in runs.SERIES:
+        np.testing.assert_array_equal(getattr(loaded, k), np.asarray(getattr(core, k)))
+    assert loaded.summary() == saved.summary()
+    np.testing.assert_array_equal(loaded.preplanned.object_poses, core.preplanned.object_poses)
+    assert len(loaded.replans_log) == len(core.replans_log)
+    assert loaded.meta == {"scenario": "doorway", "scenario_file": str(ROOT / "scenarios" / "doorway.yaml"),
+                           "method": "none", "seed": sc.seed, "quick": True}
+    assert runs.succeeded(loaded) == runs.succeeded(core) is False
+
+
+def test_event_kind_by_name():
+    assert runs.event_kind("robot_collision") is hs.EventKind.robot_collision
+    assert runs.event_kind(hs.EventKind.dropped) is hs.EventKind.dropped
+    with pytest.raises(ValueError, match="unknown event kind 'crash'"):
+        runs.event_kind("crash")
+
+
+def test_load_result_rejects_other_files(tmp_path):
+    np.savez(tmp_path / "x.npz", a=np.zeros(3))
+    with pytest.raises(ValueError, match="not a hyperspring result"):
+        runs.load_result(tmp_path / "x.npz")
+    (tmp_path / "y.npz").write_text("junk")
+    with pytest.raises(ValueError, match="not a hyperspring result"):
+        runs.load_result(tmp_path / "y.npz")
+
+
+def test_progress_is_a_share_of_the_path():
+    sc = load_scenario(ROOT / "scenarios" / "doorway.yaml")
+    centre = sc.preplanned().object_poses
+    meter = runs._ProgressLine(centre, sc.goal)
+    assert meter.fraction(centre[0]) == pytest.approx(0.0, abs=1e-12)
+    s = hs.arc_length(np.ascontiguousarray(centre[:, :2]))
+    mid = len(centre) // 2
+    assert meter.fraction(centre[mid]) == pytest.approx(s[mid] / s[-1], rel=1e-9)
+    assert meter.fraction(centre[-1]) == pytest.approx(1.0)
+
+
+def test_progress_lines_while_running():
+    sc = load_scenario(ROOT / "scenarios" / "doorway.yaml")
+    buf = io.StringIO()
+    res = runs.run_scenario(sc, "hyperelliptic", progress=buf, progress_interval=2.0)
+    lines = buf.getvalue().splitlines()
+    assert res.reached_goal and len(lines) >= 3
+    shares = [float(line.split("s  ")[1].split("%")[0]) for line in lines]
+    assert shares == sorted(shares) and 0.0 <= shares[0] and shares[-1] <= 100.0
+    assert shares[-1] > 80.0  # the last report is close to the goal, as a share of the whole path
+    assert all("m to the goal" in line and "s wall" in line for line in lines)
