@@ -39,3 +39,31 @@ def test_rectangle_corners():
     c = plotting.rectangle_corners((1.0, 2.0, np.pi / 2), 2.0, 0.4)
     np.testing.assert_allclose(c.mean(axis=0), [1.0, 2.0], atol=1e-12)
     np.testing.assert_allclose(np.ptp(c, axis=0), [0.4, 2.0], atol=1e-12)
+
+
+def test_rectangle_corners_is_make_box():
+    import hyperspring as hs
+
+    pose = (0.3, -1.2, 0.7)
+    np.testing.assert_array_equal(plotting.rectangle_corners(pose, 2.0, 0.4),
+                                  hs.make_box(np.array(pose[:2]), 2.0, 0.4, pose[2]).vertices)
+
+
+def test_figures_read_the_cpp_scene(tmp_path):
+    sc = load_scenario(ROOT / "scenarios" / "paper.yaml")
+    scene = sc.scene()
+    polys = plotting.set_polygons(scene.obstacles)
+    assert len(polys) == len(scene.obstacles.boxes) + len(scene.obstacles.polygons) > 0
+    for v in polys:  # counter-clockwise: positive shoelace area
+        x, y = v[:, 0], v[:, 1]
+        assert 0.5 * np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y) > 0
+    # a Scene and a Scenario draw the same patches
+    counts = []
+    for what in (sc, scene):
+        fig, ax = plt.subplots()
+        plotting.draw_obstacles(ax, what)
+        counts.append(len(ax.patches))
+        plt.close(fig)
+    n_shapes = len(polys) + len(scene.obstacles.circles)
+    n_prior = len(plotting.set_polygons(scene.prior_map)) + len(scene.prior_map.circles)
+    assert counts[0] == counts[1] == n_shapes + n_prior + 1  # + the workspace outline

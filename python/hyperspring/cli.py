@@ -307,9 +307,11 @@ def _optimize_figure(path: Path, sc: Any, r: Any) -> None:
                                  clearance=pose_clearances(sc, poses),
                                  planned=r.preplanned if meth != "none" else None,
                                  title=f"{sc.name}: {label}\ncertified min clearance {cert.min_clearance:+.3f} m "
-                                       f"({'collision-free' if cert.collision_free else 'COLLISION'})")
+                                       f"({'collision-free' if cert.collision_free else 'COLLISION'})",
+                                 show_legend=False)
         ax.plot(r.points[:, 0], r.points[:, 1], ".", color="tab:red", ms=1, zorder=3,
                 label="obstacle points given to the optimiser")
+        plotting.side_legend(ax)
     plotting._save(fig, path)
 
 

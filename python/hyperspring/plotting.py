@@ -10,7 +10,7 @@ Lengths in metres, time in seconds.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Dict, Iterable, List, Mapping, Optional, Sequence, Union
+from typing import TYPE_CHECKING, Any, Iterable, List, Mapping, Optional, Sequence, Tuple, Union
 
 import matplotlib
 
@@ -21,6 +21,12 @@ from matplotlib.patches import Circle as CirclePatch  # noqa: E402
 from matplotlib.patches import Polygon as PolygonPatch  # noqa: E402
 from matplotlib.patches import Rectangle  # noqa: E402
 
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
+
+    from ._core import ObstacleSet, Scene
+
 PathLike = Union[str, Path]
 
 METHOD_STYLE = {
@@ -30,7 +36,7 @@ METHOD_STYLE = {
 }
 
 __all__ = [
-    "METHOD_STYLE", "side_by_side", "rectangle_corners", "plot_hyperellipses", "plot_repulsion", "plot_trajectory",
+    "METHOD_STYLE", "side_by_side", "rectangle_corners", "set_polygons", "side_legend", "plot_hyperellipses", "plot_repulsion", "plot_trajectory",
     "plot_time_series", "draw_obstacles", "animate_run",
 ]
 
@@ -43,7 +49,7 @@ def rectangle_corners(pose: Sequence[float], length: float, width: float) -> np.
     return np.asarray(make_box(np.array([x, y]), float(length), float(width), th).vertices)
 
 
-def _save(fig, path: PathLike, dpi: int = 110) -> Path:
+def _save(fig: "Figure", path: PathLike, dpi: int = 110) -> Path:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=dpi, bbox_inches="tight")
@@ -116,45 +122,59 @@ def plot_repulsion(path: PathLike, B: float = 0.020, d_max: float = 1.0, d_min: 
 
 
 # --------------------------------------------------------------------------- scenes
-def draw_obstacles(ax, scenario, show_prior: bool = True, map_alpha: float = 0.8) -> None:
-    """True obstacles (filled grey), prior-map obstacles (dashed outline), maps as images, walls."""
-    from .scenario import shape_polygons
+def set_polygons(obstacles: "ObstacleSet") -> List[np.ndarray]:
+    """Boxes (by ``hyperspring.make_box``) and convex polygons of a C++ ``ObstacleSet`` as (K, 2)
+    counter-clockwise vertex arrays [m]; circles and grids excluded."""
+    from ._core import make_box
 
-    for m in scenario.obstacles.maps:
-        g = m["grid"]
+    boxes = [np.asarray(make_box(np.asarray(b.center, dtype=float), b.size_x, b.size_y, b.theta).vertices)
+             for b in obstacles.boxes]
+    return boxes + [np.asarray(p.vertices) for p in obstacles.polygons]
+
+
+def _scene(scenario: Any) -> "Scene":
+    """The C++ ``Scene`` a figure draws (the one place that owns obstacles, workspace and sizes)."""
+    from ._core import Scene
+
+    return scenario if isinstance(scenario, Scene) else scenario.scene()
+
+
+def _draw_set(ax: "Axes", obstacles: "ObstacleSet", label: str, **style: Any) -> None:
+    first = True
+    for v in set_polygons(obstacles):
+        ax.add_patch(PolygonPatch(v, closed=True, label=label if first else None, **style))
+        first = False
+    for c in obstacles.circles:
+        ax.add_patch(CirclePatch(tuple(np.asarray(c.center, dtype=float)), c.radius, label=label if first else None,
+                                 **style))
+        first = False
+
+
+def draw_obstacles(ax: "Axes", scenario: Any, show_prior: bool = True, map_alpha: float = 0.8) -> None:
+    """True obstacles (filled grey), prior-map obstacles (dashed outline), maps as images, walls.
+
+    ``scenario`` is a :class:`~hyperspring.scenario.Scenario` or a ``hyperspring.Scene``; what is
+    drawn is read from the C++ scene.
+    """
+    scene = _scene(scenario)
+    for g in scene.obstacles.grids:
         cells = np.array(g.cells)
         img = np.where(cells == 100, 0.25, np.where(cells == -1, 0.75, 1.0))
         o = np.asarray(g.origin, dtype=float)
         ax.imshow(img, origin="lower", cmap="gray", vmin=0, vmax=1, alpha=map_alpha, interpolation="nearest",
                   extent=(o[0], o[0] + g.cols * g.resolution, o[1], o[1] + g.rows * g.resolution), zorder=0)
-    first = True
-    for v in shape_polygons(scenario.obstacles):
-        ax.add_patch(PolygonPatch(v, closed=True, fc="0.55", ec="0.25", lw=0.8, zorder=1,
-                                  label="true obstacle" if first else None))
-        first = False
-    for c in scenario.obstacles.circles:
-        ax.add_patch(CirclePatch(c["center"], c["radius"], fc="0.55", ec="0.25", lw=0.8, zorder=1,
-                                 label="true obstacle" if first else None))
-        first = False
+    _draw_set(ax, scene.obstacles, "true obstacle", fc="0.55", ec="0.25", lw=0.8, zorder=1)
     if show_prior:
-        first = True
-        for v in shape_polygons(scenario.prior_map):
-            ax.add_patch(PolygonPatch(v, closed=True, fill=False, ec="tab:purple", ls="--", lw=1.3, zorder=2,
-                                      label="prior map" if first else None))
-            first = False
-        for c in scenario.prior_map.circles:
-            ax.add_patch(CirclePatch(c["center"], c["radius"], fill=False, ec="tab:purple", ls="--", lw=1.3,
-                                     zorder=2, label="prior map" if first else None))
-            first = False
-    ws = scenario.workspace
-    (x0, y0), (x1, y1) = ws["lower"], ws["upper"]
-    ax.add_patch(Rectangle((x0, y0), x1 - x0, y1 - y0, fill=False, ec="k", lw=2.5 if ws["walls"] else 0.8,
-                           ls="-" if ws["walls"] else ":", zorder=2))
+        _draw_set(ax, scene.prior_map, "prior map", fill=False, ec="tab:purple", ls="--", lw=1.3, zorder=2)
+    ws = scene.workspace
+    (x0, y0), (x1, y1) = np.asarray(ws.lower, dtype=float), np.asarray(ws.upper, dtype=float)
+    ax.add_patch(Rectangle((x0, y0), x1 - x0, y1 - y0, fill=False, ec="k", lw=2.5 if ws.walls else 0.8,
+                           ls="-" if ws.walls else ":", zorder=2))
 
 
-def _scene_axes(ax, scenario, margin: float = 0.3) -> None:
-    ws = scenario.workspace
-    (x0, y0), (x1, y1) = ws["lower"], ws["upper"]
+def _scene_axes(ax: "Axes", scenario: Any, margin: float = 0.3) -> None:
+    ws = _scene(scenario).workspace
+    (x0, y0), (x1, y1) = np.asarray(ws.lower, dtype=float), np.asarray(ws.upper, dtype=float)
     ax.set_xlim(x0 - margin, x1 + margin)
     ax.set_ylim(y0 - margin, y1 + margin)
     ax.set_aspect("equal")
@@ -162,16 +182,18 @@ def _scene_axes(ax, scenario, margin: float = 0.3) -> None:
     ax.set_ylabel("y [m]")
 
 
-def _draw_object(ax, pose, scenario, color, alpha=0.35, lw=0.8, label=None, zorder=3):
-    L, H = scenario.object["length"], scenario.object["width"]
+def _draw_object(ax: "Axes", pose: Sequence[float], size: Tuple[float, float], color: str, alpha: float = 0.35,
+                 lw: float = 0.8, label: Optional[str] = None, zorder: int = 3) -> None:
+    L, H = size
     ax.add_patch(PolygonPatch(rectangle_corners(pose, L, H), closed=True, fc=color, ec=color, alpha=alpha, lw=lw,
                               zorder=zorder, label=label))
 
 
-def side_by_side(scenario, count: int):
+def side_by_side(scenario: Any, count: int) -> Tuple["Figure", np.ndarray]:
     """A figure with `count` scene panels: side by side for squarish scenes,
     stacked for wide ones, with room on the right of each for its legend."""
-    (x0, y0), (x1, y1) = scenario.workspace["lower"], scenario.workspace["upper"]
+    ws = _scene(scenario).workspace
+    (x0, y0), (x1, y1) = np.asarray(ws.lower, dtype=float), np.asarray(ws.upper, dtype=float)
     aspect = float((x1 - x0) / max(y1 - y0, 1e-9))
     if aspect > 1.6:
         fig, axes = plt.subplots(count, 1, figsize=(10, count * max(2.6, 8.0 / aspect)), gridspec_kw={"hspace": 0.7})
@@ -180,7 +202,25 @@ def side_by_side(scenario, count: int):
     return fig, np.atleast_1d(axes)
 
 
-def plot_trajectory(ax, scenario, object_poses: np.ndarray, *, method: str, title: str,
+def _draw_footprints(ax: "Axes", poses: np.ndarray, size: Tuple[float, float], color: str, footprints: int,
+                     clearance: Optional[np.ndarray]) -> None:
+    idx = np.unique(np.linspace(0, len(poses) - 1, max(2, footprints)).round().astype(int))
+    hit_drawn = ok_drawn = False
+    for i in idx:
+        bad = clearance is not None and clearance[i] <= 0
+        lab = None
+        if bad and not hit_drawn:
+            lab, hit_drawn = "object footprint in collision", True
+        elif not bad and not ok_drawn:
+            lab, ok_drawn = "object footprint", True
+        _draw_object(ax, poses[i], size, "tab:red" if bad else color, alpha=0.45 if bad else 0.25, label=lab)
+    if clearance is not None and np.any(clearance <= 0):
+        # every colliding pose, thinly, so that no contact hides between footprints
+        for i in np.flatnonzero(clearance <= 0)[:: max(1, int(np.sum(clearance <= 0) // 25))]:
+            _draw_object(ax, poses[i], size, "tab:red", alpha=0.08, lw=0.3)
+
+
+def plot_trajectory(ax: "Axes", scenario: Any, object_poses: "np.ndarray", *, method: str, title: str,
                     clearance: Optional[np.ndarray] = None, footprints: int = 14,
                     planned: Optional[np.ndarray] = None, collisions: Optional[np.ndarray] = None,
                     show_legend: bool = True) -> None:
@@ -198,34 +238,28 @@ def plot_trajectory(ax, scenario, object_poses: np.ndarray, *, method: str, titl
         Contact points to mark with crosses [m].
     """
     style = METHOD_STYLE.get(method, {"color": "tab:green", "label": method})
-    draw_obstacles(ax, scenario)
+    scene = _scene(scenario)
+    draw_obstacles(ax, scene)
     poses = np.asarray(object_poses, dtype=float)
     if planned is not None:
         ax.plot(planned[:, 0], planned[:, 1], "--", color="0.4", lw=1, label="preplanned centre path", zorder=4)
     ax.plot(poses[:, 0], poses[:, 1], "-", color=style["color"], lw=1.8, label="object centre", zorder=5)
-    idx = np.unique(np.linspace(0, len(poses) - 1, max(2, footprints)).round().astype(int))
-    hit_drawn = ok_drawn = False
-    for i in idx:
-        bad = clearance is not None and clearance[i] <= 0
-        col = "tab:red" if bad else style["color"]
-        lab = None
-        if bad and not hit_drawn:
-            lab, hit_drawn = "object footprint in collision", True
-        elif not bad and not ok_drawn:
-            lab, ok_drawn = "object footprint", True
-        _draw_object(ax, poses[i], scenario, col, alpha=0.45 if bad else 0.25, label=lab)
-    if clearance is not None and np.any(clearance <= 0):
-        # every colliding pose, thinly, so that no contact hides between footprints
-        for i in np.flatnonzero(clearance <= 0)[:: max(1, int(np.sum(clearance <= 0) // 25))]:
-            _draw_object(ax, poses[i], scenario, "tab:red", alpha=0.08, lw=0.3)
+    clr = None if clearance is None else np.asarray(clearance, dtype=float)
+    _draw_footprints(ax, poses, (scene.object.length, scene.object.width), style["color"], footprints, clr)
     if collisions is not None and len(collisions):
         ax.plot(collisions[:, 0], collisions[:, 1], "x", color="red", ms=9, mew=2.2, label="collision", zorder=7)
-    ax.plot(*scenario.start[:2], "o", color="k", ms=6, zorder=6, label="start")
-    ax.plot(*scenario.goal[:2], "*", color="k", ms=11, zorder=6, label="goal")
-    _scene_axes(ax, scenario)
+    start, goal = np.asarray(scene.start, dtype=float), np.asarray(scene.goal, dtype=float)
+    ax.plot(start[0], start[1], "o", color="k", ms=6, zorder=6, label="start")
+    ax.plot(goal[0], goal[1], "*", color="k", ms=11, zorder=6, label="goal")
+    _scene_axes(ax, scene)
     ax.set_title(title, fontsize=10)
     if show_legend:
-        ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), ncol=1, fontsize=7, framealpha=0.85, borderaxespad=0.0)
+        side_legend(ax)
+
+
+def side_legend(ax: "Axes") -> None:
+    """The legend of a scene panel, to the right of it (call again after adding artists)."""
+    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), ncol=1, fontsize=7, framealpha=0.85, borderaxespad=0.0)
 
 
 def plot_time_series(path: PathLike, series: Mapping[str, Mapping[str, np.ndarray]],
@@ -256,7 +290,7 @@ def plot_time_series(path: PathLike, series: Mapping[str, Mapping[str, np.ndarra
 
 
 # --------------------------------------------------------------------------- animation
-def animate_run(path: PathLike, scenario, result, *, method: str = "", max_frames: int = 120, fps: int = 10,
+def animate_run(path: PathLike, scenario: Any, result: Any, *, method: str = "", max_frames: int = 120, fps: int = 10,
                 dpi: int = 60) -> Path:
     """An animated GIF of a simulated run: robots, object, laser hits, current pathway points.
 
@@ -277,16 +311,17 @@ def animate_run(path: PathLike, scenario, result, *, method: str = "", max_frame
     scan_pts = list(getattr(result, "scan_points", []))
     pre = result.preplanned
 
+    scene = _scene(scenario)
     fig, ax = plt.subplots(figsize=(5.6, 5.6))
-    draw_obstacles(ax, scenario)
+    draw_obstacles(ax, scene)
     ax.plot(np.asarray(pre.object_poses)[:, 0], np.asarray(pre.object_poses)[:, 1], "--", color="0.5", lw=0.8,
             label="preplanned centre path")
-    _scene_axes(ax, scenario)
+    _scene_axes(ax, scene)
     style = METHOD_STYLE.get(method, {"color": "tab:green", "label": method})
-    L, H = scenario.object["length"], scenario.object["width"]
+    L, H = scene.object.length, scene.object.width
     body = PolygonPatch(rectangle_corners(obj[0], L, H), closed=True, fc=style["color"], ec="k", alpha=0.6, zorder=5)
     ax.add_patch(body)
-    rad = scenario.robots["radius"]
+    rad = scene.robot.radius
     rob = [CirclePatch(r1[0, :2], rad, fc="0.2", ec="k", zorder=6), CirclePatch(r2[0, :2], rad, fc="0.2", ec="k", zorder=6)]
     for c in rob:
         ax.add_patch(c)
@@ -297,7 +332,7 @@ def animate_run(path: PathLike, scenario, result, *, method: str = "", max_frame
     txt = ax.text(0.02, 0.02, "", transform=ax.transAxes, fontsize=8, va="bottom",
                   bbox={"fc": "white", "alpha": 0.8, "lw": 0})
     ax.legend(loc="upper left", fontsize=6, framealpha=0.85)
-    ax.set_title(f"{scenario.name}: {style['label']}", fontsize=9)
+    ax.set_title(f"{getattr(scenario, 'name', 'scene')}: {style['label']}", fontsize=9)
 
     writer = PillowWriter(fps=fps)
     path = Path(path)
