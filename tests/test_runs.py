@@ -113,3 +113,21 @@ def test_progress_lines_while_running():
     assert shares == sorted(shares) and 0.0 <= shares[0] and shares[-1] <= 100.0
     assert shares[-1] > 80.0  # the last report is close to the goal, as a share of the whole path
     assert all("m to the goal" in line and "s wall" in line for line in lines)
+
+
+def test_saved_result_embeds_its_scenario(tmp_path):
+    from hyperspring import cli
+
+    src = tmp_path / "door.yaml"
+    src.write_text((ROOT / "scenarios" / "doorway.yaml").read_text())
+    sc = load_scenario(src)
+    res = runs.run_scenario(sc, "none")
+    path = runs.save_result(tmp_path / "out" / "result.npz", res)
+    src.unlink()  # the YAML is gone: the result still knows its scenario
+    loaded = runs.load_result(path)
+    assert loaded.scenario_yaml == (ROOT / "scenarios" / "doorway.yaml").read_text()
+    again = runs.scenario_of(loaded)
+    assert again.name == "doorway"
+    np.testing.assert_array_equal(again.preplanned().object_poses, sc.preplanned().object_poses)
+    assert cli.main(["plot", str(path)]) == cli.EXIT_OK
+    assert (tmp_path / "out" / "trajectory_none.png").is_file()

@@ -81,8 +81,8 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--gif", action="store_true", help="also write an animated GIF of the run")
 
     pl = sub.add_parser("plot", help="re-plot a saved result",
-                        description="Re-draw the figures of a result.npz written by `run` (the scenario file "
-                        "it names must still exist). Exits 0 once the figures are written and prints the "
+                        description="Re-draw the figures of a result.npz written by `run` or `demo` (the result "
+                        "embeds its scenario file; maps are read beside the original file). Exits 0 once the figures are written and prints the "
                         "plotted run's outcome (succeeded or FAILED).", epilog=EPILOG,
                         formatter_class=argparse.RawDescriptionHelpFormatter)
     pl.add_argument("result", metavar="RESULT.npz", help="a result written by `hyperspring run`")

@@ -40,7 +40,7 @@ SUMMARY = ("reached_goal", "collided", "object_collided", "robot_collided", "dro
 COLLISION_KINDS = (_core.EventKind.object_collision, _core.EventKind.robot_collision)
 
 __all__ = ["SERIES", "SUMMARY", "COLLISION_KINDS", "SavedEvent", "SavedReplan", "SavedPath", "SavedResult",
-           "run_scenario", "from_simulation", "save_result", "load_result", "metrics", "succeeded", "scenario_of",
+           "ResultLike", "run_scenario", "from_simulation", "save_result", "load_result", "metrics", "succeeded", "scenario_of",
            "event_kind"]
 
 
@@ -90,7 +90,8 @@ class SavedResult:
     The time series (:data:`SERIES`) and the summary (:data:`SUMMARY`) carry the names and
     units of ``SimulationResult``; ``events[i].kind`` is a :class:`hyperspring.EventKind`.
     ``scan_times`` (K,) [s] and ``scan_points`` (K arrays (M_k, 2) [m]) are the scans kept for
-    the animation; ``meta`` holds scenario, scenario_file, method, seed (and quick).
+    the animation; ``meta`` holds scenario, scenario_file, method, seed (and quick);
+    ``scenario_yaml`` is the scenario file's text as run (so a saved result is self-contained).
     """
 
     preplanned: SavedPath
@@ -132,6 +133,7 @@ class SavedResult:
     scan_times: "NDArray[np.float64]" = field(default_factory=_array)
     scan_points: List["NDArray[np.float64]"] = field(default_factory=list)
     meta: Dict[str, Any] = field(default_factory=dict)
+    scenario_yaml: str = ""
 
     def summary(self) -> Dict[str, Any]:
         """The summary metrics (:data:`SUMMARY`) as plain Python values."""
@@ -141,6 +143,10 @@ class SavedResult:
     def replan_times(self) -> "NDArray[np.float64]":
         """(R,) time of each replan [s]."""
         return np.array([r.time for r in self.replans_log], dtype=float)
+
+
+#: what :func:`metrics`, :func:`succeeded` and the plotting functions take
+ResultLike = Union[_core.SimulationResult, SavedResult]
 
 
 def event_kind(kind: Union[str, _core.EventKind]) -> _core.EventKind:
@@ -252,7 +258,7 @@ def run_scenario(scenario: Scenario, method: Optional[str] = None, *, progress: 
     return saved
 
 
-def from_simulation(res: Any, scenario: Optional[Scenario] = None, method: Optional[str] = None) -> SavedResult:
+def from_simulation(res: ResultLike, scenario: Optional[Scenario] = None, method: Optional[str] = None) -> SavedResult:
     """A :class:`SavedResult` holding copies of a ``SimulationResult`` (or of another SavedResult)."""
     pre = res.preplanned
     preplanned = SavedPath(object_poses=np.array(pre.object_poses, dtype=float), P=np.array(pre.P, dtype=float),
@@ -264,20 +270,24 @@ def from_simulation(res: Any, scenario: Optional[Scenario] = None, method: Optio
     events = [SavedEvent(time=float(e.time), kind=event_kind(e.kind), position=np.array(e.position, dtype=float),
                          robot=int(e.robot), value=float(e.value)) for e in res.events]
     meta: Dict[str, Any] = dict(getattr(res, "meta", {}))
+    text = str(getattr(res, "scenario_yaml", ""))
     if scenario is not None:
-        meta.update(scenario=scenario.name, scenario_file=str(scenario.base_dir / scenario.source),
-                    method=method or scenario.method, seed=scenario.seed)
+        source = Path(scenario.base_dir) / scenario.source
+        meta.update(scenario=scenario.name, scenario_file=str(source), method=method or scenario.method,
+                    seed=scenario.seed)
+        text = source.read_text() if source.is_file() else text
     values: Dict[str, Any] = {k: np.array(getattr(res, k), dtype=np.float64) for k in SERIES}
     values.update({k: _plain(getattr(res, k)) for k in SUMMARY})
-    return SavedResult(preplanned=preplanned, replans_log=replans, events=events, meta=meta, **values)
+    return SavedResult(preplanned=preplanned, replans_log=replans, events=events, meta=meta, scenario_yaml=text,
+                       **values)
 
 
-def succeeded(result: Any) -> bool:
+def succeeded(result: ResultLike) -> bool:
     """Reached the goal without a collision or a drop (the CLI's exit code 0)."""
     return bool(result.reached_goal) and not bool(result.collided) and not bool(result.dropped)
 
 
-def metrics(result: Any, scenario: Optional[Scenario] = None, method: Optional[str] = None) -> Dict[str, Any]:
+def metrics(result: ResultLike, scenario: Optional[Scenario] = None, method: Optional[str] = None) -> Dict[str, Any]:
     """The summary of a run for metrics.json, the same for a ``SimulationResult`` and a :class:`SavedResult`.
 
     Keys: :data:`SUMMARY`, ``collision_events`` (the first 20 collision events: time [s], kind
@@ -324,6 +334,7 @@ def save_result(path: PathLike, result: SavedResult) -> Path:
     data["scan_points"] = np.vstack(result.scan_points) if result.scan_points else np.zeros((0, 2))
     data["summary_json"] = np.array(json.dumps(result.summary()))
     data["meta_json"] = np.array(json.dumps(result.meta))
+    data["scenario_yaml"] = np.array(result.scenario_yaml)
     np.savez_compressed(path, **data)
     return path
 
@@ -359,9 +370,25 @@ def load_result(path: PathLike) -> SavedResult:
         values.update({k: summary[k] for k in SUMMARY if k in summary})
         return SavedResult(preplanned=pre, replans_log=replans, events=events, scan_times=z["scan_times"],
                            scan_points=_split(z["scan_points"], z["scan_count"]),
-                           meta=json.loads(str(z["meta_json"])), **values)
+                           meta=json.loads(str(z["meta_json"])),
+                           scenario_yaml=str(z["scenario_yaml"]) if "scenario_yaml" in z.files else "", **values)
 
 
 def scenario_of(result: SavedResult) -> Scenario:
-    """The scenario a saved result was run from (re-read from its file)."""
-    return load_scenario(result.meta["scenario_file"])
+    """The scenario a saved result was run from.
+
+    Parsed from the text embedded in the result (the file as it was run; map files resolved
+    beside the original file), or, for a result saved without it, re-read from ``scenario_file``.
+    """
+    source = Path(result.meta["scenario_file"])
+    if not result.scenario_yaml:
+        return load_scenario(source)
+    import yaml
+
+    from .scenario import ScenarioError, parse_scenario
+
+    try:
+        raw = yaml.safe_load(result.scenario_yaml)
+    except yaml.YAMLError as e:
+        raise ScenarioError(f"{source.name} (embedded in the result): not valid YAML: {e}") from None
+    return parse_scenario(raw, source=source.name, base_dir=source.parent)
