@@ -57,7 +57,8 @@ def build_parser() -> argparse.ArgumentParser:
                        description="Run the paper's scenario (Sec. IV) with no avoidance, the compression-spring "
                        "baseline and the hyperelliptic method; write Fig. 3, 4, 7(a)/(b), the time series, an "
                        "animated GIF and metrics.json to DIR and print a summary table. Exit 0 when the "
-                       "hyperelliptic run reaches the goal without collision.",
+                       "hyperelliptic run reaches the goal without collision and every run's outcome matches "
+                       "the scenario's `expected:` section (else a WARNING and exit 3, see below).",
                        epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
     d.add_argument("--out", metavar="DIR", default="out/demo", help="output folder (default: out/demo)")
     d.add_argument("--quick", action="store_true",

@@ -36,8 +36,8 @@ METHOD_STYLE = {
 }
 
 __all__ = [
-    "METHOD_STYLE", "side_by_side", "rectangle_corners", "set_polygons", "side_legend", "plot_hyperellipses", "plot_repulsion", "plot_trajectory",
-    "plot_time_series", "draw_obstacles", "animate_run",
+    "METHOD_STYLE", "side_by_side", "rectangle_corners", "set_polygons", "side_legend", "plot_hyperellipses",
+    "plot_repulsion", "plot_trajectory", "plot_time_series", "draw_obstacles", "animate_run",
 ]
 
 

@@ -40,8 +40,8 @@ SUMMARY = ("reached_goal", "collided", "object_collided", "robot_collided", "dro
 COLLISION_KINDS = (_core.EventKind.object_collision, _core.EventKind.robot_collision)
 
 __all__ = ["SERIES", "SUMMARY", "COLLISION_KINDS", "SavedEvent", "SavedReplan", "SavedPath", "SavedResult",
-           "ResultLike", "run_scenario", "from_simulation", "save_result", "load_result", "metrics", "succeeded", "scenario_of",
-           "event_kind"]
+           "ResultLike", "run_scenario", "from_simulation", "save_result", "load_result", "metrics", "succeeded",
+           "scenario_of", "event_kind"]
 
 
 # --------------------------------------------------------------------------- the saved types
@@ -252,7 +252,8 @@ def run_scenario(scenario: Scenario, method: Optional[str] = None, *, progress: 
             next_report += progress_interval
     saved = from_simulation(sim.result(), scenario, m)
     if scan_times:
-        keep = np.unique(np.linspace(0, len(scan_times) - 1, min(len(scan_times), record_scans * 2)).round().astype(int))
+        want = min(len(scan_times), record_scans * 2)
+        keep = np.unique(np.linspace(0, len(scan_times) - 1, want).round().astype(int))
         saved.scan_times = np.asarray(scan_times)[keep]
         saved.scan_points = [scan_points[i] for i in keep]
     return saved
