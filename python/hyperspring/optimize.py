@@ -55,6 +55,12 @@ class OptimizeOutcome:
     certificate: _core.CertificateResult
 
 
+def _truth(sc: Scenario) -> _core.Obstacles:
+    # The exact true obstacles with the walls. Built by scenario.exact_obstacles today; when the
+    # scene model binds its own obstacle sets with walls (issue 10), this is the one line to change.
+    return exact_obstacles(sc.obstacles, sc.workspace)
+
+
 def points_within_range(points: "ArrayLike", robots: "ArrayLike", rng: float) -> "NDArray[np.float64]":
     """The points (M, 2) [m] within ``rng`` [m] of any of the robot positions (K, 2) [m]."""
     pts = np.asarray(points, dtype=float).reshape(-1, 2)
@@ -95,7 +101,7 @@ def optimize_scenario(sc: Scenario, method: Optional[str] = None, points: Option
         pts = np.ascontiguousarray(np.asarray(points, dtype=np.float64).reshape(-1, 2))
     opt = _core.SpringPathOptimizer(sc.potential_object(), sc.optimizer_settings(m))
     res = opt.optimize(np.ascontiguousarray(pre.P), np.ascontiguousarray(pre.theta), pts)
-    truth = exact_obstacles(sc.obstacles, sc.workspace)
+    truth = _truth(sc)
     L, H = sc.object["length"], sc.object["width"]
     cert_pre = _core.certify_path(np.ascontiguousarray(pre.object_poses), L, H, truth)
     cert_opt = _core.certify_path(np.ascontiguousarray(res.object_poses), L, H, truth)
@@ -106,7 +112,7 @@ def optimize_scenario(sc: Scenario, method: Optional[str] = None, points: Option
 
 def pose_clearances(sc: Scenario, poses: "ArrayLike") -> "NDArray[np.float64]":
     """Exact clearance [m] of the object at each pose (N, 3) against the scenario's truth (walls included)."""
-    truth = exact_obstacles(sc.obstacles, sc.workspace)
+    truth = _truth(sc)
     L, H = sc.object["length"], sc.object["width"]
     arr = np.asarray(poses, dtype=float).reshape(-1, 3)
     return np.array([_core.certify_path(np.ascontiguousarray(p[None, :]), L, H, truth).min_clearance for p in arr])
