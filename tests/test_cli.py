@@ -163,6 +163,10 @@ def test_run_exit_codes_and_plot(tmp_path, capsys):
     assert rc == cli.EXIT_UNEXPECTED
     assert "WARNING: doorway/none: outcome differs from the scenario's expected section" in err
     assert json.loads((tmp_path / "b" / "metrics.json").read_text())["matches_expected"] is False
+    # --seed on a scene without noise says that it changes nothing
+    rc = cli.main(["run", str(tmp_path / "doorway_expect.yaml"), "--method", "none", "--seed", "7",
+                   "--out", str(tmp_path / "c")])
+    assert rc == cli.EXIT_FAILED and "--seed does not change the run" in capsys.readouterr().err
     # plot exits 0 once the figures are written, and says that the plotted run failed
     rc = cli.main(["plot", str(tmp_path / "a" / "result.npz"), "--out", str(tmp_path / "p")])
     out = capsys.readouterr().out
@@ -186,3 +190,13 @@ def test_closed_loop_outcome_matches_file(path, method):
         assert res.collided == exp.collided, f"min clearance {res.min_clearance:+.4f} m"
     if exp.reached_goal is not None:
         assert res.reached_goal == exp.reached_goal
+
+
+def test_has_randomness():
+    scene = load_scenario(ROOT / "scenarios" / "doorway.yaml").scene()
+    assert not cli.has_randomness(scene)
+    scene.laser.noise_std = 0.01
+    assert cli.has_randomness(scene)
+    scene.laser.noise_std = 0.0
+    scene.localization.drift_theta = 0.001
+    assert cli.has_randomness(scene)

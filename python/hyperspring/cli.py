@@ -172,6 +172,12 @@ def _check_expected(name: str, method: str, met: Mapping[str, Any], quick: bool 
     return False
 
 
+def has_randomness(scene: Any) -> bool:
+    """Whether a ``hyperspring.Scene`` draws random numbers (laser noise or dropout, odometry drift)."""
+    laser, loc = scene.laser, scene.localization
+    return bool(laser.noise_std > 0 or laser.dropout_probability > 0 or loc.drift_xy > 0 or loc.drift_theta > 0)
+
+
 def write_run_figures(out: Path, scenario: Any, result: Any, method: str, gif: bool = False,
                       quick: bool = False) -> List[Path]:
     """Trajectory (Fig. 7 style) and time-series figures of one run; optionally the GIF."""
@@ -271,6 +277,9 @@ def cmd_run(args: argparse.Namespace) -> int:
     out = Path(args.out) if args.out else Path("out") / f"{sc.name}-{m}"
     out.mkdir(parents=True, exist_ok=True)
     _log(f"hyperspring run: {sc.name!r} method {m} seed {sc.seed} -> {out}/")
+    if args.seed is not None and not has_randomness(sc.scene(m)):
+        _log(f"note: {sc.name!r} has no randomness (laser noise, dropout and odometry drift are all 0): "
+             "--seed does not change the run")
     res = run_scenario(sc, m, progress=sys.stderr, record_scans=120 if args.gif else 0)
     res.meta["quick"] = bool(args.quick)
     save_result(out / "result.npz", res)
