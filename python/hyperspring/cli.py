@@ -13,11 +13,16 @@ import json
 import sys
 import time
 from pathlib import Path
-from typing import Any, Dict, List, Mapping, Optional
+from typing import TYPE_CHECKING, Any, Dict, List, Mapping, NoReturn, Optional
 
 import numpy as np
 
-from .optimize import certificate_dict, optimize_scenario, pose_clearances, read_points
+from .optimize import OptimizeOutcome, certificate_dict, optimize_scenario, pose_clearances, read_points
+
+if TYPE_CHECKING:
+    from ._core import Scene
+    from .runs import ResultLike
+    from .scenario import Scenario
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_UNEXPECTED = 0, 1, 2, 3
 METHODS = ("hyperelliptic", "baseline", "none")
@@ -40,7 +45,7 @@ def packaged_scenario(name: str = "paper") -> Path:
 
 
 class _Parser(argparse.ArgumentParser):
-    def error(self, message: str) -> Any:  # usage errors exit 2, as argparse does, with our prog prefix
+    def error(self, message: str) -> NoReturn:  # usage errors exit 2, as argparse does, with our prog prefix
         self.print_usage(sys.stderr)
         self.exit(EXIT_USAGE, f"{self.prog}: error: {message}\n")
 
@@ -146,14 +151,14 @@ def _table(rows: Dict[str, dict]) -> str:
     return "\n".join(lines)
 
 
-def _collision_points(result: Any) -> np.ndarray:
+def _collision_points(result: "ResultLike") -> np.ndarray:
     from ._core import EventKind
 
     pts = [e.position for e in result.events if e.kind == EventKind.object_collision]
     return np.asarray(pts, dtype=float).reshape(-1, 2)
 
 
-def _status(result: Any) -> str:
+def _status(result: "ResultLike") -> str:
     s = "collided" if result.collided else "no collision"
     s += ", dropped" if result.dropped else ""
     return s + (", reached goal" if result.reached_goal else ", goal NOT reached")
@@ -172,13 +177,13 @@ def _check_expected(name: str, method: str, met: Mapping[str, Any], quick: bool 
     return False
 
 
-def has_randomness(scene: Any) -> bool:
+def has_randomness(scene: "Scene") -> bool:
     """Whether a ``hyperspring.Scene`` draws random numbers (laser noise or dropout, odometry drift)."""
     laser, loc = scene.laser, scene.localization
     return bool(laser.noise_std > 0 or laser.dropout_probability > 0 or loc.drift_xy > 0 or loc.drift_theta > 0)
 
 
-def write_run_figures(out: Path, scenario: Any, result: Any, method: str, gif: bool = False,
+def write_run_figures(out: Path, scenario: "Scenario", result: "ResultLike", method: str, gif: bool = False,
                       quick: bool = False) -> List[Path]:
     """Trajectory (Fig. 7 style) and time-series figures of one run; optionally the GIF."""
     import matplotlib.pyplot as plt
@@ -201,7 +206,7 @@ def write_run_figures(out: Path, scenario: Any, result: Any, method: str, gif: b
     return files
 
 
-def _series(result: Any) -> Dict[str, np.ndarray]:
+def _series(result: "ResultLike") -> Dict[str, np.ndarray]:
     return {"t": result.t, "clearance": result.clearance, "formation_error": result.formation_error}
 
 
@@ -212,7 +217,7 @@ def _exit_code(succeeded_goal: bool, as_expected: bool) -> int:
     return EXIT_OK if succeeded_goal else EXIT_FAILED
 
 
-def _demo_figures(out: Path, sc: Any, results: Mapping[str, Any], gif: bool, quick: bool) -> None:
+def _demo_figures(out: Path, sc: "Scenario", results: Mapping[str, "ResultLike"], gif: bool, quick: bool) -> None:
     import matplotlib.pyplot as plt
 
     from . import plotting
@@ -307,7 +312,7 @@ def cmd_plot(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
-def _optimize_figure(path: Path, sc: Any, r: Any) -> None:
+def _optimize_figure(path: Path, sc: "Scenario", r: OptimizeOutcome) -> None:
     from . import plotting
 
     fig, axes = plotting.side_by_side(sc, 2)

@@ -26,8 +26,12 @@ if TYPE_CHECKING:
     from matplotlib.figure import Figure
 
     from ._core import ObstacleSet, Scene
+    from .runs import ResultLike
+    from .scenario import Scenario
 
 PathLike = Union[str, Path]
+#: a figure's scene: a Scenario (its C++ Scene is drawn) or a hyperspring.Scene
+SceneLike = Union["Scenario", "Scene"]
 
 METHOD_STYLE = {
     "none": {"color": "tab:red", "label": "preplanned path (no avoidance)"},
@@ -132,7 +136,7 @@ def set_polygons(obstacles: "ObstacleSet") -> List[np.ndarray]:
     return boxes + [np.asarray(p.vertices) for p in obstacles.polygons]
 
 
-def _scene(scenario: Any) -> "Scene":
+def _scene(scenario: SceneLike) -> "Scene":
     """The C++ ``Scene`` a figure draws (the one place that owns obstacles, workspace and sizes)."""
     from ._core import Scene
 
@@ -150,7 +154,7 @@ def _draw_set(ax: "Axes", obstacles: "ObstacleSet", label: str, **style: Any) ->
         first = False
 
 
-def draw_obstacles(ax: "Axes", scenario: Any, show_prior: bool = True, map_alpha: float = 0.8) -> None:
+def draw_obstacles(ax: "Axes", scenario: SceneLike, show_prior: bool = True, map_alpha: float = 0.8) -> None:
     """True obstacles (filled grey), prior-map obstacles (dashed outline), maps as images, walls.
 
     ``scenario`` is a :class:`~hyperspring.scenario.Scenario` or a ``hyperspring.Scene``; what is
@@ -172,7 +176,7 @@ def draw_obstacles(ax: "Axes", scenario: Any, show_prior: bool = True, map_alpha
                            ls="-" if ws.walls else ":", zorder=2))
 
 
-def _scene_axes(ax: "Axes", scenario: Any, margin: float = 0.3) -> None:
+def _scene_axes(ax: "Axes", scenario: SceneLike, margin: float = 0.3) -> None:
     ws = _scene(scenario).workspace
     (x0, y0), (x1, y1) = np.asarray(ws.lower, dtype=float), np.asarray(ws.upper, dtype=float)
     ax.set_xlim(x0 - margin, x1 + margin)
@@ -189,7 +193,7 @@ def _draw_object(ax: "Axes", pose: Sequence[float], size: Tuple[float, float], c
                               zorder=zorder, label=label))
 
 
-def side_by_side(scenario: Any, count: int) -> Tuple["Figure", np.ndarray]:
+def side_by_side(scenario: SceneLike, count: int) -> Tuple["Figure", np.ndarray]:
     """A figure with `count` scene panels: side by side for squarish scenes,
     stacked for wide ones, with room on the right of each for its legend."""
     ws = _scene(scenario).workspace
@@ -220,7 +224,7 @@ def _draw_footprints(ax: "Axes", poses: np.ndarray, size: Tuple[float, float], c
             _draw_object(ax, poses[i], size, "tab:red", alpha=0.08, lw=0.3)
 
 
-def plot_trajectory(ax: "Axes", scenario: Any, object_poses: "np.ndarray", *, method: str, title: str,
+def plot_trajectory(ax: "Axes", scenario: SceneLike, object_poses: np.ndarray, *, method: str, title: str,
                     clearance: Optional[np.ndarray] = None, footprints: int = 14,
                     planned: Optional[np.ndarray] = None, collisions: Optional[np.ndarray] = None,
                     show_legend: bool = True) -> None:
@@ -290,8 +294,8 @@ def plot_time_series(path: PathLike, series: Mapping[str, Mapping[str, np.ndarra
 
 
 # --------------------------------------------------------------------------- animation
-def animate_run(path: PathLike, scenario: Any, result: Any, *, method: str = "", max_frames: int = 120, fps: int = 10,
-                dpi: int = 60) -> Path:
+def animate_run(path: PathLike, scenario: SceneLike, result: "ResultLike", *, method: str = "",
+                max_frames: int = 120, fps: int = 10, dpi: int = 60) -> Path:
     """An animated GIF of a simulated run: robots, object, laser hits, current pathway points.
 
     ``result`` is a ``SimulationResult`` (or a :class:`~hyperspring.runs.SavedResult`)
