@@ -16,6 +16,7 @@ option(HYPERSPRING_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSa
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
+include(${PROJECT_SOURCE_DIR}/cmake/ProjectWarnings.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(box2d 2.4 REQUIRED)
@@ -46,7 +47,7 @@ add_library(hyperspring_private INTERFACE)
 target_include_directories(hyperspring_private INTERFACE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(hyperspring_private INTERFACE hyperspring_core)
 target_link_libraries(hyperspring_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE box2d::box2d)
-target_compile_options(hyperspring_core PRIVATE -Wall -Wextra -Wpedantic)
+hyperspring_warnings(hyperspring_core)
 
 # ---- install + exported CMake package (find_package(hyperspring CONFIG)) ----
 if(NOT SKBUILD)
@@ -87,6 +88,7 @@ if(HYPERSPRING_BUILD_PYTHON)
   file(GLOB HYPERSPRING_BINDINGS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bindings/*.cpp)
   pybind11_add_module(_core ${HYPERSPRING_BINDINGS})
   target_link_libraries(_core PRIVATE hyperspring_core hyperspring_private)
+  hyperspring_warnings(_core)
   target_compile_definitions(_core PRIVATE HYPERSPRING_VERSION="${PROJECT_VERSION}")
   install(TARGETS _core LIBRARY DESTINATION hyperspring COMPONENT python)
 endif()

@@ -5,15 +5,17 @@ find_package(benchmark REQUIRED)
 foreach(name bench_potential bench_optimizer bench_simulator)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE hyperspring_private benchmark::benchmark)
-  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  hyperspring_warnings(${name})
 endforeach()
 
 # Not a benchmark: prints a hash of the bits of many optimiser results, so that a
 # change to the core can be checked to leave every result bit-identical.
 add_executable(result_fingerprint result_fingerprint.cpp)
 target_link_libraries(result_fingerprint PRIVATE hyperspring_private)
+hyperspring_warnings(result_fingerprint)
 
 # Not a benchmark either: the timer that ab_compare.sh builds per revision (built
 # here too so that it keeps compiling).
 add_executable(optimize_timer optimize_timer.cpp)
 target_link_libraries(optimize_timer PRIVATE hyperspring_private)
+hyperspring_warnings(optimize_timer)

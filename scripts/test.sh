@@ -14,14 +14,15 @@ export PATH="$root/.venv/bin:$PATH"
 
 echo "== C++ build + ctest"
 cmake -S . -B build/cpp -G Ninja -DCMAKE_BUILD_TYPE=Release \
-  -DCMAKE_INSTALL_PREFIX="$root/build/prefix" -DHYPERSPRING_BUILD_BENCHMARKS=ON
+  -DCMAKE_INSTALL_PREFIX="$root/build/prefix" -DHYPERSPRING_BUILD_BENCHMARKS=ON \
+  -DHYPERSPRING_WERROR=ON
 cmake --build build/cpp -j"$jobs"
 ctest --test-dir build/cpp --output-on-failure -j"$jobs"
 
 echo "== install + find_package(hyperspring) from a separate project"
 rm -rf build/prefix build/consumer
 cmake --install build/cpp
-cmake -S examples -B build/consumer -G Ninja -DCMAKE_PREFIX_PATH="$root/build/prefix"
+cmake -S examples -B build/consumer -G Ninja -DCMAKE_PREFIX_PATH="$root/build/prefix" -DHYPERSPRING_WERROR=ON
 cmake --build build/consumer -j"$jobs"
 for exe in build/consumer/example_*; do
   echo "-- running $exe"; "$exe" > /dev/null
