@@ -37,9 +37,10 @@ target_compile_features(hyperspring_core PUBLIC cxx_std_17)
 target_include_directories(hyperspring_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-# Private headers (kernels, point grid, validation helpers) live in src/ only.
-# FIXME(layout): PUBLIC until the potential's inline kernel leaves the public header.
-target_include_directories(hyperspring_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
+# Private headers (kernels, point grid, validation helpers) live in src/ only and
+# are not part of the API: the installed headers compile without them
+# (cpp_tests/method/test_public_headers.cpp).
+target_include_directories(hyperspring_core PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # In-tree consumers that test or bind internals (cpp_tests, benchmarks, bindings)
 # link this too; it is never installed.
 add_library(hyperspring_private INTERFACE)

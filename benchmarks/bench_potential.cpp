@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "bench_scene.hpp"
+#include "method/integer_root.hpp"
+#include "method/potential_kernel.hpp"
 
 using namespace hyperspring;
 
@@ -39,14 +41,14 @@ void BM_PushLocal(benchmark::State& state) {
   for (Eigen::Index i = 0; i < pts.rows(); ++i) {
     Vector2d f;
     double d;
-    near += pot.push_local(pts.row(i).transpose(), &f, &d);
+    near += detail::kernel_of(pot).push_local(pts.row(i).transpose(), &f, &d);
   }
   for (auto _ : state) {
     Vector2d sum = Vector2d::Zero();
     for (Eigen::Index i = 0; i < pts.rows(); ++i) {
       Vector2d f;
       double d;
-      if (pot.push_local(pts.row(i).transpose(), &f, &d)) sum += f;
+      if (detail::kernel_of(pot).push_local(pts.row(i).transpose(), &f, &d)) sum += f;
     }
     benchmark::DoNotOptimize(sum);
   }
@@ -64,14 +66,16 @@ void BM_PushLocalNear(benchmark::State& state) {
   for (Eigen::Index i = 0; i < all.rows(); ++i) {
     Vector2d f;
     double d;
-    if (pot.push_local(all.row(i).transpose(), &f, &d)) pts.push_back(all.row(i).transpose());
+    if (detail::kernel_of(pot).push_local(all.row(i).transpose(), &f, &d)) pts.push_back(all.row(i).transpose());
   }
   for (auto _ : state) {
     Vector2d sum = Vector2d::Zero();
     for (const Vector2d& p : pts) {
-      Vector2d f;
+      // Every point here passes the bound, so push_local writes f; zeroed anyway
+      // (GCC cannot see that, and reading an unwritten f would be a real bug).
+      Vector2d f = Vector2d::Zero();
       double d;
-      pot.push_local(p, &f, &d);
+      detail::kernel_of(pot).push_local(p, &f, &d);
       sum += f;
     }
     benchmark::DoNotOptimize(sum);

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "method/integer_root.hpp"
+#include "method/potential_kernel.hpp"
 #include "hyperspring/method/hyperelliptic_potential.hpp"
 
 using namespace hyperspring;
@@ -78,8 +79,8 @@ TEST(HyperellipticPotential, PushOnlyLocalIsPushLocalBitForBit) {
       if (i % 4 == 3) q *= 1e-6;
       Vector2d a(7, 7), b(7, 7);
       double d = 0.0;
-      const bool in_range = pot.push_local(q, &a, &d) && !(d > p.d_min);
-      ASSERT_EQ(pot.push_only_local(q, &b), in_range) << "n = " << n << " q = " << q.transpose();
+      const bool in_range = detail::kernel_of(pot).push_local(q, &a, &d) && !(d > p.d_min);
+      ASSERT_EQ(detail::kernel_of(pot).push_only_local(q, &b), in_range) << "n = " << n << " q = " << q.transpose();
       if (in_range) {
         ASSERT_EQ(a.x(), b.x()) << "n = " << n;
         ASSERT_EQ(a.y(), b.y()) << "n = " << n;
@@ -89,9 +90,9 @@ TEST(HyperellipticPotential, PushOnlyLocalIsPushLocalBitForBit) {
       // Two at a time: the same decisions and bits as one at a time.
       const Vector2d q2(ux(rng), uy(rng));
       Vector2d c(7, 7), e(7, 7), f(7, 7);
-      const int mask = pot.push_only_pair(q, q2, &c, &e);
+      const int mask = detail::kernel_of(pot).push_only_pair(q, q2, &c, &e);
       ASSERT_EQ((mask & 1) != 0, in_range) << "n = " << n;
-      ASSERT_EQ((mask & 2) != 0, pot.push_only_local(q2, &f)) << "n = " << n;
+      ASSERT_EQ((mask & 2) != 0, detail::kernel_of(pot).push_only_local(q2, &f)) << "n = " << n;
       if (mask & 1) {
         ASSERT_EQ(c.x(), a.x());
         ASSERT_EQ(c.y(), a.y());
@@ -145,7 +146,7 @@ TEST(HyperellipticPotential, KernelStaysFiniteForExtremeScales) {
           const Vector2d q(scale * pot.a() * unit(rng), scale * pot.b() * unit(rng));
           Vector2d push(0, 0);
           double d = 0.0;
-          if (pot.push_local(q, &push, &d)) {
+          if (detail::kernel_of(pot).push_local(q, &push, &d)) {
             ASSERT_TRUE(std::isfinite(d) && push.allFinite())
                 << "L = " << L << " n = " << n << " d_min = " << d_min << " q = " << q.transpose();
           }

@@ -172,7 +172,10 @@ TEST(SpringPathOptimizer, NoObstaclesMeansNoPushAndModelNoneIgnoresObstacles) {
   s.model = ObstacleModel::none;
   const OptimizerResult none = SpringPathOptimizer(object_2m(), s).optimize(P, th, obs);
   EXPECT_EIGEN_NEAR(none.P, P, 1e-12);
-  EXPECT_LT(none.smallest_distance, 1.0);  // diagnostics still report the obstacles
+  // The model's own diagnostics: no push, no active point, no distance in range.
+  EXPECT_EQ(none.active_points, 0);
+  EXPECT_EQ(none.repulsion.cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_TRUE(std::isinf(none.smallest_distance));
   const OptimizerResult hyper = SpringPathOptimizer(object_2m()).optimize(P, th, obs);
   EXPECT_GT((hyper.P - P).cwiseAbs().maxCoeff(), 1e-3);
   s.model = ObstacleModel::compression_spring;

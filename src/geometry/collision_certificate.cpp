@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "common/validation.hpp"
+#include "geometry/point_grid.hpp"
 
 namespace hyperspring {
 
@@ -143,97 +144,13 @@ void check_box(double length, double width) {
   require_positive("width", width);
 }
 
-/// Uniform grid over the obstacle points, stored cell by cell (row-major cells),
-/// so a rectangle of cells maps to one contiguous index range per cell row.
-class PointGrid {
- public:
-  void build(const RowMatrixX2d& points, double cell_hint) {
-    const Eigen::Index m = points.rows();
-    xy_.resize(static_cast<std::size_t>(2 * m));
-    if (m == 0) return;
-    x0_ = points.col(0).minCoeff();
-    y0_ = points.col(1).minCoeff();
-    const double w = points.col(0).maxCoeff() - x0_, h = points.col(1).maxCoeff() - y0_;
-    nx_ = ny_ = 1;
-    cell_ = kInf;
-    if (std::isfinite(w) && std::isfinite(h)) {
-      // Cells about the half-diagonal, but never more than ~4 per point.
-      const double max_cells = 4.0 * static_cast<double>(m) + 16.0;
-      double c = cell_hint;
-      for (;;) {
-        const double cx = std::floor(w / c) + 1.0, cy = std::floor(h / c) + 1.0;
-        if (cx * cy <= max_cells) {
-          nx_ = static_cast<Eigen::Index>(cx);
-          ny_ = static_cast<Eigen::Index>(cy);
-          break;
-        }
-        c *= std::sqrt(cx * cy / max_cells) * 1.01;
-      }
-      cell_ = c;
-    }
-    start_.assign(static_cast<std::size_t>(nx_ * ny_ + 1), 0);
-    cell_of_.resize(static_cast<std::size_t>(m));
-    for (Eigen::Index i = 0; i < m; ++i) {
-      const Eigen::Index cell = index_y(points(i, 1)) * nx_ + index_x(points(i, 0));
-      cell_of_[static_cast<std::size_t>(i)] = cell;
-      ++start_[static_cast<std::size_t>(cell + 1)];
-    }
-    for (std::size_t k = 1; k < start_.size(); ++k) start_[k] += start_[k - 1];
-    std::vector<Eigen::Index> fill(start_.begin(), start_.end() - 1);
-    for (Eigen::Index i = 0; i < m; ++i) {
-      const std::size_t slot = static_cast<std::size_t>(fill[static_cast<std::size_t>(cell_of_[i])]++);
-      xy_[2 * slot] = points(i, 0);
-      xy_[2 * slot + 1] = points(i, 1);
-    }
-  }
-
-  /// Replaces `out` with the (grid-order) indices of the points within `radius` of
-  /// the segment a–b (radius may be +inf: every point).
-  void gather(double ax, double ay, double bx, double by, double radius, std::vector<Eigen::Index>& out) const {
-    out.clear();
-    if (xy_.empty() || !(radius >= 0.0)) return;
-    const Eigen::Index ix0 = index_x(std::min(ax, bx) - radius), ix1 = index_x(std::max(ax, bx) + radius);
-    const Eigen::Index iy0 = index_y(std::min(ay, by) - radius), iy1 = index_y(std::max(ay, by) + radius);
-    const double ex = bx - ax, ey = by - ay, ee = ex * ex + ey * ey;
-    const double r2 = radius * radius;
-    for (Eigen::Index iy = iy0; iy <= iy1; ++iy) {
-      const Eigen::Index first = start_[static_cast<std::size_t>(iy * nx_ + ix0)];
-      const Eigen::Index last = start_[static_cast<std::size_t>(iy * nx_ + ix1 + 1)];
-      for (Eigen::Index k = first; k < last; ++k) {
-        const double px = xy_[2 * k] - ax, py = xy_[2 * k + 1] - ay;
-        const double t = ee > 0.0 ? std::clamp((px * ex + py * ey) / ee, 0.0, 1.0) : 0.0;
-        const double dx = px - t * ex, dy = py - t * ey;
-        if (dx * dx + dy * dy <= r2) out.push_back(k);
-      }
-    }
-  }
-
-  double x(Eigen::Index k) const { return xy_[static_cast<std::size_t>(2 * k)]; }
-  double y(Eigen::Index k) const { return xy_[static_cast<std::size_t>(2 * k + 1)]; }
-
- private:
-  // Clamped in double before the cast, so ±inf and far queries are safe.
-  Eigen::Index index_of(double v, double origin, Eigen::Index n) const {
-    if (n == 1) return 0;
-    const double c = std::floor((v - origin) / cell_);
-    return static_cast<Eigen::Index>(std::clamp(c, 0.0, static_cast<double>(n - 1)));
-  }
-  Eigen::Index index_x(double x) const { return index_of(x, x0_, nx_); }
-  Eigen::Index index_y(double y) const { return index_of(y, y0_, ny_); }
-
-  std::vector<double> xy_;
-  std::vector<Eigen::Index> start_, cell_of_;
-  double x0_ = 0.0, y0_ = 0.0, cell_ = kInf;
-  Eigen::Index nx_ = 1, ny_ = 1;
-};
-
 /// Keeps the running minimum over all checked poses, ties resolved towards the
 /// earlier place on the path so the answer does not depend on the checking order.
 class Evaluator {
  public:
   Evaluator(const Obstacles& obstacles, double hx, double hy)
       : obstacles_(obstacles), hx_(hx), hy_(hy), R_(std::hypot(hx, hy)) {
-    grid_.build(obstacles.points, R_);
+    if (obstacles.points.rows() > 0) grid_ = PointGrid(obstacles.points, R_);
     for (const ConvexPolygon& p : obstacles.polygons) {
       const Vector2d m = p.vertices.colwise().mean().transpose();
       const double r = (p.vertices.rowwise() - m.transpose()).rowwise().norm().maxCoeff();
@@ -241,14 +158,23 @@ class Evaluator {
     }
   }
 
-  /// Prepares the point candidates for poses whose centres lie on the segment a–b.
-  void gather(const Pose2& a, const Pose2& b) { grid_.gather(a.x(), a.y(), b.x(), b.y(), best_ + R_, candidates_); }
+  /// Prepares the point candidates for poses whose centres lie on the segment a–b:
+  /// the points within best + R of it, in input order (so that of two points with
+  /// the same clearance at one pose the earlier row is the witness, whatever the grid).
+  void gather(const Pose2& a, const Pose2& b) {
+    candidates_.clear();
+    grid_.for_each_near_segment(a.head<2>(), b.head<2>(), best_ + R_, [&](const Vector2d& p, int index) {
+      candidates_.push_back({index, p.x(), p.y()});
+    });
+    std::sort(candidates_.begin(), candidates_.end(),
+              [](const Candidate& p, const Candidate& q) { return p.index < q.index; });
+  }
 
   void evaluate(const Pose2& pose, Eigen::Index segment, double fraction) {
     const Frame f(pose, hx_, hy_);
     double rho = best_ + R_;
-    for (const Eigen::Index k : candidates_) {
-      const double px = grid_.x(k), py = grid_.y(k);
+    for (const Candidate& k : candidates_) {
+      const double px = k.x, py = k.y;
       const double dx = px - f.cx, dy = py - f.cy;
       // rho < 0: every point has clearance ≥ −R > best, nothing here can win.
       if (rho < 0.0 || dx * dx + dy * dy > rho * rho) continue;
@@ -300,11 +226,15 @@ class Evaluator {
     Vector2d center;
     double radius;
   };
+  struct Candidate {
+    int index;
+    double x, y;
+  };
   const Obstacles& obstacles_;
   double hx_, hy_, R_;
   PointGrid grid_;
   std::vector<Bound> bounds_;
-  std::vector<Eigen::Index> candidates_;
+  std::vector<Candidate> candidates_;
   std::vector<double> scratch_;
   double best_ = kInf;
   Eigen::Index segment_ = std::numeric_limits<Eigen::Index>::max();

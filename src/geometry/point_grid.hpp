@@ -1,6 +1,7 @@
 // A uniform grid over a fixed set of 2-D points for box queries: built once
 // (O(M), counting sort into contiguous cells), queried without allocation.
-// The optimiser uses it so that obstacle points far from the object cost nothing.
+// The optimiser and the collision certificate use it so that obstacle points far
+// from the object cost nothing.
 // A `window` keeps only the points inside a box, so that points which can never
 // be queried cost one comparison at build time and nothing after.
 #pragma once
@@ -88,6 +89,23 @@ class PointGrid {
       const int row = cy * nx_;
       for (int k = start_[row + ca]; k < start_[row + cb + 1]; ++k) f(points_[k], index_[k]);
     }
+  }
+
+  /// Calls f(point, index) for exactly the points within `radius` [m] of the segment
+  /// a–b (a == b: of the point a; radius may be +inf: every point), in the order of
+  /// for_each_in_box over the segment's bounding box grown by `radius`.
+  template <class F>
+  void for_each_near_segment(const Vector2d& a, const Vector2d& b, double radius, F&& f) const {
+    if (points_.empty() || !(radius >= 0.0)) return;
+    const Vector2d lo = a.cwiseMin(b).array() - radius, hi = a.cwiseMax(b).array() + radius;
+    const double ex = b.x() - a.x(), ey = b.y() - a.y(), ee = ex * ex + ey * ey;
+    const double r2 = radius * radius;
+    for_each_in_box(lo, hi, [&](const Vector2d& p, int index) {
+      const double px = p.x() - a.x(), py = p.y() - a.y();
+      const double t = ee > 0.0 ? std::clamp((px * ex + py * ey) / ee, 0.0, 1.0) : 0.0;
+      const double dx = px - t * ex, dy = py - t * ey;
+      if (dx * dx + dy * dy <= r2) f(p, index);
+    });
   }
 
   std::size_t size() const { return points_.size(); }

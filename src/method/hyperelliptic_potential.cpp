@@ -7,6 +7,8 @@
 #include <string>
 
 #include "common/validation.hpp"
+#include "method/potential_kernel.hpp"
+#include "method/repulsion_accumulator.hpp"
 
 namespace hyperspring {
 
@@ -61,17 +63,31 @@ HyperellipticPotential::HyperellipticPotential(const PotentialParams& params) : 
   params_.s1 = s1_;
   params_.s2 = s2_;
   params_.robot_distance = s2_ - s1_;
+  kernel_ = std::make_shared<const detail::PotentialKernel>(params_);
+  a_ = kernel_->a();
+  b_ = kernel_->b();
+}
+
+namespace detail {
+
+PotentialKernel::PotentialKernel(const PotentialParams& params)
+    : B_(params.B),
+      d_max_(params.d_max),
+      d_min_(params.d_min),
+      half_length_(0.5 * params.length),
+      s1_(*params.s1),
+      normalization_(params.normalization) {
   two_n_ = 2.0 * params.n;
   const double bulge = std::pow(2.0, 1.0 / two_n_);  // Eq. 2
   a_ = 0.5 * params.length * bulge;
   b_ = 0.5 * params.width * bulge;
   cutoff_m_ = 1.0 + params.d_min;
   int_e_ = (two_n_ == std::floor(two_n_) && two_n_ <= kMaxIntegerPower) ? static_cast<int>(two_n_) - 1 : 0;
-  saturated_ = params_.B / (params_.d_max * params_.d_max * params_.d_max);
+  saturated_ = B_ / (d_max_ * d_max_ * d_max_);
   inv_a_ = 1.0 / a_;
   inv_b_ = 1.0 / b_;
   inv_two_n_ = 1.0 / two_n_;
-  inv_c_ = 1.0 / (s2_ - s1_);
+  inv_c_ = 1.0 / (*params.s2 - *params.s1);
   if (int_e_ > 0) {
     // The direct form works on m ≤ 1 + d_min with F ≤ 2(1 + d_min)^2n and
     // |∇F|² ≤ 2((1 + d_min)^(2n−1)/min(a, b))²: both must stay below 1e290. From
@@ -83,29 +99,77 @@ HyperellipticPotential::HyperellipticPotential(const PotentialParams& params) : 
       f_inner_ = std::pow(1.0 + params.d_max, two_n_) * (1.0 - 1e-12);
       f_outer_ = std::pow(1.0 + params.d_min, two_n_) * (1.0 + 1e-12);
       direct_min_m_ = std::pow(10.0, std::max(-280.0 / k, (-140.0 - log_inv_min) / (k - 1.0)));
-      root_2n_ = detail::IntegerRoot(int_e_ + 1);
+      root_2n_ = IntegerRoot(int_e_ + 1);
     }
   }
 }
 
-double HyperellipticPotential::value(const Vector2d& p) const {
-  return std::pow(std::abs(p.x() / a_), two_n_) + std::pow(std::abs(p.y() / b_), two_n_);
-}
-
-Vector2d HyperellipticPotential::gradient(const Vector2d& p) const {
-  const double u = p.x() / a_, v = p.y() / b_;
-  const double gu = std::copysign(std::pow(std::abs(u), two_n_ - 1.0), u);
-  const double gv = std::copysign(std::pow(std::abs(v), two_n_ - 1.0), v);
-  return Vector2d(two_n_ * gu / a_, two_n_ * gv / b_);
-}
-
-double HyperellipticPotential::distance_at(const Vector2d& p) const {
+double PotentialKernel::distance_at(const Vector2d& p) const {
   const double au = std::abs(p.x() * inv_a_), av = std::abs(p.y() * inv_b_);
   const double m = std::max(au, av);
   if (m == 0.0) return -1.0;
   if (direct(m)) return root_2n_(ipow(au, int_e_) * au + ipow(av, int_e_) * av) - 1.0;  // as kernel()
   return distance_scaled(m, std::min(au, av) / m);
 }
+
+Vector2d PotentialKernel::unit_gradient_at(const Vector2d& p) const {
+  const double u = p.x() * inv_a_, v = p.y() * inv_b_;
+  const double au = std::abs(u), av = std::abs(v);
+  const double m = std::max(au, av);
+  if (m == 0.0) return Vector2d(0.0, 1.0);  // documented convention at the centre
+  if (direct(m)) {  // as kernel()
+    const Vector2d g(std::copysign(ipow(au, int_e_), u) * inv_a_, std::copysign(ipow(av, int_e_), v) * inv_b_);
+    return g / g.norm();
+  }
+  return unit_gradient_scaled(u, v, au >= av, std::min(au, av) / m);
+}
+
+Vector2d PotentialKernel::unit_gradient_scaled(double u, double v, bool u_is_max, double r) const {
+  // ∇F ∝ (sgn(u)|u/m|^(2n−1)/a, sgn(v)|v/m|^(2n−1)/b) with m = max(|u|, |v|): the
+  // larger ratio is exactly 1 (and 1^(2n−1) = 1), the other is r, so |g| > 0.
+  const double pr = pow_2n_minus_1(r);
+  Vector2d g(std::copysign(u_is_max ? 1.0 : pr, u) * inv_a_, std::copysign(u_is_max ? pr : 1.0, v) * inv_b_);
+  return g / g.norm();
+}
+
+bool PotentialKernel::kernel_scaled(double u, double v, double au, double av, double m, Vector2d* push,
+                                    double* d) const {
+  // kernel()'s scaled form: m ≤ 1 + d_min here. d == nullptr: push_only_local.
+  double dist = -1.0;
+  Vector2d unit(0.0, 1.0);  // the centre: d = −1, push along −y (convention of unit_gradient_at)
+  double r = 0.0;
+  if (m > 0.0) {
+    r = std::min(au, av) / m;
+    dist = distance_scaled(m, r);
+  }
+  if (d) *d = dist;
+  if (dist > d_min_) {
+    if (!d) return false;
+    *push = Vector2d::Zero();
+    return true;
+  }
+  const double mag = magnitude(dist);
+  if (m > 0.0) unit = unit_gradient_scaled(u, v, au >= av, r);
+  *push = mag == 0.0 ? Vector2d::Zero() : Vector2d(-mag * unit);
+  return true;
+}
+
+}  // namespace detail
+
+double HyperellipticPotential::value(const Vector2d& p) const {
+  const double two_n = 2.0 * params_.n;  // as the kernel's
+  return std::pow(std::abs(p.x() / a_), two_n) + std::pow(std::abs(p.y() / b_), two_n);
+}
+
+Vector2d HyperellipticPotential::gradient(const Vector2d& p) const {
+  const double two_n = 2.0 * params_.n;  // as the kernel's
+  const double u = p.x() / a_, v = p.y() / b_;
+  const double gu = std::copysign(std::pow(std::abs(u), two_n - 1.0), u);
+  const double gv = std::copysign(std::pow(std::abs(v), two_n - 1.0), v);
+  return Vector2d(two_n * gu / a_, two_n * gv / b_);
+}
+
+double HyperellipticPotential::distance_at(const Vector2d& p) const { return kernel_->distance_at(p); }
 
 VectorXd HyperellipticPotential::distance(const PointsRef& points_local) const {
   require_finite_points("points_local", points_local);
@@ -129,25 +193,9 @@ VectorXd HyperellipticPotential::magnitude(const Eigen::Ref<const VectorXd>& d) 
   return out;
 }
 
-Vector2d HyperellipticPotential::unit_gradient_at(const Vector2d& p) const {
-  const double u = p.x() * inv_a_, v = p.y() * inv_b_;
-  const double au = std::abs(u), av = std::abs(v);
-  const double m = std::max(au, av);
-  if (m == 0.0) return Vector2d(0.0, 1.0);  // documented convention at the centre
-  if (direct(m)) {  // as kernel()
-    const Vector2d g(std::copysign(ipow(au, int_e_), u) * inv_a_, std::copysign(ipow(av, int_e_), v) * inv_b_);
-    return g / g.norm();
-  }
-  return unit_gradient_scaled(u, v, au >= av, std::min(au, av) / m);
-}
+Vector2d HyperellipticPotential::unit_gradient_at(const Vector2d& p) const { return kernel_->unit_gradient_at(p); }
 
-Vector2d HyperellipticPotential::unit_gradient_scaled(double u, double v, bool u_is_max, double r) const {
-  // ∇F ∝ (sgn(u)|u/m|^(2n−1)/a, sgn(v)|v/m|^(2n−1)/b) with m = max(|u|, |v|): the
-  // larger ratio is exactly 1 (and 1^(2n−1) = 1), the other is r, so |g| > 0.
-  const double pr = pow_2n_minus_1(r);
-  Vector2d g(std::copysign(u_is_max ? 1.0 : pr, u) * inv_a_, std::copysign(u_is_max ? pr : 1.0, v) * inv_b_);
-  return g / g.norm();
-}
+double HyperellipticPotential::lever_share_robot2(double x_local) const { return kernel_->lever_share_robot2(x_local); }
 
 RowMatrixX2d HyperellipticPotential::unit_gradient(const PointsRef& points_local) const {
   require_finite_points("points_local", points_local);
@@ -155,28 +203,6 @@ RowMatrixX2d HyperellipticPotential::unit_gradient(const PointsRef& points_local
   for (Eigen::Index i = 0; i < points_local.rows(); ++i)
     out.row(i) = unit_gradient_at(Vector2d(points_local.row(i).transpose())).transpose();
   return out;
-}
-
-bool HyperellipticPotential::kernel_scaled(double u, double v, double au, double av, double m, Vector2d* push,
-                                           double* d) const {
-  // kernel()'s scaled form: m ≤ 1 + d_min here. d == nullptr: push_only_local.
-  double dist = -1.0;
-  Vector2d unit(0.0, 1.0);  // the centre: d = −1, push along −y (convention of unit_gradient_at)
-  double r = 0.0;
-  if (m > 0.0) {
-    r = std::min(au, av) / m;
-    dist = distance_scaled(m, r);
-  }
-  if (d) *d = dist;
-  if (dist > params_.d_min) {
-    if (!d) return false;
-    *push = Vector2d::Zero();
-    return true;
-  }
-  const double mag = magnitude(dist);
-  if (m > 0.0) unit = unit_gradient_scaled(u, v, au >= av, r);
-  *push = mag == 0.0 ? Vector2d::Zero() : Vector2d(-mag * unit);
-  return true;
 }
 
 RowMatrixX2d HyperellipticPotential::repulsion(const PointsRef& points_world, const Pose2& pose) const {
@@ -189,7 +215,7 @@ RowMatrixX2d HyperellipticPotential::repulsion(const PointsRef& points_world, co
   double d;
   for (Eigen::Index i = 0; i < points_world.rows(); ++i) {
     const Vector2d local = R.transpose() * (Vector2d(points_world.row(i).transpose()) - c);
-    if (push_local(local, &push, &d)) out.row(i) = (R * push).transpose();
+    if (kernel_->push_local(local, &push, &d)) out.row(i) = (R * push).transpose();
   }
   return out;
 }
@@ -199,55 +225,10 @@ NetRepulsion HyperellipticPotential::net_repulsion(const PointsRef& points_world
   require_finite_pose("pose", pose);
   const Matrix2d R = rotation(pose.z());
   const Vector2d c = pose.head<2>();
-  RepulsionAccumulator acc(*this);
+  detail::RepulsionAccumulator acc(*kernel_);
   for (Eigen::Index i = 0; i < points_world.rows(); ++i)
     acc.add_local(R.transpose() * (Vector2d(points_world.row(i).transpose()) - c), true);
-  return acc.finish(pose.z(), points_world.rows());
-}
-
-void RepulsionAccumulator::reset() {
-  sum_.setZero();
-  share1_.setZero();
-  share2_.setZero();
-  torque_ = 0.0;
-  min_distance_ = std::numeric_limits<double>::infinity();
-  active_ = 0;
-}
-
-void RepulsionAccumulator::add_local(const Vector2d& local, bool exact_min_distance) {
-  Vector2d push;
-  double d;
-  if (!pot_->push_local(local, &push, &d)) {
-    if (exact_min_distance) min_distance_ = std::min(min_distance_, pot_->distance_at(local));
-    return;
-  }
-  min_distance_ = std::min(min_distance_, d);
-  if (d > pot_->d_min()) return;
-  accumulate(local.x(), push);
-}
-
-NetRepulsion RepulsionAccumulator::finish(double theta, Eigen::Index total_points) const {
-  return finish(Vector2d(std::cos(theta), std::sin(theta)), total_points);
-}
-
-NetRepulsion RepulsionAccumulator::finish(const Vector2d& heading, Eigen::Index total_points) const {
-  double denom = 1.0;
-  switch (pot_->normalization()) {
-    case Normalization::active: denom = active_ > 0 ? active_ : 1.0; break;
-    case Normalization::all_points: denom = total_points > 0 ? double(total_points) : 1.0; break;
-    case Normalization::sum: denom = 1.0; break;
-  }
-  Matrix2d R;
-  R << heading.x(), -heading.y(), heading.y(), heading.x();  // rotation(θ)
-  NetRepulsion out;
-  const double inv = 1.0 / denom;
-  out.force = R * (sum_ * inv);
-  out.torque = torque_ * inv;
-  out.support_forces.row(0) = (R * (share1_ * inv)).transpose();
-  out.support_forces.row(1) = (R * (share2_ * inv)).transpose();
-  out.active = active_;
-  out.min_distance = min_distance_;
-  return out;
+  return acc.finish(Vector2d(std::cos(pose.z()), std::sin(pose.z())), points_world.rows());
 }
 
 }  // namespace hyperspring

@@ -10,6 +10,8 @@
 #pragma once
 
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "hyperspring/method/hyperelliptic_potential.hpp"
 #include "hyperspring/types.hpp"
@@ -51,14 +53,22 @@ struct OptimizerResult {
   RowMatrixX2d Q;          ///< N×2 robot 2's pathway points, Q_i = P_i + C(cos θ_i, sin θ_i) [m]
   VectorXd theta;          ///< N object headings, continuous [rad]
   PoseMatrix object_poses; ///< N×3 object centre and heading, centre = P_i − s1(cos θ_i, sin θ_i)
-  RowMatrixX2d repulsion;  ///< N×2 final normalised push on the object at each pose, world frame [m]
-  VectorXd min_distance;   ///< N smallest pseudo-distance d at each final pose (+inf if none in range)
+  /// N×2 final normalised push on the object at each pose, world frame [m], as the
+  /// model defines it: hyperelliptic the potential's net push; compression_spring the
+  /// sum of both robots' spring pushes; none zero.
+  RowMatrixX2d repulsion;
+  /// N smallest distance at each final pose (+inf if none in range): hyperelliptic
+  /// the pseudo-distance d; compression_spring the distance r [m] of the closest
+  /// compressed spring (r ≤ r0); none +inf.
+  VectorXd min_distance;
   int updates = 0;                 ///< point updates made
   int sweeps = 0;                  ///< sweeps made (point_major: iterations)
   double spring_energy = 0.0;      ///< final Σ U over robot 1's and robot 2's springs [m²]
   double max_move_last_sweep = 0.0;///< largest |ΔP| or C|Δθ| in the last sweep [m]
   bool converged = false;          ///< max_move_last_sweep ≤ tolerance
-  int active_points = 0;           ///< most obstacle points with d ≤ d_min at any one final pose
+  /// Most pushing obstacle points at any one final pose: hyperelliptic points with
+  /// d ≤ d_min; compression_spring springs in compression (robot 1's plus robot 2's); none 0.
+  int active_points = 0;
   double smallest_distance = 0.0;  ///< min over min_distance (+inf if no point is in range)
 };
 
@@ -86,5 +96,12 @@ class SpringPathOptimizer {
 
 /// Validates settings; throws std::invalid_argument naming the field.
 void validate(const OptimizerSettings& settings);
+
+/// The registered obstacle models' names, e.g. "hyperelliptic", "compression_spring", "none".
+std::vector<std::string> obstacle_model_names();
+/// The registry name of an enum value ("hyperelliptic" for ObstacleModel::hyperelliptic).
+const char* obstacle_model_name(ObstacleModel model);
+/// The enum value of a registered name; throws std::invalid_argument listing the names.
+ObstacleModel obstacle_model_from_name(const std::string& name);
 
 }  // namespace hyperspring

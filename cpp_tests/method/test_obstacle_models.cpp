@@ -1,0 +1,109 @@
+// The obstacle models as plug-ins (src/method/models/, model_registry.cpp): the
+// registry, each model's own diagnostics and validation, and the driver's parts
+// (candidate lists, hit buffer) on their own.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "hyperspring/method/spring_path_optimizer.hpp"
+#include "method/candidate_lists.hpp"
+#include "method/model_registry.hpp"
+#include "test_utils.hpp"
+
+using namespace hyperspring;
+
+namespace {
+// L = 2, H = 0.5, C = 1.5; a two-point path is not updated, so its diagnostics
+// are those of the given poses.
+const HyperellipticPotential kObject(2.0, 0.5, 1.5);
+RowMatrixX2d two_points() {
+  RowMatrixX2d P(2, 2);
+  P << 0.0, 0.0, 5.0, 0.0;
+  return P;
+}
+}  // namespace
+
+TEST(ObstacleModelRegistry, ListsTheModelsByNameAndMapsTheEnum) {
+  EXPECT_EQ(obstacle_model_names(), (std::vector<std::string>{"hyperelliptic", "compression_spring", "none"}));
+  for (ObstacleModel m : {ObstacleModel::hyperelliptic, ObstacleModel::compression_spring, ObstacleModel::none})
+    EXPECT_EQ(obstacle_model_from_name(obstacle_model_name(m)), m);
+  EXPECT_INVALID(obstacle_model_from_name("potential"), "model must be one of hyperelliptic, compression_spring, none");
+  EXPECT_INVALID(detail::find_model(static_cast<ObstacleModel>(42)), "got enum value 42");
+}
+
+TEST(ObstacleModelRegistry, EachModelValidatesItsOwnSettings) {
+  OptimizerSettings s;
+  s.baseline_radius = 0.0;
+  EXPECT_INVALID(detail::find_model("compression_spring").validate(s), "baseline_radius");
+  EXPECT_NO_THROW(detail::find_model("hyperelliptic").validate(s));
+  EXPECT_INVALID(SpringPathOptimizer(kObject, s), "baseline_radius");  // validate() checks every model's fields
+  s.baseline_radius = 0.6;
+  s.baseline_k = -1.0;
+  EXPECT_INVALID(validate(s), "baseline_k");
+}
+
+TEST(ObstacleModels, NoneReportsNoPushNoActivePointNoDistance) {
+  RowMatrixX2d obs(1, 2);
+  obs << 0.0, 0.3;
+  OptimizerSettings s;
+  s.model = ObstacleModel::none;
+  const OptimizerResult r = SpringPathOptimizer(kObject, s).optimize(two_points(), VectorXd::Zero(2), obs);
+  EXPECT_EQ(r.active_points, 0);
+  EXPECT_EQ(r.repulsion.cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_TRUE(std::isinf(r.min_distance[0]) && std::isinf(r.min_distance[1]));
+}
+
+TEST(ObstacleModels, CompressionSpringDiagnosticsAreItsSprings) {
+  // One point 0.3 m from robot 1's P_0 = (0, 0), beyond r0 = 0.6 of Q_0 = (1.5, 0).
+  RowMatrixX2d obs(1, 2);
+  obs << 0.0, 0.3;
+  OptimizerSettings s;
+  s.model = ObstacleModel::compression_spring;
+  const OptimizerResult r = SpringPathOptimizer(kObject, s).optimize(two_points(), VectorXd::Zero(2), obs);
+  EXPECT_EQ(r.active_points, 1);
+  EXPECT_DOUBLE_EQ(r.min_distance[0], 0.3);
+  EXPECT_TRUE(std::isinf(r.min_distance[1]));
+  EXPECT_NEAR(r.repulsion(0, 0), 0.0, 1e-15);
+  EXPECT_NEAR(r.repulsion(0, 1), -s.baseline_k * (s.baseline_radius - 0.3), 1e-15);  // away from the point
+  EXPECT_EQ(r.repulsion.row(1).cwiseAbs().maxCoeff(), 0.0);
+  // A point within r0 of both robots is two springs (0.78 m from each, r0 = 0.8).
+  obs << 0.75, 0.2;
+  s.baseline_radius = 0.8;
+  EXPECT_EQ(SpringPathOptimizer(kObject, s).optimize(two_points(), VectorXd::Zero(2), obs).active_points, 2);
+}
+
+TEST(ObstacleModels, HyperellipticDiagnosticsAreThePotentials) {
+  RowMatrixX2d obs(3, 2);
+  obs << 0.2, 0.5, 1.0, -0.6, 5.0, 0.45;
+  const OptimizerResult r = SpringPathOptimizer(kObject).optimize(two_points(), VectorXd::Zero(2), obs);
+  for (Eigen::Index i = 0; i < 2; ++i) {
+    const NetRepulsion ref = kObject.net_repulsion(obs, r.object_poses.row(i).transpose());
+    EXPECT_EIGEN_NEAR(r.repulsion.row(i).transpose(), ref.force, 1e-14);
+    EXPECT_NEAR(r.min_distance[i], ref.min_distance, 1e-12);
+  }
+  EXPECT_GE(r.active_points, 1);
+}
+
+TEST(CandidateLists, CoverWhileTheCullBoxStaysInsideTheMargin) {
+  RowMatrixX2d pts(3, 2);
+  pts << 0.1, 0.1, 2.0, 0.0, 0.5, -0.2;
+  const PointGrid grid(pts, 0.5);
+  detail::HitBuffer hits(grid.size());
+  grid.for_each_in_box(Vector2d(-1, -1), Vector2d(1, 1), [&](const Vector2d& o, int index) {
+    hits.push_back({index, o.x(), o.y()});
+  });
+  hits.sort_by_index();
+  ASSERT_EQ(hits.size(), 2u);
+  EXPECT_EQ(hits.begin()[0].index, 0);
+  EXPECT_EQ(hits.begin()[1].index, 2);
+  detail::CandidateLists lists(1, detail::CullBox{1.0, 0.5}, 0.1, 0.1);
+  const Vector2d e(1.0, 0.0);
+  EXPECT_FALSE(lists.covers(0, Vector2d::Zero(), e));  // never built
+  ASSERT_TRUE(lists.rebuild(0, hits, grid.size(), Vector2d::Zero(), e));
+  EXPECT_TRUE(lists.covers(0, Vector2d(0.05, 0.0), e));
+  EXPECT_FALSE(lists.covers(0, Vector2d(0.2, 0.0), e));                 // moved beyond the margin
+  EXPECT_FALSE(lists.covers(0, Vector2d::Zero(), Vector2d(0.8, 0.6)));  // turned too far
+  int listed = 0;
+  lists.for_each_listed(0, Vector2d::Zero(), e, [&](const Vector2d&) { ++listed; });
+  EXPECT_EQ(listed, 2);
+}
