@@ -21,8 +21,29 @@ build() {  # build REV OUT
     mkdir -p "$src"
     git -C "$root" archive "$1" include src benchmarks | tar -x -C "$src"
   fi
-  g++ -O3 -DNDEBUG -std=c++17 -I"$src/include" -I"$src/benchmarks" -I"$src/src" -I/usr/include/eigen3 \
-    "$root/benchmarks/optimize_timer.cpp" $(find "$src/src" -name "*.cpp") -lbox2d -lpthread -o "$tmp/$2"
+  # A revision from before the layout by subsystem (flat include/hyperspring/X.hpp):
+  # shims map this tree's include/hyperspring/<subsystem>/X.hpp paths to it, so that
+  # the timer and bench_scene.hpp (this tree's copies) compile against both layouts.
+  local shim="$tmp/shim-$2"
+  mkdir -p "$shim"
+  for h in "$root"/include/hyperspring/*/*.hpp; do
+    local rel="${h#"$root"/include/}" flat
+    flat="hyperspring/$(basename "$h")"
+    if [ ! -e "$src/include/$rel" ] && [ -e "$src/include/$flat" ]; then
+      mkdir -p "$shim/$(dirname "$rel")"
+      echo "#include \"$flat\"" > "$shim/$rel"
+    fi
+  done
+  # kPi/kTwoPi came to types.hpp after the flat layout: the same constants, for the timer.
+  local compat=()
+  if ! grep -q "kPi" "$src/include/hyperspring/types.hpp"; then
+    printf '#include "hyperspring/types.hpp"\nnamespace hyperspring {\ninline constexpr double kPi = %s;\ninline constexpr double kTwoPi = 2.0 * kPi;\n}\n' \
+      "$(sed -n 's/.*constexpr double kPi = \([0-9.]*\);.*/\1/p' "$root/include/hyperspring/types.hpp")" > "$shim/compat_pi.hpp"
+    compat=(-include "$shim/compat_pi.hpp")
+  fi
+  local flags=(-O3 -DNDEBUG -std=c++17 -I"$src/include" -I"$shim" -I"$src/benchmarks" -I"$src/src" -I/usr/include/eigen3)
+  g++ "${flags[@]}" "${compat[@]}" -c "$root/benchmarks/optimize_timer.cpp" -o "$tmp/timer-$2.o"
+  g++ "${flags[@]}" "$tmp/timer-$2.o" $(find "$src/src" -name "*.cpp") -lbox2d -lpthread -o "$tmp/$2"
 }
 echo "building $1 and $2 ..." >&2
 build "$1" A
