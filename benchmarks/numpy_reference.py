@@ -95,6 +95,19 @@ class Reference:
         total = (self.kc * (self.r0 - r))[:, None] * dirs
         return total.sum(axis=0) / self._denominator(int(near.sum()), len(obstacles))
 
+    def diagnostics(self, X, theta, obstacles):
+        """(push, active, min distance) at a final pose, as the model defines them (src/method/models/)."""
+        if self.model == "hyperelliptic":
+            force, _, active, min_d = self.push(X, theta, obstacles)
+            return force, active, min_d
+        if self.model == "compression_spring":  # both robots' springs: summed push, count, closest r
+            ends = [X, X + self.C * np.array([math.cos(theta), math.sin(theta)])]
+            r = [np.sqrt(((Y - obstacles) ** 2).sum(axis=1)) for Y in ends]
+            near = np.concatenate([ri[ri <= self.r0] for ri in r])
+            force = self.spring_push(ends[0], obstacles) + self.spring_push(ends[1], obstacles)
+            return force, int(near.size), float(near.min()) if near.size else math.inf
+        return np.zeros(2), 0, math.inf
+
     def _denominator(self, active, total):
         if self.normalization == "active":
             return float(active) if active > 0 else 1.0
@@ -210,13 +223,13 @@ class Reference:
                     last = max(last, move)
                 sweeps = self.iterations
         Qs = np.array([Q(i) for i in range(N)])
-        pushes = [self.push(P[i], th[i], obs) for i in range(N)]
+        pushes = [self.diagnostics(P[i], th[i], obs) for i in range(N)]
         energy_total = sum(energy(P[j + 1], P[j], l0p[j]) + energy(Qs[j + 1], Qs[j], l0q[j]) for j in range(N - 1))
-        min_d = np.array([p[3] for p in pushes])
+        min_d = np.array([p[2] for p in pushes])
         return {
             "P": P, "theta": th, "Q": Qs,
             "repulsion": np.array([p[0] for p in pushes]),
-            "min_distance": min_d, "active_points": max(p[2] for p in pushes),
+            "min_distance": min_d, "active_points": max(p[1] for p in pushes),
             "updates": updates, "sweeps": sweeps, "spring_energy": energy_total,
             "max_move_last_sweep": last, "converged": last <= self.tolerance,
             "smallest_distance": float(min_d.min()),

@@ -12,42 +12,8 @@ std::optional<VectorXd> optional_vector(py::handle obj, const char* name) {
   return VectorXd(vector_view(a));
 }
 
-}  // namespace
-
-void bind_optimizer(py::module_& m) {
-  py::enum_<ObstacleModel>(m, "ObstacleModel", "What pushes the pathway points away from obstacle points.")
-      .value("hyperelliptic", ObstacleModel::hyperelliptic, "the paper's hyperelliptic potential (Eqs. 1-5)")
-      .value("compression_spring", ObstacleModel::compression_spring,
-             "the baseline (Motoyashiki et al.): shape-blind compression springs on each robot point")
-      .value("none", ObstacleModel::none, "springs only");
-  py::enum_<IterationOrder>(m, "IterationOrder", "How the Newton iterations are ordered over the pathway points.")
-      .value("point_major", IterationOrder::point_major, "all iterations on point i, then point i + 1")
-      .value("sweep_major", IterationOrder::sweep_major, "Gauss-Seidel sweeps over all interior points");
-
-  py::class_<OptimizerSettings>(m, "OptimizerSettings", R"doc(
-Settings of SpringPathOptimizer. Defaults are the paper's where it gives them.
-
-Attributes
-----------
-k : float
-    Spring constant (Eq. 6), > 0, non-dimensional (U = k/2 (l - l0)^2 in m^2). Paper: 3.
-iterations : int
-    Newton iterations per pathway point, >= 1. Paper: 30.
-order : IterationOrder
-    sweep_major (default) or point_major.
-model : ObstacleModel
-    hyperelliptic (default), compression_spring (baseline) or none.
-levenberg : float
-    Levenberg term relative to k added to the spring Hessian, > 0.
-max_step : float
-    Bound on |dP| of one update [m], > 0.
-max_dtheta : float
-    Bound on |dtheta| of one update [rad], > 0.
-tolerance : float
-    Converged when the largest move of a sweep is <= tolerance [m], >= 0.
-baseline_radius, baseline_k : float
-    The baseline's influence radius r0 [m] > 0 and spring constant k_c >= 0 (push = k_c (r0 - r) [m]).
-)doc")
+void bind_settings_fields(py::class_<OptimizerSettings>& cls) {
+  cls
       .def(py::init([](double k, int iterations, IterationOrder order, ObstacleModel model, double levenberg,
                        double max_step, double max_dtheta, double tolerance, double baseline_radius,
                        double baseline_k) {
@@ -82,42 +48,12 @@ baseline_radius, baseline_k : float
       .def("__repr__", [](const OptimizerSettings& s) {
         return "OptimizerSettings(k=" + std::to_string(s.k) + ", iterations=" + std::to_string(s.iterations) +
                ", order=" + (s.order == IterationOrder::sweep_major ? "sweep_major" : "point_major") + ", model=" +
-               (s.model == ObstacleModel::hyperelliptic        ? "hyperelliptic"
-                : s.model == ObstacleModel::compression_spring ? "compression_spring"
-                                                               : "none") +
-               ")";
+               obstacle_model_name(s.model) + ")";
       });
+}
 
-  py::class_<OptimizerResult>(m, "OptimizerResult", "Result of SpringPathOptimizer.optimize.")
-      .def_readonly("P", &OptimizerResult::P, "(N, 2) robot 1's pathway points [m]")
-      .def_readonly("Q", &OptimizerResult::Q, "(N, 2) robot 2's pathway points [m]")
-      .def_readonly("theta", &OptimizerResult::theta, "(N,) object headings, continuous [rad]")
-      .def_readonly("object_poses", &OptimizerResult::object_poses, "(N, 3) object centre (x, y) [m] and heading [rad]")
-      .def_readonly("repulsion", &OptimizerResult::repulsion, "(N, 2) final normalised push per pose, world [m]")
-      .def_readonly("min_distance", &OptimizerResult::min_distance, "(N,) smallest pseudo-distance d per final pose")
-      .def_readonly("updates", &OptimizerResult::updates, "point updates made")
-      .def_readonly("sweeps", &OptimizerResult::sweeps, "sweeps made")
-      .def_readonly("spring_energy", &OptimizerResult::spring_energy, "final spring energy of P and Q [m^2]")
-      .def_readonly("max_move_last_sweep", &OptimizerResult::max_move_last_sweep, "largest move in the last sweep [m]")
-      .def_readonly("converged", &OptimizerResult::converged, "max_move_last_sweep <= tolerance")
-      .def_readonly("active_points", &OptimizerResult::active_points, "most points with d <= d_min at one final pose")
-      .def_readonly("smallest_distance", &OptimizerResult::smallest_distance, "min of min_distance")
-      .def("__repr__", [](const OptimizerResult& r) {
-        return "OptimizerResult(N=" + std::to_string(r.P.rows()) + ", updates=" + std::to_string(r.updates) +
-               ", spring_energy=" + std::to_string(r.spring_energy) + ", max_move_last_sweep=" +
-               std::to_string(r.max_move_last_sweep) + ", converged=" + (r.converged ? "True" : "False") +
-               ", smallest_distance=" + std::to_string(r.smallest_distance) + ")";
-      });
-
-  py::class_<SpringPathOptimizer>(m, "SpringPathOptimizer", R"doc(
-The paper's virtual-spring path optimiser (Eqs. 6-9) with the hyperelliptic push (Eqs. 1-5).
-
-Parameters
-----------
-potential : HyperellipticPotential
-    Fixes the object (L, H), the supports s1 < s2 (C = s2 - s1) and Eqs. 1-5.
-settings : OptimizerSettings
-)doc")
+void bind_optimize_method(py::class_<SpringPathOptimizer>& cls) {
+  cls
       .def(py::init<const HyperellipticPotential&, const OptimizerSettings&>(), py::arg("potential"),
            py::arg("settings") = OptimizerSettings())
       .def(
@@ -156,6 +92,79 @@ OptimizerResult
 )doc")
       .def_property_readonly("potential", &SpringPathOptimizer::potential)
       .def_property_readonly("settings", &SpringPathOptimizer::settings);
+}
+
+}  // namespace
+
+void bind_optimizer(py::module_& m) {
+  py::enum_<ObstacleModel>(m, "ObstacleModel", "What pushes the pathway points away from obstacle points.")
+      .value("hyperelliptic", ObstacleModel::hyperelliptic, "the paper's hyperelliptic potential (Eqs. 1-5)")
+      .value("compression_spring", ObstacleModel::compression_spring,
+             "the baseline (Motoyashiki et al.): shape-blind compression springs on each robot point")
+      .value("none", ObstacleModel::none, "springs only");
+  py::enum_<IterationOrder>(m, "IterationOrder", "How the Newton iterations are ordered over the pathway points.")
+      .value("point_major", IterationOrder::point_major, "all iterations on point i, then point i + 1")
+      .value("sweep_major", IterationOrder::sweep_major, "Gauss-Seidel sweeps over all interior points");
+
+  py::class_<OptimizerSettings> settings(m, "OptimizerSettings", R"doc(
+Settings of SpringPathOptimizer. Defaults are the paper's where it gives them.
+
+Attributes
+----------
+k : float
+    Spring constant (Eq. 6), > 0, non-dimensional (U = k/2 (l - l0)^2 in m^2). Paper: 3.
+iterations : int
+    Newton iterations per pathway point, >= 1. Paper: 30.
+order : IterationOrder
+    sweep_major (default) or point_major.
+model : ObstacleModel
+    hyperelliptic (default), compression_spring (baseline) or none.
+levenberg : float
+    Levenberg term relative to k added to the spring Hessian, > 0.
+max_step : float
+    Bound on |dP| of one update [m], > 0.
+max_dtheta : float
+    Bound on |dtheta| of one update [rad], > 0.
+tolerance : float
+    Converged when the largest move of a sweep is <= tolerance [m], >= 0.
+baseline_radius, baseline_k : float
+    The baseline's influence radius r0 [m] > 0 and spring constant k_c >= 0 (push = k_c (r0 - r) [m]).
+)doc");
+  bind_settings_fields(settings);
+
+  py::class_<OptimizerResult>(m, "OptimizerResult", "Result of SpringPathOptimizer.optimize.")
+      .def_readonly("P", &OptimizerResult::P, "(N, 2) robot 1's pathway points [m]")
+      .def_readonly("Q", &OptimizerResult::Q, "(N, 2) robot 2's pathway points [m]")
+      .def_readonly("theta", &OptimizerResult::theta, "(N,) object headings, continuous [rad]")
+      .def_readonly("object_poses", &OptimizerResult::object_poses, "(N, 3) object centre (x, y) [m] and heading [rad]")
+      .def_readonly("repulsion", &OptimizerResult::repulsion, "(N, 2) final normalised push per pose, world [m], as the model defines it (none: zero)")
+      .def_readonly("min_distance", &OptimizerResult::min_distance, "(N,) smallest distance per final pose: d (hyperelliptic), r [m] (compression_spring), +inf (none)")
+      .def_readonly("updates", &OptimizerResult::updates, "point updates made")
+      .def_readonly("sweeps", &OptimizerResult::sweeps, "sweeps made")
+      .def_readonly("spring_energy", &OptimizerResult::spring_energy, "final spring energy of P and Q [m^2]")
+      .def_readonly("max_move_last_sweep", &OptimizerResult::max_move_last_sweep, "largest move in the last sweep [m]")
+      .def_readonly("converged", &OptimizerResult::converged, "max_move_last_sweep <= tolerance")
+      .def_readonly("active_points", &OptimizerResult::active_points, "most pushing points (springs for compression_spring, 0 for none) at one final pose")
+      .def_readonly("smallest_distance", &OptimizerResult::smallest_distance, "min of min_distance")
+      .def("__repr__", [](const OptimizerResult& r) {
+        return "OptimizerResult(N=" + std::to_string(r.P.rows()) + ", updates=" + std::to_string(r.updates) +
+               ", spring_energy=" + std::to_string(r.spring_energy) + ", max_move_last_sweep=" +
+               std::to_string(r.max_move_last_sweep) + ", converged=" + (r.converged ? "True" : "False") +
+               ", smallest_distance=" + std::to_string(r.smallest_distance) + ")";
+      });
+
+  py::class_<SpringPathOptimizer> optimizer(m, "SpringPathOptimizer", R"doc(
+The paper's virtual-spring path optimiser (Eqs. 6-9) with the hyperelliptic push (Eqs. 1-5).
+
+Parameters
+----------
+potential : HyperellipticPotential
+    Fixes the object (L, H), the supports s1 < s2 (C = s2 - s1) and Eqs. 1-5.
+settings : OptimizerSettings
+)doc");
+  bind_optimize_method(optimizer);
+  m.def("obstacle_model_names", &obstacle_model_names,
+        "Names of the registered obstacle models (src/method/model_registry.cpp), e.g. 'hyperelliptic'.");
 }
 
 }  // namespace hyperspring::bindings

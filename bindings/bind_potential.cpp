@@ -17,47 +17,8 @@ auto maybe_release(Eigen::Index rows, F&& f) {
   return f();
 }
 
-}  // namespace
-
-void bind_potential(py::module_& m) {
-  py::enum_<Normalization>(m, "Normalization", "How the summed push of the obstacle points is normalised.")
-      .value("active", Normalization::active, "divide by the points with d <= d_min (default)")
-      .value("all_points", Normalization::all_points, "divide by every obstacle point (the paper's literal text)")
-      .value("sum", Normalization::sum, "no division");
-
-  py::class_<NetRepulsion>(m, "NetRepulsion", "Normalised net push of a set of obstacle points on the object.")
-      .def_readonly("force", &NetRepulsion::force, "(2,) normalised total push, world frame [m]")
-      .def_readonly("torque", &NetRepulsion::torque, "moment about the centre [m^2], counter-clockwise positive")
-      .def_readonly("support_forces", &NetRepulsion::support_forces,
-                    "(2, 2) lever-rule shares, world frame [m]: row 0 robot 1, row 1 robot 2")
-      .def_readonly("active", &NetRepulsion::active, "number of points with d <= d_min")
-      .def_readonly("min_distance", &NetRepulsion::min_distance, "smallest pseudo-distance d (+inf for no points)")
-      .def("__repr__", [](const NetRepulsion& r) {
-        return "NetRepulsion(force=(" + std::to_string(r.force.x()) + ", " + std::to_string(r.force.y()) +
-               "), torque=" + std::to_string(r.torque) + ", active=" + std::to_string(r.active) +
-               ", min_distance=" + std::to_string(r.min_distance) + ")";
-      });
-
-  py::class_<HyperellipticPotential>(m, "HyperellipticPotential", R"doc(
-Hyperelliptic approximation of the carried L x H rectangle and its repulsion (Eqs. 1-5).
-
-Parameters
-----------
-length, width : float
-    L and H of the object [m], > 0.
-n : float
-    Shape exponent (Eq. 1), >= 1. Paper: 10.
-B : float
-    Push coefficient (Eq. 4) [m], >= 0. Paper: 0.020 m (20 mm).
-d_max, d_min : float
-    Saturation bound and cut-off of the pseudo-distance (Eq. 4), 0 < d_max <= d_min. Paper: 1, 1.25.
-robot_distance : float, optional
-    C [m]; supports at -C/2 and +C/2 unless s1, s2 are given. Default: L/2.
-s1, s2 : float, optional
-    Support positions of robots 1 and 2 on the object's x-axis [m], s1 < s2, within [-L/2, L/2].
-normalization : Normalization
-    How net_repulsion normalises the summed push. Default Normalization.active.
-)doc")
+void bind_potential_init_and_eqs_1_3(py::class_<HyperellipticPotential>& cls) {
+  cls
       .def(py::init([](double length, double width, double n, double B, double d_max, double d_min,
                        std::optional<double> robot_distance, std::optional<double> s1, std::optional<double> s2,
                        Normalization normalization) {
@@ -108,7 +69,11 @@ normalization : Normalization
             return maybe_release(v.rows(), [&] { return self.distance(PointsRef(v)); });
           },
           py::arg("points_local"),
-          "Pseudo-distance d = F^(1/2n) - 1 (Eq. 3) of (N, 2) object-local points [m]; (N,), non-dimensional.")
+          "Pseudo-distance d = F^(1/2n) - 1 (Eq. 3) of (N, 2) object-local points [m]; (N,), non-dimensional.");
+}
+
+void bind_potential_eqs_4_5(py::class_<HyperellipticPotential>& cls) {
+  cls
       .def(
           "magnitude",
           [](const HyperellipticPotential& self, py::handle d) {
@@ -159,13 +124,63 @@ normalization : Normalization
       .def_property_readonly("robot_distance", &HyperellipticPotential::robot_distance, "C = s2 - s1 [m]")
       .def_property_readonly("normalization", &HyperellipticPotential::normalization, "normalisation mode")
       .def_property_readonly("a", &HyperellipticPotential::a, "semi-axis along x, (L/2) 2^(1/2n) [m] (Eq. 2)")
-      .def_property_readonly("b", &HyperellipticPotential::b, "semi-axis along y, (H/2) 2^(1/2n) [m] (Eq. 2)")
+      .def_property_readonly("b", &HyperellipticPotential::b, "semi-axis along y, (H/2) 2^(1/2n) [m] (Eq. 2)");
+}
+
+void bind_potential_properties(py::class_<HyperellipticPotential>& cls) {
+  cls
       .def("__repr__", [](const HyperellipticPotential& s) {
         return "HyperellipticPotential(length=" + std::to_string(s.length()) + ", width=" + std::to_string(s.width()) +
                ", n=" + std::to_string(s.n()) + ", B=" + std::to_string(s.B()) + ", d_max=" +
                std::to_string(s.d_max()) + ", d_min=" + std::to_string(s.d_min()) + ", s1=" + std::to_string(s.s1()) +
                ", s2=" + std::to_string(s.s2()) + ")";
       });
+}
+
+}  // namespace
+
+void bind_potential(py::module_& m) {
+  py::enum_<Normalization>(m, "Normalization", "How the summed push of the obstacle points is normalised.")
+      .value("active", Normalization::active, "divide by the points with d <= d_min (default)")
+      .value("all_points", Normalization::all_points, "divide by every obstacle point (the paper's literal text)")
+      .value("sum", Normalization::sum, "no division");
+
+  py::class_<NetRepulsion>(m, "NetRepulsion", "Normalised net push of a set of obstacle points on the object.")
+      .def_readonly("force", &NetRepulsion::force, "(2,) normalised total push, world frame [m]")
+      .def_readonly("torque", &NetRepulsion::torque, "moment about the centre [m^2], counter-clockwise positive")
+      .def_readonly("support_forces", &NetRepulsion::support_forces,
+                    "(2, 2) lever-rule shares, world frame [m]: row 0 robot 1, row 1 robot 2")
+      .def_readonly("active", &NetRepulsion::active, "number of points with d <= d_min")
+      .def_readonly("min_distance", &NetRepulsion::min_distance, "smallest pseudo-distance d (+inf for no points)")
+      .def("__repr__", [](const NetRepulsion& r) {
+        return "NetRepulsion(force=(" + std::to_string(r.force.x()) + ", " + std::to_string(r.force.y()) +
+               "), torque=" + std::to_string(r.torque) + ", active=" + std::to_string(r.active) +
+               ", min_distance=" + std::to_string(r.min_distance) + ")";
+      });
+
+  py::class_<HyperellipticPotential> cls(m, "HyperellipticPotential", R"doc(
+Hyperelliptic approximation of the carried L x H rectangle and its repulsion (Eqs. 1-5).
+
+Parameters
+----------
+length, width : float
+    L and H of the object [m], > 0.
+n : float
+    Shape exponent (Eq. 1), >= 1. Paper: 10.
+B : float
+    Push coefficient (Eq. 4) [m], >= 0. Paper: 0.020 m (20 mm).
+d_max, d_min : float
+    Saturation bound and cut-off of the pseudo-distance (Eq. 4), 0 < d_max <= d_min. Paper: 1, 1.25.
+robot_distance : float, optional
+    C [m]; supports at -C/2 and +C/2 unless s1, s2 are given. Default: L/2.
+s1, s2 : float, optional
+    Support positions of robots 1 and 2 on the object's x-axis [m], s1 < s2, within [-L/2, L/2].
+normalization : Normalization
+    How net_repulsion normalises the summed push. Default Normalization.active.
+)doc");
+  bind_potential_init_and_eqs_1_3(cls);
+  bind_potential_eqs_4_5(cls);
+  bind_potential_properties(cls);
 }
 
 }  // namespace hyperspring::bindings
