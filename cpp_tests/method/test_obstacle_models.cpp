@@ -8,6 +8,7 @@
 #include "hyperspring/method/spring_path_optimizer.hpp"
 #include "method/candidate_lists.hpp"
 #include "method/model_registry.hpp"
+#include "method/models/none.hpp"
 #include "test_utils.hpp"
 
 using namespace hyperspring;
@@ -106,4 +107,31 @@ TEST(CandidateLists, CoverWhileTheCullBoxStaysInsideTheMargin) {
   int listed = 0;
   lists.for_each_listed(0, Vector2d::Zero(), e, [&](const Vector2d&) { ++listed; });
   EXPECT_EQ(listed, 2);
+}
+
+TEST(OptimizerDriver, EachUpdateLowersTheLocalSpringEnergyWithoutAModel) {
+  // The driver alone (model none): the backtracked spring step never raises the
+  // local spring energy of the point it moves, and the sweeps smooth a zig-zag.
+  RowMatrixX2d P(7, 2);
+  for (int i = 0; i < 7; ++i) P.row(i) << 0.5 * i, (i % 2 ? 0.2 : -0.2);
+  const VectorXd th = VectorXd::Constant(7, 0.1);
+  VectorXd rest = VectorXd::Constant(6, 0.5);
+  OptimizerSettings s;
+  s.model = ObstacleModel::none;
+  const RowMatrixX2d obs(0, 2);
+  const std::optional<VectorXd> rp = rest, rq = rest;
+  const PointsRef Pr(P), Or(obs);
+  const Eigen::Ref<const VectorXd> tr(th);
+  const detail::OptimizeCall call{kObject, s, Pr, tr, Or, rp, rq};
+  detail::NoObstacleModel model(detail::ModelInputs{kObject, s, Or, Pr});
+  detail::Driver<detail::NoObstacleModel> driver(call, model);
+  const double e0 = driver.state().total_energy(s.k);
+  for (int sweep = 0; sweep < 5; ++sweep)
+    for (Eigen::Index i = 1; i + 1 < 7; ++i) {
+      const detail::PathState& w = driver.state();
+      const double before = w.local_energy(s.k, i, w.point(i), w.Qc[i]);
+      driver.update(i);
+      EXPECT_LE(w.local_energy(s.k, i, w.point(i), w.Qc[i]), before * (1 + 1e-12) + 1e-15) << "point " << i;
+    }
+  EXPECT_LT(driver.state().total_energy(s.k), 0.5 * e0);
 }
