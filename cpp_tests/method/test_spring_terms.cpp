@@ -6,8 +6,6 @@
 #include <cmath>
 #include <random>
 
-#include <Eigen/Eigenvalues>
-
 #include "fd_checker.hpp"
 #include "method/angular_step.hpp"
 #include "method/spring_terms.hpp"
@@ -74,7 +72,10 @@ TEST(SpringTerms, AddSpringHessianIsExactWhereStretchedAndClippedWhereCompressed
       const Vector2d u = diff / l;
       const Matrix2d dropped = s.k * (1.0 - s.l0 / l) * (Matrix2d::Identity() - u * u.transpose());
       EXPECT_TRUE(near_fd(H + dropped, exact, 1e-5, 1e-6)) << "case " << c;
-      EXPECT_GE(Eigen::SelfAdjointEigenSolver<Matrix2d>(H).eigenvalues().minCoeff(), -1e-12);
+      // Positive semi-definite (a symmetric 2×2 matrix: trace and determinant ≥ 0).
+      EXPECT_NEAR(H(0, 1), H(1, 0), 1e-15);
+      EXPECT_GE(H.trace(), 0.0);
+      EXPECT_GE(H(0, 0) * H(1, 1) - H(0, 1) * H(1, 0), -1e-12);
     }
   }
 }
