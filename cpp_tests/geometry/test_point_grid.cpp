@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <set>
 
@@ -81,4 +82,27 @@ TEST(PointGrid, WindowKeepsExactlyThePointsInside) {
   int visits = 0;
   empty.for_each_in_rectangle(Vector2d(550, 550), Vector2d(1, 0), 100, 100, [&](const Vector2d&, int) { ++visits; });
   EXPECT_EQ(visits, 0);
+}
+
+// The collision certificate's query: exactly the points within a radius of a segment.
+TEST(PointGrid, NearSegmentFindsExactlyThePointsWithinTheRadius) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  const RowMatrixX2d pts = random_cloud(rng, 2000, 3.0);
+  const PointGrid grid(pts, 0.4);
+  for (int c = 0; c < 50; ++c) {
+    const Vector2d a(u(rng), u(rng)), b = c % 5 == 0 ? a : Vector2d(u(rng), u(rng));
+    const double radius = c % 7 == 0 ? std::numeric_limits<double>::infinity() : 0.1 + 0.3 * std::abs(u(rng));
+    std::set<int> found;
+    grid.for_each_near_segment(a, b, radius, [&](const Vector2d& p, int index) {
+      EXPECT_EQ(p, Vector2d(pts.row(index).transpose()));
+      EXPECT_TRUE(found.insert(index).second) << "visited twice: " << index;
+    });
+    const Vector2d e = b - a;
+    for (int i = 0; i < pts.rows(); ++i) {
+      const Vector2d p = pts.row(i).transpose() - a;
+      const double t = e.squaredNorm() > 0.0 ? std::clamp(p.dot(e) / e.squaredNorm(), 0.0, 1.0) : 0.0;
+      EXPECT_EQ(found.count(i) == 1, (p - t * e).squaredNorm() <= radius * radius) << "case " << c << " point " << i;
+    }
+  }
 }
