@@ -48,14 +48,18 @@ TEST_P(PointGridQueries, RectangleAndBoxFindEveryPointInside) {
     for (int i = 0; i < pts.rows(); ++i) {
       const Vector2d rel = pts.row(i).transpose() - c;
       const double lx = e.dot(rel), ly = -e.y() * rel.x() + e.x() * rel.y();
-      if (std::abs(lx) <= hx && std::abs(ly) <= hy) EXPECT_TRUE(found.count(i)) << "point " << i << " missed";
+      if (std::abs(lx) <= hx && std::abs(ly) <= hy) {
+        EXPECT_TRUE(found.count(i)) << "point " << i << " missed";
+      }
     }
     const Vector2d lo = c - Vector2d(hx, hy), hi = c + Vector2d(hx, hy);
     std::set<int> boxed;
     grid.for_each_in_box(lo, hi, [&](const Vector2d&, int i) { boxed.insert(i); });
     for (int i = 0; i < pts.rows(); ++i) {
       const Vector2d p = pts.row(i).transpose();
-      if ((p.array() >= lo.array()).all() && (p.array() <= hi.array()).all()) EXPECT_TRUE(boxed.count(i));
+      if ((p.array() >= lo.array()).all() && (p.array() <= hi.array()).all()) {
+        EXPECT_TRUE(boxed.count(i));
+      }
     }
   }
 }

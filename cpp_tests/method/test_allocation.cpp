@@ -95,7 +95,9 @@ TEST(Allocation, UpdateLoopAllocatesNothing) {
       EXPECT_EQ(few.allocations, many.allocations)
           << "model " << static_cast<int>(model) << ", order " << static_cast<int>(order);
       EXPECT_GE(many.result.updates, few.result.updates);
-      if (model != ObstacleModel::none) EXPECT_GT(few.result.active_points, 0);
+      if (model != ObstacleModel::none) {
+        EXPECT_GT(few.result.active_points, 0);
+      }
     }
   }
 }

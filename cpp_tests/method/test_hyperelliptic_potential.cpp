@@ -87,7 +87,7 @@ TEST(HyperellipticPotential, GradientMatchesFiniteDifferences) {
                       (pot.value(p + Vector2d(0, h)) - pot.value(p - Vector2d(0, h))) / (2 * h));
     const Vector2d g = pot.gradient(p);
     EXPECT_LE((g - fd).norm(), 1e-5 * std::max(1.0, g.norm())) << p.transpose();
-    if (g.norm() > 1e-12) EXPECT_EIGEN_NEAR(pot.unit_gradient_at(p), g / g.norm(), 1e-12);
+    if (g.norm() > 1e-12) { EXPECT_EIGEN_NEAR(pot.unit_gradient_at(p), g / g.norm(), 1e-12); }
   }
 }
 

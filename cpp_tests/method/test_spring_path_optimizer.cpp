@@ -69,7 +69,7 @@ TEST_P(OptimizerInvariants, FixedEndsExactDistanceFiniteContinuous) {
     // Object centre = P − s1 e(θ).
     const Vector2d c = r.P.row(i).transpose() + 0.75 * Vector2d(std::cos(r.theta[i]), std::sin(r.theta[i]));
     EXPECT_NEAR((c - r.object_poses.row(i).head<2>().transpose()).norm(), 0.0, 1e-12);
-    if (i + 1 < n) EXPECT_LE(std::abs(r.theta[i + 1] - r.theta[i]), kPi);
+    if (i + 1 < n) { EXPECT_LE(std::abs(r.theta[i + 1] - r.theta[i]), kPi); }
   }
   EXPECT_GT(r.updates, 0);
 }

@@ -31,10 +31,11 @@ void expect_clear(const PlannerResult& res, bool unknown_is_occupied = true) {
   for (Eigen::Index i = 0; i < res.path.rows(); ++i) {
     const Eigen::Vector2i c = res.inflated.cell_of(res.path.row(i).transpose());
     EXPECT_FALSE(res.inflated.blocked(c.x(), c.y(), unknown_is_occupied)) << "point " << i;
-    if (i + 1 < res.path.rows())
+    if (i + 1 < res.path.rows()) {
       EXPECT_TRUE(segment_free(res.inflated, res.path.row(i).transpose(), res.path.row(i + 1).transpose(),
                                unknown_is_occupied))
           << "segment " << i;
+    }
   }
   for (Eigen::Index i = 0; i + 1 < res.shortcut.rows(); ++i)
     EXPECT_TRUE(segment_free(res.inflated, res.shortcut.row(i).transpose(), res.shortcut.row(i + 1).transpose(),

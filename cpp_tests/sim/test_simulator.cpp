@@ -112,7 +112,7 @@ TEST(Physics, ContactsAreRealAndClearanceExact) {
   EXPECT_GT(r.min_clearance, -0.02);
   ASSERT_GE(count_events(r, hs::EventKind::object_collision), 1);
   for (const hs::SimulationEvent& e : r.events)
-    if (e.kind == hs::EventKind::object_collision) EXPECT_NEAR(e.position.x(), 2.8, 0.02);
+    if (e.kind == hs::EventKind::object_collision) { EXPECT_NEAR(e.position.x(), 2.8, 0.02); }
   // The nose stopped at the face x = 2.8.
   EXPECT_NEAR(r.object_true(r.t.size() - 1, 0) + 1.0, 2.8, 0.02);
 }
