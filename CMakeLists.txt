@@ -26,7 +26,10 @@ if(HYPERSPRING_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+find_package(yaml-cpp 0.6 REQUIRED)
+
 file(GLOB_RECURSE HYPERSPRING_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
+list(FILTER HYPERSPRING_SOURCES EXCLUDE REGEX "/src/io/")
 add_library(hyperspring_core STATIC ${HYPERSPRING_SOURCES})
 add_library(hyperspring::hyperspring ALIAS hyperspring_core)
 set_target_properties(hyperspring_core PROPERTIES
@@ -48,9 +51,22 @@ target_link_libraries(hyperspring_private INTERFACE hyperspring_core)
 target_link_libraries(hyperspring_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE box2d::box2d)
 target_compile_options(hyperspring_core PRIVATE -Wall -Wextra -Wpedantic)
 
+# hyperspring::io: scenario files and ROS maps (yaml-cpp), on top of the core.
+file(GLOB HYPERSPRING_IO_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/io/*.cpp)
+add_library(hyperspring_io STATIC ${HYPERSPRING_IO_SOURCES})
+add_library(hyperspring::io ALIAS hyperspring_io)
+set_target_properties(hyperspring_io PROPERTIES
+  OUTPUT_NAME hyperspring_io
+  POSITION_INDEPENDENT_CODE ON
+  EXPORT_NAME io)
+target_include_directories(hyperspring_io PRIVATE ${PROJECT_SOURCE_DIR}/src)
+# yaml-cpp is an implementation detail, but the static library's link interface names it.
+target_link_libraries(hyperspring_io PUBLIC hyperspring_core PRIVATE yaml-cpp)
+target_compile_options(hyperspring_io PRIVATE -Wall -Wextra -Wpedantic)
+
 # ---- install + exported CMake package (find_package(hyperspring CONFIG)) ----
 if(NOT SKBUILD)
-  install(TARGETS hyperspring_core EXPORT hyperspringTargets
+  install(TARGETS hyperspring_core hyperspring_io EXPORT hyperspringTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
     INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
@@ -86,7 +102,7 @@ if(HYPERSPRING_BUILD_PYTHON)
   find_package(pybind11 2.12 CONFIG REQUIRED)
   file(GLOB HYPERSPRING_BINDINGS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bindings/*.cpp)
   pybind11_add_module(_core ${HYPERSPRING_BINDINGS})
-  target_link_libraries(_core PRIVATE hyperspring_core hyperspring_private)
+  target_link_libraries(_core PRIVATE hyperspring_core hyperspring_io hyperspring_private)
   target_compile_definitions(_core PRIVATE HYPERSPRING_VERSION="${PROJECT_VERSION}")
   install(TARGETS _core LIBRARY DESTINATION hyperspring COMPONENT python)
 endif()

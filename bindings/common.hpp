@@ -130,5 +130,7 @@ void bind_optimizer(py::module_& m);
 void bind_simulator(py::module_& m);
 void bind_planner(py::module_& m);
 void bind_batch(py::module_& m);
+void bind_scene_model(py::module_& m);  // after bind_simulator: adds methods to Scene
+void bind_io(py::module_& m);
 
 }  // namespace hyperspring::bindings

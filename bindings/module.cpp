@@ -18,4 +18,6 @@ PYBIND11_MODULE(_core, m) {
   hyperspring::bindings::bind_simulator(m);
   hyperspring::bindings::bind_planner(m);
   hyperspring::bindings::bind_batch(m);
+  hyperspring::bindings::bind_scene_model(m);
+  hyperspring::bindings::bind_io(m);
 }

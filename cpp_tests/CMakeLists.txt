@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 file(GLOB_RECURSE HYPERSPRING_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(hyperspring_tests ${HYPERSPRING_TEST_SOURCES})
-target_link_libraries(hyperspring_tests PRIVATE hyperspring_private GTest::gtest GTest::gtest_main GTest::gmock)
+target_link_libraries(hyperspring_tests PRIVATE hyperspring_private hyperspring_io GTest::gtest GTest::gtest_main GTest::gmock)
 # Tests find shared data through compile-time paths, never the working directory.
 target_compile_definitions(hyperspring_tests PRIVATE
   HYPERSPRING_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

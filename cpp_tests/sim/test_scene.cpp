@@ -109,7 +109,7 @@ TEST(Scene, PolygonsMustBeConvexCounterClockwise) {
   s.obstacles.polygons[0] = polygon({{5, 1}, {5, 2}, {6, 2}, {6, 1}});  // clockwise
   EXPECT_INVALID(s.validate(), "clockwise");
   s.obstacles.polygons[0] = polygon({{5, 1}, {6, 1}});
-  EXPECT_INVALID(s.validate(), ">= 3 vertices");
+  EXPECT_INVALID(s.validate(), "at least 3 vertices");
   // A pentagram's vertex order turns left at every vertex but winds twice.
   hs::ConvexPolygon star;
   star.vertices.resize(5, 2);

@@ -6,11 +6,9 @@
 #include <cmath>
 
 #include "common/validation.hpp"
+#include "sim/sim_geometry.hpp"
 
 namespace hyperspring {
-
-namespace {
-}  // namespace
 
 ConvexPolygon make_box(const Vector2d& center, double size_x, double size_y, double theta) {
   if (!center.allFinite())
@@ -31,7 +29,7 @@ ConvexPolygon make_box(const Vector2d& center, double size_x, double size_y, dou
   return box;
 }
 
-void validate_polygon(const ConvexPolygon& polygon, const std::string& name) {
+void validate_polygon(const ConvexPolygon& polygon, const std::string& name, const PolygonRequirements& req) {
   const RowMatrixX2d& v = polygon.vertices;
   const Eigen::Index k = v.rows();
   if (k < 3)
@@ -48,7 +46,13 @@ void validate_polygon(const ConvexPolygon& polygon, const std::string& name) {
     if (ex == 0.0 && ey == 0.0)
       throw_invalid(name + " has a zero-length edge: vertices " + std::to_string(i) + " and " + std::to_string(j) +
                     " coincide at (" + format_value(v(i, 0)) + ", " + format_value(v(i, 1)) + ")");
+    if (req.min_edge > 0.0 && std::hypot(ex, ey) < req.min_edge)
+      throw_invalid(name + ": edge " + std::to_string(i) + " is shorter than " + format_value(req.min_edge * 1000.0) +
+                    " mm (" + format_value(std::hypot(ex, ey)) + " m); Box2D cannot represent it");
     const double cross = ex * fy - ey * fx;
+    if (req.strictly_convex && cross == 0.0)
+      throw_invalid(name + " must be strictly convex, but the turn at vertex " + std::to_string(j) + " (" +
+                    format_value(v(j, 0)) + ", " + format_value(v(j, 1)) + ") is straight");
     if (cross < 0.0)
       throw_invalid(name + " must be convex and counter-clockwise, but turns clockwise at vertex " +
                     std::to_string(j) + " (" + format_value(v(j, 0)) + ", " + format_value(v(j, 1)) +
@@ -63,6 +67,10 @@ void validate_polygon(const ConvexPolygon& polygon, const std::string& name) {
   if (std::abs(turning - 2.0 * kPi) > 1e-6)
     throw_invalid(name + " must wind once (a simple convex polygon), its turning angle is " + format_value(turning) +
                   " rad, expected 2π");
+}
+
+double polygon_signed_distance(const ConvexPolygon& polygon, const Vector2d& point) {
+  return detail::point_polygon_signed_distance(point, polygon.vertices, nullptr);
 }
 
 void validate_obstacles(const Obstacles& obstacles) {

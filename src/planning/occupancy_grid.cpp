@@ -8,6 +8,7 @@
 #include <string>
 
 #include "common/validation.hpp"
+#include "sim/sim_geometry.hpp"
 
 namespace hyperspring {
 
@@ -201,6 +202,81 @@ bool segment_free(const OccupancyGrid& grid, const Vector2d& a, const Vector2d& 
       if (grid.blocked(r, c, unknown_is_occupied)) return false;
   }
   return true;
+}
+
+namespace {
+
+// The base grid of rasterize: the first map's cells, or a free grid over [lower, upper].
+OccupancyGrid raster_base(const std::vector<OccupancyGrid>& maps, const Vector2d& lower, const Vector2d& upper,
+                          double resolution) {
+  if (!maps.empty()) {
+    maps.front().validate();
+    return maps.front();
+  }
+  require_positive("resolution", resolution);
+  if (!lower.allFinite() || !upper.allFinite() || !(upper.x() > lower.x()) || !(upper.y() > lower.y()))
+    throw_invalid("rasterize: upper must exceed lower in x and y, got lower (" + format_value(lower.x()) + ", " +
+                  format_value(lower.y()) + "), upper (" + format_value(upper.x()) + ", " + format_value(upper.y()) +
+                  ")");
+  const double cols = std::ceil((upper.x() - lower.x()) / resolution - 1e-9);
+  const double rows = std::ceil((upper.y() - lower.y()) / resolution - 1e-9);
+  if (cols * rows > 4e8) throw_invalid("rasterize: the grid would have more than 4e8 cells; raise resolution");
+  return OccupancyGrid::filled(static_cast<int>(rows), static_cast<int>(cols), resolution, lower);
+}
+
+// Marks every cell whose centre lies within `margin` of the polygon (signed distance).
+void burn_polygon(OccupancyGrid* g, const ConvexPolygon& poly, double margin) {
+  const Eigen::Array2d lo = poly.vertices.colwise().minCoeff().transpose().array() - margin;
+  const Eigen::Array2d hi = poly.vertices.colwise().maxCoeff().transpose().array() + margin;
+  const Eigen::Vector2i c0 = g->cell_of(lo.matrix()), c1 = g->cell_of(hi.matrix());
+  for (int r = std::max(0, c0.x()); r <= std::min(g->rows - 1, c1.x()); ++r)
+    for (int c = std::max(0, c0.y()); c <= std::min(g->cols - 1, c1.y()); ++c) {
+      const Vector2d p = g->cell_center(r, c);
+      if ((p.array() < lo).any() || (p.array() > hi).any()) continue;
+      if (detail::point_polygon_signed_distance(p, poly.vertices, nullptr) <= margin) g->set(r, c, OccupancyGrid::kOccupied);
+    }
+}
+
+void burn_circle(OccupancyGrid* g, const Circle& circle, double margin) {
+  const double reach = circle.radius + margin;
+  const Eigen::Vector2i c0 = g->cell_of(circle.center - Vector2d::Constant(reach));
+  const Eigen::Vector2i c1 = g->cell_of(circle.center + Vector2d::Constant(reach));
+  for (int r = std::max(0, c0.x()); r <= std::min(g->rows - 1, c1.x()); ++r)
+    for (int c = std::max(0, c0.y()); c <= std::min(g->cols - 1, c1.y()); ++c) {
+      const Vector2d d = g->cell_center(r, c) - circle.center;
+      if (std::hypot(d.x(), d.y()) <= reach) g->set(r, c, OccupancyGrid::kOccupied);
+    }
+}
+
+// Marks the cells whose centres fall on a blocked cell of another map.
+void burn_map(OccupancyGrid* g, const OccupancyGrid& other, bool unknown_is_occupied) {
+  other.validate();
+  for (int r = 0; r < g->rows; ++r)
+    for (int c = 0; c < g->cols; ++c) {
+      const Eigen::Vector2i rc = other.cell_of(g->cell_center(r, c));
+      if (!other.in_bounds(rc.x(), rc.y())) continue;
+      const std::int8_t v = other.at(rc.x(), rc.y());
+      if (v == OccupancyGrid::kOccupied || (unknown_is_occupied && v == OccupancyGrid::kUnknown))
+        g->set(r, c, OccupancyGrid::kOccupied);
+    }
+}
+
+}  // namespace
+
+OccupancyGrid rasterize(const Obstacles& shapes, const std::vector<OccupancyGrid>& maps, bool unknown_is_occupied,
+                        const Vector2d& lower, const Vector2d& upper, double resolution) {
+  Obstacles checked = shapes;
+  checked.points.resize(0, 2);
+  validate_obstacles(checked);
+  OccupancyGrid g = raster_base(maps, lower, upper, resolution);
+  const double margin = g.resolution * std::sqrt(0.5);
+  for (const ConvexPolygon& p : shapes.polygons) burn_polygon(&g, p, margin);
+  for (const Circle& c : shapes.circles) burn_circle(&g, c, margin);
+  for (std::size_t i = 1; i < maps.size(); ++i) burn_map(&g, maps[i], unknown_is_occupied);
+  if (unknown_is_occupied)
+    for (std::int8_t& v : g.cells)
+      if (v == OccupancyGrid::kUnknown) v = OccupancyGrid::kOccupied;
+  return g;
 }
 
 }  // namespace hyperspring

@@ -22,38 +22,6 @@ void finite(const std::string& name, double v) { require_finite(name.c_str(), v)
 
 ConvexPolygon box_polygon(const BoxObstacle& b) { return make_box(b.center, b.size_x, b.size_y, b.theta); }
 
-void validate_polygon(const std::string& name, const ConvexPolygon& polygon) {
-  const RowMatrixX2d& v = polygon.vertices;
-  if (v.rows() < 3) throw_invalid(name + " must have >= 3 vertices, got " + std::to_string(v.rows()));
-  require_finite_points(name.c_str(), v);
-  const Eigen::Index n = v.rows();
-  double area2 = 0.0;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const Vector2d a = v.row(i).transpose();
-    const Vector2d b = v.row((i + 1) % n).transpose();
-    const Vector2d c = v.row((i + 2) % n).transpose();
-    if ((b - a).norm() < 0.005)
-      throw_invalid(name + ": edge " + std::to_string(i) + " is shorter than 5 mm (" + format_value((b - a).norm()) +
-                    " m); Box2D cannot represent it");
-    const double turn = detail::cross2(b - a, c - b);
-    if (!(turn > 0.0))
-      throw_invalid(name + " must be convex with counter-clockwise vertices, but the turn at vertex " +
-                    std::to_string((i + 1) % n) + " is " + (turn < 0.0 ? "clockwise" : "straight") +
-                    " (cross product " + format_value(turn) + ")");
-    area2 += detail::cross2(a, b);
-  }
-  // A star-shaped vertex order can turn left everywhere and still wind twice.
-  double winding = 0.0;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const Vector2d a = v.row(i).transpose() - v.row((i + n - 1) % n).transpose();
-    const Vector2d b = v.row((i + 1) % n).transpose() - v.row(i).transpose();
-    winding += std::atan2(detail::cross2(a, b), a.dot(b));
-  }
-  if (std::abs(winding - kTwoPi) > 1e-6 || !(area2 > 0.0))
-    throw_invalid(name + " must be convex (its vertices wind " + format_value(winding / (kTwoPi)) +
-                  " times)");
-}
-
 void validate_set(const std::string& name, const ObstacleSet& set) {
   for (std::size_t i = 0; i < set.boxes.size(); ++i) {
     const std::string b = idx(name + ".boxes", i);
@@ -72,7 +40,7 @@ void validate_set(const std::string& name, const ObstacleSet& set) {
     finite(c + ".center.y", set.circles[i].center.y());
     positive(c + ".radius", set.circles[i].radius);
   }
-  for (std::size_t i = 0; i < set.polygons.size(); ++i) validate_polygon(idx(name + ".polygons", i), set.polygons[i]);
+  for (std::size_t i = 0; i < set.polygons.size(); ++i) validate_polygon(set.polygons[i], idx(name + ".polygons", i), kSimulatedPolygon);
   for (std::size_t i = 0; i < set.grids.size(); ++i) {
     try {
       set.grids[i].validate();
@@ -80,21 +48,6 @@ void validate_set(const std::string& name, const ObstacleSet& set) {
       throw_invalid(idx(name + ".grids", i) + ": " + e.what());
     }
   }
-}
-
-void add_walls(const Workspace& w, Obstacles* out) {
-  if (!w.walls) return;
-  const double t = w.wall_thickness;
-  const Vector2d lo = w.lower, hi = w.upper;
-  const Vector2d mid = (lo + hi) / 2.0;
-  const double sx = hi.x() - lo.x() + 2.0 * t, sy = hi.y() - lo.y() + 2.0 * t;
-  const BoxObstacle walls[4] = {
-      {Vector2d(mid.x(), lo.y() - t / 2.0), sx, t, 0.0},
-      {Vector2d(mid.x(), hi.y() + t / 2.0), sx, t, 0.0},
-      {Vector2d(lo.x() - t / 2.0, mid.y()), t, sy, 0.0},
-      {Vector2d(hi.x() + t / 2.0, mid.y()), t, sy, 0.0},
-  };
-  for (const BoxObstacle& b : walls) out->polygons.push_back(box_polygon(b));
 }
 
 bool inside_workspace(const Workspace& w, const Vector2d& p) {
@@ -134,6 +87,29 @@ void validate_pose_free(const std::string& name, const Scene& s, const Pose2& po
 }
 
 }  // namespace
+
+void add_walls(const Workspace& w, Obstacles* out) {
+  if (!w.walls) return;
+  const double t = w.wall_thickness;
+  const Vector2d lo = w.lower, hi = w.upper;
+  const Vector2d mid = (lo + hi) / 2.0;
+  const double sx = hi.x() - lo.x() + 2.0 * t, sy = hi.y() - lo.y() + 2.0 * t;
+  const BoxObstacle walls[4] = {
+      {Vector2d(mid.x(), lo.y() - t / 2.0), sx, t, 0.0},
+      {Vector2d(mid.x(), hi.y() + t / 2.0), sx, t, 0.0},
+      {Vector2d(lo.x() - t / 2.0, mid.y()), t, sy, 0.0},
+      {Vector2d(hi.x() + t / 2.0, mid.y()), t, sy, 0.0},
+  };
+  for (const BoxObstacle& b : walls) out->polygons.push_back(make_box(b.center, b.size_x, b.size_y, b.theta));
+}
+
+OccupancyGrid rasterize(const ObstacleSet& set, const Workspace& workspace, double resolution) {
+  Obstacles shapes;
+  for (const BoxObstacle& b : set.boxes) shapes.polygons.push_back(box_polygon(b));
+  shapes.polygons.insert(shapes.polygons.end(), set.polygons.begin(), set.polygons.end());
+  shapes.circles = set.circles;
+  return rasterize(shapes, set.grids, set.grid_unknown_is_occupied, workspace.lower, workspace.upper, resolution);
+}
 
 Obstacles to_obstacles(const ObstacleSet& set) {
   Obstacles out;

@@ -32,10 +32,27 @@ struct Obstacles {
 /// vertices are exactly center ± size/2 (no rotation rounding).
 ConvexPolygon make_box(const Vector2d& center, double size_x, double size_y, double theta = 0.0);
 
-/// Throws std::invalid_argument unless the polygon has K ≥ 3 finite vertices, no
-/// zero-length edge, every turn counter-clockwise or straight (cross ≥ 0), positive
-/// area and a single winding (convex, CCW). `name` prefixes the message, e.g. "polygons[2]".
-void validate_polygon(const ConvexPolygon& polygon, const std::string& name = "polygon");
+/// What validate_polygon demands beyond convexity. The defaults are the geometric minimum
+/// (any convex CCW polygon the certificate can handle); kSimulatedPolygon adds what the
+/// simulator's Box2D world needs, and is what Scene and the scenario loader use.
+struct PolygonRequirements {
+  double min_edge = 0.0;         ///< shortest allowed edge [m]; 0: only zero-length edges are rejected
+  bool strictly_convex = false;  ///< reject straight turns (collinear consecutive vertices) too
+};
+/// Box2D's requirements: no edge under 5 mm, no straight turn (degenerate fan triangles).
+inline constexpr PolygonRequirements kSimulatedPolygon{0.005, true};
+
+/// The one polygon validator. Throws std::invalid_argument unless the polygon has K ≥ 3
+/// finite vertices, no zero-length edge (nor one shorter than `req.min_edge`), every turn
+/// counter-clockwise (or straight, unless `req.strictly_convex`), positive area and a single
+/// winding (convex, CCW). `name` prefixes the message, e.g. "polygons[2]".
+void validate_polygon(const ConvexPolygon& polygon, const std::string& name = "polygon",
+                      const PolygonRequirements& req = {});
+
+/// Signed distance from a point [m] to a convex CCW polygon [m]: positive outside (Euclidean
+/// distance to the boundary), negative inside (minus the distance to the nearest edge).
+/// Unvalidated (call validate_polygon first when the polygon comes from a user).
+double polygon_signed_distance(const ConvexPolygon& polygon, const Vector2d& point);
 
 /// Throws std::invalid_argument naming the first bad entry: points finite,
 /// every polygon valid (validate_polygon), every circle with a finite centre and radius > 0.

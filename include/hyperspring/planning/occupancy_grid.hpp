@@ -80,4 +80,16 @@ OccupancyGrid inflate(const OccupancyGrid& grid, double radius, bool unknown_is_
 /// safe against rounding) is in bounds and not blocked.
 bool segment_free(const OccupancyGrid& grid, const Vector2d& a, const Vector2d& b, bool unknown_is_occupied = true);
 
+/// Exact obstacles burnt into an occupancy grid for the global planner. The base grid is
+/// `maps[0]` when there is one (its cells kept, unknown cells stay −1), else a free grid over the
+/// rectangle [lower, upper] at `resolution` [m] > 0 (ceil((upper − lower)/resolution − 1e−9)
+/// cells each way, origin at `lower`). A cell becomes occupied (100) when a polygon or circle
+/// of `shapes` comes within half a cell diagonal (resolution·√½) of its centre (signed
+/// distance ≤ that margin, so thin obstacles are never lost), or when its centre falls on an
+/// occupied cell of a further map (`maps[1..]`; unknown cells too when `unknown_is_occupied`).
+/// With `unknown_is_occupied`, every remaining unknown cell becomes occupied as well.
+/// `shapes.points` are ignored. Throws std::invalid_argument for a bad grid, polygon or range.
+OccupancyGrid rasterize(const Obstacles& shapes, const std::vector<OccupancyGrid>& maps, bool unknown_is_occupied,
+                        const Vector2d& lower, const Vector2d& upper, double resolution);
+
 }  // namespace hyperspring

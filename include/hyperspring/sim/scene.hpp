@@ -53,11 +53,16 @@ struct ObstacleSet {
 
 /// The carried L × H rectangle and where the robots hold it (method.md: s1 < s2 on the local x-axis).
 struct ObjectSpec {
+  static constexpr double kDefaultSupportFraction = 3.0 / 8.0;  ///< default supports ±(3/8)·L
   double length = 2.0;  ///< L along the object's x-axis [m], > 0
   double width = 0.4;   ///< H [m], > 0
   double mass = 10.0;   ///< [kg], > 0
-  double s1 = -0.75;    ///< support of robot 1 on the local x-axis [m], in [−L/2, L/2]
-  double s2 = 0.75;     ///< support of robot 2 [m], s1 < s2 ≤ L/2; C = s2 − s1
+  /// Support of robot 1 on the local x-axis [m], in [−L/2, L/2]. The one default rule for
+  /// supports is s = ±(3/8)·L (kDefaultSupportFraction): ±0.75 m for the default L = 2 m, and
+  /// what a scenario file without `supports` gets for its own L (potential_params() always
+  /// passes s1, s2 on, so the potential's own ±L/4 fallback never applies to a scene).
+  double s1 = -kDefaultSupportFraction * 2.0;
+  double s2 = kDefaultSupportFraction * 2.0;  ///< support of robot 2 [m], s1 < s2 ≤ L/2; C = s2 − s1
 };
 
 /// Both robots (identical): omnidirectional discs.
@@ -165,6 +170,16 @@ struct Scene {
 
 /// Exact geometry of an obstacle set (boxes and merged grid cells become polygons).
 Obstacles to_obstacles(const ObstacleSet& set);
+
+/// The workspace's four walls (when `walls` is on) appended to `out` as polygons: boxes of
+/// wall_thickness just outside [lower, upper], overlapping at the corners.
+void add_walls(const Workspace& workspace, Obstacles* out);
+
+/// An obstacle set burnt into an occupancy grid for the global planner (rasterize in
+/// occupancy_grid.hpp): its first grid with every other obstacle burnt in, or, without a grid,
+/// a free grid over the workspace at `resolution` [m]. Boxes, polygons and circles mark the
+/// cells within half a cell diagonal; grid_unknown_is_occupied marks unknown cells occupied.
+OccupancyGrid rasterize(const ObstacleSet& set, const Workspace& workspace, double resolution);
 
 // support_position (object pose → a robot's position): hyperspring/formation.hpp.
 

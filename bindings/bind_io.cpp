@@ -1,0 +1,139 @@
+// Bindings for hyperspring::io: the one scenario loader (ScenarioFile, with
+// ScenarioError a ValueError) and the ROS map reader (read_pgm, load_ros_map,
+// map_image_to_grid for images Python decodes itself, e.g. PNG).
+#include "common.hpp"
+#include "hyperspring/io/map_io.hpp"
+#include "hyperspring/io/scenario.hpp"
+
+namespace hyperspring::bindings {
+
+namespace {
+
+py::dict expected_dict(const io::Expected& e) {
+  py::dict d;
+  auto opt = [](const std::optional<bool>& b) { return b ? py::object(py::bool_(*b)) : py::object(py::none()); };
+  d["collided"] = opt(e.collided);
+  d["reached_goal"] = opt(e.reached_goal);
+  d["optimize_collision_free"] = opt(e.optimize_collision_free);
+  d["note"] = e.note;
+  return d;
+}
+
+py::list map_sources(const std::vector<io::MapSource>& maps) {
+  py::list out;
+  for (const io::MapSource& s : maps) out.append(py::make_tuple(s.file, s.offset));
+  return out;
+}
+
+// {section: {key: value}} of the quick overrides the file gave, values read from the structs.
+py::dict quick_dict(const io::QuickOverrides& q) {
+  py::dict out;
+  for (const auto& [section, keys] : q.keys) {
+    py::object obj = section == "laser"        ? py::cast(q.laser)
+                     : section == "optimizer"  ? py::cast(q.optimizer)
+                     : section == "controller" ? py::cast(q.controller)
+                                               : py::cast(q.simulation);
+    py::dict values;
+    for (const std::string& k : keys) values[py::str(k)] = obj.attr(k.c_str());
+    out[py::str(section)] = values;
+  }
+  return out;
+}
+
+void bind_scenario(py::module_& m) {
+  py::class_<io::Scenario>(m, "ScenarioFile", R"doc(A scenario file as the C++ loader reads it (docs/scenarios.md).
+
+`scene` holds every setting (defaults from the C++ structs); build_scene(method, quick)
+returns the complete, validated Scene. hyperspring.scenario.Scenario wraps this.)doc")
+      .def_readonly("name", &io::Scenario::name)
+      .def_readonly("description", &io::Scenario::description)
+      .def_readonly("source", &io::Scenario::source, "file name used in messages")
+      .def_readonly("base_dir", &io::Scenario::base_dir, "folder relative paths are resolved against")
+      .def_readonly("scene", &io::Scenario::scene, "the Scene as read (file waypoints; default method's model)")
+      .def_property_readonly("method", [](const io::Scenario& s) { return io::method_name(s.method); })
+      .def_property_readonly("planner",
+                             [](const io::Scenario& s) -> py::object {
+                               if (!s.planner) return py::none();
+                               const PlannerSettings& p = s.planner->settings;
+                               py::dict d;
+                               d["type"] = "astar";
+                               d["clearance"] = p.clearance;
+                               d["resolution"] = s.planner->resolution;
+                               d["diagonal"] = p.diagonal;
+                               d["shortcut"] = p.shortcut;
+                               d["unknown_is_occupied"] = p.unknown_is_occupied;
+                               return std::move(d);
+                             })
+      .def_property_readonly("obstacle_maps", [](const io::Scenario& s) { return map_sources(s.obstacle_maps); },
+                             "[(file, offset)] of scene.obstacles.grids")
+      .def_property_readonly("prior_maps", [](const io::Scenario& s) { return map_sources(s.prior_maps); },
+                             "[(file, offset)] of scene.prior_map.grids")
+      .def_property_readonly("expected",
+                             [](const io::Scenario& s) {
+                               py::dict d;
+                               for (const auto& [k, e] : s.expected) d[py::str(k)] = expected_dict(e);
+                               return d;
+                             })
+      .def_property_readonly("quick", [](const io::Scenario& s) { return quick_dict(s.quick); })
+      .def("quick_scene_settings",
+           [](const io::Scenario& s) {
+             return py::make_tuple(s.quick.laser, s.quick.optimizer, s.quick.controller, s.quick.simulation);
+           },
+           "(laser, optimizer, controller, simulation) with the quick overrides applied")
+      .def("planner_grid", &io::Scenario::planner_grid, "rasterize(prior map, workspace, planner resolution)")
+      .def("waypoints", &io::Scenario::waypoints, "the file's waypoints, or the A* path on the prior map")
+      .def(
+          "build_scene",
+          [](const io::Scenario& s, const std::string& method, bool quick, py::object waypoints) {
+            const io::Method m = io::parse_method(method);
+            if (waypoints.is_none()) return s.build_scene(m, quick);
+            return s.build_scene(m, quick, to_rows(waypoints, "waypoints"));
+          },
+          py::arg("method"), py::arg("quick") = false, py::arg("waypoints") = py::none(),
+          "The complete, validated Scene for `method` (waypoints: given, or waypoints()).");
+  m.def("load_scenario_file", &io::load_scenario, py::arg("path"), "Reads and validates a scenario file.");
+  m.def("parse_scenario_text", &io::parse_scenario, py::arg("text"), py::arg("source") = "<string>",
+        py::arg("base_dir") = ".", "parse_scenario: the same from YAML text.");
+}
+
+void bind_maps(py::module_& m) {
+  m.def(
+      "read_pgm",
+      [](const std::string& path) {
+        const io::GreyImage img = io::read_pgm(path);
+        py::array_t<std::uint16_t> a({img.height, img.width});
+        std::copy(img.pixels.begin(), img.pixels.end(), a.mutable_data());
+        return py::make_tuple(a, img.maxval);
+      },
+      py::arg("path"), "(image (H, W) uint16, row 0 the top; maxval) of a P5 or P2 PGM.");
+  m.def("load_ros_map", &io::load_ros_map, py::arg("yaml_path"), "A ROS map_server map (YAML + PGM) as an OccupancyGrid.");
+  m.def(
+      "map_image_to_grid",
+      [](const std::string& yaml_path, const py::array_t<std::uint16_t, py::array::c_style | py::array::forcecast>& image,
+         int maxval) {
+        if (image.ndim() != 2) throw py::value_error("image must have shape (height, width)");
+        const io::MapMetadata meta = io::read_map_metadata(yaml_path);
+        io::GreyImage img;
+        img.height = static_cast<int>(image.shape(0));
+        img.width = static_cast<int>(image.shape(1));
+        img.maxval = maxval;
+        img.pixels.assign(image.data(), image.data() + image.size());
+        return io::grid_from_image(img, meta.mode, meta.resolution, meta.origin);
+      },
+      py::arg("yaml_path"), py::arg("image"), py::arg("maxval"),
+      "The grid of an already-decoded image (H, W) under the map YAML's resolution, origin and mode.");
+  m.def(
+      "map_image_path", [](const std::string& yaml_path) { return io::read_map_metadata(yaml_path).image; },
+      py::arg("yaml_path"), "The image file a map YAML names (checked metadata; resolved against its folder).");
+}
+
+}  // namespace
+
+void bind_io(py::module_& m) {
+  py::register_exception<io::ScenarioError>(m, "ScenarioError", PyExc_ValueError);
+  py::register_exception<io::MapFileNotFound>(m, "MapFileNotFoundError", PyExc_FileNotFoundError);
+  bind_scenario(m);
+  bind_maps(m);
+}
+
+}  // namespace hyperspring::bindings

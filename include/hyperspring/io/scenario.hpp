@@ -1,0 +1,101 @@
+// Scenario files (`format: hyperspring-scenario/1`, docs/scenarios.md) read into
+// a Scene plus its metadata. This is the one loader: the Python package binds
+// it (hyperspring.scenario is a thin wrapper). Every default is the C++
+// settings structs' (scene.hpp and the headers it includes); every error is a
+// ScenarioError naming the file, the key path and what was expected, e.g.
+//   paper.yaml: obstacles.boxes[2].size: expected a list of 2 positive numbers, got [1, -2]
+//   paper.yaml: controler: unknown key (did you mean 'controller'?); allowed keys: ...
+#pragma once
+
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "hyperspring/planning/global_planner.hpp"
+#include "hyperspring/sim/scene.hpp"
+
+namespace hyperspring::io {
+
+inline constexpr const char* kScenarioFormat = "hyperspring-scenario/1";
+
+/// A scenario file is unreadable or invalid (Python: hyperspring.ScenarioError, a ValueError).
+class ScenarioError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+/// The path methods a scenario names: the paper's, the compression-spring baseline, none.
+enum class Method { hyperelliptic, baseline, none };
+const char* method_name(Method m);
+/// "hyperelliptic", "baseline" or "none"; throws ScenarioError otherwise.
+Method parse_method(const std::string& name);
+/// hyperelliptic → ObstacleModel::hyperelliptic, baseline → compression_spring, none → none.
+ObstacleModel obstacle_model(Method m);
+
+/// The outcome the scenario's author claims for one method (asserted by the tests).
+struct Expected {
+  std::optional<bool> collided;                 ///< closed-loop run: any collision
+  std::optional<bool> reached_goal;             ///< closed-loop run: reached the goal
+  std::optional<bool> optimize_collision_free;  ///< optimiser alone, certified
+  std::string note;
+};
+
+/// `path.planner`: A* (plan_path) on a rasterised prior map.
+struct PathPlannerSpec {
+  PlannerSettings settings;  ///< clearance, diagonal, shortcut, unknown_is_occupied (points: path.points)
+  double resolution = 0.05;  ///< raster cell size when the prior map has no grid [m], > 0
+};
+
+/// Where an obstacle set's grid came from (index-aligned with ObstacleSet::grids).
+struct MapSource {
+  std::string file;                     ///< absolute path of the map YAML
+  Vector2d offset = Vector2d::Zero();   ///< added to the map's origin [m]
+};
+
+/// `quick:` overrides: each is the full settings struct with the file's quick keys applied,
+/// and `keys` lists which keys the file gave ("laser", "optimizer", "controller", "simulation").
+struct QuickOverrides {
+  LaserSettings laser;
+  OptimizerSettings optimizer;
+  ControllerSettings controller;
+  SimulationSettings simulation;
+  std::map<std::string, std::vector<std::string>> keys;
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  std::string source;    ///< the file name used in messages ("paper.yaml", or "<string>")
+  std::string base_dir;  ///< folder relative paths are resolved against
+  /// Everything else. scene.waypoints holds the file's waypoints (empty with a planner:
+  /// see waypoints()); scene.optimizer.model is the default method's model.
+  Scene scene;
+  Method method = Method::hyperelliptic;  ///< method.default
+  std::optional<PathPlannerSpec> planner;
+  std::vector<MapSource> obstacle_maps;   ///< sources of scene.obstacles.grids
+  std::vector<MapSource> prior_maps;      ///< sources of scene.prior_map.grids
+  std::map<std::string, Expected> expected;  ///< by method name
+  QuickOverrides quick;
+
+  /// The planner's grid: rasterize(prior map, workspace, planner resolution). Needs a planner.
+  OccupancyGrid planner_grid() const;
+  /// Via-points of the object's centre: the file's, or the A* path on the prior map (planned on
+  /// each call; the Python wrapper caches). Throws ScenarioError when A* finds no path.
+  RowMatrixX2d waypoints() const;
+  /// The complete Scene for `method`, with the planner's waypoints and, with `quick`, the quick
+  /// overrides applied; validated (a ScenarioError "<file>: scene: ..." when Scene::validate fails).
+  Scene build_scene(Method method, bool quick = false) const { return build_scene(method, quick, waypoints()); }
+  Scene build_scene(bool quick = false) const { return build_scene(method, quick); }
+  /// The same with given waypoints (e.g. a cached waypoints() result).
+  Scene build_scene(Method method, bool quick, const RowMatrixX2d& waypoints) const;
+};
+
+/// Reads and validates a scenario file (maps relative to it). Throws ScenarioError.
+Scenario load_scenario(const std::string& path);
+/// The same from YAML text; `source` names it in messages, maps are resolved against `base_dir`.
+Scenario parse_scenario(const std::string& yaml_text, const std::string& source = "<string>",
+                        const std::string& base_dir = ".");
+
+}  // namespace hyperspring::io

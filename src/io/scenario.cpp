@@ -1,0 +1,74 @@
+// What a loaded scenario derives: the method names, the planner's grid and path,
+// and the complete Scene for a method (quick overrides applied on request).
+#include "hyperspring/io/scenario.hpp"
+
+#include "common/validation.hpp"
+#include "io/yaml_reader.hpp"
+
+namespace hyperspring::io {
+
+const char* method_name(Method m) {
+  switch (m) {
+    case Method::hyperelliptic: return "hyperelliptic";
+    case Method::baseline: return "baseline";
+    case Method::none: return "none";
+  }
+  return "?";
+}
+
+Method parse_method(const std::string& name) {
+  if (name == "hyperelliptic") return Method::hyperelliptic;
+  if (name == "baseline") return Method::baseline;
+  if (name == "none") return Method::none;
+  throw ScenarioError("method: expected one of hyperelliptic, baseline, none, got '" + name + "'");
+}
+
+ObstacleModel obstacle_model(Method m) {
+  switch (m) {
+    case Method::hyperelliptic: return ObstacleModel::hyperelliptic;
+    case Method::baseline: return ObstacleModel::compression_spring;
+    case Method::none: return ObstacleModel::none;
+  }
+  return ObstacleModel::hyperelliptic;
+}
+
+OccupancyGrid Scenario::planner_grid() const {
+  if (!planner) throw ScenarioError(source + ": path.planner: the scenario has no planner");
+  return rasterize(scene.prior_map, scene.workspace, planner->resolution);
+}
+
+RowMatrixX2d Scenario::waypoints() const {
+  if (!planner) return scene.waypoints;
+  PlannerSettings settings = planner->settings;
+  settings.points = scene.path_points;
+  try {
+    return plan_path(planner_grid(), scene.start.head<2>(), scene.goal.head<2>(), settings).path;
+  } catch (const NoPathError& e) {
+    throw ScenarioError(source + ": path.planner: no path on the prior map with clearance " +
+                        detail::fmt_g(settings.clearance) + " m: " + e.what());
+  } catch (const ScenarioError&) {
+    throw;
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError(source + ": path.planner: " + e.what());
+  }
+}
+
+Scene Scenario::build_scene(Method m, bool quick_settings, const RowMatrixX2d& via) const {
+  Scene s = scene;
+  if (quick_settings) {
+    s.laser = quick.laser;
+    s.optimizer = quick.optimizer;
+    s.controller = quick.controller;
+    s.simulation = quick.simulation;
+  }
+  s.optimizer.model = obstacle_model(m);
+  s.waypoints = via;
+  try {
+    s.validate();
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError(source + ": " + e.what());
+  }
+  return s;
+}
+
+}  // namespace hyperspring::io
