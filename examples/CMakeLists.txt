@@ -3,12 +3,15 @@
 #   cmake -S examples -B build/examples -DCMAKE_PREFIX_PATH=<prefix>
 cmake_minimum_required(VERSION 3.21)
 project(hyperspring_examples LANGUAGES CXX)
-if(NOT TARGET hyperspring::hyperspring)
+if(NOT TARGET hyperspring::io)
   find_package(hyperspring 0.1 CONFIG REQUIRED)
 endif()
 file(GLOB HYPERSPRING_EXAMPLE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(src ${HYPERSPRING_EXAMPLE_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(example_${name} ${src})
-  target_link_libraries(example_${name} PRIVATE hyperspring::hyperspring)
+  target_link_libraries(example_${name} PRIVATE hyperspring::hyperspring hyperspring::io)
+  # Examples that read a scenario default to the repository's own copy (argv[1] overrides).
+  target_compile_definitions(example_${name} PRIVATE
+    HYPERSPRING_EXAMPLE_SCENARIO="${CMAKE_CURRENT_SOURCE_DIR}/../scenarios/doorway.yaml")
 endforeach()

@@ -1,73 +1,104 @@
-// Optimise a preplanned path through an offset doorway and certify it (the C++
-// twin of examples/doorway.py and of scenarios/doorway.yaml). A wall at x = 3 m
-// has a 1.0 m doorway whose real position (y in [1.9, 2.9] m) is 0.40 m above
-// the mapped one, so the straight preplanned path at y = 2 m drives the
-// 2.0 m x 0.4 m object into the lower jamb. The hyperelliptic potential and the
-// virtual springs (paper's coefficients) bend the path through the real door;
-// the exact collision certificate decides. Exit 0 when the preplanned path
-// collides and the optimised one is certified collision-free, 1 otherwise.
+// Loads scenarios/doorway.yaml with hyperspring::io, optimises its preplanned path
+// against laser stand-in points and certifies the result (the C++ twin of
+// `hyperspring optimize scenarios/doorway.yaml`). The scenario: a wall at x = 3 m
+// with a 1.0 m doorway that the prior map puts 0.40 m low, so the preplanned path
+// drives the 2.0 m x 0.4 m object into the lower jamb; the hyperelliptic potential
+// and the virtual springs bend it through the real door, the exact certificate
+// decides. The laser stand-ins are points every 2 cm on the true obstacles'
+// boundaries (and the walls' inner faces) within the laser's range of a robot.
+//
+// Usage: example_doorway [scenario.yaml]   (default: the repository's scenarios/doorway.yaml)
+// Exit 0 when the optimised path is certified collision-free (and the preplanned one
+// collides, as the scenario says), 1 otherwise, 2 on a bad scenario file.
 #include <cmath>
 #include <cstdio>
 #include <vector>
 
 #include "hyperspring/geometry/collision_certificate.hpp"
-#include "hyperspring/method/hyperelliptic_potential.hpp"
-#include "hyperspring/geometry/obstacles.hpp"
-#include "hyperspring/geometry/path_utils.hpp"
+#include "hyperspring/io/scenario.hpp"
 #include "hyperspring/method/spring_path_optimizer.hpp"
+
+#ifndef HYPERSPRING_EXAMPLE_SCENARIO
+#define HYPERSPRING_EXAMPLE_SCENARIO "scenarios/doorway.yaml"
+#endif
 
 using namespace hyperspring;
 
 namespace {
 
-// Points every `spacing` metres along the edges of a polygon: stand-ins for laser returns.
-void sample_edges(const ConvexPolygon& poly, double spacing, std::vector<Vector2d>* out) {
-  const Eigen::Index k = poly.vertices.rows();
-  for (Eigen::Index i = 0; i < k; ++i) {
-    const Vector2d a = poly.vertices.row(i).transpose(), b = poly.vertices.row((i + 1) % k).transpose();
-    const int n = std::max(1, int(std::ceil((b - a).norm() / spacing)));
-    for (int j = 0; j < n; ++j) out->push_back(a + (b - a) * (double(j) / n));
+void sample_loop(const RowMatrixX2d& v, double spacing, std::vector<Vector2d>* out) {
+  for (Eigen::Index i = 0; i < v.rows(); ++i) {
+    const Vector2d a = v.row(i).transpose(), b = v.row((i + 1) % v.rows()).transpose();
+    const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / spacing)));
+    for (int j = 0; j < n; ++j) out->push_back(a + (b - a) * (static_cast<double>(j) / n));
   }
+}
+
+// Boundary points of the true obstacles (and the walls' inner faces) within `range` of a robot point.
+RowMatrixX2d laser_points(const Scene& s, const PreplannedPath& pre, double spacing) {
+  std::vector<Vector2d> pts;
+  for (const BoxObstacle& b : s.obstacles.boxes) sample_loop(make_box(b.center, b.size_x, b.size_y, b.theta).vertices, spacing, &pts);
+  for (const ConvexPolygon& p : s.obstacles.polygons) sample_loop(p.vertices, spacing, &pts);
+  for (const Circle& c : s.obstacles.circles) {
+    const int n = std::max(8, static_cast<int>(std::ceil(2.0 * kPi * c.radius / spacing)));
+    for (int j = 0; j < n; ++j) {
+      const double a = j * 2.0 * kPi / n;
+      pts.push_back(c.center + c.radius * Vector2d(std::cos(a), std::sin(a)));
+    }
+  }
+  for (const OccupancyGrid& g : s.obstacles.grids) {
+    const RowMatrixX2d cells = occupied_boundary_points(g, s.obstacles.grid_unknown_is_occupied);
+    for (Eigen::Index i = 0; i < cells.rows(); ++i) pts.push_back(cells.row(i).transpose());
+  }
+  if (s.workspace.walls) {
+    RowMatrixX2d box(4, 2);
+    box << s.workspace.lower.x(), s.workspace.lower.y(), s.workspace.upper.x(), s.workspace.lower.y(),
+        s.workspace.upper.x(), s.workspace.upper.y(), s.workspace.lower.x(), s.workspace.upper.y();
+    sample_loop(box, spacing, &pts);
+  }
+  std::vector<Vector2d> near;
+  for (const Vector2d& p : pts) {
+    bool seen = false;
+    for (Eigen::Index i = 0; i < pre.P.rows() && !seen; ++i)
+      seen = (pre.P.row(i).transpose() - p).norm() <= s.laser.range_max ||
+             (pre.Q.row(i).transpose() - p).norm() <= s.laser.range_max;
+    if (seen) near.push_back(p);
+  }
+  RowMatrixX2d out(static_cast<Eigen::Index>(near.size()), 2);
+  for (std::size_t i = 0; i < near.size(); ++i) out.row(static_cast<Eigen::Index>(i)) = near[i].transpose();
+  return out;
 }
 
 }  // namespace
 
-int main() {
-  const double L = 2.0, H = 0.4, C = 1.5;  // object [m] and robot distance [m], supports at ±C/2
-  Obstacles truth;
-  truth.polygons.push_back(make_box(Vector2d(3.0, 0.45), 0.2, 2.9));   // wall below the door, y in [-1.0, 1.9]
-  truth.polygons.push_back(make_box(Vector2d(3.0, 3.95), 0.2, 2.1));   // wall above the door, y in [2.9, 5.0]
-
-  // Preplanned path: the centre line of the mapped door, 30 points, heading 0.
-  RowMatrixX2d line(2, 2);
-  line << 0.0, 2.0, 6.0, 2.0;
-  const RowMatrixX2d centres = resample_polyline(line, 30);
-  const VectorXd theta = VectorXd::Zero(centres.rows());
-  PoseMatrix pre(centres.rows(), 3);
-  RowMatrixX2d P(centres.rows(), 2);
-  for (Eigen::Index i = 0; i < centres.rows(); ++i) {
-    pre.row(i) << centres(i, 0), centres(i, 1), theta[i];
-    P.row(i) << centres(i, 0) - C / 2.0, centres(i, 1);  // robot 1 at s1 = -C/2
+int main(int argc, char** argv) {
+  const std::string path = argc > 1 ? argv[1] : HYPERSPRING_EXAMPLE_SCENARIO;
+  io::Scenario scenario;
+  Scene scene;
+  try {
+    scenario = io::load_scenario(path);
+    scene = scenario.build_scene(io::Method::hyperelliptic);
+  } catch (const io::ScenarioError& e) {
+    std::fprintf(stderr, "example_doorway: %s\n", e.what());
+    return 2;
   }
+  const PreplannedPath pre = scene.preplanned_path();
+  const RowMatrixX2d points = laser_points(scene, pre, 0.02);
+  const SpringPathOptimizer optimizer(HyperellipticPotential(scene.potential_params()), scene.optimizer);
+  const OptimizerResult result = optimizer.optimize(pre.P, pre.theta, points);
 
-  std::vector<Vector2d> pts;
-  for (const ConvexPolygon& p : truth.polygons) sample_edges(p, 0.02, &pts);
-  RowMatrixX2d points(Eigen::Index(pts.size()), 2);
-  for (std::size_t i = 0; i < pts.size(); ++i) points.row(Eigen::Index(i)) = pts[i].transpose();
-
-  PotentialParams params;  // n = 10, B = 0.020 m, d_max = 1, d_min = 1.25 (Sec. IV-A)
-  params.length = L;
-  params.width = H;
-  params.robot_distance = C;
-  OptimizerSettings settings;  // k = 3, 30 iterations, hyperelliptic model
-  const SpringPathOptimizer optimizer(HyperellipticPotential(params), settings);
-  const OptimizerResult result = optimizer.optimize(P, theta, points);
-
-  const CertificateResult before = certify_path(pre, L, H, truth);
+  const Obstacles truth = scene.true_obstacles();
+  const double L = scene.object.length, H = scene.object.width;
+  const CertificateResult before = certify_path(pre.object_poses, L, H, truth);
   const CertificateResult after = certify_path(result.object_poses, L, H, truth);
+  std::printf("%s (%s): %zu obstacle points\n", scenario.name.c_str(), path.c_str(),
+              static_cast<std::size_t>(points.rows()));
   std::printf("preplanned: min clearance %+.4f m (%s)\n", before.min_clearance,
               before.collision_free ? "collision-free" : "collides");
-  std::printf("optimised:  min clearance %+.4f m (%s), %d sweeps, %zu obstacle points\n", after.min_clearance,
-              after.collision_free ? "collision-free" : "collides", result.sweeps, pts.size());
-  return (!before.collision_free && after.collision_free) ? 0 : 1;
+  std::printf("optimised:  min clearance %+.4f m (%s), %d sweeps\n", after.min_clearance,
+              after.collision_free ? "collision-free" : "collides", result.sweeps);
+  const auto claim = scenario.expected.find("hyperelliptic");
+  const bool expected_free = claim == scenario.expected.end() || !claim->second.optimize_collision_free ||
+                             *claim->second.optimize_collision_free;
+  return (after.collision_free == expected_free && !before.collision_free) ? 0 : 1;
 }
