@@ -25,6 +25,9 @@ void bind_scene_model(py::module_& m) {
       },
       py::arg("workspace"), py::arg("obstacles"),
       "A copy of `obstacles` with the workspace's four walls (when walls is on) appended as polygons.");
+  m.def("boundary_points", &boundary_points, py::arg("obstacle_set"), py::arg("workspace"), py::arg("spacing") = 0.02,
+        "(M, 2) points every `spacing` [m] on the set's boundaries (grids: occupied_boundary_points; "
+        "walls' inner faces when workspace.walls). Laser stand-ins for the optimiser-only mode.");
   m.def("rasterize", py::overload_cast<const ObstacleSet&, const Workspace&, double>(&rasterize),
         py::arg("obstacle_set"), py::arg("workspace"), py::arg("resolution"),
         R"doc(The OccupancyGrid of an ObstacleSet for the global planner.

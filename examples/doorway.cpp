@@ -10,7 +10,6 @@
 // Usage: example_doorway [scenario.yaml]   (default: the repository's scenarios/doorway.yaml)
 // Exit 0 when the optimised path is certified collision-free (and the preplanned one
 // collides, as the scenario says), 1 otherwise, 2 on a bad scenario file.
-#include <cmath>
 #include <cstdio>
 #include <vector>
 
@@ -26,38 +25,12 @@ using namespace hyperspring;
 
 namespace {
 
-void sample_loop(const RowMatrixX2d& v, double spacing, std::vector<Vector2d>* out) {
-  for (Eigen::Index i = 0; i < v.rows(); ++i) {
-    const Vector2d a = v.row(i).transpose(), b = v.row((i + 1) % v.rows()).transpose();
-    const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / spacing)));
-    for (int j = 0; j < n; ++j) out->push_back(a + (b - a) * (static_cast<double>(j) / n));
-  }
-}
-
 // Boundary points of the true obstacles (and the walls' inner faces) within `range` of a robot point.
 RowMatrixX2d laser_points(const Scene& s, const PreplannedPath& pre, double spacing) {
-  std::vector<Vector2d> pts;
-  for (const BoxObstacle& b : s.obstacles.boxes) sample_loop(make_box(b.center, b.size_x, b.size_y, b.theta).vertices, spacing, &pts);
-  for (const ConvexPolygon& p : s.obstacles.polygons) sample_loop(p.vertices, spacing, &pts);
-  for (const Circle& c : s.obstacles.circles) {
-    const int n = std::max(8, static_cast<int>(std::ceil(2.0 * kPi * c.radius / spacing)));
-    for (int j = 0; j < n; ++j) {
-      const double a = j * 2.0 * kPi / n;
-      pts.push_back(c.center + c.radius * Vector2d(std::cos(a), std::sin(a)));
-    }
-  }
-  for (const OccupancyGrid& g : s.obstacles.grids) {
-    const RowMatrixX2d cells = occupied_boundary_points(g, s.obstacles.grid_unknown_is_occupied);
-    for (Eigen::Index i = 0; i < cells.rows(); ++i) pts.push_back(cells.row(i).transpose());
-  }
-  if (s.workspace.walls) {
-    RowMatrixX2d box(4, 2);
-    box << s.workspace.lower.x(), s.workspace.lower.y(), s.workspace.upper.x(), s.workspace.lower.y(),
-        s.workspace.upper.x(), s.workspace.upper.y(), s.workspace.lower.x(), s.workspace.upper.y();
-    sample_loop(box, spacing, &pts);
-  }
+  const RowMatrixX2d all = boundary_points(s.obstacles, s.workspace, spacing);
   std::vector<Vector2d> near;
-  for (const Vector2d& p : pts) {
+  for (Eigen::Index k = 0; k < all.rows(); ++k) {
+    const Vector2d p = all.row(k).transpose();
     bool seen = false;
     for (Eigen::Index i = 0; i < pre.P.rows() && !seen; ++i)
       seen = (pre.P.row(i).transpose() - p).norm() <= s.laser.range_max ||

@@ -242,33 +242,13 @@ def exact_obstacles(spec: ObstacleSpec, workspace: Optional[dict] = None):
 def obstacle_boundary_points(spec: ObstacleSpec, workspace: Optional[dict] = None, spacing: float = 0.02) -> np.ndarray:
     """Points on the boundaries of every obstacle of a set, (M, 2) float64 [m].
 
-    Polygon and box edges and circles are sampled every ``spacing`` [m]; maps contribute
-    ``occupied_boundary_points`` (blocked cells with a free 8-neighbour); with a ``workspace``
-    whose walls are on, the walls' inner faces are sampled too. These stand in for laser
+    ``_core.boundary_points``: polygon and box edges and circles sampled every ``spacing`` [m];
+    maps contribute ``occupied_boundary_points`` (blocked cells with a free 8-neighbour); with a
+    ``workspace`` whose walls are on, the walls' inner faces too. These stand in for laser
     returns in the optimiser-only mode (``hyperspring optimize``).
     """
-    pts: List[np.ndarray] = []
-
-    def edges(verts: np.ndarray) -> None:
-        for i in range(len(verts)):
-            a, b = verts[i], verts[(i + 1) % len(verts)]
-            n = max(1, int(np.ceil(np.hypot(*(b - a)) / spacing)))
-            pts.append(a + (np.arange(n)[:, None] / n) * (b - a))
-
-    for verts in shape_polygons(spec):
-        edges(verts)
-    for c in spec.circles:
-        n = max(8, int(np.ceil(2 * np.pi * c["radius"] / spacing)))
-        a = np.arange(n) * 2 * np.pi / n
-        pts.append(np.column_stack([c["center"][0] + c["radius"] * np.cos(a), c["center"][1] + c["radius"] * np.sin(a)]))
-    for m in spec.maps:
-        pts.append(np.asarray(_core.occupied_boundary_points(m["grid"], spec.unknown_is_occupied)).reshape(-1, 2))
-    if workspace is not None and workspace.get("walls"):
-        (x0, y0), (x1, y1) = workspace["lower"], workspace["upper"]
-        edges(np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1]], dtype=np.float64))
-    if not pts:
-        return np.zeros((0, 2))
-    return np.ascontiguousarray(np.vstack(pts), dtype=np.float64)
+    ws = _workspace(workspace) if workspace is not None else _core.Workspace(walls=False)
+    return np.ascontiguousarray(_core.boundary_points(to_obstacle_set(spec), ws, spacing), dtype=np.float64)
 
 
 # --------------------------------------------------------------------------- loading

@@ -3,6 +3,7 @@
 // "obstacles.polygons[2]", "start".
 #include "hyperspring/sim/scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -109,6 +110,46 @@ OccupancyGrid rasterize(const ObstacleSet& set, const Workspace& workspace, doub
   shapes.polygons.insert(shapes.polygons.end(), set.polygons.begin(), set.polygons.end());
   shapes.circles = set.circles;
   return rasterize(shapes, set.grids, set.grid_unknown_is_occupied, workspace.lower, workspace.upper, resolution);
+}
+
+namespace {
+
+void sample_loop(const RowMatrixX2d& v, double spacing, std::vector<Vector2d>* out) {
+  for (Eigen::Index i = 0; i < v.rows(); ++i) {
+    const Vector2d a = v.row(i).transpose(), b = v.row((i + 1) % v.rows()).transpose();
+    const Vector2d e = b - a;
+    const int n = std::max(1, static_cast<int>(std::ceil(std::hypot(e.x(), e.y()) / spacing)));
+    for (int j = 0; j < n; ++j) out->push_back(a + (static_cast<double>(j) / n) * e);
+  }
+}
+
+}  // namespace
+
+RowMatrixX2d boundary_points(const ObstacleSet& set, const Workspace& workspace, double spacing) {
+  require_positive("spacing", spacing);
+  std::vector<Vector2d> pts;
+  for (const BoxObstacle& b : set.boxes) sample_loop(box_polygon(b).vertices, spacing, &pts);
+  for (const ConvexPolygon& p : set.polygons) sample_loop(p.vertices, spacing, &pts);
+  for (const Circle& c : set.circles) {
+    const int n = std::max(8, static_cast<int>(std::ceil(kTwoPi * c.radius / spacing)));
+    for (int j = 0; j < n; ++j) {
+      const double a = (j * 2.0) * kPi / n;
+      pts.emplace_back(c.center.x() + c.radius * std::cos(a), c.center.y() + c.radius * std::sin(a));
+    }
+  }
+  for (const OccupancyGrid& g : set.grids) {
+    const RowMatrixX2d cells = occupied_boundary_points(g, set.grid_unknown_is_occupied);
+    for (Eigen::Index i = 0; i < cells.rows(); ++i) pts.push_back(cells.row(i).transpose());
+  }
+  if (workspace.walls) {
+    RowMatrixX2d box(4, 2);
+    box << workspace.lower.x(), workspace.lower.y(), workspace.upper.x(), workspace.lower.y(), workspace.upper.x(),
+        workspace.upper.y(), workspace.lower.x(), workspace.upper.y();
+    sample_loop(box, spacing, &pts);
+  }
+  RowMatrixX2d out(static_cast<Eigen::Index>(pts.size()), 2);
+  for (std::size_t i = 0; i < pts.size(); ++i) out.row(static_cast<Eigen::Index>(i)) = pts[i].transpose();
+  return out;
 }
 
 Obstacles to_obstacles(const ObstacleSet& set) {

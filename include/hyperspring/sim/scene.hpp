@@ -175,6 +175,13 @@ Obstacles to_obstacles(const ObstacleSet& set);
 /// wall_thickness just outside [lower, upper], overlapping at the corners.
 void add_walls(const Workspace& workspace, Obstacles* out);
 
+/// Points every `spacing` [m] (finite, > 0) on the boundaries of an obstacle set, M×2: box and
+/// polygon edges (n = max(1, ceil(|edge|/spacing)) points per edge, from its first vertex),
+/// circles (max(8, ceil(2πr/spacing)) points from angle 0), each grid's
+/// occupied_boundary_points, and, when workspace.walls, the workspace's inner faces. Laser
+/// stand-ins for the optimiser-only mode (`hyperspring optimize`, examples/doorway.cpp).
+RowMatrixX2d boundary_points(const ObstacleSet& set, const Workspace& workspace, double spacing);
+
 /// An obstacle set burnt into an occupancy grid for the global planner (rasterize in
 /// occupancy_grid.hpp): its first grid with every other obstacle burnt in, or, without a grid,
 /// a free grid over the workspace at `resolution` [m]. Boxes, polygons and circles mark the

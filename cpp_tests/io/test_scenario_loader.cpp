@@ -1,0 +1,172 @@
+// The scenario loader: every shipped file loads into a valid Scene, the doorway's
+// numbers are the file's, and every error class names the file, the key path and
+// what was expected (unknown key with suggestion, wrong type, out of range, missing
+// key, missing file, bad map, bad YAML).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "hyperspring/io/scenario.hpp"
+
+namespace hs = hyperspring;
+namespace io = hyperspring::io;
+
+namespace {
+
+const std::string kDir = HYPERSPRING_SCENARIO_DIR;
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// The paper scenario with `from` replaced by `to` (must occur), parsed as "bad.yaml".
+io::Scenario parse_edited(const std::string& from, const std::string& to) {
+  std::string text = read(kDir + "/paper.yaml");
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return io::parse_scenario(text, "bad.yaml", kDir);
+}
+
+#define EXPECT_SCENARIO_ERROR(stmt, message)                                                 \
+  do {                                                                                      \
+    try {                                                                                   \
+      stmt;                                                                                 \
+      ADD_FAILURE() << "expected ScenarioError from " #stmt;                               \
+    } catch (const io::ScenarioError& e) {                                                  \
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos)                     \
+          << "message '" << e.what() << "' lacks '" << message << "'";                      \
+    }                                                                                       \
+  } while (0)
+
+}  // namespace
+
+TEST(ScenarioLoader, EveryShippedFileLoadsAndBuilds) {
+  for (const char* name : {"paper", "doorway", "corridor_turn", "slalom", "depot"}) {
+    const io::Scenario sc = io::load_scenario(kDir + "/" + name + ".yaml");
+    EXPECT_EQ(sc.name, name);
+    EXPECT_EQ(sc.source, std::string(name) + ".yaml");
+    EXPECT_EQ(sc.expected.size(), 3u) << name;
+    for (io::Method m : {io::Method::hyperelliptic, io::Method::baseline, io::Method::none}) {
+      const hs::Scene s = sc.build_scene(m, true);
+      EXPECT_EQ(s.optimizer.model, io::obstacle_model(m));
+      EXPECT_NO_THROW(s.validate());
+    }
+  }
+}
+
+TEST(ScenarioLoader, DoorwayIsTheFilesNumbers) {
+  const io::Scenario sc = io::load_scenario(kDir + "/doorway.yaml");
+  const hs::Scene& s = sc.scene;
+  ASSERT_EQ(s.obstacles.boxes.size(), 2u);
+  EXPECT_EQ(s.obstacles.boxes[0].center, hs::Vector2d(3.0, 0.45));
+  EXPECT_EQ(s.obstacles.boxes[0].size_y, 2.9);
+  EXPECT_EQ(s.prior_map.boxes[0].center, hs::Vector2d(3.0, 0.45 - 0.4));  // moved by the file's offset
+  EXPECT_EQ(s.object.s1, -0.75);
+  EXPECT_EQ(s.object.s2, 0.75);
+  EXPECT_EQ(s.start, hs::Pose2(0.0, 2.0, 0.0));
+  EXPECT_TRUE(s.workspace.walls);
+  EXPECT_EQ(s.simulation.timeout, 60.0);
+  EXPECT_EQ(s.controller.replan_rate, hs::ControllerSettings{}.replan_rate);  // not in the file: the struct's
+  EXPECT_EQ(sc.quick.laser.beams, 360);
+  EXPECT_DOUBLE_EQ(sc.quick.laser.angle_increment, hs::kPi / 180.0);
+  EXPECT_TRUE(*sc.expected.at("hyperelliptic").optimize_collision_free);
+  EXPECT_TRUE(*sc.expected.at("none").collided);
+}
+
+TEST(ScenarioLoader, DefaultSupportsAreThreeEighthsOfTheLength) {
+  std::string text = read(kDir + "/paper.yaml");
+  text.replace(text.find("supports: {robot_distance: 1.5}"), 31, "supports: {}");
+  text.replace(text.find("object: {length: 2.0,"), 21, "object: {length: 2.4,");
+  const io::Scenario sc = io::parse_scenario(text, "paper.yaml", kDir);
+  EXPECT_EQ(sc.scene.object.s1, -2.4 * 3.0 / 8.0);
+  EXPECT_EQ(sc.scene.object.s2, 2.4 * 3.0 / 8.0);
+}
+
+TEST(ScenarioLoader, DepotPlansOnTheMap) {
+  const io::Scenario sc = io::load_scenario(kDir + "/depot.yaml");
+  ASSERT_TRUE(sc.planner.has_value());
+  ASSERT_EQ(sc.scene.obstacles.grids.size(), 1u);
+  EXPECT_EQ(sc.scene.obstacles.grids[0].rows, 307);
+  EXPECT_EQ(sc.scene.obstacles.grids[0].cols, 604);
+  EXPECT_EQ(sc.scene.prior_map.boxes.size(), 0u);  // the pallet is missing from the map
+  const hs::RowMatrixX2d w = sc.waypoints();
+  EXPECT_EQ(w.rows(), 30);
+  EXPECT_NEAR(w(0, 0), 17.0, 1e-9);
+}
+
+TEST(ScenarioLoader, UnknownKeySuggestsTheClosest) {
+  EXPECT_SCENARIO_ERROR(parse_edited("controller:", "controler:"),
+                        "bad.yaml: controler: unknown key (did you mean 'controller'?); allowed keys: format, name");
+  EXPECT_SCENARIO_ERROR(parse_edited("size: [1.2, 1.0], theta: 45deg}   # upper", "sizee: [1.2, 1.0], theta: 45deg}"),
+                        "bad.yaml: obstacles.boxes[0].sizee: unknown key (did you mean 'size'?)");
+}
+
+TEST(ScenarioLoader, WrongTypeIsNamed) {
+  EXPECT_SCENARIO_ERROR(parse_edited("n: 10,", "n: ten,"), "bad.yaml: method.potential.n: expected a number >= 1, got 'ten'");
+  EXPECT_SCENARIO_ERROR(parse_edited("beams: 1000", "beams: 10.5"),
+                        "sensor.laser.beams: expected an integer >= 1, got 10.5");
+  EXPECT_SCENARIO_ERROR(parse_edited("walls: false", "walls: 'yes'"), "workspace.walls: expected true or false, got 'yes'");
+  EXPECT_SCENARIO_ERROR(parse_edited("start: [0.0, 0.0, 45deg]", "start: [0.0, 0.0, 45 degrees]"),
+                        "start[2]: expected an angle in radians or a string like '90deg', got '45 degrees'");
+  EXPECT_SCENARIO_ERROR(parse_edited("format: hyperspring-scenario/1", "format: hyperspring-scenario/2"),
+                        "format: expected 'hyperspring-scenario/1', got 'hyperspring-scenario/2'");
+}
+
+TEST(ScenarioLoader, OutOfRangeIsNamed) {
+  EXPECT_SCENARIO_ERROR(parse_edited("size: [1.2, 0.8]", "size: [1, -2]"),
+                        "bad.yaml: obstacles.boxes[2].size: expected a list of 2 positive numbers, got [1, -2]");
+  EXPECT_SCENARIO_ERROR(parse_edited("width: 0.4", "width: 0"), "object.width: expected a positive number, got 0");
+  EXPECT_SCENARIO_ERROR(parse_edited("d_max: 1.0", "d_max: 2.0"), "method.potential.d_max: expected <= d_min = 1.25, got 2.0");
+  EXPECT_SCENARIO_ERROR(parse_edited("cruise_speed: 0.4", "cruise_speed: 2.0"),
+                        "controller.cruise_speed: expected <= robots.max_speed = 0.5");
+  EXPECT_SCENARIO_ERROR(parse_edited("{index: 1, offset", "{index: 9, offset"),
+                        "prior_map.moved.boxes[0].index: expected an index into obstacles.boxes (0 … 3), got 9");
+  EXPECT_SCENARIO_ERROR(parse_edited("walls: false", "walls: true, wall_thickness: 0.04"),
+                        "workspace.wall_thickness: expected a number >= 0.05, got 0.04");
+  // 0.05 itself is accepted: the rule Scene::validate applies.
+  EXPECT_NO_THROW(parse_edited("walls: false", "walls: false, wall_thickness: 0.05"));
+}
+
+TEST(ScenarioLoader, PolygonsUseTheOneValidator) {
+  EXPECT_SCENARIO_ERROR(parse_edited("  circles:", "  polygons:\n    - {vertices: [[0, 0], [0, 1], [1, 0]]}\n  circles:"),
+                        "obstacles.polygons[0].vertices: expected a convex polygon with vertices counter-clockwise");
+  EXPECT_SCENARIO_ERROR(
+      parse_edited("  circles:", "  polygons:\n    - {vertices: [[0, 0], [0.001, 0], [1, 1]]}\n  circles:"),
+      "shorter than 5 mm");
+}
+
+TEST(ScenarioLoader, MissingThingsAreNamed) {
+  EXPECT_SCENARIO_ERROR(parse_edited("goal: [6.0, 6.0, 45deg]", ""), "bad.yaml: goal: missing required key");
+  EXPECT_SCENARIO_ERROR(io::load_scenario(kDir + "/nope.yaml"), "nope.yaml: scenario file does not exist");
+  EXPECT_SCENARIO_ERROR(parse_edited("  circles:", "  maps:\n    - {file: maps/nowhere/map.yaml}\n  circles:"),
+                        "bad.yaml: obstacles.maps[0].file: map file '");
+  EXPECT_SCENARIO_ERROR(io::parse_scenario("format: [unclosed\n", "broken.yaml"), "broken.yaml: not valid YAML");
+}
+
+TEST(ScenarioLoader, BadMapIsNamed) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "hyperspring_io_bad_map";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "map.yaml") << "image: map.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n"
+                                     "occupied_thresh: 0.65\nfree_thresh: 0.25\n";
+  std::ofstream(dir / "map.pgm", std::ios::binary) << "P5 3 2 255\n" << std::string(2, '\0');  // 2 of 6 samples
+  const std::string text = "format: hyperspring-scenario/1\nname: m\nobstacles: {maps: [{file: map.yaml}]}\n"
+                           "workspace: {lower: [0, 0], upper: [5, 5], walls: false}\n"
+                           "object: {length: 0.5, width: 0.2}\nsupports: {robot_distance: 0.5}\n"
+                           "robots: {radius: 0.1}\nstart: [2, 2]\ngoal: [3, 3]\n";
+  EXPECT_SCENARIO_ERROR(io::parse_scenario(text, "m.yaml", dir.string()),
+                        "m.yaml: obstacles.maps[0].file: cannot load map '");
+  EXPECT_SCENARIO_ERROR(io::parse_scenario(text, "m.yaml", dir.string()), "PGM raster holds 2 samples, expected 3x2 = 6");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ScenarioLoader, MethodNames) {
+  EXPECT_EQ(io::parse_method("baseline"), io::Method::baseline);
+  EXPECT_EQ(io::obstacle_model(io::Method::baseline), hs::ObstacleModel::compression_spring);
+  EXPECT_STREQ(io::method_name(io::Method::none), "none");
+  EXPECT_THROW(io::parse_method("magic"), io::ScenarioError);
+}
