@@ -14,8 +14,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// One folder per test (ctest runs tests in parallel processes).
 struct TempDir {
-  fs::path path = fs::temp_directory_path() / "hyperspring_io_map_test";
+  fs::path path = fs::temp_directory_path() /
+                  (std::string("hyperspring_io_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
   TempDir() { fs::create_directories(path); }
   ~TempDir() { fs::remove_all(path); }
   std::string write(const std::string& name, const std::string& text) const {
@@ -28,20 +30,20 @@ struct TempDir {
 
 TEST(MapIo, ReadsBinaryAndAsciiPgm) {
   TempDir d;
-  const io::GreyImage a = io::read_pgm(d.write("a.pgm", std::string("P5\n# comment\n2 2\n255\n") + "\x00\x10\xfe\xff"));
+  const io::GreyImage a = io::read_pgm(d.write("a.pgm", std::string("P5\n# comment\n2 2\n255\n") + std::string("\x00\x10\xfe\xff", 4)));
   EXPECT_EQ(a.width, 2);
   EXPECT_EQ(a.height, 2);
   EXPECT_EQ(a.pixels, (std::vector<std::uint16_t>{0, 16, 254, 255}));
   const io::GreyImage b = io::read_pgm(d.write("b.pgm", "P2 2 1 1000\n7 1000\n"));
   EXPECT_EQ(b.maxval, 1000);
   EXPECT_EQ(b.pixels, (std::vector<std::uint16_t>{7, 1000}));
-  const io::GreyImage c = io::read_pgm(d.write("c.pgm", std::string("P5 1 1 65535\n") + "\x01\x02"));  // big-endian
+  const io::GreyImage c = io::read_pgm(d.write("c.pgm", std::string("P5 1 1 65535\n") + std::string("\x01\x02", 2)));  // big-endian
   EXPECT_EQ(c.pixels[0], 258);
 }
 
 TEST(MapIo, BadPgmIsNamed) {
   TempDir d;
-  EXPECT_INVALID(io::read_pgm(d.write("x.pgm", "P6 1 1 255\n\x00")), "x.pgm: not a PGM image");
+  EXPECT_INVALID(io::read_pgm(d.write("x.pgm", "P6 1 1 255\n")), "x.pgm: not a PGM image");
   EXPECT_INVALID(io::read_pgm(d.write("y.pgm", "P5 3 2 255\n\x01\x02")), "PGM raster holds 2 samples, expected 3x2 = 6");
   EXPECT_INVALID(io::read_pgm(d.write("z.pgm", "P2 2 1 10\n3 11\n")), "samples must lie in 0..10");
   EXPECT_INVALID(io::read_pgm(d.write("w.pgm", "P2 2\n")), "truncated PGM header");

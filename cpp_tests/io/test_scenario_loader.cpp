@@ -102,7 +102,7 @@ TEST(ScenarioLoader, DepotPlansOnTheMap) {
 TEST(ScenarioLoader, UnknownKeySuggestsTheClosest) {
   EXPECT_SCENARIO_ERROR(parse_edited("controller:", "controler:"),
                         "bad.yaml: controler: unknown key (did you mean 'controller'?); allowed keys: format, name");
-  EXPECT_SCENARIO_ERROR(parse_edited("size: [1.2, 1.0], theta: 45deg}   # upper", "sizee: [1.2, 1.0], theta: 45deg}"),
+  EXPECT_SCENARIO_ERROR(parse_edited("size: [1.2, 1.0], theta: 45deg}   # upper", "sizee: [1.2, 1.0], theta: 45deg}   # upper"),
                         "bad.yaml: obstacles.boxes[0].sizee: unknown key (did you mean 'size'?)");
 }
 

@@ -1,7 +1,11 @@
-// Scenes shared by the simulator tests (test_scene, test_laser, test_simulator).
+// Scenes shared by the simulator tests (test_scene, test_laser, test_simulator). The doorway is
+// scenarios/doorway.yaml (the one doorway), read with hyperspring::io.
 // All dimensions in metres; see docs/simulator.md ("Test scenes") for why each was chosen.
 #pragma once
 
+#include <string>
+
+#include "hyperspring/io/scenario.hpp"
 #include "hyperspring/sim/scene.hpp"
 
 namespace hyperspring::testing {
@@ -21,25 +25,28 @@ inline Scene open_scene() {
   return s;
 }
 
-/// A wall across x ∈ [3.0, 3.3] with a doorway of `door_width` centred at
-/// `door_truth` (the truth) and at `door_prior` (the prior map). The preplanned
-/// path is the prior map's straight line y = door_prior from (0, door_prior) to (6, door_prior).
+/// The one doorway: scenarios/doorway.yaml as hyperspring::io loads it (a wall at x = 3 m,
+/// 0.2 m thick, across the workspace y in [-1, 5]; a 1.0 m door at y in [1.9, 2.9]; the
+/// prior map puts it 0.40 m lower, on the straight preplanned path y = 2 m), hyperelliptic.
+inline Scene doorway_scene() {
+  return io::load_scenario(std::string(HYPERSPRING_SCENARIO_DIR) + "/doorway.yaml").build_scene(io::Method::hyperelliptic);
+}
+
+/// The file's wall with its door re-cut: `door_width` wide, centred `door_truth` above the path
+/// (the truth) and `door_prior` above it (the prior map). (0.4, 0.0, 1.0) is the file's scene itself.
 inline Scene doorway_scene(double door_truth, double door_prior, double door_width = 1.0) {
-  Scene s;
-  s.workspace.lower = Vector2d(-1.5, -3.0);
-  s.workspace.upper = Vector2d(7.5, 3.0);
-  s.workspace.walls = true;
-  const auto wall = [&](ObstacleSet& set, double centre) {
-    const double lo = centre - door_width / 2.0, hi = centre + door_width / 2.0;
-    const double bottom = s.workspace.lower.y(), top = s.workspace.upper.y();
-    set.boxes.push_back(BoxObstacle{Vector2d(3.15, (bottom + lo) / 2.0), 0.3, lo - bottom, 0.0});
-    set.boxes.push_back(BoxObstacle{Vector2d(3.15, (hi + top) / 2.0), 0.3, top - hi, 0.0});
+  Scene s = doorway_scene();
+  if (door_truth == 0.4 && door_prior == 0.0 && door_width == 1.0) return s;
+  const double x = s.obstacles.boxes[0].center.x(), t = s.obstacles.boxes[0].size_x;
+  const double bottom = s.workspace.lower.y(), top = s.workspace.upper.y(), path = s.start.y();
+  const auto cut = [&](ObstacleSet& set, double centre) {
+    const double lo = path + centre - door_width / 2.0, hi = path + centre + door_width / 2.0;
+    set.boxes = {BoxObstacle{Vector2d(x, (bottom + lo) / 2.0), t, lo - bottom, 0.0},
+                 BoxObstacle{Vector2d(x, (hi + top) / 2.0), t, top - hi, 0.0}};
   };
-  wall(s.obstacles, door_truth);
-  wall(s.prior_map, door_prior);
-  s.start = Pose2(0.0, door_prior, 0.0);
-  s.goal = Pose2(6.0, door_prior, 0.0);
-  s.simulation.timeout = 60.0;
+  cut(s.obstacles, door_truth);
+  cut(s.prior_map, door_prior);
+  s.validate();
   return s;
 }
 
