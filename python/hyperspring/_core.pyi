@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['BoxObstacle', 'CertificateResult', 'CertificateSettings', 'Circle', 'ControllerSettings', 'ConvexPolygon', 'EventKind', 'HeadingRule', 'HyperellipticPotential', 'IterationOrder', 'LaserScan', 'LaserSettings', 'LocalizationSettings', 'NetRepulsion', 'NoPathError', 'Normalization', 'ObjectSpec', 'ObstacleModel', 'ObstacleSet', 'Obstacles', 'OccupancyGrid', 'OdometryDrift', 'OptimizerResult', 'OptimizerSettings', 'PlannerResult', 'PlannerSettings', 'PotentialParams', 'PreplannedPath', 'ReplanRecord', 'RobotSpec', 'Scene', 'SimulationEvent', 'SimulationResult', 'SimulationSettings', 'SimulationState', 'Simulator', 'SpringPathOptimizer', 'Workspace', 'arc_length', 'certify_path', 'inflate', 'make_box', 'merge_occupied_boxes', 'merge_occupied_cells', 'occupied_boundary_points', 'optimize_batch', 'path_headings', 'plan_path', 'rectangle_circle_clearance', 'rectangle_point_clearance', 'rectangle_polygon_clearance', 'resample_polyline', 'run_batch', 'segment_free', 'simulate', 'unwrap_angles']
+__all__: list[str] = ['BoxObstacle', 'CertificateResult', 'CertificateSettings', 'Circle', 'ControllerSettings', 'ConvexPolygon', 'EventKind', 'HeadingRule', 'HyperellipticPotential', 'IterationOrder', 'LaserScan', 'LaserSettings', 'LocalizationSettings', 'MapFileNotFoundError', 'NetRepulsion', 'NoPathError', 'Normalization', 'ObjectSpec', 'ObstacleModel', 'ObstacleSet', 'Obstacles', 'OccupancyGrid', 'OdometryDrift', 'OptimizerResult', 'OptimizerSettings', 'PlannerResult', 'PlannerSettings', 'PotentialParams', 'PreplannedPath', 'ReplanRecord', 'RobotSpec', 'ScenarioError', 'ScenarioFile', 'Scene', 'SimulationEvent', 'SimulationResult', 'SimulationSettings', 'SimulationState', 'Simulator', 'SpringPathOptimizer', 'Workspace', 'add_walls', 'arc_length', 'boundary_points', 'certify_path', 'inflate', 'load_ros_map', 'load_scenario_file', 'make_box', 'map_image_path', 'map_image_to_grid', 'merge_occupied_boxes', 'merge_occupied_cells', 'occupied_boundary_points', 'optimize_batch', 'parse_scenario_text', 'path_headings', 'plan_path', 'polygon_signed_distance', 'rasterize', 'rasterize_obstacles', 'read_pgm', 'rectangle_circle_clearance', 'rectangle_point_clearance', 'rectangle_polygon_clearance', 'resample_polyline', 'run_batch', 'segment_free', 'simulate', 'to_obstacles', 'unwrap_angles']
 class Normalization:
     """
     How the summed push of the obstacle points is normalised.
@@ -1346,9 +1346,21 @@ class Scene:
         ...
     def __repr__(self) -> str:
         ...
+    def potential_params(self) -> PotentialParams:
+        """
+        The potential with the object's L, H, s1, s2.
+        """
     def preplanned_path(self) -> PreplannedPath:
         """
         The preplanned path (waypoints resampled to N points).
+        """
+    def prior_obstacles(self) -> Obstacles:
+        """
+        Exact geometry of the prior map, walls included.
+        """
+    def true_obstacles(self) -> Obstacles:
+        """
+        Exact geometry of the true obstacles: boxes, polygons, circles, merged grid cells and the walls.
         """
     def validate(self) -> None:
         """
@@ -2238,9 +2250,83 @@ class PlannerResult:
         """
         (K, 2) after line-of-sight shortcutting [m]
         """
+class ScenarioError(ValueError):
+    pass
+class MapFileNotFoundError(FileNotFoundError):
+    pass
+class ScenarioFile:
+    """
+    A scenario file as the C++ loader reads it (docs/scenarios.md).
+    
+    `scene` holds every setting (defaults from the C++ structs); build_scene(method, quick)
+    returns the complete, validated Scene. hyperspring.scenario.Scenario wraps this.
+    """
+    def build_scene(self, method: str, quick: bool = False, waypoints: typing.Any = None) -> Scene:
+        """
+        The complete, validated Scene for `method` (waypoints: given, or waypoints()).
+        """
+    def planner_grid(self) -> OccupancyGrid:
+        """
+        rasterize(prior map, workspace, planner resolution)
+        """
+    def quick_scene_settings(self) -> tuple[LaserSettings, OptimizerSettings, ControllerSettings, SimulationSettings]:
+        """
+        (laser, optimizer, controller, simulation) with the quick overrides applied
+        """
+    def waypoints(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        """
+        the file's waypoints, or the A* path on the prior map
+        """
+    @property
+    def base_dir(self) -> str:
+        """
+        folder relative paths are resolved against
+        """
+    @property
+    def description(self) -> str:
+        ...
+    @property
+    def expected(self) -> dict:
+        ...
+    @property
+    def method(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def obstacle_maps(self) -> list:
+        """
+        [(file, offset)] of scene.obstacles.grids
+        """
+    @property
+    def planner(self) -> typing.Any:
+        ...
+    @property
+    def prior_maps(self) -> list:
+        """
+        [(file, offset)] of scene.prior_map.grids
+        """
+    @property
+    def quick(self) -> dict:
+        ...
+    @property
+    def scene(self) -> Scene:
+        """
+        the Scene as read (file waypoints; default method's model)
+        """
+    @property
+    def source(self) -> str:
+        """
+        file name used in messages
+        """
 def _view_address(points: typing.Any) -> int:
     """
     Address of the data the core sees for `points` (testing aid: equals the array's own address when no copy is made).
+    """
+def add_walls(workspace: Workspace, obstacles: Obstacles) -> Obstacles:
+    """
+    A copy of `obstacles` with the workspace's four walls (when walls is on) appended as polygons.
     """
 def arc_length(polyline: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
     """
@@ -2255,6 +2341,10 @@ def arc_length(polyline: typing.Any) -> typing.Annotated[numpy.typing.NDArray[nu
     -------
     ndarray, shape (N,)
         Cumulative length from 0 [m].
+    """
+def boundary_points(obstacle_set: ObstacleSet, workspace: Workspace, spacing: typing.SupportsFloat | typing.SupportsIndex = 0.02) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+    """
+    (M, 2) points every `spacing` [m] on the set's boundaries (grids: occupied_boundary_points; walls' inner faces when workspace.walls). Laser stand-ins for the optimiser-only mode.
     """
 @typing.overload
 def certify_path(poses: typing.Any, length: typing.SupportsFloat | typing.SupportsIndex, width: typing.SupportsFloat | typing.SupportsIndex, obstacles: Obstacles, settings: CertificateSettings = ...) -> CertificateResult:
@@ -2338,6 +2428,14 @@ def inflate(grid: OccupancyGrid, radius: typing.SupportsFloat | typing.SupportsI
     """
     The grid with every cell whose square comes strictly closer than radius [m] (>= 0) to a blocked cell marked occupied (Euclidean disc dilation).
     """
+def load_ros_map(yaml_path: str) -> OccupancyGrid:
+    """
+    A ROS map_server map (YAML + PGM) as an OccupancyGrid.
+    """
+def load_scenario_file(path: str) -> ScenarioFile:
+    """
+    Reads and validates a scenario file.
+    """
 def make_box(center: typing.Any, size_x: typing.SupportsFloat | typing.SupportsIndex, size_y: typing.SupportsFloat | typing.SupportsIndex, theta: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> ConvexPolygon:
     """
     A box as a counter-clockwise ConvexPolygon.
@@ -2350,6 +2448,14 @@ def make_box(center: typing.Any, size_x: typing.SupportsFloat | typing.SupportsI
         Full side lengths along the box's own x and y [m], > 0.
     theta : float
         Rotation about the centre [rad]. For 0 the vertices are exactly center +- size/2.
+    """
+def map_image_path(yaml_path: str) -> str:
+    """
+    The image file a map YAML names (checked metadata; resolved against its folder).
+    """
+def map_image_to_grid(yaml_path: str, image: typing.Annotated[numpy.typing.ArrayLike, numpy.uint16], maxval: typing.SupportsInt | typing.SupportsIndex) -> OccupancyGrid:
+    """
+    The grid of an already-decoded image (H, W) under the map YAML's resolution, origin and mode.
     """
 def merge_occupied_boxes(grid: OccupancyGrid, unknown_is_occupied: bool = False) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 4]"]:
     """
@@ -2387,6 +2493,10 @@ def optimize_batch(optimizer: SpringPathOptimizer, problems: collections.abc.Seq
     ------
     ValueError
         For threads < 0 and for the first invalid problem ("problems[i]: ...").
+    """
+def parse_scenario_text(text: str, source: str = '<string>', base_dir: str = '.') -> ScenarioFile:
+    """
+    parse_scenario: the same from YAML text.
     """
 def path_headings(path: typing.Any, rule: HeadingRule = ..., start_heading: typing.SupportsFloat | typing.SupportsIndex | None = None, goal_heading: typing.SupportsFloat | typing.SupportsIndex | None = None) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
     """
@@ -2436,6 +2546,26 @@ def plan_path(grid: OccupancyGrid, start: typing.Any, goal: typing.Any, settings
         Bad input; start or goal outside the grid or blocked after inflation (named).
     NoPathError
         Start and goal are not connected in the inflated grid.
+    """
+def polygon_signed_distance(polygon: ConvexPolygon, points: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    """
+    (M,) signed distances [m] of (M, 2) points to a convex polygon: > 0 outside, < 0 inside.
+    """
+def rasterize(obstacle_set: ObstacleSet, workspace: Workspace, resolution: typing.SupportsFloat | typing.SupportsIndex) -> OccupancyGrid:
+    """
+    The OccupancyGrid of an ObstacleSet for the global planner.
+    
+    Its first grid with every other obstacle burnt in, or without a grid a free grid over the
+    workspace at `resolution` [m]. A cell is occupied when an obstacle comes within half a cell
+    diagonal of its centre; grid_unknown_is_occupied marks unknown cells occupied.
+    """
+def rasterize_obstacles(shapes: Obstacles, maps: collections.abc.Sequence[OccupancyGrid], unknown_is_occupied: bool, lower: typing.Any, upper: typing.Any, resolution: typing.SupportsFloat | typing.SupportsIndex) -> OccupancyGrid:
+    """
+    rasterize on exact shapes (polygons, circles) and grids (see occupancy_grid.hpp).
+    """
+def read_pgm(path: str) -> tuple[numpy.typing.NDArray[numpy.uint16], int]:
+    """
+    (image (H, W) uint16, row 0 the top; maxval) of a P5 or P2 PGM.
     """
 def rectangle_circle_clearance(pose: typing.Any, length: typing.SupportsFloat | typing.SupportsIndex, width: typing.SupportsFloat | typing.SupportsIndex, circle: typing.Any) -> float:
     """
@@ -2529,6 +2659,10 @@ def segment_free(grid: OccupancyGrid, a: typing.Any, b: typing.Any, unknown_is_o
 def simulate(scene: Scene, callback: typing.Any = None) -> SimulationResult:
     """
     Simulator(scene).run(callback).
+    """
+def to_obstacles(obstacle_set: ObstacleSet) -> Obstacles:
+    """
+    Exact geometry of an ObstacleSet (boxes and merged grid cells as polygons), no walls.
     """
 def unwrap_angles(angles: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
     """
