@@ -3,6 +3,10 @@
 // L = 2 m, H = 0.4 m object held at s = ±0.75 m) and its laser points, cast
 // analytically (1000 beams, 4 m range, from both robots) against axis-aligned
 // wall boxes, so that the optimiser's benchmarks do not depend on the simulator.
+// Deliberately NOT read from scenarios/doorway.yaml (the one doorway everything else
+// uses): bench_scene.hpp, result_fingerprint.cpp and optimize_timer.cpp must compile
+// against pre-refactor revisions (no hyperspring::io there) for A/B timing with
+// benchmarks/ab_compare.sh, so their scene is spelled out here.
 #pragma once
 
 #include <cmath>

@@ -2,6 +2,10 @@
 // problem (bench_scene.hpp, the paper's configuration). Used by ab_compare.sh,
 // which compiles it against two revisions of the sources and alternates them.
 // Usage: optimize_timer [reps]
+// Deliberately NOT read from scenarios/doorway.yaml (the one doorway everything else
+// uses): bench_scene.hpp, result_fingerprint.cpp and optimize_timer.cpp must compile
+// against pre-refactor revisions (no hyperspring::io there) for A/B timing with
+// benchmarks/ab_compare.sh, so their scene is spelled out here.
 #include <time.h>
 
 #include <algorithm>

@@ -4,6 +4,10 @@
 // change to the core: equal hashes mean bit-identical results. With a file
 // argument it also writes every case's P and θ (%.17g), so that two builds can
 // be compared numerically (benchmarks/compare_fingerprints.py).
+// Deliberately NOT read from scenarios/doorway.yaml (the one doorway everything else
+// uses): bench_scene.hpp, result_fingerprint.cpp and optimize_timer.cpp must compile
+// against pre-refactor revisions (no hyperspring::io there) for A/B timing with
+// benchmarks/ab_compare.sh, so their scene is spelled out here.
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
