@@ -282,3 +282,17 @@ def test_non_numeric_input_raises_type_error():
         hs.certify_path(None, 1, 1)
     with pytest.raises(TypeError, match="polygons must be a sequence"):
         hs.Obstacles(polygons=hs.make_box((0, 0), 1, 1))
+
+
+def test_polygon_signed_distance_and_the_one_validator():
+    box = hs.make_box(np.array([0.0, 0.0]), 2.0, 1.0)
+    d = hs.polygon_signed_distance(box, np.array([[0.0, 0.0], [2.0, 0.0], [1.0, 0.5]]))
+    np.testing.assert_allclose(d, [-0.5, 1.0, 0.0], atol=1e-15)
+    # a straight turn is a valid polygon for the certificate, but not for a Scene (Box2D)
+    straight = [[0, 0], [1, 0], [2, 0], [2, 1], [0, 1]]
+    hs.ConvexPolygon(np.array(straight, dtype=float))
+    scene = hs.Scene(workspace=hs.Workspace(lower=np.array([-3.0, -3.0]), upper=np.array([9.0, 3.0]), walls=False),
+                     goal=np.array([3.0, 0.0, 0.0]))
+    scene.obstacles.add_polygon([[5, 1], [6, 1], [7, 1], [7, 2], [5, 2]])
+    with pytest.raises(ValueError, match=r"obstacles\.polygons\[0\] must be strictly convex"):
+        scene.validate()

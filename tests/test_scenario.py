@@ -185,3 +185,57 @@ def test_boundary_points_lie_on_obstacles():
     for p in pts[:: max(1, len(pts) // 50)]:
         c = hs.certify_path(np.array([[p[0], p[1], 0.0]]), 1e-4, 1e-4, truth).min_clearance
         assert c <= 1e-4
+
+
+# --------------------------------------------------------------------------- one scene model (C++)
+def test_loader_is_the_cpp_one_and_its_error_is_value_error():
+    assert ScenarioError is hs.ScenarioError and issubclass(hs.ScenarioError, ValueError)
+    sc = load_scenario(ROOT / "scenarios" / "doorway.yaml")
+    cpp = hs.load_scenario_file(str(ROOT / "scenarios" / "doorway.yaml"))
+    assert sc.controller == {k: getattr(cpp.scene.controller, k) for k in sc.controller}
+    # keys the file omits keep the C++ struct's value
+    assert sc.controller["replan_rate"] == hs.ControllerSettings().replan_rate
+    assert sc.simulation["max_joint_force"] == hs.SimulationSettings().max_joint_force
+
+
+def test_wall_thickness_rule_is_the_scenes(tmp_path):
+    doc = _base()
+    doc["workspace"].update(walls=True, wall_thickness=0.05)  # accepted, as Scene.validate accepts it
+    assert load_scenario(_write(tmp_path, doc)).workspace["wall_thickness"] == 0.05
+    doc["workspace"]["wall_thickness"] = 0.049
+    with pytest.raises(ScenarioError, match=r"workspace\.wall_thickness: expected a number >= 0\.05, got 0\.049"):
+        load_scenario(_write(tmp_path, doc))
+
+
+def test_default_supports_are_three_eighths_of_the_length(tmp_path):
+    doc = _base()
+    doc.pop("supports")
+    doc["object"]["length"] = 2.4
+    sc = load_scenario(_write(tmp_path, doc))
+    assert sc.supports == (-2.4 * 3 / 8, 2.4 * 3 / 8)  # bit for bit the earlier Python rule
+    assert sc.supports == pytest.approx((-0.9, 0.9))
+    assert hs.ObjectSpec().s2 == 2.0 * 3 / 8  # the struct's default is the same rule for its L = 2 m
+
+
+def test_preplanned_and_obstacles_are_the_scenes():
+    sc = load_scenario(ROOT / "scenarios" / "paper.yaml")
+    scene = sc.scene()
+    np.testing.assert_array_equal(sc.preplanned().P, scene.preplanned_path().P)
+    exact = sc.true_obstacles()
+    assert len(exact.polygons) == len(sc.obstacles.boxes) and len(exact.circles) == len(sc.obstacles.circles)
+
+
+def test_depot_boundary_points_are_the_maps_occupied_boundary():
+    sc = load_scenario(ROOT / "scenarios" / "depot.yaml")
+    grid = sc.obstacles.maps[0]["grid"]
+    cells = np.asarray(hs.occupied_boundary_points(grid, False))
+    spec = type(sc.obstacles)(maps=sc.obstacles.maps)
+    np.testing.assert_array_equal(obstacle_boundary_points(spec, None, 0.02), cells)
+    assert len(cells) == 5825
+
+
+def test_planner_grid_is_the_cpp_rasterisation():
+    sc = load_scenario(ROOT / "scenarios" / "depot.yaml")
+    a = np.array(sc.planner_grid().cells)
+    b = np.array(rasterize(sc.prior_map, sc.workspace, sc.path["planner"]["resolution"]).cells)
+    np.testing.assert_array_equal(a, b)

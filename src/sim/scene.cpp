@@ -87,6 +87,47 @@ void validate_pose_free(const std::string& name, const Scene& s, const Pose2& po
   }
 }
 
+// Sensors, localisation, control and timing of a scene (part of Scene::validate).
+void validate_closed_loop(const Scene& s) {
+  hyperspring::validate(s.laser, "laser");
+  non_negative("s.localization.drift_xy", s.localization.drift_xy);
+  non_negative("s.localization.drift_theta", s.localization.drift_theta);
+  const ControllerSettings& c = s.controller;
+  positive("controller.control_rate", c.control_rate);
+  positive("controller.replan_rate", c.replan_rate);
+  if (c.replan_rate > c.control_rate)
+    throw_invalid("controller.replan_rate must be <= controller.control_rate, got " + format_value(c.replan_rate) +
+                  " > " + format_value(c.control_rate));
+  positive("controller.cruise_speed", c.cruise_speed);
+  if (c.cruise_speed > s.robot.max_speed)
+    throw_invalid("controller.cruise_speed must be <= robot.max_speed, got " + format_value(c.cruise_speed) + " > " +
+                  format_value(s.robot.max_speed));
+  positive("controller.kp", c.kp);
+  positive("controller.lookahead", c.lookahead);
+  positive("controller.goal_tolerance", c.goal_tolerance);
+  positive("controller.goal_heading_tolerance", c.goal_heading_tolerance);
+  non_negative("controller.cull_margin", c.cull_margin);
+  non_negative("controller.point_spacing", c.point_spacing);
+  const SimulationSettings& m = s.simulation;
+  positive("simulation.physics_rate", m.physics_rate);
+  if (m.physics_rate < c.control_rate)
+    throw_invalid("simulation.physics_rate must be >= controller.control_rate, got " + format_value(m.physics_rate) +
+                  " < " + format_value(c.control_rate));
+  if (m.physics_rate / c.control_rate > 1000.0)
+    throw_invalid("simulation.physics_rate / controller.control_rate must be <= 1000 physics steps per control step, got " +
+                  format_value(m.physics_rate / c.control_rate));
+  if (m.velocity_iterations < 1)
+    throw_invalid("simulation.velocity_iterations must be >= 1, got " + std::to_string(m.velocity_iterations));
+  if (m.position_iterations < 1)
+    throw_invalid("simulation.position_iterations must be >= 1, got " + std::to_string(m.position_iterations));
+  positive("simulation.timeout", m.timeout);
+  if (m.timeout * c.control_rate > 1e8)
+    throw_invalid("simulation.timeout * controller.control_rate must be <= 1e8 control steps, got " +
+                  format_value(m.timeout * c.control_rate));
+  positive("simulation.max_formation_error", m.max_formation_error);
+  positive("simulation.max_joint_force", m.max_joint_force);
+}
+
 }  // namespace
 
 void add_walls(const Workspace& w, Obstacles* out) {
@@ -275,44 +316,7 @@ void Scene::validate() const {
     throw_invalid(std::string("optimizer: ") + e.what());
   }
 
-  // ---- sensors, localisation, control, timing ----
-  hyperspring::validate(laser, "laser");
-  non_negative("localization.drift_xy", localization.drift_xy);
-  non_negative("localization.drift_theta", localization.drift_theta);
-  const ControllerSettings& c = controller;
-  positive("controller.control_rate", c.control_rate);
-  positive("controller.replan_rate", c.replan_rate);
-  if (c.replan_rate > c.control_rate)
-    throw_invalid("controller.replan_rate must be <= controller.control_rate, got " + format_value(c.replan_rate) +
-                  " > " + format_value(c.control_rate));
-  positive("controller.cruise_speed", c.cruise_speed);
-  if (c.cruise_speed > robot.max_speed)
-    throw_invalid("controller.cruise_speed must be <= robot.max_speed, got " + format_value(c.cruise_speed) + " > " +
-                  format_value(robot.max_speed));
-  positive("controller.kp", c.kp);
-  positive("controller.lookahead", c.lookahead);
-  positive("controller.goal_tolerance", c.goal_tolerance);
-  positive("controller.goal_heading_tolerance", c.goal_heading_tolerance);
-  non_negative("controller.cull_margin", c.cull_margin);
-  non_negative("controller.point_spacing", c.point_spacing);
-  const SimulationSettings& m = simulation;
-  positive("simulation.physics_rate", m.physics_rate);
-  if (m.physics_rate < c.control_rate)
-    throw_invalid("simulation.physics_rate must be >= controller.control_rate, got " + format_value(m.physics_rate) +
-                  " < " + format_value(c.control_rate));
-  if (m.physics_rate / c.control_rate > 1000.0)
-    throw_invalid("simulation.physics_rate / controller.control_rate must be <= 1000 physics steps per control step, got " +
-                  format_value(m.physics_rate / c.control_rate));
-  if (m.velocity_iterations < 1)
-    throw_invalid("simulation.velocity_iterations must be >= 1, got " + std::to_string(m.velocity_iterations));
-  if (m.position_iterations < 1)
-    throw_invalid("simulation.position_iterations must be >= 1, got " + std::to_string(m.position_iterations));
-  positive("simulation.timeout", m.timeout);
-  if (m.timeout * c.control_rate > 1e8)
-    throw_invalid("simulation.timeout * controller.control_rate must be <= 1e8 control steps, got " +
-                  format_value(m.timeout * c.control_rate));
-  positive("simulation.max_formation_error", m.max_formation_error);
-  positive("simulation.max_joint_force", m.max_joint_force);
+  validate_closed_loop(*this);
 
   // ---- start and goal against the truth (exact geometry) ----
   const Obstacles truth = true_obstacles();
