@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['BoxObstacle', 'CertificateResult', 'CertificateSettings', 'Circle', 'ControllerSettings', 'ConvexPolygon', 'EventKind', 'HeadingRule', 'HyperellipticPotential', 'IterationOrder', 'LaserScan', 'LaserSettings', 'LocalizationSettings', 'MapFileNotFoundError', 'NetRepulsion', 'NoPathError', 'Normalization', 'ObjectSpec', 'ObstacleModel', 'ObstacleSet', 'Obstacles', 'OccupancyGrid', 'OdometryDrift', 'OptimizerResult', 'OptimizerSettings', 'PlannerResult', 'PlannerSettings', 'PotentialParams', 'PreplannedPath', 'ReplanRecord', 'RobotSpec', 'ScenarioError', 'ScenarioFile', 'Scene', 'SimulationEvent', 'SimulationResult', 'SimulationSettings', 'SimulationState', 'Simulator', 'SpringPathOptimizer', 'Workspace', 'add_walls', 'arc_length', 'boundary_points', 'certify_path', 'inflate', 'load_ros_map', 'load_scenario_file', 'make_box', 'map_image_path', 'map_image_to_grid', 'merge_occupied_boxes', 'merge_occupied_cells', 'occupied_boundary_points', 'optimize_batch', 'parse_scenario_text', 'path_headings', 'plan_path', 'polygon_signed_distance', 'rasterize', 'rasterize_obstacles', 'read_pgm', 'rectangle_circle_clearance', 'rectangle_point_clearance', 'rectangle_polygon_clearance', 'resample_polyline', 'run_batch', 'segment_free', 'simulate', 'to_obstacles', 'unwrap_angles']
+__all__: list[str] = ['BoxObstacle', 'CertificateResult', 'CertificateSettings', 'Circle', 'ControllerSettings', 'ConvexPolygon', 'EventKind', 'HeadingRule', 'HyperellipticPotential', 'IterationOrder', 'LaserScan', 'LaserSettings', 'LocalizationSettings', 'MapFileNotFoundError', 'NetRepulsion', 'NoPathError', 'Normalization', 'ObjectSpec', 'ObstacleModel', 'ObstacleSet', 'Obstacles', 'OccupancyGrid', 'OdometryDrift', 'OptimizerResult', 'OptimizerSettings', 'PlannerResult', 'PlannerSettings', 'PotentialParams', 'PreplannedPath', 'ReplanRecord', 'RobotSpec', 'ScenarioError', 'ScenarioFile', 'Scene', 'SimulationEvent', 'SimulationResult', 'SimulationSettings', 'SimulationState', 'Simulator', 'SpringPathOptimizer', 'Workspace', 'add_walls', 'arc_length', 'boundary_points', 'certify_path', 'inflate', 'load_ros_map', 'load_scenario_file', 'make_box', 'map_image_path', 'map_image_to_grid', 'merge_occupied_boxes', 'merge_occupied_cells', 'obstacle_model_names', 'occupied_boundary_points', 'optimize_batch', 'parse_scenario_text', 'path_headings', 'plan_path', 'polygon_signed_distance', 'rasterize', 'rasterize_obstacles', 'read_pgm', 'rectangle_circle_clearance', 'rectangle_point_clearance', 'rectangle_polygon_clearance', 'resample_polyline', 'run_batch', 'segment_free', 'simulate', 'to_obstacles', 'unwrap_angles']
 class Normalization:
     """
     How the summed push of the obstacle points is normalised.
@@ -623,7 +623,7 @@ class OptimizerResult:
     @property
     def active_points(self) -> int:
         """
-        most points with d <= d_min at one final pose
+        most pushing points (springs for compression_spring, 0 for none) at one final pose
         """
     @property
     def converged(self) -> bool:
@@ -638,7 +638,7 @@ class OptimizerResult:
     @property
     def min_distance(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
-        (N,) smallest pseudo-distance d per final pose
+        (N,) smallest distance per final pose: d (hyperelliptic), r [m] (compression_spring), +inf (none)
         """
     @property
     def object_poses(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
@@ -648,7 +648,7 @@ class OptimizerResult:
     @property
     def repulsion(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
         """
-        (N, 2) final normalised push per pose, world [m]
+        (N, 2) final normalised push per pose, world [m], as the model defines it (none: zero)
         """
     @property
     def smallest_distance(self) -> float:
@@ -2464,6 +2464,10 @@ def merge_occupied_boxes(grid: OccupancyGrid, unknown_is_occupied: bool = False)
 def merge_occupied_cells(grid: OccupancyGrid, unknown_is_occupied: bool = False) -> numpy.typing.NDArray[numpy.float64]:
     """
     merge_occupied_boxes as polygons: (K, 4, 2) float64 counter-clockwise box vertices [m], from (x_min, y_min).
+    """
+def obstacle_model_names() -> list[str]:
+    """
+    Names of the registered obstacle models (src/method/model_registry.cpp), e.g. 'hyperelliptic'.
     """
 def occupied_boundary_points(grid: OccupancyGrid, unknown_is_occupied: bool = False) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
     """
