@@ -226,19 +226,11 @@ corner_tolerance : float
 max_checks : int
     Upper bound on the poses to check, >= 1; a path needing more raises ValueError.
 )doc")
-      .def(py::init([](double corner_tolerance, std::int64_t max_checks) {
-             CertificateSettings s;
-             s.corner_tolerance = corner_tolerance;
-             s.max_checks = max_checks;
-             return s;
-           }),
-           py::kw_only(), py::arg("corner_tolerance") = CertificateSettings{}.corner_tolerance,
-           py::arg("max_checks") = CertificateSettings{}.max_checks)
+      .def(py::init([](const py::kwargs& kw) { return from_kwargs<CertificateSettings>(kw, "CertificateSettings"); }))
       .def_readwrite("corner_tolerance", &CertificateSettings::corner_tolerance, "[m], > 0")
       .def_readwrite("max_checks", &CertificateSettings::max_checks, ">= 1")
       .def("__repr__", [](const CertificateSettings& s) {
-        return "CertificateSettings(corner_tolerance=" + py_float(s.corner_tolerance) +
-               ", max_checks=" + std::to_string(s.max_checks) + ")";
+        return fields_repr(s, "CertificateSettings", {"corner_tolerance", "max_checks"});
       });
 
   py::class_<CertificateResult>(m, "CertificateResult", "Outcome of certify_path (read-only).")

@@ -14,27 +14,11 @@ std::optional<VectorXd> optional_vector(py::handle obj, const char* name) {
 
 void bind_settings_fields(py::class_<OptimizerSettings>& cls) {
   cls
-      .def(py::init([](double k, int iterations, IterationOrder order, ObstacleModel model, double levenberg,
-                       double max_step, double max_dtheta, double tolerance, double baseline_radius,
-                       double baseline_k) {
-             OptimizerSettings s;
-             s.k = k;
-             s.iterations = iterations;
-             s.order = order;
-             s.model = model;
-             s.levenberg = levenberg;
-             s.max_step = max_step;
-             s.max_dtheta = max_dtheta;
-             s.tolerance = tolerance;
-             s.baseline_radius = baseline_radius;
-             s.baseline_k = baseline_k;
-             validate(s);
-             return s;
-           }),
-           py::kw_only(), py::arg("k") = 3.0, py::arg("iterations") = 30,
-           py::arg("order") = IterationOrder::sweep_major, py::arg("model") = ObstacleModel::hyperelliptic,
-           py::arg("levenberg") = 1e-3, py::arg("max_step") = 0.05, py::arg("max_dtheta") = 0.1,
-           py::arg("tolerance") = 1e-6, py::arg("baseline_radius") = 0.6, py::arg("baseline_k") = 0.05)
+      .def(py::init([](const py::kwargs& kw) {
+        OptimizerSettings s = from_kwargs<OptimizerSettings>(kw, "OptimizerSettings");
+        validate(s);
+        return s;
+      }))
       .def_readwrite("k", &OptimizerSettings::k)
       .def_readwrite("iterations", &OptimizerSettings::iterations)
       .def_readwrite("order", &OptimizerSettings::order)
@@ -45,10 +29,14 @@ void bind_settings_fields(py::class_<OptimizerSettings>& cls) {
       .def_readwrite("tolerance", &OptimizerSettings::tolerance)
       .def_readwrite("baseline_radius", &OptimizerSettings::baseline_radius)
       .def_readwrite("baseline_k", &OptimizerSettings::baseline_k)
+      .def_readwrite("model_name", &OptimizerSettings::model_name,
+                     "a registered obstacle model by name (obstacle_model_names()); overrides `model` when set")
+      .def_readwrite("model_parameters", &OptimizerSettings::model_parameters,
+                     "coefficients of a plug-in model, by name (dict[str, float]); built-in models take none")
       .def("__repr__", [](const OptimizerSettings& s) {
-        return "OptimizerSettings(k=" + std::to_string(s.k) + ", iterations=" + std::to_string(s.iterations) +
-               ", order=" + (s.order == IterationOrder::sweep_major ? "sweep_major" : "point_major") + ", model=" +
-               obstacle_model_name(s.model) + ")";
+        return fields_repr(s, "OptimizerSettings",
+                           {"k", "iterations", "order", "model", "model_name", "model_parameters", "levenberg",
+                            "max_step", "max_dtheta", "tolerance", "baseline_radius", "baseline_k"});
       });
 }
 

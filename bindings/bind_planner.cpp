@@ -177,31 +177,15 @@ origin : (2,) array-like
       py::arg("grid"), py::arg("a"), py::arg("b"), py::arg("unknown_is_occupied") = true,
       "True when every cell the segment a -> b [m] passes through (supercover) is in bounds and not blocked.");
 
-  if (!py::detail::get_type_info(typeid(HeadingRule))) {  // path_utils' bindings may register it first
-    py::enum_<HeadingRule>(m, "HeadingRule", "How headings along a path are derived.")
-        .value("tangent", HeadingRule::tangent, "direction of the path (central differences)")
-        .value("interpolate", HeadingRule::interpolate, "start heading to goal heading, linear in arc length");
-  }
-
+  // HeadingRule is registered by bind_geometry (path_utils), which runs first.
   py::register_exception<NoPathError>(m, "NoPathError", PyExc_RuntimeError);
 
   py::class_<PlannerSettings>(m, "PlannerSettings", "Settings of plan_path; every field is a keyword.")
-      .def(py::init([](double clearance, bool unknown_is_occupied, bool diagonal, bool shortcut, Eigen::Index points,
-                       HeadingRule heading_rule) {
-             PlannerSettings s;
-             s.clearance = clearance;
-             s.unknown_is_occupied = unknown_is_occupied;
-             s.diagonal = diagonal;
-             s.shortcut = shortcut;
-             s.points = points;
-             s.heading_rule = heading_rule;
-             s.validate();
-             return s;
-           }),
-           py::kw_only(), py::arg("clearance") = PlannerSettings{}.clearance,
-           py::arg("unknown_is_occupied") = PlannerSettings{}.unknown_is_occupied,
-           py::arg("diagonal") = PlannerSettings{}.diagonal, py::arg("shortcut") = PlannerSettings{}.shortcut,
-           py::arg("points") = PlannerSettings{}.points, py::arg("heading_rule") = PlannerSettings{}.heading_rule)
+      .def(py::init([](const py::kwargs& kw) {
+        PlannerSettings s = from_kwargs<PlannerSettings>(kw, "PlannerSettings");
+        s.validate();
+        return s;
+      }))
       .def_property(
           "clearance", [](const PlannerSettings& s) { return s.clearance; },
           [](PlannerSettings& s, double v) {
@@ -221,10 +205,8 @@ origin : (2,) array-like
           "N, points of the resampled path, >= 2")
       .def_readwrite("heading_rule", &PlannerSettings::heading_rule, "how headings are derived")
       .def("__repr__", [](const PlannerSettings& s) {
-        return "PlannerSettings(clearance=" + format_value(s.clearance) +
-               ", unknown_is_occupied=" + (s.unknown_is_occupied ? "True" : "False") +
-               ", diagonal=" + (s.diagonal ? "True" : "False") + ", shortcut=" + (s.shortcut ? "True" : "False") +
-               ", points=" + std::to_string(s.points) + ")";
+        return fields_repr(s, "PlannerSettings",
+                           {"clearance", "unknown_is_occupied", "diagonal", "shortcut", "points", "heading_rule"});
       });
 
   py::class_<PlannerResult>(m, "PlannerResult", "Output of plan_path (read-only; arrays are float64, metres).")

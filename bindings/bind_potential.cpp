@@ -158,6 +158,28 @@ void bind_potential(py::module_& m) {
                ", min_distance=" + std::to_string(r.min_distance) + ")";
       });
 
+  py::class_<PotentialParams>(m, "PotentialParams", R"doc(
+Parameters of the hyperelliptic potential (Eqs. 1-5); keywords set fields. Defaults are the paper's.
+
+Attributes: length, width [m] > 0; n >= 1; B [m] >= 0; 0 < d_max <= d_min; s1, s2, robot_distance
+(optional, [m]); normalization (Normalization). In a Scene, length, width, s1, s2 and
+robot_distance are taken from Scene.object.
+)doc")
+      .def(py::init([](const py::kwargs& kw) { return from_kwargs<PotentialParams>(kw, "PotentialParams"); }))
+      .HS_RW(PotentialParams, length, "L [m], > 0")
+      .HS_RW(PotentialParams, width, "H [m], > 0")
+      .HS_RW(PotentialParams, n, "shape exponent (Eq. 1), >= 1")
+      .HS_RW(PotentialParams, B, "push coefficient (Eq. 4) [m], >= 0")
+      .HS_RW(PotentialParams, d_max, "saturation bound of d (Eq. 4), > 0")
+      .HS_RW(PotentialParams, d_min, "cut-off of d (Eq. 4), >= d_max")
+      .HS_RW(PotentialParams, s1, "support of robot 1 [m] or None")
+      .HS_RW(PotentialParams, s2, "support of robot 2 [m] or None")
+      .HS_RW(PotentialParams, robot_distance, "C [m] or None")
+      .HS_RW(PotentialParams, normalization, "Normalization")
+      .def("__repr__", [](const PotentialParams& p) {
+        return fields_repr(p, "PotentialParams", {"length", "width", "n", "B", "d_max", "d_min", "normalization"});
+      });
+
   py::class_<HyperellipticPotential> cls(m, "HyperellipticPotential", R"doc(
 Hyperelliptic approximation of the carried L x H rectangle and its repulsion (Eqs. 1-5).
 

@@ -1,8 +1,7 @@
 // Bindings for the simulator area: Scene and its settings (read/write fields,
 // keyword construction), LaserScan, OdometryDrift, Simulator (step/run release
 // the GIL; a Python callback re-acquires it only while it runs), SimulationResult
-// (time series as NumPy arrays). Types owned by other areas (Circle,
-// ConvexPolygon, PotentialParams) are registered here only if nobody did first.
+// (time series as NumPy arrays).
 #include <string>
 
 #include "common.hpp"
@@ -13,58 +12,6 @@
 namespace hyperspring::bindings {
 
 namespace {
-
-void bind_foreign_types(py::module_& m) {
-  if (!py::detail::get_type_info(typeid(Circle))) {
-    py::class_<Circle>(m, "Circle", "A circular obstacle: centre (2,) [m], radius [m] > 0.")
-        .def(py::init([](py::handle center, double radius) {
-               Circle c;
-               c.center = to_xy(center, "center");
-               c.radius = radius;
-               return c;
-             }),
-             py::arg("center"), py::arg("radius"))
-        .HS_XY(Circle, center, "(2,) centre [m]")
-        .HS_RW(Circle, radius, "radius [m], > 0")
-        .def("__repr__", [](const Circle& c) { return fields_repr(c, "Circle", {"center", "radius"}); });
-  }
-  if (!py::detail::get_type_info(typeid(ConvexPolygon))) {
-    py::class_<ConvexPolygon>(m, "ConvexPolygon", "A convex obstacle polygon: (K, 2) vertices [m], K >= 3, counter-clockwise.")
-        .def(py::init([](py::handle vertices) {
-               ConvexPolygon p;
-               p.vertices = to_rows(vertices, "vertices");
-               return p;
-             }),
-             py::arg("vertices"))
-        .def_property(
-            "vertices", [](const ConvexPolygon& p) { return p.vertices; },
-            [](ConvexPolygon& p, py::handle v) { p.vertices = to_rows(v, "vertices"); }, "(K, 2) float64 [m]")
-        .def("__repr__", [](const ConvexPolygon& p) { return fields_repr(p, "ConvexPolygon", {"vertices"}); });
-  }
-  if (!py::detail::get_type_info(typeid(PotentialParams))) {
-    py::class_<PotentialParams>(m, "PotentialParams", R"doc(
-Parameters of the hyperelliptic potential (Eqs. 1-5); keywords set fields. Defaults are the paper's.
-
-Attributes: length, width [m] > 0; n >= 1; B [m] >= 0; 0 < d_max <= d_min; s1, s2, robot_distance
-(optional, [m]); normalization (Normalization). In a Scene, length, width, s1, s2 and
-robot_distance are taken from Scene.object.
-)doc")
-        .def(py::init([](const py::kwargs& kw) { return from_kwargs<PotentialParams>(kw, "PotentialParams"); }))
-        .HS_RW(PotentialParams, length, "L [m], > 0")
-        .HS_RW(PotentialParams, width, "H [m], > 0")
-        .HS_RW(PotentialParams, n, "shape exponent (Eq. 1), >= 1")
-        .HS_RW(PotentialParams, B, "push coefficient (Eq. 4) [m], >= 0")
-        .HS_RW(PotentialParams, d_max, "saturation bound of d (Eq. 4), > 0")
-        .HS_RW(PotentialParams, d_min, "cut-off of d (Eq. 4), >= d_max")
-        .HS_RW(PotentialParams, s1, "support of robot 1 [m] or None")
-        .HS_RW(PotentialParams, s2, "support of robot 2 [m] or None")
-        .HS_RW(PotentialParams, robot_distance, "C [m] or None")
-        .HS_RW(PotentialParams, normalization, "Normalization")
-        .def("__repr__", [](const PotentialParams& p) {
-          return fields_repr(p, "PotentialParams", {"length", "width", "n", "B", "d_max", "d_min", "normalization"});
-        });
-  }
-}
 
 void bind_scene(py::module_& m) {
   py::class_<Workspace>(m, "Workspace", "Rectangular workspace [m]; with walls, four boxes just outside it are obstacles.")
@@ -481,7 +428,6 @@ Both release the GIL.
 }  // namespace
 
 void bind_simulator(py::module_& m) {
-  bind_foreign_types(m);
   bind_scene(m);
   bind_run(m);
 }

@@ -155,3 +155,25 @@ def test_bad_input():
     s.k = float("nan")  # fields are writable: the optimizer validates on construction
     with pytest.raises(ValueError, match="k must be finite and > 0, got nan"):
         hs.SpringPathOptimizer(hs.HyperellipticPotential(2.0, 0.5), s)
+
+
+def test_settings_share_one_style_keywords_defaults_repr():
+    for cls, field in ((hs.OptimizerSettings, "k"), (hs.PlannerSettings, "clearance"), (hs.CertificateSettings, "corner_tolerance")):
+        default = cls()
+        assert getattr(cls(**{field: 0.5}), field) == 0.5
+        assert repr(default).startswith(cls.__name__ + "(") and field + "=" in repr(default)
+        with pytest.raises(TypeError, match="unexpected keyword argument 'bogus'"):
+            cls(bogus=1)
+
+
+def test_model_name_selects_a_registered_model_and_parameters_are_checked():
+    pot = hs.HyperellipticPotential(2.0, 0.5, robot_distance=1.5)
+    P = np.array([[0.0, 0.0], [2.5, 0.0], [5.0, 0.0]])
+    obs = np.array([[2.5, 0.3]])
+    by_name = hs.SpringPathOptimizer(pot, hs.OptimizerSettings(model_name="none")).optimize(P, np.zeros(3), obs)
+    assert by_name.active_points == 0
+    assert "none" in hs.obstacle_model_names()
+    with pytest.raises(ValueError, match="model must be one of hyperelliptic, compression_spring, none"):
+        hs.OptimizerSettings(model_name="potential")
+    with pytest.raises(ValueError, match="'gain' is not a parameter of model hyperelliptic"):
+        hs.OptimizerSettings(model_parameters={"gain": 1.0})

@@ -43,6 +43,48 @@ TEST(ObstacleModelRegistry, EachModelValidatesItsOwnSettings) {
   EXPECT_INVALID(validate(s), "baseline_k");
 }
 
+namespace {
+// A plug-in as a user would write one: no enum value, its own coefficient names.
+struct ExamplePlugin {
+  static constexpr const char* kName = "example_plugin";
+  static constexpr const char* kParameters[] = {"gain", "radius"};
+  static void validate(const OptimizerSettings&) {}
+};
+OptimizerResult run_example(const detail::OptimizeCall&) { return {}; }
+}  // namespace
+
+TEST(ObstacleModelRegistry, APluginNeedsNoEnumValueAndListsItsParameters) {
+  const detail::ModelEntry e = detail::model_entry<ExamplePlugin>(&run_example);
+  EXPECT_STREQ(e.name, "example_plugin");
+  EXPECT_FALSE(e.id.has_value());
+  EXPECT_EQ(e.parameters, (std::vector<std::string>{"gain", "radius"}));
+  const detail::ModelEntry builtin = detail::find_model("hyperelliptic");
+  EXPECT_EQ(builtin.id, ObstacleModel::hyperelliptic);
+  EXPECT_TRUE(builtin.parameters.empty());
+}
+
+TEST(ObstacleModelRegistry, ModelNameSelectsByNameAndOverridesTheEnum) {
+  RowMatrixX2d obs(1, 2);
+  obs << 0.0, 0.3;
+  OptimizerSettings s;  // model = hyperelliptic
+  s.model_name = "none";
+  EXPECT_EQ(selected_model_name(s), "none");
+  const OptimizerResult r = SpringPathOptimizer(kObject, s).optimize(two_points(), VectorXd::Zero(2), obs);
+  EXPECT_EQ(r.active_points, 0);  // none's diagnostics, not the potential's
+  s.model_name = "potential";
+  EXPECT_INVALID(validate(s), "model must be one of hyperelliptic, compression_spring, none, got 'potential'");
+  s.model_name.clear();
+  EXPECT_EQ(selected_model_name(s), "hyperelliptic");
+}
+
+TEST(ObstacleModelRegistry, ModelParametersMustBeTheSelectedModels) {
+  OptimizerSettings s;
+  s.model_parameters["gain"] = 1.0;
+  EXPECT_INVALID(validate(s), "model_parameters: 'gain' is not a parameter of model hyperelliptic (it takes none)");
+  s.model_parameters.clear();
+  EXPECT_NO_THROW(validate(s));
+}
+
 TEST(ObstacleModels, NoneReportsNoPushNoActivePointNoDistance) {
   RowMatrixX2d obs(1, 2);
   obs << 0.0, 0.3;

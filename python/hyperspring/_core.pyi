@@ -88,6 +88,98 @@ class NetRepulsion:
         """
         moment about the centre [m^2], counter-clockwise positive
         """
+class PotentialParams:
+    """
+    Parameters of the hyperelliptic potential (Eqs. 1-5); keywords set fields. Defaults are the paper's.
+    
+    Attributes: length, width [m] > 0; n >= 1; B [m] >= 0; 0 < d_max <= d_min; s1, s2, robot_distance
+    (optional, [m]); normalization (Normalization). In a Scene, length, width, s1, s2 and
+    robot_distance are taken from Scene.object.
+    """
+    def __init__(self, **kwargs) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def B(self) -> float:
+        """
+        push coefficient (Eq. 4) [m], >= 0
+        """
+    @B.setter
+    def B(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def d_max(self) -> float:
+        """
+        saturation bound of d (Eq. 4), > 0
+        """
+    @d_max.setter
+    def d_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def d_min(self) -> float:
+        """
+        cut-off of d (Eq. 4), >= d_max
+        """
+    @d_min.setter
+    def d_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def length(self) -> float:
+        """
+        L [m], > 0
+        """
+    @length.setter
+    def length(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def n(self) -> float:
+        """
+        shape exponent (Eq. 1), >= 1
+        """
+    @n.setter
+    def n(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def normalization(self) -> Normalization:
+        """
+        Normalization
+        """
+    @normalization.setter
+    def normalization(self, arg0: Normalization) -> None:
+        ...
+    @property
+    def robot_distance(self) -> float | None:
+        """
+        C [m] or None
+        """
+    @robot_distance.setter
+    def robot_distance(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
+        ...
+    @property
+    def s1(self) -> float | None:
+        """
+        support of robot 1 [m] or None
+        """
+    @s1.setter
+    def s1(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
+        ...
+    @property
+    def s2(self) -> float | None:
+        """
+        support of robot 2 [m] or None
+        """
+    @s2.setter
+    def s2(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
+        ...
+    @property
+    def width(self) -> float:
+        """
+        H [m], > 0
+        """
+    @width.setter
+    def width(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
 class HyperellipticPotential:
     """
     Hyperelliptic approximation of the carried L x H rectangle and its repulsion (Eqs. 1-5).
@@ -315,7 +407,7 @@ class CertificateSettings:
     max_checks : int
         Upper bound on the poses to check, >= 1; a path needing more raises ValueError.
     """
-    def __init__(self, *, corner_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.002, max_checks: typing.SupportsInt | typing.SupportsIndex = 10000000) -> None:
+    def __init__(self, **kwargs) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -552,7 +644,7 @@ class OptimizerSettings:
     """
     model: ObstacleModel
     order: IterationOrder
-    def __init__(self, *, k: typing.SupportsFloat | typing.SupportsIndex = 3.0, iterations: typing.SupportsInt | typing.SupportsIndex = 30, order: IterationOrder = ..., model: ObstacleModel = ..., levenberg: typing.SupportsFloat | typing.SupportsIndex = 0.001, max_step: typing.SupportsFloat | typing.SupportsIndex = 0.05, max_dtheta: typing.SupportsFloat | typing.SupportsIndex = 0.1, tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-06, baseline_radius: typing.SupportsFloat | typing.SupportsIndex = 0.6, baseline_k: typing.SupportsFloat | typing.SupportsIndex = 0.05) -> None:
+    def __init__(self, **kwargs) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -597,6 +689,22 @@ class OptimizerSettings:
         ...
     @max_step.setter
     def max_step(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def model_name(self) -> str:
+        """
+        a registered obstacle model by name (obstacle_model_names()); overrides `model` when set
+        """
+    @model_name.setter
+    def model_name(self, arg0: str) -> None:
+        ...
+    @property
+    def model_parameters(self) -> dict[str, float]:
+        """
+        coefficients of a plug-in model, by name (dict[str, float]); built-in models take none
+        """
+    @model_parameters.setter
+    def model_parameters(self, arg0: collections.abc.Mapping[str, typing.SupportsFloat | typing.SupportsIndex]) -> None:
         ...
     @property
     def tolerance(self) -> float:
@@ -711,98 +819,6 @@ class SpringPathOptimizer:
         ...
     @property
     def settings(self) -> OptimizerSettings:
-        ...
-class PotentialParams:
-    """
-    Parameters of the hyperelliptic potential (Eqs. 1-5); keywords set fields. Defaults are the paper's.
-    
-    Attributes: length, width [m] > 0; n >= 1; B [m] >= 0; 0 < d_max <= d_min; s1, s2, robot_distance
-    (optional, [m]); normalization (Normalization). In a Scene, length, width, s1, s2 and
-    robot_distance are taken from Scene.object.
-    """
-    def __init__(self, **kwargs) -> None:
-        ...
-    def __repr__(self) -> str:
-        ...
-    @property
-    def B(self) -> float:
-        """
-        push coefficient (Eq. 4) [m], >= 0
-        """
-    @B.setter
-    def B(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def d_max(self) -> float:
-        """
-        saturation bound of d (Eq. 4), > 0
-        """
-    @d_max.setter
-    def d_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def d_min(self) -> float:
-        """
-        cut-off of d (Eq. 4), >= d_max
-        """
-    @d_min.setter
-    def d_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def length(self) -> float:
-        """
-        L [m], > 0
-        """
-    @length.setter
-    def length(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def n(self) -> float:
-        """
-        shape exponent (Eq. 1), >= 1
-        """
-    @n.setter
-    def n(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def normalization(self) -> Normalization:
-        """
-        Normalization
-        """
-    @normalization.setter
-    def normalization(self, arg0: Normalization) -> None:
-        ...
-    @property
-    def robot_distance(self) -> float | None:
-        """
-        C [m] or None
-        """
-    @robot_distance.setter
-    def robot_distance(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
-        ...
-    @property
-    def s1(self) -> float | None:
-        """
-        support of robot 1 [m] or None
-        """
-    @s1.setter
-    def s1(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
-        ...
-    @property
-    def s2(self) -> float | None:
-        """
-        support of robot 2 [m] or None
-        """
-    @s2.setter
-    def s2(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
-        ...
-    @property
-    def width(self) -> float:
-        """
-        H [m], > 0
-        """
-    @width.setter
-    def width(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class Workspace:
     """
@@ -2152,7 +2168,7 @@ class PlannerSettings:
     """
     Settings of plan_path; every field is a keyword.
     """
-    def __init__(self, *, clearance: typing.SupportsFloat | typing.SupportsIndex = 0.3, unknown_is_occupied: bool = True, diagonal: bool = True, shortcut: bool = True, points: typing.SupportsInt | typing.SupportsIndex = 30, heading_rule: HeadingRule = ...) -> None:
+    def __init__(self, **kwargs) -> None:
         ...
     def __repr__(self) -> str:
         ...

@@ -36,8 +36,12 @@ const ModelEntry& find_model(const std::string& name) {
 
 const ModelEntry& find_model(ObstacleModel id) {
   for (const ModelEntry& m : model_registry())
-    if (id == m.id) return m;
+    if (m.id && id == *m.id) return m;
   throw_invalid("model must be one of " + listed_names() + ", got enum value " + std::to_string(static_cast<int>(id)));
+}
+
+const ModelEntry& selected_model(const OptimizerSettings& settings) {
+  return settings.model_name.empty() ? find_model(settings.model) : find_model(settings.model_name);
 }
 
 }  // namespace detail
@@ -50,6 +54,12 @@ std::vector<std::string> obstacle_model_names() {
 
 const char* obstacle_model_name(ObstacleModel model) { return detail::find_model(model).name; }
 
-ObstacleModel obstacle_model_from_name(const std::string& name) { return detail::find_model(name).id; }
+ObstacleModel obstacle_model_from_name(const std::string& name) {
+  const detail::ModelEntry& m = detail::find_model(name);
+  if (!m.id) throw_invalid("model '" + name + "' is a plug-in without an ObstacleModel value; select it by model_name");
+  return *m.id;
+}
+
+std::string selected_model_name(const OptimizerSettings& settings) { return detail::selected_model(settings).name; }
 
 }  // namespace hyperspring

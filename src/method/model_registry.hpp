@@ -2,7 +2,10 @@
 // dispatches through, once per optimize() call. Private.
 #pragma once
 
+#include <optional>
 #include <string>
+#include <iterator>
+#include <type_traits>
 #include <vector>
 
 #include "method/optimizer_driver.hpp"
@@ -11,7 +14,8 @@ namespace hyperspring::detail {
 
 struct ModelEntry {
   const char* name;  ///< e.g. "hyperelliptic"
-  ObstacleModel id;  ///< the public enum value
+  std::optional<ObstacleModel> id;  ///< the public enum value; none for a plug-in reached by name only
+  std::vector<std::string> parameters;  ///< the OptimizerSettings::model_parameters keys it reads
   void (*validate)(const OptimizerSettings&);  // throws std::invalid_argument naming the field
   OptimizerResult (*run)(const OptimizeCall&);
 };
@@ -22,11 +26,33 @@ const std::vector<ModelEntry>& model_registry();
 const ModelEntry& find_model(const std::string& name);
 /// The entry of an enum value; throws std::invalid_argument listing the names.
 const ModelEntry& find_model(ObstacleModel id);
+/// The entry `settings` select (model_name if set, else model).
+const ModelEntry& selected_model(const OptimizerSettings& settings);
 
-/// A registry entry for model class M (its kName, kId, validate and run function).
+/// M::kParameters if the model declares it (a list of names), else none.
+template <class M, class = void>
+struct ModelParameters {
+  static std::vector<std::string> get() { return {}; }
+};
+template <class M>
+struct ModelParameters<M, std::void_t<decltype(M::kParameters)>> {
+  static std::vector<std::string> get() { return {std::begin(M::kParameters), std::end(M::kParameters)}; }
+};
+/// M::kId if the model declares one, else none.
+template <class M, class = void>
+struct ModelId {
+  static std::optional<ObstacleModel> get() { return std::nullopt; }
+};
+template <class M>
+struct ModelId<M, std::void_t<decltype(M::kId)>> {
+  static std::optional<ObstacleModel> get() { return M::kId; }
+};
+
+/// A registry entry for model class M: its kName, its kId and kParameters if it
+/// declares them, its validate and its run function.
 template <class M>
 ModelEntry model_entry(OptimizerResult (*run)(const OptimizeCall&)) {
-  return {M::kName, M::kId, &M::validate, run};
+  return {M::kName, ModelId<M>::get(), ModelParameters<M>::get(), &M::validate, run};
 }
 
 }  // namespace hyperspring::detail

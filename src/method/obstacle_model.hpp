@@ -4,7 +4,10 @@
 // behind the choice is in docs/obstacle_models.md). A model M supplies:
 //
 //   static constexpr const char* kName;      // registry key, e.g. "hyperelliptic"
-//   static constexpr ObstacleModel kId;      // the public enum value it answers to
+//   static constexpr ObstacleModel kId;      // optional: the public enum value it answers to
+//                                            // (a plug-in without one is selected by model_name)
+//   static constexpr const char* kParameters[] = {"gain", ...};
+//                                            // optional: the model_parameters keys it reads
 //   static constexpr bool kPushes;           // false: the driver skips the push step
 //   static void validate(const OptimizerSettings&);  // its own fields; throws std::invalid_argument
 //   explicit M(const ModelInputs&);          // builds its index once per call

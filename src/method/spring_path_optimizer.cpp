@@ -23,7 +23,18 @@ void validate(const OptimizerSettings& s) {
   // Every registered model's own settings: they are all fields of one struct, so a
   // settings object stays valid when only its model is switched.
   for (const detail::ModelEntry& m : detail::model_registry()) m.validate(s);
-  detail::find_model(s.model);
+  const detail::ModelEntry& selected = detail::selected_model(s);
+  for (const auto& [key, value] : s.model_parameters) {
+    bool known = false;
+    for (const std::string& name : selected.parameters) known = known || name == key;
+    if (!known) {
+      std::string names;
+      for (const std::string& name : selected.parameters) names += (names.empty() ? "" : ", ") + name;
+      throw_invalid("model_parameters: '" + key + "' is not a parameter of model " + selected.name +
+                    (names.empty() ? " (it takes none)" : " (it takes " + names + ")"));
+    }
+    require_finite(("model_parameters['" + key + "']").c_str(), value);
+  }
 }
 
 SpringPathOptimizer::SpringPathOptimizer(const HyperellipticPotential& potential, const OptimizerSettings& settings)
@@ -69,7 +80,7 @@ OptimizerResult SpringPathOptimizer::optimize(const PointsRef& P, const Eigen::R
   check_rest(rest_p, P.rows(), "rest_lengths_p");
   check_rest(rest_q, P.rows(), "rest_lengths_q");
   const detail::OptimizeCall call{potential_, settings_, P, theta, obstacles, rest_p, rest_q};
-  return detail::find_model(settings_.model).run(call);
+  return detail::selected_model(settings_).run(call);
 }
 
 }  // namespace hyperspring

@@ -9,6 +9,7 @@
 // Every choice the paper leaves open follows ../docs/method.md.
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -46,6 +47,12 @@ struct OptimizerSettings {
   /// (non-dimensional: push = k_c(r0 − r) [m]) ≥ 0.
   double baseline_radius = 0.6;
   double baseline_k = 0.05;
+  /// Selects a registered obstacle model by name (obstacle_model_names()); when set it
+  /// overrides `model`. A plug-in model without an enum value is reachable only this way.
+  std::string model_name;
+  /// Coefficients of a plug-in model, by name; each model lists the names it accepts and
+  /// validates their values. The built-in models take none (their fields are above).
+  std::map<std::string, double> model_parameters;
 };
 
 struct OptimizerResult {
@@ -101,7 +108,10 @@ void validate(const OptimizerSettings& settings);
 std::vector<std::string> obstacle_model_names();
 /// The registry name of an enum value ("hyperelliptic" for ObstacleModel::hyperelliptic).
 const char* obstacle_model_name(ObstacleModel model);
-/// The enum value of a registered name; throws std::invalid_argument listing the names.
+/// The enum value of a registered name; throws std::invalid_argument listing the names,
+/// or naming the model when it is a plug-in without an enum value (select it by model_name).
 ObstacleModel obstacle_model_from_name(const std::string& name);
+/// The registry name of the model `settings` select: model_name if set, else model's name.
+std::string selected_model_name(const OptimizerSettings& settings);
 
 }  // namespace hyperspring
