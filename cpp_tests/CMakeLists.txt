@@ -12,8 +12,8 @@ gtest_discover_tests(hyperspring_tests DISCOVERY_TIMEOUT 60)
 target_include_directories(hyperspring_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 # The installed method headers compile alone: no src/ on this target's include path.
-add_library(hyperspring_public_headers_alone OBJECT method/public_headers_alone.cpp)
+add_library(hyperspring_public_headers_alone OBJECT public_headers_alone.cpp)
 target_include_directories(hyperspring_public_headers_alone PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(hyperspring_public_headers_alone PRIVATE Eigen3::Eigen)
 target_compile_features(hyperspring_public_headers_alone PRIVATE cxx_std_17)
-target_compile_options(hyperspring_public_headers_alone PRIVATE -Wall -Wextra -Wpedantic)
+hyperspring_warnings(hyperspring_public_headers_alone)

@@ -13,9 +13,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "hyperspring/geometry/collision_certificate.hpp"
-#include "hyperspring/io/scenario.hpp"
-#include "hyperspring/method/spring_path_optimizer.hpp"
+#include "hyperspring/hyperspring.hpp"  // the umbrella header: the whole public API
 
 #ifndef HYPERSPRING_EXAMPLE_SCENARIO
 #define HYPERSPRING_EXAMPLE_SCENARIO "scenarios/doorway.yaml"

@@ -1,8 +1,8 @@
 // Compiled with only include/ (and Eigen) on the include path — no src/ — by
 // cpp_tests/CMakeLists.txt: the installed method headers are API only and
-// compile alone. Uses a little of each so that the declarations are instantiated.
-#include "hyperspring/method/hyperelliptic_potential.hpp"
-#include "hyperspring/method/spring_path_optimizer.hpp"
+// compile alone, through the umbrella header (which includes every public header,
+// io included). Uses a little of each so that the declarations are instantiated.
+#include "hyperspring/hyperspring.hpp"
 
 namespace {
 [[maybe_unused]] double uses_the_api(const hyperspring::HyperellipticPotential& pot,
