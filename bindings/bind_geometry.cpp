@@ -109,7 +109,9 @@ CertificateResult run_certificate(py::handle poses, double length, double width,
 
 }  // namespace
 
-void bind_geometry(py::module_& m) {
+namespace {
+
+void bind_shapes(py::module_& m) {
   // ---- obstacles ------------------------------------------------------------------
   py::class_<ConvexPolygon>(m, "ConvexPolygon", R"doc(
 A convex polygon obstacle, vertices counter-clockwise, world frame.
@@ -155,7 +157,9 @@ radius : float
         return "Circle(center=(" + py_float(c.center.x()) + ", " + py_float(c.center.y()) + "), radius=" +
                py_float(c.radius) + ")";
       });
+}
 
+void bind_obstacles_and_make_box(py::module_& m) {
   py::class_<Obstacles>(m, "Obstacles", R"doc(
 A set of obstacles of mixed kinds, world frame [m].
 
@@ -213,7 +217,9 @@ size_x, size_y : float
 theta : float
     Rotation about the centre [rad]. For 0 the vertices are exactly center +- size/2.
 )doc");
+}
 
+void bind_certificate_types(py::module_& m) {
   // ---- certificate ---------------------------------------------------------------
   py::class_<CertificateSettings>(m, "CertificateSettings", R"doc(
 Settings of certify_path.
@@ -255,7 +261,9 @@ max_checks : int
                py_float(r.worst_pose.z()) + "), witness_point=(" + py_float(r.witness_point.x()) + ", " +
                py_float(r.witness_point.y()) + "), checks=" + std::to_string(r.checks) + ")";
       });
+}
 
+void bind_clearance_functions(py::module_& m) {
   m.def(
       "rectangle_point_clearance",
       [](py::handle pose, double length, double width, py::handle point) {
@@ -317,7 +325,9 @@ length, width : float
 circle : Circle or array_like (x, y, radius)
     The disc [m].
 )doc");
+}
 
+void bind_certify_path(py::module_& m) {
   static const char* certify_doc = R"doc(
 Certifies a sequence of object poses against obstacles on exact geometry.
 
@@ -376,7 +386,9 @@ ValueError
       py::arg("poses"), py::arg("length"), py::arg("width"), py::kw_only(), py::arg("points") = py::none(),
       py::arg("polygons") = py::none(), py::arg("circles") = py::none(),
       py::arg("corner_tolerance") = CertificateSettings{}.corner_tolerance, certify_doc);
+}
 
+void bind_path_lengths(py::module_& m) {
   // ---- path helpers --------------------------------------------------------------
   py::enum_<HeadingRule>(m, "HeadingRule", "How path_headings derives headings.")
       .value("tangent", HeadingRule::tangent, "direction of the path (central differences): the object travels lengthwise")
@@ -422,6 +434,9 @@ Returns
 ndarray, shape (count, 2)
     Resampled points [m]; the first and last equal the polyline's ends bit for bit.
 )doc");
+}
+
+void bind_path_headings(py::module_& m) {
   m.def(
       "unwrap_angles",
       [](py::handle angles) {
@@ -468,6 +483,18 @@ Returns
 ndarray, shape (N,)
     Headings [rad]; consecutive entries differ by at most pi.
 )doc");
+}
+
+}  // namespace
+
+void bind_geometry(py::module_& m) {
+  bind_shapes(m);
+  bind_obstacles_and_make_box(m);
+  bind_certificate_types(m);
+  bind_clearance_functions(m);
+  bind_certify_path(m);
+  bind_path_lengths(m);
+  bind_path_headings(m);
 }
 
 }  // namespace hyperspring::bindings

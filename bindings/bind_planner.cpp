@@ -64,7 +64,9 @@ OccupancyGrid make_grid(py::handle cells, double resolution, py::handle origin) 
 
 }  // namespace
 
-void bind_planner(py::module_& m) {
+namespace {
+
+void bind_occupancy_grid(py::module_& m) {
   py::class_<OccupancyGrid>(m, "OccupancyGrid", R"doc(
 Occupancy grid in the world frame (ROS OccupancyGrid semantics).
 
@@ -135,7 +137,9 @@ origin : (2,) array-like
                ", resolution=" + format_value(g.resolution) + ", origin=(" + format_value(g.origin.x()) + ", " +
                format_value(g.origin.y()) + "))";
       });
+}
 
+void bind_grid_functions(py::module_& m) {
   m.def("merge_occupied_boxes", &merge_occupied_boxes, py::arg("grid"), py::arg("unknown_is_occupied") = false,
         py::call_guard<py::gil_scoped_release>(),
         "Blocked cells merged greedily into disjoint boxes covering exactly them: (K, 4) float64 "
@@ -176,7 +180,9 @@ origin : (2,) array-like
       },
       py::arg("grid"), py::arg("a"), py::arg("b"), py::arg("unknown_is_occupied") = true,
       "True when every cell the segment a -> b [m] passes through (supercover) is in bounds and not blocked.");
+}
 
+void bind_planner_types(py::module_& m) {
   // HeadingRule is registered by bind_geometry (path_utils), which runs first.
   py::register_exception<NoPathError>(m, "NoPathError", PyExc_RuntimeError);
 
@@ -224,7 +230,9 @@ origin : (2,) array-like
         return "PlannerResult(points=" + std::to_string(r.path.rows()) + ", length=" + format_value(r.length) +
                ", expanded=" + std::to_string(r.expanded) + ", path_clear=" + (r.path_clear ? "True" : "False") + ")";
       });
+}
 
+void bind_plan_path(py::module_& m) {
   m.def(
       "plan_path",
       [](const OccupancyGrid& grid, py::handle start, py::handle goal, const PlannerSettings& settings,
@@ -261,6 +269,15 @@ ValueError
 NoPathError
     Start and goal are not connected in the inflated grid.
 )doc");
+}
+
+}  // namespace
+
+void bind_planner(py::module_& m) {
+  bind_occupancy_grid(m);
+  bind_grid_functions(m);
+  bind_planner_types(m);
+  bind_plan_path(m);
 }
 
 }  // namespace hyperspring::bindings

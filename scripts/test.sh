@@ -28,7 +28,8 @@ for exe in build/consumer/example_*; do
   echo "-- running $exe"; "$exe" > /dev/null
 done
 
-echo "== Python stubs in sync"
+echo "== size rules (files <= 500 lines, functions <= 80) and Python stubs in sync"
+.venv/bin/python scripts/check_sizes.py
 .venv/bin/python scripts/check_stubs.py
 
 echo "== pytest"
