@@ -13,7 +13,9 @@ namespace hyperspring::bindings {
 
 namespace {
 
-void bind_scene(py::module_& m) {
+namespace {
+
+void bind_workspace_and_obstacles(py::module_& m) {
   py::class_<Workspace>(m, "Workspace", "Rectangular workspace [m]; with walls, four boxes just outside it are obstacles.")
       .def(py::init([](const py::kwargs& kw) { return from_kwargs<Workspace>(kw, "Workspace"); }))
       .HS_XY(Workspace, lower, "(2,) lower-left corner [m]")
@@ -75,7 +77,9 @@ Occupied grid cells are merged into boxes (merge_occupied_cells).
         return "ObstacleSet(boxes=" + std::to_string(s.boxes.size()) + ", circles=" + std::to_string(s.circles.size()) +
                ", polygons=" + std::to_string(s.polygons.size()) + ", grids=" + std::to_string(s.grids.size()) + ")";
       });
+}
 
+void bind_object_and_robot(py::module_& m) {
   py::class_<ObjectSpec>(m, "ObjectSpec", "The carried L x H rectangle and its supports s1 < s2 on its x-axis [m].")
       .def(py::init([](const py::kwargs& kw) { return from_kwargs<ObjectSpec>(kw, "ObjectSpec"); }))
       .HS_RW(ObjectSpec, length, "L [m], > 0")
@@ -94,7 +98,9 @@ Occupied grid cells are merged into boxes (merge_occupied_cells).
       .def("__repr__", [](const RobotSpec& r) {
         return fields_repr(r, "RobotSpec", {"radius", "mass", "max_speed", "max_acceleration"});
       });
+}
 
+void bind_sensor_and_control_settings(py::module_& m) {
   py::class_<LaserSettings>(m, "LaserSettings", R"doc(
 The laser at each robot's centre (ROS LaserScan conventions). Defaults: the paper's 360 deg,
 1000 beams (0.36 deg), 4.0 m, no noise.
@@ -156,7 +162,9 @@ range_max [m] > range_min; noise_std [m] >= 0 (Gaussian); dropout_probability in
                            {"physics_rate", "velocity_iterations", "position_iterations", "timeout",
                             "max_formation_error", "max_joint_force", "stop_on_collision"});
       });
+}
 
+void bind_scene_class(py::module_& m) {
   py::class_<PreplannedPath>(m, "PreplannedPath", "The preplanned path of a scene (read-only).")
       .HS_RO(PreplannedPath, object_poses, "(N, 3) object centre and heading [m, rad]")
       .HS_RO(PreplannedPath, P, "(N, 2) robot 1's pathway points [m]")
@@ -229,7 +237,18 @@ seed : int
       });
 }
 
-void bind_run(py::module_& m) {
+}  // namespace
+
+void bind_scene(py::module_& m) {
+  bind_workspace_and_obstacles(m);
+  bind_object_and_robot(m);
+  bind_sensor_and_control_settings(m);
+  bind_scene_class(m);
+}
+
+namespace {
+
+void bind_sensing_types(py::module_& m) {
   py::class_<LaserScan>(m, "LaserScan", "One scan (ROS LaserScan conventions): +inf no return, -inf too close.")
       .HS_RO(LaserScan, time, "[s]")
       .HS_RO(LaserScan, robot, "0: robot 1, 1: robot 2")
@@ -263,7 +282,9 @@ void bind_run(py::module_& m) {
       .value("goal_reached", EventKind::goal_reached, "the robots believe the object is at the goal")
       .value("timeout", EventKind::timeout, "simulated time ran out")
       .value("stopped", EventKind::stopped, "request_stop() or stop_on_collision");
+}
 
+void bind_events_and_state(py::module_& m) {
   py::class_<SimulationEvent>(m, "SimulationEvent", "An event: time [s], kind, position (2,) [m], robot (-1: none), value.")
       .HS_RO(SimulationEvent, time, "[s]")
       .HS_RO(SimulationEvent, kind, "EventKind")
@@ -306,7 +327,9 @@ void bind_run(py::module_& m) {
       .HS_RO(ReplanRecord, obstacle_points, "scan points given to the optimiser")
       .HS_RO(ReplanRecord, active_points, "points with a push on the final path")
       .HS_RO(ReplanRecord, wall_time, "optimiser wall time [s]");
+}
 
+void bind_result(py::module_& m) {
   py::class_<SimulationResult>(m, "SimulationResult", R"doc(
 Result of a run. Time series have one row per control step (row 0: t = 0), float64:
 t (T,) [s]; object_true, object_believed, object_reference, robot1_true, robot2_true,
@@ -381,7 +404,9 @@ robot1_believed, robot2_believed (T, 3) [m, m, rad]; clearance, robot_clearance 
         d["real_time_factor"] = r.real_time_factor;
         return d;
       }, "dict of the summary metrics");
+}
 
+void bind_simulator_class(py::module_& m) {
   const auto run = [](Simulator& sim, py::object callback) {
     if (callback.is_none()) {
       py::gil_scoped_release nogil;
@@ -423,6 +448,15 @@ Both release the GIL.
         return run(sim, std::move(callback));
       },
       py::arg("scene"), py::arg("callback") = py::none(), "Simulator(scene).run(callback).");
+}
+
+}  // namespace
+
+void bind_run(py::module_& m) {
+  bind_sensing_types(m);
+  bind_events_and_state(m);
+  bind_result(m);
+  bind_simulator_class(m);
 }
 
 }  // namespace
