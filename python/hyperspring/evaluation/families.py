@@ -1,0 +1,271 @@
+"""Scene families (``format: hyperspring-family/1``): seeded generators of scenarios.
+
+A family file names a generator (``kind``), distributions for its parameters,
+kind-specific data (map files, the BARN worlds) and scenario settings merged into
+every generated scenario. :func:`load_family` validates every key and raises
+:class:`FamilyError` (a ``ScenarioError``) naming the file, the key path and what
+was expected. :meth:`Family.scene` builds scene *i* from the seed derived from
+(family seed, i) alone, so a scene never depends on which worker built it or on
+the other scenes. The format reference is docs/evaluation.md.
+"""
+from __future__ import annotations
+
+import copy
+import difflib
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Dict, List, Optional, Tuple
+
+import numpy as np
+import yaml
+
+from ..scenario import ScenarioError
+
+FORMAT = "hyperspring-family/1"
+TOP_KEYS = ("format", "name", "kind", "description", "seed", "parameters", "data", "scenario")
+SCENARIO_KEYS = ("method", "sensor", "localization", "controller", "simulation", "quick", "path")
+
+__all__ = ["FORMAT", "FamilyError", "Family", "Distribution", "load_family", "parse_family", "scene_seed"]
+
+
+class FamilyError(ScenarioError):
+    """A family file is unreadable or invalid; the message names the file, the key path and what was expected."""
+
+
+def _fail(source: str, key: str, expected: str, got: Any = None, show: bool = True) -> FamilyError:
+    msg = f"{source}: {key}: expected {expected}"
+    if show:
+        text = repr(got)
+        msg += f", got {text if len(text) <= 80 else text[:77] + '...'}"
+    return FamilyError(msg)
+
+
+def _unknown(source: str, key: str, allowed) -> FamilyError:
+    last = key.rsplit(".", 1)[-1]
+    hint = difflib.get_close_matches(last, list(allowed), n=1, cutoff=0.6)
+    return FamilyError(f"{source}: {key}: unknown key" + (f" (did you mean {hint[0]!r}?)" if hint else "")
+                       + f"; allowed keys: {', '.join(allowed)}")
+
+
+def to_number(v: Any) -> Optional[float]:
+    """A finite number from a number or an ``"<n>deg"`` string (radians); None when it is neither."""
+    if isinstance(v, bool):
+        return None
+    if isinstance(v, (int, float)):
+        return float(v) if math.isfinite(v) else None
+    if isinstance(v, str) and v.strip().endswith("deg"):
+        try:
+            x = float(v.strip()[:-3])
+        except ValueError:
+            return None
+        return math.radians(x) if math.isfinite(x) else None
+    return None
+
+
+def scene_seed(family_seed: int, index: int) -> np.random.SeedSequence:
+    """The seed sequence of scene ``index``: a function of (family seed, index) only."""
+    return np.random.SeedSequence([int(family_seed), int(index)])
+
+
+# --------------------------------------------------------------------------- distributions
+@dataclass(frozen=True)
+class Distribution:
+    """One parameter's distribution: ``const`` (a value), ``uniform`` [lo, hi], ``integer`` [lo, hi], ``choice``."""
+
+    kind: str
+    values: Tuple[Any, ...]
+
+    def sample(self, rng: np.random.Generator) -> Any:
+        if self.kind == "const":
+            return self.values[0]
+        if self.kind == "uniform":
+            return float(rng.uniform(self.values[0], self.values[1]))
+        if self.kind == "integer":
+            return int(rng.integers(self.values[0], self.values[1] + 1))
+        return self.values[int(rng.integers(len(self.values)))]
+
+    def support(self) -> Tuple[Any, ...]:
+        """The values it can take: (lo, hi) for ranges, every value for choices."""
+        return self.values
+
+
+def parse_distribution(source: str, key: str, v: Any, spec: "ParamSpec") -> Distribution:
+    """A distribution from the file: a constant, ``{uniform: [lo, hi]}``, ``{integer: [lo, hi]}`` or ``{choice: [...]}``."""
+    what = ("a constant, {uniform: [lo, hi]}, {integer: [lo, hi]} or {choice: [v1, v2, ...]}"
+            + f" of {spec.what}")
+    if isinstance(v, dict):
+        if len(v) != 1 or next(iter(v)) not in ("uniform", "integer", "choice"):
+            raise _fail(source, key, what, v)
+        (kind, arg), = v.items()
+        sub = f"{key}.{kind}"
+        if not isinstance(arg, list) or (kind != "choice" and len(arg) != 2) or not arg:
+            raise _fail(source, sub, "a list [lo, hi] with lo <= hi" if kind != "choice" else "a non-empty list", arg)
+        vals = tuple(spec.check(source, f"{sub}[{i}]", a) for i, a in enumerate(arg))
+        if kind == "integer" and not all(float(x).is_integer() for x in vals):
+            raise _fail(source, sub, "two integers [lo, hi]", arg)
+        if kind == "uniform" and spec.integer:
+            raise _fail(source, key, f"{{integer: [lo, hi]}} or {{choice: [...]}} ({key.rsplit('.', 1)[-1]} is an integer)", v)
+        if kind != "choice" and vals[0] > vals[1]:
+            raise _fail(source, sub, "a list [lo, hi] with lo <= hi", arg)
+        if kind == "integer":
+            vals = tuple(int(x) for x in vals)
+        return Distribution(kind, vals)
+    return Distribution("const", (spec.check(source, key, v),))
+
+
+@dataclass(frozen=True)
+class ParamSpec:
+    """A generator parameter: its default distribution (file syntax) and the values it accepts."""
+
+    default: Any
+    lo: Optional[float] = None
+    hi: Optional[float] = None
+    integer: bool = False
+    choices: Optional[Tuple[Any, ...]] = None
+    what: str = "numbers"
+    string: bool = False
+
+    def check(self, source: str, key: str, v: Any) -> Any:
+        if self.string:
+            if not isinstance(v, str) or not v:
+                raise _fail(source, key, f"a non-empty string ({self.what})", v)
+            return v
+        if self.choices is not None:
+            if v not in self.choices:
+                raise _fail(source, key, "one of " + ", ".join(map(str, self.choices)), v)
+            return v
+        x = to_number(v)
+        if x is None or (self.integer and not x.is_integer()):
+            raise _fail(source, key, f"{'an integer' if self.integer else 'a number'} ({self.what})", v)
+        if (self.lo is not None and x < self.lo) or (self.hi is not None and x > self.hi):
+            raise _fail(source, key, f"a value in [{self.lo:g}, {self.hi:g}] ({self.what})", v)
+        return int(x) if self.integer else x
+
+
+# --------------------------------------------------------------------------- the family
+@dataclass
+class Family:
+    """A validated family file: ``scene(i)`` yields scene *i* as a raw scenario dict and its parameters."""
+
+    name: str
+    kind: str
+    description: str
+    seed: int
+    source: str                         # file name, for messages
+    base_dir: Path                      # folder of the family file (data paths are relative to it)
+    parameters: Dict[str, Distribution]
+    data: Dict[str, Any]
+    scenario: Dict[str, Any]            # merged into every generated scenario
+    raw: Dict[str, Any] = field(default_factory=dict, repr=False)
+
+    def sample(self, index: int, seed: Optional[int] = None) -> Tuple[Dict[str, Any], np.random.Generator, int]:
+        """Parameters of scene ``index`` (in the kind's fixed order), the scene's generator and its scenario seed."""
+        ss = scene_seed(self.seed if seed is None else seed, index)
+        rng = np.random.default_rng(ss)
+        params = {k: self.parameters[k].sample(rng) for k in self.parameters}
+        sim_seed = int(ss.generate_state(1)[0] & 0x7FFFFFFF)
+        return params, rng, sim_seed
+
+    def scene(self, index: int, seed: Optional[int] = None):
+        """Scene ``index``: a :class:`~hyperspring.evaluation.generators.GeneratedScene`."""
+        from .generators import GENERATORS
+
+        params, rng, sim_seed = self.sample(index, seed)
+        return GENERATORS[self.kind].build(self, index, params, rng, sim_seed)
+
+    def merged(self, raw: Dict[str, Any]) -> Dict[str, Any]:
+        """``raw`` with the family's ``scenario:`` settings merged in (the family's values win)."""
+        out = copy.deepcopy(raw)
+        _deep_merge(out, copy.deepcopy(self.scenario))
+        return out
+
+
+def _deep_merge(dst: dict, src: dict) -> None:
+    for k, v in src.items():
+        if isinstance(v, dict) and isinstance(dst.get(k), dict):
+            _deep_merge(dst[k], v)
+        else:
+            dst[k] = v
+
+
+def load_family(path) -> Family:
+    """Read and validate a family file (raises :class:`FamilyError` naming the file, the key path and what was expected)."""
+    p = Path(path)
+    if not p.is_file():
+        raise FamilyError(f"{p}: family file does not exist")
+    try:
+        raw = yaml.safe_load(p.read_text())
+    except yaml.YAMLError as e:
+        raise FamilyError(f"{p.name}: not valid YAML: {e}") from None
+    return parse_family(raw, source=p.name, base_dir=p.resolve().parent)
+
+
+def parse_family(raw: Any, source: str = "<string>", base_dir=".") -> Family:
+    """Validate an already-parsed family document (see :func:`load_family`)."""
+    from .generators import GENERATORS
+
+    if not isinstance(raw, dict):
+        raise _fail(source, "top level", "a mapping with keys " + ", ".join(TOP_KEYS), raw)
+    for k in raw:
+        if k not in TOP_KEYS:
+            raise _unknown(source, str(k), TOP_KEYS)
+    for k in ("format", "name", "kind"):
+        if k not in raw:
+            raise FamilyError(f"{source}: {k}: missing required key")
+    if raw["format"] != FORMAT:
+        raise _fail(source, "format", repr(FORMAT), raw["format"])
+    if not isinstance(raw["name"], str) or not raw["name"]:
+        raise _fail(source, "name", "a non-empty string", raw["name"])
+    if raw["kind"] not in GENERATORS:
+        raise _fail(source, "kind", "one of " + ", ".join(GENERATORS), raw["kind"])
+    gen = GENERATORS[raw["kind"]]
+    seed = raw.get("seed", 0)
+    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
+        raise _fail(source, "seed", "an integer >= 0", seed)
+    desc = raw.get("description", "")
+    if not isinstance(desc, str):
+        raise _fail(source, "description", "a string", desc)
+    params = _parameters(source, raw.get("parameters"), gen.PARAMS)
+    data = gen.parse_data(source, raw.get("data") or {}, Path(base_dir))
+    scen = raw.get("scenario") or {}
+    if not isinstance(scen, dict):
+        raise _fail(source, "scenario", "a mapping with keys " + ", ".join(SCENARIO_KEYS), scen)
+    for k in scen:
+        if k not in SCENARIO_KEYS:
+            raise _unknown(source, f"scenario.{k}", SCENARIO_KEYS)
+    fam = Family(name=raw["name"], kind=raw["kind"], description=desc.strip(), seed=seed, source=source,
+                 base_dir=Path(base_dir), parameters=params, data=data, scenario=scen, raw=raw)
+    _check_scenario_section(fam)
+    return fam
+
+
+def _parameters(source: str, raw: Any, specs: Dict[str, ParamSpec]) -> Dict[str, Distribution]:
+    raw = raw or {}
+    if not isinstance(raw, dict):
+        raise _fail(source, "parameters", "a mapping of parameter: distribution", raw)
+    for k in raw:
+        if k not in specs:
+            raise _unknown(source, f"parameters.{k}", tuple(specs))
+    out = {}
+    for k, spec in specs.items():  # the kind's fixed order: the draws never depend on the file's key order
+        v = raw.get(k, spec.default)
+        out[k] = parse_distribution(source, f"parameters.{k}", v, spec)
+    return out
+
+
+def _check_scenario_section(fam: Family) -> None:
+    """Settings errors surface at load time, named ``<file>: scenario: <key path>: expected ...``."""
+    try:
+        fam.scene(0).scenario()
+    except FamilyError:
+        raise
+    except ScenarioError as e:
+        text = str(e)
+        prefix = f"{fam.source}#0: "
+        raise FamilyError(f"{fam.source}: scenario: {text[len(prefix):] if text.startswith(prefix) else text}") from None
+
+
+def list_params(fam: Family) -> List[str]:
+    """The family's parameter names in order."""
+    return list(fam.parameters)

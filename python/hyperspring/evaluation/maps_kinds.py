@@ -1,0 +1,206 @@
+"""The map-based family kinds: ``map`` (ROS maps with random start/goal pairs) and ``barn`` (BARN worlds).
+
+Both perturb the prior map with seeded fractions of missing and moved obstacles
+(and, for ``map``, added ones) and preplan by A* on the prior map. Lengths in
+metres, angles in radians.
+"""
+from __future__ import annotations
+
+import json
+import math
+from functools import lru_cache
+from pathlib import Path
+from typing import Any, Dict, List
+
+import numpy as np
+
+from .families import FamilyError, ParamSpec
+from .generators import SCENARIO_FORMAT, _Kind, _base_raw, _box, _object_specs, _scene
+
+_PLAN = {"type": "astar", "clearance": 0.3, "resolution": 0.05, "unknown_is_occupied": True}
+
+
+def _planner_paths(points: int = 30) -> List[Dict[str, Any]]:
+    """`path:` alternatives when A* finds no path with 0.3 m clearance: 0.2, 0.1 m, then the straight line."""
+    alts = [{"points": points, "heading_rule": "interpolate", "planner": dict(_PLAN, clearance=c)} for c in (0.2, 0.1)]
+    return alts + [{"points": points, "heading_rule": "interpolate", "waypoints": []}]
+
+
+def _perturb(rng, count: int, missing: float, moved: float, distance: float, kind: str):
+    """Prior-map differences over obstacles 0..count-1 of one kind: each independently missing (probability
+    ``missing``), moved by ``distance`` in a random direction (``moved``), or exact."""
+    out_missing, out_moved = [], []
+    for i in range(count):
+        u = rng.random()
+        a = rng.uniform(0.0, 2 * math.pi)
+        if u < missing:
+            out_missing.append(i)
+        elif u < missing + moved:
+            out_moved.append({"index": i, "offset": [distance * math.cos(a), distance * math.sin(a)]})
+    prior = {}
+    if out_missing:
+        prior["missing"] = {kind: out_missing}
+    if out_moved:
+        prior["moved"] = {kind: out_moved}
+    return prior, len(out_missing), len(out_moved)
+
+
+# --------------------------------------------------------------------------- ROS maps
+@lru_cache(maxsize=8)
+def _map_info(path: str):
+    """(grid cells, resolution, origin, exact obstacles) of a map file, once per process."""
+    from .. import _core
+    from ..maps import load_ros_map
+
+    g = load_ros_map(path)
+    cells = np.asarray(g.cells)
+    exact = _core.Obstacles(polygons=list(_core.merge_occupied_cells(g, True)), circles=[])
+    return cells, float(g.resolution), np.asarray(g.origin, dtype=float), exact
+
+
+def _free_pose(rng, info, L, H, clearance, near=None, dist=(0.0, 1e9)):
+    from .. import _core
+
+    cells, res, origin, exact = info
+    free = np.argwhere(cells == 0)
+    xy = origin + (free[:, ::-1] + 0.5) * res
+    if near is not None:
+        d = np.linalg.norm(xy - near, axis=1)
+        xy = xy[(d >= dist[0]) & (d <= dist[1])]
+    for _ in range(400 if len(xy) else 0):
+        p = xy[int(rng.integers(len(xy)))]
+        pose = np.array([[p[0], p[1], rng.uniform(-math.pi, math.pi)]])
+        if _core.certify_path(pose, L, H, exact).min_clearance >= clearance:
+            return pose[0]
+    raise FamilyError("map: no free start/goal pose found in 400 draws")
+
+
+class MapKind(_Kind):
+    """Random start/goal pairs on a ROS map; ``clutter`` boxes near the map-only A* path (the movable things a
+    map lacks), each missing from the prior with ``missing_fraction``, moved ``move_distance`` with
+    ``moved_fraction``; ``added`` boxes on the prior that do not exist."""
+
+    PARAMS = {"map": ParamSpec({"choice": ["turtlebot3_world", "depot"]}, what="a map name from data.maps", string=True),
+              "clutter": ParamSpec({"integer": [1, 4]}, 0, 20, integer=True, what="boxes"),
+              "missing_fraction": ParamSpec(0.5, 0.0, 1.0, what="fraction"),
+              "moved_fraction": ParamSpec(0.3, 0.0, 1.0, what="fraction"),
+              "move_distance": ParamSpec(0.3, 0.0, 2.0, what="[m]"),
+              "added": ParamSpec({"integer": [0, 1]}, 0, 10, integer=True, what="boxes"),
+              "distance": ParamSpec({"uniform": [2.5, 6.0]}, 1.0, 50.0, what="start-goal distance [m]"),
+              **_object_specs(1.6, 0.4, 0.75)}
+
+    @classmethod
+    def parse_data(cls, source, data, base_dir):
+        if not isinstance(data, dict) or set(data) - {"maps"} or not isinstance(data.get("maps"), dict) \
+                or not data["maps"]:
+            raise FamilyError(f"{source}: data: expected {{maps: {{name: map.yaml, ...}}}}, got {data!r}")
+        out = {}
+        for name, f in data["maps"].items():
+            p = (base_dir / str(f)).resolve()
+            if not p.is_file():
+                raise FamilyError(f"{source}: data.maps.{name}: map file '{p}' does not exist")
+            out[name] = str(p)
+        return {"maps": out}
+
+    @classmethod
+    def build(cls, fam, index, params, rng, seed):
+        name = params["map"]
+        if name not in fam.data["maps"]:
+            raise FamilyError(f"{fam.source}: parameters.map: expected one of {', '.join(fam.data['maps'])}, "
+                              f"got {name!r}")
+        mfile = fam.data["maps"][name]
+        info = _map_info(mfile)
+        cells, res, origin, _ = info
+        L, H = params["length"], params["width"]
+        start = _free_pose(rng, info, L, H, 0.25)
+        goal = _free_pose(rng, info, L, H, 0.25, start[:2], (params["distance"] * 0.8, params["distance"] * 1.2))
+        line = goal[:2] - start[:2]
+        normal = np.array([-line[1], line[0]]) / np.linalg.norm(line)
+        boxes = []
+        for _ in range(params["clutter"]):      # along the straight line, reaching into it or just beside it
+            s = rng.uniform(0.3, 0.7)
+            c = start[:2] + s * line + normal * rng.uniform(-0.6, 0.6)
+            boxes.append(_box(c, rng.uniform(0.4, 0.8, 2), rng.uniform(0, math.pi)))
+        prior, nmiss, nmove = _perturb(rng, len(boxes), params["missing_fraction"], params["moved_fraction"],
+                                       params["move_distance"], "boxes")
+        added = [_box(start[:2] + rng.uniform(0.3, 0.7) * line + normal * rng.choice([-1, 1]) * rng.uniform(0.8, 1.4),
+                      rng.uniform(0.4, 0.8, 2)) for _ in range(params["added"])]
+        if added:
+            prior["added"] = {"boxes": added}
+        params.update(missing=nmiss, moved=nmove)
+        upper = origin + np.array(cells.shape[::-1]) * res
+        raw = _base_raw(fam, index, seed, params,
+                        workspace={"lower": origin.tolist(), "upper": upper.tolist(), "walls": False},
+                        obstacles={"maps": [{"file": mfile}], "boxes": boxes, "unknown_is_occupied": False},
+                        start=start.tolist(), goal=goal.tolist(),
+                        path={"points": 30, "heading_rule": "interpolate", "planner": dict(_PLAN)})
+        if prior:
+            raw["prior_map"] = prior
+        return _scene(fam, index, seed, params, raw, path_fallbacks=_planner_paths())
+
+
+# --------------------------------------------------------------------------- BARN
+@lru_cache(maxsize=4)
+def _barn(path: str):
+    d = json.loads(Path(path).read_text())
+    worlds = [(int(w["world"]), float(w["radius"]), np.asarray(w["centres"], dtype=float)) for w in d["worlds"]]
+    return d, worlds
+
+
+def _is_boundary(c: np.ndarray) -> np.ndarray:
+    """The U of boundary cylinders (x = -0.075 or -4.425, or the bottom row y = 0.075) in dataset units."""
+    return (np.abs(c[:, 0] + 0.075) < 1e-6) | (np.abs(c[:, 0] + 4.425) < 1e-6) | (np.abs(c[:, 1] - 0.075) < 1e-6)
+
+
+class Barn(_Kind):
+    """A BARN world scaled by ``scale`` about the origin (radii too); the object carried lengthwise from the
+    scaled start to 2 m beyond the field; ``missing_fraction`` of the clutter cylinders missing from the prior,
+    another ``moved_fraction`` moved ``move_distance`` in a random direction; boundary cylinders exact."""
+
+    PARAMS = {"world": ParamSpec({"integer": [0, 249]}, 0, 10000, integer=True, what="index into data.worlds"),
+              "scale": ParamSpec({"choice": [1.0, 1.5, 2.0]}, 0.5, 5.0, what="scale factor"),
+              "missing_fraction": ParamSpec(0.15, 0.0, 1.0, what="fraction"),
+              "moved_fraction": ParamSpec(0.10, 0.0, 1.0, what="fraction"),
+              "move_distance": ParamSpec(0.3, 0.0, 2.0, what="[m]"),
+              **_object_specs(1.6, 0.4, 0.75)}
+
+    @classmethod
+    def parse_data(cls, source, data, base_dir):
+        if not isinstance(data, dict) or set(data) != {"worlds"}:
+            raise FamilyError(f"{source}: data: expected {{worlds: barn_train.json}}, got {data!r}")
+        p = (base_dir / str(data["worlds"])).resolve()
+        if not p.is_file():
+            raise FamilyError(f"{source}: data.worlds: file '{p}' does not exist")
+        try:
+            _barn(str(p))
+        except (ValueError, KeyError, TypeError) as e:
+            raise FamilyError(f"{source}: data.worlds: expected the BARN JSON (worlds[].centres, radius): {e}") from None
+        return {"worlds": str(p)}
+
+    @classmethod
+    def build(cls, fam, index, params, rng, seed):
+        meta, worlds = _barn(fam.data["worlds"])
+        if params["world"] >= len(worlds):
+            raise FamilyError(f"{fam.source}: parameters.world: expected an index below {len(worlds)}, "
+                              f"got {params['world']}")
+        number, radius, centres = worlds[params["world"]]
+        S = params["scale"]
+        boundary = _is_boundary(centres)
+        order = np.r_[np.flatnonzero(~boundary), np.flatnonzero(boundary)]       # clutter first: indices 0..k-1
+        circles = [{"center": (S * centres[i]).tolist(), "radius": S * radius} for i in order]
+        prior, nmiss, nmove = _perturb(rng, int((~boundary).sum()), params["missing_fraction"],
+                                       params["moved_fraction"], params["move_distance"], "circles")
+        params.update(barn_world=number, missing=nmiss, moved=nmove)
+        sx, sy = S * np.asarray(meta["start"][:2], dtype=float)
+        top = S * 9.6
+        raw = _base_raw(fam, index, seed, params,
+                        workspace={"lower": [S * -4.5 - 0.3, -0.3], "upper": [0.3, top + 3.5], "walls": True},
+                        obstacles={"circles": circles},
+                        start=[float(sx), float(sy), math.pi / 2], goal=[float(sx), top + 2.0, math.pi / 2],
+                        path={"points": 30, "heading_rule": "interpolate", "planner": dict(_PLAN)})
+        if prior:
+            raw["prior_map"] = prior
+        return _scene(fam, index, seed, params, raw, path_fallbacks=_planner_paths())
+
+
+__all__ = ["MapKind", "Barn", "SCENARIO_FORMAT"]
