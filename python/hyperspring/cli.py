@@ -92,6 +92,9 @@ def build_parser() -> argparse.ArgumentParser:
     o.add_argument("--out", metavar="DIR", default=None, help="output folder (default: out/<name>-optimize)")
 
     sub.add_parser("version", help="print the version")
+    from .evaluation import cli as evaluation_cli
+
+    evaluation_cli.add_commands(sub)
     return p
 
 
@@ -105,7 +108,10 @@ def main(argv: Optional[List[str]] = None) -> int:
 
             print(__version__)
             return EXIT_OK
-        return {"demo": cmd_demo, "run": cmd_run, "plot": cmd_plot, "optimize": cmd_optimize}[args.command](args)
+        from .evaluation.cli import COMMANDS as evaluation_commands
+
+        return {"demo": cmd_demo, "run": cmd_run, "plot": cmd_plot, "optimize": cmd_optimize,
+                **evaluation_commands}[args.command](args)
     except ScenarioError as e:
         print(f"hyperspring: scenario error: {e}", file=sys.stderr)
         return EXIT_USAGE

@@ -223,7 +223,7 @@ def evaluate(family, *, methods: Sequence[str] = METHODS, n: int = 100, seed: Op
         raise FamilyError(f"--n: expected a positive number of scenes, got {n}")
     seed = fam.seed if seed is None else int(seed)
     out = Path(out)
-    config = {"family": fam.name, "kind": fam.kind, "family_file": fam.source, "family_file_raw": fam.raw,
+    config = {"family": fam.name, "kind": fam.kind, "family_file": fam.source, "family_file_raw": fam.raw, "family_dir": str(fam.base_dir),
               "methods": methods, "seed": seed, "mode": mode}
     _check_run(out, config)
     done = {s for s in _done_scenes(out) if s < n} if (out / "chunks").is_dir() else set()

@@ -1,0 +1,65 @@
+"""The ``evaluate`` and ``report`` subcommands of the ``hyperspring`` command line."""
+from __future__ import annotations
+
+import argparse
+import sys
+
+from .harness import METHODS, MODES
+
+EPILOG = """family files: docs/evaluation.md (format hyperspring-family/1). Exit codes: 0 done,
+2 usage or family-file error (the message names the file and the key)."""
+
+
+def add_commands(sub) -> None:
+    """Register ``evaluate`` and ``report`` on the main parser's subparsers."""
+    e = sub.add_parser("evaluate", help="run a scene family with several methods on Dask",
+                       description="Run scenes 0..N-1 of FAMILY.yaml with each method (the optimiser alone, "
+                       "certified, or the closed loop) on a Dask LocalCluster (or --scheduler); write "
+                       "DIR/results.parquet and DIR/summary.json. A rerun with the same settings resumes.",
+                       epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
+    e.add_argument("family", metavar="FAMILY.yaml", help="family file")
+    e.add_argument("--methods", default=",".join(METHODS),
+                   help=f"comma-separated from {', '.join(METHODS)} (default: all)")
+    e.add_argument("--n", type=int, default=100, help="number of scenes (default 100)")
+    e.add_argument("--seed", type=int, default=None, help="family seed (default: the file's)")
+    e.add_argument("--mode", choices=MODES, default="optimize", help="optimize (default) or closed_loop")
+    e.add_argument("--out", metavar="DIR", required=True, help="results folder (resumed when it exists)")
+    g = e.add_mutually_exclusive_group()
+    g.add_argument("--workers", type=int, default=None, help="LocalCluster worker processes (default: one per core)")
+    g.add_argument("--scheduler", metavar="ADDRESS", default=None, help="an existing Dask scheduler, tcp://HOST:8786")
+    e.add_argument("--chunk-size", type=int, default=None, help="scenes per task (default: automatic)")
+    e.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+    r = sub.add_parser("report", help="success tables, breakdowns, plots and worst failures of an evaluation",
+                       description="Read DIR/results.parquet; print and write DIR/report.md (Wilson 95 % "
+                       "intervals over all and feasible scenes, by parameter bins), success_vs_*.png, "
+                       "clearance.png and worst_failures_<method>.png.", epilog=EPILOG,
+                       formatter_class=argparse.RawDescriptionHelpFormatter)
+    r.add_argument("dir", metavar="DIR", help="a folder written by `hyperspring evaluate`")
+    r.add_argument("--gallery-method", choices=METHODS, default="hyperelliptic", help="whose failures to draw")
+    r.add_argument("--no-plots", action="store_true", help="tables only")
+
+
+def cmd_evaluate(args) -> int:
+    from .harness import evaluate
+    from .report import success_table
+    import pandas as pd
+
+    methods = [m.strip() for m in args.methods.split(",") if m.strip()]
+    s = evaluate(args.family, methods=methods, n=args.n, seed=args.seed, mode=args.mode, out=args.out,
+                 workers=args.workers, scheduler=args.scheduler, chunk_size=args.chunk_size,
+                 progress=not args.no_progress)
+    print("\n".join(success_table(pd.read_parquet(f"{args.out}/results.parquet"))))
+    print(f"\n{s['n']} scenes ({s.get('feasible_scenes', 0)} with a feasibility witness); "
+          f"{args.out}/results.parquet, summary.json", file=sys.stderr)
+    return 0
+
+
+def cmd_report(args) -> int:
+    from .report import report
+
+    print(report(args.dir, gallery_method=args.gallery_method, plots=not args.no_plots), end="")
+    return 0
+
+
+COMMANDS = {"evaluate": cmd_evaluate, "report": cmd_report}

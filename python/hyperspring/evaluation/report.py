@@ -1,0 +1,162 @@
+"""``report``: success tables (Wilson 95 %), per-parameter breakdowns, plots and a gallery of the worst failures."""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import List
+
+import numpy as np
+
+from .stats import bins, param_columns, rate
+
+
+def _fmt(r) -> str:
+    if not r["n"]:
+        return "—"
+    lo, hi = r["ci95"]
+    return f"{100 * r['rate']:.1f} % [{100 * lo:.1f}, {100 * hi:.1f}] ({r['successes']}/{r['n']})"
+
+
+def _feasible(g):
+    return g[g["feasible"].fillna(False).astype(bool)] if "feasible" in g else g.iloc[:0]
+
+
+def success_table(df) -> List[str]:
+    lines = ["| method | success, all scenes | success, feasible scenes | failures | median min clearance [m] |",
+             "|---|---|---|---|---:|"]
+    for m, g in df.groupby("method", sort=True):
+        fails = ", ".join(f"{k} {v}" for k, v in g["failure"].value_counts().sort_index().items() if k) or "—"
+        lines.append(f"| {m} | {_fmt(rate(g['success']))} | {_fmt(rate(_feasible(g)['success']))} | {fails} | "
+                     f"{g['min_clearance'].median():+.3f} |")
+    return lines
+
+
+def breakdown(df, col: str) -> List[str]:
+    labels, lab = bins(df[col])
+    methods = sorted(df["method"].unique())
+    lines = [f"| {col[6:]} | scenes | " + " | ".join(f"{m} (all)" for m in methods) + " |",
+             "|---|---:|" + "---|" * len(methods)]
+    for b in labels:
+        sel = df[lab == b]
+        cells = [_fmt(rate(sel[sel["method"] == m]["success"])) for m in methods]
+        lines.append(f"| {b} | {sel['scene'].nunique()} | " + " | ".join(cells) + " |")
+    return lines
+
+
+def plot_success(df, col: str, path: Path) -> Path:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    labels, lab = bins(df[col])
+    fig, ax = plt.subplots(figsize=(6.4, 3.8))
+    x = np.arange(len(labels))
+    for k, m in enumerate(sorted(df["method"].unique())):
+        rs = [rate(df[(lab == b) & (df["method"] == m)]["success"]) for b in labels]
+        y = np.array([r["rate"] for r in rs])
+        lo = np.array([r["ci95"][0] for r in rs])
+        hi = np.array([r["ci95"][1] for r in rs])
+        ax.errorbar(x + 0.08 * (k - 1), y, yerr=[np.maximum(y - lo, 0), np.maximum(hi - y, 0)], marker="o", capsize=3, label=m)
+    ax.set_xticks(x, labels, rotation=20, fontsize=8)
+    ax.set_ylim(-0.02, 1.02)
+    ax.set_xlabel(col[6:])
+    ax.set_ylabel("success rate (Wilson 95 %)")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return path
+
+
+def plot_clearance(df, path: Path) -> Path:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6.4, 3.8))
+    vals = df["min_clearance"].dropna()
+    edges = np.linspace(max(vals.min(), -1.0), min(vals.max(), 1.0), 40) if len(vals) else 10
+    for m, g in df.groupby("method", sort=True):
+        ax.hist(g["min_clearance"].dropna().clip(-1, 1), bins=edges, histtype="step", lw=1.5, label=m)
+    ax.axvline(0.0, color="k", lw=0.8)
+    ax.set_xlabel("min clearance [m] (exact; < 0: penetration)")
+    ax.set_ylabel("scenes")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return path
+
+
+def gallery(df, run: dict, path: Path, method: str, count: int = 6) -> Path:
+    """The ``count`` worst failures of ``method`` (smallest clearance), re-built from their seeds and re-run."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from .families import parse_family
+    from .harness import _optimize_fn
+
+    fails = df[(df["method"] == method) & (~df["success"].astype(bool)) & (df["failure"] != "scene_error")]
+    worst = fails.sort_values(["min_clearance", "scene"]).head(count)
+    raw = run["family_file_raw"]
+    fam = parse_family(raw, source=run["family_file"], base_dir=run.get("family_dir", "."))
+    cols = 3
+    rows = max(1, -(-len(worst) // cols))
+    fig, axes = plt.subplots(rows, cols, figsize=(5.2 * cols, 4.2 * rows), squeeze=False)
+    for ax in axes.flat:
+        ax.set_axis_off()
+    for ax, (_, r) in zip(axes.flat, worst.iterrows()):
+        ax.set_axis_on()
+        _draw_failure(ax, fam, r, run, method, _optimize_fn())
+    fig.tight_layout()
+    fig.savefig(path, dpi=80)
+    plt.close(fig)
+    return path
+
+
+def _draw_failure(ax, fam, r, run, method, optimize) -> None:
+    from .. import plotting
+
+    sc = fam.scene(int(r["scene"]), run["seed"]).scenario()
+    pre = sc.preplanned()
+    if run["mode"] == "optimize":
+        poses = optimize(sc, method)["optimized"]
+    else:
+        from .. import _core
+
+        poses = np.asarray(_core.Simulator(sc.scene(method)).run().object_true)
+    hit = np.array([[r["hit_x"], r["hit_y"]]]) if np.isfinite(r.get("hit_x", np.nan)) else None
+    plotting.plot_trajectory(ax, sc, poses, method=method, planned=np.asarray(pre.object_poses), collisions=hit,
+                             footprints=10, show_legend=False,
+                             title=f"scene {int(r['scene'])}: {r['failure']}, clearance {r['min_clearance']:+.3f} m")
+
+
+def report(folder, *, gallery_method: str = "hyperelliptic", gallery_count: int = 6, plots: bool = True) -> str:
+    """Read ``folder/results.parquet``; write ``folder/report.md`` and the PNGs; return the Markdown."""
+    import pandas as pd
+
+    d = Path(folder)
+    if not (d / "results.parquet").is_file():
+        raise FileNotFoundError(f"{d}: no results.parquet (run `hyperspring evaluate ... --out {d}` first)")
+    df = pd.read_parquet(d / "results.parquet")
+    run = json.loads((d / "run.json").read_text())
+    nfeas = int(df.drop_duplicates("scene")["feasible"].fillna(False).astype(bool).sum())
+    md = [f"## {run['family']} ({run['mode']}): {df['scene'].nunique()} scenes, seed {run['seed']}", "",
+          f"{nfeas} scenes carry a certified feasibility witness. Success with Wilson 95 % intervals.", ""]
+    md += success_table(df)
+    cols = param_columns(df)
+    for c in cols:
+        md += ["", f"### by {c[6:]}", ""] + breakdown(df, c)
+    if plots:
+        md += ["", "### plots", ""]
+        for c in cols:
+            p = plot_success(df, c, d / f"success_vs_{c[6:]}.png")
+            md.append(f"![success vs {c[6:]}]({p.name})")
+        md.append(f"![clearance]({plot_clearance(df, d / 'clearance.png').name})")
+        if gallery_method in set(df["method"]) and not df[(df["method"] == gallery_method) & ~df["success"]].empty:
+            g = gallery(df, run, d / f"worst_failures_{gallery_method}.png", gallery_method, gallery_count)
+            md += ["", f"### worst failures ({gallery_method})", "", f"![worst failures]({g.name})"]
+    text = "\n".join(md) + "\n"
+    (d / "report.md").write_text(text)
+    return text
