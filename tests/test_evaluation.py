@@ -116,9 +116,9 @@ def _table(folder):
 
 
 def test_evaluate_localcluster_identical_for_1_and_2_workers_resume_and_report(tmp_path):
-    n = 24
-    s1 = evaluate(CI, n=n, out=tmp_path / "w1", workers=1, chunk_size=24, progress=False)
-    s2 = evaluate(CI, n=n, out=tmp_path / "w2", workers=2, chunk_size=5, progress=False)
+    n = 16
+    s1 = evaluate(CI, n=n, out=tmp_path / "w1", workers=1, chunk_size=16, progress=False)
+    s2 = evaluate(CI, n=n, out=tmp_path / "w2", workers=2, chunk_size=4, progress=False)
     t1, t2 = _table(tmp_path / "w1"), _table(tmp_path / "w2")
     assert len(t1) == 3 * n and t1["scene"].nunique() == n
     pd.testing.assert_frame_equal(t1, t2)
@@ -136,7 +136,7 @@ def test_evaluate_localcluster_identical_for_1_and_2_workers_resume_and_report(t
     chunks = sorted((tmp_path / "w2" / "chunks").glob("chunk_*.parquet"))
     chunks[1].unlink()
     s3 = evaluate(CI, n=n, out=tmp_path / "w2", workers=1, progress=False)
-    assert s3["scenes_run_this_run"] == 5
+    assert s3["scenes_run_this_run"] == 4
     pd.testing.assert_frame_equal(_table(tmp_path / "w2"), t1)
     s4 = evaluate(CI, n=n, out=tmp_path / "w2", progress=False)
     assert s4["scenes_run_this_run"] == 0

@@ -169,10 +169,10 @@ class Family:
 
     def scene(self, index: int, seed: Optional[int] = None):
         """Scene ``index``: a :class:`~hyperspring.evaluation.generators.GeneratedScene`."""
-        from .generators import GENERATORS
+        from .generators import registry
 
         params, rng, sim_seed = self.sample(index, seed)
-        return GENERATORS[self.kind].build(self, index, params, rng, sim_seed)
+        return registry()[self.kind].build(self, index, params, rng, sim_seed)
 
     def merged(self, raw: Dict[str, Any]) -> Dict[str, Any]:
         """``raw`` with the family's ``scenario:`` settings merged in (the family's values win)."""
@@ -203,8 +203,9 @@ def load_family(path) -> Family:
 
 def parse_family(raw: Any, source: str = "<string>", base_dir=".") -> Family:
     """Validate an already-parsed family document (see :func:`load_family`)."""
-    from .generators import GENERATORS
+    from .generators import registry
 
+    GENERATORS = registry()
     if not isinstance(raw, dict):
         raise _fail(source, "top level", "a mapping with keys " + ", ".join(TOP_KEYS), raw)
     for k in raw:

@@ -253,7 +253,9 @@ class Slalom(_Kind):
                             params["aisle_width"], xs[-1] + 2.5)
 
 
-from .maps_kinds import Barn, MapKind  # noqa: E402  (the two map-based kinds live in their own module)
+def registry() -> Dict[str, type]:
+    """Kind name -> generator class (the two map-based kinds live in maps_kinds.py)."""
+    from .maps_kinds import Barn, MapKind
 
-GENERATORS = {"doorway": Doorway, "corridor_turn": CorridorTurn, "clutter_aisle": ClutterAisle,
-              "slalom": Slalom, "map": MapKind, "barn": Barn}
+    return {"doorway": Doorway, "corridor_turn": CorridorTurn, "clutter_aisle": ClutterAisle,
+            "slalom": Slalom, "map": MapKind, "barn": Barn}

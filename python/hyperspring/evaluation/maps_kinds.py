@@ -66,13 +66,16 @@ def _free_pose(rng, info, L, H, clearance, near=None, dist=(0.0, 1e9)):
     xy = origin + (free[:, ::-1] + 0.5) * res
     if near is not None:
         d = np.linalg.norm(xy - near, axis=1)
-        xy = xy[(d >= dist[0]) & (d <= dist[1])]
-    for _ in range(400 if len(xy) else 0):
+        band = (d >= dist[0]) & (d <= dist[1])
+        xy = xy[band] if band.any() else xy[d >= np.quantile(d, 0.9)]   # small map: the farthest tenth
+    for _ in range(150 if len(xy) else 0):
         p = xy[int(rng.integers(len(xy)))]
-        pose = np.array([[p[0], p[1], rng.uniform(-math.pi, math.pi)]])
-        if _core.certify_path(pose, L, H, exact).min_clearance >= clearance:
-            return pose[0]
-    raise FamilyError("map: no free start/goal pose found in 400 draws")
+        th0 = rng.uniform(-math.pi, math.pi)
+        for k in range(8):   # the drawn heading first, then turned by 22.5 deg steps
+            pose = np.array([[p[0], p[1], th0 + k * math.pi / 8]])
+            if _core.certify_path(pose, L, H, exact).min_clearance >= clearance:
+                return pose[0]
+    raise FamilyError("map: no free start/goal pose found in 150 draws")
 
 
 class MapKind(_Kind):
@@ -112,8 +115,14 @@ class MapKind(_Kind):
         info = _map_info(mfile)
         cells, res, origin, _ = info
         L, H = params["length"], params["width"]
-        start = _free_pose(rng, info, L, H, 0.25)
-        goal = _free_pose(rng, info, L, H, 0.25, start[:2], (params["distance"] * 0.8, params["distance"] * 1.2))
+        for attempt in range(10):   # a start whose distance band holds no free goal pose: draw another start
+            start = _free_pose(rng, info, L, H, 0.15)
+            try:
+                goal = _free_pose(rng, info, L, H, 0.15, start[:2], (params["distance"] * 0.8, params["distance"] * 1.2))
+                break
+            except FamilyError:
+                if attempt == 9:
+                    raise
         line = goal[:2] - start[:2]
         normal = np.array([-line[1], line[0]]) / np.linalg.norm(line)
         boxes = []
@@ -127,7 +136,7 @@ class MapKind(_Kind):
                       rng.uniform(0.4, 0.8, 2)) for _ in range(params["added"])]
         if added:
             prior["added"] = {"boxes": added}
-        params.update(missing=nmiss, moved=nmove)
+        params.update(missing=nmiss, moved=nmove, start_goal_distance=float(np.linalg.norm(line)))
         upper = origin + np.array(cells.shape[::-1]) * res
         raw = _base_raw(fam, index, seed, params,
                         workspace={"lower": origin.tolist(), "upper": upper.tolist(), "walls": False},
