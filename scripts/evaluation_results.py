@@ -43,8 +43,11 @@ def section(runs: Path, copy: Path) -> str:
         cmd = (f"hyperspring evaluate scenarios/families/{run['family_file']} --methods {','.join(run['methods'])} "
                f"--n {n} --seed {run['seed']} --mode {run['mode']} --workers 2 --out out/eval/{d.name}")
         wall = df["wall_time"].sum()
+        el = summ.get("wall_seconds_this_run")
+        timing = f"{wall / 60:.1f} min of worker time" + (f", {el / 60:.1f} min elapsed on 2 workers"
+                                                         if el and summ.get("scenes_run_this_run") == n else "")
         lines += [f"### {run['family']}, {run['mode'].replace('_', ' ')}: n = {n}, seed {run['seed']}, "
-                  f"{feas} feasible", "", f"`{cmd}` — {wall / 60:.1f} min of worker time", ""]
+                  f"{feas} feasible", "", f"`{cmd}` ({timing})", ""]
         lines += success_table(df) + [""]
         dst = copy / d.name
         dst.mkdir(parents=True, exist_ok=True)
