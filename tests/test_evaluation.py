@@ -162,3 +162,14 @@ def test_cli_evaluate_usage_errors(tmp_path, capsys):
     assert cli.main(["evaluate", str(CI), "--n", "2", "--methods", "magic", "--out", str(tmp_path / "o")]) == 2
     assert "--methods: expected names from none, baseline, hyperelliptic, got 'magic'" in capsys.readouterr().err
     assert cli.main(["report", str(tmp_path / "nothing")]) == 2
+
+
+def test_help_lists_every_option(capsys):
+    for cmd, opts in (("evaluate", ["--methods", "--n", "--seed", "--mode", "--out", "--workers", "--scheduler",
+                                    "--chunk-size", "--no-progress"]),
+                      ("report", ["--gallery-method", "--no-plots"])):
+        with pytest.raises(SystemExit) as e:
+            cli.main([cmd, "--help"])
+        assert e.value.code == 0
+        out = capsys.readouterr().out
+        assert all(o in out for o in opts) and "hyperspring-family/1" in out
