@@ -68,8 +68,11 @@ def _free_pose(rng, info, L, H, clearance, near=None, dist=(0.0, 1e9)):
         d = np.linalg.norm(xy - near, axis=1)
         band = (d >= dist[0]) & (d <= dist[1])
         xy = xy[band] if band.any() else xy[d >= np.quantile(d, 0.9)]   # small map: the farthest tenth
+    occupied = origin + (np.argwhere(cells != 0)[:, ::-1] + 0.5) * res
     for _ in range(150 if len(xy) else 0):
         p = xy[int(rng.integers(len(xy)))]
+        if len(occupied) and np.min(np.sum((occupied - p) ** 2, axis=1)) < (H / 2 + clearance) ** 2:
+            continue   # an occupied or unknown cell within H/2 + clearance: no heading fits (cheap pre-check)
         th0 = rng.uniform(-math.pi, math.pi)
         for k in range(8):   # the drawn heading first, then turned by 22.5 deg steps
             pose = np.array([[p[0], p[1], th0 + k * math.pi / 8]])
