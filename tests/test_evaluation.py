@@ -132,10 +132,13 @@ def test_evaluate_localcluster_identical_for_1_and_2_workers_resume_and_report(t
     row = t1[t1["scene"] == 7].reset_index(drop=True)
     assert list(direct["success"]) == list(row["success"])
     np.testing.assert_allclose(direct["min_clearance"], row["min_clearance"], rtol=0, atol=0)
-    # resume: a lost chunk is redone, nothing else
+    # resume (here on an existing cluster, by its address): a lost chunk is redone, nothing else
     chunks = sorted((tmp_path / "w2" / "chunks").glob("chunk_*.parquet"))
     chunks[1].unlink()
-    s3 = evaluate(CI, n=n, out=tmp_path / "w2", workers=1, progress=False)
+    from dask.distributed import LocalCluster
+
+    with LocalCluster(n_workers=1, threads_per_worker=1, dashboard_address=":0") as cluster:   # --scheduler ADDRESS
+        s3 = evaluate(CI, n=n, out=tmp_path / "w2", scheduler=cluster.scheduler_address, progress=False)
     assert s3["scenes_run_this_run"] == 4
     pd.testing.assert_frame_equal(_table(tmp_path / "w2"), t1)
     s4 = evaluate(CI, n=n, out=tmp_path / "w2", progress=False)
