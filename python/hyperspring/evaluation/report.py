@@ -32,14 +32,21 @@ def success_table(df) -> List[str]:
 
 
 def breakdown(df, col: str) -> List[str]:
+    """Success per bin of one parameter, per method, over all and over feasible scenes."""
     labels, lab = bins(df[col])
     methods = sorted(df["method"].unique())
-    lines = [f"| {col[6:]} | scenes | " + " | ".join(f"{m} (all)" for m in methods) + " |",
-             "|---|---:|" + "---|" * len(methods)]
+    feas = df["feasible"].fillna(False).astype(bool) if "feasible" in df else df["scene"] < 0
+    lines = [f"| {col[6:]} | scenes (feasible) | " + " | ".join(f"{m}: all | {m}: feasible" for m in methods) + " |",
+             "|---|---:|" + "---|---|" * len(methods)]
     for b in labels:
-        sel = df[lab == b]
-        cells = [_fmt(rate(sel[sel["method"] == m]["success"])) for m in methods]
-        lines.append(f"| {b} | {sel['scene'].nunique()} | " + " | ".join(cells) + " |")
+        sel = lab == b
+        cells = []
+        for m in methods:
+            mm = sel & (df["method"] == m)
+            cells += [_fmt(rate(df[mm]["success"])), _fmt(rate(df[mm & feas]["success"]))]
+        nsc = df[sel]["scene"].nunique()
+        nfe = df[sel & feas]["scene"].nunique()
+        lines.append(f"| {b} | {nsc} ({nfe}) | " + " | ".join(cells) + " |")
     return lines
 
 
