@@ -35,6 +35,7 @@ class GeneratedScene:
     source: str
     base_dir: Path
     witness_vias: List[np.ndarray] = field(default_factory=list)   # K×2 via-points of the object's centre
+    witness_keyposes: List[np.ndarray] = field(default_factory=list)   # K×3 key poses, start and goal included
     astar_witness: bool = True                  # also try A* on the true map for a witness
     path_fallbacks: List[Dict[str, Any]] = field(default_factory=list)   # `path:` alternatives if planning fails
     _scenario: Any = field(default=None, repr=False)
@@ -184,8 +185,14 @@ class CorridorTurn(_Kind):
             keys["prior_map"] = prior
         raw = _base_raw(fam, index, seed, params, **keys)
         bis = (i_out - i_in) / np.linalg.norm(i_out - i_in)            # from the inner to the outer corner
-        vias = [np.array([corner + bis * k * np.linalg.norm(i_out - i_in) / 2]) for k in (0.3, 0.5, 0.7)]
-        return _scene(fam, index, seed, params, raw, witness_vias=vias)
+        half = np.linalg.norm(i_out - i_in) / 2
+        vias = [np.array([corner + bis * k * half]) for k in (0.3, 0.5, 0.7)]
+        keys = []   # straight along leg 1, turn while passing the corner (centre inside or outside), straight along leg 2
+        for e in (0.4, 0.8, 1.2):
+            for k in (-0.4, -0.2, 0.0, 0.2, 0.45):
+                keys.append(np.array([[0.0, 0.0, 0.0], [*(corner - d1 * e), 0.0], [*(corner + bis * k * half), b / 2],
+                                      [*(corner + d2 * e), b], [goal[0], goal[1], b]]))
+        return _scene(fam, index, seed, params, raw, witness_vias=vias, witness_keyposes=keys)
 
 
 # --------------------------------------------------------------------------- aisles

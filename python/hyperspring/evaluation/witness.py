@@ -64,6 +64,17 @@ def carry_poses(polyline: np.ndarray, start, goal, rule: str = "tangent") -> np.
                                            [centres[-1][0], centres[-1][1], th1]]))
 
 
+def keypose_path(keys: np.ndarray, step: float = 0.05) -> np.ndarray:
+    """Key poses joined by straight moves with the heading interpolated linearly (about ``step`` m or rad apart)."""
+    keys = np.asarray(keys, dtype=float)
+    out = [keys[:1]]
+    for a, b in zip(keys[:-1], keys[1:]):
+        k = max(1, int(math.ceil(max(np.linalg.norm(b[:2] - a[:2]), abs(b[2] - a[2])) / step)))
+        t = np.linspace(0.0, 1.0, k + 1)[1:, None]
+        out.append(a + t * (b - a))
+    return np.ascontiguousarray(np.vstack(out))
+
+
 def _astar_paths(gs) -> Iterator[np.ndarray]:
     """A* centre paths on the true map (the scene's raw dict without its prior map)."""
     for c in ASTAR_CLEARANCES:
@@ -90,6 +101,13 @@ def find_witness(gs, sc, truth=None) -> Witness:
             for p in _astar_paths(gs):
                 yield "astar", p, "tangent"
 
+    for keys in getattr(gs, "witness_keyposes", []):
+        poses = keypose_path(keys)
+        cert = _core.certify_path(poses, L, H, truth)
+        if cert.collision_free:
+            return Witness(True, float(cert.min_clearance), "keyposes", poses)
+        if not best.clearance >= cert.min_clearance:
+            best = Witness(False, float(cert.min_clearance), "", poses)
     for how, poly, rule in candidates():
         poses = carry_poses(poly, sc.start, sc.goal, rule)
         cert = _core.certify_path(poses, L, H, truth)
