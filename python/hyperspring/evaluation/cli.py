@@ -46,9 +46,14 @@ def cmd_evaluate(args) -> int:
     import pandas as pd
 
     methods = [m.strip() for m in args.methods.split(",") if m.strip()]
-    s = evaluate(args.family, methods=methods, n=args.n, seed=args.seed, mode=args.mode, out=args.out,
-                 workers=args.workers, scheduler=args.scheduler, chunk_size=args.chunk_size,
-                 progress=not args.no_progress)
+    try:
+        s = evaluate(args.family, methods=methods, n=args.n, seed=args.seed, mode=args.mode, out=args.out,
+                     workers=args.workers, scheduler=args.scheduler, chunk_size=args.chunk_size,
+                     progress=not args.no_progress)
+    except KeyboardInterrupt:
+        print(f"\nhyperspring evaluate: interrupted; finished chunks are in {args.out}/chunks, rerun the same "
+              "command to resume", file=sys.stderr)
+        return 130
     print("\n".join(success_table(pd.read_parquet(f"{args.out}/results.parquet"))))
     print(f"\n{s['n']} scenes ({s.get('feasible_scenes', 0)} with a feasibility witness); "
           f"{args.out}/results.parquet, summary.json", file=sys.stderr)
