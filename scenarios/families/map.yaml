@@ -18,6 +18,7 @@ parameters:
   move_distance: 0.3
   added: {integer: [0, 1]}
   distance: {uniform: [2.5, 6.0]}
+  length: {uniform: [1.0, 1.6]}
 scenario:
   method: {default: hyperelliptic, potential: {n: 10, B: 0.020, d_max: 1.0, d_min: 1.25}, optimizer: {k: 3.0, iterations: 30}}
   sensor:

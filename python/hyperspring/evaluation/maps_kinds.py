@@ -129,17 +129,19 @@ class MapKind(_Kind):
         line = goal[:2] - start[:2]
         normal = np.array([-line[1], line[0]]) / np.linalg.norm(line)
         boxes = []
+        keep_off = L / 2 + 0.8                  # box centres this far from start and goal: both stay free
         for _ in range(params["clutter"]):      # along the straight line, reaching into it or just beside it
-            s = rng.uniform(0.3, 0.7)
-            c = start[:2] + s * line + normal * rng.uniform(-0.6, 0.6)
-            boxes.append(_box(c, rng.uniform(0.4, 0.8, 2), rng.uniform(0, math.pi)))
+            c = start[:2] + rng.uniform(0.3, 0.7) * line + normal * rng.uniform(-0.6, 0.6)
+            size, th = rng.uniform(0.4, 0.8, 2), rng.uniform(0, math.pi)
+            if min(np.linalg.norm(c - start[:2]), np.linalg.norm(c - goal[:2])) >= keep_off:
+                boxes.append(_box(c, size, th))
         prior, nmiss, nmove = _perturb(rng, len(boxes), params["missing_fraction"], params["moved_fraction"],
                                        params["move_distance"], "boxes")
         added = [_box(start[:2] + rng.uniform(0.3, 0.7) * line + normal * rng.choice([-1, 1]) * rng.uniform(0.8, 1.4),
                       rng.uniform(0.4, 0.8, 2)) for _ in range(params["added"])]
         if added:
             prior["added"] = {"boxes": added}
-        params.update(missing=nmiss, moved=nmove, start_goal_distance=float(np.linalg.norm(line)))
+        params.update(clutter_placed=len(boxes), missing=nmiss, moved=nmove, start_goal_distance=float(np.linalg.norm(line)))
         upper = origin + np.array(cells.shape[::-1]) * res
         raw = _base_raw(fam, index, seed, params,
                         workspace={"lower": origin.tolist(), "upper": upper.tolist(), "walls": False},
