@@ -100,7 +100,6 @@ def find_witness(gs, sc, truth=None) -> Witness:
         if gs.astar_witness:
             for p in _astar_paths(gs):
                 yield "astar", p, "tangent"
-                yield "astar", p, "interpolate"
 
     for keys in getattr(gs, "witness_keyposes", []):
         poses = keypose_path(keys)
