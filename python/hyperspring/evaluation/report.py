@@ -50,7 +50,7 @@ def breakdown(df, col: str) -> List[str]:
     return lines
 
 
-def plot_success(df, col: str, path: Path) -> Path:
+def plot_success(df, col: str, path: Path, title: str = "") -> Path:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -68,6 +68,7 @@ def plot_success(df, col: str, path: Path) -> Path:
     ax.set_ylim(-0.02, 1.02)
     ax.set_xlabel(col[6:])
     ax.set_ylabel("success rate (Wilson 95 %)")
+    ax.set_title(title, fontsize=10)
     ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=100)
@@ -75,7 +76,7 @@ def plot_success(df, col: str, path: Path) -> Path:
     return path
 
 
-def plot_clearance(df, path: Path) -> Path:
+def plot_clearance(df, path: Path, title: str = "") -> Path:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -88,6 +89,7 @@ def plot_clearance(df, path: Path) -> Path:
     ax.axvline(0.0, color="k", lw=0.8)
     ax.set_xlabel("min clearance [m] (exact; < 0: penetration)")
     ax.set_ylabel("scenes")
+    ax.set_title(title, fontsize=10)
     ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=100)
@@ -156,11 +158,12 @@ def report(folder, *, gallery_method: str = "hyperelliptic", gallery_count: int 
     for c in cols:
         md += ["", f"### by {c[6:]}", ""] + breakdown(df, c)
     if plots:
+        title = f"{run['family']} ({run['mode'].replace('_', ' ')}), {df['scene'].nunique()} scenes, seed {run['seed']}"
         md += ["", "### plots", ""]
         for c in cols:
-            p = plot_success(df, c, d / f"success_vs_{c[6:]}.png")
+            p = plot_success(df, c, d / f"success_vs_{c[6:]}.png", title)
             md.append(f"![success vs {c[6:]}]({p.name})")
-        md.append(f"![clearance]({plot_clearance(df, d / 'clearance.png').name})")
+        md.append(f"![clearance]({plot_clearance(df, d / 'clearance.png', title).name})")
         if gallery_method in set(df["method"]) and not df[(df["method"] == gallery_method) & ~df["success"]].empty:
             g = gallery(df, run, d / f"worst_failures_{gallery_method}.png", gallery_method, gallery_count)
             md += ["", f"### worst failures ({gallery_method})", "", f"![worst failures]({g.name})"]
