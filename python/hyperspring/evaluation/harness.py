@@ -29,10 +29,8 @@ COLUMNS = ("family", "mode", "scene", "method", "seed", "success", "failure", "m
 
 
 def _optimize_fn():
-    try:  # the optimiser-alone run may move from the CLI to its own module
-        from ..optimize import optimize_scenario  # type: ignore
-    except ImportError:
-        from ..cli import optimize_scenario
+    from ..optimize import optimize_scenario
+
     return optimize_scenario
 
 
@@ -43,11 +41,11 @@ def _path_length(xy: np.ndarray) -> float:
 
 def _run_optimize(sc, method: str) -> Dict[str, Any]:
     r = _optimize_fn()(sc, method)
-    c = r["certificate"]
+    c = r.certificate
     hit = np.asarray(c.witness_point, dtype=float) if not c.collision_free else np.full(2, np.nan)
     return {"success": bool(c.collision_free), "failure": "" if c.collision_free else "collision",
             "min_clearance": float(c.min_clearance), "time": float("nan"),
-            "path_length": _path_length(r["optimized"]), "replans": 0, "hit_x": float(hit[0]), "hit_y": float(hit[1])}
+            "path_length": _path_length(r.optimized), "replans": 0, "hit_x": float(hit[0]), "hit_y": float(hit[1])}
 
 
 def _run_closed_loop(sc, method: str) -> Dict[str, Any]:
