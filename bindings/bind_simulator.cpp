@@ -5,6 +5,7 @@
 // ConvexPolygon, PotentialParams) are registered here only if nobody did first.
 #include <string>
 
+#include "bind_localization.hpp"
 #include "common.hpp"
 #include "hyperspring/sim/laser_scan.hpp"
 #include "hyperspring/sim/scene.hpp"
@@ -168,13 +169,23 @@ range_max [m] > range_min; noise_std [m] >= 0 (Gaussian); dropout_probability in
                            {"beams", "angle_min", "angle_increment", "range_min", "range_max", "noise_std", "dropout_probability"});
       });
 
+  bind_localization_enums(m);
+
   py::class_<LocalizationSettings>(m, "LocalizationSettings",
-                                   "Odometry drift: random walk in x, y, theta with std sigma*sqrt(distance). Zero: exact.")
+                                   "Odometry drift (random walk, std sigma*sqrt(distance); zero: exact) and map correction.")
       .def(py::init([](const py::kwargs& kw) { return from_kwargs<LocalizationSettings>(kw, "LocalizationSettings"); }))
       .HS_RW(LocalizationSettings, drift_xy, "sigma for x and y [m/sqrt(m)], >= 0")
       .HS_RW(LocalizationSettings, drift_theta, "sigma for theta [rad/sqrt(m)], >= 0")
+      .HS_RW(LocalizationSettings, model, "LocalizationModel (default map_correction)")
+      .HS_RW(LocalizationSettings, correction_rate, "map registrations per second and robot [Hz], > 0, <= control_rate")
+      .HS_RW(LocalizationSettings, correction_beam_stride, "registration scan uses every k-th beam, >= 1")
+      .HS_RW(LocalizationSettings, correction_min_points, "fewer matched returns: odometry kept, >= 3")
+      .HS_RW(LocalizationSettings, correction_max_distance, "correspondence gate to the prior map [m], > 0")
+      .HS_RW(LocalizationSettings, correction_min_inlier_fraction, "matched/valid returns below this: map wrong here, in [0, 1]")
       .def("__repr__", [](const LocalizationSettings& l) {
-        return fields_repr(l, "LocalizationSettings", {"drift_xy", "drift_theta"});
+        return fields_repr(l, "LocalizationSettings",
+                           {"drift_xy", "drift_theta", "model", "correction_rate", "correction_beam_stride",
+                            "correction_min_points", "correction_max_distance", "correction_min_inlier_fraction"});
       });
 
   py::class_<ControllerSettings>(m, "ControllerSettings", "Tracking, replanning and goal tolerances (docs/simulator.md).")
@@ -189,10 +200,14 @@ range_max [m] > range_min; noise_std [m] >= 0 (Gaussian); dropout_probability in
       .HS_RW(ControllerSettings, cull_margin, "extra reach when culling scan points [m], >= 0")
       .HS_RW(ControllerSettings, point_spacing, "thin scan points to one per cell of this size [m], >= 0 (0: all)")
       .HS_RW(ControllerSettings, warm_start, "replan from the last corrected path (True) or the preplanned one (False)")
+      .HS_RW(ControllerSettings, formation, "FormationControl (default automatic)")
+      .HS_RW(ControllerSettings, relative_heading_noise, "std of the supports' relative-heading reading [rad], >= 0")
+      .HS_RW(ControllerSettings, compliance, "command += compliance * axial support force [m/(s N)], >= 0")
       .def("__repr__", [](const ControllerSettings& c) {
         return fields_repr(c, "ControllerSettings",
                            {"control_rate", "replan_rate", "cruise_speed", "kp", "lookahead", "goal_tolerance",
-                            "goal_heading_tolerance", "cull_margin", "point_spacing", "warm_start"});
+                            "goal_heading_tolerance", "cull_margin", "point_spacing", "warm_start", "formation",
+                            "relative_heading_noise", "compliance"});
       });
 
   py::class_<SimulationSettings>(m, "SimulationSettings", "Physics rate, time limit, drop thresholds.")
@@ -349,7 +364,8 @@ void bind_run(py::module_& m) {
       .HS_RO(SimulationState, finished, "")
       .HS_RO(SimulationState, reached_goal, "")
       .HS_RO(SimulationState, collided, "")
-      .HS_RO(SimulationState, dropped, "");
+      .HS_RO(SimulationState, dropped, "")
+      .HS_RO(SimulationState, localization_rejected, "robots whose map registration was rejected this period");
 
   py::class_<ReplanRecord>(m, "ReplanRecord", "One path correction.")
       .HS_RO(ReplanRecord, time, "[s]")
@@ -360,12 +376,14 @@ void bind_run(py::module_& m) {
       .HS_RO(ReplanRecord, active_points, "points with a push on the final path")
       .HS_RO(ReplanRecord, wall_time, "optimiser wall time [s]");
 
-  py::class_<SimulationResult>(m, "SimulationResult", R"doc(
+  py::class_<SimulationResult> result(m, "SimulationResult", R"doc(
 Result of a run. Time series have one row per control step (row 0: t = 0), float64:
 t (T,) [s]; object_true, object_believed, object_reference, robot1_true, robot2_true,
 robot1_believed, robot2_believed (T, 3) [m, m, rad]; clearance, robot_clearance (T,) [m]
 (smallest exact clearance in each period); formation_error (T,) [m]; joint_force (T,) [N].
-)doc")
+)doc");
+  bind_localization_result(result);
+  result
       .HS_RO(SimulationResult, t, "(T,) [s]")
       .HS_RO(SimulationResult, object_true, "(T, 3)")
       .HS_RO(SimulationResult, object_believed, "(T, 3)")

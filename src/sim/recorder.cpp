@@ -1,6 +1,7 @@
 // The recorder (time series, events, replans) and SimulationResult's own methods.
 #include "sim/recorder.hpp"
 
+#include <cmath>
 #include <utility>
 
 namespace hyperspring {
@@ -69,7 +70,7 @@ std::uint64_t SimulationResult::hash() const {
 namespace detail {
 
 Recorder::Recorder(std::size_t expected_rows) {
-  for (std::vector<double>* b : {&t_, &clear_, &rclear_, &form_, &force_}) b->reserve(expected_rows);
+  for (std::vector<double>* b : {&t_, &clear_, &rclear_, &form_, &force_, &loc_rej_}) b->reserve(expected_rows);
   for (std::vector<double>* b : {&obj_true_, &obj_bel_, &obj_ref_, &r1t_, &r2t_, &r1b_, &r2b_})
     b->reserve(3 * expected_rows);
 }
@@ -92,6 +93,7 @@ void Recorder::record(const SimulationState& st) {
   rclear_.push_back(st.robot_clearance);
   form_.push_back(st.formation_error);
   force_.push_back(st.joint_force);
+  loc_rej_.push_back(static_cast<double>(st.localization_rejected));
 }
 
 void Recorder::add_event(const SimulationEvent& event) {
@@ -112,6 +114,21 @@ void Recorder::add_replan(ReplanRecord record) {
   ++summary_.replans;
 }
 
+// Issue 17: the localisation error series, derived from the recorded poses (not hashed).
+void Recorder::localization_series(SimulationResult& r) const {
+  const Eigen::Index T = r.t.size();
+  r.localization_error.resize(T, 2);
+  r.object_localization_error.resize(T, 2);
+  for (Eigen::Index k = 0; k < T; ++k) {
+    r.localization_error(k, 0) = (r.robot1_believed.row(k).head<2>() - r.robot1_true.row(k).head<2>()).norm();
+    r.localization_error(k, 1) = (r.robot2_believed.row(k).head<2>() - r.robot2_true.row(k).head<2>()).norm();
+    r.object_localization_error(k, 0) = (r.object_believed.row(k).head<2>() - r.object_true.row(k).head<2>()).norm();
+    r.object_localization_error(k, 1) = std::abs(std::remainder(r.object_believed(k, 2) - r.object_true(k, 2), 2.0 * kPi));
+  }
+  r.localization_rejections = VectorXd(Eigen::Map<const VectorXd>(loc_rej_.data(), T));
+  r.max_localization_error = T > 0 ? r.localization_error.maxCoeff() : 0.0;
+}
+
 SimulationResult Recorder::result() const {
   SimulationResult r = summary_;
   const Eigen::Index T = static_cast<Eigen::Index>(t_.size());
@@ -130,6 +147,7 @@ SimulationResult Recorder::result() const {
   r.formation_error = vec(form_);
   r.joint_force = vec(force_);
   r.collided = r.object_collided || r.robot_collided;
+  localization_series(r);
   return r;
 }
 

@@ -31,9 +31,12 @@ class Recorder {
   std::size_t rows() const { return t_.size(); }
 
  private:
+  void localization_series(SimulationResult& r) const;
+
+ private:
   SimulationResult summary_;
   std::vector<double> t_, obj_true_, obj_bel_, obj_ref_, r1t_, r2t_, r1b_, r2b_;
-  std::vector<double> clear_, rclear_, form_, force_;
+  std::vector<double> clear_, rclear_, form_, force_, loc_rej_;
 };
 
 }  // namespace hyperspring::detail

@@ -133,6 +133,33 @@ void validate_pose_free(const std::string& name, const Scene& s, const Pose2& po
   }
 }
 
+// Issue 17: map correction and formation control settings.
+void validate_issue17(const Scene& scene) {
+  const LocalizationSettings& l = scene.localization;
+  if (l.model != LocalizationModel::open_loop_drift && l.model != LocalizationModel::map_correction)
+    throw_invalid("localization.model must be open_loop_drift or map_correction, got " +
+                  std::to_string(static_cast<int>(l.model)));
+  positive("localization.correction_rate", l.correction_rate);
+  if (l.correction_rate > scene.controller.control_rate)
+    throw_invalid("localization.correction_rate must be <= controller.control_rate, got " +
+                  format_value(l.correction_rate) + " > " + format_value(scene.controller.control_rate));
+  if (l.correction_beam_stride < 1)
+    throw_invalid("localization.correction_beam_stride must be >= 1, got " + std::to_string(l.correction_beam_stride));
+  if (l.correction_min_points < 3)
+    throw_invalid("localization.correction_min_points must be >= 3, got " + std::to_string(l.correction_min_points));
+  positive("localization.correction_max_distance", l.correction_max_distance);
+  finite("localization.correction_min_inlier_fraction", l.correction_min_inlier_fraction);
+  if (l.correction_min_inlier_fraction < 0.0 || l.correction_min_inlier_fraction > 1.0)
+    throw_invalid("localization.correction_min_inlier_fraction must be in [0, 1], got " +
+                  format_value(l.correction_min_inlier_fraction));
+  const ControllerSettings& c = scene.controller;
+  const int f = static_cast<int>(c.formation);
+  if (f < 0 || f > 2)
+    throw_invalid("controller.formation must be automatic, independent or relative, got " + std::to_string(f));
+  non_negative("controller.relative_heading_noise", c.relative_heading_noise);
+  non_negative("controller.compliance", c.compliance);
+}
+
 }  // namespace
 
 Obstacles to_obstacles(const ObstacleSet& set) {
@@ -296,6 +323,7 @@ void Scene::validate() const {
                   format_value(m.timeout * c.control_rate));
   positive("simulation.max_formation_error", m.max_formation_error);
   positive("simulation.max_joint_force", m.max_joint_force);
+  validate_issue17(*this);
 
   // ---- start and goal against the truth (exact geometry) ----
   const Obstacles truth = true_obstacles();

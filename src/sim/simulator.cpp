@@ -4,7 +4,8 @@
 //   box2d_world      the Box2D adapter (the only place Box2D and floats are seen)
 //   robot_model      how a robot drives (plug-in seam; omni_disc_robot today)
 //   laser_sensor     scans with noise and dropouts (lasers' random streams)
-//   odometry         believed poses (drift streams)
+//   localizer        believed poses: odometry drift, map correction (localisation seam)
+//   formation_control robot 2 from measured relative geometry, compliance
 //   path_tracker     the carrot on the path and the support commands
 //   replanner        scans → SpringPathOptimizer → the corrected path
 //   clearance_monitor exact clearances, collision episodes, drops
@@ -25,7 +26,8 @@
 #include "sim/box2d_world.hpp"
 #include "sim/clearance_monitor.hpp"
 #include "sim/laser_sensor.hpp"
-#include "sim/odometry.hpp"
+#include "sim/formation_control.hpp"
+#include "sim/localizer.hpp"
 #include "sim/path_tracker.hpp"
 #include "sim/recorder.hpp"
 #include "sim/replanner.hpp"
@@ -75,7 +77,8 @@ struct Simulator::Impl {
   std::unique_ptr<detail::RobotModel> robot;
   std::unique_ptr<detail::Box2dWorld> world;
   detail::LaserSensor laser;
-  detail::Odometry odometry;
+  std::unique_ptr<detail::Localizer> localizer;
+  detail::FormationController formation;
   detail::ClearanceMonitor monitor;
   detail::Recorder recorder;
   detail::PathTracker tracker;
@@ -89,13 +92,21 @@ struct Simulator::Impl {
   bool collision_stop = false;  // stop_on_collision fired in the last physics period
   SimulationState st;
   double wall_time = 0.0;
+  std::array<Pose2, 2> believed{{Pose2::Zero(), Pose2::Zero()}};  // what the robots act on (refresh_believed)
+  std::array<Vector2d, 2> force{{Vector2d::Zero(), Vector2d::Zero()}};  // mean force on each robot, last period [N]
 
   explicit Impl(const Scene& s);
 
   Pose2 robot_true(int i) const { return robot->true_pose(*world, i); }
-  Pose2 robot_believed(int i) const { return odometry.believed(i, robot_true(i)); }
+  Pose2 robot_believed(int i) const { return believed[static_cast<std::size_t>(i)]; }
   std::array<Pose2, 2> robots_true() const { return {{robot_true(0), robot_true(1)}}; }
-  std::array<Pose2, 2> robots_believed() const { return {{robot_believed(0), robot_believed(1)}}; }
+  const std::array<Pose2, 2>& robots_believed() const { return believed; }
+  /// After the localisation changed: the localised poses, then the formation's view of them.
+  void refresh_believed() {
+    const std::array<Pose2, 2> truth = robots_true();
+    const std::array<Pose2, 2> localized{{localizer->believed(0, truth[0]), localizer->believed(1, truth[1])}};
+    believed = formation.believed(localized, truth, world->object_pose().z());
+  }
   std::array<Vector2d, 2> robot_positions() const { return {{world->robot_position(0), world->robot_position(1)}}; }
   Pose2 object_believed() const {
     const Pose2 r1 = robot_believed(0), r2 = robot_believed(1);
@@ -111,6 +122,7 @@ struct Simulator::Impl {
   void judge(const PeriodStats& period);
   void finish(EventKind kind, const Vector2d& where, double value, bool add_event = true);
   void update_state();
+  void final_errors(SimulationResult& res) const;
 };
 
 namespace {
@@ -140,7 +152,8 @@ Simulator::Impl::Impl(const Scene& s)
       robot(detail::make_robot_model(s, detail::kDefaultRobotModel)),
       world(make_world(s, truth, robot->footprint())),
       laser(s.laser, s.seed),
-      odometry(s.localization, s.seed),
+      localizer(detail::make_localizer(s)),
+      formation(s),
       monitor(truth, s.object.length, s.object.width, robot->footprint().radius),
       recorder(expected_rows(s)),
       tracker(s, tm.dt) {
@@ -163,14 +176,17 @@ Simulator::Impl::Impl(const Scene& s)
                                 monitor.robot_clearance(world->robot_position(1), nullptr));
   res.min_clearance = st.clearance;
   res.min_robot_clearance = st.robot_clearance;
+  res.localization_model = localizer->name();
+  res.relative_formation = formation.relative();
+  refresh_believed();
   update_state();
   recorder.record(st);
 }
 
 // Carrot and commands: feed-forward + P on the believed positions, through the robot model.
 void Simulator::Impl::control() {
-  const std::array<Pose2, 2> believed = robots_believed();
-  const detail::SupportCommand command = tracker.step({{believed[0].head<2>(), believed[1].head<2>()}});
+  detail::SupportCommand command = tracker.step({{believed[0].head<2>(), believed[1].head<2>()}});
+  formation.comply(command, force, believed);
   robot->command(command, believed);
 }
 
@@ -179,10 +195,22 @@ PeriodStats Simulator::Impl::physics_period() {
   SimulationResult& res = recorder.summary();
   PeriodStats p;
   Vector2d prev_centre = world->object_pose().head<2>();
+  // Force on each robot (relative formation's compliance): mass × the velocity change the
+  // joints and contacts imposed during the physics step, averaged over the period.
+  const bool sense = formation.relative();
+  const double mass = robot->footprint().mass;
+  std::array<Vector2d, 2> f_sum{{Vector2d::Zero(), Vector2d::Zero()}};
+  int sensed = 0;
   for (int k = 0; k < tm.substeps; ++k) {
     robot->apply(*world, tm.dt_phys);
+    const std::array<Vector2d, 2> v_set{{world->robot_velocity(0), world->robot_velocity(1)}};
     world->step(tm.dt_phys, m.velocity_iterations, m.position_iterations);
     time += tm.dt_phys;
+    if (sense) {
+      for (int i = 0; i < 2; ++i)
+        f_sum[static_cast<std::size_t>(i)] += mass * (world->robot_velocity(i) - v_set[static_cast<std::size_t>(i)]) / tm.dt_phys;
+      ++sensed;
+    }
 
     const Pose2 obj = world->object_pose();
     res.path_length += (obj.head<2>() - prev_centre).norm();
@@ -211,6 +239,7 @@ PeriodStats Simulator::Impl::physics_period() {
       }
     }
   }
+  if (sensed > 0) force = {{f_sum[0] / sensed, f_sum[1] / sensed}};
   return p;
 }
 
@@ -264,6 +293,15 @@ void Simulator::Impl::update_state() {
   st.dropped = res.dropped;
 }
 
+// Issue 17: the believed object pose against the goal and against the truth.
+void Simulator::Impl::final_errors(SimulationResult& res) const {
+  const Pose2 obj = world->object_pose(), bel = object_believed();
+  res.final_believed_position_error = (bel.head<2>() - scene.goal.head<2>()).norm();
+  res.final_believed_heading_error = std::abs(detail::wrap_angle(bel.z() - scene.goal.z()));
+  res.final_localization_error = (bel.head<2>() - obj.head<2>()).norm();
+  res.final_localization_heading_error = std::abs(detail::wrap_angle(bel.z() - obj.z()));
+}
+
 void Simulator::Impl::finish(EventKind kind, const Vector2d& where, double value, bool add_event) {
   if (finished) return;
   finished = true;
@@ -272,6 +310,7 @@ void Simulator::Impl::finish(EventKind kind, const Vector2d& where, double value
   const Pose2 obj = world->object_pose();
   res.goal_position_error = (obj.head<2>() - scene.goal.head<2>()).norm();
   res.goal_heading_error = std::abs(detail::wrap_angle(obj.z() - scene.goal.z()));
+  final_errors(res);
   res.reached_goal = !res.dropped && res.goal_position_error <= scene.controller.goal_tolerance &&
                      res.goal_heading_error <= scene.controller.goal_heading_tolerance;
 }
@@ -293,6 +332,9 @@ bool Simulator::step() {
     return false;
   }
 
+  // 0. Localisation: map correction when due (the model decides its rate).
+  if (s.localizer->correct(s.steps, *s.world, s.robots_true(), &s.st.localization_rejected)) s.refresh_believed();
+
   // 1. Scan and correct the remaining path at the replan rate.
   if (s.replanner->enabled() && s.steps % s.tm.replan_every == 0)
     s.replanner->replan(s.time, s.robots_true(), s.robots_believed(), *s.world, s.laser, s.tracker, s.recorder);
@@ -308,7 +350,8 @@ bool Simulator::step() {
 
   // 4. Odometry: the believed poses drift with the distance each robot travelled.
   const std::array<Vector2d, 2> after = s.robot_positions();
-  s.odometry.advance({{(after[0] - before[0]).norm(), (after[1] - before[1]).norm()}});
+  s.localizer->advance({{(after[0] - before[0]).norm(), (after[1] - before[1]).norm()}});
+  s.refresh_believed();
 
   // 5. Bookkeeping and the end of the run.
   s.judge(period);
@@ -358,7 +401,14 @@ SimulationResult Simulator::result() const {
     const Pose2 obj = s.world->object_pose();
     r.goal_position_error = (obj.head<2>() - s.scene.goal.head<2>()).norm();
     r.goal_heading_error = std::abs(detail::wrap_angle(obj.z() - s.scene.goal.z()));
+    s.final_errors(r);
   }
+  const detail::LocalizationStats& ls = s.localizer->stats();
+  r.localization_corrections = ls.corrections;
+  r.localization_partial = ls.partial;
+  r.localization_rejected_few_points = ls.rejected_few_points;
+  r.localization_rejected_map_mismatch = ls.rejected_map_mismatch;
+  r.localization_rejected_degenerate = ls.rejected_degenerate;
   return r;
 }
 

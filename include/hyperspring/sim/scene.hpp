@@ -72,10 +72,27 @@ struct RobotSpec {
 /// in x, y and θ whose increment over a travelled distance δ has standard
 /// deviation σ·sqrt(δ), so the error after distance D has std σ·sqrt(D).
 /// Both zero: believed == true exactly.
+/// How the believed pose is formed (docs/simulator.md, "Localisation"). Issue 17.
+enum class LocalizationModel {
+  open_loop_drift,  ///< odometry only: believed = true + accumulated drift (the paper's setting)
+  map_correction,   ///< odometry corrected by scan-to-prior-map registration at `correction_rate`
+};
+
 struct LocalizationSettings {
   double drift_xy = 0.0;     ///< σ for x and y [m/sqrt(m)], ≥ 0
   double drift_theta = 0.0;  ///< σ for θ [rad/sqrt(m)], ≥ 0
+  // ---- issue 17: map correction (skipped while both σ are 0: the odometry is exact) ----
+  LocalizationModel model = LocalizationModel::map_correction;
+  double correction_rate = 5.0;      ///< scan-to-map registrations per second and robot [Hz], > 0, ≤ control_rate
+  int correction_beam_stride = 4;    ///< the registration scan uses every k-th laser beam, ≥ 1
+  int correction_min_points = 30;    ///< fewer matched returns: keep the odometry estimate (rejected), ≥ 3
+  double correction_max_distance = 0.25;  ///< a return farther than this from the prior map is unmatched [m], > 0
+  /// Fewer matched returns than this fraction of the valid ones: the map is wrong around the robot (rejected), in [0, 1].
+  double correction_min_inlier_fraction = 0.5;
 };
+
+/// Formation control mode (issue 17; ControllerSettings::formation).
+enum class FormationControl { automatic, independent, relative };
 
 /// Tracking of the pathway points (see docs/simulator.md, "Tracking").
 struct ControllerSettings {
@@ -100,6 +117,15 @@ struct ControllerSettings {
   /// preplanned pathway points"). Warm keeps corrections made from earlier scans; cold
   /// lets a correction made from stale or sparse returns disappear (docs/simulator.md).
   bool warm_start = true;
+  // ---- issue 17: formation control ----
+  /// How robot 2's position is known: automatic (relative whenever localisation drifts, else
+  /// independent), independent (its own global estimate, as before) or relative (robot 1's
+  /// estimate + C along the object heading measured at the supports).
+  FormationControl formation = FormationControl::automatic;
+  double relative_heading_noise = 0.002;  ///< std of the support's relative-heading measurement [rad], ≥ 0
+  /// Admittance: each robot's command gets compliance × (measured support force along the object
+  /// axis), so the robots yield to each other [m/(s·N)], ≥ 0; used with relative formation only.
+  double compliance = 1e-4;
 };
 
 /// Physics rate, termination, drop thresholds.

@@ -10,6 +10,7 @@
 #include <functional>
 #include <memory>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "hyperspring/sim/laser_scan.hpp"
@@ -71,6 +72,7 @@ struct SimulationState {
   int replans = 0;               ///< path corrections so far
   bool finished = false;
   bool reached_goal = false, collided = false, dropped = false;
+  int localization_rejected = 0;  ///< robots whose map registration was rejected this period (issue 17)
 };
 
 /// The corrected path of one replan, as the robots tracked it.
@@ -117,6 +119,22 @@ struct SimulationResult {
   double wall_time = 0.0;          ///< [s] (not part of hash())
   double optimizer_wall_time = 0.0;///< total over replans [s]
   double real_time_factor = 0.0;   ///< time / wall_time
+  // ---- localisation and formation (issue 17; none of it is part of hash()) ----
+  RowMatrixX2d localization_error;         ///< T×2, |believed − true| position of robots 1 and 2 [m]
+  RowMatrixX2d object_localization_error;  ///< T×2, |believed − true| object centre [m] and |heading| [rad]
+  VectorXd localization_rejections;        ///< T, map registrations rejected in the period ending at t
+  double final_believed_position_error = 0.0;     ///< |believed centre − goal| at the end [m]
+  double final_believed_heading_error = 0.0;      ///< |believed heading − goal heading| at the end [rad]
+  double final_localization_error = 0.0;          ///< |believed − true| object centre at the end [m]
+  double final_localization_heading_error = 0.0;  ///< |believed − true| object heading at the end [rad]
+  double max_localization_error = 0.0;            ///< largest robot position error of the run [m]
+  long localization_corrections = 0;              ///< map registrations accepted (both robots)
+  long localization_partial = 0;                  ///< of those, with a direction left unobserved
+  long localization_rejected_few_points = 0;      ///< rejected: too few matched returns
+  long localization_rejected_map_mismatch = 0;    ///< rejected: the map disagrees with the scan
+  long localization_rejected_degenerate = 0;      ///< rejected: no direction observable
+  std::string localization_model;  ///< the model that ran: open_loop_drift or map_correction
+  bool relative_formation = false; ///< robot 2 formed from measured relative geometry (formation resolved)
 
   /// Optimiser wall time of each replan [s].
   VectorXd replan_wall_times() const;

@@ -1,0 +1,45 @@
+// Private: formation control that cannot tear the object (issue 17).
+// In relative mode robot 2 does not use its own global estimate for control: its
+// position is robot 1's believed position plus C along the object heading, and
+// that heading is measured at the supports (each support's turntable reads the
+// object's heading relative to the robot, with small noise, and the robot adds its
+// own believed heading; the two readings are averaged). The two believed support
+// positions are then exactly C apart, like the setpoints, so the robots never
+// command a stretch of the object from two disagreeing estimates. On top of that,
+// each command gets compliance × the support force measured along the object axis
+// (robot mass × the velocity change the joint imposed during the last period), so a
+// robot yields to a pull before the drop threshold. docs/simulator.md, "Formation".
+#pragma once
+
+#include <array>
+#include <random>
+
+#include "hyperspring/sim/scene.hpp"
+#include "hyperspring/types.hpp"
+#include "sim/robot_model.hpp"
+
+namespace hyperspring::detail {
+
+class FormationController {
+ public:
+  /// Resolves `automatic` (relative iff localisation drifts); the relative-heading stream of `scene.seed`.
+  explicit FormationController(const Scene& scene);
+  bool relative() const { return relative_; }
+
+  /// Believed poses the robots act on, from their localised poses. Independent: unchanged.
+  /// Relative: robot 2's position from robot 1's + C along the measured object heading
+  /// (`object_heading` is the true one the supports read, `truth` the robots' true poses).
+  std::array<Pose2, 2> believed(const std::array<Pose2, 2>& localized, const std::array<Pose2, 2>& truth,
+                                double object_heading);
+
+  /// Adds the compliance term to both commands (relative mode only): `force[i]` is the mean
+  /// force on robot i over the last period [N], projected on the object axis between the believed supports.
+  void comply(SupportCommand& command, const std::array<Vector2d, 2>& force, const std::array<Pose2, 2>& believed) const;
+
+ private:
+  bool relative_ = false;
+  double C_, noise_, compliance_;
+  std::mt19937_64 rng_;
+};
+
+}  // namespace hyperspring::detail
