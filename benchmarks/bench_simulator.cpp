@@ -105,6 +105,33 @@ void BM_ClosedLoopPaper(benchmark::State& state) {
 }
 BENCHMARK(BM_ClosedLoopPaper)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
+// Issue 17: the same closed loop under drift 0.03 m/√m, 0.015 rad/√m and 2 cm laser noise,
+// with map correction (the default: 5 Hz per robot, every 4th beam) and relative formation;
+// range(0) = 0 runs open-loop drift with independent formation for comparison.
+void BM_ClosedLoopPaperDrift(benchmark::State& state) {
+  Scene scene = paper_scene();
+  scene.localization.drift_xy = 0.03;
+  scene.localization.drift_theta = 0.015;
+  scene.laser.noise_std = 0.02;
+  if (state.range(0) == 0) {
+    scene.localization.model = LocalizationModel::open_loop_drift;
+    scene.controller.formation = FormationControl::independent;
+  }
+  SimulationResult r;
+  double wall = 0.0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    r = simulate(scene);
+    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  state.counters["sim_time_s"] = r.time;
+  state.counters["reached_goal"] = r.reached_goal;
+  state.counters["dropped"] = r.dropped;
+  state.counters["registrations"] = double(r.localization_corrections);
+  state.counters["real_time_factor"] = r.time * double(state.iterations()) / wall;
+}
+BENCHMARK(BM_ClosedLoopPaperDrift)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
 }  // namespace
 
 BENCHMARK_MAIN();

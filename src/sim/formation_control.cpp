@@ -24,13 +24,15 @@ bool resolve(const Scene& scene) {
 
 FormationController::FormationController(const Scene& scene)
     : relative_(resolve(scene)),
-      C_(scene.object.s2 - scene.object.s1),
+      s1_(scene.object.s1),
+      s2_(scene.object.s2),
       noise_(scene.controller.relative_heading_noise),
       compliance_(scene.controller.compliance),
       rng_(stream_seed(scene.seed, Stream::relative_heading)) {}
 
 std::array<Pose2, 2> FormationController::believed(const std::array<Pose2, 2>& localized,
-                                                const std::array<Pose2, 2>& truth, double object_heading) {
+                                                const std::array<Pose2, 2>& truth, double object_heading,
+                                                const std::array<double, 2>& variance) {
   if (!relative_) return localized;
   // Each support reads the object heading relative to its robot; the robot adds its believed heading.
   double estimate[2];
@@ -39,8 +41,13 @@ std::array<Pose2, 2> FormationController::believed(const std::array<Pose2, 2>& l
     estimate[i] = localized[i].z() + reading;
   }
   const double heading = estimate[0] + 0.5 * wrap_angle(estimate[1] - estimate[0]);
+  const Vector2d u = heading_vector(heading);
+  const double sum = variance[0] + variance[1];
+  const double w1 = sum > 0.0 ? variance[1] / sum : 0.5;  // weight of robot 1's estimate
+  const Vector2d centre = w1 * (localized[0].head<2>() - s1_ * u) + (1.0 - w1) * (localized[1].head<2>() - s2_ * u);
   std::array<Pose2, 2> out = localized;
-  out[1].head<2>() = localized[0].head<2>() + C_ * heading_vector(heading);
+  out[0].head<2>() = centre + s1_ * u;
+  out[1].head<2>() = centre + s2_ * u;
   return out;
 }
 

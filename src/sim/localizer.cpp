@@ -7,10 +7,15 @@ namespace {
 
 class OpenLoopLocalizer final : public Localizer {
  public:
-  explicit OpenLoopLocalizer(const Scene& scene) : odometry_(scene.localization, scene.seed) {}
+  explicit OpenLoopLocalizer(const Scene& scene)
+      : odometry_(scene.localization, scene.seed), rate_(scene.localization.drift_xy * scene.localization.drift_xy) {}
   const char* name() const override { return "open_loop_drift"; }
   Pose2 believed(int robot, const Pose2& true_pose) const override { return odometry_.believed(robot, true_pose); }
-  void advance(const std::array<double, 2>& distance) override { odometry_.advance(distance); }
+  void advance(const std::array<double, 2>& distance) override {
+    odometry_.advance(distance);
+    for (std::size_t i = 0; i < 2; ++i) variance_[i] += rate_ * distance[i];
+  }
+  double variance(int robot) const override { return variance_[static_cast<std::size_t>(robot)]; }
   bool correct(long /*step*/, const Box2dWorld& /*world*/, const std::array<Pose2, 2>& /*truth*/,
                int* rejected) override {
     *rejected = 0;
@@ -20,6 +25,8 @@ class OpenLoopLocalizer final : public Localizer {
 
  private:
   Odometry odometry_;
+  double rate_;  // σ_xy² [m²/m]
+  std::array<double, 2> variance_{{0.0, 0.0}};
   LocalizationStats stats_;
 };
 

@@ -41,6 +41,9 @@ class Localizer {
   /// believed pose changed; `rejected` gets how many robots' corrections were rejected.
   virtual bool correct(long step, const Box2dWorld& world, const std::array<Pose2, 2>& truth, int* rejected) = 0;
   virtual const LocalizationStats& stats() const = 0;
+  /// Variance of robot i's believed position per axis [m²], as the model knows it
+  /// (σ_xy² × distance since the last accepted registration, plus the registration's own).
+  virtual double variance(int robot) const = 0;
 };
 
 /// The model of scene.localization.model (streams drift_robot1/2 and, for map

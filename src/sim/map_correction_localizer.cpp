@@ -28,6 +28,7 @@ class MapCorrectionLocalizer final : public Localizer {
         rng_{{std::mt19937_64(stream_seed(scene.seed, Stream::correction_robot1)),
               std::mt19937_64(stream_seed(scene.seed, Stream::correction_robot2))}} {
     const LocalizationSettings& l = scene.localization;
+    rate_ = l.drift_xy * l.drift_xy;
     every_ = std::max(1L, std::lround(scene.controller.control_rate / l.correction_rate));
     stride_ = l.correction_beam_stride;
     match_.min_points = l.correction_min_points;
@@ -43,7 +44,11 @@ class MapCorrectionLocalizer final : public Localizer {
     return odometry_.believed(robot, true_pose) + offset_[static_cast<std::size_t>(robot)];
   }
 
-  void advance(const std::array<double, 2>& distance) override { odometry_.advance(distance); }
+  void advance(const std::array<double, 2>& distance) override {
+    odometry_.advance(distance);
+    for (std::size_t i = 0; i < 2; ++i) variance_[i] += rate_ * distance[i];
+  }
+  double variance(int robot) const override { return variance_[static_cast<std::size_t>(robot)]; }
 
   bool correct(long step, const Box2dWorld& world, const std::array<Pose2, 2>& truth, int* rejected) override {
     *rejected = 0;
@@ -58,6 +63,7 @@ class MapCorrectionLocalizer final : public Localizer {
           ++stats_.corrections;
           if (m.observed_directions < 3) ++stats_.partial;
           offset_[ii] += m.pose - guess;
+          if (m.observed_directions == 3) variance_[ii] = m.variance;  // else: the unobserved part keeps its drift
           changed = true;
           break;
         case MatchStatus::few_points: ++stats_.rejected_few_points; ++*rejected; break;
@@ -94,6 +100,8 @@ class MapCorrectionLocalizer final : public Localizer {
   MapMatcher matcher_;
   std::array<std::mt19937_64, 2> rng_;
   std::array<Pose2, 2> offset_{{Pose2::Zero(), Pose2::Zero()}};  // correction on top of the drift
+  double rate_ = 0.0;  // σ_xy² [m²/m]
+  std::array<double, 2> variance_{{0.0, 0.0}};
   long every_ = 1;
   int stride_ = 1;
   MatchSettings match_;

@@ -132,6 +132,8 @@ MatchResult MapMatcher::match(const std::vector<Vector2d>& local, const Pose2& g
       ++out.observed_directions;
     }
     if (out.observed_directions == 0) break;
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> txy(H.topLeftCorner<2, 2>());
+    out.variance = std::max(out.rms * out.rms, 1e-6) / std::max(txy.eigenvalues().minCoeff(), 1.0);
     x += Pose2(step.x(), step.y(), step.z() / kRotationScale);
     if (step.head<2>().norm() < 1e-6 && std::abs(step.z()) < 1e-6) break;
   }

@@ -41,6 +41,8 @@ struct MatchResult {
   int matched = 0;             ///< returns within max_distance of the map at the final pose
   int observed_directions = 0; ///< 0 … 3
   double rms = 0.0;            ///< residual RMS of the matched returns [m]
+  /// Position variance per axis of the fit [m²]: rms² over the weakest translation eigenvalue.
+  double variance = 0.0;
 };
 
 class MapMatcher {

@@ -105,7 +105,8 @@ struct Simulator::Impl {
   void refresh_believed() {
     const std::array<Pose2, 2> truth = robots_true();
     const std::array<Pose2, 2> localized{{localizer->believed(0, truth[0]), localizer->believed(1, truth[1])}};
-    believed = formation.believed(localized, truth, world->object_pose().z());
+    believed = formation.believed(localized, truth, world->object_pose().z(),
+                                  {{localizer->variance(0), localizer->variance(1)}});
   }
   std::array<Vector2d, 2> robot_positions() const { return {{world->robot_position(0), world->robot_position(1)}}; }
   Pose2 object_believed() const {
