@@ -18,17 +18,50 @@ constexpr double kAbsoluteFloor = 2.0;
 /// Rotation is scaled by this length [m] so that its eigenvalue compares with translation's.
 constexpr double kRotationScale = 1.0;
 
+double point_segment(const Vector2d& p, const Vector2d& a, const Vector2d& b) {
+  const Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double f = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + f * ab - p).norm();
+}
+
+/// Distance between segment a–b and the axis-aligned box [lo, hi] (0 if they meet).
+double segment_box(const Vector2d& a, const Vector2d& b, const Vector2d& lo, const Vector2d& hi) {
+  // Liang–Barsky clip: does the segment enter the box?
+  double t0 = 0.0, t1 = 1.0;
+  const Vector2d d = b - a;
+  bool meets = true;
+  for (int k = 0; k < 2 && meets; ++k) {
+    if (d[k] == 0.0) {
+      meets = a[k] >= lo[k] && a[k] <= hi[k];
+      continue;
+    }
+    double ta = (lo[k] - a[k]) / d[k], tb = (hi[k] - a[k]) / d[k];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    meets = t0 <= t1;
+  }
+  if (meets) return 0.0;
+  const auto box_point = [&](const Vector2d& p) { return (p - p.cwiseMax(lo).cwiseMin(hi)).norm(); };
+  double best = std::min(box_point(a), box_point(b));
+  const Vector2d corners[4] = {lo, Vector2d(hi.x(), lo.y()), hi, Vector2d(lo.x(), hi.y())};
+  for (const Vector2d& c : corners) best = std::min(best, point_segment(c, a, b));
+  return best;
+}
+
 }  // namespace
 
 MapMatcher::MapMatcher(const Obstacles& prior, double max_distance) : max_distance_(max_distance) {
   Vector2d lo = Vector2d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
   for (const ConvexPolygon& poly : prior.polygons) {
-    const Eigen::Index n = poly.vertices.rows();
+    const RowMatrixX2d& v = poly.vertices;
+    const Eigen::Index n = v.rows();
     for (Eigen::Index i = 0; i < n; ++i) {
-      const Vector2d a = poly.vertices.row(i).transpose(), b = poly.vertices.row((i + 1) % n).transpose();
-      segments_.push_back(Segment{a, b});
+      const Vector2d a = v.row(i).transpose(), b = v.row((i + 1) % n).transpose();
       lo = lo.cwiseMin(a);
       hi = hi.cwiseMax(a);
+      segments_.push_back(Segment{a, b});
     }
   }
   for (const Circle& c : prior.circles) {
@@ -39,18 +72,50 @@ MapMatcher::MapMatcher(const Obstacles& prior, double max_distance) : max_distan
   if (segments_.empty() && circles_.empty()) return;
   origin_ = lo - Vector2d::Constant(2.0 * max_distance_);
   const Vector2d extent = hi - lo + Vector2d::Constant(4.0 * max_distance_);
-  cell_size_ = std::max({max_distance_, extent.x() / 256.0, extent.y() / 256.0});
+  // Cells of half the gate keep the candidate lists short (a few edges each) on grid maps.
+  cell_size_ = std::max({0.5 * max_distance_, extent.x() / 1024.0, extent.y() / 1024.0});
   nx_ = static_cast<long>(std::ceil(extent.x() / cell_size_)) + 1;
   ny_ = static_cast<long>(std::ceil(extent.y() / cell_size_)) + 1;
   buckets_.assign(static_cast<std::size_t>(nx_ * ny_), {});
   const Vector2d d = Vector2d::Constant(max_distance_);
   for (std::size_t k = 0; k < segments_.size(); ++k)
     insert(k, segments_[k].a.cwiseMin(segments_[k].b) - d, segments_[k].a.cwiseMax(segments_[k].b) + d);
-  for (std::size_t k = 0; k < circles_.size(); ++k) {
+  for (std::size_t k = 0; k < circles_.size(); ++k) { /*DBG*/
     const Vector2d r = Vector2d::Constant(circles_[k].radius) + d;
     insert(segments_.size() + k, circles_[k].center - r, circles_[k].center + r);
   }
+  prune();
 }
+
+// Keeps in each cell only the edges that can be nearest to some point of it: an edge
+// whose distance to the cell exceeds the smallest farthest-point distance of another
+// edge (a convex function's maximum over the cell is at a corner) never wins there.
+// Circles are always kept. On grid maps this cuts the lists from tens to a few.
+void MapMatcher::prune() {
+  for (long iy = 0; iy < ny_; ++iy) {
+    for (long ix = 0; ix < nx_; ++ix) {
+      std::vector<std::size_t>& items = buckets_[cell(ix, iy)];
+      if (items.size() < 2) continue;
+      const Vector2d lo = origin_ + cell_size_ * Vector2d(static_cast<double>(ix), static_cast<double>(iy));
+      const Vector2d hi = lo + Vector2d::Constant(cell_size_);
+      const Vector2d corners[4] = {lo, Vector2d(hi.x(), lo.y()), hi, Vector2d(lo.x(), hi.y())};
+      double upper = std::numeric_limits<double>::infinity();
+      for (std::size_t item : items) {
+        if (item >= segments_.size()) continue;
+        double far = 0.0;
+        for (const Vector2d& c : corners) far = std::max(far, point_segment(c, segments_[item].a, segments_[item].b));
+        upper = std::min(upper, far);
+      }
+      items.erase(std::remove_if(items.begin(), items.end(),
+                                 [&](std::size_t item) {
+                                   return item < segments_.size() &&
+                                          segment_box(segments_[item].a, segments_[item].b, lo, hi) > upper;
+                                 }),
+                  items.end());
+    }
+  }
+}
+
 
 void MapMatcher::insert(std::size_t item, const Vector2d& lo, const Vector2d& hi) {
   const long x0 = std::max(0L, static_cast<long>(std::floor((lo.x() - origin_.x()) / cell_size_)));
@@ -135,7 +200,7 @@ MatchResult MapMatcher::match(const std::vector<Vector2d>& local, const Pose2& g
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> txy(H.topLeftCorner<2, 2>());
     out.variance = std::max(out.rms * out.rms, 1e-6) / std::max(txy.eigenvalues().minCoeff(), 1.0);
     x += Pose2(step.x(), step.y(), step.z() / kRotationScale);
-    if (step.head<2>().norm() < 1e-6 && std::abs(step.z()) < 1e-6) break;
+    if (step.head<2>().norm() < 1e-5 && std::abs(step.z()) < 1e-5) break;  // 10 µm, 10 µrad
   }
   if (out.matched < s.min_points) {
     out.status = MatchStatus::few_points;

@@ -63,6 +63,7 @@ class MapMatcher {
   };
   std::size_t cell(long ix, long iy) const { return static_cast<std::size_t>(iy * nx_ + ix); }
   void insert(std::size_t item, const Vector2d& lo, const Vector2d& hi);
+  void prune();
 
   std::vector<Segment> segments_;
   std::vector<Circle> circles_;
