@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['BoxObstacle', 'CertificateResult', 'CertificateSettings', 'Circle', 'ControllerSettings', 'ConvexPolygon', 'EventKind', 'FormationControl', 'HeadingRule', 'HyperellipticPotential', 'IterationOrder', 'LaserScan', 'LaserSettings', 'LocalizationModel', 'LocalizationSettings', 'NetRepulsion', 'NoPathError', 'Normalization', 'ObjectSpec', 'ObstacleModel', 'ObstacleSet', 'Obstacles', 'OccupancyGrid', 'OdometryDrift', 'OptimizerResult', 'OptimizerSettings', 'PlannerResult', 'PlannerSettings', 'PotentialParams', 'PreplannedPath', 'ReplanRecord', 'RobotSpec', 'Scene', 'SimulationEvent', 'SimulationResult', 'SimulationSettings', 'SimulationState', 'Simulator', 'SpringPathOptimizer', 'Workspace', 'arc_length', 'certify_path', 'inflate', 'make_box', 'merge_occupied_boxes', 'merge_occupied_cells', 'occupied_boundary_points', 'optimize_batch', 'path_headings', 'plan_path', 'rectangle_circle_clearance', 'rectangle_point_clearance', 'rectangle_polygon_clearance', 'resample_polyline', 'run_batch', 'segment_free', 'simulate', 'unwrap_angles']
+__all__: list[str] = ['BoxObstacle', 'CertificateResult', 'CertificateSettings', 'Circle', 'ControllerSettings', 'ConvexPolygon', 'EventKind', 'HeadingRule', 'HyperellipticPotential', 'IterationOrder', 'LaserScan', 'LaserSettings', 'LocalizationSettings', 'MapFileNotFoundError', 'NetRepulsion', 'NoPathError', 'Normalization', 'ObjectSpec', 'ObstacleModel', 'ObstacleSet', 'Obstacles', 'OccupancyGrid', 'OdometryDrift', 'OptimizerResult', 'OptimizerSettings', 'PlannerResult', 'PlannerSettings', 'PotentialParams', 'PreplannedPath', 'ReplanRecord', 'RobotSpec', 'ScenarioError', 'ScenarioFile', 'Scene', 'SimulationEvent', 'SimulationResult', 'SimulationSettings', 'SimulationState', 'Simulator', 'SpringPathOptimizer', 'Workspace', 'add_walls', 'arc_length', 'boundary_points', 'certify_path', 'inflate', 'load_ros_map', 'load_scenario_file', 'make_box', 'map_image_path', 'map_image_to_grid', 'merge_occupied_boxes', 'merge_occupied_cells', 'occupied_boundary_points', 'optimize_batch', 'parse_scenario_text', 'path_headings', 'plan_path', 'polygon_signed_distance', 'rasterize', 'rasterize_obstacles', 'read_pgm', 'rectangle_circle_clearance', 'rectangle_point_clearance', 'rectangle_polygon_clearance', 'resample_polyline', 'run_batch', 'segment_free', 'simulate', 'to_obstacles', 'unwrap_angles']
 class Normalization:
     """
     How the summed push of the obstacle points is normalised.
@@ -1107,150 +1107,13 @@ class LaserSettings:
     @range_min.setter
     def range_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
-class LocalizationModel:
-    """
-    How the believed pose is formed (docs/simulator.md).
-    
-    Members:
-    
-      open_loop_drift : odometry only: believed = true + drift
-    
-      map_correction : odometry registered against the prior map from the robot's scan (skipped while drift is 0)
-    """
-    __members__: typing.ClassVar[dict[str, LocalizationModel]]
-    map_correction: typing.ClassVar[LocalizationModel]
-    open_loop_drift: typing.ClassVar[LocalizationModel]
-    @typing.overload
-    def __eq__(self, other: LocalizationModel) -> bool:
-        ...
-    @typing.overload
-    def __eq__(self, other: typing.Any) -> bool:
-        ...
-    def __getstate__(self) -> int:
-        ...
-    def __hash__(self) -> int:
-        ...
-    def __index__(self) -> int:
-        ...
-    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __int__(self) -> int:
-        ...
-    @typing.overload
-    def __ne__(self, other: LocalizationModel) -> bool:
-        ...
-    @typing.overload
-    def __ne__(self, other: typing.Any) -> bool:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __str__(self) -> str:
-        ...
-    @property
-    def name(self) -> str:
-        ...
-    @property
-    def value(self) -> int:
-        ...
-class FormationControl:
-    """
-    How robot 2's position is known (docs/simulator.md).
-    
-    Members:
-    
-      automatic : relative whenever localisation drifts, else independent
-    
-      independent : each robot its own global estimate
-    
-      relative : robot 2 = robot 1 + C along the heading measured at the supports, with compliance
-    """
-    __members__: typing.ClassVar[dict[str, FormationControl]]
-    automatic: typing.ClassVar[FormationControl]
-    independent: typing.ClassVar[FormationControl]
-    relative: typing.ClassVar[FormationControl]
-    @typing.overload
-    def __eq__(self, other: FormationControl) -> bool:
-        ...
-    @typing.overload
-    def __eq__(self, other: typing.Any) -> bool:
-        ...
-    def __getstate__(self) -> int:
-        ...
-    def __hash__(self) -> int:
-        ...
-    def __index__(self) -> int:
-        ...
-    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __int__(self) -> int:
-        ...
-    @typing.overload
-    def __ne__(self, other: FormationControl) -> bool:
-        ...
-    @typing.overload
-    def __ne__(self, other: typing.Any) -> bool:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __str__(self) -> str:
-        ...
-    @property
-    def name(self) -> str:
-        ...
-    @property
-    def value(self) -> int:
-        ...
 class LocalizationSettings:
     """
-    Odometry drift (random walk, std sigma*sqrt(distance); zero: exact) and map correction.
+    Odometry drift: random walk in x, y, theta with std sigma*sqrt(distance). Zero: exact.
     """
     def __init__(self, **kwargs) -> None:
         ...
     def __repr__(self) -> str:
-        ...
-    @property
-    def correction_beam_stride(self) -> int:
-        """
-        registration scan uses every k-th beam, >= 1
-        """
-    @correction_beam_stride.setter
-    def correction_beam_stride(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def correction_max_distance(self) -> float:
-        """
-        correspondence gate to the prior map [m], > 0
-        """
-    @correction_max_distance.setter
-    def correction_max_distance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def correction_min_inlier_fraction(self) -> float:
-        """
-        matched/valid returns below this: map wrong here, in [0, 1]
-        """
-    @correction_min_inlier_fraction.setter
-    def correction_min_inlier_fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def correction_min_points(self) -> int:
-        """
-        fewer matched returns: odometry kept, >= 3
-        """
-    @correction_min_points.setter
-    def correction_min_points(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def correction_rate(self) -> float:
-        """
-        map registrations per second and robot [Hz], > 0, <= control_rate
-        """
-    @correction_rate.setter
-    def correction_rate(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def drift_theta(self) -> float:
@@ -1268,14 +1131,6 @@ class LocalizationSettings:
     @drift_xy.setter
     def drift_xy(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
-    @property
-    def model(self) -> LocalizationModel:
-        """
-        LocalizationModel (default map_correction)
-        """
-    @model.setter
-    def model(self, arg0: LocalizationModel) -> None:
-        ...
 class ControllerSettings:
     """
     Tracking, replanning and goal tolerances (docs/simulator.md).
@@ -1283,14 +1138,6 @@ class ControllerSettings:
     def __init__(self, **kwargs) -> None:
         ...
     def __repr__(self) -> str:
-        ...
-    @property
-    def compliance(self) -> float:
-        """
-        command += compliance * axial support force [m/(s N)], >= 0
-        """
-    @compliance.setter
-    def compliance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def control_rate(self) -> float:
@@ -1315,14 +1162,6 @@ class ControllerSettings:
         """
     @cull_margin.setter
     def cull_margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def formation(self) -> FormationControl:
-        """
-        FormationControl (default automatic)
-        """
-    @formation.setter
-    def formation(self, arg0: FormationControl) -> None:
         ...
     @property
     def goal_heading_tolerance(self) -> float:
@@ -1363,14 +1202,6 @@ class ControllerSettings:
         """
     @point_spacing.setter
     def point_spacing(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def relative_heading_noise(self) -> float:
-        """
-        std of the supports' relative-heading reading [rad], >= 0
-        """
-    @relative_heading_noise.setter
-    def relative_heading_noise(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def replan_rate(self) -> float:
@@ -1515,9 +1346,21 @@ class Scene:
         ...
     def __repr__(self) -> str:
         ...
+    def potential_params(self) -> PotentialParams:
+        """
+        The potential with the object's L, H, s1, s2.
+        """
     def preplanned_path(self) -> PreplannedPath:
         """
         The preplanned path (waypoints resampled to N points).
+        """
+    def prior_obstacles(self) -> Obstacles:
+        """
+        Exact geometry of the prior map, walls included.
+        """
+    def true_obstacles(self) -> Obstacles:
+        """
+        Exact geometry of the true obstacles: boxes, polygons, circles, merged grid cells and the walls.
         """
     def validate(self) -> None:
         """
@@ -1871,11 +1714,6 @@ class SimulationState:
         [N]
         """
     @property
-    def localization_rejected(self) -> int:
-        """
-        robots whose map registration was rejected this period
-        """
-    @property
     def object_believed(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         """
         (3,)
@@ -2009,26 +1847,6 @@ class SimulationResult:
         list[SimulationEvent]
         """
     @property
-    def final_believed_heading_error(self) -> float:
-        """
-        [rad]
-        """
-    @property
-    def final_believed_position_error(self) -> float:
-        """
-        |believed centre - goal| at the end [m]
-        """
-    @property
-    def final_localization_error(self) -> float:
-        """
-        |believed - true| object centre at the end [m]
-        """
-    @property
-    def final_localization_heading_error(self) -> float:
-        """
-        [rad]
-        """
-    @property
     def formation_error(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         (T,) [m]
@@ -2049,40 +1867,6 @@ class SimulationResult:
         (T,) [N]
         """
     @property
-    def localization_corrections(self) -> int:
-        """
-        map registrations accepted
-        """
-    @property
-    def localization_error(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
-        """
-        (T, 2) |believed - true| position of robots 1, 2 [m]
-        """
-    @property
-    def localization_model(self) -> str:
-        """
-        open_loop_drift or map_correction (what ran)
-        """
-    @property
-    def localization_partial(self) -> int:
-        """
-        accepted with a direction unobserved
-        """
-    @property
-    def localization_rejected_degenerate(self) -> int:
-        ...
-    @property
-    def localization_rejected_few_points(self) -> int:
-        ...
-    @property
-    def localization_rejected_map_mismatch(self) -> int:
-        ...
-    @property
-    def localization_rejections(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        """
-        (T,) map registrations rejected in each period
-        """
-    @property
     def max_formation_error(self) -> float:
         """
         [m]
@@ -2091,11 +1875,6 @@ class SimulationResult:
     def max_joint_force(self) -> float:
         """
         [N]
-        """
-    @property
-    def max_localization_error(self) -> float:
-        """
-        largest robot position error [m]
         """
     @property
     def min_clearance(self) -> float:
@@ -2115,11 +1894,6 @@ class SimulationResult:
     @property
     def object_collided(self) -> bool:
         ...
-    @property
-    def object_localization_error(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
-        """
-        (T, 2) |believed - true| object centre [m], heading [rad]
-        """
     @property
     def object_reference(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
         """
@@ -2169,11 +1943,6 @@ class SimulationResult:
     def real_time_factor(self) -> float:
         """
         simulated time / wall time
-        """
-    @property
-    def relative_formation(self) -> bool:
-        """
-        robot 2 formed from relative geometry
         """
     @property
     def replan_paths(self) -> list:
@@ -2481,9 +2250,83 @@ class PlannerResult:
         """
         (K, 2) after line-of-sight shortcutting [m]
         """
+class ScenarioError(ValueError):
+    pass
+class MapFileNotFoundError(FileNotFoundError):
+    pass
+class ScenarioFile:
+    """
+    A scenario file as the C++ loader reads it (docs/scenarios.md).
+    
+    `scene` holds every setting (defaults from the C++ structs); build_scene(method, quick)
+    returns the complete, validated Scene. hyperspring.scenario.Scenario wraps this.
+    """
+    def build_scene(self, method: str, quick: bool = False, waypoints: typing.Any = None) -> Scene:
+        """
+        The complete, validated Scene for `method` (waypoints: given, or waypoints()).
+        """
+    def planner_grid(self) -> OccupancyGrid:
+        """
+        rasterize(prior map, workspace, planner resolution)
+        """
+    def quick_scene_settings(self) -> tuple[LaserSettings, OptimizerSettings, ControllerSettings, SimulationSettings]:
+        """
+        (laser, optimizer, controller, simulation) with the quick overrides applied
+        """
+    def waypoints(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        """
+        the file's waypoints, or the A* path on the prior map
+        """
+    @property
+    def base_dir(self) -> str:
+        """
+        folder relative paths are resolved against
+        """
+    @property
+    def description(self) -> str:
+        ...
+    @property
+    def expected(self) -> dict:
+        ...
+    @property
+    def method(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def obstacle_maps(self) -> list:
+        """
+        [(file, offset)] of scene.obstacles.grids
+        """
+    @property
+    def planner(self) -> typing.Any:
+        ...
+    @property
+    def prior_maps(self) -> list:
+        """
+        [(file, offset)] of scene.prior_map.grids
+        """
+    @property
+    def quick(self) -> dict:
+        ...
+    @property
+    def scene(self) -> Scene:
+        """
+        the Scene as read (file waypoints; default method's model)
+        """
+    @property
+    def source(self) -> str:
+        """
+        file name used in messages
+        """
 def _view_address(points: typing.Any) -> int:
     """
     Address of the data the core sees for `points` (testing aid: equals the array's own address when no copy is made).
+    """
+def add_walls(workspace: Workspace, obstacles: Obstacles) -> Obstacles:
+    """
+    A copy of `obstacles` with the workspace's four walls (when walls is on) appended as polygons.
     """
 def arc_length(polyline: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
     """
@@ -2498,6 +2341,10 @@ def arc_length(polyline: typing.Any) -> typing.Annotated[numpy.typing.NDArray[nu
     -------
     ndarray, shape (N,)
         Cumulative length from 0 [m].
+    """
+def boundary_points(obstacle_set: ObstacleSet, workspace: Workspace, spacing: typing.SupportsFloat | typing.SupportsIndex = 0.02) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+    """
+    (M, 2) points every `spacing` [m] on the set's boundaries (grids: occupied_boundary_points; walls' inner faces when workspace.walls). Laser stand-ins for the optimiser-only mode.
     """
 @typing.overload
 def certify_path(poses: typing.Any, length: typing.SupportsFloat | typing.SupportsIndex, width: typing.SupportsFloat | typing.SupportsIndex, obstacles: Obstacles, settings: CertificateSettings = ...) -> CertificateResult:
@@ -2581,6 +2428,14 @@ def inflate(grid: OccupancyGrid, radius: typing.SupportsFloat | typing.SupportsI
     """
     The grid with every cell whose square comes strictly closer than radius [m] (>= 0) to a blocked cell marked occupied (Euclidean disc dilation).
     """
+def load_ros_map(yaml_path: str) -> OccupancyGrid:
+    """
+    A ROS map_server map (YAML + PGM) as an OccupancyGrid.
+    """
+def load_scenario_file(path: str) -> ScenarioFile:
+    """
+    Reads and validates a scenario file.
+    """
 def make_box(center: typing.Any, size_x: typing.SupportsFloat | typing.SupportsIndex, size_y: typing.SupportsFloat | typing.SupportsIndex, theta: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> ConvexPolygon:
     """
     A box as a counter-clockwise ConvexPolygon.
@@ -2593,6 +2448,14 @@ def make_box(center: typing.Any, size_x: typing.SupportsFloat | typing.SupportsI
         Full side lengths along the box's own x and y [m], > 0.
     theta : float
         Rotation about the centre [rad]. For 0 the vertices are exactly center +- size/2.
+    """
+def map_image_path(yaml_path: str) -> str:
+    """
+    The image file a map YAML names (checked metadata; resolved against its folder).
+    """
+def map_image_to_grid(yaml_path: str, image: typing.Annotated[numpy.typing.ArrayLike, numpy.uint16], maxval: typing.SupportsInt | typing.SupportsIndex) -> OccupancyGrid:
+    """
+    The grid of an already-decoded image (H, W) under the map YAML's resolution, origin and mode.
     """
 def merge_occupied_boxes(grid: OccupancyGrid, unknown_is_occupied: bool = False) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 4]"]:
     """
@@ -2630,6 +2493,10 @@ def optimize_batch(optimizer: SpringPathOptimizer, problems: collections.abc.Seq
     ------
     ValueError
         For threads < 0 and for the first invalid problem ("problems[i]: ...").
+    """
+def parse_scenario_text(text: str, source: str = '<string>', base_dir: str = '.') -> ScenarioFile:
+    """
+    parse_scenario: the same from YAML text.
     """
 def path_headings(path: typing.Any, rule: HeadingRule = ..., start_heading: typing.SupportsFloat | typing.SupportsIndex | None = None, goal_heading: typing.SupportsFloat | typing.SupportsIndex | None = None) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
     """
@@ -2679,6 +2546,26 @@ def plan_path(grid: OccupancyGrid, start: typing.Any, goal: typing.Any, settings
         Bad input; start or goal outside the grid or blocked after inflation (named).
     NoPathError
         Start and goal are not connected in the inflated grid.
+    """
+def polygon_signed_distance(polygon: ConvexPolygon, points: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    """
+    (M,) signed distances [m] of (M, 2) points to a convex polygon: > 0 outside, < 0 inside.
+    """
+def rasterize(obstacle_set: ObstacleSet, workspace: Workspace, resolution: typing.SupportsFloat | typing.SupportsIndex) -> OccupancyGrid:
+    """
+    The OccupancyGrid of an ObstacleSet for the global planner.
+    
+    Its first grid with every other obstacle burnt in, or without a grid a free grid over the
+    workspace at `resolution` [m]. A cell is occupied when an obstacle comes within half a cell
+    diagonal of its centre; grid_unknown_is_occupied marks unknown cells occupied.
+    """
+def rasterize_obstacles(shapes: Obstacles, maps: collections.abc.Sequence[OccupancyGrid], unknown_is_occupied: bool, lower: typing.Any, upper: typing.Any, resolution: typing.SupportsFloat | typing.SupportsIndex) -> OccupancyGrid:
+    """
+    rasterize on exact shapes (polygons, circles) and grids (see occupancy_grid.hpp).
+    """
+def read_pgm(path: str) -> tuple[numpy.typing.NDArray[numpy.uint16], int]:
+    """
+    (image (H, W) uint16, row 0 the top; maxval) of a P5 or P2 PGM.
     """
 def rectangle_circle_clearance(pose: typing.Any, length: typing.SupportsFloat | typing.SupportsIndex, width: typing.SupportsFloat | typing.SupportsIndex, circle: typing.Any) -> float:
     """
@@ -2772,6 +2659,10 @@ def segment_free(grid: OccupancyGrid, a: typing.Any, b: typing.Any, unknown_is_o
 def simulate(scene: Scene, callback: typing.Any = None) -> SimulationResult:
     """
     Simulator(scene).run(callback).
+    """
+def to_obstacles(obstacle_set: ObstacleSet) -> Obstacles:
+    """
+    Exact geometry of an ObstacleSet (boxes and merged grid cells as polygons), no walls.
     """
 def unwrap_angles(angles: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
     """
