@@ -80,16 +80,33 @@ returns the complete, validated Scene. hyperspring.scenario.Scenario wraps this.
              return py::make_tuple(s.quick.laser, s.quick.optimizer, s.quick.controller, s.quick.simulation);
            },
            "(laser, optimizer, controller, simulation) with the quick overrides applied")
+      .def_property_readonly("realistic",
+                             [](const io::Scenario& s) {
+                               py::dict out;
+                               for (const auto& [section, keys] : s.realistic.keys) {
+                                 py::object obj = section == "laser" ? py::cast(s.realistic.laser)
+                                                                     : py::cast(s.realistic.localization);
+                                 py::dict values;
+                                 for (const std::string& k : keys) values[py::str(k)] = obj.attr(k.c_str());
+                                 out[py::str(section)] = values;
+                               }
+                               return out;
+                             })
+      .def("realistic_scene_settings",
+           [](const io::Scenario& s, bool quick) {
+             return py::make_tuple(quick ? s.realistic.quick_laser : s.realistic.laser, s.realistic.localization);
+           },
+           py::arg("quick") = false, "(laser, localization) with the realistic overrides applied")
       .def("planner_grid", &io::Scenario::planner_grid, "rasterize(prior map, workspace, planner resolution)")
       .def("waypoints", &io::Scenario::waypoints, "the file's waypoints, or the A* path on the prior map")
       .def(
           "build_scene",
-          [](const io::Scenario& s, const std::string& method, bool quick, py::object waypoints) {
+          [](const io::Scenario& s, const std::string& method, bool quick, py::object waypoints, bool realistic) {
             const io::Method m = io::parse_method(method);
-            if (waypoints.is_none()) return s.build_scene(m, quick);
-            return s.build_scene(m, quick, to_rows(waypoints, "waypoints"));
+            if (waypoints.is_none()) return s.build_scene(m, quick, s.waypoints(), realistic);
+            return s.build_scene(m, quick, to_rows(waypoints, "waypoints"), realistic);
           },
-          py::arg("method"), py::arg("quick") = false, py::arg("waypoints") = py::none(),
+          py::arg("method"), py::arg("quick") = false, py::arg("waypoints") = py::none(), py::arg("realistic") = false,
           "The complete, validated Scene for `method` (waypoints: given, or waypoints()).");
   m.def("load_scenario_file", &io::load_scenario, py::arg("path"), "Reads and validates a scenario file.");
   m.def("parse_scenario_text", &io::parse_scenario, py::arg("text"), py::arg("source") = "<string>",

@@ -87,3 +87,44 @@ def test_figure(tmp_path):
     r = hs.Simulator(drifting_doorway(1)).run()
     out = plot_localization_error(r, tmp_path / "loc.png", goal_tolerance=0.05)
     assert out.exists() and out.stat().st_size > 1000
+
+
+ROOT = __import__("pathlib").Path(__file__).resolve().parents[1]
+
+
+@pytest.mark.parametrize("name", ["paper", "doorway", "depot", "corridor_turn", "slalom"])
+def test_every_shipped_scenario_has_a_realistic_variant(name):
+    from hyperspring.scenario import load_scenario
+    sc = load_scenario(ROOT / "scenarios" / f"{name}.yaml")
+    assert sc.realistic == {"laser": {"noise_std": 0.02}, "localization": {"drift_xy": 0.03, "drift_theta": 0.015}}
+    plain, real = sc.scene(), sc.with_overrides(realistic=True).scene()
+    assert plain.localization.drift_xy == 0.0 and plain.laser.noise_std == 0.0
+    assert real.localization.drift_xy == 0.03 and real.localization.drift_theta == 0.015
+    assert real.laser.noise_std == 0.02 and real.laser.beams == plain.laser.beams
+    quick = sc.with_overrides(quick=True, realistic=True)
+    assert quick.scene().laser.beams == sc.with_overrides(quick=True).scene().laser.beams
+    assert quick.scene().laser.noise_std == 0.02 and quick.localization["drift_xy"] == 0.03
+    assert "realistic=True" in repr(quick)
+
+
+def test_issue17_keys_in_a_scenario_file():
+    from hyperspring.scenario import ScenarioError, parse_scenario
+    text = (ROOT / "scenarios" / "paper.yaml").read_text()
+    text = text.replace("localization: {drift_xy: 0.0, drift_theta: 0.0}",
+                        "localization: {drift_xy: 0.01, drift_theta: 0.0, model: open_loop_drift, correction_rate: 2,"
+                        " correction_beam_stride: 3, correction_min_points: 12, correction_max_distance: 0.3,"
+                        " correction_min_inlier_fraction: 0.4}")
+    text = text.replace("controller: {control_rate: 20, replan_rate: 2, cruise_speed: 0.4}",
+                        "controller: {control_rate: 20, replan_rate: 2, cruise_speed: 0.4, formation: relative,"
+                        " relative_heading_noise: 0.001, compliance: 0.0}")
+    s = parse_scenario(text, base_dir=ROOT / "scenarios").scene()
+    loc, ctl = s.localization, s.controller
+    assert loc.model == hs.LocalizationModel.open_loop_drift and loc.correction_rate == 2
+    assert (loc.correction_beam_stride, loc.correction_min_points) == (3, 12)
+    assert loc.correction_max_distance == 0.3 and loc.correction_min_inlier_fraction == 0.4
+    assert ctl.formation == hs.FormationControl.relative
+    assert ctl.relative_heading_noise == 0.001 and ctl.compliance == 0.0
+    with pytest.raises(ScenarioError, match="localization.model"):
+        parse_scenario(text.replace("model: open_loop_drift", "model: amcl"), base_dir=ROOT / "scenarios")
+    with pytest.raises(ScenarioError, match="controller.formation"):
+        parse_scenario(text.replace("formation: relative", "formation: tight"), base_dir=ROOT / "scenarios")

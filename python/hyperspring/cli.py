@@ -84,6 +84,8 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--seed", type=int, default=None, metavar="N", help="override the file's seed (noise, drift)")
     r.add_argument("--out", metavar="DIR", default=None, help="output folder (default: out/<name>-<method>)")
     r.add_argument("--quick", action="store_true", help="apply the file's `quick:` reduced settings")
+    r.add_argument("--realistic", action="store_true",
+                   help="apply the file's `realistic:` drift and laser noise (issue 17; `expected` is not enforced)")
     r.add_argument("--gif", action="store_true", help="also write an animated GIF of the run")
 
     pl = sub.add_parser("plot", help="re-plot a saved result",
@@ -277,7 +279,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     from .scenario import load_scenario
 
     base = load_scenario(args.scenario)
-    sc = base.with_overrides(method=args.method, seed=args.seed, quick=args.quick)
+    sc = base.with_overrides(method=args.method, seed=args.seed, quick=args.quick, realistic=args.realistic)
     m = sc.method
     out = Path(args.out) if args.out else Path("out") / f"{sc.name}-{m}"
     out.mkdir(parents=True, exist_ok=True)
@@ -287,12 +289,14 @@ def cmd_run(args: argparse.Namespace) -> int:
              "--seed does not change the run")
     res = run_scenario(sc, m, progress=sys.stderr, record_scans=120 if args.gif else 0)
     res.meta["quick"] = bool(args.quick)
+    res.meta["realistic"] = bool(args.realistic)
     save_result(out / "result.npz", res)
     met = metrics(res, base, m)
     (out / "metrics.json").write_text(json.dumps({"scenario": sc.name, "method": m, "seed": sc.seed, **met}, indent=2))
     write_run_figures(out, sc, res, m, gif=args.gif, quick=args.quick)
     print(_table({m: met}))
-    return _exit_code(succeeded(res), _check_expected(sc.name, m, met, args.quick))
+    as_expected = True if args.realistic else _check_expected(sc.name, m, met, args.quick)
+    return _exit_code(succeeded(res), as_expected)
 
 
 def cmd_plot(args: argparse.Namespace) -> int:

@@ -100,13 +100,15 @@ class Scenario:
 
     Attributes are plain Python values in SI units (docs/scenarios.md), read from the C++
     loader's result (``_core.ScenarioFile``); with ``quick`` the file's quick overrides are
-    applied. Build the C++ scene with :meth:`scene`.
+    applied, with ``realistic`` its drift and laser-noise overrides (issue 17). Build the C++
+    scene with :meth:`scene`.
     """
 
     def __init__(self, file, *, quick: bool = False, method: Optional[str] = None, seed: Optional[int] = None,
-                 _cache: Optional[dict] = None):
+                 _cache: Optional[dict] = None, realistic: bool = False):
         self._file = file
         self._quick = quick
+        self._realistic = realistic
         self._cache = {} if _cache is None else _cache  # planned waypoints, shared by with_overrides copies
         s = file.scene
         laser, opt, ctl, sim = file.quick_scene_settings() if quick else (s.laser, s.optimizer, s.controller,
@@ -132,11 +134,16 @@ class Scenario:
         self.baseline = {"radius": o["baseline_radius"], "k": o["baseline_k"]}
         self.laser, self.controller, self.simulation = _fields(laser), _fields(ctl), _fields(sim)
         self.localization = _fields(s.localization)
+        if realistic:
+            r_laser, r_loc = file.realistic_scene_settings(quick)
+            self.laser, self.localization = _fields(r_laser), _fields(r_loc)
+        self.realistic: dict = file.realistic
         self.expected: Dict[str, Expected] = {m: Expected(**e) for m, e in file.expected.items()}
         self.quick: dict = file.quick
 
     def __repr__(self) -> str:
-        return f"Scenario(name={self.name!r}, source={self.source!r}, method={self.method!r}, quick={self._quick})"
+        return (f"Scenario(name={self.name!r}, source={self.source!r}, method={self.method!r}, quick={self._quick}"
+                + (", realistic=True)" if self._realistic else ")"))
 
     # ---------------------------------------------------------------- derived
     @property
@@ -145,12 +152,14 @@ class Scenario:
         return self.supports[1] - self.supports[0]
 
     def with_overrides(self, *, method: Optional[str] = None, seed: Optional[int] = None,
-                       quick: bool = False) -> "Scenario":
-        """A copy with another default method, seed, and/or the file's ``quick`` overrides applied."""
+                       quick: bool = False, realistic: bool = False) -> "Scenario":
+        """A copy with another default method, seed, and/or the file's ``quick`` or ``realistic``
+        overrides applied."""
         if method is not None and method not in METHODS:
             raise ScenarioError(f"{self.source}: method: expected one of {', '.join(METHODS)}, got {method!r}")
         return Scenario(self._file, quick=quick or self._quick, method=method or self.method,
-                        seed=self.seed if seed is None else seed, _cache=self._cache)
+                        seed=self.seed if seed is None else seed, _cache=self._cache,
+                        realistic=realistic or self._realistic)
 
     def waypoints(self) -> np.ndarray:
         """Via-points of the object's centre (K×2 float64 [m]): the file's, or the A* path on the prior map."""
@@ -160,7 +169,7 @@ class Scenario:
 
     def scene(self, method: Optional[str] = None):
         """The C++ ``hyperspring.Scene`` for this scenario (``method`` overrides the default); validated."""
-        scene = self._file.build_scene(method or self.method, self._quick, self.waypoints())
+        scene = self._file.build_scene(method or self.method, self._quick, self.waypoints(), self._realistic)
         scene.seed = self.seed
         return scene
 

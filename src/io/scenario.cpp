@@ -53,13 +53,17 @@ RowMatrixX2d Scenario::waypoints() const {
   }
 }
 
-Scene Scenario::build_scene(Method m, bool quick_settings, const RowMatrixX2d& via) const {
+Scene Scenario::build_scene(Method m, bool quick_settings, const RowMatrixX2d& via, bool realistic_settings) const {
   Scene s = scene;
   if (quick_settings) {
     s.laser = quick.laser;
     s.optimizer = quick.optimizer;
     s.controller = quick.controller;
     s.simulation = quick.simulation;
+  }
+  if (realistic_settings) {
+    s.laser = quick_settings ? realistic.quick_laser : realistic.laser;
+    s.localization = realistic.localization;
   }
   s.optimizer.model = obstacle_model(m);
   s.waypoints = via;

@@ -18,7 +18,7 @@ namespace {
 const std::vector<std::string> kTopKeys = {"format", "name", "description", "seed", "workspace", "obstacles",
                                            "prior_map", "object", "supports", "robots", "start", "goal", "path",
                                            "method", "sensor", "localization", "controller", "simulation",
-                                           "expected", "quick"};
+                                           "expected", "quick", "realistic"};
 const std::vector<std::string> kMethods = {"hyperelliptic", "baseline", "none"};
 
 std::string strip(const std::string& s) {
@@ -146,6 +146,24 @@ void read_quick(const Reader& r, const YAML::Node& v, Scenario* sc) {
   if (cd["simulation"]) read_simulation(r, cd["simulation"], "quick.simulation", &q.simulation, &q.keys["simulation"]);
 }
 
+// Issue 17: drift and laser noise of a realistic run, on top of the full and the quick laser.
+void read_realistic(const Reader& r, const YAML::Node& v, Scenario* sc) {
+  const YAML::Node d = r.mapping(v, "realistic", {"laser", "localization"});
+  const YAML::Node& cd = d;
+  RealisticOverrides& q = sc->realistic;
+  q.laser = sc->scene.laser;
+  q.quick_laser = sc->quick.laser;
+  q.localization = sc->scene.localization;
+  if (cd["laser"]) {
+    read_laser(r, cd["laser"], "realistic.laser", &q.laser, &q.keys["laser"]);
+    read_laser(r, cd["laser"], "realistic.laser", &q.quick_laser, nullptr);
+  }
+  if (cd["localization"]) {
+    read_localization(r, cd["localization"], "realistic.localization", &q.localization);
+    for (const auto& kv : cd["localization"]) q.keys["localization"].push_back(kv.first.as<std::string>());
+  }
+}
+
 Scenario parse_document(const Reader& r, const YAML::Node& raw) {
   const YAML::Node d = r.mapping(raw, "", kTopKeys, {"format", "name", "obstacles", "start", "goal"});
   const YAML::Node& cd = d;
@@ -185,6 +203,7 @@ Scenario parse_document(const Reader& r, const YAML::Node& raw) {
   cross_checks(r, s);
   read_expected(r, cd["expected"], &sc);
   read_quick(r, cd["quick"], &sc);
+  read_realistic(r, cd["realistic"], &sc);
   try {
     s.validate();
   } catch (const std::invalid_argument& e) {

@@ -64,6 +64,15 @@ struct QuickOverrides {
   std::map<std::string, std::vector<std::string>> keys;
 };
 
+/// `realistic:` overrides (issue 17): localisation drift and laser noise a user meets. The
+/// file's keys applied on top of the full settings (`laser`, `localization`) and, for a
+/// quick realistic run, on top of the quick laser (`quick_laser`); `keys` as in QuickOverrides.
+struct RealisticOverrides {
+  LaserSettings laser, quick_laser;
+  LocalizationSettings localization;
+  std::map<std::string, std::vector<std::string>> keys;
+};
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -78,6 +87,7 @@ struct Scenario {
   std::vector<MapSource> prior_maps;      ///< sources of scene.prior_map.grids
   std::map<std::string, Expected> expected;  ///< by method name
   QuickOverrides quick;
+  RealisticOverrides realistic;
 
   /// The planner's grid: rasterize(prior map, workspace, planner resolution). Needs a planner.
   OccupancyGrid planner_grid() const;
@@ -89,7 +99,11 @@ struct Scenario {
   Scene build_scene(Method method, bool quick = false) const { return build_scene(method, quick, waypoints()); }
   Scene build_scene(bool quick = false) const { return build_scene(method, quick); }
   /// The same with given waypoints (e.g. a cached waypoints() result).
-  Scene build_scene(Method method, bool quick, const RowMatrixX2d& waypoints) const;
+  Scene build_scene(Method method, bool quick, const RowMatrixX2d& waypoints) const {
+    return build_scene(method, quick, waypoints, false);
+  }
+  /// The same with, when `realistic`, the realistic overrides applied (issue 17).
+  Scene build_scene(Method method, bool quick, const RowMatrixX2d& waypoints, bool realistic) const;
 };
 
 /// Reads and validates a scenario file (maps relative to it). Throws ScenarioError.
