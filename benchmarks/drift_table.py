@@ -83,7 +83,7 @@ def main():
         for after in configs:
             m = measure(name, args, after)
             print(f"| {m['scene']} | {m['config']} | {m['success']}/{m['n']} | {m['dropped']} | {m['collided']} | "
-                  f"{m['max_form_mm']:.1f} | {m['max_force']:.0f} | {m['final_loc_mm']:.1f} | {m['max_loc_mm']:.0f} | "
+                  f"{m['max_form_mm']:.2f} | {m['max_force']:.0f} | {m['final_loc_mm']:.1f} | {m['max_loc_mm']:.0f} | "
                   f"{m['corrections']} / {m['rejected']} | {m['rtf']:.0f}x |", flush=True)
     print(f"({time.time() - t0:.0f} s wall)")
 
