@@ -128,3 +128,10 @@ def test_issue17_keys_in_a_scenario_file():
         parse_scenario(text.replace("model: open_loop_drift", "model: amcl"), base_dir=ROOT / "scenarios")
     with pytest.raises(ScenarioError, match="controller.formation"):
         parse_scenario(text.replace("formation: relative", "formation: tight"), base_dir=ROOT / "scenarios")
+
+
+def test_cli_run_realistic(tmp_path, capsys):
+    from hyperspring import cli
+    rc = cli.main(["run", str(ROOT / "scenarios" / "doorway.yaml"), "--quick", "--realistic", "--out", str(tmp_path)])
+    assert rc == cli.EXIT_OK, capsys.readouterr().err
+    assert (tmp_path / "result.npz").exists()
