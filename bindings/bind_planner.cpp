@@ -64,7 +64,9 @@ OccupancyGrid make_grid(py::handle cells, double resolution, py::handle origin) 
 
 }  // namespace
 
-void bind_planner(py::module_& m) {
+namespace {
+
+void bind_occupancy_grid(py::module_& m) {
   py::class_<OccupancyGrid>(m, "OccupancyGrid", R"doc(
 Occupancy grid in the world frame (ROS OccupancyGrid semantics).
 
@@ -135,7 +137,9 @@ origin : (2,) array-like
                ", resolution=" + format_value(g.resolution) + ", origin=(" + format_value(g.origin.x()) + ", " +
                format_value(g.origin.y()) + "))";
       });
+}
 
+void bind_grid_functions(py::module_& m) {
   m.def("merge_occupied_boxes", &merge_occupied_boxes, py::arg("grid"), py::arg("unknown_is_occupied") = false,
         py::call_guard<py::gil_scoped_release>(),
         "Blocked cells merged greedily into disjoint boxes covering exactly them: (K, 4) float64 "
@@ -176,32 +180,18 @@ origin : (2,) array-like
       },
       py::arg("grid"), py::arg("a"), py::arg("b"), py::arg("unknown_is_occupied") = true,
       "True when every cell the segment a -> b [m] passes through (supercover) is in bounds and not blocked.");
+}
 
-  if (!py::detail::get_type_info(typeid(HeadingRule))) {  // path_utils' bindings may register it first
-    py::enum_<HeadingRule>(m, "HeadingRule", "How headings along a path are derived.")
-        .value("tangent", HeadingRule::tangent, "direction of the path (central differences)")
-        .value("interpolate", HeadingRule::interpolate, "start heading to goal heading, linear in arc length");
-  }
-
+void bind_planner_types(py::module_& m) {
+  // HeadingRule is registered by bind_geometry (path_utils), which runs first.
   py::register_exception<NoPathError>(m, "NoPathError", PyExc_RuntimeError);
 
   py::class_<PlannerSettings>(m, "PlannerSettings", "Settings of plan_path; every field is a keyword.")
-      .def(py::init([](double clearance, bool unknown_is_occupied, bool diagonal, bool shortcut, Eigen::Index points,
-                       HeadingRule heading_rule) {
-             PlannerSettings s;
-             s.clearance = clearance;
-             s.unknown_is_occupied = unknown_is_occupied;
-             s.diagonal = diagonal;
-             s.shortcut = shortcut;
-             s.points = points;
-             s.heading_rule = heading_rule;
-             s.validate();
-             return s;
-           }),
-           py::kw_only(), py::arg("clearance") = PlannerSettings{}.clearance,
-           py::arg("unknown_is_occupied") = PlannerSettings{}.unknown_is_occupied,
-           py::arg("diagonal") = PlannerSettings{}.diagonal, py::arg("shortcut") = PlannerSettings{}.shortcut,
-           py::arg("points") = PlannerSettings{}.points, py::arg("heading_rule") = PlannerSettings{}.heading_rule)
+      .def(py::init([](const py::kwargs& kw) {
+        PlannerSettings s = from_kwargs<PlannerSettings>(kw, "PlannerSettings");
+        s.validate();
+        return s;
+      }))
       .def_property(
           "clearance", [](const PlannerSettings& s) { return s.clearance; },
           [](PlannerSettings& s, double v) {
@@ -221,10 +211,8 @@ origin : (2,) array-like
           "N, points of the resampled path, >= 2")
       .def_readwrite("heading_rule", &PlannerSettings::heading_rule, "how headings are derived")
       .def("__repr__", [](const PlannerSettings& s) {
-        return "PlannerSettings(clearance=" + format_value(s.clearance) +
-               ", unknown_is_occupied=" + (s.unknown_is_occupied ? "True" : "False") +
-               ", diagonal=" + (s.diagonal ? "True" : "False") + ", shortcut=" + (s.shortcut ? "True" : "False") +
-               ", points=" + std::to_string(s.points) + ")";
+        return fields_repr(s, "PlannerSettings",
+                           {"clearance", "unknown_is_occupied", "diagonal", "shortcut", "points", "heading_rule"});
       });
 
   py::class_<PlannerResult>(m, "PlannerResult", "Output of plan_path (read-only; arrays are float64, metres).")
@@ -242,7 +230,9 @@ origin : (2,) array-like
         return "PlannerResult(points=" + std::to_string(r.path.rows()) + ", length=" + format_value(r.length) +
                ", expanded=" + std::to_string(r.expanded) + ", path_clear=" + (r.path_clear ? "True" : "False") + ")";
       });
+}
 
+void bind_plan_path(py::module_& m) {
   m.def(
       "plan_path",
       [](const OccupancyGrid& grid, py::handle start, py::handle goal, const PlannerSettings& settings,
@@ -279,6 +269,15 @@ ValueError
 NoPathError
     Start and goal are not connected in the inflated grid.
 )doc");
+}
+
+}  // namespace
+
+void bind_planner(py::module_& m) {
+  bind_occupancy_grid(m);
+  bind_grid_functions(m);
+  bind_planner_types(m);
+  bind_plan_path(m);
 }
 
 }  // namespace hyperspring::bindings

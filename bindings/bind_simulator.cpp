@@ -1,8 +1,7 @@
 // Bindings for the simulator area: Scene and its settings (read/write fields,
 // keyword construction), LaserScan, OdometryDrift, Simulator (step/run release
 // the GIL; a Python callback re-acquires it only while it runs), SimulationResult
-// (time series as NumPy arrays). Types owned by other areas (Circle,
-// ConvexPolygon, PotentialParams) are registered here only if nobody did first.
+// (time series as NumPy arrays).
 #include <string>
 
 #include "bind_localization.hpp"
@@ -15,59 +14,9 @@ namespace hyperspring::bindings {
 
 namespace {
 
-void bind_foreign_types(py::module_& m) {
-  if (!py::detail::get_type_info(typeid(Circle))) {
-    py::class_<Circle>(m, "Circle", "A circular obstacle: centre (2,) [m], radius [m] > 0.")
-        .def(py::init([](py::handle center, double radius) {
-               Circle c;
-               c.center = to_xy(center, "center");
-               c.radius = radius;
-               return c;
-             }),
-             py::arg("center"), py::arg("radius"))
-        .HS_XY(Circle, center, "(2,) centre [m]")
-        .HS_RW(Circle, radius, "radius [m], > 0")
-        .def("__repr__", [](const Circle& c) { return fields_repr(c, "Circle", {"center", "radius"}); });
-  }
-  if (!py::detail::get_type_info(typeid(ConvexPolygon))) {
-    py::class_<ConvexPolygon>(m, "ConvexPolygon", "A convex obstacle polygon: (K, 2) vertices [m], K >= 3, counter-clockwise.")
-        .def(py::init([](py::handle vertices) {
-               ConvexPolygon p;
-               p.vertices = to_rows(vertices, "vertices");
-               return p;
-             }),
-             py::arg("vertices"))
-        .def_property(
-            "vertices", [](const ConvexPolygon& p) { return p.vertices; },
-            [](ConvexPolygon& p, py::handle v) { p.vertices = to_rows(v, "vertices"); }, "(K, 2) float64 [m]")
-        .def("__repr__", [](const ConvexPolygon& p) { return fields_repr(p, "ConvexPolygon", {"vertices"}); });
-  }
-  if (!py::detail::get_type_info(typeid(PotentialParams))) {
-    py::class_<PotentialParams>(m, "PotentialParams", R"doc(
-Parameters of the hyperelliptic potential (Eqs. 1-5); keywords set fields. Defaults are the paper's.
+namespace {
 
-Attributes: length, width [m] > 0; n >= 1; B [m] >= 0; 0 < d_max <= d_min; s1, s2, robot_distance
-(optional, [m]); normalization (Normalization). In a Scene, length, width, s1, s2 and
-robot_distance are taken from Scene.object.
-)doc")
-        .def(py::init([](const py::kwargs& kw) { return from_kwargs<PotentialParams>(kw, "PotentialParams"); }))
-        .HS_RW(PotentialParams, length, "L [m], > 0")
-        .HS_RW(PotentialParams, width, "H [m], > 0")
-        .HS_RW(PotentialParams, n, "shape exponent (Eq. 1), >= 1")
-        .HS_RW(PotentialParams, B, "push coefficient (Eq. 4) [m], >= 0")
-        .HS_RW(PotentialParams, d_max, "saturation bound of d (Eq. 4), > 0")
-        .HS_RW(PotentialParams, d_min, "cut-off of d (Eq. 4), >= d_max")
-        .HS_RW(PotentialParams, s1, "support of robot 1 [m] or None")
-        .HS_RW(PotentialParams, s2, "support of robot 2 [m] or None")
-        .HS_RW(PotentialParams, robot_distance, "C [m] or None")
-        .HS_RW(PotentialParams, normalization, "Normalization")
-        .def("__repr__", [](const PotentialParams& p) {
-          return fields_repr(p, "PotentialParams", {"length", "width", "n", "B", "d_max", "d_min", "normalization"});
-        });
-  }
-}
-
-void bind_scene(py::module_& m) {
+void bind_workspace_and_obstacles(py::module_& m) {
   py::class_<Workspace>(m, "Workspace", "Rectangular workspace [m]; with walls, four boxes just outside it are obstacles.")
       .def(py::init([](const py::kwargs& kw) { return from_kwargs<Workspace>(kw, "Workspace"); }))
       .HS_XY(Workspace, lower, "(2,) lower-left corner [m]")
@@ -129,7 +78,9 @@ Occupied grid cells are merged into boxes (merge_occupied_cells).
         return "ObstacleSet(boxes=" + std::to_string(s.boxes.size()) + ", circles=" + std::to_string(s.circles.size()) +
                ", polygons=" + std::to_string(s.polygons.size()) + ", grids=" + std::to_string(s.grids.size()) + ")";
       });
+}
 
+void bind_object_and_robot(py::module_& m) {
   py::class_<ObjectSpec>(m, "ObjectSpec", "The carried L x H rectangle and its supports s1 < s2 on its x-axis [m].")
       .def(py::init([](const py::kwargs& kw) { return from_kwargs<ObjectSpec>(kw, "ObjectSpec"); }))
       .HS_RW(ObjectSpec, length, "L [m], > 0")
@@ -148,7 +99,9 @@ Occupied grid cells are merged into boxes (merge_occupied_cells).
       .def("__repr__", [](const RobotSpec& r) {
         return fields_repr(r, "RobotSpec", {"radius", "mass", "max_speed", "max_acceleration"});
       });
+}
 
+void bind_sensor_and_control_settings(py::module_& m) {
   py::class_<LaserSettings>(m, "LaserSettings", R"doc(
 The laser at each robot's centre (ROS LaserScan conventions). Defaults: the paper's 360 deg,
 1000 beams (0.36 deg), 4.0 m, no noise.
@@ -224,7 +177,9 @@ range_max [m] > range_min; noise_std [m] >= 0 (Gaussian); dropout_probability in
                            {"physics_rate", "velocity_iterations", "position_iterations", "timeout",
                             "max_formation_error", "max_joint_force", "stop_on_collision"});
       });
+}
 
+void bind_scene_class(py::module_& m) {
   py::class_<PreplannedPath>(m, "PreplannedPath", "The preplanned path of a scene (read-only).")
       .HS_RO(PreplannedPath, object_poses, "(N, 3) object centre and heading [m, rad]")
       .HS_RO(PreplannedPath, P, "(N, 2) robot 1's pathway points [m]")
@@ -297,7 +252,18 @@ seed : int
       });
 }
 
-void bind_run(py::module_& m) {
+}  // namespace
+
+void bind_scene(py::module_& m) {
+  bind_workspace_and_obstacles(m);
+  bind_object_and_robot(m);
+  bind_sensor_and_control_settings(m);
+  bind_scene_class(m);
+}
+
+namespace {
+
+void bind_sensing_types(py::module_& m) {
   py::class_<LaserScan>(m, "LaserScan", "One scan (ROS LaserScan conventions): +inf no return, -inf too close.")
       .HS_RO(LaserScan, time, "[s]")
       .HS_RO(LaserScan, robot, "0: robot 1, 1: robot 2")
@@ -331,7 +297,9 @@ void bind_run(py::module_& m) {
       .value("goal_reached", EventKind::goal_reached, "the robots believe the object is at the goal")
       .value("timeout", EventKind::timeout, "simulated time ran out")
       .value("stopped", EventKind::stopped, "request_stop() or stop_on_collision");
+}
 
+void bind_events_and_state(py::module_& m) {
   py::class_<SimulationEvent>(m, "SimulationEvent", "An event: time [s], kind, position (2,) [m], robot (-1: none), value.")
       .HS_RO(SimulationEvent, time, "[s]")
       .HS_RO(SimulationEvent, kind, "EventKind")
@@ -375,7 +343,9 @@ void bind_run(py::module_& m) {
       .HS_RO(ReplanRecord, obstacle_points, "scan points given to the optimiser")
       .HS_RO(ReplanRecord, active_points, "points with a push on the final path")
       .HS_RO(ReplanRecord, wall_time, "optimiser wall time [s]");
+}
 
+void bind_result(py::module_& m) {
   py::class_<SimulationResult> result(m, "SimulationResult", R"doc(
 Result of a run. Time series have one row per control step (row 0: t = 0), float64:
 t (T,) [s]; object_true, object_believed, object_reference, robot1_true, robot2_true,
@@ -452,7 +422,9 @@ robot1_believed, robot2_believed (T, 3) [m, m, rad]; clearance, robot_clearance 
         d["real_time_factor"] = r.real_time_factor;
         return d;
       }, "dict of the summary metrics");
+}
 
+void bind_simulator_class(py::module_& m) {
   const auto run = [](Simulator& sim, py::object callback) {
     if (callback.is_none()) {
       py::gil_scoped_release nogil;
@@ -498,8 +470,16 @@ Both release the GIL.
 
 }  // namespace
 
+void bind_run(py::module_& m) {
+  bind_sensing_types(m);
+  bind_events_and_state(m);
+  bind_result(m);
+  bind_simulator_class(m);
+}
+
+}  // namespace
+
 void bind_simulator(py::module_& m) {
-  bind_foreign_types(m);
   bind_scene(m);
   bind_run(m);
 }

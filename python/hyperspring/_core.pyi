@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['BoxObstacle', 'CertificateResult', 'CertificateSettings', 'Circle', 'ControllerSettings', 'ConvexPolygon', 'EventKind', 'FormationControl', 'HeadingRule', 'HyperellipticPotential', 'IterationOrder', 'LaserScan', 'LaserSettings', 'LocalizationModel', 'LocalizationSettings', 'MapFileNotFoundError', 'NetRepulsion', 'NoPathError', 'Normalization', 'ObjectSpec', 'ObstacleModel', 'ObstacleSet', 'Obstacles', 'OccupancyGrid', 'OdometryDrift', 'OptimizerResult', 'OptimizerSettings', 'PlannerResult', 'PlannerSettings', 'PotentialParams', 'PreplannedPath', 'ReplanRecord', 'RobotSpec', 'ScenarioError', 'ScenarioFile', 'Scene', 'SimulationEvent', 'SimulationResult', 'SimulationSettings', 'SimulationState', 'Simulator', 'SpringPathOptimizer', 'Workspace', 'add_walls', 'arc_length', 'boundary_points', 'certify_path', 'inflate', 'load_ros_map', 'load_scenario_file', 'make_box', 'map_image_path', 'map_image_to_grid', 'merge_occupied_boxes', 'merge_occupied_cells', 'obstacle_model_names', 'occupied_boundary_points', 'optimize_batch', 'parse_scenario_text', 'path_headings', 'plan_path', 'polygon_signed_distance', 'rasterize', 'rasterize_obstacles', 'read_pgm', 'rectangle_circle_clearance', 'rectangle_point_clearance', 'rectangle_polygon_clearance', 'resample_polyline', 'run_batch', 'segment_free', 'simulate', 'to_obstacles', 'unwrap_angles']
+__all__: list[str] = ['BoxObstacle', 'CertificateResult', 'CertificateSettings', 'Circle', 'ControllerSettings', 'ConvexPolygon', 'EventKind', 'HeadingRule', 'HyperellipticPotential', 'IterationOrder', 'LaserScan', 'LaserSettings', 'LocalizationSettings', 'MapFileNotFoundError', 'NetRepulsion', 'NoPathError', 'Normalization', 'ObjectSpec', 'ObstacleModel', 'ObstacleSet', 'Obstacles', 'OccupancyGrid', 'OdometryDrift', 'OptimizerResult', 'OptimizerSettings', 'PlannerResult', 'PlannerSettings', 'PotentialParams', 'PreplannedPath', 'ReplanRecord', 'RobotSpec', 'ScenarioError', 'ScenarioFile', 'Scene', 'SimulationEvent', 'SimulationResult', 'SimulationSettings', 'SimulationState', 'Simulator', 'SpringPathOptimizer', 'Workspace', 'add_walls', 'arc_length', 'boundary_points', 'certify_path', 'inflate', 'load_ros_map', 'load_scenario_file', 'make_box', 'map_image_path', 'map_image_to_grid', 'merge_occupied_boxes', 'merge_occupied_cells', 'obstacle_model_names', 'occupied_boundary_points', 'optimize_batch', 'parse_scenario_text', 'path_headings', 'plan_path', 'polygon_signed_distance', 'rasterize', 'rasterize_obstacles', 'read_pgm', 'rectangle_circle_clearance', 'rectangle_point_clearance', 'rectangle_polygon_clearance', 'resample_polyline', 'run_batch', 'segment_free', 'simulate', 'to_obstacles', 'unwrap_angles']
 class Normalization:
     """
     How the summed push of the obstacle points is normalised.
@@ -88,6 +88,98 @@ class NetRepulsion:
         """
         moment about the centre [m^2], counter-clockwise positive
         """
+class PotentialParams:
+    """
+    Parameters of the hyperelliptic potential (Eqs. 1-5); keywords set fields. Defaults are the paper's.
+    
+    Attributes: length, width [m] > 0; n >= 1; B [m] >= 0; 0 < d_max <= d_min; s1, s2, robot_distance
+    (optional, [m]); normalization (Normalization). In a Scene, length, width, s1, s2 and
+    robot_distance are taken from Scene.object.
+    """
+    def __init__(self, **kwargs) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def B(self) -> float:
+        """
+        push coefficient (Eq. 4) [m], >= 0
+        """
+    @B.setter
+    def B(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def d_max(self) -> float:
+        """
+        saturation bound of d (Eq. 4), > 0
+        """
+    @d_max.setter
+    def d_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def d_min(self) -> float:
+        """
+        cut-off of d (Eq. 4), >= d_max
+        """
+    @d_min.setter
+    def d_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def length(self) -> float:
+        """
+        L [m], > 0
+        """
+    @length.setter
+    def length(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def n(self) -> float:
+        """
+        shape exponent (Eq. 1), >= 1
+        """
+    @n.setter
+    def n(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def normalization(self) -> Normalization:
+        """
+        Normalization
+        """
+    @normalization.setter
+    def normalization(self, arg0: Normalization) -> None:
+        ...
+    @property
+    def robot_distance(self) -> float | None:
+        """
+        C [m] or None
+        """
+    @robot_distance.setter
+    def robot_distance(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
+        ...
+    @property
+    def s1(self) -> float | None:
+        """
+        support of robot 1 [m] or None
+        """
+    @s1.setter
+    def s1(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
+        ...
+    @property
+    def s2(self) -> float | None:
+        """
+        support of robot 2 [m] or None
+        """
+    @s2.setter
+    def s2(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
+        ...
+    @property
+    def width(self) -> float:
+        """
+        H [m], > 0
+        """
+    @width.setter
+    def width(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
 class HyperellipticPotential:
     """
     Hyperelliptic approximation of the carried L x H rectangle and its repulsion (Eqs. 1-5).
@@ -315,7 +407,7 @@ class CertificateSettings:
     max_checks : int
         Upper bound on the poses to check, >= 1; a path needing more raises ValueError.
     """
-    def __init__(self, *, corner_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.002, max_checks: typing.SupportsInt | typing.SupportsIndex = 10000000) -> None:
+    def __init__(self, **kwargs) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -552,7 +644,7 @@ class OptimizerSettings:
     """
     model: ObstacleModel
     order: IterationOrder
-    def __init__(self, *, k: typing.SupportsFloat | typing.SupportsIndex = 3.0, iterations: typing.SupportsInt | typing.SupportsIndex = 30, order: IterationOrder = ..., model: ObstacleModel = ..., levenberg: typing.SupportsFloat | typing.SupportsIndex = 0.001, max_step: typing.SupportsFloat | typing.SupportsIndex = 0.05, max_dtheta: typing.SupportsFloat | typing.SupportsIndex = 0.1, tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-06, baseline_radius: typing.SupportsFloat | typing.SupportsIndex = 0.6, baseline_k: typing.SupportsFloat | typing.SupportsIndex = 0.05) -> None:
+    def __init__(self, **kwargs) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -597,6 +689,22 @@ class OptimizerSettings:
         ...
     @max_step.setter
     def max_step(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def model_name(self) -> str:
+        """
+        a registered obstacle model by name (obstacle_model_names()); overrides `model` when set
+        """
+    @model_name.setter
+    def model_name(self, arg0: str) -> None:
+        ...
+    @property
+    def model_parameters(self) -> dict[str, float]:
+        """
+        coefficients of a plug-in model, by name (dict[str, float]); built-in models take none
+        """
+    @model_parameters.setter
+    def model_parameters(self, arg0: collections.abc.Mapping[str, typing.SupportsFloat | typing.SupportsIndex]) -> None:
         ...
     @property
     def tolerance(self) -> float:
@@ -711,98 +819,6 @@ class SpringPathOptimizer:
         ...
     @property
     def settings(self) -> OptimizerSettings:
-        ...
-class PotentialParams:
-    """
-    Parameters of the hyperelliptic potential (Eqs. 1-5); keywords set fields. Defaults are the paper's.
-    
-    Attributes: length, width [m] > 0; n >= 1; B [m] >= 0; 0 < d_max <= d_min; s1, s2, robot_distance
-    (optional, [m]); normalization (Normalization). In a Scene, length, width, s1, s2 and
-    robot_distance are taken from Scene.object.
-    """
-    def __init__(self, **kwargs) -> None:
-        ...
-    def __repr__(self) -> str:
-        ...
-    @property
-    def B(self) -> float:
-        """
-        push coefficient (Eq. 4) [m], >= 0
-        """
-    @B.setter
-    def B(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def d_max(self) -> float:
-        """
-        saturation bound of d (Eq. 4), > 0
-        """
-    @d_max.setter
-    def d_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def d_min(self) -> float:
-        """
-        cut-off of d (Eq. 4), >= d_max
-        """
-    @d_min.setter
-    def d_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def length(self) -> float:
-        """
-        L [m], > 0
-        """
-    @length.setter
-    def length(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def n(self) -> float:
-        """
-        shape exponent (Eq. 1), >= 1
-        """
-    @n.setter
-    def n(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def normalization(self) -> Normalization:
-        """
-        Normalization
-        """
-    @normalization.setter
-    def normalization(self, arg0: Normalization) -> None:
-        ...
-    @property
-    def robot_distance(self) -> float | None:
-        """
-        C [m] or None
-        """
-    @robot_distance.setter
-    def robot_distance(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
-        ...
-    @property
-    def s1(self) -> float | None:
-        """
-        support of robot 1 [m] or None
-        """
-    @s1.setter
-    def s1(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
-        ...
-    @property
-    def s2(self) -> float | None:
-        """
-        support of robot 2 [m] or None
-        """
-    @s2.setter
-    def s2(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
-        ...
-    @property
-    def width(self) -> float:
-        """
-        H [m], > 0
-        """
-    @width.setter
-    def width(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class Workspace:
     """
@@ -1107,150 +1123,13 @@ class LaserSettings:
     @range_min.setter
     def range_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
-class LocalizationModel:
-    """
-    How the believed pose is formed (docs/simulator.md).
-    
-    Members:
-    
-      open_loop_drift : odometry only: believed = true + drift
-    
-      map_correction : odometry registered against the prior map from the robot's scan (skipped while drift is 0)
-    """
-    __members__: typing.ClassVar[dict[str, LocalizationModel]]
-    map_correction: typing.ClassVar[LocalizationModel]
-    open_loop_drift: typing.ClassVar[LocalizationModel]
-    @typing.overload
-    def __eq__(self, other: LocalizationModel) -> bool:
-        ...
-    @typing.overload
-    def __eq__(self, other: typing.Any) -> bool:
-        ...
-    def __getstate__(self) -> int:
-        ...
-    def __hash__(self) -> int:
-        ...
-    def __index__(self) -> int:
-        ...
-    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __int__(self) -> int:
-        ...
-    @typing.overload
-    def __ne__(self, other: LocalizationModel) -> bool:
-        ...
-    @typing.overload
-    def __ne__(self, other: typing.Any) -> bool:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __str__(self) -> str:
-        ...
-    @property
-    def name(self) -> str:
-        ...
-    @property
-    def value(self) -> int:
-        ...
-class FormationControl:
-    """
-    How robot 2's position is known (docs/simulator.md).
-    
-    Members:
-    
-      automatic : relative whenever localisation drifts, else independent
-    
-      independent : each robot its own global estimate
-    
-      relative : robot 2 = robot 1 + C along the heading measured at the supports, with compliance
-    """
-    __members__: typing.ClassVar[dict[str, FormationControl]]
-    automatic: typing.ClassVar[FormationControl]
-    independent: typing.ClassVar[FormationControl]
-    relative: typing.ClassVar[FormationControl]
-    @typing.overload
-    def __eq__(self, other: FormationControl) -> bool:
-        ...
-    @typing.overload
-    def __eq__(self, other: typing.Any) -> bool:
-        ...
-    def __getstate__(self) -> int:
-        ...
-    def __hash__(self) -> int:
-        ...
-    def __index__(self) -> int:
-        ...
-    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __int__(self) -> int:
-        ...
-    @typing.overload
-    def __ne__(self, other: FormationControl) -> bool:
-        ...
-    @typing.overload
-    def __ne__(self, other: typing.Any) -> bool:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __str__(self) -> str:
-        ...
-    @property
-    def name(self) -> str:
-        ...
-    @property
-    def value(self) -> int:
-        ...
 class LocalizationSettings:
     """
-    Odometry drift (random walk, std sigma*sqrt(distance); zero: exact) and map correction.
+    Odometry drift: random walk in x, y, theta with std sigma*sqrt(distance). Zero: exact.
     """
     def __init__(self, **kwargs) -> None:
         ...
     def __repr__(self) -> str:
-        ...
-    @property
-    def correction_beam_stride(self) -> int:
-        """
-        registration scan uses every k-th beam, >= 1
-        """
-    @correction_beam_stride.setter
-    def correction_beam_stride(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def correction_max_distance(self) -> float:
-        """
-        correspondence gate to the prior map [m], > 0
-        """
-    @correction_max_distance.setter
-    def correction_max_distance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def correction_min_inlier_fraction(self) -> float:
-        """
-        matched/valid returns below this: map wrong here, in [0, 1]
-        """
-    @correction_min_inlier_fraction.setter
-    def correction_min_inlier_fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def correction_min_points(self) -> int:
-        """
-        fewer matched returns: odometry kept, >= 3
-        """
-    @correction_min_points.setter
-    def correction_min_points(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def correction_rate(self) -> float:
-        """
-        map registrations per second and robot [Hz], > 0, <= control_rate
-        """
-    @correction_rate.setter
-    def correction_rate(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def drift_theta(self) -> float:
@@ -1268,14 +1147,6 @@ class LocalizationSettings:
     @drift_xy.setter
     def drift_xy(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
-    @property
-    def model(self) -> LocalizationModel:
-        """
-        LocalizationModel (default map_correction)
-        """
-    @model.setter
-    def model(self, arg0: LocalizationModel) -> None:
-        ...
 class ControllerSettings:
     """
     Tracking, replanning and goal tolerances (docs/simulator.md).
@@ -1283,14 +1154,6 @@ class ControllerSettings:
     def __init__(self, **kwargs) -> None:
         ...
     def __repr__(self) -> str:
-        ...
-    @property
-    def compliance(self) -> float:
-        """
-        command += compliance * axial support force [m/(s N)], >= 0
-        """
-    @compliance.setter
-    def compliance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def control_rate(self) -> float:
@@ -1315,14 +1178,6 @@ class ControllerSettings:
         """
     @cull_margin.setter
     def cull_margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def formation(self) -> FormationControl:
-        """
-        FormationControl (default automatic)
-        """
-    @formation.setter
-    def formation(self, arg0: FormationControl) -> None:
         ...
     @property
     def goal_heading_tolerance(self) -> float:
@@ -1363,14 +1218,6 @@ class ControllerSettings:
         """
     @point_spacing.setter
     def point_spacing(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def relative_heading_noise(self) -> float:
-        """
-        std of the supports' relative-heading reading [rad], >= 0
-        """
-    @relative_heading_noise.setter
-    def relative_heading_noise(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def replan_rate(self) -> float:
@@ -1883,11 +1730,6 @@ class SimulationState:
         [N]
         """
     @property
-    def localization_rejected(self) -> int:
-        """
-        robots whose map registration was rejected this period
-        """
-    @property
     def object_believed(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         """
         (3,)
@@ -2021,26 +1863,6 @@ class SimulationResult:
         list[SimulationEvent]
         """
     @property
-    def final_believed_heading_error(self) -> float:
-        """
-        [rad]
-        """
-    @property
-    def final_believed_position_error(self) -> float:
-        """
-        |believed centre - goal| at the end [m]
-        """
-    @property
-    def final_localization_error(self) -> float:
-        """
-        |believed - true| object centre at the end [m]
-        """
-    @property
-    def final_localization_heading_error(self) -> float:
-        """
-        [rad]
-        """
-    @property
     def formation_error(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         (T,) [m]
@@ -2061,40 +1883,6 @@ class SimulationResult:
         (T,) [N]
         """
     @property
-    def localization_corrections(self) -> int:
-        """
-        map registrations accepted
-        """
-    @property
-    def localization_error(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
-        """
-        (T, 2) |believed - true| position of robots 1, 2 [m]
-        """
-    @property
-    def localization_model(self) -> str:
-        """
-        open_loop_drift or map_correction (what ran)
-        """
-    @property
-    def localization_partial(self) -> int:
-        """
-        accepted with a direction unobserved
-        """
-    @property
-    def localization_rejected_degenerate(self) -> int:
-        ...
-    @property
-    def localization_rejected_few_points(self) -> int:
-        ...
-    @property
-    def localization_rejected_map_mismatch(self) -> int:
-        ...
-    @property
-    def localization_rejections(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        """
-        (T,) map registrations rejected in each period
-        """
-    @property
     def max_formation_error(self) -> float:
         """
         [m]
@@ -2103,11 +1891,6 @@ class SimulationResult:
     def max_joint_force(self) -> float:
         """
         [N]
-        """
-    @property
-    def max_localization_error(self) -> float:
-        """
-        largest robot position error [m]
         """
     @property
     def min_clearance(self) -> float:
@@ -2127,11 +1910,6 @@ class SimulationResult:
     @property
     def object_collided(self) -> bool:
         ...
-    @property
-    def object_localization_error(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
-        """
-        (T, 2) |believed - true| object centre [m], heading [rad]
-        """
     @property
     def object_reference(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
         """
@@ -2181,11 +1959,6 @@ class SimulationResult:
     def real_time_factor(self) -> float:
         """
         simulated time / wall time
-        """
-    @property
-    def relative_formation(self) -> bool:
-        """
-        robot 2 formed from relative geometry
         """
     @property
     def replan_paths(self) -> list:
@@ -2395,7 +2168,7 @@ class PlannerSettings:
     """
     Settings of plan_path; every field is a keyword.
     """
-    def __init__(self, *, clearance: typing.SupportsFloat | typing.SupportsIndex = 0.3, unknown_is_occupied: bool = True, diagonal: bool = True, shortcut: bool = True, points: typing.SupportsInt | typing.SupportsIndex = 30, heading_rule: HeadingRule = ...) -> None:
+    def __init__(self, **kwargs) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -2504,7 +2277,7 @@ class ScenarioFile:
     `scene` holds every setting (defaults from the C++ structs); build_scene(method, quick)
     returns the complete, validated Scene. hyperspring.scenario.Scenario wraps this.
     """
-    def build_scene(self, method: str, quick: bool = False, waypoints: typing.Any = None, realistic: bool = False) -> Scene:
+    def build_scene(self, method: str, quick: bool = False, waypoints: typing.Any = None) -> Scene:
         """
         The complete, validated Scene for `method` (waypoints: given, or waypoints()).
         """
@@ -2515,10 +2288,6 @@ class ScenarioFile:
     def quick_scene_settings(self) -> tuple[LaserSettings, OptimizerSettings, ControllerSettings, SimulationSettings]:
         """
         (laser, optimizer, controller, simulation) with the quick overrides applied
-        """
-    def realistic_scene_settings(self, quick: bool = False) -> tuple[LaserSettings, LocalizationSettings]:
-        """
-        (laser, localization) with the realistic overrides applied
         """
     def waypoints(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
         """
@@ -2556,9 +2325,6 @@ class ScenarioFile:
         """
     @property
     def quick(self) -> dict:
-        ...
-    @property
-    def realistic(self) -> dict:
         ...
     @property
     def scene(self) -> Scene:
