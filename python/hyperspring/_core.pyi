@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['BoxObstacle', 'CertificateResult', 'CertificateSettings', 'Circle', 'ControllerSettings', 'ConvexPolygon', 'EventKind', 'HeadingRule', 'HyperellipticPotential', 'IterationOrder', 'LaserScan', 'LaserSettings', 'LocalizationSettings', 'MapFileNotFoundError', 'NetRepulsion', 'NoPathError', 'Normalization', 'ObjectSpec', 'ObstacleModel', 'ObstacleSet', 'Obstacles', 'OccupancyGrid', 'OdometryDrift', 'OptimizerResult', 'OptimizerSettings', 'PlannerResult', 'PlannerSettings', 'PotentialParams', 'PreplannedPath', 'ReplanRecord', 'RobotSpec', 'ScenarioError', 'ScenarioFile', 'Scene', 'SimulationEvent', 'SimulationResult', 'SimulationSettings', 'SimulationState', 'Simulator', 'SpringPathOptimizer', 'Workspace', 'add_walls', 'arc_length', 'boundary_points', 'certify_path', 'inflate', 'load_ros_map', 'load_scenario_file', 'make_box', 'map_image_path', 'map_image_to_grid', 'merge_occupied_boxes', 'merge_occupied_cells', 'obstacle_model_names', 'occupied_boundary_points', 'optimize_batch', 'parse_scenario_text', 'path_headings', 'plan_path', 'polygon_signed_distance', 'rasterize', 'rasterize_obstacles', 'read_pgm', 'rectangle_circle_clearance', 'rectangle_point_clearance', 'rectangle_polygon_clearance', 'resample_polyline', 'run_batch', 'segment_free', 'simulate', 'to_obstacles', 'unwrap_angles']
+__all__: list[str] = ['BoxObstacle', 'CertificateResult', 'CertificateSettings', 'Circle', 'ControllerSettings', 'ConvexPolygon', 'EventKind', 'FormationControl', 'HeadingRule', 'HyperellipticPotential', 'IterationOrder', 'LaserScan', 'LaserSettings', 'LocalizationModel', 'LocalizationSettings', 'MapFileNotFoundError', 'NetRepulsion', 'NoPathError', 'Normalization', 'ObjectSpec', 'ObstacleModel', 'ObstacleSet', 'Obstacles', 'OccupancyGrid', 'OdometryDrift', 'OptimizerResult', 'OptimizerSettings', 'PlannerResult', 'PlannerSettings', 'PotentialParams', 'PreplannedPath', 'ReplanRecord', 'RobotSpec', 'ScenarioError', 'ScenarioFile', 'Scene', 'SimulationEvent', 'SimulationResult', 'SimulationSettings', 'SimulationState', 'Simulator', 'SpringPathOptimizer', 'Workspace', 'add_walls', 'arc_length', 'boundary_points', 'certify_path', 'inflate', 'load_ros_map', 'load_scenario_file', 'make_box', 'map_image_path', 'map_image_to_grid', 'merge_occupied_boxes', 'merge_occupied_cells', 'obstacle_model_names', 'occupied_boundary_points', 'optimize_batch', 'parse_scenario_text', 'path_headings', 'plan_path', 'polygon_signed_distance', 'rasterize', 'rasterize_obstacles', 'read_pgm', 'rectangle_circle_clearance', 'rectangle_point_clearance', 'rectangle_polygon_clearance', 'resample_polyline', 'run_batch', 'segment_free', 'simulate', 'to_obstacles', 'unwrap_angles']
 class Normalization:
     """
     How the summed push of the obstacle points is normalised.
@@ -1123,13 +1123,150 @@ class LaserSettings:
     @range_min.setter
     def range_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+class LocalizationModel:
+    """
+    How the believed pose is formed (docs/simulator.md).
+    
+    Members:
+    
+      open_loop_drift : odometry only: believed = true + drift
+    
+      map_correction : odometry registered against the prior map from the robot's scan (skipped while drift is 0)
+    """
+    __members__: typing.ClassVar[dict[str, LocalizationModel]]
+    map_correction: typing.ClassVar[LocalizationModel]
+    open_loop_drift: typing.ClassVar[LocalizationModel]
+    @typing.overload
+    def __eq__(self, other: LocalizationModel) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: LocalizationModel) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class FormationControl:
+    """
+    How robot 2's position is known (docs/simulator.md).
+    
+    Members:
+    
+      automatic : relative whenever localisation drifts, else independent
+    
+      independent : each robot its own global estimate
+    
+      relative : robot 2 = robot 1 + C along the heading measured at the supports, with compliance
+    """
+    __members__: typing.ClassVar[dict[str, FormationControl]]
+    automatic: typing.ClassVar[FormationControl]
+    independent: typing.ClassVar[FormationControl]
+    relative: typing.ClassVar[FormationControl]
+    @typing.overload
+    def __eq__(self, other: FormationControl) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: FormationControl) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
 class LocalizationSettings:
     """
-    Odometry drift: random walk in x, y, theta with std sigma*sqrt(distance). Zero: exact.
+    Odometry drift (random walk, std sigma*sqrt(distance); zero: exact) and map correction.
     """
     def __init__(self, **kwargs) -> None:
         ...
     def __repr__(self) -> str:
+        ...
+    @property
+    def correction_beam_stride(self) -> int:
+        """
+        registration scan uses every k-th beam, >= 1
+        """
+    @correction_beam_stride.setter
+    def correction_beam_stride(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def correction_max_distance(self) -> float:
+        """
+        correspondence gate to the prior map [m], > 0
+        """
+    @correction_max_distance.setter
+    def correction_max_distance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def correction_min_inlier_fraction(self) -> float:
+        """
+        matched/valid returns below this: map wrong here, in [0, 1]
+        """
+    @correction_min_inlier_fraction.setter
+    def correction_min_inlier_fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def correction_min_points(self) -> int:
+        """
+        fewer matched returns: odometry kept, >= 3
+        """
+    @correction_min_points.setter
+    def correction_min_points(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def correction_rate(self) -> float:
+        """
+        map registrations per second and robot [Hz], > 0, <= control_rate
+        """
+    @correction_rate.setter
+    def correction_rate(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def drift_theta(self) -> float:
@@ -1147,6 +1284,14 @@ class LocalizationSettings:
     @drift_xy.setter
     def drift_xy(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+    @property
+    def model(self) -> LocalizationModel:
+        """
+        LocalizationModel (default map_correction)
+        """
+    @model.setter
+    def model(self, arg0: LocalizationModel) -> None:
+        ...
 class ControllerSettings:
     """
     Tracking, replanning and goal tolerances (docs/simulator.md).
@@ -1154,6 +1299,14 @@ class ControllerSettings:
     def __init__(self, **kwargs) -> None:
         ...
     def __repr__(self) -> str:
+        ...
+    @property
+    def compliance(self) -> float:
+        """
+        command += compliance * axial support force [m/(s N)], >= 0
+        """
+    @compliance.setter
+    def compliance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def control_rate(self) -> float:
@@ -1178,6 +1331,14 @@ class ControllerSettings:
         """
     @cull_margin.setter
     def cull_margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def formation(self) -> FormationControl:
+        """
+        FormationControl (default automatic)
+        """
+    @formation.setter
+    def formation(self, arg0: FormationControl) -> None:
         ...
     @property
     def goal_heading_tolerance(self) -> float:
@@ -1218,6 +1379,14 @@ class ControllerSettings:
         """
     @point_spacing.setter
     def point_spacing(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def relative_heading_noise(self) -> float:
+        """
+        std of the supports' relative-heading reading [rad], >= 0
+        """
+    @relative_heading_noise.setter
+    def relative_heading_noise(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def replan_rate(self) -> float:
@@ -1730,6 +1899,11 @@ class SimulationState:
         [N]
         """
     @property
+    def localization_rejected(self) -> int:
+        """
+        robots whose map registration was rejected this period
+        """
+    @property
     def object_believed(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         """
         (3,)
@@ -1863,6 +2037,26 @@ class SimulationResult:
         list[SimulationEvent]
         """
     @property
+    def final_believed_heading_error(self) -> float:
+        """
+        [rad]
+        """
+    @property
+    def final_believed_position_error(self) -> float:
+        """
+        |believed centre - goal| at the end [m]
+        """
+    @property
+    def final_localization_error(self) -> float:
+        """
+        |believed - true| object centre at the end [m]
+        """
+    @property
+    def final_localization_heading_error(self) -> float:
+        """
+        [rad]
+        """
+    @property
     def formation_error(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         (T,) [m]
@@ -1883,6 +2077,40 @@ class SimulationResult:
         (T,) [N]
         """
     @property
+    def localization_corrections(self) -> int:
+        """
+        map registrations accepted
+        """
+    @property
+    def localization_error(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        """
+        (T, 2) |believed - true| position of robots 1, 2 [m]
+        """
+    @property
+    def localization_model(self) -> str:
+        """
+        open_loop_drift or map_correction (what ran)
+        """
+    @property
+    def localization_partial(self) -> int:
+        """
+        accepted with a direction unobserved
+        """
+    @property
+    def localization_rejected_degenerate(self) -> int:
+        ...
+    @property
+    def localization_rejected_few_points(self) -> int:
+        ...
+    @property
+    def localization_rejected_map_mismatch(self) -> int:
+        ...
+    @property
+    def localization_rejections(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (T,) map registrations rejected in each period
+        """
+    @property
     def max_formation_error(self) -> float:
         """
         [m]
@@ -1891,6 +2119,11 @@ class SimulationResult:
     def max_joint_force(self) -> float:
         """
         [N]
+        """
+    @property
+    def max_localization_error(self) -> float:
+        """
+        largest robot position error [m]
         """
     @property
     def min_clearance(self) -> float:
@@ -1910,6 +2143,11 @@ class SimulationResult:
     @property
     def object_collided(self) -> bool:
         ...
+    @property
+    def object_localization_error(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        """
+        (T, 2) |believed - true| object centre [m], heading [rad]
+        """
     @property
     def object_reference(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
         """
@@ -1959,6 +2197,11 @@ class SimulationResult:
     def real_time_factor(self) -> float:
         """
         simulated time / wall time
+        """
+    @property
+    def relative_formation(self) -> bool:
+        """
+        robot 2 formed from relative geometry
         """
     @property
     def replan_paths(self) -> list:
@@ -2277,7 +2520,7 @@ class ScenarioFile:
     `scene` holds every setting (defaults from the C++ structs); build_scene(method, quick)
     returns the complete, validated Scene. hyperspring.scenario.Scenario wraps this.
     """
-    def build_scene(self, method: str, quick: bool = False, waypoints: typing.Any = None) -> Scene:
+    def build_scene(self, method: str, quick: bool = False, waypoints: typing.Any = None, realistic: bool = False) -> Scene:
         """
         The complete, validated Scene for `method` (waypoints: given, or waypoints()).
         """
@@ -2288,6 +2531,10 @@ class ScenarioFile:
     def quick_scene_settings(self) -> tuple[LaserSettings, OptimizerSettings, ControllerSettings, SimulationSettings]:
         """
         (laser, optimizer, controller, simulation) with the quick overrides applied
+        """
+    def realistic_scene_settings(self, quick: bool = False) -> tuple[LaserSettings, LocalizationSettings]:
+        """
+        (laser, localization) with the realistic overrides applied
         """
     def waypoints(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
         """
@@ -2325,6 +2572,9 @@ class ScenarioFile:
         """
     @property
     def quick(self) -> dict:
+        ...
+    @property
+    def realistic(self) -> dict:
         ...
     @property
     def scene(self) -> Scene:
