@@ -68,8 +68,19 @@ void read_robot(const Reader& r, const YAML::Node& v, const std::string& path, R
 }
 
 void read_localization(const Reader& r, const YAML::Node& v, const std::string& path, LocalizationSettings* out) {
-  static const std::vector<Field<LocalizationSettings>> fields = {HS_NUM(LocalizationSettings, drift_xy, kNonNeg),
-                                                                  HS_NUM(LocalizationSettings, drift_theta, kNonNeg)};
+  using L = LocalizationSettings;
+  static const std::vector<Field<L>> fields = {
+      HS_NUM(L, drift_xy, kNonNeg), HS_NUM(L, drift_theta, kNonNeg),
+      // issue 17: map correction
+      {"model",
+       [](const Reader& r, const YAML::Node& v, const std::string& p, L* o) {
+         o->model = r.choice(v, p, {"map_correction", "open_loop_drift"}) == "map_correction"
+                        ? LocalizationModel::map_correction
+                        : LocalizationModel::open_loop_drift;
+       }},
+      HS_NUM(L, correction_rate, kPos), HS_INT(L, correction_beam_stride, 1), HS_INT(L, correction_min_points, 3),
+      HS_NUM(L, correction_max_distance, kPos),
+      HS_NUM(L, correction_min_inlier_fraction, (Range{0.0, 1.0, false, false, "a number"}))};
   section(r, v, path, fields, out, nullptr);
 }
 
@@ -80,7 +91,15 @@ void read_controller(const Reader& r, const YAML::Node& v, const std::string& pa
       HS_NUM(C, control_rate, kPos),  HS_NUM(C, replan_rate, kPos),   HS_NUM(C, cruise_speed, kPos),
       HS_NUM(C, kp, kPos),            HS_NUM(C, lookahead, kPos),     HS_NUM(C, goal_tolerance, kPos),
       HS_NUM(C, goal_heading_tolerance, kPos), HS_NUM(C, cull_margin, kNonNeg), HS_NUM(C, point_spacing, kNonNeg),
-      HS_BOOL(C, warm_start)};
+      HS_BOOL(C, warm_start),
+      // issue 17: formation control
+      {"formation",
+       [](const Reader& r, const YAML::Node& v, const std::string& p, C* o) {
+         const std::string f = r.choice(v, p, {"automatic", "independent", "relative"});
+         o->formation = f == "automatic" ? FormationControl::automatic
+                        : f == "relative" ? FormationControl::relative : FormationControl::independent;
+       }},
+      HS_NUM(C, relative_heading_noise, kNonNeg), HS_NUM(C, compliance, kNonNeg)};
   section(r, v, path, fields, out, given);
 }
 

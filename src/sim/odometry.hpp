@@ -1,9 +1,9 @@
 // Private: the localisation of the two robots. Each robot's believed pose is its
 // true pose plus an OdometryDrift error (public class, simulator.hpp) that grows
 // with the distance the robot travelled, drawn from the robot's own random
-// stream (random_streams.hpp). Issue 17's map-corrected localisation replaces
-// this part; the simulator only asks it for believed poses and tells it how far
-// each robot moved.
+// stream (random_streams.hpp). Since issue 17 both localisation models
+// (localizer.hpp: open-loop drift, map correction) own one Odometry; the
+// simulator talks to the Localizer only.
 #pragma once
 
 #include <array>

@@ -87,11 +87,38 @@ void validate_pose_free(const std::string& name, const Scene& s, const Pose2& po
   }
 }
 
+// Issue 17: map correction and formation control settings.
+void validate_issue17(const Scene& scene) {
+  const LocalizationSettings& l = scene.localization;
+  if (l.model != LocalizationModel::open_loop_drift && l.model != LocalizationModel::map_correction)
+    throw_invalid("localization.model must be open_loop_drift or map_correction, got " +
+                  std::to_string(static_cast<int>(l.model)));
+  positive("localization.correction_rate", l.correction_rate);
+  if (l.correction_rate > scene.controller.control_rate)
+    throw_invalid("localization.correction_rate must be <= controller.control_rate, got " +
+                  format_value(l.correction_rate) + " > " + format_value(scene.controller.control_rate));
+  if (l.correction_beam_stride < 1)
+    throw_invalid("localization.correction_beam_stride must be >= 1, got " + std::to_string(l.correction_beam_stride));
+  if (l.correction_min_points < 3)
+    throw_invalid("localization.correction_min_points must be >= 3, got " + std::to_string(l.correction_min_points));
+  positive("localization.correction_max_distance", l.correction_max_distance);
+  finite("localization.correction_min_inlier_fraction", l.correction_min_inlier_fraction);
+  if (l.correction_min_inlier_fraction < 0.0 || l.correction_min_inlier_fraction > 1.0)
+    throw_invalid("localization.correction_min_inlier_fraction must be in [0, 1], got " +
+                  format_value(l.correction_min_inlier_fraction));
+  const ControllerSettings& c = scene.controller;
+  const int f = static_cast<int>(c.formation);
+  if (f < 0 || f > 2)
+    throw_invalid("controller.formation must be automatic, independent or relative, got " + std::to_string(f));
+  non_negative("controller.relative_heading_noise", c.relative_heading_noise);
+  non_negative("controller.compliance", c.compliance);
+}
+
 // Sensors, localisation, control and timing of a scene (part of Scene::validate).
 void validate_closed_loop(const Scene& s) {
   hyperspring::validate(s.laser, "laser");
-  non_negative("s.localization.drift_xy", s.localization.drift_xy);
-  non_negative("s.localization.drift_theta", s.localization.drift_theta);
+  non_negative("localization.drift_xy", s.localization.drift_xy);
+  non_negative("localization.drift_theta", s.localization.drift_theta);
   const ControllerSettings& c = s.controller;
   positive("controller.control_rate", c.control_rate);
   positive("controller.replan_rate", c.replan_rate);
@@ -317,6 +344,7 @@ void Scene::validate() const {
   }
 
   validate_closed_loop(*this);
+  validate_issue17(*this);
 
   // ---- start and goal against the truth (exact geometry) ----
   const Obstacles truth = true_obstacles();
