@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 #define EXPECT_EIGEN_NEAR(a, b, tol)                                                        \
   do {                                                                                      \
@@ -18,14 +20,17 @@
     EXPECT_LE(_err, (tol)) << _os.str();                                                    \
   } while (0)
 
-/// Expects `stmt` to throw std::invalid_argument whose message contains `fragment`.
-#define EXPECT_INVALID(stmt, fragment)                                                      \
+/// Expects `stmt` to throw `type` (or a subclass) whose message contains `fragment`.
+#define EXPECT_THROW_MESSAGE(stmt, type, fragment)                                          \
   do {                                                                                      \
     try {                                                                                   \
       stmt;                                                                                 \
-      ADD_FAILURE() << "expected std::invalid_argument from " #stmt;                       \
-    } catch (const std::invalid_argument& e) {                                              \
+      ADD_FAILURE() << "expected " #type " from " #stmt;                                   \
+    } catch (const type& e) {                                                               \
       EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos)                    \
           << "message '" << e.what() << "' lacks '" << fragment << "'";                     \
     }                                                                                       \
   } while (0)
+
+/// Expects `stmt` to throw std::invalid_argument whose message contains `fragment`.
+#define EXPECT_INVALID(stmt, fragment) EXPECT_THROW_MESSAGE(stmt, std::invalid_argument, fragment)

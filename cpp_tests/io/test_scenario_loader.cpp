@@ -10,6 +10,7 @@
 #include <string>
 
 #include "hyperspring/io/scenario.hpp"
+#include "test_utils.hpp"
 
 namespace hs = hyperspring;
 namespace io = hyperspring::io;
@@ -32,16 +33,7 @@ io::Scenario parse_edited(const std::string& from, const std::string& to) {
   return io::parse_scenario(text, "bad.yaml", kDir);
 }
 
-#define EXPECT_SCENARIO_ERROR(stmt, message)                                                 \
-  do {                                                                                      \
-    try {                                                                                   \
-      stmt;                                                                                 \
-      ADD_FAILURE() << "expected ScenarioError from " #stmt;                               \
-    } catch (const io::ScenarioError& e) {                                                  \
-      EXPECT_NE(std::string(e.what()).find(message), std::string::npos)                     \
-          << "message '" << e.what() << "' lacks '" << message << "'";                      \
-    }                                                                                       \
-  } while (0)
+#define EXPECT_SCENARIO_ERROR(stmt, message) EXPECT_THROW_MESSAGE(stmt, io::ScenarioError, message)
 
 }  // namespace
 
