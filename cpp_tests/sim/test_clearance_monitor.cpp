@@ -6,30 +6,20 @@
 #include "sim/box2d_world.hpp"
 #include "sim/clearance_monitor.hpp"
 #include "sim/sim_geometry.hpp"
+#include "sim/sim_test_utils.hpp"
 
 namespace hs = hyperspring;
 namespace hd = hyperspring::detail;
+using hs::testing::count_events;
 
 namespace {
 
 // A 1 × 1 box at (3, 0), a circle at (0, 3), a long wall at y = −2.
 hs::Obstacles obstacles() {
   hs::Obstacles o;
-  hs::ConvexPolygon box;
-  box.vertices.resize(4, 2);
-  box.vertices << 2.5, -0.5, 3.5, -0.5, 3.5, 0.5, 2.5, 0.5;
-  hs::ConvexPolygon wall;
-  wall.vertices.resize(4, 2);
-  wall.vertices << -20.0, -2.2, 20.0, -2.2, 20.0, -2.0, -20.0, -2.0;
-  o.polygons = {box, wall};
+  o.polygons = {hs::testing::axis_box(2.5, -0.5, 3.5, 0.5), hs::testing::axis_box(-20.0, -2.2, 20.0, -2.0)};
   o.circles = {hs::Circle{hs::Vector2d(0.0, 3.0), 0.3}};
   return o;
-}
-
-int count(const hs::SimulationResult& r, hs::EventKind kind) {
-  int n = 0;
-  for (const hs::SimulationEvent& e : r.events) n += e.kind == kind ? 1 : 0;
-  return n;
 }
 
 }  // namespace
@@ -66,7 +56,7 @@ TEST(ClearanceMonitor, FlagsEachCollisionEpisodeOnce) {
   mon.check(0.3, free_pose, robots_free, rec);
   mon.check(0.4, touching, robots_free, rec);  // a new one
   hs::SimulationResult r = rec.result();
-  ASSERT_EQ(count(r, hs::EventKind::object_collision), 2);
+  ASSERT_EQ(count_events(r, hs::EventKind::object_collision), 2);
   EXPECT_TRUE(r.object_collided);
   EXPECT_DOUBLE_EQ(r.events[0].time, 0.1);
   EXPECT_LT(r.events[0].value, 0.0);
@@ -78,7 +68,7 @@ TEST(ClearanceMonitor, FlagsEachCollisionEpisodeOnce) {
   c = mon.check(0.5, free_pose, robot2_in, rec);
   EXPECT_NEAR(c.robot[1], 0.4 - 0.3 - 0.2, 1e-12);
   r = rec.result();
-  ASSERT_EQ(count(r, hs::EventKind::robot_collision), 1);
+  ASSERT_EQ(count_events(r, hs::EventKind::robot_collision), 1);
   EXPECT_EQ(r.events.back().robot, 1);
   EXPECT_TRUE(r.robot_collided);
 }

@@ -3,6 +3,7 @@
 
 #include "sim/box2d_world.hpp"
 #include "sim/laser_sensor.hpp"
+#include "sim/sim_test_utils.hpp"
 
 namespace hs = hyperspring;
 namespace hd = hyperspring::detail;
@@ -11,10 +12,7 @@ namespace {
 
 hd::WorldConfig walled() {
   hd::WorldConfig cfg;
-  hs::ConvexPolygon wall;
-  wall.vertices.resize(4, 2);
-  wall.vertices << -5.0, 1.0, 5.0, 1.0, 5.0, 1.3, -5.0, 1.3;  // 1 m above the robots
-  cfg.obstacles.polygons = {wall};
+  cfg.obstacles.polygons = {hs::testing::axis_box(-5.0, 1.0, 5.0, 1.3)};  // 1 m above the robots
   return cfg;
 }
 

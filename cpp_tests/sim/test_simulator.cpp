@@ -9,18 +9,22 @@
 #include "hyperspring/sim/scene.hpp"
 #include "hyperspring/sim/simulator.hpp"
 #include "sim/sim_test_scenes.hpp"
+#include "sim/sim_test_utils.hpp"
 #include "test_utils.hpp"
 
 namespace hs = hyperspring;
+using hs::testing::count_events;
 using hs::testing::doorway_scene;
 using hs::testing::open_scene;
 
 namespace {
 
-int count_events(const hs::SimulationResult& r, hs::EventKind kind) {
-  int n = 0;
-  for (const hs::SimulationEvent& e : r.events) n += e.kind == kind ? 1 : 0;
-  return n;
+// Laser noise 0.01 m with 5 % dropout, and odometry drift drift_xy [m/sqrt(m)], drift_theta [rad/sqrt(m)].
+void add_noise_and_drift(hs::Scene* s, double drift_xy, double drift_theta) {
+  s->laser.noise_std = 0.01;
+  s->laser.dropout_probability = 0.05;
+  s->localization.drift_xy = drift_xy;
+  s->localization.drift_theta = drift_theta;
 }
 
 }  // namespace
@@ -177,10 +181,7 @@ TEST(EndToEnd, DoorwayWithTheHyperellipticMethodPassesClear) {
 
 TEST(EndToEnd, SameSceneSameSeedSameHash) {
   hs::Scene s = doorway_scene(0.4, 0.0);
-  s.laser.noise_std = 0.01;
-  s.laser.dropout_probability = 0.05;
-  s.localization.drift_xy = 0.005;
-  s.localization.drift_theta = 0.002;
+  add_noise_and_drift(&s, 0.005, 0.002);
   s.simulation.timeout = 8.0;
   const hs::SimulationResult a = hs::Simulator(s).run();
   const hs::SimulationResult b = hs::Simulator(s).run();
@@ -194,10 +195,7 @@ TEST(EndToEnd, SameSceneSameSeedSameHash) {
 TEST(EndToEnd, DriftAndNoiseStillReachTheGoalWithRoomToSpare) {
   hs::Scene s = doorway_scene(0.0, 0.0, 2.0);  // a 2 m doorway where the map says it is
   s.optimizer.model = hs::ObstacleModel::hyperelliptic;
-  s.laser.noise_std = 0.01;
-  s.laser.dropout_probability = 0.05;
-  s.localization.drift_xy = 0.01;
-  s.localization.drift_theta = 0.005;
+  add_noise_and_drift(&s, 0.01, 0.005);
   s.controller.goal_tolerance = 0.15;
   s.controller.goal_heading_tolerance = 0.1;
   const hs::SimulationResult r = hs::Simulator(s).run();
