@@ -22,6 +22,14 @@ RowMatrixX2d two_points() {
   P << 0.0, 0.0, 5.0, 0.0;
   return P;
 }
+// The two-point path optimised with `model` against one point 0.3 m from robot 1's P_0 = (0, 0).
+OptimizerResult near_one_point(ObstacleModel model) {
+  RowMatrixX2d obs(1, 2);
+  obs << 0.0, 0.3;
+  OptimizerSettings s;
+  s.model = model;
+  return SpringPathOptimizer(kObject, s).optimize(two_points(), VectorXd::Zero(2), obs);
+}
 }  // namespace
 
 TEST(ObstacleModelRegistry, ListsTheModelsByNameAndMapsTheEnum) {
@@ -86,11 +94,7 @@ TEST(ObstacleModelRegistry, ModelParametersMustBeTheSelectedModels) {
 }
 
 TEST(ObstacleModels, NoneReportsNoPushNoActivePointNoDistance) {
-  RowMatrixX2d obs(1, 2);
-  obs << 0.0, 0.3;
-  OptimizerSettings s;
-  s.model = ObstacleModel::none;
-  const OptimizerResult r = SpringPathOptimizer(kObject, s).optimize(two_points(), VectorXd::Zero(2), obs);
+  const OptimizerResult r = near_one_point(ObstacleModel::none);
   EXPECT_EQ(r.active_points, 0);
   EXPECT_EQ(r.repulsion.cwiseAbs().maxCoeff(), 0.0);
   EXPECT_TRUE(std::isinf(r.min_distance[0]) && std::isinf(r.min_distance[1]));
@@ -98,11 +102,9 @@ TEST(ObstacleModels, NoneReportsNoPushNoActivePointNoDistance) {
 
 TEST(ObstacleModels, CompressionSpringDiagnosticsAreItsSprings) {
   // One point 0.3 m from robot 1's P_0 = (0, 0), beyond r0 = 0.6 of Q_0 = (1.5, 0).
-  RowMatrixX2d obs(1, 2);
-  obs << 0.0, 0.3;
-  OptimizerSettings s;
+  const OptimizerResult r = near_one_point(ObstacleModel::compression_spring);
+  OptimizerSettings s;  // the defaults near_one_point ran with
   s.model = ObstacleModel::compression_spring;
-  const OptimizerResult r = SpringPathOptimizer(kObject, s).optimize(two_points(), VectorXd::Zero(2), obs);
   EXPECT_EQ(r.active_points, 1);
   EXPECT_DOUBLE_EQ(r.min_distance[0], 0.3);
   EXPECT_TRUE(std::isinf(r.min_distance[1]));
@@ -110,6 +112,7 @@ TEST(ObstacleModels, CompressionSpringDiagnosticsAreItsSprings) {
   EXPECT_NEAR(r.repulsion(0, 1), -s.baseline_k * (s.baseline_radius - 0.3), 1e-15);  // away from the point
   EXPECT_EQ(r.repulsion.row(1).cwiseAbs().maxCoeff(), 0.0);
   // A point within r0 of both robots is two springs (0.78 m from each, r0 = 0.8).
+  RowMatrixX2d obs(1, 2);
   obs << 0.75, 0.2;
   s.baseline_radius = 0.8;
   EXPECT_EQ(SpringPathOptimizer(kObject, s).optimize(two_points(), VectorXd::Zero(2), obs).active_points, 2);

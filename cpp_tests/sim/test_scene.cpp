@@ -23,6 +23,15 @@ hs::ConvexPolygon polygon(std::initializer_list<std::pair<double, double>> pts) 
   return p;
 }
 
+// Expects open_scene() with `edit` applied to fail validation naming `field`.
+template <class Edit>
+void expect_bad_field(Edit edit, const char* field) {
+  SCOPED_TRACE(field);
+  hs::Scene s = open_scene();
+  edit(s);
+  EXPECT_INVALID(s.validate(), field);
+}
+
 }  // namespace
 
 TEST(Scene, DefaultsAndTestScenesValidate) {
@@ -32,45 +41,21 @@ TEST(Scene, DefaultsAndTestScenesValidate) {
 }
 
 TEST(Scene, BadSizesNameTheField) {
-  hs::Scene s = open_scene();
-  s.object.length = -1.0;
-  EXPECT_INVALID(s.validate(), "object.length");
-  s = open_scene();
-  s.object.width = 0.0;
-  EXPECT_INVALID(s.validate(), "object.width");
-  s = open_scene();
-  s.robot.radius = -0.1;
-  EXPECT_INVALID(s.validate(), "robot.radius");
-  s = open_scene();
-  s.robot.max_speed = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_INVALID(s.validate(), "robot.max_speed");
-  s = open_scene();
-  s.obstacles.boxes.push_back(hs::BoxObstacle{hs::Vector2d(5.0, 2.0), -1.0, 1.0, 0.0});
-  EXPECT_INVALID(s.validate(), "obstacles.boxes[0].size_x");
-  s = open_scene();
-  s.prior_map.circles.push_back(hs::Circle{hs::Vector2d(5.0, 2.0), -0.5});
-  EXPECT_INVALID(s.validate(), "prior_map.circles[0].radius");
-  s = open_scene();
-  s.object.s1 = 0.8;
-  EXPECT_INVALID(s.validate(), "object.s1");
-  s = open_scene();
-  s.controller.cruise_speed = 2.0 * s.robot.max_speed;
-  EXPECT_INVALID(s.validate(), "controller.cruise_speed");
-  s = open_scene();
-  s.laser.beams = 0;
-  EXPECT_INVALID(s.validate(), "laser.beams");
-  s = open_scene();
-  s.laser.dropout_probability = 1.0;
-  EXPECT_INVALID(s.validate(), "laser.dropout_probability");
-  s = open_scene();
-  s.localization.drift_xy = -0.01;
-  EXPECT_INVALID(s.validate(), "localization.drift_xy");
-  s = open_scene();
-  s.path_points = 1;
-  EXPECT_INVALID(s.validate(), "path_points");
-  s = open_scene();
-  s.potential.d_min = 0.5;  // < d_max
-  EXPECT_INVALID(s.validate(), "potential");
+  expect_bad_field([](hs::Scene& s) { s.object.length = -1.0; }, "object.length");
+  expect_bad_field([](hs::Scene& s) { s.object.width = 0.0; }, "object.width");
+  expect_bad_field([](hs::Scene& s) { s.robot.radius = -0.1; }, "robot.radius");
+  expect_bad_field([](hs::Scene& s) { s.robot.max_speed = std::numeric_limits<double>::quiet_NaN(); }, "robot.max_speed");
+  expect_bad_field([](hs::Scene& s) { s.obstacles.boxes.push_back(hs::BoxObstacle{hs::Vector2d(5.0, 2.0), -1.0, 1.0, 0.0}); },
+                   "obstacles.boxes[0].size_x");
+  expect_bad_field([](hs::Scene& s) { s.prior_map.circles.push_back(hs::Circle{hs::Vector2d(5.0, 2.0), -0.5}); },
+                   "prior_map.circles[0].radius");
+  expect_bad_field([](hs::Scene& s) { s.object.s1 = 0.8; }, "object.s1");
+  expect_bad_field([](hs::Scene& s) { s.controller.cruise_speed = 2.0 * s.robot.max_speed; }, "controller.cruise_speed");
+  expect_bad_field([](hs::Scene& s) { s.laser.beams = 0; }, "laser.beams");
+  expect_bad_field([](hs::Scene& s) { s.laser.dropout_probability = 1.0; }, "laser.dropout_probability");
+  expect_bad_field([](hs::Scene& s) { s.localization.drift_xy = -0.01; }, "localization.drift_xy");
+  expect_bad_field([](hs::Scene& s) { s.path_points = 1; }, "path_points");
+  expect_bad_field([](hs::Scene& s) { s.potential.d_min = 0.5; }, "potential");  // d_min < d_max
 }
 
 TEST(Scene, NaNIsRejected) {
