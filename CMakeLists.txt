@@ -29,14 +29,20 @@ endif()
 
 find_package(yaml-cpp 0.6 REQUIRED)
 
+# A static library of the package, position-independent (the Python module links it):
+# `target`, aliased and exported as hyperspring::<export_name>, file lib<output_name>.a.
+function(hyperspring_static_library target export_name output_name)
+  add_library(${target} STATIC ${ARGN})
+  add_library(hyperspring::${export_name} ALIAS ${target})
+  set_target_properties(${target} PROPERTIES
+    OUTPUT_NAME ${output_name}
+    POSITION_INDEPENDENT_CODE ON
+    EXPORT_NAME ${export_name})
+endfunction()
+
 file(GLOB_RECURSE HYPERSPRING_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
 list(FILTER HYPERSPRING_SOURCES EXCLUDE REGEX "/src/io/")
-add_library(hyperspring_core STATIC ${HYPERSPRING_SOURCES})
-add_library(hyperspring::hyperspring ALIAS hyperspring_core)
-set_target_properties(hyperspring_core PROPERTIES
-  OUTPUT_NAME hyperspring
-  POSITION_INDEPENDENT_CODE ON
-  EXPORT_NAME hyperspring)
+hyperspring_static_library(hyperspring_core hyperspring hyperspring ${HYPERSPRING_SOURCES})
 target_compile_features(hyperspring_core PUBLIC cxx_std_17)
 target_include_directories(hyperspring_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
@@ -55,12 +61,7 @@ hyperspring_warnings(hyperspring_core)
 
 # hyperspring::io: scenario files and ROS maps (yaml-cpp), on top of the core.
 file(GLOB HYPERSPRING_IO_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/io/*.cpp)
-add_library(hyperspring_io STATIC ${HYPERSPRING_IO_SOURCES})
-add_library(hyperspring::io ALIAS hyperspring_io)
-set_target_properties(hyperspring_io PROPERTIES
-  OUTPUT_NAME hyperspring_io
-  POSITION_INDEPENDENT_CODE ON
-  EXPORT_NAME io)
+hyperspring_static_library(hyperspring_io io hyperspring_io ${HYPERSPRING_IO_SOURCES})
 target_include_directories(hyperspring_io PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # yaml-cpp is an implementation detail, but the static library's link interface names it.
 target_link_libraries(hyperspring_io PUBLIC hyperspring_core PRIVATE yaml-cpp)
