@@ -99,6 +99,9 @@ int main(int argc, char** argv) {
     run(name, d.potential, bl, d.P, d.theta, all);
   }
   // Random paths and clouds around them (as the property tests draw them).
+  // Deliberately a copy of the draw in cpp_tests/method/test_spring_path_optimizer.cpp
+  // (OptimizerInvariants): this file must compile against old revisions (see the top), so
+  // it cannot share a test helper.
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int c = 0; c < 30; ++c) {

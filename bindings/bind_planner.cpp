@@ -192,6 +192,7 @@ void bind_planner_types(py::module_& m) {
         s.validate();
         return s;
       }))
+      // Deliberately parallel to OccupancyGrid.resolution above: a checked setter per field.
       .def_property(
           "clearance", [](const PlannerSettings& s) { return s.clearance; },
           [](PlannerSettings& s, double v) {
@@ -215,6 +216,8 @@ void bind_planner_types(py::module_& m) {
                            {"clearance", "unknown_is_occupied", "diagonal", "shortcut", "points", "heading_rule"});
       });
 
+  // Deliberately parallel to CertificateResult (bind_geometry.cpp) and HyperellipticPotential's
+  // read-only properties (bind_potential.cpp): result fields bound one per line.
   py::class_<PlannerResult>(m, "PlannerResult", "Output of plan_path (read-only; arrays are float64, metres).")
       .def_readonly("grid_path", &PlannerResult::grid_path,
                     "(M, 2) A* cell centres, first and last replaced by the exact start and goal [m]")

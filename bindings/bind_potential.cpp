@@ -91,6 +91,8 @@ void bind_potential_eqs_4_5(py::class_<HyperellipticPotential>& cls) {
           },
           py::arg("points_local"),
           "Unit outward normal grad F/|grad F| at (N, 2) object-local points; (N, 2). (0, 1) at the exact centre.")
+      // Deliberately parallel to "net_repulsion" below: one lambda per bound method (convert the
+      // points and pose, release the GIL, call), as every array method in the bindings is bound.
       .def(
           "repulsion",
           [](const HyperellipticPotential& self, py::handle points_world, py::handle pose) {

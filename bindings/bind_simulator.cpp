@@ -101,6 +101,9 @@ void bind_object_and_robot(py::module_& m) {
 }
 
 void bind_sensor_and_control_settings(py::module_& m) {
+  // Deliberately parallel (binding boilerplate, one field per line): every settings struct is bound
+  // the same way -- keyword init from the struct's defaults, one HS_RW per field, a fields repr --
+  // as PotentialParams in bind_potential.cpp and the settings in bind_optimizer.cpp.
   py::class_<LaserSettings>(m, "LaserSettings", R"doc(
 The laser at each robot's centre (ROS LaserScan conventions). Defaults: the paper's 360 deg,
 1000 beams (0.36 deg), 4.0 m, no noise.

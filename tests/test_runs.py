@@ -84,6 +84,8 @@ def test_event_kind_by_name():
 
 
 def test_load_result_rejects_other_files(tmp_path):
+    # Deliberately parallel to test_read_points_errors in tests/test_optimize_driver.py: both write
+    # bad files and match each loader's own message; the loaders and messages differ.
     np.savez(tmp_path / "x.npz", a=np.zeros(3))
     with pytest.raises(ValueError, match="not a hyperspring result"):
         runs.load_result(tmp_path / "x.npz")

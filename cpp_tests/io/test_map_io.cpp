@@ -80,6 +80,8 @@ TEST(MapIo, RowsAreFlippedAndTheDepotLoads) {
 }
 
 TEST(MapIo, BadMapYamlIsNamed) {
+  // Deliberately one whole map .yaml per case, spelled out: each case shows the exact file its
+  // message is about (the cases differ in one key each).
   TempDir d;
   d.write("m.pgm", "P2 1 1 255\n0\n");
   EXPECT_INVALID(io::load_ros_map(d.write("m.yaml", "resolution: 0.05\norigin: [0, 0, 0]\n")), "m.yaml: missing key 'image'");

@@ -94,6 +94,8 @@ class SavedResult:
     ``scenario_yaml`` is the scenario file's text as run (so a saved result is self-contained).
     """
 
+    # Deliberately one field per line, as SimulationResult has them (bindings/bind_simulator.cpp):
+    # the repeated ``field(default_factory=_array)`` / scalar-default lines are the schema, not logic.
     preplanned: SavedPath
     replans_log: List[SavedReplan]
     events: List[SavedEvent]

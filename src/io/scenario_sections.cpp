@@ -73,6 +73,8 @@ void read_localization(const Reader& r, const YAML::Node& v, const std::string& 
   section(r, v, path, fields, out, nullptr);
 }
 
+// Deliberately parallel to read_simulation and read_laser below: one field table per section,
+// one entry per key (the file format spelled out, not repeated logic).
 void read_controller(const Reader& r, const YAML::Node& v, const std::string& path, ControllerSettings* out,
                      std::vector<std::string>* given) {
   using C = ControllerSettings;

@@ -220,6 +220,8 @@ RowMatrixX2d HyperellipticPotential::repulsion(const PointsRef& points_world, co
   return out;
 }
 
+// Deliberately parallel to repulsion() above: the same checks and world-to-local transform, but
+// per-point pushes there and one accumulated push here (the hot path keeps its own loop).
 NetRepulsion HyperellipticPotential::net_repulsion(const PointsRef& points_world, const Pose2& pose) const {
   require_finite_points("points_world", points_world);
   require_finite_pose("pose", pose);

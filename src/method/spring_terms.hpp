@@ -41,6 +41,8 @@ inline void add_spring(double k, const Vector2d& X, const Vector2d& R, double l0
   *H += k * (uu + transverse * (Matrix2d::Identity() - uu));
 }
 
+// Deliberately written side by side with add_spring above: the same spring ½k(l − l0)², its
+// derivatives in the point X there and in the heading θ here, each kept as the formula it states.
 /// Adds U'(θ) to *d1 and U''(θ) to *d2 of one spring ½k(l − l0)² between
 /// Q(θ) = P + C e(θ) and R, at the θ with e = e(θ) = (cos θ, sin θ).
 inline void add_angular_spring(double k, double C, const Vector2d& P, const Vector2d& e, const Vector2d& R, double l0,

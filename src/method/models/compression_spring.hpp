@@ -10,6 +10,8 @@
 
 namespace hyperspring::detail {
 
+// Deliberately parallel to models/hyperelliptic.hpp (and models/none.hpp): each implements
+// the obstacle-model interface of obstacle_model.hpp.
 class CompressionSpringModel {
  public:
   static constexpr const char* kName = "compression_spring";

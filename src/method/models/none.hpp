@@ -8,6 +8,8 @@
 
 namespace hyperspring::detail {
 
+// Deliberately parallel to models/hyperelliptic.hpp and models/compression_spring.hpp:
+// all three implement the obstacle-model interface of obstacle_model.hpp.
 class NoObstacleModel {
  public:
   static constexpr const char* kName = "none";
