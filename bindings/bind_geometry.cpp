@@ -263,9 +263,7 @@ max_checks : int
       });
 }
 
-void bind_clearance_functions(py::module_& m) {
-  // Deliberately parallel: rectangle_point/polygon/circle_clearance are bound one m.def each, with
-  // their own argument conversion and docstring (binding boilerplate, one function per block).
+void bind_clearance_functions(py::module_& m) {  // Deliberately parallel: one m.def + docstring per shape.
   m.def(
       "rectangle_point_clearance",
       [](py::handle pose, double length, double width, py::handle point) {
