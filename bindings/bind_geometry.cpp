@@ -263,7 +263,7 @@ max_checks : int
       });
 }
 
-void bind_clearance_functions(py::module_& m) {
+void bind_clearance_functions(py::module_& m) {  // Deliberately parallel: one m.def + docstring per shape.
   m.def(
       "rectangle_point_clearance",
       [](py::handle pose, double length, double width, py::handle point) {
