@@ -1,15 +1,28 @@
 // Argument checks: every message names the argument, the value and the expectation.
 #include "common/validation.hpp"
 
-#include <iomanip>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <limits>
 
 namespace hyperspring {
 
+// The shortest text that reads back as `value`, in %g style without a needless
+// exponent: "0.049" (not "0.049000000000000002"), "20", "1e-05".
 std::string format_value(double value) {
-  std::ostringstream os;
-  os << std::setprecision(std::numeric_limits<double>::max_digits10) << value;
-  return os.str();
+  if (!std::isfinite(value)) return std::isnan(value) ? "nan" : (value > 0 ? "inf" : "-inf");
+  char buf[40];
+  int digits = 1;
+  for (; digits < std::numeric_limits<double>::max_digits10; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*e", digits - 1, value);
+    if (std::strtod(buf, nullptr) == value) break;
+  }
+  std::snprintf(buf, sizeof buf, "%.*e", digits - 1, value);
+  const int exponent = value == 0.0 ? 0 : std::atoi(std::strchr(buf, 'e') + 1);
+  const int precision = exponent >= digits && exponent < 16 ? exponent + 1 : digits;
+  std::snprintf(buf, sizeof buf, "%.*g", precision, value);
+  return buf;
 }
 
 void throw_invalid(const std::string& message) { throw std::invalid_argument(message); }
