@@ -35,8 +35,8 @@ TEST(ObstacleModelRegistry, ListsTheModelsByNameAndMapsTheEnum) {
 TEST(ObstacleModelRegistry, EachModelValidatesItsOwnSettings) {
   OptimizerSettings s;
   s.baseline_radius = 0.0;
-  EXPECT_INVALID(detail::find_model("compression_spring").validate(s), "baseline_radius");
-  EXPECT_NO_THROW(detail::find_model("hyperelliptic").validate(s));
+  EXPECT_INVALID(detail::find_model("compression_spring").validate(s, KeyPaths{}), "baseline_radius");
+  EXPECT_NO_THROW(detail::find_model("hyperelliptic").validate(s, KeyPaths{}));
   EXPECT_INVALID(SpringPathOptimizer(kObject, s), "baseline_radius");  // validate() checks every model's fields
   s.baseline_radius = 0.6;
   s.baseline_k = -1.0;
@@ -48,7 +48,7 @@ namespace {
 struct ExamplePlugin {
   static constexpr const char* kName = "example_plugin";
   static constexpr const char* kParameters[] = {"gain", "radius"};
-  static void validate(const OptimizerSettings&) {}
+  static void validate(const OptimizerSettings&, const KeyPaths&) {}
 };
 OptimizerResult run_example(const detail::OptimizeCall&) { return {}; }
 }  // namespace

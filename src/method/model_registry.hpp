@@ -8,6 +8,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "common/key_paths.hpp"
 #include "method/optimizer_driver.hpp"
 
 namespace hyperspring::detail {
@@ -16,7 +17,7 @@ struct ModelEntry {
   const char* name;  ///< e.g. "hyperelliptic"
   std::optional<ObstacleModel> id;  ///< the public enum value; none for a plug-in reached by name only
   std::vector<std::string> parameters;  ///< the OptimizerSettings::model_parameters keys it reads
-  void (*validate)(const OptimizerSettings&);  // throws std::invalid_argument naming the field
+  void (*validate)(const OptimizerSettings&, const KeyPaths&);  // throws std::invalid_argument naming the field by keys
   OptimizerResult (*run)(const OptimizeCall&);
 };
 

@@ -10,19 +10,20 @@
 
 #include "common/validation.hpp"
 #include "method/model_registry.hpp"
+#include "method/settings_validation.hpp"
 
 namespace hyperspring {
 
-void validate(const OptimizerSettings& s) {
-  require_positive("k", s.k);
-  if (s.iterations < 1) throw_invalid("iterations must be >= 1, got " + std::to_string(s.iterations));
-  require_positive("levenberg", s.levenberg);
-  require_positive("max_step", s.max_step);
-  require_positive("max_dtheta", s.max_dtheta);
-  require_non_negative("tolerance", s.tolerance);
+void detail::validate_optimizer(const OptimizerSettings& s, const KeyPaths& keys) {
+  require_positive(keys("k").c_str(), s.k);
+  if (s.iterations < 1) throw_invalid(keys("iterations") + " must be >= 1, got " + std::to_string(s.iterations));
+  require_positive(keys("levenberg").c_str(), s.levenberg);
+  require_positive(keys("max_step").c_str(), s.max_step);
+  require_positive(keys("max_dtheta").c_str(), s.max_dtheta);
+  require_non_negative(keys("tolerance").c_str(), s.tolerance);
   // Every registered model's own settings: they are all fields of one struct, so a
   // settings object stays valid when only its model is switched.
-  for (const detail::ModelEntry& m : detail::model_registry()) m.validate(s);
+  for (const detail::ModelEntry& m : detail::model_registry()) m.validate(s, keys);
   const detail::ModelEntry& selected = detail::selected_model(s);
   for (const auto& [key, value] : s.model_parameters) {
     bool known = false;
@@ -30,12 +31,14 @@ void validate(const OptimizerSettings& s) {
     if (!known) {
       std::string names;
       for (const std::string& name : selected.parameters) names += (names.empty() ? "" : ", ") + name;
-      throw_invalid("model_parameters: '" + key + "' is not a parameter of model " + selected.name +
+      throw_invalid(keys("model_parameters") + ": '" + key + "' is not a parameter of model " + selected.name +
                     (names.empty() ? " (it takes none)" : " (it takes " + names + ")"));
     }
-    require_finite(("model_parameters['" + key + "']").c_str(), value);
+    require_finite((keys("model_parameters") + "['" + key + "']").c_str(), value);
   }
 }
+
+void validate(const OptimizerSettings& s) { detail::validate_optimizer(s, KeyPaths{}); }
 
 SpringPathOptimizer::SpringPathOptimizer(const HyperellipticPotential& potential, const OptimizerSettings& settings)
     : potential_(potential), settings_(settings) {

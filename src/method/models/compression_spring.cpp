@@ -9,9 +9,9 @@
 
 namespace hyperspring::detail {
 
-void CompressionSpringModel::validate(const OptimizerSettings& s) {
-  require_positive("baseline_radius", s.baseline_radius);
-  require_non_negative("baseline_k", s.baseline_k);
+void CompressionSpringModel::validate(const OptimizerSettings& s, const KeyPaths& keys) {
+  require_positive(keys("baseline_radius").c_str(), s.baseline_radius);
+  require_non_negative(keys("baseline_k").c_str(), s.baseline_k);
 }
 
 CompressionSpringModel::CompressionSpringModel(const ModelInputs& in)

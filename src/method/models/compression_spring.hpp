@@ -4,6 +4,7 @@
 // r = |X − o| ≤ r0, normalised as the potential's Normalization says. Private.
 #pragma once
 
+#include "common/key_paths.hpp"
 #include "method/candidate_lists.hpp"
 #include "method/obstacle_model.hpp"
 #include "method/optimizer_driver.hpp"
@@ -16,7 +17,7 @@ class CompressionSpringModel {
   static constexpr ObstacleModel kId = ObstacleModel::compression_spring;
   static constexpr bool kPushes = true;
   /// baseline_radius r0 > 0 [m], baseline_k ≥ 0.
-  static void validate(const OptimizerSettings& s);
+  static void validate(const OptimizerSettings& s, const KeyPaths& keys);
 
   explicit CompressionSpringModel(const ModelInputs& in);
 

@@ -5,6 +5,7 @@
 // diagnostics the exact d. Private; see obstacle_model.hpp for the interface.
 #pragma once
 
+#include "common/key_paths.hpp"
 #include "method/candidate_lists.hpp"
 #include "method/obstacle_model.hpp"
 #include "method/optimizer_driver.hpp"
@@ -18,7 +19,7 @@ class HyperellipticModel {
   static constexpr ObstacleModel kId = ObstacleModel::hyperelliptic;
   static constexpr bool kPushes = true;
   /// Its settings are the potential's (validated by its constructor): nothing more.
-  static void validate(const OptimizerSettings&) {}
+  static void validate(const OptimizerSettings&, const KeyPaths&) {}
 
   explicit HyperellipticModel(const ModelInputs& in);
 

@@ -3,6 +3,7 @@
 // +inf (no point is in the range of a model that has none). Private.
 #pragma once
 
+#include "common/key_paths.hpp"
 #include "method/obstacle_model.hpp"
 #include "method/optimizer_driver.hpp"
 
@@ -13,7 +14,7 @@ class NoObstacleModel {
   static constexpr const char* kName = "none";
   static constexpr ObstacleModel kId = ObstacleModel::none;
   static constexpr bool kPushes = false;
-  static void validate(const OptimizerSettings&) {}
+  static void validate(const OptimizerSettings&, const KeyPaths&) {}
 
   explicit NoObstacleModel(const ModelInputs&) {}
   PushShares push(Eigen::Index, const Vector2d&, const Vector2d&) { return {}; }
