@@ -80,14 +80,14 @@ def test_obstacle_set_add_methods():
     [
         (lambda s: setattr(s.object, "length", -1.0), "object.length"),
         (lambda s: setattr(s.object, "width", float("nan")), "object.width"),
-        (lambda s: setattr(s.robot, "radius", -0.2), "robot.radius"),
+        (lambda s: setattr(s.robot, "radius", -0.2), r"robots\.radius must be finite and > 0, got -0\.2"),
         (lambda s: setattr(s, "start", (float("nan"), 0.0, 0.0)), "start"),
         (lambda s: setattr(s, "goal", (20.0, 0.0, 0.0)), "goal is outside the workspace"),
         (lambda s: s.obstacles.add_box((0.5, 0.0), 0.5, 0.5), "start: the object overlaps"),
-        (lambda s: s.obstacles.add_polygon([[5, 1], [6, 1], [5.5, 1.2], [6, 2], [5, 2]]), r"obstacles.polygons\[0\] must be convex"),
+        (lambda s: s.obstacles.add_polygon([[5, 1], [6, 1], [5.5, 1.2], [6, 2], [5, 2]]), r"obstacles\.polygons\[0\]\.vertices must be convex"),
         (lambda s: s.prior_map.add_circle((5.0, 2.0), -1.0), r"prior_map.circles\[0\].radius"),
-        (lambda s: setattr(s.laser, "beams", 0), "laser.beams"),
-        (lambda s: setattr(s.laser, "dropout_probability", 1.5), "laser.dropout_probability"),
+        (lambda s: setattr(s.laser, "beams", 0), r"sensor\.laser\.beams must be >= 1, got 0"),
+        (lambda s: setattr(s.laser, "dropout_probability", 1.5), r"sensor\.laser\.dropout_probability must be in \[0, 1\), got 1\.5"),
         (lambda s: setattr(s.controller, "cruise_speed", 5.0), "controller.cruise_speed"),
     ],
 )

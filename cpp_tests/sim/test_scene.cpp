@@ -40,37 +40,37 @@ TEST(Scene, BadSizesNameTheField) {
   EXPECT_INVALID(s.validate(), "object.width");
   s = open_scene();
   s.robot.radius = -0.1;
-  EXPECT_INVALID(s.validate(), "robot.radius");
+  EXPECT_INVALID(s.validate(), "robots.radius");
   s = open_scene();
   s.robot.max_speed = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_INVALID(s.validate(), "robot.max_speed");
+  EXPECT_INVALID(s.validate(), "robots.max_speed");
   s = open_scene();
   s.obstacles.boxes.push_back(hs::BoxObstacle{hs::Vector2d(5.0, 2.0), -1.0, 1.0, 0.0});
-  EXPECT_INVALID(s.validate(), "obstacles.boxes[0].size_x");
+  EXPECT_INVALID(s.validate(), "obstacles.boxes[0].size must be finite and >= 0.005 m in x and y, got [-1, 1]");
   s = open_scene();
   s.prior_map.circles.push_back(hs::Circle{hs::Vector2d(5.0, 2.0), -0.5});
   EXPECT_INVALID(s.validate(), "prior_map.circles[0].radius");
   s = open_scene();
   s.object.s1 = 0.8;
-  EXPECT_INVALID(s.validate(), "object.s1");
+  EXPECT_INVALID(s.validate(), "supports.s1");
   s = open_scene();
   s.controller.cruise_speed = 2.0 * s.robot.max_speed;
   EXPECT_INVALID(s.validate(), "controller.cruise_speed");
   s = open_scene();
   s.laser.beams = 0;
-  EXPECT_INVALID(s.validate(), "laser.beams");
+  EXPECT_INVALID(s.validate(), "sensor.laser.beams");
   s = open_scene();
   s.laser.dropout_probability = 1.0;
-  EXPECT_INVALID(s.validate(), "laser.dropout_probability");
+  EXPECT_INVALID(s.validate(), "sensor.laser.dropout_probability");
   s = open_scene();
   s.localization.drift_xy = -0.01;
-  EXPECT_INVALID(s.validate(), "localization.drift_xy");
+  EXPECT_INVALID(s.validate(), "localization.drift_xy must be finite and >= 0, got -0.01");
   s = open_scene();
   s.path_points = 1;
-  EXPECT_INVALID(s.validate(), "path_points");
+  EXPECT_INVALID(s.validate(), "path.points must be >= 2, got 1");
   s = open_scene();
   s.potential.d_min = 0.5;  // < d_max
-  EXPECT_INVALID(s.validate(), "potential");
+  EXPECT_INVALID(s.validate(), "method.potential.d_max must be <= d_min");
 }
 
 TEST(Scene, NaNIsRejected) {
@@ -105,7 +105,7 @@ TEST(Scene, GoalOutsideTheWorkspace) {
 TEST(Scene, PolygonsMustBeConvexCounterClockwise) {
   hs::Scene s = open_scene();
   s.obstacles.polygons.push_back(polygon({{5, 1}, {6, 1}, {5.5, 1.2}, {6, 2}, {5, 2}}));  // dent
-  EXPECT_INVALID(s.validate(), "obstacles.polygons[0] must be convex");
+  EXPECT_INVALID(s.validate(), "obstacles.polygons[0].vertices must be convex");
   s.obstacles.polygons[0] = polygon({{5, 1}, {5, 2}, {6, 2}, {6, 1}});  // clockwise
   EXPECT_INVALID(s.validate(), "clockwise");
   s.obstacles.polygons[0] = polygon({{5, 1}, {6, 1}});

@@ -1,6 +1,8 @@
 // Scene validation and the geometry and preplanned path derived from a scene.
-// Every message names the field as a Python user writes it: "object.length",
-// "obstacles.polygons[2]", "start".
+// Every message names the field by the key path a scenario file gives it
+// ("object.length", "robots.radius", "supports.s1", "obstacles.boxes[2].size",
+// "method.optimizer.k", "sensor.laser.beams"): the loader checks only structure and
+// types and reports these rules, so each rule is written once, here.
 #include "hyperspring/sim/scene.hpp"
 
 #include <algorithm>
@@ -9,6 +11,8 @@
 
 #include "hyperspring/geometry/collision_certificate.hpp"
 #include "common/validation.hpp"
+#include "method/settings_validation.hpp"
+#include "sim/scene_validation.hpp"
 #include "sim/sim_geometry.hpp"
 
 namespace hyperspring {
@@ -26,14 +30,14 @@ ConvexPolygon box_polygon(const BoxObstacle& b) { return make_box(b.center, b.si
 void validate_set(const std::string& name, const ObstacleSet& set) {
   for (std::size_t i = 0; i < set.boxes.size(); ++i) {
     const std::string b = idx(name + ".boxes", i);
-    finite(b + ".center.x", set.boxes[i].center.x());
-    finite(b + ".center.y", set.boxes[i].center.y());
-    positive(b + ".size_x", set.boxes[i].size_x);
-    positive(b + ".size_y", set.boxes[i].size_y);
-    finite(b + ".theta", set.boxes[i].theta);
-    if (std::min(set.boxes[i].size_x, set.boxes[i].size_y) < 0.005)
-      throw_invalid(b + " must be at least 5 mm in each size, got " + format_value(set.boxes[i].size_x) + " x " +
-                    format_value(set.boxes[i].size_y));
+    const BoxObstacle& box = set.boxes[i];
+    finite(b + ".center.x", box.center.x());
+    finite(b + ".center.y", box.center.y());
+    finite(b + ".theta", box.theta);
+    // size = [size_x, size_y]: finite and at least 5 mm each (Box2D's smallest edge).
+    if (!std::isfinite(box.size_x) || !std::isfinite(box.size_y) || std::min(box.size_x, box.size_y) < 0.005)
+      throw_invalid(b + ".size must be finite and >= 0.005 m in x and y, got [" + format_value(box.size_x) + ", " +
+                    format_value(box.size_y) + "]");
   }
   for (std::size_t i = 0; i < set.circles.size(); ++i) {
     const std::string c = idx(name + ".circles", i);
@@ -41,7 +45,7 @@ void validate_set(const std::string& name, const ObstacleSet& set) {
     finite(c + ".center.y", set.circles[i].center.y());
     positive(c + ".radius", set.circles[i].radius);
   }
-  for (std::size_t i = 0; i < set.polygons.size(); ++i) validate_polygon(set.polygons[i], idx(name + ".polygons", i), kSimulatedPolygon);
+  for (std::size_t i = 0; i < set.polygons.size(); ++i) validate_polygon(set.polygons[i], idx(name + ".polygons", i) + ".vertices", kSimulatedPolygon);
   for (std::size_t i = 0; i < set.grids.size(); ++i) {
     try {
       set.grids[i].validate();
@@ -88,44 +92,45 @@ void validate_pose_free(const std::string& name, const Scene& s, const Pose2& po
 }
 
 // Sensors, localisation, control and timing of a scene (part of Scene::validate).
-void validate_closed_loop(const Scene& s) {
-  hyperspring::validate(s.laser, "laser");
-  non_negative("s.localization.drift_xy", s.localization.drift_xy);
-  non_negative("s.localization.drift_theta", s.localization.drift_theta);
+void validate_closed_loop(const Scene& s, const detail::SceneKeys& keys) {
+  hyperspring::validate(s.laser, keys.laser.c_str());
+  non_negative("localization.drift_xy", s.localization.drift_xy);
+  non_negative("localization.drift_theta", s.localization.drift_theta);
   const ControllerSettings& c = s.controller;
-  positive("controller.control_rate", c.control_rate);
-  positive("controller.replan_rate", c.replan_rate);
+  const std::string ctl = keys.controller + ".", sim = keys.simulation + ".";
+  positive(ctl + "control_rate", c.control_rate);
+  positive(ctl + "replan_rate", c.replan_rate);
   if (c.replan_rate > c.control_rate)
-    throw_invalid("controller.replan_rate must be <= controller.control_rate, got " + format_value(c.replan_rate) +
-                  " > " + format_value(c.control_rate));
-  positive("controller.cruise_speed", c.cruise_speed);
+    throw_invalid(ctl + "replan_rate must be <= " + ctl + "control_rate, got " + format_value(c.replan_rate) + " > " +
+                  format_value(c.control_rate));
+  positive(ctl + "cruise_speed", c.cruise_speed);
   if (c.cruise_speed > s.robot.max_speed)
-    throw_invalid("controller.cruise_speed must be <= robot.max_speed, got " + format_value(c.cruise_speed) + " > " +
+    throw_invalid(ctl + "cruise_speed must be <= robots.max_speed, got " + format_value(c.cruise_speed) + " > " +
                   format_value(s.robot.max_speed));
-  positive("controller.kp", c.kp);
-  positive("controller.lookahead", c.lookahead);
-  positive("controller.goal_tolerance", c.goal_tolerance);
-  positive("controller.goal_heading_tolerance", c.goal_heading_tolerance);
-  non_negative("controller.cull_margin", c.cull_margin);
-  non_negative("controller.point_spacing", c.point_spacing);
+  positive(ctl + "kp", c.kp);
+  positive(ctl + "lookahead", c.lookahead);
+  positive(ctl + "goal_tolerance", c.goal_tolerance);
+  positive(ctl + "goal_heading_tolerance", c.goal_heading_tolerance);
+  non_negative(ctl + "cull_margin", c.cull_margin);
+  non_negative(ctl + "point_spacing", c.point_spacing);
   const SimulationSettings& m = s.simulation;
-  positive("simulation.physics_rate", m.physics_rate);
+  positive(sim + "physics_rate", m.physics_rate);
   if (m.physics_rate < c.control_rate)
-    throw_invalid("simulation.physics_rate must be >= controller.control_rate, got " + format_value(m.physics_rate) +
-                  " < " + format_value(c.control_rate));
+    throw_invalid(ctl + "control_rate must be <= " + sim + "physics_rate, got " + format_value(c.control_rate) +
+                  " > " + format_value(m.physics_rate));
   if (m.physics_rate / c.control_rate > 1000.0)
-    throw_invalid("simulation.physics_rate / controller.control_rate must be <= 1000 physics steps per control step, got " +
+    throw_invalid(sim + "physics_rate / " + ctl + "control_rate must be <= 1000 physics steps per control step, got " +
                   format_value(m.physics_rate / c.control_rate));
   if (m.velocity_iterations < 1)
-    throw_invalid("simulation.velocity_iterations must be >= 1, got " + std::to_string(m.velocity_iterations));
+    throw_invalid(sim + "velocity_iterations must be >= 1, got " + std::to_string(m.velocity_iterations));
   if (m.position_iterations < 1)
-    throw_invalid("simulation.position_iterations must be >= 1, got " + std::to_string(m.position_iterations));
-  positive("simulation.timeout", m.timeout);
+    throw_invalid(sim + "position_iterations must be >= 1, got " + std::to_string(m.position_iterations));
+  positive(sim + "timeout", m.timeout);
   if (m.timeout * c.control_rate > 1e8)
-    throw_invalid("simulation.timeout * controller.control_rate must be <= 1e8 control steps, got " +
+    throw_invalid(sim + "timeout * " + ctl + "control_rate must be <= 1e8 control steps, got " +
                   format_value(m.timeout * c.control_rate));
-  positive("simulation.max_formation_error", m.max_formation_error);
-  positive("simulation.max_joint_force", m.max_joint_force);
+  positive(sim + "max_formation_error", m.max_formation_error);
+  positive(sim + "max_joint_force", m.max_joint_force);
 }
 
 }  // namespace
@@ -253,7 +258,15 @@ PreplannedPath Scene::preplanned_path() const {
   return out;
 }
 
-void Scene::validate() const {
+void detail::validate_obstacle_set(const ObstacleSet& set, const std::string& name) { validate_set(name, set); }
+
+void Scene::validate() const { detail::validate_scene(*this, detail::SceneKeys{}); }
+
+void detail::validate_scene(const Scene& scene, const SceneKeys& keys) {
+  const Workspace& workspace = scene.workspace;
+  const ObjectSpec& object = scene.object;
+  const RobotSpec& robot = scene.robot;
+  const RowMatrixX2d& waypoints = scene.waypoints;
   // ---- workspace ----
   finite("workspace.lower.x", workspace.lower.x());
   finite("workspace.lower.y", workspace.lower.y());
@@ -263,65 +276,68 @@ void Scene::validate() const {
     throw_invalid("workspace.upper must exceed workspace.lower in x and y, got lower (" +
                   format_value(workspace.lower.x()) + ", " + format_value(workspace.lower.y()) + "), upper (" +
                   format_value(workspace.upper.x()) + ", " + format_value(workspace.upper.y()) + ")");
-  positive("workspace.wall_thickness", workspace.wall_thickness);
-  if (workspace.wall_thickness < 0.05)
+  if (!std::isfinite(workspace.wall_thickness) || workspace.wall_thickness < 0.05)
     throw_invalid("workspace.wall_thickness must be >= 0.05 m, got " + format_value(workspace.wall_thickness));
 
   // ---- obstacles ----
-  validate_set("obstacles", obstacles);
-  validate_set("prior_map", prior_map);
+  validate_set("obstacles", scene.obstacles);
+  validate_set("prior_map", scene.prior_map);
 
   // ---- object and robots ----
   positive("object.length", object.length);
   positive("object.width", object.width);
   positive("object.mass", object.mass);
-  finite("object.s1", object.s1);
-  finite("object.s2", object.s2);
+  finite("supports.s1", object.s1);
+  finite("supports.s2", object.s2);
   if (!(object.s1 < object.s2))
-    throw_invalid("object.s1 must be < object.s2, got " + format_value(object.s1) + " >= " + format_value(object.s2));
+    throw_invalid("supports.s1 must be < supports.s2, got " + format_value(object.s1) + " >= " + format_value(object.s2));
   if (object.s1 < -object.length / 2.0 || object.s2 > object.length / 2.0)
-    throw_invalid("object.s1 and object.s2 must lie in [-length/2, length/2] = [" + format_value(-object.length / 2.0) +
-                  ", " + format_value(object.length / 2.0) + "], got " + format_value(object.s1) + ", " +
-                  format_value(object.s2));
+    throw_invalid("supports.s1 and supports.s2 must lie in [-object.length/2, object.length/2] = [" +
+                  format_value(-object.length / 2.0) + ", " + format_value(object.length / 2.0) + "], got " +
+                  format_value(object.s1) + ", " + format_value(object.s2));
+  positive("robots.radius", robot.radius);
   if (object.s2 - object.s1 <= 2.0 * robot.radius)
-    throw_invalid("object.s2 - object.s1 (robot distance C = " + format_value(object.s2 - object.s1) +
-                  " m) must exceed 2 * robot.radius so the robots do not overlap");
-  positive("robot.radius", robot.radius);
-  positive("robot.mass", robot.mass);
-  positive("robot.max_speed", robot.max_speed);
-  positive("robot.max_acceleration", robot.max_acceleration);
+    throw_invalid("supports.s2 - supports.s1 (robot distance C = " + format_value(object.s2 - object.s1) +
+                  " m) must exceed 2 * robots.radius = " + format_value(2.0 * robot.radius) +
+                  " m so the robots do not overlap");
+  positive("robots.mass", robot.mass);
+  positive("robots.max_speed", robot.max_speed);
+  positive("robots.max_acceleration", robot.max_acceleration);
 
   // ---- path ----
-  if (path_points < 2) throw_invalid("path_points must be >= 2, got " + std::to_string(path_points));
-  require_finite_points("waypoints", waypoints);
+  if (scene.path_points < 2) throw_invalid("path.points must be >= 2, got " + std::to_string(scene.path_points));
+  require_finite_points("path.waypoints", waypoints);
   for (Eigen::Index i = 0; i < waypoints.rows(); ++i)
     if (!inside_workspace(workspace, waypoints.row(i).transpose()))
-      throw_invalid("waypoints row " + std::to_string(i) + " (" + format_value(waypoints(i, 0)) + ", " +
+      throw_invalid("path.waypoints[" + std::to_string(i) + "] (" + format_value(waypoints(i, 0)) + ", " +
                     format_value(waypoints(i, 1)) + ") is outside the workspace");
+  const Pose2& start = scene.start;
+  const Pose2& goal = scene.goal;
   require_finite_pose("start", start);
   require_finite_pose("goal", goal);
   if ((goal.head<2>() - start.head<2>()).norm() < 1e-6)
     throw_invalid("goal must be at least 1e-6 m from start, got " + format_value((goal.head<2>() - start.head<2>()).norm()));
 
   // ---- method ----
+  // The potential's messages start with the field's name ("n must be ..."); its object
+  // fields (length, width, s1, s2) were checked above under their own keys.
   try {
-    HyperellipticPotential check(potential_params());
+    HyperellipticPotential check(scene.potential_params());
     (void)check;
   } catch (const std::invalid_argument& e) {
-    throw_invalid(std::string("potential: ") + e.what());
+    throw_invalid(std::string("method.potential.") + e.what());
   }
-  try {
-    hyperspring::validate(optimizer);
-  } catch (const std::invalid_argument& e) {
-    throw_invalid(std::string("optimizer: ") + e.what());
-  }
+  // The baseline's fields are the file's method.baseline section (never quick-overridden).
+  const KeyPaths optimizer_keys{keys.optimizer + ".",
+                                {{"baseline_radius", "method.baseline.radius"}, {"baseline_k", "method.baseline.k"}}};
+  validate_optimizer(scene.optimizer, optimizer_keys);
 
-  validate_closed_loop(*this);
+  validate_closed_loop(scene, keys);
 
   // ---- start and goal against the truth (exact geometry) ----
-  const Obstacles truth = true_obstacles();
-  validate_pose_free("start", *this, start, truth);
-  validate_pose_free("goal", *this, goal, truth);
+  const Obstacles truth = scene.true_obstacles();
+  validate_pose_free("start", scene, start, truth);
+  validate_pose_free("goal", scene, goal, truth);
 }
 
 }  // namespace hyperspring
