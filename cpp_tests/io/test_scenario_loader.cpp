@@ -1,7 +1,8 @@
 // The scenario loader: every shipped file loads into a valid Scene, the doorway's
 // numbers are the file's, and every error class names the file, the key path and
 // what was expected (unknown key with suggestion, wrong type, out of range, missing
-// key, missing file, bad map, bad YAML).
+// key, missing file, bad map, bad YAML). Out-of-range values are the C++
+// validation's rules: the same text as for a Scene built in code.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -107,9 +108,9 @@ TEST(ScenarioLoader, UnknownKeySuggestsTheClosest) {
 }
 
 TEST(ScenarioLoader, WrongTypeIsNamed) {
-  EXPECT_SCENARIO_ERROR(parse_edited("n: 10,", "n: ten,"), "bad.yaml: method.potential.n: expected a number >= 1, got 'ten'");
+  EXPECT_SCENARIO_ERROR(parse_edited("n: 10,", "n: ten,"), "bad.yaml: method.potential.n: expected a number, got 'ten'");
   EXPECT_SCENARIO_ERROR(parse_edited("beams: 1000", "beams: 10.5"),
-                        "sensor.laser.beams: expected an integer >= 1, got 10.5");
+                        "bad.yaml: sensor.laser.beams: expected an integer, got 10.5");
   EXPECT_SCENARIO_ERROR(parse_edited("walls: false", "walls: 'yes'"), "workspace.walls: expected true or false, got 'yes'");
   EXPECT_SCENARIO_ERROR(parse_edited("start: [0.0, 0.0, 45deg]", "start: [0.0, 0.0, 45 degrees]"),
                         "start[2]: expected an angle in radians or a string like '90deg', got '45 degrees'");
@@ -119,25 +120,78 @@ TEST(ScenarioLoader, WrongTypeIsNamed) {
 
 TEST(ScenarioLoader, OutOfRangeIsNamed) {
   EXPECT_SCENARIO_ERROR(parse_edited("size: [1.2, 0.8]", "size: [1, -2]"),
-                        "bad.yaml: obstacles.boxes[2].size: expected a list of 2 positive numbers, got [1, -2]");
-  EXPECT_SCENARIO_ERROR(parse_edited("width: 0.4", "width: 0"), "object.width: expected a positive number, got 0");
-  EXPECT_SCENARIO_ERROR(parse_edited("d_max: 1.0", "d_max: 2.0"), "method.potential.d_max: expected <= d_min = 1.25, got 2.0");
+                        "bad.yaml: obstacles.boxes[2].size must be finite and >= 0.005 m in x and y, got [1, -2]");
+  EXPECT_SCENARIO_ERROR(parse_edited("width: 0.4", "width: 0"), "bad.yaml: object.width must be finite and > 0, got 0");
+  EXPECT_SCENARIO_ERROR(parse_edited("d_max: 1.0", "d_max: 2.0"),
+                        "bad.yaml: method.potential.d_max must be <= d_min");
+  EXPECT_SCENARIO_ERROR(parse_edited("d_max: 1.0", "d_max: 2.0"), "got d_max = 2, d_min = 1.25");
   EXPECT_SCENARIO_ERROR(parse_edited("cruise_speed: 0.4", "cruise_speed: 2.0"),
-                        "controller.cruise_speed: expected <= robots.max_speed = 0.5");
+                        "bad.yaml: controller.cruise_speed must be <= robots.max_speed, got 2 > 0.5");
+  EXPECT_SCENARIO_ERROR(parse_edited("beams: 1000", "beams: 0"), "bad.yaml: sensor.laser.beams must be >= 1, got 0");
+  EXPECT_SCENARIO_ERROR(parse_edited("{k: 3.0,", "{k: 0,"), "bad.yaml: method.optimizer.k must be finite and > 0, got 0");
+  EXPECT_SCENARIO_ERROR(parse_edited("baseline: {radius: 0.6", "baseline: {radius: -0.6"),
+                        "bad.yaml: method.baseline.radius must be finite and > 0, got -0.6");
+  EXPECT_SCENARIO_ERROR(parse_edited("radius: 0.35}", "radius: 0}"),
+                        "bad.yaml: obstacles.circles[0].radius must be finite and > 0, got 0");
+  EXPECT_SCENARIO_ERROR(parse_edited("robots: {radius: 0.2", "robots: {radius: -0.2"),
+                        "bad.yaml: robots.radius must be finite and > 0, got -0.2");
   EXPECT_SCENARIO_ERROR(parse_edited("{index: 1, offset", "{index: 9, offset"),
                         "prior_map.moved.boxes[0].index: expected an index into obstacles.boxes (0 … 3), got 9");
   EXPECT_SCENARIO_ERROR(parse_edited("walls: false", "walls: true, wall_thickness: 0.04"),
-                        "workspace.wall_thickness: expected a number >= 0.05, got 0.04");
+                        "bad.yaml: workspace.wall_thickness must be >= 0.05 m, got 0.04");
   // 0.05 itself is accepted: the rule Scene::validate applies.
   EXPECT_NO_THROW(parse_edited("walls: false", "walls: false, wall_thickness: 0.05"));
 }
 
-TEST(ScenarioLoader, PolygonsUseTheOneValidator) {
-  EXPECT_SCENARIO_ERROR(parse_edited("  circles:", "  polygons:\n    - {vertices: [[0, 0], [0, 1], [1, 0]]}\n  circles:"),
-                        "obstacles.polygons[0].vertices: expected a convex polygon with vertices counter-clockwise");
-  EXPECT_SCENARIO_ERROR(
-      parse_edited("  circles:", "  polygons:\n    - {vertices: [[0, 0], [0.001, 0], [1, 1]]}\n  circles:"),
-      "shorter than 5 mm");
+TEST(ScenarioLoader, QuickOverridesAreValidated) {
+  EXPECT_SCENARIO_ERROR(parse_edited("laser: {beams: 360,", "laser: {beams: 0,"),
+                        "bad.yaml: quick.laser.beams must be >= 1, got 0");
+  EXPECT_SCENARIO_ERROR(parse_edited("controller: {point_spacing: 0.03}", "controller: {cruise_speed: 0.9}"),
+                        "bad.yaml: quick.controller.cruise_speed must be <= robots.max_speed, got 0.9 > 0.5");
+  EXPECT_SCENARIO_ERROR(parse_edited("simulation: {physics_rate: 60}", "simulation: {physics_rate: 10}"),
+                        "bad.yaml: quick.controller.control_rate must be <= quick.simulation.physics_rate, got 20 > 10");
+}
+
+// The proof that each rule lives once: a bad value gives the same text from a file as from a
+// Scene built in code (the file's message is "<file>: " + Scene::validate's).
+TEST(ScenarioLoader, ARuleReadsTheSameFromAFileAndFromCode) {
+  struct Case {
+    const char* from;
+    const char* to;
+    void (*edit)(hs::Scene*);
+  };
+  const Case cases[] = {
+      {"walls: false", "walls: true, wall_thickness: 0.049", [](hs::Scene* s) {
+         s->workspace.walls = true;
+         s->workspace.wall_thickness = 0.049;
+       }},
+      {"width: 0.4", "width: 0", [](hs::Scene* s) { s->object.width = 0.0; }},
+      {"beams: 1000", "beams: 0", [](hs::Scene* s) { s->laser.beams = 0; }},
+      {"{k: 3.0,", "{k: -1,", [](hs::Scene* s) { s->optimizer.k = -1.0; }},
+      {"cruise_speed: 0.4", "cruise_speed: 2.0", [](hs::Scene* s) { s->controller.cruise_speed = 2.0; }},
+      {"size: [1.2, 0.8]", "size: [1, -2]", [](hs::Scene* s) { s->obstacles.boxes[2].size_y = -2.0; s->obstacles.boxes[2].size_x = 1.0; }},
+  };
+  const hs::Scene good = io::load_scenario(kDir + "/paper.yaml").scene;
+  for (const Case& c : cases) {
+    hs::Scene s = good;
+    c.edit(&s);
+    std::string in_code;
+    try {
+      s.validate();
+      ADD_FAILURE() << "Scene::validate accepted " << c.to;
+    } catch (const std::invalid_argument& e) {
+      in_code = e.what();
+    }
+    std::string in_file;
+    try {
+      parse_edited(c.from, c.to);
+      ADD_FAILURE() << "the loader accepted " << c.to;
+    } catch (const io::ScenarioError& e) {
+      in_file = e.what();
+    }
+    EXPECT_FALSE(in_code.empty());
+    EXPECT_EQ(in_file, "bad.yaml: " + in_code) << c.to;
+  }
 }
 
 TEST(ScenarioLoader, MissingThingsAreNamed) {

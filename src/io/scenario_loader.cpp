@@ -1,12 +1,14 @@
-// The top level of a scenario file: format, metadata, the sections in the order
-// the Python loader checked them (so the first error reported is the same), the
-// cross-field rules with file key paths, and Scene::validate as the last word.
+// The top level of a scenario file: format, metadata and the sections (structure
+// and types only), then the C++ validation of what was filled: Scene::validate,
+// the planner's settings and the scene with the quick overrides applied. Their
+// messages name the file's key paths; the loader prefixes the file name.
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "hyperspring/io/scenario.hpp"
 #include "io/scenario_parts.hpp"
+#include "sim/scene_validation.hpp"
 
 namespace hyperspring::io {
 
@@ -32,6 +34,7 @@ void read_supports(const Reader& r, const YAML::Node& v, ObjectSpec* obj) {
   if (cd["robot_distance"]) {
     if (cd["s1"] || cd["s2"])
       r.fail_message("supports.robot_distance", "give either robot_distance or s1 and s2, not both");
+    // The file format's own rule (robot_distance is no Scene field): it must give s1 < s2.
     const double c = r.number(cd["robot_distance"], "supports.robot_distance", Range::positive());
     obj->s1 = -c / 2.0;
     obj->s2 = c / 2.0;
@@ -42,16 +45,12 @@ void read_supports(const Reader& r, const YAML::Node& v, ObjectSpec* obj) {
     obj->s1 = -obj->length * ObjectSpec::kDefaultSupportFraction;
     obj->s2 = obj->length * ObjectSpec::kDefaultSupportFraction;
   }
-  const double half = obj->length / 2.0;
-  if (!(-half <= obj->s1 && obj->s1 < obj->s2 && obj->s2 <= half))
-    r.fail_message("supports", "expected -L/2 <= s1 < s2 <= L/2 with L = " + fmt_g(obj->length) + " m, got {'s1': " +
-                                   py_float(obj->s1) + ", 's2': " + py_float(obj->s2) + "}");
 }
 
 void read_path(const Reader& r, const YAML::Node& v, Scenario* sc) {
   const YAML::Node d = r.mapping(v, "path", {"points", "heading_rule", "waypoints", "planner"});
   const YAML::Node& cd = d;
-  if (cd["points"]) sc->scene.path_points = r.integer(cd["points"], "path.points", 2);
+  if (cd["points"]) sc->scene.path_points = r.integer(cd["points"], "path.points");
   if (cd["heading_rule"])
     sc->scene.heading_rule = r.choice(cd["heading_rule"], "path.heading_rule", {"interpolate", "tangent"}) == "tangent"
                                  ? HeadingRule::tangent : HeadingRule::interpolate;
@@ -69,7 +68,8 @@ void read_path(const Reader& r, const YAML::Node& v, Scenario* sc) {
   PathPlannerSpec spec;
   r.choice(cp["type"], "path.planner.type", {"astar"});
   PlannerSettings& s = spec.settings;
-  if (cp["clearance"]) s.clearance = r.number(cp["clearance"], "path.planner.clearance", Range::non_negative());
+  if (cp["clearance"]) s.clearance = r.number(cp["clearance"], "path.planner.clearance");
+  // The raster cell size is the planner section's own (no settings struct validates it before rasterize).
   if (cp["resolution"]) spec.resolution = r.number(cp["resolution"], "path.planner.resolution", Range::positive());
   if (cp["diagonal"]) s.diagonal = r.boolean(cp["diagonal"], "path.planner.diagonal");
   if (cp["shortcut"]) s.shortcut = r.boolean(cp["shortcut"], "path.planner.shortcut");
@@ -89,31 +89,9 @@ void read_method(const Reader& r, const YAML::Node& v, Scenario* sc) {
   if (cd["default"]) sc->method = parse_method(r.choice(cd["default"], "method.default", kMethods));
   PotentialParams& p = sc->scene.potential;
   read_potential(r, cd["potential"], "method.potential", &p);
-  if (p.d_max > p.d_min)
-    r.fail_message("method.potential.d_max", "expected <= d_min = " + fmt_g(p.d_min) + ", got " + py_float(p.d_max));
   read_optimizer(r, cd["optimizer"], "method.optimizer", &sc->scene.optimizer);
   read_baseline(r, cd["baseline"], "method.baseline", &sc->scene.optimizer);
   sc->scene.optimizer.model = obstacle_model(sc->method);
-}
-
-void cross_checks(const Reader& r, const Scene& s) {
-  const LaserSettings& l = s.laser;
-  if ((l.beams - 1) * l.angle_increment >= 2.0 * kPi + 1e-9)
-    r.fail_message("sensor.laser.angle_increment", "expected (beams - 1) * angle_increment < 2 pi with beams = " +
-                                                       std::to_string(l.beams) + ", got " + py_float(l.angle_increment));
-  if (l.range_min >= l.range_max)
-    r.fail_message("sensor.laser.range_min",
-                   "expected < range_max = " + fmt_g(l.range_max) + ", got " + py_float(l.range_min));
-  const ControllerSettings& c = s.controller;
-  if (c.cruise_speed > s.robot.max_speed)
-    r.fail_message("controller.cruise_speed", "expected <= robots.max_speed = " + fmt_g(s.robot.max_speed) +
-                                                  ", got " + py_float(c.cruise_speed));
-  if (c.replan_rate > c.control_rate)
-    r.fail_message("controller.replan_rate", "expected <= controller.control_rate = " + fmt_g(c.control_rate) +
-                                                 ", got " + py_float(c.replan_rate));
-  if (c.control_rate > s.simulation.physics_rate)
-    r.fail_message("controller.control_rate", "expected <= simulation.physics_rate = " +
-                                                  fmt_g(s.simulation.physics_rate) + ", got " + py_float(c.control_rate));
 }
 
 void read_expected(const Reader& r, const YAML::Node& v, Scenario* sc) {
@@ -146,6 +124,40 @@ void read_quick(const Reader& r, const YAML::Node& v, Scenario* sc) {
   if (cd["simulation"]) read_simulation(r, cd["simulation"], "quick.simulation", &q.simulation, &q.keys["simulation"]);
 }
 
+// Runs a C++ validation, turning its std::invalid_argument into the file's ScenarioError.
+template <class F>
+void validated(const Reader& r, const std::string& prefix, F&& check) {
+  try {
+    check();
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError(r.source() + ": " + prefix + e.what());
+  }
+}
+
+// The C++ validation of everything the file filled: the scene, the planner's settings (their
+// messages start with the field's name) and the scene with the quick overrides applied.
+void validate_scenario(const Reader& r, const Scenario& sc) {
+  validated(r, "", [&] { sc.scene.validate(); });
+  if (sc.planner) {
+    PlannerSettings settings = sc.planner->settings;
+    settings.points = sc.scene.path_points;
+    validated(r, "path.planner.", [&] { settings.validate(); });
+  }
+  const QuickOverrides& q = sc.quick;
+  if (q.keys.empty()) return;
+  Scene quick = sc.scene;
+  quick.laser = q.laser;
+  quick.optimizer = q.optimizer;
+  quick.controller = q.controller;
+  quick.simulation = q.simulation;
+  hyperspring::detail::SceneKeys keys;  // a section the file overrides is named by its quick key path
+  if (q.keys.count("laser")) keys.laser = "quick.laser";
+  if (q.keys.count("optimizer")) keys.optimizer = "quick.optimizer";
+  if (q.keys.count("controller")) keys.controller = "quick.controller";
+  if (q.keys.count("simulation")) keys.simulation = "quick.simulation";
+  validated(r, "", [&] { hyperspring::detail::validate_scene(quick, keys); });
+}
+
 Scenario parse_document(const Reader& r, const YAML::Node& raw) {
   const YAML::Node d = r.mapping(raw, "", kTopKeys, {"format", "name", "obstacles", "start", "goal"});
   const YAML::Node& cd = d;
@@ -166,11 +178,6 @@ Scenario parse_document(const Reader& r, const YAML::Node& raw) {
   read_localization(r, cd["localization"], "localization", &s.localization);
   read_controller(r, cd["controller"], "controller", &s.controller);
   read_simulation(r, cd["simulation"], "simulation", &s.simulation);
-  if (!(s.workspace.upper.x() > s.workspace.lower.x() && s.workspace.upper.y() > s.workspace.lower.y()))
-    r.fail_message("workspace.upper", "expected a corner above and right of workspace.lower [" +
-                                          py_float(s.workspace.lower.x()) + ", " + py_float(s.workspace.lower.y()) +
-                                          "], got [" + py_float(s.workspace.upper.x()) + ", " +
-                                          py_float(s.workspace.upper.y()) + "]");
   read_obstacle_set(r, cd["obstacles"], "obstacles", &s.obstacles, &sc.obstacle_maps);
   read_prior_map(r, cd["prior_map"], s.obstacles, sc.obstacle_maps, &s.prior_map, &sc.prior_maps);
   read_supports(r, cd["supports"], &s.object);
@@ -182,14 +189,9 @@ Scenario parse_document(const Reader& r, const YAML::Node& raw) {
   const YAML::Node sensor = r.mapping(cd["sensor"], "sensor", {"laser"});
   const YAML::Node& csensor = sensor;
   read_laser(r, csensor["laser"], "sensor.laser", &s.laser);
-  cross_checks(r, s);
   read_expected(r, cd["expected"], &sc);
   read_quick(r, cd["quick"], &sc);
-  try {
-    s.validate();
-  } catch (const std::invalid_argument& e) {
-    throw ScenarioError(r.source() + ": " + e.what());
-  }
+  validate_scenario(r, sc);
   return sc;
 }
 

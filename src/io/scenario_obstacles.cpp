@@ -1,11 +1,14 @@
 // Obstacle sets of a scenario file and the prior map (a separate set, or the
-// truth with moved, missing and added obstacles). Polygons are checked by the
-// one polygon validator (validate_polygon, with the simulator's requirements).
+// truth with moved, missing and added obstacles). The reader checks structure and
+// types; each set is then checked by the scene's own obstacle-set rules
+// (validate_obstacle_set: box sizes, circle radii, the one polygon validator),
+// named by the set's key path in the file.
 #include <filesystem>
 #include <set>
 
 #include "hyperspring/io/map_io.hpp"
 #include "io/scenario_parts.hpp"
+#include "sim/scene_validation.hpp"
 
 namespace hyperspring::io::detail {
 
@@ -18,7 +21,7 @@ const std::vector<std::string> kKinds = {"boxes", "circles", "polygons", "maps"}
 BoxObstacle read_box(const Reader& r, const YAML::Node& v, const std::string& path) {
   const YAML::Node d = r.mapping(v, path, {"center", "size", "theta"}, {"center", "size"});
   const YAML::Node& cd = d;
-  const Vector2d size = r.vec2(cd["size"], join(path, "size"), true);
+  const Vector2d size = r.vec2(cd["size"], join(path, "size"));
   BoxObstacle b;
   b.center = r.vec2(cd["center"], join(path, "center"));
   b.size_x = size.x();
@@ -32,22 +35,14 @@ Circle read_circle(const Reader& r, const YAML::Node& v, const std::string& path
   const YAML::Node& cd = d;
   Circle c;
   c.center = r.vec2(cd["center"], join(path, "center"));
-  c.radius = r.number(cd["radius"], join(path, "radius"), Range::positive());
+  c.radius = r.number(cd["radius"], join(path, "radius"));
   return c;
 }
 
 ConvexPolygon read_polygon(const Reader& r, const YAML::Node& v, const std::string& path) {
   const YAML::Node d = r.mapping(v, path, {"vertices"}, {"vertices"});
   const YAML::Node& cd = d;
-  const std::string vpath = join(path, "vertices");
-  ConvexPolygon p{r.points(cd["vertices"], vpath, 3)};
-  try {
-    validate_polygon(p, "the polygon", kSimulatedPolygon);
-  } catch (const std::invalid_argument& e) {
-    r.fail(vpath, std::string("a convex polygon with vertices counter-clockwise and no edge shorter than 5 mm (") +
-                      e.what() + ")", cd["vertices"]);
-  }
-  return p;
+  return ConvexPolygon{r.points(cd["vertices"], join(path, "vertices"), 3)};  // convexity: validate_obstacle_set
 }
 
 OccupancyGrid read_map(const Reader& r, const YAML::Node& v, const std::string& path, MapSource* src) {
@@ -170,6 +165,11 @@ void read_obstacle_set(const Reader& r, const YAML::Node& v, const std::string& 
   }
   out->grid_unknown_is_occupied =
       cd["unknown_is_occupied"] ? r.boolean(cd["unknown_is_occupied"], join(path, "unknown_is_occupied")) : false;
+  try {
+    hyperspring::detail::validate_obstacle_set(*out, path);
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError(r.source() + ": " + e.what());
+  }
 }
 
 void read_prior_map(const Reader& r, const YAML::Node& v, const ObstacleSet& truth,

@@ -1,9 +1,9 @@
 // The flat settings sections of a scenario file. Each key's check is the file
-// format's (docs/scenarios.md); the defaults are the structs' own. Cross-field
-// rules (d_max ≤ d_min, rates, speeds) are checked by the top level and, again
-// as the final authority, by Scene::validate.
+// format's only: its type (number, integer, bool, choice, angle, point). The
+// defaults are the structs' own, and every value rule (ranges and cross-field
+// rules) is the C++ validation's (Scene::validate and the settings' validate
+// functions), which the top level runs on the filled structs.
 #include <functional>
-#include <optional>
 
 #include "io/scenario_parts.hpp"
 
@@ -31,45 +31,41 @@ void section(const Reader& r, const YAML::Node& raw, const std::string& path, co
   }
 }
 
-#define HS_NUM(T, field, range) \
-  Field<T> { #field, [](const Reader& r, const YAML::Node& v, const std::string& p, T* o) { o->field = r.number(v, p, range); } }
-#define HS_INT(T, field, lo) \
-  Field<T> { #field, [](const Reader& r, const YAML::Node& v, const std::string& p, T* o) { o->field = r.integer(v, p, lo); } }
+#define HS_NUM(T, field) \
+  Field<T> { #field, [](const Reader& r, const YAML::Node& v, const std::string& p, T* o) { o->field = r.number(v, p); } }
+#define HS_INT(T, field) \
+  Field<T> { #field, [](const Reader& r, const YAML::Node& v, const std::string& p, T* o) { o->field = r.integer(v, p); } }
 #define HS_BOOL(T, field) \
   Field<T> { #field, [](const Reader& r, const YAML::Node& v, const std::string& p, T* o) { o->field = r.boolean(v, p); } }
-
-const Range kPos = Range::positive();
-const Range kNonNeg = Range::non_negative();
 
 }  // namespace
 
 void read_workspace(const Reader& r, const YAML::Node& v, const std::string& path, Workspace* out) {
-  // wall_thickness ≥ 0.05 m: the rule Scene::validate applies (Box2D needs some thickness).
   static const std::vector<Field<Workspace>> fields = {
       {"lower", [](const Reader& r, const YAML::Node& v, const std::string& p, Workspace* o) { o->lower = r.vec2(v, p); }},
       {"upper", [](const Reader& r, const YAML::Node& v, const std::string& p, Workspace* o) { o->upper = r.vec2(v, p); }},
       HS_BOOL(Workspace, walls),
-      HS_NUM(Workspace, wall_thickness, (Range{0.05, std::nullopt, false, false, "a number"})),
+      HS_NUM(Workspace, wall_thickness),
   };
   section(r, v, path, fields, out, nullptr);
 }
 
 void read_object(const Reader& r, const YAML::Node& v, const std::string& path, ObjectSpec* out) {
   static const std::vector<Field<ObjectSpec>> fields = {
-      HS_NUM(ObjectSpec, length, kPos), HS_NUM(ObjectSpec, width, kPos), HS_NUM(ObjectSpec, mass, kPos)};
+      HS_NUM(ObjectSpec, length), HS_NUM(ObjectSpec, width), HS_NUM(ObjectSpec, mass)};
   section(r, v, path, fields, out, nullptr);
 }
 
 void read_robot(const Reader& r, const YAML::Node& v, const std::string& path, RobotSpec* out) {
-  static const std::vector<Field<RobotSpec>> fields = {HS_NUM(RobotSpec, radius, kPos), HS_NUM(RobotSpec, mass, kPos),
-                                                       HS_NUM(RobotSpec, max_speed, kPos),
-                                                       HS_NUM(RobotSpec, max_acceleration, kPos)};
+  static const std::vector<Field<RobotSpec>> fields = {HS_NUM(RobotSpec, radius), HS_NUM(RobotSpec, mass),
+                                                       HS_NUM(RobotSpec, max_speed),
+                                                       HS_NUM(RobotSpec, max_acceleration)};
   section(r, v, path, fields, out, nullptr);
 }
 
 void read_localization(const Reader& r, const YAML::Node& v, const std::string& path, LocalizationSettings* out) {
-  static const std::vector<Field<LocalizationSettings>> fields = {HS_NUM(LocalizationSettings, drift_xy, kNonNeg),
-                                                                  HS_NUM(LocalizationSettings, drift_theta, kNonNeg)};
+  static const std::vector<Field<LocalizationSettings>> fields = {HS_NUM(LocalizationSettings, drift_xy),
+                                                                  HS_NUM(LocalizationSettings, drift_theta)};
   section(r, v, path, fields, out, nullptr);
 }
 
@@ -77,9 +73,9 @@ void read_controller(const Reader& r, const YAML::Node& v, const std::string& pa
                      std::vector<std::string>* given) {
   using C = ControllerSettings;
   static const std::vector<Field<C>> fields = {
-      HS_NUM(C, control_rate, kPos),  HS_NUM(C, replan_rate, kPos),   HS_NUM(C, cruise_speed, kPos),
-      HS_NUM(C, kp, kPos),            HS_NUM(C, lookahead, kPos),     HS_NUM(C, goal_tolerance, kPos),
-      HS_NUM(C, goal_heading_tolerance, kPos), HS_NUM(C, cull_margin, kNonNeg), HS_NUM(C, point_spacing, kNonNeg),
+      HS_NUM(C, control_rate),  HS_NUM(C, replan_rate),   HS_NUM(C, cruise_speed),
+      HS_NUM(C, kp),            HS_NUM(C, lookahead),     HS_NUM(C, goal_tolerance),
+      HS_NUM(C, goal_heading_tolerance), HS_NUM(C, cull_margin), HS_NUM(C, point_spacing),
       HS_BOOL(C, warm_start)};
   section(r, v, path, fields, out, given);
 }
@@ -88,8 +84,8 @@ void read_simulation(const Reader& r, const YAML::Node& v, const std::string& pa
                      std::vector<std::string>* given) {
   using S = SimulationSettings;
   static const std::vector<Field<S>> fields = {
-      HS_NUM(S, physics_rate, kPos),        HS_INT(S, velocity_iterations, 1), HS_INT(S, position_iterations, 1),
-      HS_NUM(S, timeout, kPos),             HS_NUM(S, max_formation_error, kPos), HS_NUM(S, max_joint_force, kPos),
+      HS_NUM(S, physics_rate),        HS_INT(S, velocity_iterations), HS_INT(S, position_iterations),
+      HS_NUM(S, timeout),             HS_NUM(S, max_formation_error), HS_NUM(S, max_joint_force),
       HS_BOOL(S, stop_on_collision)};
   section(r, v, path, fields, out, given);
 }
@@ -98,18 +94,14 @@ void read_laser(const Reader& r, const YAML::Node& v, const std::string& path, L
                 std::vector<std::string>* given) {
   using L = LaserSettings;
   static const std::vector<Field<L>> fields = {
-      HS_INT(L, beams, 1),
+      HS_INT(L, beams),
       {"angle_min", [](const Reader& r, const YAML::Node& v, const std::string& p, L* o) { o->angle_min = r.angle(v, p); }},
       {"angle_increment",
-       [](const Reader& r, const YAML::Node& v, const std::string& p, L* o) {
-         const double x = r.angle(v, p);
-         if (!(x > 0.0)) r.fail(p, "a positive angle", v);
-         o->angle_increment = x;
-       }},
-      HS_NUM(L, range_min, kNonNeg),
-      HS_NUM(L, range_max, kPos),
-      HS_NUM(L, noise_std, kNonNeg),
-      HS_NUM(L, dropout_probability, (Range{0.0, 1.0, false, true, "a number"})),
+       [](const Reader& r, const YAML::Node& v, const std::string& p, L* o) { o->angle_increment = r.angle(v, p); }},
+      HS_NUM(L, range_min),
+      HS_NUM(L, range_max),
+      HS_NUM(L, noise_std),
+      HS_NUM(L, dropout_probability),
   };
   section(r, v, path, fields, out, given);
 }
@@ -117,10 +109,10 @@ void read_laser(const Reader& r, const YAML::Node& v, const std::string& path, L
 void read_potential(const Reader& r, const YAML::Node& v, const std::string& path, PotentialParams* out) {
   using P = PotentialParams;
   static const std::vector<Field<P>> fields = {
-      HS_NUM(P, n, (Range{1.0, std::nullopt, false, false, "a number"})),
-      HS_NUM(P, B, kNonNeg),
-      HS_NUM(P, d_max, kPos),
-      HS_NUM(P, d_min, kPos),
+      HS_NUM(P, n),
+      HS_NUM(P, B),
+      HS_NUM(P, d_max),
+      HS_NUM(P, d_min),
       {"normalization",
        [](const Reader& r, const YAML::Node& v, const std::string& p, P* o) {
          const std::string s = r.choice(v, p, {"active", "all_points", "sum"});
@@ -135,17 +127,17 @@ void read_optimizer(const Reader& r, const YAML::Node& v, const std::string& pat
                     std::vector<std::string>* given) {
   using O = OptimizerSettings;
   static const std::vector<Field<O>> fields = {
-      HS_NUM(O, k, kPos),
-      HS_INT(O, iterations, 1),
+      HS_NUM(O, k),
+      HS_INT(O, iterations),
       {"order",
        [](const Reader& r, const YAML::Node& v, const std::string& p, O* o) {
          o->order = r.choice(v, p, {"sweep_major", "point_major"}) == "sweep_major" ? IterationOrder::sweep_major
                                                                                      : IterationOrder::point_major;
        }},
-      HS_NUM(O, levenberg, kPos),
-      HS_NUM(O, max_step, kPos),
-      HS_NUM(O, max_dtheta, kPos),
-      HS_NUM(O, tolerance, kNonNeg),
+      HS_NUM(O, levenberg),
+      HS_NUM(O, max_step),
+      HS_NUM(O, max_dtheta),
+      HS_NUM(O, tolerance),
   };
   section(r, v, path, fields, out, given);
 }
@@ -153,8 +145,8 @@ void read_optimizer(const Reader& r, const YAML::Node& v, const std::string& pat
 void read_baseline(const Reader& r, const YAML::Node& v, const std::string& path, OptimizerSettings* out) {
   using O = OptimizerSettings;
   static const std::vector<Field<O>> fields = {
-      {"radius", [](const Reader& r, const YAML::Node& v, const std::string& p, O* o) { o->baseline_radius = r.number(v, p, kPos); }},
-      {"k", [](const Reader& r, const YAML::Node& v, const std::string& p, O* o) { o->baseline_k = r.number(v, p, kNonNeg); }},
+      {"radius", [](const Reader& r, const YAML::Node& v, const std::string& p, O* o) { o->baseline_radius = r.number(v, p); }},
+      {"k", [](const Reader& r, const YAML::Node& v, const std::string& p, O* o) { o->baseline_k = r.number(v, p); }},
   };
   section(r, v, path, fields, out, nullptr);
 }
