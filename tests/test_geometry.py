@@ -294,5 +294,5 @@ def test_polygon_signed_distance_and_the_one_validator():
     scene = hs.Scene(workspace=hs.Workspace(lower=np.array([-3.0, -3.0]), upper=np.array([9.0, 3.0]), walls=False),
                      goal=np.array([3.0, 0.0, 0.0]))
     scene.obstacles.add_polygon([[5, 1], [6, 1], [7, 1], [7, 2], [5, 2]])
-    with pytest.raises(ValueError, match=r"obstacles\.polygons\[0\] must be strictly convex"):
+    with pytest.raises(ValueError, match=r"obstacles\.polygons\[0\]\.vertices must be strictly convex"):
         scene.validate()

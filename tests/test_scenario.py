@@ -91,26 +91,34 @@ def test_wrong_size_message(tmp_path):
     doc = _base()
     doc["obstacles"]["boxes"][2]["size"] = [1, -2]
     with pytest.raises(ScenarioError, match=re.escape(
-            "bad.yaml: obstacles.boxes[2].size: expected a list of 2 positive numbers, got [1, -2]")):
+            "bad.yaml: obstacles.boxes[2].size must be finite and >= 0.005 m in x and y, got [1, -2]")):
         load_scenario(_write(tmp_path, doc))
 
 
 @pytest.mark.parametrize("edit, message", [
-    (lambda d: d["method"]["potential"].update(n="ten"), r"method\.potential\.n: expected a number >= 1, got 'ten'"),
-    (lambda d: d["method"]["potential"].update(d_max=2.0), r"method\.potential\.d_max: expected <= d_min = 1\.25"),
+    (lambda d: d["method"]["potential"].update(n="ten"), r"bad\.yaml: method\.potential\.n: expected a number, got 'ten'"),
+    (lambda d: d["method"]["potential"].update(d_max=2.0), r"bad\.yaml: method\.potential\.d_max must be <= d_min .*got d_max = 2, d_min = 1\.25"),
     (lambda d: d["method"].update(default="magic"), r"method\.default: expected one of hyperelliptic, baseline, none"),
-    (lambda d: d["sensor"]["laser"].update(beams=10.5), r"sensor\.laser\.beams: expected an integer >= 1, got 10\.5"),
+    (lambda d: d["sensor"]["laser"].update(beams=10.5), r"bad\.yaml: sensor\.laser\.beams: expected an integer, got 10\.5"),
     (lambda d: d.update(start=[0, 0, "45 degrees"]), r"start\[2\]: expected an angle in radians or a string like"),
-    (lambda d: d["object"].update(width=0), r"object\.width: expected a positive number, got 0"),
-    (lambda d: d["controller"].update(cruise_speed=2.0), r"controller\.cruise_speed: expected <= robots\.max_speed"),
+    (lambda d: d["object"].update(width=0), r"bad\.yaml: object\.width must be finite and > 0, got 0"),
+    (lambda d: d["controller"].update(cruise_speed=2.0), r"bad\.yaml: controller\.cruise_speed must be <= robots\.max_speed, got 2 > 0\.5"),
     (lambda d: d["prior_map"]["moved"]["boxes"][0].update(index=9), r"prior_map\.moved\.boxes\[0\]\.index: expected an index"),
     (lambda d: d["workspace"].update(walls="yes"), r"workspace\.walls: expected true or false, got 'yes'"),
     (lambda d: d.update(format="hyperspring-scenario/2"), r"format: expected 'hyperspring-scenario/1'"),
     (lambda d: d["expected"]["none"].update(collided="maybe"), r"expected\.none\.collided: expected true or false"),
     (lambda d: d["obstacles"]["polygons"] if False else d["obstacles"].update(
         polygons=[{"vertices": [[0, 0], [0, 1], [1, 0]]}]),
-     r"obstacles\.polygons\[0\]\.vertices: expected a convex polygon with vertices counter-clockwise"),
+     r"bad\.yaml: obstacles\.polygons\[0\]\.vertices must be convex and counter-clockwise"),
     (lambda d: d.pop("goal"), r"bad\.yaml: goal: missing required key"),
+    (lambda d: d["sensor"]["laser"].update(beams=0), r"bad\.yaml: sensor\.laser\.beams must be >= 1, got 0"),
+    (lambda d: d["method"]["optimizer"].update(k=0), r"bad\.yaml: method\.optimizer\.k must be finite and > 0, got 0"),
+    (lambda d: d["method"]["baseline"].update(radius=-0.6),
+     r"bad\.yaml: method\.baseline\.radius must be finite and > 0, got -0\.6"),
+    (lambda d: d["robots"].update(radius=-0.2), r"bad\.yaml: robots\.radius must be finite and > 0, got -0\.2"),
+    (lambda d: d["quick"]["laser"].update(beams=0), r"bad\.yaml: quick\.laser\.beams must be >= 1, got 0"),
+    (lambda d: d["quick"]["controller"].update(cruise_speed=0.9),
+     r"bad\.yaml: quick\.controller\.cruise_speed must be <= robots\.max_speed, got 0\.9 > 0\.5"),
 ])
 def test_bad_values(tmp_path, edit, message):
     doc = _base()
@@ -203,8 +211,35 @@ def test_wall_thickness_rule_is_the_scenes(tmp_path):
     doc["workspace"].update(walls=True, wall_thickness=0.05)  # accepted, as Scene.validate accepts it
     assert load_scenario(_write(tmp_path, doc)).workspace["wall_thickness"] == 0.05
     doc["workspace"]["wall_thickness"] = 0.049
-    with pytest.raises(ScenarioError, match=r"workspace\.wall_thickness: expected a number >= 0\.05, got 0\.049"):
+    with pytest.raises(ScenarioError, match=r"bad\.yaml: workspace\.wall_thickness must be >= 0\.05 m, got 0\.049"):
         load_scenario(_write(tmp_path, doc))
+
+
+@pytest.mark.parametrize("file_edit, code_edit", [
+    (lambda d: d["workspace"].update(walls=True, wall_thickness=0.049),
+     lambda s: setattr(s, "workspace", _with(s.workspace, walls=True, wall_thickness=0.049))),
+    (lambda d: d["object"].update(width=0), lambda s: setattr(s, "object", _with(s.object, width=0.0))),
+    (lambda d: d["sensor"]["laser"].update(beams=0), lambda s: setattr(s, "laser", _with(s.laser, beams=0))),
+    (lambda d: d["controller"].update(replan_rate=50),
+     lambda s: setattr(s, "controller", _with(s.controller, replan_rate=50.0))),
+])
+def test_a_rule_reads_the_same_from_a_file_and_from_code(tmp_path, file_edit, code_edit):
+    """Each value rule lives once, in C++: the file's message is "<file>: " + Scene.validate's."""
+    scene = load_scenario(ROOT / "scenarios" / "paper.yaml").scene()
+    code_edit(scene)
+    with pytest.raises(ValueError) as in_code:
+        scene.validate()
+    doc = _base()
+    file_edit(doc)
+    with pytest.raises(ScenarioError) as in_file:
+        load_scenario(_write(tmp_path, doc))
+    assert str(in_file.value) == "bad.yaml: " + str(in_code.value)
+
+
+def _with(settings, **values):
+    for k, v in values.items():
+        setattr(settings, k, v)
+    return settings
 
 
 def test_default_supports_are_three_eighths_of_the_length(tmp_path):

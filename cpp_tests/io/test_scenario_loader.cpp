@@ -152,6 +152,13 @@ TEST(ScenarioLoader, QuickOverridesAreValidated) {
                         "bad.yaml: quick.controller.control_rate must be <= quick.simulation.physics_rate, got 20 > 10");
 }
 
+TEST(ScenarioLoader, PlannerSettingsAreThePlannersRules) {
+  std::string text = read(kDir + "/depot.yaml");
+  text.replace(text.find("clearance: 0.3"), 14, "clearance: -0.1");
+  EXPECT_SCENARIO_ERROR(io::parse_scenario(text, "depot.yaml", kDir),
+                        "depot.yaml: path.planner.clearance must be finite and >= 0, got -0.1");
+}
+
 // The proof that each rule lives once: a bad value gives the same text from a file as from a
 // Scene built in code (the file's message is "<file>: " + Scene::validate's).
 TEST(ScenarioLoader, ARuleReadsTheSameFromAFileAndFromCode) {
