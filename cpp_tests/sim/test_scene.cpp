@@ -43,19 +43,20 @@ TEST(Scene, DefaultsAndTestScenesValidate) {
 TEST(Scene, BadSizesNameTheField) {
   expect_bad_field([](hs::Scene& s) { s.object.length = -1.0; }, "object.length");
   expect_bad_field([](hs::Scene& s) { s.object.width = 0.0; }, "object.width");
-  expect_bad_field([](hs::Scene& s) { s.robot.radius = -0.1; }, "robot.radius");
-  expect_bad_field([](hs::Scene& s) { s.robot.max_speed = std::numeric_limits<double>::quiet_NaN(); }, "robot.max_speed");
+  expect_bad_field([](hs::Scene& s) { s.robot.radius = -0.1; }, "robots.radius");
+  expect_bad_field([](hs::Scene& s) { s.robot.max_speed = std::numeric_limits<double>::quiet_NaN(); }, "robots.max_speed");
   expect_bad_field([](hs::Scene& s) { s.obstacles.boxes.push_back(hs::BoxObstacle{hs::Vector2d(5.0, 2.0), -1.0, 1.0, 0.0}); },
-                   "obstacles.boxes[0].size_x");
+                   "obstacles.boxes[0].size must be finite and >= 0.005 m in x and y, got [-1, 1]");
   expect_bad_field([](hs::Scene& s) { s.prior_map.circles.push_back(hs::Circle{hs::Vector2d(5.0, 2.0), -0.5}); },
                    "prior_map.circles[0].radius");
-  expect_bad_field([](hs::Scene& s) { s.object.s1 = 0.8; }, "object.s1");
+  expect_bad_field([](hs::Scene& s) { s.object.s1 = 0.8; }, "supports.s1");
   expect_bad_field([](hs::Scene& s) { s.controller.cruise_speed = 2.0 * s.robot.max_speed; }, "controller.cruise_speed");
-  expect_bad_field([](hs::Scene& s) { s.laser.beams = 0; }, "laser.beams");
-  expect_bad_field([](hs::Scene& s) { s.laser.dropout_probability = 1.0; }, "laser.dropout_probability");
-  expect_bad_field([](hs::Scene& s) { s.localization.drift_xy = -0.01; }, "localization.drift_xy");
-  expect_bad_field([](hs::Scene& s) { s.path_points = 1; }, "path_points");
-  expect_bad_field([](hs::Scene& s) { s.potential.d_min = 0.5; }, "potential");  // d_min < d_max
+  expect_bad_field([](hs::Scene& s) { s.laser.beams = 0; }, "sensor.laser.beams");
+  expect_bad_field([](hs::Scene& s) { s.laser.dropout_probability = 1.0; }, "sensor.laser.dropout_probability");
+  expect_bad_field([](hs::Scene& s) { s.localization.drift_xy = -0.01; },
+                   "localization.drift_xy must be finite and >= 0, got -0.01");
+  expect_bad_field([](hs::Scene& s) { s.path_points = 1; }, "path.points must be >= 2, got 1");
+  expect_bad_field([](hs::Scene& s) { s.potential.d_min = 0.5; }, "method.potential.d_max must be <= d_min");  // d_min < d_max
 }
 
 TEST(Scene, NaNIsRejected) {
@@ -90,7 +91,7 @@ TEST(Scene, GoalOutsideTheWorkspace) {
 TEST(Scene, PolygonsMustBeConvexCounterClockwise) {
   hs::Scene s = open_scene();
   s.obstacles.polygons.push_back(polygon({{5, 1}, {6, 1}, {5.5, 1.2}, {6, 2}, {5, 2}}));  // dent
-  EXPECT_INVALID(s.validate(), "obstacles.polygons[0] must be convex");
+  EXPECT_INVALID(s.validate(), "obstacles.polygons[0].vertices must be convex");
   s.obstacles.polygons[0] = polygon({{5, 1}, {5, 2}, {6, 2}, {6, 1}});  // clockwise
   EXPECT_INVALID(s.validate(), "clockwise");
   s.obstacles.polygons[0] = polygon({{5, 1}, {6, 1}});
