@@ -20,6 +20,13 @@ include(CMakePackageConfigHelpers)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(box2d 2.4 REQUIRED)
 find_package(Threads REQUIRED)
+# OMPL (optional): the SE(2) planner (src/planning/se2_planner.cpp). Without it plan_se2 throws.
+find_package(ompl QUIET)
+option(HYPERSPRING_WITH_OMPL "Build the SE(2) planner with OMPL" ${OMPL_FOUND})
+if(HYPERSPRING_WITH_OMPL)
+  find_package(ompl REQUIRED)
+  include(${PROJECT_SOURCE_DIR}/cmake/hyperspringOmpl.cmake)
+endif()
 
 if(HYPERSPRING_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -47,6 +54,12 @@ target_include_directories(hyperspring_private INTERFACE ${PROJECT_SOURCE_DIR}/s
 target_link_libraries(hyperspring_private INTERFACE hyperspring_core)
 target_link_libraries(hyperspring_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE box2d::box2d)
 target_compile_options(hyperspring_core PRIVATE -Wall -Wextra -Wpedantic)
+if(HYPERSPRING_WITH_OMPL)
+  target_link_libraries(hyperspring_core PRIVATE hyperspring::ompl)
+  target_compile_definitions(hyperspring_core PRIVATE HYPERSPRING_WITH_OMPL=1)
+else()
+  target_compile_definitions(hyperspring_core PRIVATE HYPERSPRING_WITH_OMPL=0)
+endif()
 
 # ---- install + exported CMake package (find_package(hyperspring CONFIG)) ----
 if(NOT SKBUILD)
@@ -64,6 +77,7 @@ if(NOT SKBUILD)
     COMPATIBILITY SameMinorVersion)
   install(FILES ${PROJECT_BINARY_DIR}/hyperspringConfig.cmake
     ${PROJECT_BINARY_DIR}/hyperspringConfigVersion.cmake
+    ${PROJECT_SOURCE_DIR}/cmake/hyperspringOmpl.cmake
     DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hyperspring)
 endif()
 

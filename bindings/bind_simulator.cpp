@@ -138,14 +138,26 @@ Occupied grid cells are merged into boxes (merge_occupied_cells).
       .HS_RW(ObjectSpec, s2, "support of robot 2 [m], s1 < s2 <= L/2")
       .def("__repr__", [](const ObjectSpec& o) { return fields_repr(o, "ObjectSpec", {"length", "width", "mass", "s1", "s2"}); });
 
-  py::class_<RobotSpec>(m, "RobotSpec", "Both robots: omnidirectional discs.")
+  using DD = DifferentialDriveSpec;
+  py::class_<DD>(m, "DifferentialDriveSpec", "drive='differential_offset': wheels on one axle, support e ahead of it.")
+      .def(py::init([](const py::kwargs& kw) { return from_kwargs<DD>(kw, "DifferentialDriveSpec"); }))
+      .HS_RW(DD, wheel_base, "[m], > 0").HS_RW(DD, wheel_radius, "[m], > 0")
+      .HS_RW(DD, max_wheel_speed, "[rad/s], > 0").HS_RW(DD, max_wheel_acceleration, "[rad/s^2], > 0")
+      .HS_RW(DD, offset, "e: support ahead of the axle [m], > 0")
+      .def("__repr__", [](const DD& d) {
+        return fields_repr(d, "DifferentialDriveSpec",
+                           {"wheel_base", "wheel_radius", "max_wheel_speed", "max_wheel_acceleration", "offset"});
+      });
+  py::class_<RobotSpec>(m, "RobotSpec", "Both robots: omnidirectional discs or off-axle differential drives.")
       .def(py::init([](const py::kwargs& kw) { return from_kwargs<RobotSpec>(kw, "RobotSpec"); }))
       .HS_RW(RobotSpec, radius, "footprint radius [m], > 0")
       .HS_RW(RobotSpec, mass, "[kg], > 0")
       .HS_RW(RobotSpec, max_speed, "[m/s], > 0")
       .HS_RW(RobotSpec, max_acceleration, "[m/s^2], > 0")
+      .HS_RW(RobotSpec, drive, "robot model: 'omni' or 'differential_offset'")
+      .HS_RW(RobotSpec, differential, "DifferentialDriveSpec (drive='differential_offset')")
       .def("__repr__", [](const RobotSpec& r) {
-        return fields_repr(r, "RobotSpec", {"radius", "mass", "max_speed", "max_acceleration"});
+        return fields_repr(r, "RobotSpec", {"radius", "mass", "max_speed", "max_acceleration", "drive", "differential"});
       });
 
   py::class_<LaserSettings>(m, "LaserSettings", R"doc(

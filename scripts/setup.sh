@@ -8,7 +8,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 
-debs=(build-essential cmake ninja-build pkg-config libeigen3-dev libbox2d-dev
+debs=(build-essential cmake ninja-build pkg-config libeigen3-dev libbox2d-dev libompl-dev
       libgtest-dev libgmock-dev libbenchmark-dev)
 missing=()
 for p in "${debs[@]}"; do

@@ -257,7 +257,9 @@ Box2dWorld::Box2dWorld(const WorldConfig& c) : impl_(std::make_unique<Impl>()) {
     rd.type = b2_dynamicBody;
     rd.position = to_b2(p);
     rd.angle = static_cast<float>(c.object_pose.z());
-    rd.fixedRotation = true;  // omnidirectional: the object turns on the revolute joint, the robot does not
+    // Omnidirectional: the object turns on the revolute joint, the robot does not. A wheeled
+    // model turns the robot itself (angular velocity set per step); the joint still lets it.
+    rd.fixedRotation = c.robot_fixed_rotation;
     b2Body* robot = w.world.CreateBody(&rd);
     b2CircleShape disc;
     disc.m_radius = static_cast<float>(c.robot_radius);
@@ -281,6 +283,20 @@ Box2dWorld::~Box2dWorld() = default;
 
 void Box2dWorld::set_robot_velocity(int robot, const Vector2d& v) {
   impl_->robots.at(static_cast<std::size_t>(robot))->SetLinearVelocity(to_b2(v));
+}
+
+void Box2dWorld::set_robot_velocity(int robot, const Vector2d& v, double angular_velocity) {
+  b2Body* body = impl_->robots.at(static_cast<std::size_t>(robot));
+  body->SetLinearVelocity(to_b2(v));
+  body->SetAngularVelocity(static_cast<float>(angular_velocity));
+}
+
+double Box2dWorld::robot_angle(int robot) const {
+  return static_cast<double>(impl_->robots.at(static_cast<std::size_t>(robot))->GetAngle());
+}
+
+double Box2dWorld::robot_angular_velocity(int robot) const {
+  return static_cast<double>(impl_->robots.at(static_cast<std::size_t>(robot))->GetAngularVelocity());
 }
 
 Vector2d Box2dWorld::robot_position(int robot) const {

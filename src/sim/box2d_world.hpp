@@ -20,6 +20,10 @@ struct WorldConfig {
   double s1 = -0.75, s2 = 0.75;                                        ///< supports [m]
   double robot_radius = 0.2, robot_mass = 30.0;                        ///< [m], [kg]
   Pose2 object_pose = Pose2::Zero();                                   ///< initial object pose
+  /// Robots that keep their start heading (the omni disc) or turn (a wheeled model that
+  /// sets an angular velocity too, e.g. differential_offset). The robots start at the
+  /// object's heading either way.
+  bool robot_fixed_rotation = true;
 };
 
 /// Counts of contacts that began, by pair of bodies (from the contact listener).
@@ -39,6 +43,11 @@ class Box2dWorld {
 
   /// Sets robot i's (0 or 1) linear velocity [m/s] for the next step.
   void set_robot_velocity(int robot, const Vector2d& velocity);
+  /// Sets robot i's linear velocity [m/s] and angular velocity [rad/s] for the next step
+  /// (the angular one only matters without robot_fixed_rotation).
+  void set_robot_velocity(int robot, const Vector2d& velocity, double angular_velocity);
+  double robot_angle(int robot) const;             ///< body heading [rad] (continuous, not wrapped)
+  double robot_angular_velocity(int robot) const;  ///< [rad/s]
   Vector2d robot_position(int robot) const;  ///< [m]
   Vector2d robot_velocity(int robot) const;  ///< [m/s]
   Pose2 object_pose() const;                 ///< centre and heading [m, rad]

@@ -17,16 +17,34 @@ struct Entry {
 // One line per model (a new model: its file plus one line here).
 constexpr Entry kRegistry[] = {
     {"omni", &make_omni_disc_robot},
+    {"differential_offset", &make_differential_offset_robot},
 };
 
 }  // namespace
 
-std::unique_ptr<RobotModel> make_robot_model(const Scene& scene, const std::string& drive) {
-  for (const Entry& e : kRegistry)
-    if (drive == e.name) return e.make(scene);
+[[noreturn]] static void throw_unknown(const std::string& drive) {
   std::string known;
   for (const Entry& e : kRegistry) known += std::string(known.empty() ? "" : ", ") + e.name;
   throw_invalid("robot.drive: unknown robot model '" + drive + "' (known: " + known + ")");
+}
+
+std::unique_ptr<RobotModel> make_robot_model(const Scene& scene, const std::string& drive) {
+  for (const Entry& e : kRegistry)
+    if (drive == e.name) return e.make(scene);
+  throw_unknown(drive);
+}
+
+void validate_robot_drive(const RobotSpec& robot) {
+  bool known = false;
+  for (const Entry& e : kRegistry) known = known || robot.drive == e.name;
+  if (!known) throw_unknown(robot.drive);
+  if (robot.drive != "differential_offset") return;
+  const DifferentialDriveSpec& d = robot.differential;
+  require_positive("robot.differential.wheel_base", d.wheel_base);
+  require_positive("robot.differential.wheel_radius", d.wheel_radius);
+  require_positive("robot.differential.max_wheel_speed", d.max_wheel_speed);
+  require_positive("robot.differential.max_wheel_acceleration", d.max_wheel_acceleration);
+  require_positive("robot.differential.offset", d.offset);
 }
 
 std::vector<std::string> robot_model_names() {

@@ -7,7 +7,8 @@
 // A new model (issue 16: differential drive with the support ahead of the axle)
 // is one new file src/sim/<name>_robot.cpp with a class derived from RobotModel
 // and one line in the registry in robot_model.cpp. The omnidirectional disc
-// (omni_disc_robot.cpp, "omni") is today's only model and the default.
+// (omni_disc_robot.cpp, "omni") is the default; differential_offset_robot.cpp is
+// the paper's off-axle differential drive.
 #pragma once
 
 #include <array>
@@ -25,6 +26,7 @@ namespace hyperspring::detail {
 struct RobotFootprint {
   double radius = 0.2;  ///< [m]
   double mass = 30.0;   ///< [kg]
+  bool fixed_rotation = true;  ///< false: the model turns the body (sets its angular velocity)
 };
 
 /// What the tracker asks of both robots for one control period (world frame).
@@ -48,17 +50,25 @@ class RobotModel {
   /// Once per physics step of dt [s]: applies the body command to the world
   /// (limits applied here; nothing is driven once the object is detached).
   virtual void apply(Box2dWorld& world, double dt) = 0;
+  /// The actuators' current commands, for tests and inspection: empty for the omni disc,
+  /// [ω_R1, ω_L1, ω_R2, ω_L2] wheel speeds [rad/s] for differential_offset.
+  virtual std::vector<double> actuators() const { return {}; }
 };
 
-/// The model named `drive` for the scene's robots (RobotSpec); std::invalid_argument
-/// naming the known models for an unknown name. Scenes have no drive field yet, so
-/// the simulator passes kDefaultRobotModel ("omni"); issue 16 adds robot.drive.
+/// The model named `drive` for the scene's robots (RobotSpec::drive); std::invalid_argument
+/// naming the known models for an unknown name.
 std::unique_ptr<RobotModel> make_robot_model(const Scene& scene, const std::string& drive);
 inline constexpr const char* kDefaultRobotModel = "omni";
 /// Names of the registered models, in registry order.
 std::vector<std::string> robot_model_names();
 
+/// Scene::validate's check of robot.drive (a registered name) and, for
+/// differential_offset, robot.differential.* (std::invalid_argument naming the field).
+void validate_robot_drive(const RobotSpec& robot);
+
 /// The omnidirectional disc (omni_disc_robot.cpp).
 std::unique_ptr<RobotModel> make_omni_disc_robot(const Scene& scene);
+/// The differential drive with the support ahead of the axle (differential_offset_robot.cpp).
+std::unique_ptr<RobotModel> make_differential_offset_robot(const Scene& scene);
 
 }  // namespace hyperspring::detail

@@ -8,6 +8,7 @@
 
 #include "hyperspring/geometry/collision_certificate.hpp"
 #include "common/validation.hpp"
+#include "sim/robot_model.hpp"
 #include "sim/sim_geometry.hpp"
 
 namespace hyperspring {
@@ -232,6 +233,7 @@ void Scene::validate() const {
   positive("robot.mass", robot.mass);
   positive("robot.max_speed", robot.max_speed);
   positive("robot.max_acceleration", robot.max_acceleration);
+  detail::validate_robot_drive(robot);  // robot.drive and its parameters (sim/robot_model.cpp)
 
   // ---- path ----
   if (path_points < 2) throw_invalid("path_points must be >= 2, got " + std::to_string(path_points));

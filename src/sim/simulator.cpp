@@ -2,7 +2,7 @@
 // control at the control rate, scans + path correction at the replan rate, all
 // in simulated time. This file only orchestrates the parts, each a file of its own:
 //   box2d_world      the Box2D adapter (the only place Box2D and floats are seen)
-//   robot_model      how a robot drives (plug-in seam; omni_disc_robot today)
+//   robot_model      how a robot drives (plug-in seam: omni_disc_robot, differential_offset_robot)
 //   laser_sensor     scans with noise and dropouts (lasers' random streams)
 //   odometry         believed poses (drift streams)
 //   path_tracker     the carrot on the path and the support commands
@@ -126,6 +126,7 @@ std::unique_ptr<detail::Box2dWorld> make_world(const Scene& scene, const Obstacl
   wc.s2 = scene.object.s2;
   wc.robot_radius = footprint.radius;
   wc.robot_mass = footprint.mass;
+  wc.robot_fixed_rotation = footprint.fixed_rotation;
   wc.object_pose = scene.start;
   return std::make_unique<detail::Box2dWorld>(wc);
 }
@@ -137,7 +138,7 @@ Simulator::Impl::Impl(const Scene& s)
       truth(s.true_obstacles()),
       tm(timing(s)),
       C(s.object.s2 - s.object.s1),
-      robot(detail::make_robot_model(s, detail::kDefaultRobotModel)),
+      robot(detail::make_robot_model(s, s.robot.drive)),
       world(make_world(s, truth, robot->footprint())),
       laser(s.laser, s.seed),
       odometry(s.localization, s.seed),

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "hyperspring/method/hyperelliptic_potential.hpp"
@@ -60,12 +61,28 @@ struct ObjectSpec {
   double s2 = 0.75;     ///< support of robot 2 [m], s1 < s2 ≤ L/2; C = s2 − s1
 };
 
-/// Both robots (identical): omnidirectional discs.
+/// The `differential_offset` drive (issue 16, docs/simulator.md "Robot models"): two driven
+/// wheels on one axle and the support point (the disc's centre, where the object rests)
+/// `offset` ahead of the axle, as the paper's Sec. II robots ("an offset from the axle of
+/// driving wheels"). The paper gives no dimensions: these defaults are chosen for the
+/// default 0.2 m disc (wheels inside the footprint; 0.05 m × 12 rad/s = 0.6 m/s rim speed,
+/// above max_speed; 30 rad/s² = 1.5 m/s² at the rim; e = half the radius).
+struct DifferentialDriveSpec {
+  double wheel_base = 0.30;              ///< distance between the two wheels [m], > 0
+  double wheel_radius = 0.05;            ///< [m], > 0
+  double max_wheel_speed = 12.0;         ///< bound on each wheel's |ω| [rad/s], > 0
+  double max_wheel_acceleration = 30.0;  ///< bound on each wheel's |dω/dt| [rad/s²], > 0
+  double offset = 0.10;                  ///< e: support point ahead of the axle [m], > 0
+};
+
+/// Both robots (identical): omnidirectional discs, or differential drives with the support ahead of the axle.
 struct RobotSpec {
   double radius = 0.2;             ///< footprint radius [m], > 0
   double mass = 30.0;              ///< [kg], > 0
-  double max_speed = 0.5;          ///< bound on |v| [m/s], > 0
-  double max_acceleration = 1.0;   ///< bound on |dv/dt| [m/s²], > 0
+  double max_speed = 0.5;          ///< bound on |v| of the support point [m/s], > 0
+  double max_acceleration = 1.0;   ///< bound on |dv/dt| [m/s²], > 0 (omni; the wheel limit for differential_offset)
+  std::string drive = "omni";      ///< robot model: "omni" or "differential_offset"
+  DifferentialDriveSpec differential;  ///< used when drive == "differential_offset"
 };
 
 /// Odometry-like drift of each robot's believed pose: an independent random walk
