@@ -130,5 +130,6 @@ void bind_optimizer(py::module_& m);
 void bind_simulator(py::module_& m);
 void bind_planner(py::module_& m);
 void bind_batch(py::module_& m);
+void bind_se2(py::module_& m);
 
 }  // namespace hyperspring::bindings

@@ -18,4 +18,5 @@ PYBIND11_MODULE(_core, m) {
   hyperspring::bindings::bind_simulator(m);
   hyperspring::bindings::bind_planner(m);
   hyperspring::bindings::bind_batch(m);
+  hyperspring::bindings::bind_se2(m);
 }

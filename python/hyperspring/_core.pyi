@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['BoxObstacle', 'CertificateResult', 'CertificateSettings', 'Circle', 'ControllerSettings', 'ConvexPolygon', 'EventKind', 'HeadingRule', 'HyperellipticPotential', 'IterationOrder', 'LaserScan', 'LaserSettings', 'LocalizationSettings', 'NetRepulsion', 'NoPathError', 'Normalization', 'ObjectSpec', 'ObstacleModel', 'ObstacleSet', 'Obstacles', 'OccupancyGrid', 'OdometryDrift', 'OptimizerResult', 'OptimizerSettings', 'PlannerResult', 'PlannerSettings', 'PotentialParams', 'PreplannedPath', 'ReplanRecord', 'RobotSpec', 'Scene', 'SimulationEvent', 'SimulationResult', 'SimulationSettings', 'SimulationState', 'Simulator', 'SpringPathOptimizer', 'Workspace', 'arc_length', 'certify_path', 'inflate', 'make_box', 'merge_occupied_boxes', 'merge_occupied_cells', 'occupied_boundary_points', 'optimize_batch', 'path_headings', 'plan_path', 'rectangle_circle_clearance', 'rectangle_point_clearance', 'rectangle_polygon_clearance', 'resample_polyline', 'run_batch', 'segment_free', 'simulate', 'unwrap_angles']
+__all__: list[str] = ['BoxObstacle', 'CertificateResult', 'CertificateSettings', 'Circle', 'ControllerSettings', 'ConvexPolygon', 'DifferentialDriveSpec', 'EventKind', 'FeasibilityResult', 'HeadingRule', 'HyperellipticPotential', 'IterationOrder', 'LaserScan', 'LaserSettings', 'LocalizationSettings', 'NetRepulsion', 'NoPathError', 'Normalization', 'ObjectSpec', 'ObstacleModel', 'ObstacleSet', 'Obstacles', 'OccupancyGrid', 'OdometryDrift', 'OptimizerResult', 'OptimizerSettings', 'PlannerResult', 'PlannerSettings', 'PotentialParams', 'PreplannedPath', 'ReplanRecord', 'RobotSpec', 'Scene', 'Se2PlanResult', 'Se2PlannerSettings', 'Se2System', 'SimulationEvent', 'SimulationResult', 'SimulationSettings', 'SimulationState', 'Simulator', 'SpringPathOptimizer', 'Workspace', 'arc_length', 'certify_path', 'feasibility_settings', 'feasibility_witness', 'inflate', 'make_box', 'merge_occupied_boxes', 'merge_occupied_cells', 'occupied_boundary_points', 'optimize_batch', 'path_headings', 'plan_path', 'plan_se2', 'rectangle_circle_clearance', 'rectangle_point_clearance', 'rectangle_polygon_clearance', 'resample_polyline', 'run_batch', 'se2_planner_available', 'se2_system_clearance', 'se2_system_for', 'segment_free', 'simulate', 'unwrap_angles']
 class Normalization:
     """
     How the summed push of the obstacle points is normalised.
@@ -999,13 +999,77 @@ class ObjectSpec:
     @width.setter
     def width(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
-class RobotSpec:
+class DifferentialDriveSpec:
     """
-    Both robots: omnidirectional discs.
+    drive='differential_offset': wheels on one axle, support e ahead of it.
     """
     def __init__(self, **kwargs) -> None:
         ...
     def __repr__(self) -> str:
+        ...
+    @property
+    def max_wheel_acceleration(self) -> float:
+        """
+        [rad/s^2], > 0
+        """
+    @max_wheel_acceleration.setter
+    def max_wheel_acceleration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_wheel_speed(self) -> float:
+        """
+        [rad/s], > 0
+        """
+    @max_wheel_speed.setter
+    def max_wheel_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def offset(self) -> float:
+        """
+        e: support ahead of the axle [m], > 0
+        """
+    @offset.setter
+    def offset(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def wheel_base(self) -> float:
+        """
+        [m], > 0
+        """
+    @wheel_base.setter
+    def wheel_base(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def wheel_radius(self) -> float:
+        """
+        [m], > 0
+        """
+    @wheel_radius.setter
+    def wheel_radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class RobotSpec:
+    """
+    Both robots: omnidirectional discs or off-axle differential drives.
+    """
+    def __init__(self, **kwargs) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def differential(self) -> DifferentialDriveSpec:
+        """
+        DifferentialDriveSpec (drive='differential_offset')
+        """
+    @differential.setter
+    def differential(self, arg0: DifferentialDriveSpec) -> None:
+        ...
+    @property
+    def drive(self) -> str:
+        """
+        robot model: 'omni' or 'differential_offset'
+        """
+    @drive.setter
+    def drive(self, arg0: str) -> None:
         ...
     @property
     def mass(self) -> float:
@@ -2238,6 +2302,262 @@ class PlannerResult:
         """
         (K, 2) after line-of-sight shortcutting [m]
         """
+class Se2System:
+    """
+    The carried system: L x H rectangle and two robot discs at s1 < s2.
+    """
+    def __init__(self, **kwargs) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def length(self) -> float:
+        """
+        L [m], > 0
+        """
+    @length.setter
+    def length(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def robot_radius(self) -> float:
+        """
+        [m], > 0
+        """
+    @robot_radius.setter
+    def robot_radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def s1(self) -> float:
+        """
+        robot 1's support [m]
+        """
+    @s1.setter
+    def s1(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def s2(self) -> float:
+        """
+        robot 2's support [m], > s1
+        """
+    @s2.setter
+    def s2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def width(self) -> float:
+        """
+        H [m], > 0
+        """
+    @width.setter
+    def width(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class Se2PlannerSettings:
+    """
+    Settings of plan_se2 (keyword arguments set the fields).
+    
+    planner: 'rrt_connect' (first solution) or 'rrt_star' (spends every iteration, keeps the shortest);
+    margin [m] >= 0: clearance of every pose (motions: margin - motion_tolerance/2);
+    motion_tolerance [m] > 0; iterations >= 1: the deterministic budget (OMPL termination-condition
+    evaluations); time_limit [s] >= 0: optional wall-clock cap (0: none; makes results machine-dependent);
+    range [m] >= 0 (0: OMPL's default); goal_tolerance [m] > 0; seed; simplify; points >= 2;
+    lower, upper: (2,) bounds of the object's centre [m].
+    """
+    def __init__(self, **kwargs) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def goal_tolerance(self) -> float:
+        """
+        [m], > 0
+        """
+    @goal_tolerance.setter
+    def goal_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def iterations(self) -> int:
+        """
+        deterministic budget, >= 1
+        """
+    @iterations.setter
+    def iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def lower(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        (2,) lower bound of the centre [m]
+        """
+    @lower.setter
+    def lower(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def margin(self) -> float:
+        """
+        [m], >= 0
+        """
+    @margin.setter
+    def margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def motion_tolerance(self) -> float:
+        """
+        [m], > 0
+        """
+    @motion_tolerance.setter
+    def motion_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def planner(self) -> str:
+        """
+        'rrt_connect' or 'rrt_star'
+        """
+    @planner.setter
+    def planner(self, arg0: str) -> None:
+        ...
+    @property
+    def points(self) -> int:
+        """
+        output poses, >= 2
+        """
+    @points.setter
+    def points(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def range(self) -> float:
+        """
+        planner step [m], >= 0 (0: OMPL default)
+        """
+    @range.setter
+    def range(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def seed(self) -> int:
+        """
+        seeds samplers, planner and simplifier
+        """
+    @seed.setter
+    def seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def simplify(self) -> bool:
+        """
+        OMPL simplification (seeded)
+        """
+    @simplify.setter
+    def simplify(self, arg0: bool) -> None:
+        ...
+    @property
+    def time_limit(self) -> float:
+        """
+        wall-clock cap [s], >= 0 (0: none)
+        """
+    @time_limit.setter
+    def time_limit(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def upper(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        (2,) upper bound of the centre [m]
+        """
+    @upper.setter
+    def upper(self, arg1: typing.Any) -> None:
+        ...
+class Se2PlanResult:
+    """
+    Outcome of plan_se2 (read-only).
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        """
+        (points, 2) robot 1's points [m]
+        """
+    @property
+    def Q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        """
+        (points, 2) robot 2's points [m]
+        """
+    @property
+    def iterations(self) -> int:
+        """
+        iterations used
+        """
+    @property
+    def length(self) -> float:
+        """
+        length in |dc| + R|dtheta| [m]
+        """
+    @property
+    def min_clearance(self) -> float:
+        """
+        smallest clearance at the checked poses of the output's motions [m]
+        """
+    @property
+    def object_poses(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
+        """
+        (points, 3) poses, continuous theta; empty unless solved
+        """
+    @property
+    def planning_time(self) -> float:
+        """
+        wall time [s]
+        """
+    @property
+    def raw_path(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
+        """
+        (K, 3) the simplified planner path
+        """
+    @property
+    def solved(self) -> bool:
+        """
+        an exact solution was found
+        """
+    @property
+    def states_checked(self) -> int:
+        """
+        clearance evaluations
+        """
+    @property
+    def termination(self) -> str:
+        """
+        'solved', 'iterations' or 'time'
+        """
+class FeasibilityResult:
+    """
+    Outcome of feasibility_witness (read-only).
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def certificate(self) -> CertificateResult:
+        """
+        CertificateResult of the witness on the truth
+        """
+    @property
+    def found(self) -> bool:
+        """
+        a certified witness exists
+        """
+    @property
+    def object_poses(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
+        """
+        (N, 3) the witness; empty unless found
+        """
+    @property
+    def plan(self) -> Se2PlanResult:
+        """
+        Se2PlanResult
+        """
+    @property
+    def status(self) -> str:
+        """
+        'certified', 'none found within budget', 'start blocked', 'goal blocked', 'not certified'
+        """
+    @property
+    def system_clearance(self) -> float:
+        """
+        smallest rectangle/disc clearance, sampled at 2 mm [m]
+        """
 def _view_address(points: typing.Any) -> int:
     """
     Address of the data the core sees for `points` (testing aid: equals the array's own address when no copy is made).
@@ -2333,6 +2653,16 @@ def certify_path(poses: typing.Any, length: typing.SupportsFloat | typing.Suppor
     ------
     ValueError
         Bad shapes, non-finite values, length/width/tolerance <= 0, invalid polygons or circles.
+    """
+def feasibility_settings() -> Se2PlannerSettings:
+    """
+    The oracle's default Se2PlannerSettings.
+    """
+def feasibility_witness(scene: Scene, settings: Se2PlannerSettings = ...) -> FeasibilityResult:
+    """
+    The feasibility oracle: plan_se2 on the scene's TRUE obstacles (bounds = workspace, points =
+    scene.path_points) and certify_path of the result. found/status 'certified', or 'none found
+    within budget' (not a proof of infeasibility).
     """
 def inflate(grid: OccupancyGrid, radius: typing.SupportsFloat | typing.SupportsIndex, unknown_is_occupied: bool = True) -> OccupancyGrid:
     """
@@ -2437,6 +2767,13 @@ def plan_path(grid: OccupancyGrid, start: typing.Any, goal: typing.Any, settings
     NoPathError
         Start and goal are not connected in the inflated grid.
     """
+def plan_se2(obstacles: Obstacles, start: typing.Any, goal: typing.Any, system: Se2System = ..., settings: Se2PlannerSettings = ...) -> Se2PlanResult:
+    """
+    Plans the carried system (rectangle + both robot discs) in SE(2) with OMPL from start to goal
+    (object poses (x, y, theta)) among `obstacles` (polygons and circles). Deterministic for given
+    inputs and settings.seed. ValueError naming the field for bad input or a start/goal within the
+    margin; RuntimeError when built without OMPL.
+    """
 def rectangle_circle_clearance(pose: typing.Any, length: typing.SupportsFloat | typing.SupportsIndex, width: typing.SupportsFloat | typing.SupportsIndex, circle: typing.Any) -> float:
     """
     Signed clearance between the rectangle and a circle [m]: the centre's point clearance minus the radius.
@@ -2521,6 +2858,18 @@ def run_batch(scenes: collections.abc.Sequence[Scene], *, threads: typing.Suppor
     ------
     ValueError
         For threads < 0 and for the first invalid scene ("scenes[i]: ..."), before any run starts.
+    """
+def se2_planner_available() -> bool:
+    """
+    True when hyperspring was built with OMPL.
+    """
+def se2_system_clearance(obstacles: Obstacles, pose: typing.Any, system: Se2System = ...) -> float:
+    """
+    Exact clearance [m] of the rectangle and both discs at pose (the smallest).
+    """
+def se2_system_for(scene: Scene) -> Se2System:
+    """
+    The Se2System of a Scene.
     """
 def segment_free(grid: OccupancyGrid, a: typing.Any, b: typing.Any, unknown_is_occupied: bool = True) -> bool:
     """

@@ -1,0 +1,116 @@
+// Bindings for the SE(2) planner of the carried system (OMPL) and the feasibility oracle.
+#include "common.hpp"
+#include "hyperspring/planning/feasibility.hpp"
+#include "hyperspring/planning/se2_planner.hpp"
+
+namespace hyperspring::bindings {
+
+void bind_se2(py::module_& m) {
+  py::class_<Se2System>(m, "Se2System", "The carried system: L x H rectangle and two robot discs at s1 < s2.")
+      .def(py::init([](const py::kwargs& kw) { return from_kwargs<Se2System>(kw, "Se2System"); }))
+      .HS_RW(Se2System, length, "L [m], > 0")
+      .HS_RW(Se2System, width, "H [m], > 0")
+      .HS_RW(Se2System, s1, "robot 1's support [m]")
+      .HS_RW(Se2System, s2, "robot 2's support [m], > s1")
+      .HS_RW(Se2System, robot_radius, "[m], > 0")
+      .def("__repr__", [](const Se2System& s) {
+        return fields_repr(s, "Se2System", {"length", "width", "s1", "s2", "robot_radius"});
+      });
+
+  using S = Se2PlannerSettings;
+  py::class_<S>(m, "Se2PlannerSettings", R"doc(
+Settings of plan_se2 (keyword arguments set the fields).
+
+planner: 'rrt_connect' (first solution) or 'rrt_star' (spends every iteration, keeps the shortest);
+margin [m] >= 0: clearance of every pose (motions: margin - motion_tolerance/2);
+motion_tolerance [m] > 0; iterations >= 1: the deterministic budget (OMPL termination-condition
+evaluations); time_limit [s] >= 0: optional wall-clock cap (0: none; makes results machine-dependent);
+range [m] >= 0 (0: OMPL's default); goal_tolerance [m] > 0; seed; simplify; points >= 2;
+lower, upper: (2,) bounds of the object's centre [m].
+)doc")
+      .def(py::init([](const py::kwargs& kw) { return from_kwargs<S>(kw, "Se2PlannerSettings"); }))
+      .HS_RW(S, planner, "'rrt_connect' or 'rrt_star'")
+      .HS_RW(S, margin, "[m], >= 0")
+      .HS_RW(S, motion_tolerance, "[m], > 0")
+      .HS_RW(S, iterations, "deterministic budget, >= 1")
+      .HS_RW(S, time_limit, "wall-clock cap [s], >= 0 (0: none)")
+      .HS_RW(S, range, "planner step [m], >= 0 (0: OMPL default)")
+      .HS_RW(S, goal_tolerance, "[m], > 0")
+      .HS_RW(S, seed, "seeds samplers, planner and simplifier")
+      .HS_RW(S, simplify, "OMPL simplification (seeded)")
+      .HS_RW(S, points, "output poses, >= 2")
+      .HS_XY(S, lower, "(2,) lower bound of the centre [m]")
+      .HS_XY(S, upper, "(2,) upper bound of the centre [m]")
+      .def("__repr__", [](const S& s) {
+        return fields_repr(s, "Se2PlannerSettings",
+                           {"planner", "margin", "motion_tolerance", "iterations", "time_limit", "range",
+                            "goal_tolerance", "seed", "simplify", "points", "lower", "upper"});
+      });
+
+  py::class_<Se2PlanResult>(m, "Se2PlanResult", "Outcome of plan_se2 (read-only).")
+      .HS_RO(Se2PlanResult, solved, "an exact solution was found")
+      .HS_RO(Se2PlanResult, termination, "'solved', 'iterations' or 'time'")
+      .HS_RO(Se2PlanResult, object_poses, "(points, 3) poses, continuous theta; empty unless solved")
+      .HS_RO(Se2PlanResult, P, "(points, 2) robot 1's points [m]")
+      .HS_RO(Se2PlanResult, Q, "(points, 2) robot 2's points [m]")
+      .HS_RO(Se2PlanResult, raw_path, "(K, 3) the simplified planner path")
+      .HS_RO(Se2PlanResult, iterations, "iterations used")
+      .HS_RO(Se2PlanResult, states_checked, "clearance evaluations")
+      .HS_RO(Se2PlanResult, planning_time, "wall time [s]")
+      .HS_RO(Se2PlanResult, length, "length in |dc| + R|dtheta| [m]")
+      .HS_RO(Se2PlanResult, min_clearance, "smallest clearance at the checked poses of the output's motions [m]")
+      .def("__repr__", [](const Se2PlanResult& r) {
+        return fields_repr(r, "Se2PlanResult", {"solved", "termination", "iterations", "planning_time", "length",
+                                                "min_clearance"});
+      });
+
+  m.def("se2_planner_available", &se2_planner_available, "True when hyperspring was built with OMPL.");
+  m.def(
+      "plan_se2",
+      [](const Obstacles& obstacles, py::handle start, py::handle goal, const Se2System& system,
+         const Se2PlannerSettings& settings) {
+        const Pose2 s = to_pose(start, "start"), g = to_pose(goal, "goal");
+        py::gil_scoped_release release;
+        return plan_se2(obstacles, system, s, g, settings);
+      },
+      py::arg("obstacles"), py::arg("start"), py::arg("goal"), py::arg("system") = Se2System{},
+      py::arg("settings") = Se2PlannerSettings{}, R"doc(
+Plans the carried system (rectangle + both robot discs) in SE(2) with OMPL from start to goal
+(object poses (x, y, theta)) among `obstacles` (polygons and circles). Deterministic for given
+inputs and settings.seed. ValueError naming the field for bad input or a start/goal within the
+margin; RuntimeError when built without OMPL.
+)doc");
+  m.def(
+      "se2_system_clearance",
+      [](const Obstacles& obstacles, py::handle pose, const Se2System& system) {
+        return se2_system_clearance(obstacles, system, to_pose(pose, "pose"));
+      },
+      py::arg("obstacles"), py::arg("pose"), py::arg("system") = Se2System{},
+      "Exact clearance [m] of the rectangle and both discs at pose (the smallest).");
+
+  py::class_<FeasibilityResult>(m, "FeasibilityResult", "Outcome of feasibility_witness (read-only).")
+      .HS_RO(FeasibilityResult, found, "a certified witness exists")
+      .HS_RO(FeasibilityResult, status, "'certified', 'none found within budget', 'start blocked', 'goal blocked', 'not certified'")
+      .HS_RO(FeasibilityResult, object_poses, "(N, 3) the witness; empty unless found")
+      .HS_RO(FeasibilityResult, certificate, "CertificateResult of the witness on the truth")
+      .HS_RO(FeasibilityResult, system_clearance, "smallest rectangle/disc clearance, sampled at 2 mm [m]")
+      .HS_RO(FeasibilityResult, plan, "Se2PlanResult")
+      .def("__repr__", [](const FeasibilityResult& r) {
+        return fields_repr(r, "FeasibilityResult", {"found", "status", "system_clearance"});
+      });
+  m.def("feasibility_settings", &feasibility_settings, "The oracle's default Se2PlannerSettings.");
+  m.def("se2_system_for", &se2_system_for, py::arg("scene"), "The Se2System of a Scene.");
+  m.def(
+      "feasibility_witness",
+      [](const Scene& scene, const Se2PlannerSettings& settings) {
+        py::gil_scoped_release release;
+        return feasibility_witness(scene, settings);
+      },
+      py::arg("scene"), py::arg("settings") = feasibility_settings(), R"doc(
+The feasibility oracle: plan_se2 on the scene's TRUE obstacles (bounds = workspace, points =
+scene.path_points) and certify_path of the result. found/status 'certified', or 'none found
+within budget' (not a proof of infeasibility).
+)doc");
+}
+
+}  // namespace hyperspring::bindings
