@@ -64,6 +64,22 @@ lower, upper: (2,) bounds of the object's centre [m].
                                                 "min_clearance"});
       });
 
+  // Scene.path_poses (registered by bind_simulator): the preplanned poses as given.
+  auto scene = py::reinterpret_borrow<py::class_<Scene>>(m.attr("Scene"));
+  scene.def_property(
+      "path_poses", [](const Scene& s) { return s.path_poses; },
+      [](Scene& s, py::handle v) {
+        CArray a = to_array(v, "path_poses");
+        if (a.size() == 0) {
+          s.path_poses = PoseMatrix(0, 3);
+          return;
+        }
+        if (a.ndim() != 2 || a.shape(1) != 3)
+          throw py::value_error("path_poses must have shape (N, 3), got " + shape_string(a));
+        s.path_poses = Eigen::Map<const PoseMatrix>(a.data(), a.shape(0), 3);
+      },
+      "(N, 3) preplanned object poses as given (e.g. plan_se2's); empty: waypoints + heading_rule.");
+
   m.def("se2_planner_available", &se2_planner_available, "True when hyperspring was built with OMPL.");
   m.def(
       "plan_se2",

@@ -2,10 +2,18 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 file(GLOB_RECURSE HYPERSPRING_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(hyperspring_tests ${HYPERSPRING_TEST_SOURCES})
-target_link_libraries(hyperspring_tests PRIVATE hyperspring_private GTest::gtest GTest::gtest_main GTest::gmock)
+target_link_libraries(hyperspring_tests PRIVATE hyperspring_private hyperspring_io GTest::gtest GTest::gtest_main GTest::gmock)
+hyperspring_warnings(hyperspring_tests)
 # Tests find shared data through compile-time paths, never the working directory.
 target_compile_definitions(hyperspring_tests PRIVATE
   HYPERSPRING_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   HYPERSPRING_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 gtest_discover_tests(hyperspring_tests DISCOVERY_TIMEOUT 60)
 target_include_directories(hyperspring_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# The installed method headers compile alone: no src/ on this target's include path.
+add_library(hyperspring_public_headers_alone OBJECT method/public_headers_alone.cpp)
+target_include_directories(hyperspring_public_headers_alone PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(hyperspring_public_headers_alone PRIVATE Eigen3::Eigen)
+target_compile_features(hyperspring_public_headers_alone PRIVATE cxx_std_17)
+target_compile_options(hyperspring_public_headers_alone PRIVATE -Wall -Wextra -Wpedantic)

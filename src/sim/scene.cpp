@@ -3,6 +3,7 @@
 // "obstacles.polygons[2]", "start".
 #include "hyperspring/sim/scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -23,38 +24,6 @@ void finite(const std::string& name, double v) { require_finite(name.c_str(), v)
 
 ConvexPolygon box_polygon(const BoxObstacle& b) { return make_box(b.center, b.size_x, b.size_y, b.theta); }
 
-void validate_polygon(const std::string& name, const ConvexPolygon& polygon) {
-  const RowMatrixX2d& v = polygon.vertices;
-  if (v.rows() < 3) throw_invalid(name + " must have >= 3 vertices, got " + std::to_string(v.rows()));
-  require_finite_points(name.c_str(), v);
-  const Eigen::Index n = v.rows();
-  double area2 = 0.0;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const Vector2d a = v.row(i).transpose();
-    const Vector2d b = v.row((i + 1) % n).transpose();
-    const Vector2d c = v.row((i + 2) % n).transpose();
-    if ((b - a).norm() < 0.005)
-      throw_invalid(name + ": edge " + std::to_string(i) + " is shorter than 5 mm (" + format_value((b - a).norm()) +
-                    " m); Box2D cannot represent it");
-    const double turn = detail::cross2(b - a, c - b);
-    if (!(turn > 0.0))
-      throw_invalid(name + " must be convex with counter-clockwise vertices, but the turn at vertex " +
-                    std::to_string((i + 1) % n) + " is " + (turn < 0.0 ? "clockwise" : "straight") +
-                    " (cross product " + format_value(turn) + ")");
-    area2 += detail::cross2(a, b);
-  }
-  // A star-shaped vertex order can turn left everywhere and still wind twice.
-  double winding = 0.0;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const Vector2d a = v.row(i).transpose() - v.row((i + n - 1) % n).transpose();
-    const Vector2d b = v.row((i + 1) % n).transpose() - v.row(i).transpose();
-    winding += std::atan2(detail::cross2(a, b), a.dot(b));
-  }
-  if (std::abs(winding - kTwoPi) > 1e-6 || !(area2 > 0.0))
-    throw_invalid(name + " must be convex (its vertices wind " + format_value(winding / (kTwoPi)) +
-                  " times)");
-}
-
 void validate_set(const std::string& name, const ObstacleSet& set) {
   for (std::size_t i = 0; i < set.boxes.size(); ++i) {
     const std::string b = idx(name + ".boxes", i);
@@ -73,7 +42,7 @@ void validate_set(const std::string& name, const ObstacleSet& set) {
     finite(c + ".center.y", set.circles[i].center.y());
     positive(c + ".radius", set.circles[i].radius);
   }
-  for (std::size_t i = 0; i < set.polygons.size(); ++i) validate_polygon(idx(name + ".polygons", i), set.polygons[i]);
+  for (std::size_t i = 0; i < set.polygons.size(); ++i) validate_polygon(set.polygons[i], idx(name + ".polygons", i), kSimulatedPolygon);
   for (std::size_t i = 0; i < set.grids.size(); ++i) {
     try {
       set.grids[i].validate();
@@ -81,21 +50,6 @@ void validate_set(const std::string& name, const ObstacleSet& set) {
       throw_invalid(idx(name + ".grids", i) + ": " + e.what());
     }
   }
-}
-
-void add_walls(const Workspace& w, Obstacles* out) {
-  if (!w.walls) return;
-  const double t = w.wall_thickness;
-  const Vector2d lo = w.lower, hi = w.upper;
-  const Vector2d mid = (lo + hi) / 2.0;
-  const double sx = hi.x() - lo.x() + 2.0 * t, sy = hi.y() - lo.y() + 2.0 * t;
-  const BoxObstacle walls[4] = {
-      {Vector2d(mid.x(), lo.y() - t / 2.0), sx, t, 0.0},
-      {Vector2d(mid.x(), hi.y() + t / 2.0), sx, t, 0.0},
-      {Vector2d(lo.x() - t / 2.0, mid.y()), t, sy, 0.0},
-      {Vector2d(hi.x() + t / 2.0, mid.y()), t, sy, 0.0},
-  };
-  for (const BoxObstacle& b : walls) out->polygons.push_back(box_polygon(b));
 }
 
 bool inside_workspace(const Workspace& w, const Vector2d& p) {
@@ -134,7 +88,111 @@ void validate_pose_free(const std::string& name, const Scene& s, const Pose2& po
   }
 }
 
+// Sensors, localisation, control and timing of a scene (part of Scene::validate).
+void validate_closed_loop(const Scene& s) {
+  hyperspring::validate(s.laser, "laser");
+  non_negative("s.localization.drift_xy", s.localization.drift_xy);
+  non_negative("s.localization.drift_theta", s.localization.drift_theta);
+  const ControllerSettings& c = s.controller;
+  positive("controller.control_rate", c.control_rate);
+  positive("controller.replan_rate", c.replan_rate);
+  if (c.replan_rate > c.control_rate)
+    throw_invalid("controller.replan_rate must be <= controller.control_rate, got " + format_value(c.replan_rate) +
+                  " > " + format_value(c.control_rate));
+  positive("controller.cruise_speed", c.cruise_speed);
+  if (c.cruise_speed > s.robot.max_speed)
+    throw_invalid("controller.cruise_speed must be <= robot.max_speed, got " + format_value(c.cruise_speed) + " > " +
+                  format_value(s.robot.max_speed));
+  positive("controller.kp", c.kp);
+  positive("controller.lookahead", c.lookahead);
+  positive("controller.goal_tolerance", c.goal_tolerance);
+  positive("controller.goal_heading_tolerance", c.goal_heading_tolerance);
+  non_negative("controller.cull_margin", c.cull_margin);
+  non_negative("controller.point_spacing", c.point_spacing);
+  const SimulationSettings& m = s.simulation;
+  positive("simulation.physics_rate", m.physics_rate);
+  if (m.physics_rate < c.control_rate)
+    throw_invalid("simulation.physics_rate must be >= controller.control_rate, got " + format_value(m.physics_rate) +
+                  " < " + format_value(c.control_rate));
+  if (m.physics_rate / c.control_rate > 1000.0)
+    throw_invalid("simulation.physics_rate / controller.control_rate must be <= 1000 physics steps per control step, got " +
+                  format_value(m.physics_rate / c.control_rate));
+  if (m.velocity_iterations < 1)
+    throw_invalid("simulation.velocity_iterations must be >= 1, got " + std::to_string(m.velocity_iterations));
+  if (m.position_iterations < 1)
+    throw_invalid("simulation.position_iterations must be >= 1, got " + std::to_string(m.position_iterations));
+  positive("simulation.timeout", m.timeout);
+  if (m.timeout * c.control_rate > 1e8)
+    throw_invalid("simulation.timeout * controller.control_rate must be <= 1e8 control steps, got " +
+                  format_value(m.timeout * c.control_rate));
+  positive("simulation.max_formation_error", m.max_formation_error);
+  positive("simulation.max_joint_force", m.max_joint_force);
+}
+
 }  // namespace
+
+void add_walls(const Workspace& w, Obstacles* out) {
+  if (!w.walls) return;
+  const double t = w.wall_thickness;
+  const Vector2d lo = w.lower, hi = w.upper;
+  const Vector2d mid = (lo + hi) / 2.0;
+  const double sx = hi.x() - lo.x() + 2.0 * t, sy = hi.y() - lo.y() + 2.0 * t;
+  const BoxObstacle walls[4] = {
+      {Vector2d(mid.x(), lo.y() - t / 2.0), sx, t, 0.0},
+      {Vector2d(mid.x(), hi.y() + t / 2.0), sx, t, 0.0},
+      {Vector2d(lo.x() - t / 2.0, mid.y()), t, sy, 0.0},
+      {Vector2d(hi.x() + t / 2.0, mid.y()), t, sy, 0.0},
+  };
+  for (const BoxObstacle& b : walls) out->polygons.push_back(make_box(b.center, b.size_x, b.size_y, b.theta));
+}
+
+OccupancyGrid rasterize(const ObstacleSet& set, const Workspace& workspace, double resolution) {
+  Obstacles shapes;
+  for (const BoxObstacle& b : set.boxes) shapes.polygons.push_back(box_polygon(b));
+  shapes.polygons.insert(shapes.polygons.end(), set.polygons.begin(), set.polygons.end());
+  shapes.circles = set.circles;
+  return rasterize(shapes, set.grids, set.grid_unknown_is_occupied, workspace.lower, workspace.upper, resolution);
+}
+
+namespace {
+
+void sample_loop(const RowMatrixX2d& v, double spacing, std::vector<Vector2d>* out) {
+  for (Eigen::Index i = 0; i < v.rows(); ++i) {
+    const Vector2d a = v.row(i).transpose(), b = v.row((i + 1) % v.rows()).transpose();
+    const Vector2d e = b - a;
+    const int n = std::max(1, static_cast<int>(std::ceil(std::hypot(e.x(), e.y()) / spacing)));
+    for (int j = 0; j < n; ++j) out->push_back(a + (static_cast<double>(j) / n) * e);
+  }
+}
+
+}  // namespace
+
+RowMatrixX2d boundary_points(const ObstacleSet& set, const Workspace& workspace, double spacing) {
+  require_positive("spacing", spacing);
+  std::vector<Vector2d> pts;
+  for (const BoxObstacle& b : set.boxes) sample_loop(box_polygon(b).vertices, spacing, &pts);
+  for (const ConvexPolygon& p : set.polygons) sample_loop(p.vertices, spacing, &pts);
+  for (const Circle& c : set.circles) {
+    const int n = std::max(8, static_cast<int>(std::ceil(kTwoPi * c.radius / spacing)));
+    for (int j = 0; j < n; ++j) {
+      const double a = (j * 2.0) * kPi / n;
+      pts.emplace_back(c.center.x() + c.radius * std::cos(a), c.center.y() + c.radius * std::sin(a));
+    }
+  }
+  for (const OccupancyGrid& g : set.grids) {
+    const RowMatrixX2d cells = occupied_boundary_points(g, set.grid_unknown_is_occupied);
+    for (Eigen::Index i = 0; i < cells.rows(); ++i) pts.push_back(cells.row(i).transpose());
+  }
+  if (workspace.walls) {
+    RowMatrixX2d box(4, 2);
+    box << workspace.lower.x(), workspace.lower.y(), workspace.upper.x(), workspace.lower.y(), workspace.upper.x(),
+        workspace.upper.y(), workspace.lower.x(), workspace.upper.y();
+    sample_loop(box, spacing, &pts);
+  }
+  RowMatrixX2d out(static_cast<Eigen::Index>(pts.size()), 2);
+  for (std::size_t i = 0; i < pts.size(); ++i) out.row(static_cast<Eigen::Index>(i)) = pts[i].transpose();
+  return out;
+}
 
 Obstacles to_obstacles(const ObstacleSet& set) {
   Obstacles out;
@@ -171,6 +229,18 @@ PotentialParams Scene::potential_params() const {
 }
 
 PreplannedPath Scene::preplanned_path() const {
+  if (path_poses.rows() > 0) {  // given poses (an SE(2) plan)
+    PreplannedPath out;
+    out.object_poses = path_poses;
+    out.theta = path_poses.col(2);
+    out.P.resize(path_poses.rows(), 2);
+    out.Q.resize(path_poses.rows(), 2);
+    for (Eigen::Index i = 0; i < path_poses.rows(); ++i) {
+      out.P.row(i) = support_position(path_poses.row(i).transpose(), object.s1).transpose();
+      out.Q.row(i) = support_position(path_poses.row(i).transpose(), object.s2).transpose();
+    }
+    return out;
+  }
   RowMatrixX2d poly(waypoints.rows() + 2, 2);
   Eigen::Index k = 0;
   poly.row(k++) = start.head<2>().transpose();
@@ -234,6 +304,9 @@ void Scene::validate() const {
   positive("robot.max_speed", robot.max_speed);
   positive("robot.max_acceleration", robot.max_acceleration);
   detail::validate_robot_drive(robot);  // robot.drive and its parameters (sim/robot_model.cpp)
+  if (path_poses.rows() > 0 && (path_poses.rows() != path_points || !path_poses.allFinite()))
+    throw_invalid("path_poses must be empty or path_points × 3 finite poses, got " + std::to_string(path_poses.rows()) +
+                  " rows for path_points = " + std::to_string(path_points));
 
   // ---- path ----
   if (path_points < 2) throw_invalid("path_points must be >= 2, got " + std::to_string(path_points));
@@ -260,44 +333,7 @@ void Scene::validate() const {
     throw_invalid(std::string("optimizer: ") + e.what());
   }
 
-  // ---- sensors, localisation, control, timing ----
-  hyperspring::validate(laser, "laser");
-  non_negative("localization.drift_xy", localization.drift_xy);
-  non_negative("localization.drift_theta", localization.drift_theta);
-  const ControllerSettings& c = controller;
-  positive("controller.control_rate", c.control_rate);
-  positive("controller.replan_rate", c.replan_rate);
-  if (c.replan_rate > c.control_rate)
-    throw_invalid("controller.replan_rate must be <= controller.control_rate, got " + format_value(c.replan_rate) +
-                  " > " + format_value(c.control_rate));
-  positive("controller.cruise_speed", c.cruise_speed);
-  if (c.cruise_speed > robot.max_speed)
-    throw_invalid("controller.cruise_speed must be <= robot.max_speed, got " + format_value(c.cruise_speed) + " > " +
-                  format_value(robot.max_speed));
-  positive("controller.kp", c.kp);
-  positive("controller.lookahead", c.lookahead);
-  positive("controller.goal_tolerance", c.goal_tolerance);
-  positive("controller.goal_heading_tolerance", c.goal_heading_tolerance);
-  non_negative("controller.cull_margin", c.cull_margin);
-  non_negative("controller.point_spacing", c.point_spacing);
-  const SimulationSettings& m = simulation;
-  positive("simulation.physics_rate", m.physics_rate);
-  if (m.physics_rate < c.control_rate)
-    throw_invalid("simulation.physics_rate must be >= controller.control_rate, got " + format_value(m.physics_rate) +
-                  " < " + format_value(c.control_rate));
-  if (m.physics_rate / c.control_rate > 1000.0)
-    throw_invalid("simulation.physics_rate / controller.control_rate must be <= 1000 physics steps per control step, got " +
-                  format_value(m.physics_rate / c.control_rate));
-  if (m.velocity_iterations < 1)
-    throw_invalid("simulation.velocity_iterations must be >= 1, got " + std::to_string(m.velocity_iterations));
-  if (m.position_iterations < 1)
-    throw_invalid("simulation.position_iterations must be >= 1, got " + std::to_string(m.position_iterations));
-  positive("simulation.timeout", m.timeout);
-  if (m.timeout * c.control_rate > 1e8)
-    throw_invalid("simulation.timeout * controller.control_rate must be <= 1e8 control steps, got " +
-                  format_value(m.timeout * c.control_rate));
-  positive("simulation.max_formation_error", m.max_formation_error);
-  positive("simulation.max_joint_force", m.max_joint_force);
+  validate_closed_loop(*this);
 
   // ---- start and goal against the truth (exact geometry) ----
   const Obstacles truth = true_obstacles();
