@@ -26,15 +26,10 @@ MARGIN = 0.05
 
 
 def system_clear(poses, obstacles, system=SYSTEM, tol=0.002):
-    """Rectangle certified (motion included) and discs sampled: (collision-free, min clearance)."""
+    """Rectangle certified (motion included) and both discs too (sampled at tol): (collision-free, bound)."""
     cert = hs.certify_path(poses, system.length, system.width, obstacles)
-    worst = cert.clearance_lower_bound
-    reach = max(math.hypot(system.length / 2, system.width / 2), abs(system.s1) + system.robot_radius,
-                abs(system.s2) + system.robot_radius)
-    for a, b in zip(poses[:-1], poses[1:]):
-        d = math.hypot(*(b[:2] - a[:2])) + reach * abs(b[2] - a[2])
-        for t in np.linspace(0.0, 1.0, max(2, int(math.ceil(d / tol)) + 1)):
-            worst = min(worst, hs.se2_system_clearance(obstacles, a + t * (b - a), system) - tol / 2)
+    discs = hs.se2_path_clearance(obstacles, poses, system, tol) - tol / 2
+    worst = min(cert.clearance_lower_bound, discs)
     return worst > 0.0, worst
 
 

@@ -103,6 +103,17 @@ margin; RuntimeError when built without OMPL.
       },
       py::arg("obstacles"), py::arg("pose"), py::arg("system") = Se2System{},
       "Exact clearance [m] of the rectangle and both discs at pose (the smallest).");
+  m.def(
+      "se2_path_clearance",
+      [](const Obstacles& obstacles, py::handle poses, const Se2System& system, double tolerance) {
+        CArray a = to_array(poses, "poses");
+        if (a.ndim() != 2 || a.shape(1) != 3) throw py::value_error("poses must have shape (N, 3), got " + shape_string(a));
+        const PoseMatrix p = Eigen::Map<const PoseMatrix>(a.data(), a.shape(0), 3);
+        py::gil_scoped_release release;
+        return se2_path_clearance(obstacles, system, p, tolerance);
+      },
+      py::arg("obstacles"), py::arg("poses"), py::arg("system") = Se2System{}, py::arg("tolerance") = 0.002,
+      "Smallest system clearance [m] over poses (N, 3), sampled so no point moves more than tolerance.");
 
   py::class_<FeasibilityResult>(m, "FeasibilityResult", "Outcome of feasibility_witness (read-only).")
       .HS_RO(FeasibilityResult, found, "a certified witness exists")

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <limits>
 
-#include "planning/se2_clearance.hpp"
 
 namespace hyperspring {
 
@@ -34,34 +33,17 @@ Se2PlannerSettings feasibility_settings() {
   return s;
 }
 
-namespace {
-
-// Smallest system clearance over the motions, no point moving more than tol between samples.
-double sampled_clearance(const PoseMatrix& poses, const detail::Se2Clearance& field, double tol) {
-  double best = field.clearance(poses.row(0).transpose());
-  for (Eigen::Index i = 0; i + 1 < poses.rows(); ++i) {
-    const Pose2 a = poses.row(i).transpose(), b = poses.row(i + 1).transpose();
-    const double d = (b.head<2>() - a.head<2>()).norm() + field.reach() * std::abs(b.z() - a.z());
-    const int m = std::max(1, static_cast<int>(std::ceil(d / tol)));
-    for (int k = 1; k <= m; ++k) best = std::min(best, field.clearance(a + (static_cast<double>(k) / m) * (b - a)));
-  }
-  return best;
-}
-
-}  // namespace
-
 FeasibilityResult feasibility_witness(const Scene& scene, const Se2PlannerSettings& settings) {
   scene.validate();
   const Obstacles truth = scene.true_obstacles();
   const Se2System sys = se2_system_for(scene);
   const Se2PlannerSettings s = se2_settings_for(scene, settings);
   FeasibilityResult out;
-  const detail::Se2Clearance field(truth, sys, s.lower, s.upper, std::numeric_limits<double>::infinity());
-  if (field.clearance(scene.start) < s.margin) {
+  if (se2_system_clearance(truth, sys, scene.start) < s.margin) {
     out.status = "start blocked";
     return out;
   }
-  if (field.clearance(scene.goal) < s.margin) {
+  if (se2_system_clearance(truth, sys, scene.goal) < s.margin) {
     out.status = "goal blocked";
     return out;
   }
@@ -72,7 +54,7 @@ FeasibilityResult feasibility_witness(const Scene& scene, const Se2PlannerSettin
   }
   const CertificateSettings cs;
   out.certificate = certify_path(out.plan.object_poses, sys.length, sys.width, truth, cs);
-  out.system_clearance = sampled_clearance(out.plan.object_poses, field, cs.corner_tolerance);
+  out.system_clearance = se2_path_clearance(truth, sys, out.plan.object_poses, cs.corner_tolerance);
   out.found = out.certificate.collision_free && out.certificate.clearance_lower_bound > 0.0 &&
               out.system_clearance - cs.corner_tolerance / 2.0 > 0.0;
   out.status = out.found ? "certified" : "not certified";

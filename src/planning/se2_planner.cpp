@@ -8,6 +8,7 @@
 // answers. The budget is a count of termination-condition evaluations, not wall time.
 #include "hyperspring/planning/se2_planner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -72,6 +73,25 @@ double se2_system_clearance(const Obstacles& obstacles, const Se2System& system,
   const Vector2d c = pose.head<2>();
   detail::Se2Clearance field(obstacles, system, c, c + Vector2d(1e-9, 1e-9), std::numeric_limits<double>::infinity());
   return field.clearance(pose);
+}
+
+double se2_path_clearance(const Obstacles& obstacles, const Se2System& system, const PosesRef& poses,
+                          double tolerance) {
+  validate_obstacles(obstacles);
+  require_positive("tolerance", tolerance);
+  if (poses.rows() < 1) throw_invalid("poses must be N×3 with N >= 1, got 0 rows");
+  for (Eigen::Index i = 0; i < poses.rows(); ++i) require_finite_pose("poses", poses.row(i).transpose());
+  // One cell holding every obstacle: exact answers, culled by bounding circles only.
+  const Vector2d lo = poses.row(0).head<2>().transpose();
+  const detail::Se2Clearance field(obstacles, system, lo, lo + Vector2d(1e-9, 1e-9), std::numeric_limits<double>::infinity());
+  double best = field.clearance(poses.row(0).transpose());
+  for (Eigen::Index i = 0; i + 1 < poses.rows(); ++i) {
+    const Pose2 a = poses.row(i).transpose(), b = poses.row(i + 1).transpose();
+    const double d = (b.head<2>() - a.head<2>()).norm() + field.reach() * std::abs(b.z() - a.z());
+    const int m = std::max(1, static_cast<int>(std::ceil(d / tolerance)));
+    for (int k = 1; k <= m; ++k) best = std::min(best, field.clearance(a + (static_cast<double>(k) / m) * (b - a)));
+  }
+  return best;
 }
 
 #if HYPERSPRING_WITH_OMPL

@@ -84,4 +84,10 @@ Se2PlanResult plan_se2(const Obstacles& obstacles, const Se2System& system, cons
 /// the smallest of the three; +inf without obstacles).
 double se2_system_clearance(const Obstacles& obstacles, const Se2System& system, const Pose2& pose);
 
+/// Smallest exact system clearance [m] over a pose sequence (N×3, θ continuous, interpolated
+/// linearly as certify_path does), sampled so that no point of the system moves more than
+/// `tolerance` [m] > 0 between samples: the continuous motion keeps at least this − tolerance/2.
+double se2_path_clearance(const Obstacles& obstacles, const Se2System& system, const PosesRef& poses,
+                          double tolerance = 0.002);
+
 }  // namespace hyperspring
