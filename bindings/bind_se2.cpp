@@ -5,7 +5,9 @@
 
 namespace hyperspring::bindings {
 
-void bind_se2(py::module_& m) {
+namespace {
+
+void bind_se2_types(py::module_& m) {
   py::class_<Se2System>(m, "Se2System", "The carried system: L x H rectangle and two robot discs at s1 < s2.")
       .def(py::init([](const py::kwargs& kw) { return from_kwargs<Se2System>(kw, "Se2System"); }))
       .HS_RW(Se2System, length, "L [m], > 0")
@@ -64,6 +66,9 @@ lower, upper: (2,) bounds of the object's centre [m].
                                                 "min_clearance"});
       });
 
+}
+
+void bind_se2_functions(py::module_& m) {
   // Scene.path_poses (registered by bind_simulator): the preplanned poses as given.
   auto scene = py::reinterpret_borrow<py::class_<Scene>>(m.attr("Scene"));
   scene.def_property(
@@ -115,6 +120,9 @@ margin; RuntimeError when built without OMPL.
       py::arg("obstacles"), py::arg("poses"), py::arg("system") = Se2System{}, py::arg("tolerance") = 0.002,
       "Smallest system clearance [m] over poses (N, 3), sampled so no point moves more than tolerance.");
 
+}
+
+void bind_feasibility(py::module_& m) {
   py::class_<FeasibilityResult>(m, "FeasibilityResult", "Outcome of feasibility_witness (read-only).")
       .HS_RO(FeasibilityResult, found, "a certified witness exists")
       .HS_RO(FeasibilityResult, status, "'certified', 'none found within budget', 'start blocked', 'goal blocked', 'not certified'")
@@ -127,6 +135,8 @@ margin; RuntimeError when built without OMPL.
       });
   m.def("feasibility_settings", &feasibility_settings, "The oracle's default Se2PlannerSettings.");
   m.def("se2_system_for", &se2_system_for, py::arg("scene"), "The Se2System of a Scene.");
+  m.def("se2_settings_for", &se2_settings_for, py::arg("scene"), py::arg("base") = Se2PlannerSettings{},
+        "base with bounds = the scene's workspace and points = scene.path_points.");
   m.def(
       "feasibility_witness",
       [](const Scene& scene, const Se2PlannerSettings& settings) {
@@ -138,6 +148,14 @@ The feasibility oracle: plan_se2 on the scene's TRUE obstacles (bounds = workspa
 scene.path_points) and certify_path of the result. found/status 'certified', or 'none found
 within budget' (not a proof of infeasibility).
 )doc");
+}
+
+}  // namespace
+
+void bind_se2(py::module_& m) {
+  bind_se2_types(m);
+  bind_se2_functions(m);
+  bind_feasibility(m);
 }
 
 }  // namespace hyperspring::bindings

@@ -5,7 +5,11 @@ import numpy as np
 import pytest
 
 import hyperspring as hs
+from pathlib import Path
+
 from hyperspring.scenario import load_scenario
+
+ROOT = Path(__file__).resolve().parents[1]
 
 needs_ompl = pytest.mark.skipif(not hs.se2_planner_available(), reason="built without OMPL")
 
@@ -73,3 +77,18 @@ def test_robot_spec_drive_fields_and_closed_loop():
     scene.robot.drive = "tank"
     with pytest.raises(ValueError, match="robot.drive"):
         scene.validate()
+
+
+@needs_ompl
+def test_scenario_path_planner_se2_sets_path_poses():
+    from hyperspring.scenario import parse_scenario
+    text = (ROOT / "scenarios/doorway.yaml").read_text().replace(
+        "path: {points: 30, heading_rule: interpolate, waypoints: []}",
+        "path: {points: 30, planner: {type: se2, seed: 1}}").replace(
+        "robots: {radius: 0.2}", "robots: {radius: 0.2, drive: differential_offset}")
+    sc = parse_scenario(text, base_dir=ROOT / "scenarios")
+    scene = sc.scene()
+    assert scene.robot.drive == "differential_offset"
+    assert scene.path_poses.shape == (30, 3)
+    np.testing.assert_array_equal(scene.preplanned_path().object_poses, scene.path_poses)
+    assert hs.certify_path(scene.path_poses, 2.0, 0.4, scene.prior_obstacles()).collision_free

@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['BoxObstacle', 'CertificateResult', 'CertificateSettings', 'Circle', 'ControllerSettings', 'ConvexPolygon', 'DifferentialDriveSpec', 'EventKind', 'FeasibilityResult', 'HeadingRule', 'HyperellipticPotential', 'IterationOrder', 'LaserScan', 'LaserSettings', 'LocalizationSettings', 'MapFileNotFoundError', 'NetRepulsion', 'NoPathError', 'Normalization', 'ObjectSpec', 'ObstacleModel', 'ObstacleSet', 'Obstacles', 'OccupancyGrid', 'OdometryDrift', 'OptimizerResult', 'OptimizerSettings', 'PlannerResult', 'PlannerSettings', 'PotentialParams', 'PreplannedPath', 'ReplanRecord', 'RobotSpec', 'ScenarioError', 'ScenarioFile', 'Scene', 'Se2PlanResult', 'Se2PlannerSettings', 'Se2System', 'SimulationEvent', 'SimulationResult', 'SimulationSettings', 'SimulationState', 'Simulator', 'SpringPathOptimizer', 'Workspace', 'add_walls', 'arc_length', 'boundary_points', 'certify_path', 'feasibility_settings', 'feasibility_witness', 'inflate', 'load_ros_map', 'load_scenario_file', 'make_box', 'map_image_path', 'map_image_to_grid', 'merge_occupied_boxes', 'merge_occupied_cells', 'obstacle_model_names', 'occupied_boundary_points', 'optimize_batch', 'parse_scenario_text', 'path_headings', 'plan_path', 'plan_se2', 'polygon_signed_distance', 'rasterize', 'rasterize_obstacles', 'read_pgm', 'rectangle_circle_clearance', 'rectangle_point_clearance', 'rectangle_polygon_clearance', 'resample_polyline', 'run_batch', 'se2_planner_available', 'se2_system_clearance', 'se2_system_for', 'segment_free', 'simulate', 'to_obstacles', 'unwrap_angles']
+__all__: list[str] = ['BoxObstacle', 'CertificateResult', 'CertificateSettings', 'Circle', 'ControllerSettings', 'ConvexPolygon', 'DifferentialDriveSpec', 'EventKind', 'FeasibilityResult', 'HeadingRule', 'HyperellipticPotential', 'IterationOrder', 'LaserScan', 'LaserSettings', 'LocalizationSettings', 'MapFileNotFoundError', 'NetRepulsion', 'NoPathError', 'Normalization', 'ObjectSpec', 'ObstacleModel', 'ObstacleSet', 'Obstacles', 'OccupancyGrid', 'OdometryDrift', 'OptimizerResult', 'OptimizerSettings', 'PlannerResult', 'PlannerSettings', 'PotentialParams', 'PreplannedPath', 'ReplanRecord', 'RobotSpec', 'ScenarioError', 'ScenarioFile', 'Scene', 'Se2PlanResult', 'Se2PlannerSettings', 'Se2System', 'SimulationEvent', 'SimulationResult', 'SimulationSettings', 'SimulationState', 'Simulator', 'SpringPathOptimizer', 'Workspace', 'add_walls', 'arc_length', 'boundary_points', 'certify_path', 'feasibility_settings', 'feasibility_witness', 'inflate', 'load_ros_map', 'load_scenario_file', 'make_box', 'map_image_path', 'map_image_to_grid', 'merge_occupied_boxes', 'merge_occupied_cells', 'obstacle_model_names', 'occupied_boundary_points', 'optimize_batch', 'parse_scenario_text', 'path_headings', 'plan_path', 'plan_se2', 'polygon_signed_distance', 'rasterize', 'rasterize_obstacles', 'read_pgm', 'rectangle_circle_clearance', 'rectangle_point_clearance', 'rectangle_polygon_clearance', 'resample_polyline', 'run_batch', 'se2_path_clearance', 'se2_planner_available', 'se2_settings_for', 'se2_system_clearance', 'se2_system_for', 'segment_free', 'simulate', 'to_obstacles', 'unwrap_angles']
 class Normalization:
     """
     How the summed push of the obstacle points is normalised.
@@ -3001,9 +3001,17 @@ def run_batch(scenes: collections.abc.Sequence[Scene], *, threads: typing.Suppor
     ValueError
         For threads < 0 and for the first invalid scene ("scenes[i]: ..."), before any run starts.
     """
+def se2_path_clearance(obstacles: Obstacles, poses: typing.Any, system: Se2System = ..., tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.002) -> float:
+    """
+    Smallest system clearance [m] over poses (N, 3), sampled so no point moves more than tolerance.
+    """
 def se2_planner_available() -> bool:
     """
     True when hyperspring was built with OMPL.
+    """
+def se2_settings_for(scene: Scene, base: Se2PlannerSettings = ...) -> Se2PlannerSettings:
+    """
+    base with bounds = the scene's workspace and points = scene.path_points.
     """
 def se2_system_clearance(obstacles: Obstacles, pose: typing.Any, system: Se2System = ...) -> float:
     """
