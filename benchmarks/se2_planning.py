@@ -42,15 +42,26 @@ def astar_poses(grid, start, goal, points=30, clearance=0.3):
     return np.c_[r.path, r.headings]
 
 
-def map_pairs(obstacles, lower, upper, n, seed):
+def map_pairs(grid, obstacles, n, seed):
+    """n start/goal poses >= 3 m apart, centres drawn uniformly over the map's free cells (jittered
+    within the cell), headings uniform, each with system clearance >= margin + 5 cm."""
     rng = np.random.default_rng(seed)
+    cells = np.asarray(grid.cells).reshape(grid.rows, grid.cols)
+    free = np.argwhere(cells == 0)
+    origin = np.asarray(grid.origin, dtype=float)[:2]
+
+    def draw():
+        while True:
+            r, c = free[rng.integers(len(free))]
+            q = np.r_[origin + grid.resolution * (np.array([c, r]) + rng.uniform(0, 1, 2)), rng.uniform(-math.pi, math.pi)]
+            if hs.se2_system_clearance(obstacles, q, SYSTEM) >= MARGIN + 0.05:
+                return q
+
     pairs = []
     while len(pairs) < n:
-        p = [np.r_[rng.uniform(lower, upper), rng.uniform(-math.pi, math.pi)] for _ in range(2)]
-        if np.linalg.norm(p[0][:2] - p[1][:2]) < 3.0:
-            continue
-        if all(hs.se2_system_clearance(obstacles, q, SYSTEM) >= MARGIN + 0.05 for q in p):
-            pairs.append(p)
+        a, b = draw(), draw()
+        if np.linalg.norm(a[:2] - b[:2]) >= 3.0:
+            pairs.append((a, b))
     return pairs
 
 
@@ -77,7 +88,7 @@ def on_map(name, pairs_n, seeds):
     obstacles = hs.to_obstacles(sets)
     out = {"map": name, "polygons": len(obstacles.polygons), "pairs": []}
     times = {"rrt_connect": [], "rrt_star": []}
-    for k, (a, b) in enumerate(map_pairs(obstacles, lower, upper, pairs_n, seed=k_seed(name))):
+    for a, b in map_pairs(grid, obstacles, pairs_n, seed=k_seed(name)):
         row = {"start": a.tolist(), "goal": b.tolist()}
         ast = astar_poses(grid, a, b)
         row["astar_found"] = ast is not None

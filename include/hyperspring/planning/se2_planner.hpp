@@ -76,7 +76,8 @@ bool se2_planner_available();
 
 /// Plans the object from `start` to `goal` (poses, centre [m] and heading [rad]) among
 /// `obstacles` (polygons and circles; points ignored). std::invalid_argument naming the
-/// field for bad settings, or for a start or goal that violates the margin.
+/// field for bad settings, or for a start or goal that violates the margin. Side effect:
+/// OMPL's process-wide console log level is set to warnings (its info lines are noise here).
 Se2PlanResult plan_se2(const Obstacles& obstacles, const Se2System& system, const Pose2& start, const Pose2& goal,
                        const Se2PlannerSettings& settings = {});
 
