@@ -90,14 +90,26 @@ void bind_object_and_robot(py::module_& m) {
       .HS_RW(ObjectSpec, s2, "support of robot 2 [m], s1 < s2 <= L/2")
       .def("__repr__", [](const ObjectSpec& o) { return fields_repr(o, "ObjectSpec", {"length", "width", "mass", "s1", "s2"}); });
 
-  py::class_<RobotSpec>(m, "RobotSpec", "Both robots: omnidirectional discs.")
+  using DD = DifferentialDriveSpec;
+  py::class_<DD>(m, "DifferentialDriveSpec", "drive='differential_offset': wheels on one axle, support e ahead of it.")
+      .def(py::init([](const py::kwargs& kw) { return from_kwargs<DD>(kw, "DifferentialDriveSpec"); }))
+      .HS_RW(DD, wheel_base, "[m], > 0").HS_RW(DD, wheel_radius, "[m], > 0")
+      .HS_RW(DD, max_wheel_speed, "[rad/s], > 0").HS_RW(DD, max_wheel_acceleration, "[rad/s^2], > 0")
+      .HS_RW(DD, offset, "e: support ahead of the axle [m], > 0")
+      .def("__repr__", [](const DD& d) {
+        return fields_repr(d, "DifferentialDriveSpec",
+                           {"wheel_base", "wheel_radius", "max_wheel_speed", "max_wheel_acceleration", "offset"});
+      });
+  py::class_<RobotSpec>(m, "RobotSpec", "Both robots: omnidirectional discs or off-axle differential drives.")
       .def(py::init([](const py::kwargs& kw) { return from_kwargs<RobotSpec>(kw, "RobotSpec"); }))
       .HS_RW(RobotSpec, radius, "footprint radius [m], > 0")
       .HS_RW(RobotSpec, mass, "[kg], > 0")
       .HS_RW(RobotSpec, max_speed, "[m/s], > 0")
       .HS_RW(RobotSpec, max_acceleration, "[m/s^2], > 0")
+      .HS_RW(RobotSpec, drive, "robot model: 'omni' or 'differential_offset'")
+      .HS_RW(RobotSpec, differential, "DifferentialDriveSpec (drive='differential_offset')")
       .def("__repr__", [](const RobotSpec& r) {
-        return fields_repr(r, "RobotSpec", {"radius", "mass", "max_speed", "max_acceleration"});
+        return fields_repr(r, "RobotSpec", {"radius", "mass", "max_speed", "max_acceleration", "drive", "differential"});
       });
 }
 
@@ -265,42 +277,6 @@ void bind_scene(py::module_& m) {
 }
 
 namespace {
-
-void bind_sensing_types(py::module_& m) {
-  py::class_<LaserScan>(m, "LaserScan", "One scan (ROS LaserScan conventions): +inf no return, -inf too close.")
-      .HS_RO(LaserScan, time, "[s]")
-      .HS_RO(LaserScan, robot, "0: robot 1, 1: robot 2")
-      .HS_RO(LaserScan, angle_min, "[rad]")
-      .HS_RO(LaserScan, angle_max, "[rad]")
-      .HS_RO(LaserScan, angle_increment, "[rad]")
-      .HS_RO(LaserScan, range_min, "[m]")
-      .HS_RO(LaserScan, range_max, "[m]")
-      .HS_RO(LaserScan, ranges, "(beams,) float64 [m]")
-      .HS_RO(LaserScan, pose_true, "(3,) sensor pose the beams were cast from")
-      .HS_RO(LaserScan, pose_believed, "(3,) sensor pose the robot believes")
-      .def(
-          "points_world", [](const LaserScan& s, py::handle pose) { return s.points_world(to_pose(pose, "pose")); },
-          py::arg("pose"), "(K, 2) finite returns placed in the world with the sensor pose (x, y, theta) [m].")
-      .def("points_believed", &LaserScan::points_believed, "(K, 2) returns placed with pose_believed [m].")
-      .def("valid_returns", &LaserScan::valid_returns, "number of finite returns");
-
-  py::class_<OdometryDrift>(m, "OdometryDrift", "Random-walk drift of one believed pose (std sigma*sqrt(distance)).")
-      .def(py::init<const LocalizationSettings&, std::uint64_t>(), py::arg("settings"), py::arg("seed"))
-      .def("advance", &OdometryDrift::advance, py::arg("distance"),
-           "Adds the drift for a travelled distance [m] >= 0; returns the error (dx, dy, dtheta).")
-      .def(
-          "believed", [](const OdometryDrift& d, py::handle pose) { return d.believed(to_pose(pose, "pose")); },
-          py::arg("true_pose"), "true pose + accumulated error")
-      .def_property_readonly("error", &OdometryDrift::error, "(3,) accumulated error");
-
-  py::enum_<EventKind>(m, "EventKind", "What happened at a SimulationEvent.")
-      .value("object_collision", EventKind::object_collision, "object clearance fell to <= 0")
-      .value("robot_collision", EventKind::robot_collision, "a robot's clearance fell to <= 0")
-      .value("dropped", EventKind::dropped, "formation error or joint force past its threshold")
-      .value("goal_reached", EventKind::goal_reached, "the robots believe the object is at the goal")
-      .value("timeout", EventKind::timeout, "simulated time ran out")
-      .value("stopped", EventKind::stopped, "request_stop() or stop_on_collision");
-}
 
 void bind_events_and_state(py::module_& m) {
   py::class_<SimulationEvent>(m, "SimulationEvent", "An event: time [s], kind, position (2,) [m], robot (-1: none), value.")

@@ -128,9 +128,11 @@ void bind_potential(py::module_& m);
 void bind_geometry(py::module_& m);
 void bind_optimizer(py::module_& m);
 void bind_simulator(py::module_& m);
+void bind_sensing_types(py::module_& m);  // bind_sensing.cpp, called by bind_simulator
 void bind_planner(py::module_& m);
 void bind_batch(py::module_& m);
 void bind_scene_model(py::module_& m);  // after bind_simulator: adds methods to Scene
 void bind_io(py::module_& m);
+void bind_se2(py::module_& m);
 
 }  // namespace hyperspring::bindings

@@ -3,6 +3,7 @@
 #include "hyperspring/io/scenario.hpp"
 
 #include "common/validation.hpp"
+#include "hyperspring/planning/feasibility.hpp"
 #include "io/yaml_reader.hpp"
 
 namespace hyperspring::io {
@@ -37,8 +38,24 @@ OccupancyGrid Scenario::planner_grid() const {
   return rasterize(scene.prior_map, scene.workspace, planner->resolution);
 }
 
+PoseMatrix Scenario::se2_path() const {
+  if (!planner || planner->type != "se2") throw ScenarioError(source + ": path.planner: the scenario has no se2 planner");
+  Se2PlanResult r;
+  try {
+    r = plan_se2(scene.prior_obstacles(), se2_system_for(scene), scene.start, scene.goal,
+                 se2_settings_for(scene, planner->se2));
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError(source + ": path.planner: " + e.what());
+  }
+  if (!r.solved)
+    throw ScenarioError(source + ": path.planner: the se2 planner found no path on the prior map within " +
+                        std::to_string(planner->se2.iterations) + " iterations");
+  return r.object_poses;
+}
+
 RowMatrixX2d Scenario::waypoints() const {
   if (!planner) return scene.waypoints;
+  if (planner->type == "se2") return se2_path().leftCols(2);
   PlannerSettings settings = planner->settings;
   settings.points = scene.path_points;
   try {
@@ -67,6 +84,7 @@ Scene Scenario::build_scene(Method m, bool quick_settings, const RowMatrixX2d& v
   }
   s.optimizer.model = obstacle_model(m);
   s.waypoints = via;
+  if (planner && planner->type == "se2") s.path_poses = se2_path();  // the poses, headings included
   try {
     s.validate();
   } catch (const std::invalid_argument& e) {

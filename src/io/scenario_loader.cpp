@@ -47,6 +47,21 @@ void read_supports(const Reader& r, const YAML::Node& v, ObjectSpec* obj) {
   }
 }
 
+// path.planner with type se2 (the A* keys do not apply; the others are the A* planner's error).
+void read_se2_planner(const Reader& r, const YAML::Node& cp, Se2PlannerSettings* s) {
+  for (const char* key : {"clearance", "resolution", "diagonal", "shortcut", "unknown_is_occupied"})
+    if (cp[key]) r.fail_message(std::string("path.planner.") + key, "applies to type astar, not se2");
+  if (cp["planner"]) s->planner = r.choice(cp["planner"], "path.planner.planner", {"rrt_connect", "rrt_star"});
+  if (cp["margin"]) s->margin = r.number(cp["margin"], "path.planner.margin", Range::non_negative());
+  if (cp["iterations"]) s->iterations = r.integer(cp["iterations"], "path.planner.iterations", 1);
+  if (cp["seed"]) s->seed = static_cast<std::uint64_t>(r.integer(cp["seed"], "path.planner.seed", 0));
+  if (cp["range"]) s->range = r.number(cp["range"], "path.planner.range", Range::non_negative());
+  if (cp["motion_tolerance"])
+    s->motion_tolerance = r.number(cp["motion_tolerance"], "path.planner.motion_tolerance", Range::positive());
+  if (cp["simplify"]) s->simplify = r.boolean(cp["simplify"], "path.planner.simplify");
+  if (cp["time_limit"]) s->time_limit = r.number(cp["time_limit"], "path.planner.time_limit", Range::non_negative());
+}
+
 void read_path(const Reader& r, const YAML::Node& v, Scenario* sc) {
   const YAML::Node d = r.mapping(v, "path", {"points", "heading_rule", "waypoints", "planner"});
   const YAML::Node& cd = d;
@@ -62,11 +77,18 @@ void read_path(const Reader& r, const YAML::Node& v, Scenario* sc) {
     sc->scene.waypoints = r.points(cd["waypoints"], "path.waypoints", 0);
   if (!cd["planner"]) return;
   const YAML::Node p = r.mapping(cd["planner"], "path.planner",
-                                 {"type", "clearance", "resolution", "diagonal", "shortcut", "unknown_is_occupied"},
+                                 {"type", "clearance", "resolution", "diagonal", "shortcut", "unknown_is_occupied",
+                                  "planner", "margin", "iterations", "seed", "range", "motion_tolerance", "simplify",
+                                  "time_limit"},
                                  {"type"});
   const YAML::Node& cp = p;
   PathPlannerSpec spec;
-  r.choice(cp["type"], "path.planner.type", {"astar"});
+  spec.type = r.choice(cp["type"], "path.planner.type", {"astar", "se2"});
+  if (spec.type == "se2") {
+    read_se2_planner(r, cp, &spec.se2);
+    sc->planner = spec;
+    return;
+  }
   PlannerSettings& s = spec.settings;
   if (cp["clearance"]) s.clearance = r.number(cp["clearance"], "path.planner.clearance");
   // The raster cell size is the planner section's own (no settings struct validates it before rasterize).

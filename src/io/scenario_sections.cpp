@@ -56,10 +56,25 @@ void read_object(const Reader& r, const YAML::Node& v, const std::string& path, 
   section(r, v, path, fields, out, nullptr);
 }
 
+static void read_differential(const Reader& r, const YAML::Node& v, const std::string& path, DifferentialDriveSpec* out) {
+  using D = DifferentialDriveSpec;
+  static const std::vector<Field<D>> fields = {HS_NUM(D, wheel_base), HS_NUM(D, wheel_radius),
+                                               HS_NUM(D, max_wheel_speed), HS_NUM(D, max_wheel_acceleration),
+                                               HS_NUM(D, offset)};  // ranges: validate_robot_drive
+  section(r, v, path, fields, out, nullptr);
+}
+
 void read_robot(const Reader& r, const YAML::Node& v, const std::string& path, RobotSpec* out) {
-  static const std::vector<Field<RobotSpec>> fields = {HS_NUM(RobotSpec, radius), HS_NUM(RobotSpec, mass),
-                                                       HS_NUM(RobotSpec, max_speed),
-                                                       HS_NUM(RobotSpec, max_acceleration)};
+  static const std::vector<Field<RobotSpec>> fields = {
+      HS_NUM(RobotSpec, radius), HS_NUM(RobotSpec, mass), HS_NUM(RobotSpec, max_speed),
+      HS_NUM(RobotSpec, max_acceleration),
+      // robots.drive: the robot model (issue 16); robots.differential: its parameters.
+      {"drive", [](const Reader& r, const YAML::Node& v, const std::string& p, RobotSpec* o) {
+         o->drive = r.choice(v, p, {"omni", "differential_offset"});
+       }},
+      {"differential", [](const Reader& r, const YAML::Node& v, const std::string& p, RobotSpec* o) {
+         read_differential(r, v, p, &o->differential);
+       }}};
   section(r, v, path, fields, out, nullptr);
 }
 

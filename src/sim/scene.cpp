@@ -13,6 +13,7 @@
 #include "common/validation.hpp"
 #include "method/settings_validation.hpp"
 #include "sim/scene_validation.hpp"
+#include "sim/robot_model.hpp"
 #include "sim/sim_geometry.hpp"
 
 namespace hyperspring {
@@ -260,6 +261,18 @@ PotentialParams Scene::potential_params() const {
 }
 
 PreplannedPath Scene::preplanned_path() const {
+  if (path_poses.rows() > 0) {  // given poses (an SE(2) plan)
+    PreplannedPath out;
+    out.object_poses = path_poses;
+    out.theta = path_poses.col(2);
+    out.P.resize(path_poses.rows(), 2);
+    out.Q.resize(path_poses.rows(), 2);
+    for (Eigen::Index i = 0; i < path_poses.rows(); ++i) {
+      out.P.row(i) = support_position(path_poses.row(i).transpose(), object.s1).transpose();
+      out.Q.row(i) = support_position(path_poses.row(i).transpose(), object.s2).transpose();
+    }
+    return out;
+  }
   RowMatrixX2d poly(waypoints.rows() + 2, 2);
   Eigen::Index k = 0;
   poly.row(k++) = start.head<2>().transpose();
@@ -285,32 +298,11 @@ PreplannedPath Scene::preplanned_path() const {
   return out;
 }
 
-void detail::validate_obstacle_set(const ObstacleSet& set, const std::string& name) { validate_set(name, set); }
-
-void Scene::validate() const { detail::validate_scene(*this, detail::SceneKeys{}); }
-
-void detail::validate_scene(const Scene& scene, const SceneKeys& keys) {
-  const Workspace& workspace = scene.workspace;
+namespace {
+// The object, its supports and the robots (part of Scene::validate).
+void validate_object_and_robots(const Scene& scene) {
   const ObjectSpec& object = scene.object;
   const RobotSpec& robot = scene.robot;
-  const RowMatrixX2d& waypoints = scene.waypoints;
-  // ---- workspace ----
-  finite("workspace.lower.x", workspace.lower.x());
-  finite("workspace.lower.y", workspace.lower.y());
-  finite("workspace.upper.x", workspace.upper.x());
-  finite("workspace.upper.y", workspace.upper.y());
-  if (!(workspace.upper.x() > workspace.lower.x()) || !(workspace.upper.y() > workspace.lower.y()))
-    throw_invalid("workspace.upper must exceed workspace.lower in x and y, got lower (" +
-                  format_value(workspace.lower.x()) + ", " + format_value(workspace.lower.y()) + "), upper (" +
-                  format_value(workspace.upper.x()) + ", " + format_value(workspace.upper.y()) + ")");
-  if (!std::isfinite(workspace.wall_thickness) || workspace.wall_thickness < 0.05)
-    throw_invalid("workspace.wall_thickness must be >= 0.05 m, got " + format_value(workspace.wall_thickness));
-
-  // ---- obstacles ----
-  validate_set("obstacles", scene.obstacles);
-  validate_set("prior_map", scene.prior_map);
-
-  // ---- object and robots ----
   positive("object.length", object.length);
   positive("object.width", object.width);
   positive("object.mass", object.mass);
@@ -330,6 +322,38 @@ void detail::validate_scene(const Scene& scene, const SceneKeys& keys) {
   positive("robots.mass", robot.mass);
   positive("robots.max_speed", robot.max_speed);
   positive("robots.max_acceleration", robot.max_acceleration);
+  detail::validate_robot_drive(robot);  // robots.drive and its parameters (sim/robot_model.cpp)
+  if (scene.path_poses.rows() > 0 && (scene.path_poses.rows() != scene.path_points || !scene.path_poses.allFinite()))
+    throw_invalid("path_poses must be empty or path.points × 3 finite poses, got " +
+                  std::to_string(scene.path_poses.rows()) + " rows for path.points = " + std::to_string(scene.path_points));
+}
+
+}  // namespace
+
+void detail::validate_obstacle_set(const ObstacleSet& set, const std::string& name) { validate_set(name, set); }
+
+void Scene::validate() const { detail::validate_scene(*this, detail::SceneKeys{}); }
+
+void detail::validate_scene(const Scene& scene, const SceneKeys& keys) {
+  const Workspace& workspace = scene.workspace;
+  const RowMatrixX2d& waypoints = scene.waypoints;
+  // ---- workspace ----
+  finite("workspace.lower.x", workspace.lower.x());
+  finite("workspace.lower.y", workspace.lower.y());
+  finite("workspace.upper.x", workspace.upper.x());
+  finite("workspace.upper.y", workspace.upper.y());
+  if (!(workspace.upper.x() > workspace.lower.x()) || !(workspace.upper.y() > workspace.lower.y()))
+    throw_invalid("workspace.upper must exceed workspace.lower in x and y, got lower (" +
+                  format_value(workspace.lower.x()) + ", " + format_value(workspace.lower.y()) + "), upper (" +
+                  format_value(workspace.upper.x()) + ", " + format_value(workspace.upper.y()) + ")");
+  if (!std::isfinite(workspace.wall_thickness) || workspace.wall_thickness < 0.05)
+    throw_invalid("workspace.wall_thickness must be >= 0.05 m, got " + format_value(workspace.wall_thickness));
+
+  // ---- obstacles ----
+  validate_set("obstacles", scene.obstacles);
+  validate_set("prior_map", scene.prior_map);
+
+  validate_object_and_robots(scene);
 
   // ---- path ----
   if (scene.path_points < 2) throw_invalid("path.points must be >= 2, got " + std::to_string(scene.path_points));

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "hyperspring/planning/global_planner.hpp"
+#include "hyperspring/planning/se2_planner.hpp"
 #include "hyperspring/sim/scene.hpp"
 
 namespace hyperspring::io {
@@ -42,10 +43,15 @@ struct Expected {
   std::string note;
 };
 
-/// `path.planner`: A* (plan_path) on a rasterised prior map.
+/// `path.planner`: A* (plan_path) on a rasterised prior map, or (type se2) the SE(2) planner
+/// of the object and both robots on the prior map's exact obstacles (issue 16).
 struct PathPlannerSpec {
-  PlannerSettings settings;  ///< clearance, diagonal, shortcut, unknown_is_occupied (points: path.points)
+  std::string type = "astar";  ///< "astar" or "se2"
+  PlannerSettings settings;  ///< A*: clearance, diagonal, shortcut, unknown_is_occupied (points: path.points)
   double resolution = 0.05;  ///< raster cell size when the prior map has no grid [m], > 0
+  /// se2: planner, margin, iterations, seed, range, motion_tolerance, simplify, time_limit
+  /// (bounds: the workspace; points: path.points).
+  Se2PlannerSettings se2;
 };
 
 /// Where an obstacle set's grid came from (index-aligned with ObstacleSet::grids).
@@ -94,6 +100,9 @@ struct Scenario {
   /// Via-points of the object's centre: the file's, or the A* path on the prior map (planned on
   /// each call; the Python wrapper caches). Throws ScenarioError when A* finds no path.
   RowMatrixX2d waypoints() const;
+  /// The SE(2) planner's object poses on the prior map (type se2 only; path.points × 3).
+  /// Throws ScenarioError when it finds none within its budget.
+  PoseMatrix se2_path() const;
   /// The complete Scene for `method`, with the planner's waypoints and, with `quick`, the quick
   /// overrides applied; validated (a ScenarioError "<file>: scene: ..." when Scene::validate fails).
   Scene build_scene(Method method, bool quick = false) const { return build_scene(method, quick, waypoints()); }

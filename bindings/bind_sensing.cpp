@@ -1,0 +1,45 @@
+// Bindings for what the simulator's sensors produce: LaserScan (ROS conventions) and
+// OdometryDrift. Registered by bind_simulator before the types that return them.
+#include "common.hpp"
+#include "hyperspring/sim/laser_scan.hpp"
+#include "hyperspring/sim/simulator.hpp"
+
+namespace hyperspring::bindings {
+
+void bind_sensing_types(py::module_& m) {
+  py::class_<LaserScan>(m, "LaserScan", "One scan (ROS LaserScan conventions): +inf no return, -inf too close.")
+      .HS_RO(LaserScan, time, "[s]")
+      .HS_RO(LaserScan, robot, "0: robot 1, 1: robot 2")
+      .HS_RO(LaserScan, angle_min, "[rad]")
+      .HS_RO(LaserScan, angle_max, "[rad]")
+      .HS_RO(LaserScan, angle_increment, "[rad]")
+      .HS_RO(LaserScan, range_min, "[m]")
+      .HS_RO(LaserScan, range_max, "[m]")
+      .HS_RO(LaserScan, ranges, "(beams,) float64 [m]")
+      .HS_RO(LaserScan, pose_true, "(3,) sensor pose the beams were cast from")
+      .HS_RO(LaserScan, pose_believed, "(3,) sensor pose the robot believes")
+      .def(
+          "points_world", [](const LaserScan& s, py::handle pose) { return s.points_world(to_pose(pose, "pose")); },
+          py::arg("pose"), "(K, 2) finite returns placed in the world with the sensor pose (x, y, theta) [m].")
+      .def("points_believed", &LaserScan::points_believed, "(K, 2) returns placed with pose_believed [m].")
+      .def("valid_returns", &LaserScan::valid_returns, "number of finite returns");
+
+  py::class_<OdometryDrift>(m, "OdometryDrift", "Random-walk drift of one believed pose (std sigma*sqrt(distance)).")
+      .def(py::init<const LocalizationSettings&, std::uint64_t>(), py::arg("settings"), py::arg("seed"))
+      .def("advance", &OdometryDrift::advance, py::arg("distance"),
+           "Adds the drift for a travelled distance [m] >= 0; returns the error (dx, dy, dtheta).")
+      .def(
+          "believed", [](const OdometryDrift& d, py::handle pose) { return d.believed(to_pose(pose, "pose")); },
+          py::arg("true_pose"), "true pose + accumulated error")
+      .def_property_readonly("error", &OdometryDrift::error, "(3,) accumulated error");
+
+  py::enum_<EventKind>(m, "EventKind", "What happened at a SimulationEvent.")
+      .value("object_collision", EventKind::object_collision, "object clearance fell to <= 0")
+      .value("robot_collision", EventKind::robot_collision, "a robot's clearance fell to <= 0")
+      .value("dropped", EventKind::dropped, "formation error or joint force past its threshold")
+      .value("goal_reached", EventKind::goal_reached, "the robots believe the object is at the goal")
+      .value("timeout", EventKind::timeout, "simulated time ran out")
+      .value("stopped", EventKind::stopped, "request_stop() or stop_on_collision");
+}
+
+}  // namespace hyperspring::bindings
