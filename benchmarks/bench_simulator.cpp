@@ -86,16 +86,22 @@ void BM_ControlStepNoReplan(benchmark::State& state) {
 }
 BENCHMARK(BM_ControlStepNoReplan)->Unit(benchmark::kMicrosecond);
 
-// The whole closed loop with the paper's method; counters: simulated time, real-time factor.
-void BM_ClosedLoopPaper(benchmark::State& state) {
-  const Scene scene = paper_scene();
+// Runs `scene` once per benchmark iteration; returns the last result and the summed wall time [s].
+SimulationResult timed_runs(benchmark::State& state, const Scene& scene, double* wall) {
   SimulationResult r;
-  double wall = 0.0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
     r = simulate(scene);
-    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    *wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
+  return r;
+}
+
+// The whole closed loop with the paper's method; counters: simulated time, real-time factor.
+void BM_ClosedLoopPaper(benchmark::State& state) {
+  const Scene scene = paper_scene();
+  double wall = 0.0;
+  const SimulationResult r = timed_runs(state, scene, &wall);
   state.counters["sim_time_s"] = r.time;
   state.counters["replans"] = r.replans;
   state.counters["reached_goal"] = r.reached_goal;
@@ -117,13 +123,8 @@ void BM_ClosedLoopPaperDrift(benchmark::State& state) {
     scene.localization.model = LocalizationModel::open_loop_drift;
     scene.controller.formation = FormationControl::independent;
   }
-  SimulationResult r;
   double wall = 0.0;
-  for (auto _ : state) {
-    const auto t0 = std::chrono::steady_clock::now();
-    r = simulate(scene);
-    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  }
+  const SimulationResult r = timed_runs(state, scene, &wall);
   state.counters["sim_time_s"] = r.time;
   state.counters["reached_goal"] = r.reached_goal;
   state.counters["dropped"] = r.dropped;

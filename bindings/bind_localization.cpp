@@ -20,6 +20,7 @@ void bind_localization_enums(py::module_& m) {
 
 void bind_localization_result(py::class_<SimulationResult>& result) {
   result
+      // Deliberately one field per line, as the rest of SimulationResult in bind_simulator.cpp.
       .HS_RO(SimulationResult, localization_error, "(T, 2) |believed - true| position of robots 1, 2 [m]")
       .HS_RO(SimulationResult, object_localization_error, "(T, 2) |believed - true| object centre [m], heading [rad]")
       .HS_RO(SimulationResult, localization_rejections, "(T,) map registrations rejected in each period")

@@ -3,6 +3,9 @@
 #include "hyperspring/planning/feasibility.hpp"
 #include "hyperspring/planning/se2_planner.hpp"
 
+// The settings and result classes below are bound in the one style of bindings/common.hpp
+// (from_kwargs, HS_RW/HS_RO one field per line): deliberately the same shape as the other
+// bind_<area>.cpp files.
 namespace hyperspring::bindings {
 
 namespace {

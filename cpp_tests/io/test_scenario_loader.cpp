@@ -110,6 +110,7 @@ TEST(ScenarioLoader, WrongTypeIsNamed) {
                         "format: expected 'hyperspring-scenario/1', got 'hyperspring-scenario/2'");
 }
 
+// Deliberately a table: one edited line and its expected message per case.
 TEST(ScenarioLoader, OutOfRangeIsNamed) {
   EXPECT_SCENARIO_ERROR(parse_edited("size: [1.2, 0.8]", "size: [1, -2]"),
                         "bad.yaml: obstacles.boxes[2].size must be finite and >= 0.005 m in x and y, got [1, -2]");

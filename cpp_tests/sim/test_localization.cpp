@@ -105,6 +105,7 @@ TEST(Localization17, BadSettingsNameTheField) {
     }
     return std::string();
   };
+  // Deliberately a table: one bad field and the key path its message names, per case.
   hs::Scene s = drifting(0);
   s.localization.correction_rate = 0.0;
   EXPECT_NE(message(s).find("localization.correction_rate"), std::string::npos);

@@ -34,6 +34,8 @@ struct ContactCounts {
   long robot_robot = 0;
 };
 
+// Deliberately the same owning-pimpl shape as hyperspring::Simulator (simulator.hpp):
+// non-copyable, explicit constructor from its configuration.
 class Box2dWorld {
  public:
   explicit Box2dWorld(const WorldConfig& config);

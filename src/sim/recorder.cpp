@@ -135,6 +135,7 @@ SimulationResult Recorder::result() const {
   const auto vec = [&](const std::vector<double>& b) { return VectorXd(Eigen::Map<const VectorXd>(b.data(), T)); };
   const auto poses = [&](const std::vector<double>& b) { return PoseMatrix(Eigen::Map<const PoseMatrix>(b.data(), T, 3)); };
   r.t = vec(t_);
+  // Deliberately one line per series: the fields of SimulationResult, in its order.
   r.object_true = poses(obj_true_);
   r.object_believed = poses(obj_bel_);
   r.object_reference = poses(obj_ref_);

@@ -41,6 +41,7 @@ void validate_robot_drive(const RobotSpec& robot) {
   // The differential parameters are checked whichever drive is selected, so that a
   // scene stays valid when only its drive is switched (as the optimiser's settings).
   const DifferentialDriveSpec& d = robot.differential;
+  // Deliberately like validate_object_and_robots (scene.cpp): one checked field per line.
   require_positive("robots.differential.wheel_base", d.wheel_base);
   require_positive("robots.differential.wheel_radius", d.wheel_radius);
   require_positive("robots.differential.max_wheel_speed", d.max_wheel_speed);

@@ -30,6 +30,7 @@ def add_commands(sub) -> None:
     e.add_argument("--chunk-size", type=int, default=None, help="scenes per task (default: automatic)")
     e.add_argument("--no-progress", action="store_true", help="no progress bar")
 
+    # Deliberately parallel to the subcommands of hyperspring/cli.py: one add_parser call each.
     r = sub.add_parser("report", help="success tables, breakdowns, plots and worst failures of an evaluation",
                        description="Read DIR/results.parquet; print and write DIR/report.md (Wilson 95 % "
                        "intervals over all and feasible scenes, by parameter bins), success_vs_*.png, "

@@ -68,6 +68,13 @@ def plot_success(df, col: str, path: Path, title: str = "") -> Path:
     ax.set_ylim(-0.02, 1.02)
     ax.set_xlabel(col[6:])
     ax.set_ylabel("success rate (Wilson 95 %)")
+    return _finish(fig, ax, title, path)
+
+
+def _finish(fig, ax, title: str, path: Path) -> Path:
+    """Title, legend, layout; writes the figure to `path` and closes it."""
+    import matplotlib.pyplot as plt
+
     ax.set_title(title, fontsize=10)
     ax.legend(fontsize=8)
     fig.tight_layout()
@@ -89,12 +96,7 @@ def plot_clearance(df, path: Path, title: str = "") -> Path:
     ax.axvline(0.0, color="k", lw=0.8)
     ax.set_xlabel("min clearance [m] (exact; < 0: penetration)")
     ax.set_ylabel("scenes")
-    ax.set_title(title, fontsize=10)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    return path
+    return _finish(fig, ax, title, path)
 
 
 def gallery(df, run: dict, path: Path, method: str, count: int = 6) -> Path:
