@@ -176,3 +176,22 @@ def test_help_lists_every_option(capsys):
         assert e.value.code == 0
         out = capsys.readouterr().out
         assert all(o in out for o in opts) and "hyperspring-family/1" in out
+
+
+def test_drift_and_laser_noise_are_family_parameters_on_their_own_stream():
+    plain = parse_family(_raw(), source="ci.yaml", base_dir=FAMILIES)
+    raw = _raw()
+    raw["parameters"].update({"drift_xy": {"uniform": [0.01, 0.03]}, "drift_theta": 0.015,
+                              "laser_noise": {"choice": [0.0, 0.02]}})
+    noisy = parse_family(raw, source="ci.yaml", base_dir=FAMILIES)
+    for i in range(4):
+        a, b = plain.scene(i), noisy.scene(i)
+        for k in ("wall_angle", "door_width", "door_offset"):  # the kind's own draws are unchanged
+            assert a.params[k] == b.params[k]
+        sc = b.scenario()
+        assert 0.01 <= sc.localization["drift_xy"] <= 0.03 and sc.localization["drift_xy"] == b.params["drift_xy"]
+        assert sc.localization["drift_theta"] == 0.015
+        assert sc.laser["noise_std"] in (0.0, 0.02) and sc.laser["noise_std"] == b.params["laser_noise"]
+        assert "drift_xy" not in a.params
+    raw["parameters"]["drift_xy"] = {"uniform": [-0.1, 0.03]}
+    _error(raw, r"bad.yaml: parameters.drift_xy.uniform\[0\]: expected a value in \[0, 1\]")

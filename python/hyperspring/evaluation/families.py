@@ -163,7 +163,10 @@ class Family:
         """Parameters of scene ``index`` (in the kind's fixed order), the scene's generator and its scenario seed."""
         ss = scene_seed(self.seed if seed is None else seed, index)
         rng = np.random.default_rng(ss)
-        params = {k: self.parameters[k].sample(rng) for k in self.parameters}
+        common = _common_params()
+        params = {k: d.sample(rng) for k, d in self.parameters.items() if k not in common}
+        own = np.random.default_rng(np.random.SeedSequence(ss.entropy, spawn_key=tuple(ss.spawn_key) + (COMMON_STREAM,)))
+        params.update({k: d.sample(own) for k, d in self.parameters.items() if k in common})
         sim_seed = int(ss.generate_state(1)[0] & 0x7FFFFFFF)
         return params, rng, sim_seed
 
@@ -172,7 +175,9 @@ class Family:
         from .generators import registry
 
         params, rng, sim_seed = self.sample(index, seed)
-        return registry()[self.kind].build(self, index, params, rng, sim_seed)
+        gs = registry()[self.kind].build(self, index, params, rng, sim_seed)
+        apply_common_parameters(gs.raw, gs.params)
+        return gs
 
     def merged(self, raw: Dict[str, Any]) -> Dict[str, Any]:
         """``raw`` with the family's ``scenario:`` settings merged in (the family's values win)."""
@@ -241,18 +246,53 @@ def parse_family(raw: Any, source: str = "<string>", base_dir=".") -> Family:
     return fam
 
 
+# Parameters every kind takes (issue 17): localisation drift and laser noise of the closed
+# loop. Only those the file names are sampled, from a stream of their own (COMMON_STREAM),
+# so adding them never changes the kind's own draws; they then override the scenario's
+# localization.drift_xy / drift_theta and sensor.laser.noise_std.
+COMMON_PARAMS: Dict[str, "ParamSpec"] = {}
+COMMON_STREAM = 1 << 30
+
+
+def _common_params() -> Dict[str, "ParamSpec"]:
+    if not COMMON_PARAMS:
+        COMMON_PARAMS.update({
+            "drift_xy": ParamSpec(0.0, 0.0, 1.0, what="position drift [m/sqrt(m)]"),
+            "drift_theta": ParamSpec(0.0, 0.0, 1.0, what="heading drift [rad/sqrt(m)]"),
+            "laser_noise": ParamSpec(0.0, 0.0, 0.5, what="laser range noise, standard deviation [m]"),
+        })
+    return COMMON_PARAMS
+
+
 def _parameters(source: str, raw: Any, specs: Dict[str, ParamSpec]) -> Dict[str, Distribution]:
     raw = raw or {}
     if not isinstance(raw, dict):
         raise _fail(source, "parameters", "a mapping of parameter: distribution", raw)
+    common = _common_params()
+    allowed = tuple(specs) + tuple(common)
     for k in raw:
-        if k not in specs:
-            raise _unknown(source, f"parameters.{k}", tuple(specs))
+        if k not in allowed:
+            raise _unknown(source, f"parameters.{k}", allowed)
     out = {}
     for k, spec in specs.items():  # the kind's fixed order: the draws never depend on the file's key order
         v = raw.get(k, spec.default)
         out[k] = parse_distribution(source, f"parameters.{k}", v, spec)
+    for k, spec in common.items():  # only those the file names
+        if k in raw:
+            out[k] = parse_distribution(source, f"parameters.{k}", raw[k], spec)
     return out
+
+
+def apply_common_parameters(raw: Dict[str, Any], params: Dict[str, Any]) -> None:
+    """Writes the sampled common parameters (drift, laser noise) into a scenario dict."""
+    loc = raw.setdefault("localization", {})
+    laser = raw.setdefault("sensor", {}).setdefault("laser", {})
+    if "drift_xy" in params:
+        loc["drift_xy"] = float(params["drift_xy"])
+    if "drift_theta" in params:
+        loc["drift_theta"] = float(params["drift_theta"])
+    if "laser_noise" in params:
+        laser["noise_std"] = float(params["laser_noise"])
 
 
 def _check_scenario_section(fam: Family) -> None:
