@@ -45,7 +45,7 @@ struct PathState {
     P.row(i) = P1.transpose();
     theta[i] = th1;
     E[i] = e1;
-    Qc[i] = P1 + C * e1;
+    Qc[i] = support_point(P1, e1, C);  // Eq. 8: Q = P + C e
   }
   /// Spring energy of interior point i's four springs with robot points P and Q [m²].
   double local_energy(double k, Eigen::Index i, const Vector2d& Pi, const Vector2d& Qi) const {

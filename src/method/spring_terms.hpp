@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hyperspring/formation.hpp"
 #include "hyperspring/types.hpp"
 
 namespace hyperspring::detail {
@@ -48,7 +49,7 @@ inline void add_spring(double k, const Vector2d& X, const Vector2d& R, double l0
 inline void add_angular_spring(double k, double C, const Vector2d& P, const Vector2d& e, const Vector2d& R, double l0,
                                double* d1, double* d2) {
   const Vector2d dQ(-C * e.y(), C * e.x());  // dQ/dθ = C t
-  const Vector2d Q = P + C * e;
+  const Vector2d Q = support_point(P, e, C);  // Eq. 8
   const Vector2d diff = Q - R;
   const double l = diff.norm();
   if (l < kTinyLength) {
