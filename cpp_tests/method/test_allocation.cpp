@@ -29,6 +29,10 @@ void* operator new(std::size_t size, std::align_val_t align) {
   throw std::bad_alloc();
 }
 void* operator new[](std::size_t size, std::align_val_t align) { return operator new(size, align); }
+// This file replaces every global operator new/delete with malloc/aligned_alloc and free,
+// consistently; GCC (sanitizer build) still flags free() reached from the replaced
+// delete as -Wmismatched-new-delete once it inlines both into a test: a false positive.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }

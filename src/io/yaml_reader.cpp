@@ -8,7 +8,13 @@
 #include <cstring>
 #include <cstdio>
 #include <cstdlib>
+// GCC 12 with -fsanitize=address reports -Wmaybe-uninitialized inside libstdc++'s
+// std::function as std::regex instantiates it (a known false positive of the sanitizer
+// build; the Release build is clean). Suppressed for this header only.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <regex>
+#pragma GCC diagnostic pop
 
 namespace hyperspring::io::detail {
 
@@ -16,7 +22,10 @@ namespace {
 
 bool plain(const YAML::Node& n) { return n.Tag() == "?" || n.Tag().empty(); }
 
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"  // the std::regex false positive above
 bool matches(const std::string& s, const char* pattern) { return std::regex_match(s, std::regex(pattern)); }
+#pragma GCC diagnostic pop
 
 bool is_bool_text(const std::string& s) {
   return matches(s, "yes|Yes|YES|no|No|NO|true|True|TRUE|false|False|FALSE|on|On|ON|off|Off|OFF");
