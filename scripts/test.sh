@@ -37,7 +37,7 @@ echo "== pytest"
 
 echo "== C++ tests under AddressSanitizer + UndefinedBehaviorSanitizer"
 cmake -S . -B build/asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHYPERSPRING_SANITIZE=ON \
-  -DHYPERSPRING_BUILD_BENCHMARKS=OFF -DHYPERSPRING_BUILD_EXAMPLES=OFF
+  -DHYPERSPRING_BUILD_BENCHMARKS=OFF -DHYPERSPRING_BUILD_EXAMPLES=OFF -DHYPERSPRING_WERROR=ON
 cmake --build build/asan -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build/asan --output-on-failure -j"$jobs"
