@@ -154,6 +154,8 @@ def test_evaluate_localcluster_identical_for_1_and_2_workers_resume_and_report(t
     assert "| hyperelliptic |" in text and "### by door_width" in text
     for f in ("report.md", "clearance.png", "success_vs_door_width.png"):
         assert (tmp_path / "w1" / f).stat().st_size > 0
+    report(tmp_path / "w1", gallery_method="none")  # the preplanned path fails: its gallery re-optimises them
+    assert (tmp_path / "w1" / "worst_failures_none.png").stat().st_size > 0
 
 
 def test_cli_evaluate_usage_errors(tmp_path, capsys):

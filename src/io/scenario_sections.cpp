@@ -60,7 +60,7 @@ static void read_differential(const Reader& r, const YAML::Node& v, const std::s
   using D = DifferentialDriveSpec;
   static const std::vector<Field<D>> fields = {HS_NUM(D, wheel_base), HS_NUM(D, wheel_radius),
                                                HS_NUM(D, max_wheel_speed), HS_NUM(D, max_wheel_acceleration),
-                                               HS_NUM(D, offset)};  // ranges: validate_robot_drive
+                                               HS_NUM(D, offset)};  // ranges: validate_differential_offset_robot
   section(r, v, path, fields, out, nullptr);
 }
 

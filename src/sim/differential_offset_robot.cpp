@@ -30,6 +30,7 @@
 #include <cmath>
 #include <vector>
 
+#include "common/validation.hpp"
 #include "sim/robot_model.hpp"
 
 namespace hyperspring::detail {
@@ -122,6 +123,15 @@ class DifferentialOffsetRobot final : public RobotModel {
 
 std::unique_ptr<RobotModel> make_differential_offset_robot(const Scene& scene) {
   return std::make_unique<DifferentialOffsetRobot>(scene);
+}
+
+void validate_differential_offset_robot(const RobotSpec& robot) {
+  const DifferentialDriveSpec& d = robot.differential;
+  require_positive("robots.differential.wheel_base", d.wheel_base);
+  require_positive("robots.differential.wheel_radius", d.wheel_radius);
+  require_positive("robots.differential.max_wheel_speed", d.max_wheel_speed);
+  require_positive("robots.differential.max_wheel_acceleration", d.max_wheel_acceleration);
+  require_positive("robots.differential.offset", d.offset);
 }
 
 }  // namespace hyperspring::detail

@@ -58,4 +58,6 @@ class OmniDiscRobot final : public RobotModel {
 
 std::unique_ptr<RobotModel> make_omni_disc_robot(const Scene& scene) { return std::make_unique<OmniDiscRobot>(scene); }
 
+void validate_omni_disc_robot(const RobotSpec&) {}  // radius, mass, speed limits: Scene::validate
+
 }  // namespace hyperspring::detail

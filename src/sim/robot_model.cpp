@@ -12,12 +12,13 @@ namespace {
 struct Entry {
   const char* name;
   std::unique_ptr<RobotModel> (*make)(const Scene&);
+  void (*validate)(const RobotSpec&);  // the model's own parameters; std::invalid_argument naming them
 };
 
 // One line per model (a new model: its file plus one line here).
 constexpr Entry kRegistry[] = {
-    {"omni", &make_omni_disc_robot},
-    {"differential_offset", &make_differential_offset_robot},
+    {"omni", &make_omni_disc_robot, &validate_omni_disc_robot},
+    {"differential_offset", &make_differential_offset_robot, &validate_differential_offset_robot},
 };
 
 }  // namespace
@@ -38,15 +39,9 @@ void validate_robot_drive(const RobotSpec& robot) {
   bool known = false;
   for (const Entry& e : kRegistry) known = known || robot.drive == e.name;
   if (!known) throw_unknown(robot.drive);
-  // The differential parameters are checked whichever drive is selected, so that a
-  // scene stays valid when only its drive is switched (as the optimiser's settings).
-  const DifferentialDriveSpec& d = robot.differential;
-  // Deliberately like validate_object_and_robots (scene.cpp): one checked field per line.
-  require_positive("robots.differential.wheel_base", d.wheel_base);
-  require_positive("robots.differential.wheel_radius", d.wheel_radius);
-  require_positive("robots.differential.max_wheel_speed", d.max_wheel_speed);
-  require_positive("robots.differential.max_wheel_acceleration", d.max_wheel_acceleration);
-  require_positive("robots.differential.offset", d.offset);
+  // Every registered model checks its own parameters whichever drive is selected, so that a
+  // scene stays valid when only its drive is switched (as the optimiser's model settings).
+  for (const Entry& e : kRegistry) e.validate(robot);
 }
 
 std::vector<std::string> robot_model_names() {

@@ -62,13 +62,15 @@ inline constexpr const char* kDefaultRobotModel = "omni";
 /// Names of the registered models, in registry order.
 std::vector<std::string> robot_model_names();
 
-/// Scene::validate's check of robot.drive (a registered name) and, for
-/// differential_offset, robot.differential.* (std::invalid_argument naming the field).
+/// Scene::validate's check of robot.drive (a registered name) and of every registered
+/// model's own parameters (std::invalid_argument naming the field).
 void validate_robot_drive(const RobotSpec& robot);
 
 /// The omnidirectional disc (omni_disc_robot.cpp).
 std::unique_ptr<RobotModel> make_omni_disc_robot(const Scene& scene);
+void validate_omni_disc_robot(const RobotSpec& robot);  // none of its own (RobotSpec's common fields)
 /// The differential drive with the support ahead of the axle (differential_offset_robot.cpp).
 std::unique_ptr<RobotModel> make_differential_offset_robot(const Scene& scene);
+void validate_differential_offset_robot(const RobotSpec& robot);  // robots.differential.*
 
 }  // namespace hyperspring::detail

@@ -92,8 +92,8 @@ void validate_pose_free(const std::string& name, const Scene& s, const Pose2& po
   }
 }
 
-// Issue 17: map correction and formation control settings.
-void validate_issue17(const Scene& scene) {
+// The localisation model (map correction) and formation control settings.
+void validate_localization_and_formation(const Scene& scene) {
   const LocalizationSettings& l = scene.localization;
   if (l.model != LocalizationModel::open_loop_drift && l.model != LocalizationModel::map_correction)
     throw_invalid("localization.model must be open_loop_drift or map_correction, got " +
@@ -384,7 +384,7 @@ void detail::validate_scene(const Scene& scene, const SceneKeys& keys) {
   validate_optimizer(scene.optimizer, optimizer_keys);
 
   validate_closed_loop(scene, keys);
-  validate_issue17(scene);
+  validate_localization_and_formation(scene);
 
   // ---- start and goal against the truth (exact geometry) ----
   const Obstacles truth = scene.true_obstacles();

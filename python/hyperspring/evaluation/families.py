@@ -163,7 +163,7 @@ class Family:
         """Parameters of scene ``index`` (in the kind's fixed order), the scene's generator and its scenario seed."""
         ss = scene_seed(self.seed if seed is None else seed, index)
         rng = np.random.default_rng(ss)
-        common = _common_params()
+        common = COMMON_PARAMS
         params = {k: d.sample(rng) for k, d in self.parameters.items() if k not in common}
         own = np.random.default_rng(np.random.SeedSequence(ss.entropy, spawn_key=tuple(ss.spawn_key) + (COMMON_STREAM,)))
         params.update({k: d.sample(own) for k, d in self.parameters.items() if k in common})
@@ -246,29 +246,23 @@ def parse_family(raw: Any, source: str = "<string>", base_dir=".") -> Family:
     return fam
 
 
-# Parameters every kind takes (issue 17): localisation drift and laser noise of the closed
-# loop. Only those the file names are sampled, from a stream of their own (COMMON_STREAM),
-# so adding them never changes the kind's own draws; they then override the scenario's
+# Parameters every kind takes: localisation drift and laser noise of the closed loop.
+# Only those the file names are sampled, from a stream of their own (COMMON_STREAM), so
+# adding them never changes the kind's own draws; they then override the scenario's
 # localization.drift_xy / drift_theta and sensor.laser.noise_std.
-COMMON_PARAMS: Dict[str, "ParamSpec"] = {}
+COMMON_PARAMS: Dict[str, ParamSpec] = {
+    "drift_xy": ParamSpec(0.0, 0.0, 1.0, what="position drift [m/sqrt(m)]"),
+    "drift_theta": ParamSpec(0.0, 0.0, 1.0, what="heading drift [rad/sqrt(m)]"),
+    "laser_noise": ParamSpec(0.0, 0.0, 0.5, what="laser range noise, standard deviation [m]"),
+}
 COMMON_STREAM = 1 << 30
-
-
-def _common_params() -> Dict[str, "ParamSpec"]:
-    if not COMMON_PARAMS:
-        COMMON_PARAMS.update({
-            "drift_xy": ParamSpec(0.0, 0.0, 1.0, what="position drift [m/sqrt(m)]"),
-            "drift_theta": ParamSpec(0.0, 0.0, 1.0, what="heading drift [rad/sqrt(m)]"),
-            "laser_noise": ParamSpec(0.0, 0.0, 0.5, what="laser range noise, standard deviation [m]"),
-        })
-    return COMMON_PARAMS
 
 
 def _parameters(source: str, raw: Any, specs: Dict[str, ParamSpec]) -> Dict[str, Distribution]:
     raw = raw or {}
     if not isinstance(raw, dict):
         raise _fail(source, "parameters", "a mapping of parameter: distribution", raw)
-    common = _common_params()
+    common = COMMON_PARAMS
     allowed = tuple(specs) + tuple(common)
     for k in raw:
         if k not in allowed:

@@ -28,19 +28,15 @@ COLUMNS = ("family", "mode", "scene", "method", "seed", "success", "failure", "m
            "hit_y", "error")        # the only columns that differ between otherwise identical runs
 
 
-def _optimize_fn():
-    from ..optimize import optimize_scenario
-
-    return optimize_scenario
-
-
 def _path_length(xy: np.ndarray) -> float:
     xy = np.asarray(xy, dtype=float)[:, :2]
     return float(np.sum(np.linalg.norm(np.diff(xy, axis=0), axis=1))) if len(xy) > 1 else 0.0
 
 
 def _run_optimize(sc, method: str) -> Dict[str, Any]:
-    r = _optimize_fn()(sc, method)
+    from ..optimize import optimize_scenario
+
+    r = optimize_scenario(sc, method)
     c = r.certificate
     hit = np.asarray(c.witness_point, dtype=float) if not c.collision_free else np.full(2, np.nan)
     return {"success": bool(c.collision_free), "failure": "" if c.collision_free else "collision",

@@ -106,7 +106,7 @@ def gallery(df, run: dict, path: Path, method: str, count: int = 6) -> Path:
     import matplotlib.pyplot as plt
 
     from .families import parse_family
-    from .harness import _optimize_fn
+    from ..optimize import optimize_scenario
 
     fails = df[(df["method"] == method) & (~df["success"].astype(bool)) & (df["failure"] != "scene_error")]
     worst = fails.sort_values(["min_clearance", "scene"]).head(count)
@@ -119,7 +119,7 @@ def gallery(df, run: dict, path: Path, method: str, count: int = 6) -> Path:
         ax.set_axis_off()
     for ax, (_, r) in zip(axes.flat, worst.iterrows()):
         ax.set_axis_on()
-        _draw_failure(ax, fam, r, run, method, _optimize_fn())
+        _draw_failure(ax, fam, r, run, method, optimize_scenario)
     fig.tight_layout()
     fig.savefig(path, dpi=80)
     plt.close(fig)
@@ -132,7 +132,7 @@ def _draw_failure(ax, fam, r, run, method, optimize) -> None:
     sc = fam.scene(int(r["scene"]), run["seed"]).scenario()
     pre = sc.preplanned()
     if run["mode"] == "optimize":
-        poses = optimize(sc, method)["optimized"]
+        poses = optimize(sc, method).optimized
     else:
         from .. import _core
 
