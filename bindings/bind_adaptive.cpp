@@ -15,7 +15,9 @@ struct, every field settable by keyword or from a coefficient profile. Ranges ar
 ``validate`` (through OptimizerSettings): robot_radius, clearance_margin >= 0 [m];
 check_tolerance, time_budget [s], B_min [m], intrusion_scale [m], clutter_d_min, shift_step [m],
 rotate_step [rad] > 0; B_max >= B_min; max_attempts, iterations_max >= 1;
-proximity_power in [0, 8]; bending_k in [0, 10].
+proximity_power in [0, 8]; bending_k in [0, 10]; lattice_offset, lattice_step [m],
+lattice_turn_step [rad] > 0; lattice_turn in (0, pi/2]; at most 201 offsets, 61 headings
+and 4000 lattice states.
 )doc")
       .def(py::init([](const py::kwargs& kw) { return from_kwargs<AdaptiveSettings>(kw, "AdaptiveSettings"); }))
       .HS_RW(AdaptiveSettings, robot_radius, "robot disc radius [m] (the Scene fills it from robots.radius)")
@@ -37,12 +39,18 @@ proximity_power in [0, 8]; bending_k in [0, 10].
       .HS_RW(AdaptiveSettings, heading_exploration, "shifted start candidates and witness repairs")
       .HS_RW(AdaptiveSettings, shift_step, "lateral shift of the shifted candidates [m]")
       .HS_RW(AdaptiveSettings, rotate_step, "heading change of a repair [rad]")
+      .HS_RW(AdaptiveSettings, lattice, "a start candidate from the offset x heading lattice (dynamic programming)")
+      .HS_RW(AdaptiveSettings, lattice_offset, "largest lateral offset of a lattice station [m]")
+      .HS_RW(AdaptiveSettings, lattice_step, "lattice offset resolution [m]")
+      .HS_RW(AdaptiveSettings, lattice_turn, "largest heading change of a lattice station [rad]")
+      .HS_RW(AdaptiveSettings, lattice_turn_step, "lattice heading resolution [rad]")
       .def("__repr__", [](const AdaptiveSettings& s) {
         return fields_repr(s, "AdaptiveSettings",
                            {"robot_radius", "clearance_margin", "check_tolerance", "time_budget", "max_attempts",
                             "adapt_coefficients", "B_min", "B_max", "intrusion_scale", "clutter_d_min",
                             "iterations_max", "proximity_weighting", "proximity_power", "lateral_push", "bending",
-                            "bending_k", "heading_exploration", "shift_step", "rotate_step"});
+                            "bending_k", "heading_exploration", "shift_step", "rotate_step", "lattice",
+                            "lattice_offset", "lattice_step", "lattice_turn", "lattice_turn_step"});
       });
   py::class_<AdaptiveAttempt>(m, "AdaptiveAttempt", "One attempt of an adaptive correction.")
       .def_readonly("kind", &AdaptiveAttempt::kind, "unchanged, rule, escalated, shifted or repair")

@@ -34,6 +34,12 @@ struct AdaptiveSettings {
   bool heading_exploration = true;  ///< shifted / rotated start candidates and witness repairs
   double shift_step = 0.25;         ///< lateral shift of the shifted candidates [m] > 0
   double rotate_step = 0.35;        ///< heading change of a repair [rad] > 0
+  // ---- lattice candidates (docs/method.md, "Lattice candidates") ----
+  bool lattice = true;             ///< a start candidate from a lateral-offset × heading lattice (dynamic programming)
+  double lattice_offset = 0.6;     ///< largest lateral offset of a station [m] > 0
+  double lattice_step = 0.05;      ///< offset resolution [m] > 0 (at most 201 offsets)
+  double lattice_turn = 0.6;       ///< largest heading change of a station [rad] ∈ (0, π/2]
+  double lattice_turn_step = 0.1;  ///< heading resolution [rad] > 0 (at most 61 headings, 4000 states)
 };
 
 /// One attempt of an adaptive correction.

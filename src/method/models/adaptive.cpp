@@ -32,6 +32,20 @@ void AdaptiveModel::validate(const OptimizerSettings& s, const KeyPaths& keys) {
   in_range("bending_k", a.bending_k, 0.0, 10.0);
   require_positive(key("shift_step").c_str(), a.shift_step);
   require_positive(key("rotate_step").c_str(), a.rotate_step);
+  require_positive(key("lattice_offset").c_str(), a.lattice_offset);
+  require_positive(key("lattice_step").c_str(), a.lattice_step);
+  in_range("lattice_turn", a.lattice_turn, 1e-9, 0.5 * kPi);
+  require_positive(key("lattice_turn_step").c_str(), a.lattice_turn_step);
+  const double offsets = 2.0 * std::floor(a.lattice_offset / a.lattice_step) + 1.0;
+  const double turns = 2.0 * std::floor(a.lattice_turn / a.lattice_turn_step) + 1.0;
+  if (offsets > 201.0)
+    throw_invalid(key("lattice_offset") + " / " + key("lattice_step") + " gives " + format_value(offsets) +
+                  " offsets; at most 201");
+  if (turns > 61.0)
+    throw_invalid(key("lattice_turn") + " / " + key("lattice_turn_step") + " gives " + format_value(turns) +
+                  " headings; at most 61");
+  if (offsets * turns > 4000.0)
+    throw_invalid("the lattice has " + format_value(offsets * turns) + " states (offsets × headings); at most 4000");
 }
 
 AdaptiveModel::AdaptiveModel(const ModelInputs& in)
