@@ -6,7 +6,9 @@
 //      motion included) against the sensed points; on failure escalate: the rule's
 //      coefficients at full strength and budget, then start candidates (heading
 //      exploration): witness repairs (the best path so far, shifted and turned
-//      locally away from its worst contact) alternating with laterally shifted copies,
+//      locally away from its worst contact) alternating with laterally shifted copies;
+//      before them the lattice candidate (lattice_candidate.hpp), as it is and then
+//      polished by the springs,
 //   until one certifies, max_attempts or time_budget. The report is in the result.
 #include <algorithm>
 #include <chrono>
@@ -15,6 +17,7 @@
 
 #include "hyperspring/formation.hpp"
 #include "hyperspring/geometry/formation_certificate.hpp"
+#include "method/lattice_candidate.hpp"
 #include "method/models/adaptive.hpp"
 
 namespace hyperspring::detail {
@@ -158,8 +161,10 @@ struct AdaptiveRun {
     }
     return at.certified;
   }
-  bool attempt(const char* kind, const Path& start, double B, double d_min, int iterations, double shift, bool own_rest) {
-    const double t_start = elapsed();
+  /// One optimiser run from `start`; its time counts from t_start (default: now).
+  bool attempt(const char* kind, const Path& start, double B, double d_min, int iterations, double shift, bool own_rest,
+               double t_start = -1.0) {
+    if (t_start < 0.0) t_start = elapsed();
     PotentialParams pp = call.potential.params();
     pp.B = B;
     pp.d_min = std::max(d_min, 1.1 * pp.d_max);
@@ -180,18 +185,20 @@ struct AdaptiveRun {
   bool out_of_budget() const {
     return static_cast<int>(attempts.size()) >= a.max_attempts || elapsed() >= a.time_budget;
   }
+  /// Records poses as an attempt without an optimiser run (their own P, Q, θ).
+  bool record_poses(const char* kind, const PoseMatrix& poses, double t_start);
   bool unchanged();
+  bool lattice_attempts(double B, double d_min, int iterations);
   void escalate();
   OptimizerResult finish();
 };
 
-bool AdaptiveRun::unchanged() {
-  const Path given{call.P, call.theta};
-  const PoseMatrix poses = poses_of(given, s1);
+bool AdaptiveRun::record_poses(const char* kind, const PoseMatrix& poses, double t_start) {
+  const Path path = path_of(poses, s1);
   const Checked k = check(poses);
   OptimizerResult r;
-  r.P = given.P;
-  r.theta = given.theta;
+  r.P = path.P;
+  r.theta = path.theta;
   r.object_poses = poses;
   r.Q.resize(r.P.rows(), 2);
   for (Eigen::Index i = 0; i < r.P.rows(); ++i)
@@ -200,7 +207,20 @@ bool AdaptiveRun::unchanged() {
   r.min_distance = VectorXd::Constant(r.P.rows(), std::numeric_limits<double>::infinity());
   r.smallest_distance = std::numeric_limits<double>::infinity();
   r.converged = true;
-  return record({"unchanged", 0.0, 0.0, call.settings.k, 0, 0.0}, std::move(r), k, 0.0);
+  return record({kind, 0.0, 0.0, call.settings.k, 0, 0.0}, std::move(r), k, t_start);
+}
+
+bool AdaptiveRun::unchanged() {
+  const Path given{call.P, call.theta};
+  return record_poses("unchanged", poses_of(given, s1), 0.0);
+}
+
+bool AdaptiveRun::lattice_attempts(double B, double d_min, int iterations) {
+  const double t_start = elapsed();
+  const PoseMatrix lat = lattice_candidate(poses_of(Path{call.P, call.theta}, s1), call.obstacles,
+                                           {L, H, s1, s2, a.robot_radius, a.clearance_margin}, a);
+  if (record_poses("lattice", lat, t_start)) return true;
+  return !out_of_budget() && attempt("lattice_springs", path_of(lat, s1), B, d_min, iterations, 0.0, true);
 }
 
 void AdaptiveRun::escalate() {
@@ -222,6 +242,7 @@ void AdaptiveRun::escalate() {
   const double B_full = std::max(B, a.B_max);
   const int it_full = std::max(iterations, a.iterations_max);
   if (attempt("escalated", given, B_full, d_min, it_full, 0.0, false) || out_of_budget()) return;
+  if (a.lattice && (lattice_attempts(B_full, d_min, it_full) || out_of_budget())) return;
   if (!a.heading_exploration) return;
   const double spacing = poses0.rows() > 1 ? (poses0.row(1).head<2>() - poses0.row(0).head<2>()).norm() : 1.0;
   int shift_index = 0;
