@@ -40,6 +40,7 @@ py::dict coefficients_dict(const io::CoefficientProfile& p) {
     const std::string sec = key.substr(0, key.find('.')), field = key.substr(key.find('.') + 1);
     py::object value = sec == "potential"  ? potential.attr(field.c_str())
                        : sec == "baseline" ? optimizer.attr(("baseline_" + field).c_str())
+                       : sec == "adaptive" ? optimizer.attr("adaptive").attr(field.c_str())
                                            : optimizer.attr(field.c_str());
     if (py::hasattr(value, "name") && !py::isinstance<py::float_>(value) && !py::isinstance<py::int_>(value))
       value = value.attr("name");  // enums as the file writes them

@@ -26,20 +26,18 @@ const std::vector<std::string> kTopKeys = {"format", "name", "description", "met
 const std::vector<std::string> kTunedKeys = {"family", "family_file", "mode", "seed", "train", "test",
                                              "study", "storage", "trial", "trials"};
 
-// The coefficient sections a method's profile may give.
-std::vector<std::string> sections_of(Method m) {
-  switch (m) {
-    case Method::hyperelliptic: return {"potential", "optimizer"};
-    case Method::baseline: return {"baseline", "optimizer"};
-    case Method::adaptive: return {"potential", "optimizer"};  // its base coefficients; AdaptiveSettings are not in profiles yet
-    case Method::none: return {"optimizer"};
-  }
-  return {};
+// Every coefficient section some method's profile may give (method_table()'s, in its order).
+std::vector<std::string> all_sections() {
+  std::vector<std::string> out;
+  for (const MethodInfo& m : method_table())
+    for (const std::string& sec : m.sections)
+      if (std::find(out.begin(), out.end(), sec) == out.end()) out.push_back(sec);
+  return out;
 }
 
 void read_coefficients(const Reader& r, const YAML::Node& v, CoefficientProfile* p) {
-  const YAML::Node d = r.mapping(v, "coefficients", {"potential", "optimizer", "baseline"});
-  const std::vector<std::string> allowed = sections_of(p->method);
+  const YAML::Node d = r.mapping(v, "coefficients", all_sections());
+  const std::vector<std::string>& allowed = method_info(p->method).sections;
   for (const auto& kv : d) {
     const std::string sec = kv.first.Scalar();
     if (std::find(allowed.begin(), allowed.end(), sec) == allowed.end())
@@ -47,6 +45,7 @@ void read_coefficients(const Reader& r, const YAML::Node& v, CoefficientProfile*
     if (sec == "potential") read_potential(r, kv.second, "coefficients.potential", &p->potential);
     if (sec == "optimizer") read_optimizer(r, kv.second, "coefficients.optimizer", &p->optimizer);
     if (sec == "baseline") read_baseline(r, kv.second, "coefficients.baseline", &p->optimizer);
+    if (sec == "adaptive") read_adaptive(r, kv.second, "coefficients.adaptive", &p->optimizer.adaptive);
     if (kind_of(kv.second) == ScalarKind::null) continue;
     for (const auto& key : kv.second) p->keys.push_back(sec + "." + key.first.Scalar());
   }
@@ -65,7 +64,8 @@ void validate_coefficients(const Reader& r, const CoefficientProfile& p) {
     throw ScenarioError(r.source() + ": coefficients.potential." + e.what());
   }
   const KeyPaths keys{"coefficients.optimizer.",
-                      {{"baseline_radius", "coefficients.baseline.radius"}, {"baseline_k", "coefficients.baseline.k"}}};
+                      {{"baseline_radius", "coefficients.baseline.radius"}, {"baseline_k", "coefficients.baseline.k"}},
+                      {{"adaptive.", "coefficients.adaptive."}}};
   try {
     hyperspring::detail::validate_optimizer(p.optimizer, keys);
   } catch (const std::invalid_argument& e) {
@@ -140,7 +140,7 @@ CoefficientProfile parse_document(const Reader& r, const YAML::Node& raw) {
   if (cd["name"]) p.name = r.string(cd["name"], "name", "a string");
   if (cd["description"] && kind_of(cd["description"]) != ScalarKind::null)
     p.description = r.string(cd["description"], "description", "a string");
-  p.method = parse_method(r.choice(cd["method"], "method", {"hyperelliptic", "baseline", "none", "adaptive"}));
+  p.method = parse_method(r.choice(cd["method"], "method", method_names()));
   read_coefficients(r, cd["coefficients"], &p);
   validate_coefficients(r, p);
   read_tuned_on(r, cd["tuned_on"], &p.tuned_on);
@@ -161,6 +161,7 @@ void CoefficientProfile::apply(OptimizerSettings* o) const {
     else if (k == "optimizer.tolerance") o->tolerance = optimizer.tolerance;
     else if (k == "baseline.radius") o->baseline_radius = optimizer.baseline_radius;
     else if (k == "baseline.k") o->baseline_k = optimizer.baseline_k;
+    else if (k.compare(0, 9, "adaptive.") == 0) copy_adaptive_key(optimizer.adaptive, k.substr(9), &o->adaptive);
   }
 }
 

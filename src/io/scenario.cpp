@@ -8,33 +8,42 @@
 
 namespace hyperspring::io {
 
-const char* method_name(Method m) {
-  switch (m) {
-    case Method::hyperelliptic: return "hyperelliptic";
-    case Method::baseline: return "baseline";
-    case Method::none: return "none";
-    case Method::adaptive: return "adaptive";
-  }
-  return "?";
+const std::vector<MethodInfo>& method_table() {
+  static const std::vector<MethodInfo> table = {
+      {Method::hyperelliptic, "hyperelliptic", ObstacleModel::hyperelliptic, {"potential", "optimizer"}},
+      {Method::baseline, "baseline", ObstacleModel::compression_spring, {"baseline", "optimizer"}},
+      {Method::none, "none", ObstacleModel::none, {"optimizer"}},
+      {Method::adaptive, "adaptive", ObstacleModel::adaptive, {"potential", "optimizer", "adaptive"}},
+  };
+  return table;
 }
+
+const std::vector<std::string>& method_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const MethodInfo& m : method_table()) out.emplace_back(m.name);
+    return out;
+  }();
+  return names;
+}
+
+const MethodInfo& method_info(Method m) {
+  for (const MethodInfo& row : method_table())
+    if (row.method == m) return row;
+  throw ScenarioError("method: no row in method_table() for method value " + std::to_string(static_cast<int>(m)));
+}
+
+const char* method_name(Method m) { return method_info(m).name; }
 
 Method parse_method(const std::string& name) {
-  if (name == "hyperelliptic") return Method::hyperelliptic;
-  if (name == "baseline") return Method::baseline;
-  if (name == "none") return Method::none;
-  if (name == "adaptive") return Method::adaptive;
-  throw ScenarioError("method: expected one of hyperelliptic, baseline, none, adaptive, got '" + name + "'");
+  for (const MethodInfo& row : method_table())
+    if (name == row.name) return row.method;
+  std::string list;
+  for (const std::string& n : method_names()) list += (list.empty() ? "" : ", ") + n;
+  throw ScenarioError("method: expected one of " + list + ", got '" + name + "'");
 }
 
-ObstacleModel obstacle_model(Method m) {
-  switch (m) {
-    case Method::hyperelliptic: return ObstacleModel::hyperelliptic;
-    case Method::baseline: return ObstacleModel::compression_spring;
-    case Method::none: return ObstacleModel::none;
-    case Method::adaptive: return ObstacleModel::adaptive;
-  }
-  return ObstacleModel::hyperelliptic;
-}
+ObstacleModel obstacle_model(Method m) { return method_info(m).model; }
 
 OccupancyGrid Scenario::planner_grid() const {
   if (!planner) throw ScenarioError(source + ": path.planner: the scenario has no planner");

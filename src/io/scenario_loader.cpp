@@ -25,7 +25,6 @@ const std::vector<std::string> kTopKeys = {"format", "name", "description", "see
                                            "prior_map", "object", "supports", "robots", "start", "goal", "path",
                                            "method", "sensor", "localization", "controller", "simulation",
                                            "expected", "quick", "realistic", "faults", "safety"};
-const std::vector<std::string> kMethods = {"hyperelliptic", "baseline", "none", "adaptive"};
 
 std::string strip(const std::string& s) {
   const auto a = s.find_first_not_of(" \t\n\r"), b = s.find_last_not_of(" \t\n\r");
@@ -136,19 +135,22 @@ void read_method(const Reader& r, const YAML::Node& v, Scenario* sc) {
     m = YAML::Node(YAML::NodeType::Map);
     m["default"] = v;
   }
-  const YAML::Node d = r.mapping(m, "method", {"default", "potential", "optimizer", "baseline", "profile"});
+  const YAML::Node d =
+      r.mapping(m, "method", {"default", "potential", "optimizer", "baseline", "adaptive", "profile"});
   const YAML::Node& cd = d;
-  if (cd["default"]) sc->method = parse_method(r.choice(cd["default"], "method.default", kMethods));
+  if (cd["default"]) sc->method = parse_method(r.choice(cd["default"], "method.default", method_names()));
   PotentialParams& p = sc->scene.potential;
   read_potential(r, cd["potential"], "method.potential", &p);
   read_optimizer(r, cd["optimizer"], "method.optimizer", &sc->scene.optimizer);
   read_baseline(r, cd["baseline"], "method.baseline", &sc->scene.optimizer);
+  read_adaptive(r, cd["adaptive"], "method.adaptive", &sc->scene.optimizer.adaptive);
+  sc->scene.optimizer.adaptive.robot_radius = sc->scene.robot.radius;  // the self-check's discs (robots.radius)
   if (cd["profile"]) read_method_profile(r, cd, sc);
   sc->scene.optimizer.model = obstacle_model(sc->method);
 }
 
 void read_expected(const Reader& r, const YAML::Node& v, Scenario* sc) {
-  const YAML::Node d = r.mapping(v, "expected", kMethods);
+  const YAML::Node d = r.mapping(v, "expected", method_names());
   for (const auto& kv : d) {
     const std::string m = kv.first.Scalar(), path = "expected." + m;
     const YAML::Node e = r.mapping(kv.second, path, {"collided", "reached_goal", "optimize_collision_free", "note"});

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "hyperspring/io/scenario.hpp"
@@ -30,6 +31,20 @@ void read_optimizer(const Reader& r, const YAML::Node& v, const std::string& pat
                     std::vector<std::string>* given = nullptr);
 /// `method.baseline` keys (radius, k) into optimizer.baseline_radius, baseline_k.
 void read_baseline(const Reader& r, const YAML::Node& v, const std::string& path, OptimizerSettings* out);
+
+/// One key of the `adaptive:` section: its name (the AdaptiveSettings field's) and the field.
+struct AdaptiveKey {
+  const char* name;
+  std::variant<double AdaptiveSettings::*, int AdaptiveSettings::*, bool AdaptiveSettings::*> member;
+};
+/// Every key of `method.adaptive` / `coefficients.adaptive` (adaptive_keys.cpp): all the
+/// AdaptiveSettings fields but robot_radius, which comes from robots.radius.
+const std::vector<AdaptiveKey>& adaptive_keys();
+/// `method.adaptive` (or a profile's `coefficients.adaptive`): types only; unknown keys are errors.
+void read_adaptive(const Reader& r, const YAML::Node& v, const std::string& path, AdaptiveSettings* out,
+                   std::vector<std::string>* given = nullptr);
+/// Copies the field named `key` (an adaptive_keys() name); false when there is none.
+bool copy_adaptive_key(const AdaptiveSettings& from, const std::string& key, AdaptiveSettings* to);
 
 /// `faults:` (a list) and `safety:` (issue 15, scenario_faults.cpp).
 void read_faults(const Reader& r, const YAML::Node& v, std::vector<FaultSpec>* out);

@@ -393,9 +393,11 @@ void detail::validate_scene(const Scene& scene, const SceneKeys& keys) {
   } catch (const std::invalid_argument& e) {
     throw_invalid(std::string("method.potential.") + e.what());
   }
-  // The baseline's fields are the file's method.baseline section (never quick-overridden).
+  // The baseline's fields are the file's method.baseline section, the adaptive settings its
+  // method.adaptive section (neither is quick-overridden).
   const KeyPaths optimizer_keys{keys.optimizer + ".",
-                                {{"baseline_radius", "method.baseline.radius"}, {"baseline_k", "method.baseline.k"}}};
+                                {{"baseline_radius", "method.baseline.radius"}, {"baseline_k", "method.baseline.k"}},
+                                {{"adaptive.", "method.adaptive."}}};
   validate_optimizer(scene.optimizer, optimizer_keys);
 
   validate_closed_loop(scene, keys);

@@ -42,7 +42,8 @@ struct CoefficientProfile {
   std::string name, description;
   Method method = Method::hyperelliptic;
   /// The coefficients, filled into the C++ defaults; `keys` lists those the file gives, as
-  /// "potential.n", "optimizer.k", "baseline.radius" (only these are applied).
+  /// "potential.n", "optimizer.k", "baseline.radius", "adaptive.B_max" (only these are applied;
+  /// the adaptive ones are optimizer.adaptive's fields).
   PotentialParams potential;
   OptimizerSettings optimizer;
   std::vector<std::string> keys;
@@ -53,7 +54,7 @@ struct CoefficientProfile {
 
   /// Writes the given keys into a scene's potential and optimizer settings.
   void apply(Scene* scene) const;
-  /// Writes the given optimizer and baseline keys into one OptimizerSettings.
+  /// Writes the given optimizer, baseline and adaptive keys into one OptimizerSettings.
   void apply(OptimizerSettings* optimizer) const;
 };
 

@@ -27,12 +27,29 @@ class ScenarioError : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
-/// The path methods a scenario names: the paper's, the compression-spring baseline, none.
+/// The path methods a scenario names: the paper's, the compression-spring baseline, none,
+/// the adaptive correction (issue 12).
 enum class Method { hyperelliptic, baseline, none, adaptive };
+
+/// One row per method, the one place a method is described (scenario.cpp): adding a method
+/// is its enum value and its row; the loaders' choice lists, the names and the models follow.
+struct MethodInfo {
+  Method method;
+  const char* name;                   ///< as scenario files, profiles and the CLI write it
+  ObstacleModel model;                ///< the optimiser's obstacle model
+  std::vector<std::string> sections;  ///< the `method:` coefficient sections a profile for it may give
+};
+/// Every method, in the order messages list them.
+const std::vector<MethodInfo>& method_table();
+/// The methods' names, in method_table() order.
+const std::vector<std::string>& method_names();
+/// The row of `m`.
+const MethodInfo& method_info(Method m);
 const char* method_name(Method m);
-/// "hyperelliptic", "baseline" or "none"; throws ScenarioError otherwise.
+/// A method_names() entry to its Method; throws ScenarioError listing the names otherwise.
 Method parse_method(const std::string& name);
-/// hyperelliptic → ObstacleModel::hyperelliptic, baseline → compression_spring, none → none.
+/// hyperelliptic → ObstacleModel::hyperelliptic, baseline → compression_spring, none → none,
+/// adaptive → adaptive.
 ObstacleModel obstacle_model(Method m);
 
 /// The outcome the scenario's author claims for one method (asserted by the tests).

@@ -1,0 +1,71 @@
+// The `adaptive:` section of a scenario file's `method:` and of a profile's `coefficients:`
+// (issue 12's AdaptiveSettings): one table row per key, the key being the C++ field's name.
+// The table gives the type check (number, integer, boolean) and the copy a profile applies;
+// every value rule is AdaptiveModel::validate's, run with the file's key paths.
+#include "io/scenario_parts.hpp"
+
+namespace hyperspring::io::detail {
+
+namespace {
+
+using A = AdaptiveSettings;
+
+}  // namespace
+
+const std::vector<AdaptiveKey>& adaptive_keys() {
+  // Every field except robot_radius (the loader fills it from robots.radius). A new
+  // AdaptiveSettings field a file may set is one row here (and one line in docs/scenarios.md).
+  static const std::vector<AdaptiveKey> keys = {
+      {"clearance_margin", &A::clearance_margin},
+      {"check_tolerance", &A::check_tolerance},
+      {"time_budget", &A::time_budget},
+      {"max_attempts", &A::max_attempts},
+      {"adapt_coefficients", &A::adapt_coefficients},
+      {"B_min", &A::B_min},
+      {"B_max", &A::B_max},
+      {"intrusion_scale", &A::intrusion_scale},
+      {"clutter_d_min", &A::clutter_d_min},
+      {"iterations_max", &A::iterations_max},
+      {"proximity_weighting", &A::proximity_weighting},
+      {"proximity_power", &A::proximity_power},
+      {"lateral_push", &A::lateral_push},
+      {"bending", &A::bending},
+      {"bending_k", &A::bending_k},
+      {"heading_exploration", &A::heading_exploration},
+      {"shift_step", &A::shift_step},
+      {"rotate_step", &A::rotate_step},
+      {"lattice", &A::lattice},
+      {"lattice_offset", &A::lattice_offset},
+      {"lattice_step", &A::lattice_step},
+      {"lattice_turn", &A::lattice_turn},
+      {"lattice_turn_step", &A::lattice_turn_step},
+  };
+  return keys;
+}
+
+void read_adaptive(const Reader& r, const YAML::Node& v, const std::string& path, AdaptiveSettings* out,
+                   std::vector<std::string>* given) {
+  std::vector<std::string> names;
+  for (const AdaptiveKey& k : adaptive_keys()) names.emplace_back(k.name);
+  const YAML::Node d = r.mapping(v, path, names);
+  const YAML::Node& cd = d;
+  for (const AdaptiveKey& k : adaptive_keys()) {
+    if (!cd[k.name]) continue;
+    const std::string p = join(path, k.name);
+    if (auto m = std::get_if<double A::*>(&k.member)) out->**m = r.number(cd[k.name], p);
+    else if (auto mi = std::get_if<int A::*>(&k.member)) out->**mi = r.integer(cd[k.name], p);
+    else out->*std::get<bool A::*>(k.member) = r.boolean(cd[k.name], p);
+    if (given) given->emplace_back(k.name);
+  }
+}
+
+bool copy_adaptive_key(const AdaptiveSettings& from, const std::string& key, AdaptiveSettings* to) {
+  for (const AdaptiveKey& k : adaptive_keys()) {
+    if (key != k.name) continue;
+    std::visit([&](auto member) { to->*member = from.*member; }, k.member);
+    return true;
+  }
+  return false;
+}
+
+}  // namespace hyperspring::io::detail
