@@ -103,6 +103,41 @@ def test_profile_round_trips_into_a_scenario_run(tiny, tmp_path):
         apply_profile(load_scenario(ROOT / "scenarios" / "doorway.yaml"), p, method="baseline")
 
 
+def test_tiny_adaptive_study_writes_the_adaptive_section_and_round_trips(tmp_path):
+    """``adaptive``'s own parameters: 2 trials on 3 training scenes (1 Dask worker), the chosen values in
+    the profile's ``coefficients.adaptive``, and that profile in a scenario run."""
+    from hyperspring.tuning import tune
+
+    s = tune(CI, method="adaptive", trials=2, n_train=3, n_test=2, seed=4, out=tmp_path / "t", workers=1,
+             prune_fraction=1.0, progress=False)
+    study = optuna.load_study(study_name=s["study"], storage=s["storage"])
+    assert study.trials[0].user_attrs.get("paper") is True
+    assert study.trials[0].params == SEARCH_SPACES["adaptive"].paper()
+    chosen = study.trials[s["chosen_trial"]]
+    p = load_profile(tmp_path / "t" / "profile.yaml")                # the C++ loader
+    assert p.method == "adaptive" and set(p.coefficients) == {"adaptive"}
+    assert set(p.coefficients["adaptive"]) == set(chosen.params)
+    for name, value in chosen.params.items():
+        assert p.coefficients["adaptive"][name] == pytest.approx(value), name
+    assert isinstance(p.coefficients["adaptive"]["iterations_max"], int)
+    # the profile in a scenario run: --profile on a shipped scenario, and method.profile in a family scene
+    sc = apply_profile(load_scenario(ROOT / "scenarios" / "doorway.yaml"), p)
+    assert sc.method == "adaptive"
+    assert {k: sc.adaptive[k] for k in chosen.params} == pytest.approx(p.coefficients["adaptive"])
+    assert sc.optimizer_settings().adaptive.iterations_max == p.coefficients["adaptive"]["iterations_max"]
+    from hyperspring.cli import main
+
+    assert main(["optimize", str(ROOT / "scenarios" / "doorway.yaml"), "--profile", str(tmp_path / "t" / "profile.yaml"),
+                 "--out", str(tmp_path / "opt")]) == 0
+    assert (tmp_path / "opt" / "certificate.json").is_file()
+    fam = load_family(CI)
+    from hyperspring.evaluation.families import parse_family
+
+    gen = parse_family(family_with_profile(fam.raw, p), fam.source, fam.base_dir).scene(TEST_OFFSET, 4).scenario()
+    assert gen.method == "adaptive" and gen.profile_file == p.file
+    assert gen.scene().optimizer.adaptive.B_max == pytest.approx(p.coefficients["adaptive"]["B_max"])
+
+
 def _finished(db: Path, name: str) -> int:
     try:
         st = optuna.load_study(study_name=name, storage=f"sqlite:///{db}")
@@ -164,6 +199,12 @@ def test_search_spaces_hold_the_cpp_parameter_names():
     assert (s.k, s.iterations, s.baseline_radius, s.baseline_k) == (3.0, 30, 0.6, 0.05)
     assert SEARCH_SPACES["baseline"].to_method(SEARCH_SPACES["baseline"].paper()) == {
         "baseline": {"radius": 0.6, "k": 0.05}, "optimizer": {"k": 3.0}}
+    ad = SEARCH_SPACES["adaptive"]                # its "paper" values are the C++ AdaptiveSettings defaults
+    defaults = hs.AdaptiveSettings()
+    assert ad.to_method(ad.paper()) == {"adaptive": {p.name: getattr(defaults, p.name) for p in ad.params}}
+    for p in ad.params:                          # every range's ends pass the C++ validation (the constructor's)
+        for value in (p.low, p.high):
+            assert getattr(hs.OptimizerSettings(adaptive=hs.AdaptiveSettings(**{p.name: value})).adaptive, p.name) == value
 
 
 GOOD = """format: hyperspring-profile/1

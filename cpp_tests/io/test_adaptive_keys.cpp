@@ -4,6 +4,7 @@
 // adaptive keys applied to a scenario; and the one method table the loaders' lists come from.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -37,7 +38,7 @@ std::string profile(const std::string& method, const std::string& coefficients) 
 TEST(AdaptiveKeys, ScenarioSectionSetsEveryTypeOfKey) {
   const io::Scenario sc = io::parse_scenario(scenario(
       "method:\n  default: adaptive\n  adaptive: {max_attempts: 7, time_budget: 1.5, B_max: 0.1, lattice: false,"
-      " bending_k: 0.5, iterations_max: 150, proximity_weighting: false}\n"));
+      " bending_k: 0.5, iterations_max: 150, proximity_weighting: false, rotate_step: 20deg}\n"));
   const hs::AdaptiveSettings& a = sc.scene.optimizer.adaptive;
   EXPECT_EQ(sc.method, io::Method::adaptive);
   EXPECT_EQ(a.max_attempts, 7);
@@ -47,6 +48,7 @@ TEST(AdaptiveKeys, ScenarioSectionSetsEveryTypeOfKey) {
   EXPECT_FALSE(a.proximity_weighting);
   EXPECT_DOUBLE_EQ(a.bending_k, 0.5);
   EXPECT_EQ(a.iterations_max, 150);
+  EXPECT_NEAR(a.rotate_step, 20.0 * hs::kPi / 180.0, 1e-12);  // the angles take degrees strings as poses do
   EXPECT_DOUBLE_EQ(a.robot_radius, 0.15);              // from robots.radius
   EXPECT_DOUBLE_EQ(a.B_min, hs::AdaptiveSettings{}.B_min);  // a key not given keeps the C++ default
   const hs::Scene built = sc.build_scene(io::Method::adaptive, true);  // the quick settings carry them too

@@ -146,6 +146,8 @@ class Scenario:
         o = _fields(opt)
         self.optimizer = _pick(o, ("k", "iterations", "order", "levenberg", "max_step", "max_dtheta", "tolerance"))
         self.baseline = {"radius": o["baseline_radius"], "k": o["baseline_k"]}
+        # method.adaptive: the AdaptiveSettings fields a file sets (robot_radius comes from robots.radius)
+        self.adaptive = {k: v for k, v in _fields(opt.adaptive).items() if k != "robot_radius"}
         self.laser, self.controller, self.simulation = _fields(laser), _fields(ctl), _fields(sim)
         self.localization = _fields(s.localization)
         if realistic:
@@ -221,7 +223,8 @@ class Scenario:
                                             s1=p.s1, s2=p.s2, normalization=p.normalization)
 
     def optimizer_settings(self, method: Optional[str] = None) -> _core.OptimizerSettings:
-        """``OptimizerSettings`` for ``method`` (default: the scenario's), quick overrides included."""
+        """``OptimizerSettings`` for ``method`` (default: the scenario's), quick overrides included; its
+        ``adaptive`` settings are the file's ``method.adaptive`` (or a profile's), robot_radius = robots.radius."""
         settings = self._file.quick_scene_settings()[1] if self._quick else self._file.scene.optimizer
         out = _core.OptimizerSettings(**{k: getattr(settings, k) for k in _fields(settings)})
         out.model = {"hyperelliptic": _core.ObstacleModel.hyperelliptic, "baseline": _core.ObstacleModel.compression_spring,

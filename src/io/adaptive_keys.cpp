@@ -33,12 +33,12 @@ const std::vector<AdaptiveKey>& adaptive_keys() {
       {"bending_k", &A::bending_k},
       {"heading_exploration", &A::heading_exploration},
       {"shift_step", &A::shift_step},
-      {"rotate_step", &A::rotate_step},
+      {"rotate_step", &A::rotate_step, true},
       {"lattice", &A::lattice},
       {"lattice_offset", &A::lattice_offset},
       {"lattice_step", &A::lattice_step},
-      {"lattice_turn", &A::lattice_turn},
-      {"lattice_turn_step", &A::lattice_turn_step},
+      {"lattice_turn", &A::lattice_turn, true},
+      {"lattice_turn_step", &A::lattice_turn_step, true},
   };
   return keys;
 }
@@ -52,9 +52,10 @@ void read_adaptive(const Reader& r, const YAML::Node& v, const std::string& path
   for (const AdaptiveKey& k : adaptive_keys()) {
     if (!cd[k.name]) continue;
     const std::string p = join(path, k.name);
-    if (auto m = std::get_if<double A::*>(&k.member)) out->**m = r.number(cd[k.name], p);
-    else if (auto mi = std::get_if<int A::*>(&k.member)) out->**mi = r.integer(cd[k.name], p);
-    else out->*std::get<bool A::*>(k.member) = r.boolean(cd[k.name], p);
+    const YAML::Node& value = cd[k.name];
+    if (auto m = std::get_if<double A::*>(&k.member)) out->**m = k.angle ? r.angle(value, p) : r.number(value, p);
+    else if (auto mi = std::get_if<int A::*>(&k.member)) out->**mi = r.integer(value, p);
+    else out->*std::get<bool A::*>(k.member) = r.boolean(value, p);
     if (given) given->emplace_back(k.name);
   }
 }

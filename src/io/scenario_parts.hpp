@@ -36,6 +36,7 @@ void read_baseline(const Reader& r, const YAML::Node& v, const std::string& path
 struct AdaptiveKey {
   const char* name;
   std::variant<double AdaptiveSettings::*, int AdaptiveSettings::*, bool AdaptiveSettings::*> member;
+  bool angle = false;  ///< a number field read as an angle (radians, or a string like "20deg")
 };
 /// Every key of `method.adaptive` / `coefficients.adaptive` (adaptive_keys.cpp): all the
 /// AdaptiveSettings fields but robot_radius, which comes from robots.radius.

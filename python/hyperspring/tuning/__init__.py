@@ -5,13 +5,9 @@ space, ``tune_report`` writes the comparison of paper and tuned coefficients and
 """
 from .spaces import SEARCH_SPACES, Param, SearchSpace, space, space_table  # noqa: F401
 from .study import TEST_OFFSET, family_with_method, family_with_profile, splits  # noqa: F401
-
-
-def tune(*args, **kwargs):
-    """See :func:`hyperspring.tuning.tune.tune`."""
-    from .tune import tune as _tune
-
-    return _tune(*args, **kwargs)
+# Imported here, not lazily: importing the submodule ``.tune`` binds the package's ``tune`` to the module,
+# so a lazy wrapper named ``tune`` became the module after its first call (optuna and dask load inside it).
+from .tune import tune  # noqa: F401,E402
 
 
 def tune_report(*args, **kwargs):

@@ -4,8 +4,8 @@ An entry lists its parameters (name, type, range, the paper's value) and how a t
 values become a scenario file's ``method:`` section (the sections and keys of
 docs/scenarios.md, which are the C++ settings' own: ``PotentialParams`` n, B, d_max,
 d_min, normalization; ``OptimizerSettings`` k, iterations, and baseline_radius /
-baseline_k as ``baseline.radius`` / ``baseline.k``). A new method is one more entry in
-:data:`SEARCH_SPACES`.
+baseline_k as ``baseline.radius`` / ``baseline.k``; ``AdaptiveSettings`` fields in the
+``adaptive`` section). A new method is one more entry in :data:`SEARCH_SPACES`.
 """
 from __future__ import annotations
 
@@ -68,6 +68,12 @@ def _baseline(v: Dict[str, Any]) -> Dict[str, Dict[str, Any]]:
     return {"baseline": {"radius": float(v["r0"]), "k": float(v["k_c"])}, "optimizer": {"k": float(v["k"])}}
 
 
+def _adaptive(v: Dict[str, Any]) -> Dict[str, Dict[str, Any]]:
+    """The trial's values as the ``method.adaptive`` section (AdaptiveSettings' field names)."""
+    ints = ("iterations_max",)
+    return {"adaptive": {k: (int(x) if k in ints else float(x)) for k, x in v.items()}}
+
+
 K = Param("k", "log", 0.3, 30.0, paper=3.0, meaning="spring constant k_i (Eq. 6), non-dimensional")
 
 SEARCH_SPACES: Dict[str, SearchSpace] = {
@@ -86,7 +92,15 @@ SEARCH_SPACES: Dict[str, SearchSpace] = {
         Param("k_c", "log", 0.005, 1.0, paper=0.05, meaning="compression-spring constant k_c (baseline.k)"),
         K,
     ), _baseline),
-    # "adaptive": SearchSpace("adaptive", (Param(...), ...), _adaptive),   ← the adaptive method's entry goes here
+    "adaptive": SearchSpace("adaptive", (
+        Param("B_max", "float", 0.04, 0.15, paper=0.08, unit="m", meaning="push coefficient at full intrusion"),
+        Param("intrusion_scale", "float", 0.05, 0.3, paper=0.15, unit="m",
+              meaning="intrusion depth at which B reaches B_max"),
+        Param("iterations_max", "int", 60, 200, paper=120, meaning="iteration budget at full intrusion"),
+        Param("proximity_power", "float", 0.0, 4.0, paper=2.0, meaning="p of the proximity weights (d_ref/d)^p"),
+        Param("bending_k", "float", 0.0, 1.0, paper=0.3, meaning="bending-spring stiffness relative to k"),
+        Param("shift_step", "float", 0.1, 0.5, paper=0.25, unit="m", meaning="lateral shift of the shifted candidates"),
+    ), _adaptive, note="the 'paper' values are the C++ AdaptiveSettings defaults (the paper has no adaptive method)"),
 }
 
 

@@ -26,7 +26,7 @@ from .spaces import SearchSpace, space
 
 TEST_OFFSET = 1_000_000     # test scene j is family scene TEST_OFFSET + j; training scene j is scene j
 DIRECTIONS: Tuple[Literal["maximize", "minimize"], ...] = ("maximize", "minimize")   # success rate, mean path length [m]
-COEFF_SECTIONS = ("potential", "optimizer", "baseline")
+COEFF_SECTIONS = ("potential", "optimizer", "baseline", "adaptive")
 
 
 def splits(n_train: int, n_test: int) -> Dict[str, range]:

@@ -19,7 +19,7 @@ from typing import Any, Dict, List, Optional, Sequence
 from ..evaluation.families import Family, load_family
 from .heldout import record, run_split
 from .spaces import space
-from .study import DIRECTIONS, TEST_OFFSET, family_with_method, family_with_profile, splits
+from .study import COEFF_SECTIONS, DIRECTIONS, TEST_OFFSET, family_with_method, family_with_profile, splits
 
 
 def _client(workers: Optional[int], scheduler: Optional[str]):
@@ -194,7 +194,7 @@ def _check_round_trip(fam: Family, prof, section: Dict, method: str, seed: int) 
 
     a = parse_family(family_with_method(fam.raw, section, method), fam.source, fam.base_dir).scene(0, seed).scenario()
     b = parse_family(family_with_profile(fam.raw, prof), fam.source, fam.base_dir).scene(0, seed).scenario()
-    for what in ("potential", "optimizer", "baseline"):
+    for what in COEFF_SECTIONS:
         if getattr(a, what) != getattr(b, what):
             raise RuntimeError(f"profile round trip: {what} {getattr(b, what)} differs from the trial's {getattr(a, what)}")
     if a.method != b.method:
