@@ -127,7 +127,8 @@ def test_tiny_adaptive_study_writes_the_adaptive_section_and_round_trips(tmp_pat
     assert sc.optimizer_settings().adaptive.iterations_max == p.coefficients["adaptive"]["iterations_max"]
     from hyperspring.cli import main
 
-    assert main(["optimize", str(ROOT / "scenarios" / "doorway.yaml"), "--profile", str(tmp_path / "t" / "profile.yaml"),
+    prof = str(tmp_path / "t" / "profile.yaml")
+    assert main(["optimize", str(ROOT / "scenarios" / "doorway.yaml"), "--profile", prof,
                  "--out", str(tmp_path / "opt")]) == 0
     assert (tmp_path / "opt" / "certificate.json").is_file()
     fam = load_family(CI)
@@ -204,7 +205,8 @@ def test_search_spaces_hold_the_cpp_parameter_names():
     assert ad.to_method(ad.paper()) == {"adaptive": {p.name: getattr(defaults, p.name) for p in ad.params}}
     for p in ad.params:                          # every range's ends pass the C++ validation (the constructor's)
         for value in (p.low, p.high):
-            assert getattr(hs.OptimizerSettings(adaptive=hs.AdaptiveSettings(**{p.name: value})).adaptive, p.name) == value
+            checked = hs.OptimizerSettings(adaptive=hs.AdaptiveSettings(**{p.name: value}))
+            assert getattr(checked.adaptive, p.name) == value
 
 
 GOOD = """format: hyperspring-profile/1
