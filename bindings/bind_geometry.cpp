@@ -6,8 +6,8 @@
 #include <sstream>
 #include <string>
 
-#include "common.hpp"
 #include "cancellation.hpp"
+#include "shape_hints.hpp"  // and common.hpp
 #include "hyperspring/geometry/collision_certificate.hpp"
 #include "hyperspring/geometry/obstacles.hpp"
 #include "hyperspring/geometry/path_utils.hpp"
@@ -118,10 +118,10 @@ vertices : array_like, shape (K, 2), float64
     K >= 3 finite vertices [m], counter-clockwise, convex (collinear vertices allowed).
     Raises ValueError otherwise.
 )doc")
-      .def(py::init([](py::handle vertices) { return to_polygon(vertices, "vertices"); }), py::arg("vertices"))
+      .def(py::init([](ArrayLike vertices) { return to_polygon(vertices, "vertices"); }), py::arg("vertices"))
       .def_property(
           "vertices", [](const ConvexPolygon& p) { return p.vertices; },
-          [](ConvexPolygon& p, py::handle vertices) { p = to_polygon(vertices, "vertices"); },
+          [](ConvexPolygon& p, ArrayLike vertices) { p = to_polygon(vertices, "vertices"); },
           "(K, 2) float64 vertices [m], counter-clockwise (a copy; assign to change).")
       .def("__repr__", [](const ConvexPolygon& p) {
         return "ConvexPolygon(<" + std::to_string(p.vertices.rows()) + " vertices>)";
@@ -137,13 +137,13 @@ center : array_like, shape (2,)
 radius : float
     Radius [m], > 0.
 )doc")
-      .def(py::init([](py::handle center, double radius) {
+      .def(py::init([](ArrayLike center, double radius) {
              return checked_circle(to_vec2(center, "center"), radius, "");
            }),
            py::arg("center"), py::arg("radius"))
       .def_property(
           "center", [](const Circle& c) { return c.center; },
-          [](Circle& c, py::handle center) { c = checked_circle(to_vec2(center, "center"), c.radius, ""); },
+          [](Circle& c, ArrayLike center) { c = checked_circle(to_vec2(center, "center"), c.radius, ""); },
           "(2,) centre [m].")
       .def_property(
           "radius", [](const Circle& c) { return c.radius; },
@@ -172,7 +172,7 @@ Notes
 -----
 The properties return copies: assign a new value to change one.
 )doc")
-      .def(py::init([](py::handle points, py::handle polygons, py::handle circles) {
+      .def(py::init([](OptionalArrayLike points, OptionalPolygons polygons, OptionalCircles circles) {
              Obstacles o;
              o.points = to_obstacle_points(points, "points");
              o.polygons = to_polygons(polygons, "polygons");
@@ -182,15 +182,15 @@ The properties return copies: assign a new value to change one.
            py::arg("points") = py::none(), py::arg("polygons") = py::none(), py::arg("circles") = py::none())
       .def_property(
           "points", [](const Obstacles& o) { return o.points; },
-          [](Obstacles& o, py::handle v) { o.points = to_obstacle_points(v, "points"); },
+          [](Obstacles& o, OptionalArrayLike v) { o.points = to_obstacle_points(v, "points"); },
           "(M, 2) float64 obstacle points [m] (a copy).")
       .def_property(
           "polygons", [](const Obstacles& o) { return o.polygons; },
-          [](Obstacles& o, py::handle v) { o.polygons = to_polygons(v, "polygons"); },
+          [](Obstacles& o, OptionalPolygons v) { o.polygons = to_polygons(v, "polygons"); },
           "list of ConvexPolygon (a copy).")
       .def_property(
           "circles", [](const Obstacles& o) { return o.circles; },
-          [](Obstacles& o, py::handle v) { o.circles = to_circles(v, "circles"); }, "list of Circle (a copy).")
+          [](Obstacles& o, OptionalCircles v) { o.circles = to_circles(v, "circles"); }, "list of Circle (a copy).")
       .def("__repr__", [](const Obstacles& o) {
         return "Obstacles(points=<" + std::to_string(o.points.rows()) + ">, polygons=<" +
                std::to_string(o.polygons.size()) + ">, circles=<" + std::to_string(o.circles.size()) + ">)";
@@ -198,7 +198,7 @@ The properties return copies: assign a new value to change one.
 
   m.def(
       "make_box",
-      [](py::handle center, double size_x, double size_y, double theta) {
+      [](ArrayLike center, double size_x, double size_y, double theta) {
         return make_box(to_vec2(center, "center"), size_x, size_y, theta);
       },
       py::arg("center"), py::arg("size_x"), py::arg("size_y"), py::arg("theta") = 0.0, R"doc(
@@ -265,7 +265,7 @@ max_checks : int
 void bind_clearance_functions(py::module_& m) {  // Deliberately parallel: one m.def + docstring per shape.
   m.def(
       "rectangle_point_clearance",
-      [](py::handle pose, double length, double width, py::handle point) {
+      [](ArrayLike pose, double length, double width, ArrayLike point) {
         return rectangle_point_clearance(to_pose(pose, "pose"), length, width, to_vec2(point, "point"));
       },
       py::arg("pose"), py::arg("length"), py::arg("width"), py::arg("point"), R"doc(
@@ -287,7 +287,7 @@ float
 )doc");
   m.def(
       "rectangle_polygon_clearance",
-      [](py::handle pose, double length, double width, py::handle polygon) {
+      [](ArrayLike pose, double length, double width, PolygonLike polygon) {
         return rectangle_polygon_clearance(to_pose(pose, "pose"), length, width, to_polygon(polygon, "polygon"));
       },
       py::arg("pose"), py::arg("length"), py::arg("width"), py::arg("polygon"), R"doc(
@@ -309,7 +309,7 @@ float
 )doc");
   m.def(
       "rectangle_circle_clearance",
-      [](py::handle pose, double length, double width, py::handle circle) {
+      [](ArrayLike pose, double length, double width, CircleLike circle) {
         return rectangle_circle_clearance(to_pose(pose, "pose"), length, width, to_circle(circle, "circle"));
       },
       py::arg("pose"), py::arg("length"), py::arg("width"), py::arg("circle"), R"doc(
@@ -367,14 +367,14 @@ ValueError
 )doc";
   m.def(
       "certify_path",
-      [](py::handle poses, double length, double width, const Obstacles& obstacles,
+      [](ArrayLike poses, double length, double width, const Obstacles& obstacles,
          const CertificateSettings& settings) { return run_certificate(poses, length, width, obstacles, settings); },
       py::arg("poses"), py::arg("length"), py::arg("width"), py::arg("obstacles"),
       py::arg("settings") = CertificateSettings{}, certify_doc);
   m.def(
       "certify_path",
-      [](py::handle poses, double length, double width, py::handle points, py::handle polygons, py::handle circles,
-         double corner_tolerance) {
+      [](ArrayLike poses, double length, double width, OptionalArrayLike points, OptionalPolygons polygons,
+         OptionalCircles circles, double corner_tolerance) {
         Obstacles o;
         o.points = to_obstacle_points(points, "points");
         o.polygons = to_polygons(polygons, "polygons");
@@ -396,7 +396,7 @@ void bind_path_lengths(py::module_& m) {
 
   m.def(
       "arc_length",
-      [](py::handle polyline) {
+      [](ArrayLike polyline) {
         auto a = to_points(polyline, "polyline");
         return arc_length(points_view(a));
       },
@@ -415,7 +415,7 @@ ndarray, shape (N,)
 )doc");
   m.def(
       "resample_polyline",
-      [](py::handle polyline, Eigen::Index count) {
+      [](ArrayLike polyline, Eigen::Index count) {
         auto a = to_points(polyline, "polyline");
         return resample_polyline(points_view(a), count);
       },
@@ -439,7 +439,7 @@ ndarray, shape (count, 2)
 void bind_path_headings(py::module_& m) {
   m.def(
       "unwrap_angles",
-      [](py::handle angles) {
+      [](ArrayLike angles) {
         auto a = to_vector(angles, "angles");
         return unwrap_angles(vector_view(a));
       },
@@ -458,7 +458,7 @@ ndarray, shape (N,)
 )doc");
   m.def(
       "path_headings",
-      [](py::handle path, HeadingRule rule, std::optional<double> start_heading, std::optional<double> goal_heading) {
+      [](ArrayLike path, HeadingRule rule, std::optional<double> start_heading, std::optional<double> goal_heading) {
         auto a = to_points(path, "path");
         return path_headings(points_view(a), rule, start_heading, goal_heading);
       },

@@ -102,7 +102,7 @@ returns the complete, validated Scene. hyperspring.scenario.Scenario wraps this.
       .def("waypoints", &io::Scenario::waypoints, "the file's waypoints, or the A* path on the prior map")
       .def(
           "build_scene",
-          [](const io::Scenario& s, const std::string& method, bool quick, py::object waypoints, bool realistic) {
+          [](const io::Scenario& s, const std::string& method, bool quick, OptionalArrayLike waypoints, bool realistic) {
             const io::Method m = io::parse_method(method);
             if (waypoints.is_none()) return s.build_scene(m, quick, s.waypoints(), realistic);
             return s.build_scene(m, quick, to_rows(waypoints, "waypoints"), realistic);

@@ -117,7 +117,7 @@ void bind_maps(py::module_& m) {
   m.def(
       "grid_from_ros_data",
       [](const py::array_t<std::int32_t, py::array::c_style | py::array::forcecast>& data, int width, int height,
-         double resolution, py::handle origin, int occupied, int free) {
+         double resolution, ArrayLike origin, int occupied, int free) {
         if (data.ndim() != 1) throw py::value_error("data must be a flat array of width x height values");
         const std::vector<int> values(data.data(), data.data() + data.size());
         return io::grid_from_ros(values, width, height, resolution, to_pose(origin, "origin"), {occupied, free});

@@ -48,8 +48,8 @@ void bind_optimize_method(py::class_<SpringPathOptimizer>& cls) {
            py::arg("settings") = OptimizerSettings())
       .def(
           "optimize",
-          [](const SpringPathOptimizer& self, py::handle P, py::handle theta, py::handle obstacles,
-             py::handle rest_lengths_p, py::handle rest_lengths_q) {
+          [](const SpringPathOptimizer& self, ArrayLike P, ArrayLike theta, OptionalArrayLike obstacles,
+             OptionalArrayLike rest_lengths_p, OptionalArrayLike rest_lengths_q) {
             auto pa = to_points(P, "P");
             auto ta = to_vector(theta, "theta");
             CArray oa = obstacles.is_none() ? CArray(std::vector<py::ssize_t>{0, 2}) : to_points(obstacles, "obstacles");

@@ -57,7 +57,7 @@ py::array_t<std::int8_t> cells_array(const OccupancyGrid& g) {
   return out;
 }
 
-OccupancyGrid make_grid(py::handle cells, double resolution, py::handle origin) {
+OccupancyGrid make_grid(ArrayLike cells, double resolution, ArrayLike origin) {
   OccupancyGrid g;
   g.cells = to_cells(cells, &g.rows, &g.cols);
   g.resolution = resolution;
@@ -104,7 +104,7 @@ origin : (2,) array-like
           "cell size [m], > 0")
       .def_property(
           "origin", [](const OccupancyGrid& g) { return g.origin; },
-          [](OccupancyGrid& g, py::handle o) {
+          [](OccupancyGrid& g, ArrayLike o) {
             const Vector2d p = to_point(o, "origin");
             if (!p.allFinite()) throw py::value_error("origin must be finite");
             g.origin = p;
@@ -112,7 +112,7 @@ origin : (2,) array-like
           "(2,) world position of cell (0, 0)'s lower-left corner [m]")
       .def_property(
           "cells", &cells_array,
-          [](OccupancyGrid& g, py::handle cells) {
+          [](OccupancyGrid& g, ArrayLike cells) {
             int rows = 0, cols = 0;
             std::vector<std::int8_t> v = to_cells(cells, &rows, &cols);
             if (rows != g.rows || cols != g.cols)
@@ -125,7 +125,7 @@ origin : (2,) array-like
       .def("validate", &OccupancyGrid::validate, "Raises ValueError if the grid is inconsistent.")
       .def(
           "cell_of",
-          [](const OccupancyGrid& g, py::handle point) {
+          [](const OccupancyGrid& g, ArrayLike point) {
             const Eigen::Vector2i c = g.cell_of(to_point(point, "point"));
             return py::make_tuple(c.x(), c.y());
           },
@@ -179,7 +179,7 @@ void bind_grid_functions(py::module_& m) {
         "cell marked occupied (Euclidean disc dilation).");
   m.def(
       "segment_free",
-      [](const OccupancyGrid& grid, py::handle a, py::handle b, bool unknown_is_occupied) {
+      [](const OccupancyGrid& grid, ArrayLike a, ArrayLike b, bool unknown_is_occupied) {
         return segment_free(grid, to_point(a, "a"), to_point(b, "b"), unknown_is_occupied);
       },
       py::arg("grid"), py::arg("a"), py::arg("b"), py::arg("unknown_is_occupied") = true,
@@ -242,7 +242,7 @@ void bind_planner_types(py::module_& m) {
 void bind_plan_path(py::module_& m) {
   m.def(
       "plan_path",
-      [](const OccupancyGrid& grid, py::handle start, py::handle goal, const PlannerSettings& settings,
+      [](const OccupancyGrid& grid, ArrayLike start, ArrayLike goal, const PlannerSettings& settings,
          std::optional<double> start_heading, std::optional<double> goal_heading) {
         const Vector2d s = to_point(start, "start"), g = to_point(goal, "goal");
         py::gil_scoped_release release;

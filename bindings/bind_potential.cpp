@@ -40,7 +40,7 @@ void bind_potential_init_and_eqs_1_3(py::class_<HyperellipticPotential>& cls) {
            py::arg("s1") = py::none(), py::arg("s2") = py::none(), py::arg("normalization") = Normalization::active)
       .def(
           "value",
-          [](const HyperellipticPotential& self, py::handle points_local) {
+          [](const HyperellipticPotential& self, ArrayLike points_local) {
             auto a = to_points(points_local, "points_local");
             auto v = points_view(a);
             require_finite_points("points_local", v);
@@ -52,7 +52,7 @@ void bind_potential_init_and_eqs_1_3(py::class_<HyperellipticPotential>& cls) {
           "F = (x/a)^2n + (y/b)^2n (Eq. 1) for (N, 2) object-local points [m]; (N,). Overflows for far points.")
       .def(
           "gradient",
-          [](const HyperellipticPotential& self, py::handle points_local) {
+          [](const HyperellipticPotential& self, ArrayLike points_local) {
             auto a = to_points(points_local, "points_local");
             auto v = points_view(a);
             require_finite_points("points_local", v);
@@ -63,7 +63,7 @@ void bind_potential_init_and_eqs_1_3(py::class_<HyperellipticPotential>& cls) {
           py::arg("points_local"), "Analytic gradient of F for (N, 2) object-local points; (N, 2) [1/m].")
       .def(
           "distance",
-          [](const HyperellipticPotential& self, py::handle points_local) {
+          [](const HyperellipticPotential& self, ArrayLike points_local) {
             auto a = to_points(points_local, "points_local");
             auto v = points_view(a);
             return maybe_release(v.rows(), [&] { return self.distance(PointsRef(v)); });
@@ -76,7 +76,7 @@ void bind_potential_eqs_4_5(py::class_<HyperellipticPotential>& cls) {
   cls
       .def(
           "magnitude",
-          [](const HyperellipticPotential& self, py::handle d) {
+          [](const HyperellipticPotential& self, ArrayLike d) {
             auto a = to_vector(d, "d");
             auto v = vector_view(a);
             return maybe_release(v.rows(), [&] { return self.magnitude(v); });
@@ -84,7 +84,7 @@ void bind_potential_eqs_4_5(py::class_<HyperellipticPotential>& cls) {
           py::arg("d"), "Push magnitude |F| (Eq. 4) for (N,) pseudo-distances; (N,) [m].")
       .def(
           "unit_gradient",
-          [](const HyperellipticPotential& self, py::handle points_local) {
+          [](const HyperellipticPotential& self, ArrayLike points_local) {
             auto a = to_points(points_local, "points_local");
             auto v = points_view(a);
             return maybe_release(v.rows(), [&] { return self.unit_gradient(PointsRef(v)); });
@@ -95,7 +95,7 @@ void bind_potential_eqs_4_5(py::class_<HyperellipticPotential>& cls) {
       // points and pose, release the GIL, call), as every array method in the bindings is bound.
       .def(
           "repulsion",
-          [](const HyperellipticPotential& self, py::handle points_world, py::handle pose) {
+          [](const HyperellipticPotential& self, ArrayLike points_world, ArrayLike pose) {
             auto a = to_points(points_world, "points_world");
             auto v = points_view(a);
             const Pose2 p = to_pose(pose, "pose");
@@ -105,7 +105,7 @@ void bind_potential_eqs_4_5(py::class_<HyperellipticPotential>& cls) {
           "Per-point push on the object (Eq. 5), world frame; (N, 2) [m]. pose = (x, y, theta) of the object's centre.")
       .def(
           "net_repulsion",
-          [](const HyperellipticPotential& self, py::handle points_world, py::handle pose) {
+          [](const HyperellipticPotential& self, ArrayLike points_world, ArrayLike pose) {
             auto a = to_points(points_world, "points_world");
             auto v = points_view(a);
             const Pose2 p = to_pose(pose, "pose");

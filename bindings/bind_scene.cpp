@@ -37,15 +37,15 @@ workspace at `resolution` [m]. A cell is occupied when an obstacle comes within 
 diagonal of its centre; grid_unknown_is_occupied marks unknown cells occupied.)doc");
   m.def(
       "rasterize_obstacles",
-      [](const Obstacles& shapes, const std::vector<OccupancyGrid>& maps, bool unknown_is_occupied, py::handle lower,
-         py::handle upper, double resolution) {
+      [](const Obstacles& shapes, const std::vector<OccupancyGrid>& maps, bool unknown_is_occupied, ArrayLike lower,
+         ArrayLike upper, double resolution) {
         return rasterize(shapes, maps, unknown_is_occupied, to_xy(lower, "lower"), to_xy(upper, "upper"), resolution);
       },
       py::arg("shapes"), py::arg("maps"), py::arg("unknown_is_occupied"), py::arg("lower"), py::arg("upper"),
       py::arg("resolution"), "rasterize on exact shapes (polygons, circles) and grids (see occupancy_grid.hpp).");
   m.def(
       "polygon_signed_distance",
-      [](const ConvexPolygon& polygon, py::handle points) {
+      [](const ConvexPolygon& polygon, ArrayLike points) {
         const CArray a = to_points(points, "points");
         const auto p = points_view(a);
         Eigen::VectorXd out(p.rows());

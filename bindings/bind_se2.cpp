@@ -76,7 +76,7 @@ void bind_se2_functions(py::module_& m) {
   auto scene = py::reinterpret_borrow<py::class_<Scene>>(m.attr("Scene"));
   scene.def_property(
       "path_poses", [](const Scene& s) { return s.path_poses; },
-      [](Scene& s, py::handle v) {
+      [](Scene& s, ArrayLike v) {
         CArray a = to_array(v, "path_poses");
         if (a.size() == 0) {
           s.path_poses = PoseMatrix(0, 3);
@@ -91,7 +91,7 @@ void bind_se2_functions(py::module_& m) {
   m.def("se2_planner_available", &se2_planner_available, "True when hyperspring was built with OMPL.");
   m.def(
       "plan_se2",
-      [](const Obstacles& obstacles, py::handle start, py::handle goal, const Se2System& system,
+      [](const Obstacles& obstacles, ArrayLike start, ArrayLike goal, const Se2System& system,
          const Se2PlannerSettings& settings) {
         const Pose2 s = to_pose(start, "start"), g = to_pose(goal, "goal");
         py::gil_scoped_release release;
@@ -106,14 +106,14 @@ margin; RuntimeError when built without OMPL.
 )doc");
   m.def(
       "se2_system_clearance",
-      [](const Obstacles& obstacles, py::handle pose, const Se2System& system) {
+      [](const Obstacles& obstacles, ArrayLike pose, const Se2System& system) {
         return se2_system_clearance(obstacles, system, to_pose(pose, "pose"));
       },
       py::arg("obstacles"), py::arg("pose"), py::arg("system") = Se2System{},
       "Exact clearance [m] of the rectangle and both discs at pose (the smallest).");
   m.def(
       "se2_path_clearance",
-      [](const Obstacles& obstacles, py::handle poses, const Se2System& system, double tolerance) {
+      [](const Obstacles& obstacles, ArrayLike poses, const Se2System& system, double tolerance) {
         CArray a = to_array(poses, "poses");
         if (a.ndim() != 2 || a.shape(1) != 3) throw py::value_error("poses must have shape (N, 3), got " + shape_string(a));
         const PoseMatrix p = Eigen::Map<const PoseMatrix>(a.data(), a.shape(0), 3);

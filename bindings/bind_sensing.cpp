@@ -16,7 +16,7 @@ intensities=None, time=0.0, robot=0). angle_max is the last beam's angle, so
 len(ranges) = (angle_max - angle_min) / angle_increment + 1. Bad values raise ValueError naming the field.
 )doc")
       .def(py::init([](double angle_min, double angle_max, double angle_increment, double range_min, double range_max,
-                       py::handle ranges, py::handle intensities, double time, int robot) {
+                       ArrayLike ranges, OptionalArrayLike intensities, double time, int robot) {
              LaserScan s;
              s.angle_min = angle_min;
              s.angle_max = angle_max;
@@ -46,10 +46,10 @@ len(ranges) = (angle_max - angle_min) / angle_increment + 1. Bad values raise Va
       .HS_RO(LaserScan, pose_true, "(3,) sensor pose the beams were cast from")
       .HS_RO(LaserScan, pose_believed, "(3,) sensor pose the robot believes")
       .def(
-          "points_world", [](const LaserScan& s, py::handle pose) { return s.points_world(to_pose(pose, "pose")); },
+          "points_world", [](const LaserScan& s, ArrayLike pose) { return s.points_world(to_pose(pose, "pose")); },
           py::arg("pose"), "(K, 2) finite returns placed in the world with the sensor pose (x, y, theta) [m].")
       .def(
-          "to_points", [](const LaserScan& s, py::handle pose) { return s.points_world(to_pose(pose, "pose")); },
+          "to_points", [](const LaserScan& s, ArrayLike pose) { return s.points_world(to_pose(pose, "pose")); },
           py::arg("pose"), "(K, 2) world points [m] of the valid returns, beam order, for the sensor pose (x, y, theta).")
       .def("points_believed", &LaserScan::points_believed, "(K, 2) returns placed with pose_believed [m].")
       .def("valid_returns", &LaserScan::valid_returns, "number of valid returns (finite, range_min <= r <= range_max)");
@@ -59,7 +59,7 @@ len(ranges) = (angle_max - angle_min) / angle_increment + 1. Bad values raise Va
       .def("advance", &OdometryDrift::advance, py::arg("distance"),
            "Adds the drift for a travelled distance [m] >= 0; returns the error (dx, dy, dtheta).")
       .def(
-          "believed", [](const OdometryDrift& d, py::handle pose) { return d.believed(to_pose(pose, "pose")); },
+          "believed", [](const OdometryDrift& d, ArrayLike pose) { return d.believed(to_pose(pose, "pose")); },
           py::arg("true_pose"), "true pose + accumulated error")
       .def_property_readonly("error", &OdometryDrift::error, "(3,) accumulated error");
 

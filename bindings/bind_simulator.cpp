@@ -27,7 +27,7 @@ void bind_workspace_and_obstacles(py::module_& m) {
       .def("__repr__", [](const Workspace& w) { return fields_repr(w, "Workspace", {"lower", "upper", "walls", "wall_thickness"}); });
 
   py::class_<BoxObstacle>(m, "BoxObstacle", "A box obstacle: centre (2,) [m], full sizes size_x, size_y [m] > 0, rotation theta [rad].")
-      .def(py::init([](py::handle center, double size_x, double size_y, double theta) {
+      .def(py::init([](ArrayLike center, double size_x, double size_y, double theta) {
              return BoxObstacle{to_xy(center, "center"), size_x, size_y, theta};
            }),
            py::arg("center"), py::arg("size_x"), py::arg("size_y"), py::arg("theta") = 0.0)
@@ -51,13 +51,13 @@ Occupied grid cells are merged into boxes (merge_occupied_cells).
       .HS_RW(ObstacleSet, grid_unknown_is_occupied, "bool: unknown grid cells count as obstacles")
       .def(
           "add_box",
-          [](ObstacleSet& s, py::handle center, double size_x, double size_y, double theta) {
+          [](ObstacleSet& s, ArrayLike center, double size_x, double size_y, double theta) {
             s.boxes.push_back(BoxObstacle{to_xy(center, "center"), size_x, size_y, theta});
           },
           py::arg("center"), py::arg("size_x"), py::arg("size_y"), py::arg("theta") = 0.0, "Appends a box [m, rad].")
       .def(
           "add_circle",
-          [](ObstacleSet& s, py::handle center, double radius) {
+          [](ObstacleSet& s, ArrayLike center, double radius) {
             Circle c;
             c.center = to_xy(center, "center");
             c.radius = radius;
@@ -66,7 +66,7 @@ Occupied grid cells are merged into boxes (merge_occupied_cells).
           py::arg("center"), py::arg("radius"), "Appends a circle [m].")
       .def(
           "add_polygon",
-          [](ObstacleSet& s, py::handle vertices) {
+          [](ObstacleSet& s, ArrayLike vertices) {
             ConvexPolygon p;
             p.vertices = to_rows(vertices, "vertices");
             s.polygons.push_back(p);
@@ -245,7 +245,7 @@ seed : int
       .HS_POSE(Scene, goal, "(3,) goal pose of the object")
       .def_property(
           "waypoints", [](const Scene& s) { return s.waypoints; },
-          [](Scene& s, py::handle v) { s.waypoints = to_rows(v, "waypoints"); },
+          [](Scene& s, ArrayLike v) { s.waypoints = to_rows(v, "waypoints"); },
           "(K, 2) via-points of the object's centre [m]")
       .HS_RW(Scene, path_points, "N, >= 2")
       .HS_RW(Scene, heading_rule, "HeadingRule along the preplanned path")
@@ -404,8 +404,16 @@ robot1_believed, robot2_believed (T, 3) [m, m, rad]; clearance, robot_clearance 
       }, "dict of the summary metrics");
 }
 
+// The run/simulate callback as a typed handle (common.hpp): called with the state after every
+// control step; its return value is ignored unless it is False, which stops the run.
+struct ObserverHint {
+  static constexpr auto name = py::detail::const_name("collections.abc.Callable[[") +
+                               py::detail::make_caster<SimulationState>::name + py::detail::const_name("], object] | None");
+};
+using Observer = Hinted<ObserverHint>;
+
 void bind_simulator_class(py::module_& m) {
-  const auto run = [](Simulator& sim, py::object callback) {
+  const auto run = [](Simulator& sim, Observer callback) {
     if (callback.is_none()) return run_cancellable([&] { return sim.run(); });
     // The GIL is held only while the callback runs. Returning False stops the run.
     const SimulationObserver observer = [&callback, &sim](const SimulationState& st) {
@@ -438,7 +446,7 @@ Both release the GIL.
 
   m.def(
       "simulate",
-      [run](const Scene& scene, py::object callback) {
+      [run](const Scene& scene, Observer callback) {
         Simulator sim(scene);
         return run(sim, std::move(callback));
       },

@@ -20,6 +20,34 @@ namespace hyperspring::bindings {
 namespace py = pybind11;
 using CArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
+// ---- typed handles: what a parameter accepts, as the signature (and so the stub) says it.
+// A binding that converts its argument itself (to_points, to_pose, ... below) takes a py::handle,
+// which pybind11 names `object` and pybind11-stubgen writes as `typing.Any`. These py::object
+// subclasses accept every object exactly like py::handle (the converters still do all the
+// checking and raise the errors that name the argument) but carry a type hint: Hinted<H>
+// appears in signatures as H::name. Types come from here, at the source, so regenerating the
+// stub (scripts/check_stubs.py --write) keeps them; tests/test_stubs.py fails on an array
+// parameter typed Any. A hint naming a bound class composes its caster's name
+// (py::detail::make_caster<ConvexPolygon>::name), which pybind11 resolves to the Python name.
+inline int accept_any_object(PyObject*) { return 1; }
+
+template <class Hint>
+class Hinted : public py::object {
+ public:
+  PYBIND11_OBJECT_DEFAULT(Hinted, object, accept_any_object)
+};
+
+struct ArrayLikeHint {
+  static constexpr auto name = py::detail::const_name("numpy.typing.ArrayLike");
+};
+struct OptionalArrayLikeHint {
+  static constexpr auto name = py::detail::const_name("numpy.typing.ArrayLike | None");
+};
+/// Any numeric array-like (list, tuple, ndarray of any real dtype): numpy.typing.ArrayLike.
+using ArrayLike = Hinted<ArrayLikeHint>;
+/// An array-like or None: `numpy.typing.ArrayLike | None`.
+using OptionalArrayLike = Hinted<OptionalArrayLikeHint>;
+
 inline std::string type_name(py::handle obj) { return py::str(py::type::of(obj).attr("__name__")).cast<std::string>(); }
 
 inline std::string shape_string(const CArray& a) {
@@ -129,11 +157,11 @@ std::string fields_repr(const T& value, const char* cls, std::initializer_list<c
 #define HS_XY(cls, field, doc)                                                                            \
   def_property(                                                                                           \
       #field, [](const cls& o) { return o.field; },                                                       \
-      [](cls& o, py::handle v) { o.field = to_xy(v, #field); }, doc)
+      [](cls& o, ArrayLike v) { o.field = to_xy(v, #field); }, doc)
 #define HS_POSE(cls, field, doc)                                                                          \
   def_property(                                                                                           \
       #field, [](const cls& o) { return o.field; },                                                       \
-      [](cls& o, py::handle v) { o.field = to_pose(v, #field); }, doc)
+      [](cls& o, ArrayLike v) { o.field = to_pose(v, #field); }, doc)
 #define HS_RO(cls, field, doc) def_readonly(#field, &cls::field, doc)
 
 /// Batches at least this large run with the GIL released.
@@ -154,3 +182,10 @@ void bind_se2(py::module_& m);
 void bind_faults(py::module_& m);
 
 }  // namespace hyperspring::bindings
+
+namespace pybind11::detail {
+template <class Hint>
+struct handle_type_name<hyperspring::bindings::Hinted<Hint>> {
+  static constexpr auto name = Hint::name;
+};
+}  // namespace pybind11::detail

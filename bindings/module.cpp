@@ -6,7 +6,7 @@ PYBIND11_MODULE(_core, m) {
   m.attr("__version__") = HYPERSPRING_VERSION;
   m.def(
       "_view_address",
-      [](pybind11::handle points) {
+      [](hyperspring::bindings::ArrayLike points) {
         auto a = hyperspring::bindings::to_points(points, "points");
         return reinterpret_cast<std::uintptr_t>(hyperspring::bindings::points_view(a).data());
       },

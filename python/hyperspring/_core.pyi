@@ -205,11 +205,11 @@ class HyperellipticPotential:
         ...
     def __repr__(self) -> str:
         ...
-    def distance(self, points_local: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    def distance(self, points_local: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         Pseudo-distance d = F^(1/2n) - 1 (Eq. 3) of (N, 2) object-local points [m]; (N,), non-dimensional.
         """
-    def gradient(self, points_local: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+    def gradient(self, points_local: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
         """
         Analytic gradient of F for (N, 2) object-local points; (N, 2) [1/m].
         """
@@ -217,23 +217,23 @@ class HyperellipticPotential:
         """
         Robot 2's lever-rule share w = (clamp(x, -L/2, L/2) - s1)/C of a push at local x; robot 1's is 1 - w.
         """
-    def magnitude(self, d: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    def magnitude(self, d: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         Push magnitude |F| (Eq. 4) for (N,) pseudo-distances; (N,) [m].
         """
-    def net_repulsion(self, points_world: typing.Any, pose: typing.Any) -> NetRepulsion:
+    def net_repulsion(self, points_world: numpy.typing.ArrayLike, pose: numpy.typing.ArrayLike) -> NetRepulsion:
         """
         Normalised net push, torque and lever-rule split of (N, 2) world points on the object at pose.
         """
-    def repulsion(self, points_world: typing.Any, pose: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+    def repulsion(self, points_world: numpy.typing.ArrayLike, pose: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
         """
         Per-point push on the object (Eq. 5), world frame; (N, 2) [m]. pose = (x, y, theta) of the object's centre.
         """
-    def unit_gradient(self, points_local: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+    def unit_gradient(self, points_local: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
         """
         Unit outward normal grad F/|grad F| at (N, 2) object-local points; (N, 2). (0, 1) at the exact centre.
         """
-    def value(self, points_local: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    def value(self, points_local: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         F = (x/a)^2n + (y/b)^2n (Eq. 1) for (N, 2) object-local points [m]; (N,). Overflows for far points.
         """
@@ -307,7 +307,7 @@ class ConvexPolygon:
         K >= 3 finite vertices [m], counter-clockwise, convex (collinear vertices allowed).
         Raises ValueError otherwise.
     """
-    def __init__(self, vertices: typing.Any) -> None:
+    def __init__(self, vertices: numpy.typing.ArrayLike) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -317,7 +317,7 @@ class ConvexPolygon:
         (K, 2) float64 vertices [m], counter-clockwise (a copy; assign to change).
         """
     @vertices.setter
-    def vertices(self, arg1: typing.Any) -> None:
+    def vertices(self, arg1: numpy.typing.ArrayLike) -> None:
         ...
 class Circle:
     """
@@ -330,7 +330,7 @@ class Circle:
     radius : float
         Radius [m], > 0.
     """
-    def __init__(self, center: typing.Any, radius: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def __init__(self, center: numpy.typing.ArrayLike, radius: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -340,7 +340,7 @@ class Circle:
         (2,) centre [m].
         """
     @center.setter
-    def center(self, arg1: typing.Any) -> None:
+    def center(self, arg1: numpy.typing.ArrayLike) -> None:
         ...
     @property
     def radius(self) -> float:
@@ -367,7 +367,7 @@ class Obstacles:
     -----
     The properties return copies: assign a new value to change one.
     """
-    def __init__(self, points: typing.Any = None, polygons: typing.Any = None, circles: typing.Any = None) -> None:
+    def __init__(self, points: numpy.typing.ArrayLike | None = None, polygons: collections.abc.Sequence[ConvexPolygon | numpy.typing.ArrayLike] | None = None, circles: collections.abc.Sequence[Circle | numpy.typing.ArrayLike] | None = None) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -377,7 +377,7 @@ class Obstacles:
         list of Circle (a copy).
         """
     @circles.setter
-    def circles(self, arg1: typing.Any) -> None:
+    def circles(self, arg1: collections.abc.Sequence[Circle | numpy.typing.ArrayLike] | None) -> None:
         ...
     @property
     def points(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
@@ -385,7 +385,7 @@ class Obstacles:
         (M, 2) float64 obstacle points [m] (a copy).
         """
     @points.setter
-    def points(self, arg1: typing.Any) -> None:
+    def points(self, arg1: numpy.typing.ArrayLike | None) -> None:
         ...
     @property
     def polygons(self) -> list[ConvexPolygon]:
@@ -393,7 +393,7 @@ class Obstacles:
         list of ConvexPolygon (a copy).
         """
     @polygons.setter
-    def polygons(self, arg1: typing.Any) -> None:
+    def polygons(self, arg1: collections.abc.Sequence[ConvexPolygon | numpy.typing.ArrayLike] | None) -> None:
         ...
 class CertificateSettings:
     """
@@ -532,7 +532,9 @@ class AdaptiveSettings:
     ``validate`` (through OptimizerSettings): robot_radius, clearance_margin >= 0 [m];
     check_tolerance, time_budget [s], B_min [m], intrusion_scale [m], clutter_d_min, shift_step [m],
     rotate_step [rad] > 0; B_max >= B_min; max_attempts, iterations_max >= 1;
-    proximity_power in [0, 8]; bending_k in [0, 10].
+    proximity_power in [0, 8]; bending_k in [0, 10]; lattice_offset, lattice_step [m],
+    lattice_turn_step [rad] > 0; lattice_turn in (0, pi/2]; at most 201 offsets, 61 headings
+    and 4000 lattice states.
     """
     def __init__(self, **kwargs) -> None:
         ...
@@ -633,6 +635,46 @@ class AdaptiveSettings:
         """
     @lateral_push.setter
     def lateral_push(self, arg0: bool) -> None:
+        ...
+    @property
+    def lattice(self) -> bool:
+        """
+        a start candidate from the offset x heading lattice (dynamic programming)
+        """
+    @lattice.setter
+    def lattice(self, arg0: bool) -> None:
+        ...
+    @property
+    def lattice_offset(self) -> float:
+        """
+        largest lateral offset of a lattice station [m]
+        """
+    @lattice_offset.setter
+    def lattice_offset(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def lattice_step(self) -> float:
+        """
+        lattice offset resolution [m]
+        """
+    @lattice_step.setter
+    def lattice_step(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def lattice_turn(self) -> float:
+        """
+        largest heading change of a lattice station [rad]
+        """
+    @lattice_turn.setter
+    def lattice_turn(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def lattice_turn_step(self) -> float:
+        """
+        lattice heading resolution [rad]
+        """
+    @lattice_turn_step.setter
+    def lattice_turn_step(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def max_attempts(self) -> int:
@@ -1081,7 +1123,7 @@ class SpringPathOptimizer:
     """
     def __init__(self, potential: HyperellipticPotential, settings: OptimizerSettings = ...) -> None:
         ...
-    def optimize(self, P: typing.Any, theta: typing.Any, obstacles: typing.Any = None, *, rest_lengths_p: typing.Any = None, rest_lengths_q: typing.Any = None) -> OptimizerResult:
+    def optimize(self, P: numpy.typing.ArrayLike, theta: numpy.typing.ArrayLike, obstacles: numpy.typing.ArrayLike | None = None, *, rest_lengths_p: numpy.typing.ArrayLike | None = None, rest_lengths_q: numpy.typing.ArrayLike | None = None) -> OptimizerResult:
         """
         Optimise robot 1's pathway points and the object headings against obstacle points.
         
@@ -1132,7 +1174,7 @@ class OccupancyGrid:
         """
         A rows x cols grid of cell size resolution [m] with every cell set to value (0, 100 or -1).
         """
-    def __init__(self, cells: typing.Any, resolution: typing.SupportsFloat | typing.SupportsIndex, origin: typing.Any) -> None:
+    def __init__(self, cells: numpy.typing.ArrayLike, resolution: typing.SupportsFloat | typing.SupportsIndex, origin: numpy.typing.ArrayLike) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -1144,7 +1186,7 @@ class OccupancyGrid:
         """
         (2,) world position of a cell's centre [m].
         """
-    def cell_of(self, point: typing.Any) -> tuple[int, int]:
+    def cell_of(self, point: numpy.typing.ArrayLike) -> tuple[int, int]:
         """
         (row, col) of the cell containing a world point [m]; may be out of bounds.
         """
@@ -1164,7 +1206,7 @@ class OccupancyGrid:
         (rows, cols) int8 copy of the cells, row 0 at the lowest y; assign an array of the same shape to change them
         """
     @cells.setter
-    def cells(self, arg1: typing.Any) -> None:
+    def cells(self, arg1: numpy.typing.ArrayLike) -> None:
         ...
     @property
     def cols(self) -> int:
@@ -1177,7 +1219,7 @@ class OccupancyGrid:
         (2,) world position of cell (0, 0)'s lower-left corner [m]
         """
     @origin.setter
-    def origin(self, arg1: typing.Any) -> None:
+    def origin(self, arg1: numpy.typing.ArrayLike) -> None:
         ...
     @property
     def resolution(self) -> float:
@@ -1310,7 +1352,7 @@ class Workspace:
         (2,) lower-left corner [m]
         """
     @lower.setter
-    def lower(self, arg1: typing.Any) -> None:
+    def lower(self, arg1: numpy.typing.ArrayLike) -> None:
         ...
     @property
     def upper(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
@@ -1318,7 +1360,7 @@ class Workspace:
         (2,) upper-right corner [m], > lower
         """
     @upper.setter
-    def upper(self, arg1: typing.Any) -> None:
+    def upper(self, arg1: numpy.typing.ArrayLike) -> None:
         ...
     @property
     def wall_thickness(self) -> float:
@@ -1340,7 +1382,7 @@ class BoxObstacle:
     """
     A box obstacle: centre (2,) [m], full sizes size_x, size_y [m] > 0, rotation theta [rad].
     """
-    def __init__(self, center: typing.Any, size_x: typing.SupportsFloat | typing.SupportsIndex, size_y: typing.SupportsFloat | typing.SupportsIndex, theta: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+    def __init__(self, center: numpy.typing.ArrayLike, size_x: typing.SupportsFloat | typing.SupportsIndex, size_y: typing.SupportsFloat | typing.SupportsIndex, theta: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -1350,7 +1392,7 @@ class BoxObstacle:
         (2,) centre [m]
         """
     @center.setter
-    def center(self, arg1: typing.Any) -> None:
+    def center(self, arg1: numpy.typing.ArrayLike) -> None:
         ...
     @property
     def size_x(self) -> float:
@@ -1387,11 +1429,11 @@ class ObstacleSet:
         ...
     def __repr__(self) -> str:
         ...
-    def add_box(self, center: typing.Any, size_x: typing.SupportsFloat | typing.SupportsIndex, size_y: typing.SupportsFloat | typing.SupportsIndex, theta: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+    def add_box(self, center: numpy.typing.ArrayLike, size_x: typing.SupportsFloat | typing.SupportsIndex, size_y: typing.SupportsFloat | typing.SupportsIndex, theta: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
         """
         Appends a box [m, rad].
         """
-    def add_circle(self, center: typing.Any, radius: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def add_circle(self, center: numpy.typing.ArrayLike, radius: typing.SupportsFloat | typing.SupportsIndex) -> None:
         """
         Appends a circle [m].
         """
@@ -1399,7 +1441,7 @@ class ObstacleSet:
         """
         Appends an occupancy grid (copied).
         """
-    def add_polygon(self, vertices: typing.Any) -> None:
+    def add_polygon(self, vertices: numpy.typing.ArrayLike) -> None:
         """
         Appends a convex polygon, (K, 2) counter-clockwise vertices [m].
         """
@@ -2113,7 +2155,7 @@ class Scene:
         (3,) goal pose of the object
         """
     @goal.setter
-    def goal(self, arg1: typing.Any) -> None:
+    def goal(self, arg1: numpy.typing.ArrayLike) -> None:
         ...
     @property
     def heading_rule(self) -> HeadingRule:
@@ -2185,7 +2227,7 @@ class Scene:
         (N, 3) preplanned object poses as given (e.g. plan_se2's); empty: waypoints + heading_rule.
         """
     @path_poses.setter
-    def path_poses(self, arg1: typing.Any) -> None:
+    def path_poses(self, arg1: numpy.typing.ArrayLike) -> None:
         ...
     @property
     def potential(self) -> PotentialParams:
@@ -2241,7 +2283,7 @@ class Scene:
         (3,) start pose of the object (x [m], y [m], theta [rad])
         """
     @start.setter
-    def start(self, arg1: typing.Any) -> None:
+    def start(self, arg1: numpy.typing.ArrayLike) -> None:
         ...
     @property
     def waypoints(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
@@ -2249,7 +2291,7 @@ class Scene:
         (K, 2) via-points of the object's centre [m]
         """
     @waypoints.setter
-    def waypoints(self, arg1: typing.Any) -> None:
+    def waypoints(self, arg1: numpy.typing.ArrayLike) -> None:
         ...
     @property
     def workspace(self) -> Workspace:
@@ -2268,17 +2310,17 @@ class LaserScan:
     intensities=None, time=0.0, robot=0). angle_max is the last beam's angle, so
     len(ranges) = (angle_max - angle_min) / angle_increment + 1. Bad values raise ValueError naming the field.
     """
-    def __init__(self, angle_min: typing.SupportsFloat | typing.SupportsIndex, angle_max: typing.SupportsFloat | typing.SupportsIndex, angle_increment: typing.SupportsFloat | typing.SupportsIndex, range_min: typing.SupportsFloat | typing.SupportsIndex, range_max: typing.SupportsFloat | typing.SupportsIndex, ranges: typing.Any, intensities: typing.Any = None, time: typing.SupportsFloat | typing.SupportsIndex = 0.0, robot: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
+    def __init__(self, angle_min: typing.SupportsFloat | typing.SupportsIndex, angle_max: typing.SupportsFloat | typing.SupportsIndex, angle_increment: typing.SupportsFloat | typing.SupportsIndex, range_min: typing.SupportsFloat | typing.SupportsIndex, range_max: typing.SupportsFloat | typing.SupportsIndex, ranges: numpy.typing.ArrayLike, intensities: numpy.typing.ArrayLike | None = None, time: typing.SupportsFloat | typing.SupportsIndex = 0.0, robot: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
         ...
     def points_believed(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
         """
         (K, 2) returns placed with pose_believed [m].
         """
-    def points_world(self, pose: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+    def points_world(self, pose: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
         """
         (K, 2) finite returns placed in the world with the sensor pose (x, y, theta) [m].
         """
-    def to_points(self, pose: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+    def to_points(self, pose: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
         """
         (K, 2) world points [m] of the valid returns, beam order, for the sensor pose (x, y, theta).
         """
@@ -2351,7 +2393,7 @@ class OdometryDrift:
         """
         Adds the drift for a travelled distance [m] >= 0; returns the error (dx, dy, dtheta).
         """
-    def believed(self, true_pose: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+    def believed(self, true_pose: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         """
         true pose + accumulated error
         """
@@ -2889,7 +2931,7 @@ class Simulator:
         """
         SimulationResult so far
         """
-    def run(self, callback: typing.Any = None) -> SimulationResult:
+    def run(self, callback: collections.abc.Callable[[SimulationState], typing.Any] | None = None) -> SimulationResult:
         """
         Runs to the end; returns SimulationResult.
         """
@@ -2928,7 +2970,7 @@ class ScenarioFile:
     `scene` holds every setting (defaults from the C++ structs); build_scene(method, quick)
     returns the complete, validated Scene. hyperspring.scenario.Scenario wraps this.
     """
-    def build_scene(self, method: str, quick: bool = False, waypoints: typing.Any = None, realistic: bool = False) -> Scene:
+    def build_scene(self, method: str, quick: bool = False, waypoints: numpy.typing.ArrayLike | None = None, realistic: bool = False) -> Scene:
         """
         The complete, validated Scene for `method` (waypoints: given, or waypoints()).
         """
@@ -3124,7 +3166,7 @@ class Se2PlannerSettings:
         (2,) lower bound of the centre [m]
         """
     @lower.setter
-    def lower(self, arg1: typing.Any) -> None:
+    def lower(self, arg1: numpy.typing.ArrayLike) -> None:
         ...
     @property
     def margin(self) -> float:
@@ -3196,7 +3238,7 @@ class Se2PlannerSettings:
         (2,) upper bound of the centre [m]
         """
     @upper.setter
-    def upper(self, arg1: typing.Any) -> None:
+    def upper(self, arg1: numpy.typing.ArrayLike) -> None:
         ...
 class Se2PlanResult:
     """
@@ -3398,7 +3440,7 @@ class FaultSpec:
         (3,) localization_jump (dx, dy, dtheta) [m, m, rad]
         """
     @offset.setter
-    def offset(self, arg1: typing.Any) -> None:
+    def offset(self, arg1: numpy.typing.ArrayLike) -> None:
         ...
     @property
     def radius(self) -> float:
@@ -3567,7 +3609,7 @@ class SafetyRecord:
         """
         fault_start, fault_end, emergency_stop, resumed or aborted
         """
-def _view_address(points: typing.Any) -> int:
+def _view_address(points: numpy.typing.ArrayLike) -> int:
     """
     Address of the data the core sees for `points` (testing aid: equals the array's own address when no copy is made).
     """
@@ -3575,7 +3617,7 @@ def add_walls(workspace: Workspace, obstacles: Obstacles) -> Obstacles:
     """
     A copy of `obstacles` with the workspace's four walls (when walls is on) appended as polygons.
     """
-def arc_length(polyline: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+def arc_length(polyline: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
     """
     Arc-length parameter of each vertex.
     
@@ -3593,12 +3635,12 @@ def boundary_points(obstacle_set: ObstacleSet, workspace: Workspace, spacing: ty
     """
     (M, 2) points every `spacing` [m] on the set's boundaries (grids: occupied_boundary_points; walls' inner faces when workspace.walls). Laser stand-ins for the optimiser-only mode.
     """
-def certify_formation(poses: typing.Any, length: typing.SupportsFloat | typing.SupportsIndex, width: typing.SupportsFloat | typing.SupportsIndex, s1: typing.SupportsFloat | typing.SupportsIndex, s2: typing.SupportsFloat | typing.SupportsIndex, robot_radius: typing.SupportsFloat | typing.SupportsIndex, obstacles: Obstacles, settings: CertificateSettings = ..., robot_cap: typing.SupportsFloat | typing.SupportsIndex = 0.25) -> FormationCertificateResult:
+def certify_formation(poses: numpy.typing.ArrayLike, length: typing.SupportsFloat | typing.SupportsIndex, width: typing.SupportsFloat | typing.SupportsIndex, s1: typing.SupportsFloat | typing.SupportsIndex, s2: typing.SupportsFloat | typing.SupportsIndex, robot_radius: typing.SupportsFloat | typing.SupportsIndex, obstacles: Obstacles, settings: CertificateSettings = ..., robot_cap: typing.SupportsFloat | typing.SupportsIndex = 0.25) -> FormationCertificateResult:
     """
     Certify the object (length x width [m]) and the robot discs (radius [m] at local x = s1, s2 [m]) along poses (N, 3), motion between poses included. Raises ValueError on bad input.
     """
 @typing.overload
-def certify_path(poses: typing.Any, length: typing.SupportsFloat | typing.SupportsIndex, width: typing.SupportsFloat | typing.SupportsIndex, obstacles: Obstacles, settings: CertificateSettings = ...) -> CertificateResult:
+def certify_path(poses: numpy.typing.ArrayLike, length: typing.SupportsFloat | typing.SupportsIndex, width: typing.SupportsFloat | typing.SupportsIndex, obstacles: Obstacles, settings: CertificateSettings = ...) -> CertificateResult:
     """
     Certifies a sequence of object poses against obstacles on exact geometry.
     
@@ -3638,7 +3680,7 @@ def certify_path(poses: typing.Any, length: typing.SupportsFloat | typing.Suppor
         Bad shapes, non-finite values, length/width/tolerance <= 0, invalid polygons or circles.
     """
 @typing.overload
-def certify_path(poses: typing.Any, length: typing.SupportsFloat | typing.SupportsIndex, width: typing.SupportsFloat | typing.SupportsIndex, *, points: typing.Any = None, polygons: typing.Any = None, circles: typing.Any = None, corner_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.002) -> CertificateResult:
+def certify_path(poses: numpy.typing.ArrayLike, length: typing.SupportsFloat | typing.SupportsIndex, width: typing.SupportsFloat | typing.SupportsIndex, *, points: numpy.typing.ArrayLike | None = None, polygons: collections.abc.Sequence[ConvexPolygon | numpy.typing.ArrayLike] | None = None, circles: collections.abc.Sequence[Circle | numpy.typing.ArrayLike] | None = None, corner_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.002) -> CertificateResult:
     """
     Certifies a sequence of object poses against obstacles on exact geometry.
     
@@ -3687,7 +3729,7 @@ def feasibility_witness(scene: Scene, settings: Se2PlannerSettings = ...) -> Fea
     scene.path_points) and certify_path of the result. found/status 'certified', or 'none found
     within budget' (not a proof of infeasibility).
     """
-def grid_from_ros_data(data: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], width: typing.SupportsInt | typing.SupportsIndex, height: typing.SupportsInt | typing.SupportsIndex, resolution: typing.SupportsFloat | typing.SupportsIndex, origin: typing.Any, occupied_threshold: typing.SupportsInt | typing.SupportsIndex = 100, free_threshold: typing.SupportsInt | typing.SupportsIndex = 0) -> OccupancyGrid:
+def grid_from_ros_data(data: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], width: typing.SupportsInt | typing.SupportsIndex, height: typing.SupportsInt | typing.SupportsIndex, resolution: typing.SupportsFloat | typing.SupportsIndex, origin: numpy.typing.ArrayLike, occupied_threshold: typing.SupportsInt | typing.SupportsIndex = 100, free_threshold: typing.SupportsInt | typing.SupportsIndex = 0) -> OccupancyGrid:
     """
     A nav_msgs/OccupancyGrid's flat row-major data (-1, 0..100; row 0 at the origin) as an OccupancyGrid: v >= occupied_threshold -> 100, 0 <= v <= free_threshold -> 0, else -1.
     """
@@ -3707,7 +3749,7 @@ def load_scenario_file(path: str) -> ScenarioFile:
     """
     Reads and validates a scenario file.
     """
-def make_box(center: typing.Any, size_x: typing.SupportsFloat | typing.SupportsIndex, size_y: typing.SupportsFloat | typing.SupportsIndex, theta: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> ConvexPolygon:
+def make_box(center: numpy.typing.ArrayLike, size_x: typing.SupportsFloat | typing.SupportsIndex, size_y: typing.SupportsFloat | typing.SupportsIndex, theta: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> ConvexPolygon:
     """
     A box as a counter-clockwise ConvexPolygon.
     
@@ -3785,7 +3827,7 @@ def parse_scenario_text(text: str, source: str = '<string>', base_dir: str = '.'
     """
     parse_scenario: the same from YAML text.
     """
-def path_headings(path: typing.Any, rule: HeadingRule = ..., start_heading: typing.SupportsFloat | typing.SupportsIndex | None = None, goal_heading: typing.SupportsFloat | typing.SupportsIndex | None = None) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+def path_headings(path: numpy.typing.ArrayLike, rule: HeadingRule = ..., start_heading: typing.SupportsFloat | typing.SupportsIndex | None = None, goal_heading: typing.SupportsFloat | typing.SupportsIndex | None = None) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
     """
     Continuous headings along a path.
     
@@ -3806,7 +3848,7 @@ def path_headings(path: typing.Any, rule: HeadingRule = ..., start_heading: typi
     ndarray, shape (N,)
         Headings [rad]; consecutive entries differ by at most pi.
     """
-def plan_path(grid: OccupancyGrid, start: typing.Any, goal: typing.Any, settings: PlannerSettings = ..., start_heading: typing.SupportsFloat | typing.SupportsIndex | None = None, goal_heading: typing.SupportsFloat | typing.SupportsIndex | None = None) -> PlannerResult:
+def plan_path(grid: OccupancyGrid, start: numpy.typing.ArrayLike, goal: numpy.typing.ArrayLike, settings: PlannerSettings = ..., start_heading: typing.SupportsFloat | typing.SupportsIndex | None = None, goal_heading: typing.SupportsFloat | typing.SupportsIndex | None = None) -> PlannerResult:
     """
     Plan a path for the object's centre from start to goal on the grid inflated by settings.clearance.
     
@@ -3834,14 +3876,14 @@ def plan_path(grid: OccupancyGrid, start: typing.Any, goal: typing.Any, settings
     NoPathError
         Start and goal are not connected in the inflated grid.
     """
-def plan_se2(obstacles: Obstacles, start: typing.Any, goal: typing.Any, system: Se2System = ..., settings: Se2PlannerSettings = ...) -> Se2PlanResult:
+def plan_se2(obstacles: Obstacles, start: numpy.typing.ArrayLike, goal: numpy.typing.ArrayLike, system: Se2System = ..., settings: Se2PlannerSettings = ...) -> Se2PlanResult:
     """
     Plans the carried system (rectangle + both robot discs) in SE(2) with OMPL from start to goal
     (object poses (x, y, theta)) among `obstacles` (polygons and circles). Deterministic for given
     inputs and settings.seed. ValueError naming the field for bad input or a start/goal within the
     margin; RuntimeError when built without OMPL.
     """
-def polygon_signed_distance(polygon: ConvexPolygon, points: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+def polygon_signed_distance(polygon: ConvexPolygon, points: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
     """
     (M,) signed distances [m] of (M, 2) points to a convex polygon: > 0 outside, < 0 inside.
     """
@@ -3853,7 +3895,7 @@ def rasterize(obstacle_set: ObstacleSet, workspace: Workspace, resolution: typin
     workspace at `resolution` [m]. A cell is occupied when an obstacle comes within half a cell
     diagonal of its centre; grid_unknown_is_occupied marks unknown cells occupied.
     """
-def rasterize_obstacles(shapes: Obstacles, maps: collections.abc.Sequence[OccupancyGrid], unknown_is_occupied: bool, lower: typing.Any, upper: typing.Any, resolution: typing.SupportsFloat | typing.SupportsIndex) -> OccupancyGrid:
+def rasterize_obstacles(shapes: Obstacles, maps: collections.abc.Sequence[OccupancyGrid], unknown_is_occupied: bool, lower: numpy.typing.ArrayLike, upper: numpy.typing.ArrayLike, resolution: typing.SupportsFloat | typing.SupportsIndex) -> OccupancyGrid:
     """
     rasterize on exact shapes (polygons, circles) and grids (see occupancy_grid.hpp).
     """
@@ -3861,7 +3903,7 @@ def read_pgm(path: str) -> tuple[numpy.typing.NDArray[numpy.uint16], int]:
     """
     (image (H, W) uint16, row 0 the top; maxval) of a P5 or P2 PGM.
     """
-def rectangle_circle_clearance(pose: typing.Any, length: typing.SupportsFloat | typing.SupportsIndex, width: typing.SupportsFloat | typing.SupportsIndex, circle: typing.Any) -> float:
+def rectangle_circle_clearance(pose: numpy.typing.ArrayLike, length: typing.SupportsFloat | typing.SupportsIndex, width: typing.SupportsFloat | typing.SupportsIndex, circle: Circle | numpy.typing.ArrayLike) -> float:
     """
     Signed clearance between the rectangle and a circle [m]: the centre's point clearance minus the radius.
     
@@ -3874,7 +3916,7 @@ def rectangle_circle_clearance(pose: typing.Any, length: typing.SupportsFloat | 
     circle : Circle or array_like (x, y, radius)
         The disc [m].
     """
-def rectangle_point_clearance(pose: typing.Any, length: typing.SupportsFloat | typing.SupportsIndex, width: typing.SupportsFloat | typing.SupportsIndex, point: typing.Any) -> float:
+def rectangle_point_clearance(pose: numpy.typing.ArrayLike, length: typing.SupportsFloat | typing.SupportsIndex, width: typing.SupportsFloat | typing.SupportsIndex, point: numpy.typing.ArrayLike) -> float:
     """
     Signed clearance between the rectangle and a point [m].
     
@@ -3892,7 +3934,7 @@ def rectangle_point_clearance(pose: typing.Any, length: typing.SupportsFloat | t
     float
         Distance when outside, -(distance to the nearest edge) inside, 0 on the boundary [m].
     """
-def rectangle_polygon_clearance(pose: typing.Any, length: typing.SupportsFloat | typing.SupportsIndex, width: typing.SupportsFloat | typing.SupportsIndex, polygon: typing.Any) -> float:
+def rectangle_polygon_clearance(pose: numpy.typing.ArrayLike, length: typing.SupportsFloat | typing.SupportsIndex, width: typing.SupportsFloat | typing.SupportsIndex, polygon: ConvexPolygon | numpy.typing.ArrayLike) -> float:
     """
     Signed clearance between the rectangle and a convex polygon [m].
     
@@ -3910,7 +3952,7 @@ def rectangle_polygon_clearance(pose: typing.Any, length: typing.SupportsFloat |
     float
         Distance when apart, minus the separating-axis penetration depth when overlapping [m].
     """
-def resample_polyline(polyline: typing.Any, count: typing.SupportsInt | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+def resample_polyline(polyline: numpy.typing.ArrayLike, count: typing.SupportsInt | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
     """
     Points equally spaced by arc length along a polyline.
     
@@ -3950,7 +3992,7 @@ def scenario_with_profile(scenario: ScenarioFile, profile: ProfileFile) -> Scena
     """
     A copy of a ScenarioFile with the profile's coefficients and method (the CLI's --profile).
     """
-def se2_path_clearance(obstacles: Obstacles, poses: typing.Any, system: Se2System = ..., tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.002) -> float:
+def se2_path_clearance(obstacles: Obstacles, poses: numpy.typing.ArrayLike, system: Se2System = ..., tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.002) -> float:
     """
     Smallest system clearance [m] over poses (N, 3), sampled so no point moves more than tolerance.
     """
@@ -3962,7 +4004,7 @@ def se2_settings_for(scene: Scene, base: Se2PlannerSettings = ...) -> Se2Planner
     """
     base with bounds = the scene's workspace and points = scene.path_points.
     """
-def se2_system_clearance(obstacles: Obstacles, pose: typing.Any, system: Se2System = ...) -> float:
+def se2_system_clearance(obstacles: Obstacles, pose: numpy.typing.ArrayLike, system: Se2System = ...) -> float:
     """
     Exact clearance [m] of the rectangle and both discs at pose (the smallest).
     """
@@ -3970,11 +4012,11 @@ def se2_system_for(scene: Scene) -> Se2System:
     """
     The Se2System of a Scene.
     """
-def segment_free(grid: OccupancyGrid, a: typing.Any, b: typing.Any, unknown_is_occupied: bool = True) -> bool:
+def segment_free(grid: OccupancyGrid, a: numpy.typing.ArrayLike, b: numpy.typing.ArrayLike, unknown_is_occupied: bool = True) -> bool:
     """
     True when every cell the segment a -> b [m] passes through (supercover) is in bounds and not blocked.
     """
-def simulate(scene: Scene, callback: typing.Any = None) -> SimulationResult:
+def simulate(scene: Scene, callback: collections.abc.Callable[[SimulationState], typing.Any] | None = None) -> SimulationResult:
     """
     Simulator(scene).run(callback).
     """
@@ -3982,7 +4024,7 @@ def to_obstacles(obstacle_set: ObstacleSet) -> Obstacles:
     """
     Exact geometry of an ObstacleSet (boxes and merged grid cells as polygons), no walls.
     """
-def unwrap_angles(angles: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+def unwrap_angles(angles: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
     """
     Shifts angles by whole turns so consecutive entries differ by at most pi.
     
