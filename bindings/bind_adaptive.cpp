@@ -83,7 +83,7 @@ void bind_adaptive(py::module_& m) {
       .def_readonly("robot", &FormationCertificateResult::robot, "worst robot: 1 or 2");
   m.def(
       "certify_formation",
-      [](py::handle poses, double length, double width, double s1, double s2, double robot_radius,
+      [](ArrayLike poses, double length, double width, double s1, double s2, double robot_radius,
          const Obstacles& obstacles, const CertificateSettings& settings, double robot_cap) {
         auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(poses);
         if (!a || a.ndim() != 2 || a.shape(1) != 3) throw py::value_error("poses must be an (N, 3) array of floats");
