@@ -65,8 +65,17 @@ find_package(yaml-cpp 0.6 REQUIRED)
 function(hyperspring_static_library target export_name output_name)
   if(HYPERSPRING_BUILD_SHARED)
     add_library(${target} SHARED ${ARGN})
+    # Installed, each library finds its siblings in its own folder (libhyperspring_simulator.so and
+    # libhyperspring_io.so need libhyperspring.so), so a prefix outside the loader's search path
+    # works without LD_LIBRARY_PATH even for a program that does not link the core directly.
+    if(APPLE)
+      set(_hyperspring_origin "@loader_path")
+    else()
+      set(_hyperspring_origin "$ORIGIN")
+    endif()
     set_target_properties(${target} PROPERTIES VERSION ${PROJECT_VERSION}
-      SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR} WINDOWS_EXPORT_ALL_SYMBOLS ON)
+      SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR} WINDOWS_EXPORT_ALL_SYMBOLS ON
+      INSTALL_RPATH "${_hyperspring_origin}")
     if(NOT APPLE AND NOT WIN32)
       target_link_options(${target} PRIVATE
         "LINKER:--version-script=${PROJECT_SOURCE_DIR}/cmake/hyperspring_exports.map"

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Runs every test: sets the machine up (scripts/setup.sh), builds the C++ core
 # and its GoogleTest suite (ctest), installs the CMake package and builds the
-# examples against it with find_package(hyperspring) (and again as shared libraries
-# without the simulator: scripts/check_shared.sh), checks the Python stubs, runs mypy,
+# examples against it with find_package(hyperspring) (and again as shared libraries, without
+# and with the simulator: scripts/check_shared.sh), checks the Python stubs, runs mypy,
 # checks the wheel (scripts/check_wheel.sh), runs pytest, then rebuilds the C++
 # tests with ASan+UBSan and runs them again.
 # Exits non-zero on the first failure.
@@ -30,7 +30,7 @@ for exe in build/consumer/example_*; do
   echo "-- running $exe"; "$exe" > /dev/null
 done
 
-echo "== shared libraries, no simulator, no Box2D: install + find_package consumer (scripts/check_shared.sh)"
+echo "== shared libraries without the simulator (no Box2D) and with it: install + find_package consumers (scripts/check_shared.sh)"
 bash scripts/check_shared.sh
 
 echo "== size rules (files <= 500 lines, functions <= 80) and Python stubs in sync"
