@@ -67,6 +67,8 @@ std::vector<double> node_costs(const PosesRef& base, const PointsRef& points, co
   const double extent = std::hypot(std::max(hx, std::max(std::abs(g.s1), std::abs(g.s2)) + g.robot_radius),
                                    std::max(hy, g.robot_radius));
   const double reach = extent + lat.offset(lat.K - 1) + target;
+  const double ex_half = std::max(hx, std::max(std::abs(g.s1), std::abs(g.s2)) + g.robot_radius);  // object and discs
+  const double ey_half = std::max(hy, g.robot_radius);
   const PointGrid grid(points, std::max(0.1, reach / 4.0));
   std::vector<double> cost(static_cast<std::size_t>(n) * S, std::numeric_limits<double>::infinity());
   std::vector<Vector2d> near;
@@ -83,11 +85,20 @@ std::vector<double> node_costs(const PosesRef& base, const PointsRef& points, co
       const Vector2d e(std::cos(th), std::sin(th));
       const double ex = e.dot(nrm), ey = e.x() * nrm.y() - e.y() * nrm.x();  // the normal in the turned frame
       std::fill(dmin.begin(), dmin.end(), target);
+      const double o_max = lat.offset(lat.K - 1), x_reach = ex_half + target + o_max * std::abs(ex);
       for (const Vector2d& rel : near) {
         const double x0 = e.dot(rel), y0 = e.x() * rel.y() - e.y() * rel.x();
-        for (int k = 0; k < lat.K; ++k) {
-          if (end && k != lat.ko) continue;
+        if (std::abs(x0) > x_reach) continue;  // beyond the cap for every offset
+        int k0 = 0, k1 = lat.K - 1;  // the offsets for which |y| can be within the cap
+        if (std::abs(ey) > 0.1) {
+          const double a0 = (y0 - (ey_half + target)) / ey, a1 = (y0 + (ey_half + target)) / ey;
+          k0 = std::max(k0, static_cast<int>(std::floor(std::min(a0, a1) / lat.step)) + lat.ko);
+          k1 = std::min(k1, static_cast<int>(std::ceil(std::max(a0, a1) / lat.step)) + lat.ko);
+        }
+        if (end) k0 = std::max(k0, lat.ko), k1 = std::min(k1, lat.ko);
+        for (int k = k0; k <= k1; ++k) {
           const double o = lat.offset(k), x = x0 - o * ex, y = y0 - o * ey;
+          if (std::abs(x) - hx >= dmin[k] && !discs) continue;  // cannot lower the minimum
           double d = rectangle_distance(x, y, hx, hy);
           if (discs) d = std::min({d, std::hypot(x - g.s1, y) - g.robot_radius, std::hypot(x - g.s2, y) - g.robot_radius});
           dmin[k] = std::min(dmin[k], d);
