@@ -175,11 +175,65 @@ TEST(AdaptiveCorrection, HeadingExplorationReachesTheSlalomWeave) {
   OptimizerSettings on = adaptive_settings(), off = adaptive_settings();
   on.adaptive.max_attempts = off.adaptive.max_attempts = 40;
   off.adaptive.heading_exploration = false;
+  on.adaptive.lattice = off.adaptive.lattice = false;  // the shifted / repaired candidates alone
   const OptimizerResult r_off = SpringPathOptimizer(kObject, off).optimize(s.P, s.theta, pts);
   const OptimizerResult r_on = SpringPathOptimizer(kObject, on).optimize(s.P, s.theta, pts);
   EXPECT_EQ(r_off.certified_attempt, -1);
   EXPECT_GE(r_on.certified_attempt, 0);
   EXPECT_TRUE(certified_on(r_on, pts));
+}
+
+namespace {
+// Four 0.8 m pallets alternating sides 2 m apart, each 0.12 m into the straight path's band, aisle walls at ±1.6 m.
+RowMatrixX2d tight_slalom() {
+  RowMatrixX2d pts = stack(stack(box_points(1.6, -0.92, 2.4, -0.12), box_points(3.6, 0.12, 4.4, 0.92)),
+                           stack(box_points(5.6, -0.92, 6.4, -0.12), box_points(7.6, 0.12, 8.4, 0.92)));
+  RowMatrixX2d walls(2 * 521, 2);
+  for (int k = 0; k <= 520; ++k) {
+    walls.row(2 * k) << -1.5 + 0.025 * k, 1.6;
+    walls.row(2 * k + 1) << -1.5 + 0.025 * k, -1.6;
+  }
+  return stack(pts, walls);
+}
+}  // namespace
+
+TEST(AdaptiveCorrection, TheLatticeCandidateWeavesThroughATightSlalom) {
+  Straight s{RowMatrixX2d(40, 2), VectorXd::Zero(40)};
+  for (Eigen::Index i = 0; i < 40; ++i) s.P.row(i) << -0.75 + 10.0 * static_cast<double>(i) / 39, 0.0;
+  const RowMatrixX2d pts = tight_slalom();
+  OptimizerSettings on = adaptive_settings(), off = adaptive_settings();
+  on.adaptive.heading_exploration = off.adaptive.heading_exploration = false;  // the lattice's own effect
+  off.adaptive.lattice = false;
+  const OptimizerResult r_off = SpringPathOptimizer(kObject, off).optimize(s.P, s.theta, pts);
+  const OptimizerResult r_on = SpringPathOptimizer(kObject, on).optimize(s.P, s.theta, pts);
+  EXPECT_EQ(r_off.certified_attempt, -1);  // the springs alone, at any strength, do not weave
+  ASSERT_GE(r_on.certified_attempt, 0);
+  EXPECT_EQ(r_on.attempts[static_cast<std::size_t>(r_on.certified_attempt)].kind.rfind("lattice", 0), 0u);
+  EXPECT_TRUE(certified_on(r_on, pts));
+  // The ends stay where they were; the weave turns the object (headings beyond ±0.2 rad).
+  EXPECT_LT((r_on.P.row(0) - s.P.row(0)).norm(), 1e-12);
+  EXPECT_LT((r_on.P.row(39) - s.P.row(39)).norm(), 1e-12);
+  EXPECT_GT(r_on.theta.cwiseAbs().maxCoeff(), 0.2);
+  // Deterministic: the same input gives the same path, bit for bit.
+  const OptimizerResult again = SpringPathOptimizer(kObject, on).optimize(s.P, s.theta, pts);
+  EXPECT_EQ(again.P, r_on.P);
+  EXPECT_EQ(again.theta, r_on.theta);
+}
+
+TEST(AdaptiveCorrection, ValidatesTheLatticeSettingsByName) {
+  OptimizerSettings s = adaptive_settings();
+  s.adaptive.lattice_step = 0.0;
+  EXPECT_INVALID(validate(s), "adaptive.lattice_step");
+  s = adaptive_settings();
+  s.adaptive.lattice_turn = 2.0;
+  EXPECT_INVALID(validate(s), "adaptive.lattice_turn");
+  s = adaptive_settings();
+  s.adaptive.lattice_offset = 6.0;  // 241 offsets: 201 at most
+  EXPECT_INVALID(validate(s), "offsets");
+  s = adaptive_settings();
+  s.adaptive.lattice_offset = 2.0;  // 81 offsets × 61 headings > 4000 states
+  s.adaptive.lattice_turn_step = 0.02;
+  EXPECT_INVALID(validate(s), "states");
 }
 
 TEST(AdaptiveCorrection, ValidatesItsSettingsByName) {
