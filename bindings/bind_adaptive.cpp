@@ -53,7 +53,7 @@ and 4000 lattice states.
                             "lattice_offset", "lattice_step", "lattice_turn", "lattice_turn_step"});
       });
   py::class_<AdaptiveAttempt>(m, "AdaptiveAttempt", "One attempt of an adaptive correction.")
-      .def_readonly("kind", &AdaptiveAttempt::kind, "unchanged, rule, escalated, shifted or repair")
+      .def_readonly("kind", &AdaptiveAttempt::kind, "unchanged, rule, escalated, lattice, lattice_springs, repair or shifted")
       .def_readonly("B", &AdaptiveAttempt::B, "push coefficient used [m]")
       .def_readonly("d_min", &AdaptiveAttempt::d_min, "cut-off used")
       .def_readonly("k", &AdaptiveAttempt::k, "spring constant used")

@@ -17,7 +17,7 @@ struct AdaptiveSettings {
   double check_tolerance = 0.01;   ///< the self-check's corner tolerance [m] > 0
   // ---- escalation ----
   double time_budget = 2.0;  ///< wall-clock safety net of one correction [s] > 0 (checked between attempts)
-  int max_attempts = 24;      ///< attempts (optimiser runs) at most, ≥ 1 (the deterministic bound)
+  int max_attempts = 24;      ///< attempts at most (optimiser runs, or certificate checks of a path as it is), ≥ 1 (the deterministic bound)
   // ---- the coefficient rule (docs/method.md) ----
   bool adapt_coefficients = true;  ///< false: the potential's and settings' coefficients as given
   double B_min = 0.02;             ///< push coefficient where the path clears [m] > 0
@@ -44,7 +44,7 @@ struct AdaptiveSettings {
 
 /// One attempt of an adaptive correction.
 struct AdaptiveAttempt {
-  std::string kind;          ///< "unchanged", "rule", "escalated", "shifted", "repair"
+  std::string kind;          ///< "unchanged", "rule", "escalated", "lattice", "lattice_springs", "repair", "shifted"
   double B = 0.0;            ///< push coefficient used [m]
   double d_min = 0.0;        ///< cut-off used
   double k = 0.0;            ///< spring constant used
