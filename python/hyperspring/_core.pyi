@@ -771,7 +771,7 @@ class AdaptiveAttempt:
     @property
     def kind(self) -> str:
         """
-        unchanged, rule, escalated, shifted or repair
+        unchanged, rule, escalated, lattice, lattice_springs, repair or shifted
         """
     @property
     def seconds(self) -> float:
