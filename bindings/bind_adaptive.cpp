@@ -15,6 +15,8 @@ struct, every field settable by keyword or from a coefficient profile. Ranges ar
 ``validate`` (through OptimizerSettings): robot_radius, clearance_margin >= 0 [m];
 check_tolerance, time_budget [s], B_min [m], intrusion_scale [m], clutter_d_min, shift_step [m],
 rotate_step [rad] > 0; B_max >= B_min; max_attempts, iterations_max >= 1;
+uncertified_speed_fraction in (0, 1]; uncertified_stop_distance >= 0 [m] (both read by the
+closed loop only: docs/method.md, "When nothing certifies");
 proximity_power in [0, 8]; bending_k in [0, 10]; lattice_offset, lattice_step [m],
 lattice_turn_step [rad] > 0; lattice_turn in (0, pi/2]; at most 201 offsets, 61 headings
 and 4000 lattice states.
@@ -25,6 +27,10 @@ and 4000 lattice states.
       .HS_RW(AdaptiveSettings, check_tolerance, "self-check's corner tolerance [m]")
       .HS_RW(AdaptiveSettings, time_budget, "wall-clock budget of one correction [s]")
       .HS_RW(AdaptiveSettings, max_attempts, "attempts at most")
+      .HS_RW(AdaptiveSettings, uncertified_speed_fraction,
+             "closed loop, nothing certified: the carrot's cruise speed x this, in (0, 1]")
+      .HS_RW(AdaptiveSettings, uncertified_stop_distance,
+             "closed loop, nothing certified: stop this far before the first unclear pose [m] >= 0")
       .HS_RW(AdaptiveSettings, adapt_coefficients, "choose B, d_min, iterations from the scan (the rule)")
       .HS_RW(AdaptiveSettings, B_min, "B where the path clears [m]")
       .HS_RW(AdaptiveSettings, B_max, "B at full intrusion [m]")
@@ -47,6 +53,7 @@ and 4000 lattice states.
       .def("__repr__", [](const AdaptiveSettings& s) {
         return fields_repr(s, "AdaptiveSettings",
                            {"robot_radius", "clearance_margin", "check_tolerance", "time_budget", "max_attempts",
+                            "uncertified_speed_fraction", "uncertified_stop_distance",
                             "adapt_coefficients", "B_min", "B_max", "intrusion_scale", "clutter_d_min",
                             "iterations_max", "proximity_weighting", "proximity_power", "lateral_push", "bending",
                             "bending_k", "heading_exploration", "shift_step", "rotate_step", "lattice",

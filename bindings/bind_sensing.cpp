@@ -71,7 +71,11 @@ len(ranges) = (angle_max - angle_min) / angle_increment + 1. Bad values raise Va
       .value("timeout", EventKind::timeout, "simulated time ran out")
       .value("stopped", EventKind::stopped, "request_stop() or stop_on_collision")
       .value("emergency_stop", EventKind::emergency_stop, "the safety monitor stopped the robots (see safety_log)")
-      .value("aborted", EventKind::aborted, "the safety monitor ended the run, object held (see safety_log)");
+      .value("aborted", EventKind::aborted, "the safety monitor ended the run, object held (see safety_log)")
+      .value("uncertified_slowdown", EventKind::uncertified_slowdown,
+             "adaptive: a replan certified nothing; the robots follow the best path slowly")
+      .value("uncertified_stop", EventKind::uncertified_stop,
+             "adaptive: stopped short of the uncertified path's first unclear pose, waiting for a replan");
 }
 
 }  // namespace hyperspring::bindings

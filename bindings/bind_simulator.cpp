@@ -322,7 +322,10 @@ void bind_events_and_state(py::module_& m) {
       .HS_RO(ReplanRecord, theta, "(M,) headings [rad]")
       .HS_RO(ReplanRecord, obstacle_points, "scan points given to the optimiser")
       .HS_RO(ReplanRecord, active_points, "points with a push on the final path")
-      .HS_RO(ReplanRecord, wall_time, "optimiser wall time [s]");
+      .HS_RO(ReplanRecord, wall_time, "optimiser wall time [s]")
+      .HS_RO(ReplanRecord, uncertified, "adaptive: nothing certified; followed slowly up to stop_parameter")
+      .HS_RO(ReplanRecord, unclear_parameter, "path parameter [points] where the clearance vs the scan is first <= 0 (inf: nowhere)")
+      .HS_RO(ReplanRecord, stop_parameter, "path parameter [points] the carrot stops at (inf: no stop)");
 }
 
 void bind_result(py::module_& m) {
@@ -384,6 +387,8 @@ robot1_believed, robot2_believed (T, 3) [m, m, rad]; clearance, robot_clearance 
       .HS_RO(SimulationResult, preplanned_clearance_prior, "certified clearance of the preplanned path, prior map [m]")
       .HS_RO(SimulationResult, preplanned_clearance_true, "... against the truth [m]")
       .HS_RO(SimulationResult, replans, "")
+      .HS_RO(SimulationResult, uncertified_replans, "adaptive: replans that certified nothing")
+      .HS_RO(SimulationResult, uncertified_stops, "adaptive: uncertified_stop events")
       .HS_RO(SimulationResult, object_robot_contacts, "Box2D contacts object-robots (filtered: 0)")
       .HS_RO(SimulationResult, wall_time, "[s]")
       .HS_RO(SimulationResult, optimizer_wall_time, "[s]")

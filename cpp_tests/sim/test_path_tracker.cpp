@@ -1,6 +1,8 @@
 // The tracker alone: reference interpolation, carrot speed, waiting, braking, commands.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "hyperspring/formation.hpp"
 #include "sim/path_tracker.hpp"
 
@@ -84,4 +86,41 @@ TEST(PathTracker, CommandIsFeedForwardPlusProportional) {
   const hs::Vector2d expected = ff + scene.controller.kp * (c.setpoint[0] - believed[0]);
   EXPECT_EQ(c.velocity[0], expected);
   EXPECT_NEAR(c.velocity[0].y(), scene.controller.kp * 0.1, 1e-12);
+}
+
+// docs/method.md, "When nothing certifies": slower carrot, stop before the unclear parameter.
+TEST(PathTracker, HoldSlowsTheCarrotAndStopsItShortOfTheUnclearPose) {
+  const hs::Scene scene;
+  const double dt = 0.05;
+  hd::PathTracker t = straight(scene, 10, dt);  // 1 m segments
+  t.hold_before(4.5, 0.3, 0.25);
+  EXPECT_TRUE(t.holding());
+  EXPECT_NEAR(t.hold_limit(), 4.2, 1e-12);
+  EXPECT_NEAR(t.hold_gap(), 0.3, 1e-12);
+  t.advance_carrot(on_setpoints(t));
+  EXPECT_NEAR(t.sigma(), 0.25 * scene.controller.cruise_speed * dt, 1e-12);
+  for (int k = 0; k < 2000 && !t.at_hold(); ++k) t.advance_carrot(on_setpoints(t));
+  EXPECT_TRUE(t.at_hold());
+  EXPECT_DOUBLE_EQ(t.sigma(), 4.2);
+  for (int k = 0; k < 20; ++k) t.advance_carrot(on_setpoints(t));
+  EXPECT_DOUBLE_EQ(t.sigma(), 4.2);  // it stays there
+  EXPECT_FALSE(t.at_end());
+}
+
+TEST(PathTracker, HoldNeverGoesBehindTheStartAndANewPathLiftsIt) {
+  const hs::Scene scene;
+  hd::PathTracker t = straight(scene, 10, 0.05);
+  t.hold_before(0.1, 0.5, 0.3);  // the stop would lie behind the start
+  EXPECT_EQ(t.hold_limit(), 0.0);
+  t.advance_carrot(on_setpoints(t));
+  EXPECT_EQ(t.sigma(), 0.0);
+  EXPECT_TRUE(t.at_hold());
+  t.hold_before(std::numeric_limits<double>::infinity(), 0.5, 0.3);  // nowhere unclear: the end less the stop
+  EXPECT_NEAR(t.hold_limit(), 8.5, 1e-12);
+  const hs::PoseMatrix poses = t.poses();
+  const hs::RowMatrixX2d P = t.P();
+  const hs::VectorXd pre = t.pre_index();
+  t.set_path(poses, P, P, pre);
+  EXPECT_FALSE(t.holding());
+  EXPECT_FALSE(t.at_hold());
 }

@@ -3,6 +3,7 @@
 
 #include <limits>
 
+#include "hyperspring/geometry/formation_certificate.hpp"
 #include "sim/replanner.hpp"
 
 namespace hs = hyperspring;
@@ -71,4 +72,37 @@ TEST(Replanner, GatherCullsFarReturnsAndThinsPerCell) {
   scan.ranges << 1.05, 1.05 + 1e-4, far, inf;  // two in one cell, one beyond reach, one no return
   rp.gather(scan, path);
   EXPECT_EQ(rp.points(), 1);
+}
+
+// docs/method.md, "When nothing certifies": where a path first stops being clear of the scan.
+TEST(Replanner, FirstUnclearParameterFindsWhereThePathFirstTouchesTheScan) {
+  // Object L = 2, H = 0.4 centred on x = 0 … 5.8 (0.2 m apart), discs r = 0.2 at ±0.75;
+  // a line of sensed points across the path at x = 3.5: the front (x + 1) reaches it at x = 2.5.
+  const int n = 30;
+  hs::PoseMatrix poses(n, 3);
+  for (int i = 0; i < n; ++i) poses.row(i) << 0.2 * i, 0.0, 0.0;
+  hs::Obstacles wall;
+  wall.points.resize(41, 2);
+  for (int k = 0; k < 41; ++k) wall.points.row(k) << 3.5, -1.0 + 0.05 * k;
+  hs::CertificateSettings cs;
+  cs.corner_tolerance = 0.01;
+  const double u = hd::first_unclear_parameter(poses, 2.0, 0.4, -0.75, 0.75, 0.2, wall, cs, 0.02);
+  EXPECT_GT(u, 12.0);   // x = 2.4: still 0.1 m clear
+  EXPECT_LE(u, 12.5);   // x = 2.5: touching
+  // Clear up to u (its step's start), not clear over the step after it.
+  const hs::PoseMatrix up_to = poses.topRows(12);
+  EXPECT_GT(hs::certify_formation(up_to, 2.0, 0.4, -0.75, 0.75, 0.2, wall, cs).clearance_lower_bound, 0.0);
+  hs::PoseMatrix past(2, 3);
+  past.row(0) << 0.2 * u, 0.0, 0.0;
+  past.row(1) << 0.2 * u + 0.02, 0.0, 0.0;
+  EXPECT_LE(hs::certify_formation(past, 2.0, 0.4, -0.75, 0.75, 0.2, wall, cs).clearance_lower_bound, 0.0);
+  // Nothing in the way: +inf; already touching at the start: 0.
+  hs::Obstacles none;
+  none.points.resize(0, 2);
+  EXPECT_EQ(hd::first_unclear_parameter(poses, 2.0, 0.4, -0.75, 0.75, 0.2, none, cs, 0.02),
+            std::numeric_limits<double>::infinity());
+  hs::Obstacles at_start;
+  at_start.points.resize(1, 2);
+  at_start.points << 0.9, 0.0;
+  EXPECT_EQ(hd::first_unclear_parameter(poses, 2.0, 0.4, -0.75, 0.75, 0.2, at_start, cs, 0.02), 0.0);
 }

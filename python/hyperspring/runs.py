@@ -36,7 +36,8 @@ SERIES = ("t", "object_true", "object_believed", "object_reference", "robot1_tru
 SUMMARY = ("reached_goal", "collided", "object_collided", "robot_collided", "dropped", "timed_out", "stopped",
            "time", "path_length", "min_clearance", "min_robot_clearance", "max_formation_error", "max_joint_force",
            "goal_position_error", "goal_heading_error", "preplanned_clearance_prior", "preplanned_clearance_true",
-           "replans", "wall_time", "optimizer_wall_time", "real_time_factor")
+           "replans", "uncertified_replans", "uncertified_stops", "wall_time", "optimizer_wall_time",
+           "real_time_factor")
 #: the event kinds that are collisions (metrics.json lists them)
 COLLISION_KINDS = (_core.EventKind.object_collision, _core.EventKind.robot_collision)
 
@@ -132,6 +133,8 @@ class SavedResult:
     preplanned_clearance_prior: float = math.inf
     preplanned_clearance_true: float = math.inf
     replans: int = 0
+    uncertified_replans: int = 0
+    uncertified_stops: int = 0
     wall_time: float = 0.0
     optimizer_wall_time: float = 0.0
     real_time_factor: float = 0.0

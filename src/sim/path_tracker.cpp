@@ -26,6 +26,37 @@ void PathTracker::set_path(const PoseMatrix& poses, const RowMatrixX2d& P, const
   for (Eigen::Index j = 0; j + 1 < m; ++j)
     seg_len_[j] = std::max((P.row(j + 1) - P.row(j)).norm(), (Q.row(j + 1) - Q.row(j)).norm());
   sigma_ = 0.0;
+  holding_ = false;
+  speed_fraction_ = 1.0;
+}
+
+double PathTracker::arc_to(double s) const {
+  const Eigen::Index m = poses_.rows();
+  double out = 0.0;
+  for (Eigen::Index j = 0; j + 1 < m && static_cast<double>(j) < s; ++j)
+    out += seg_len_[j] * std::min(1.0, s - static_cast<double>(j));
+  return out;
+}
+
+void PathTracker::hold_before(double unclear, double stop_distance, double speed_fraction) {
+  const Eigen::Index m = poses_.rows();
+  const double end = static_cast<double>(m - 1);
+  holding_ = true;
+  speed_fraction_ = speed_fraction;
+  unclear_ = std::clamp(unclear, 0.0, end);
+  const double target = arc_to(unclear_) - stop_distance;  // [m] from σ = 0
+  limit_ = 0.0;
+  if (target <= 0.0) return;
+  double walked = 0.0;
+  for (Eigen::Index j = 0; j + 1 < m; ++j) {
+    const double len = seg_len_[j];
+    if (walked + len >= target) {
+      limit_ = static_cast<double>(j) + (len > 1e-12 ? (target - walked) / len : 0.0);
+      return;
+    }
+    walked += len;
+  }
+  limit_ = end;
 }
 
 Pose2 PathTracker::reference_pose(double s) const {
@@ -55,6 +86,10 @@ void PathTracker::advance_carrot(const std::array<Vector2d, 2>& believed) {
   double lag = 0.0;
   for (int i = 0; i < 2; ++i) lag = std::max(lag, (setpoint(ref, i) - believed[static_cast<std::size_t>(i)]).norm());
   if (lag > controller_.lookahead) return;  // wait for the robots
+  if (holding_) {
+    advance_held(controller_.cruise_speed * speed_fraction_ * dt_);
+    return;
+  }
   // Brake toward the end: the carrot is never faster than a robot that decelerates at half
   // its limit could stop within the remaining path, so the robots do not overshoot the goal.
   const double v_stop = std::sqrt(max_acceleration_ * remaining_length());
@@ -67,6 +102,25 @@ void PathTracker::advance_carrot(const std::array<Vector2d, 2>& believed) {
     if (len <= 1e-12 || budget >= rest) {
       budget -= std::max(rest, 0.0);
       sigma_ = static_cast<double>(j + 1);
+    } else {
+      sigma_ += budget / len;
+      budget = 0.0;
+    }
+  }
+}
+
+// Under a hold: braking toward the limit as toward the goal, then standing at it.
+void PathTracker::advance_held(double budget) {
+  const double to_limit = std::max(0.0, arc_to(limit_) - arc_to(sigma_));
+  budget = std::min(budget, std::max(std::sqrt(max_acceleration_ * to_limit), 0.02) * dt_);
+  while (budget > 0.0 && sigma_ < limit_) {
+    const Eigen::Index j = static_cast<Eigen::Index>(std::floor(sigma_));
+    const double len = seg_len_[j];
+    const double seg_end = std::min(static_cast<double>(j + 1), limit_);
+    const double rest = (seg_end - sigma_) * len;
+    if (len <= 1e-12 || budget >= rest) {
+      budget -= std::max(rest, 0.0);
+      sigma_ = seg_end;
     } else {
       sigma_ += budget / len;
       budget = 0.0;

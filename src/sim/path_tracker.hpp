@@ -19,8 +19,18 @@ class PathTracker {
   /// `dt`: the control period [s].
   PathTracker(const Scene& scene, double dt);
 
-  /// Tracks a new path from its start (σ = 0). `pre_index`: each point's preplanned index.
+  /// Tracks a new path from its start (σ = 0), at full speed to its end. `pre_index`: each point's preplanned index.
   void set_path(const PoseMatrix& poses, const RowMatrixX2d& P, const RowMatrixX2d& Q, const VectorXd& pre_index);
+  /// Until the next set_path: the carrot moves at `speed_fraction` × cruise_speed and stops
+  /// `stop_distance` [m] (measured like the cruise speed) before path parameter `unclear`
+  /// (docs/method.md, "When nothing certifies"); never behind σ = 0.
+  void hold_before(double unclear, double stop_distance, double speed_fraction);
+  /// A hold is set and the carrot stands at its limit.
+  bool at_hold() const { return holding_ && sigma_ >= limit_; }
+  bool holding() const { return holding_; }
+  double hold_limit() const { return limit_; }
+  /// Under a hold: the length [m] from the limit to the unclear parameter (clamped to the path's end).
+  double hold_gap() const { return arc_to(unclear_) - arc_to(limit_); }
 
   /// One control period: moves the carrot and returns the command for both robots,
   /// given their believed support positions.
@@ -44,6 +54,8 @@ class PathTracker {
 
  private:
   double remaining_length() const;
+  void advance_held(double budget);  ///< advance_carrot's move under a hold (up to limit_)
+  double arc_to(double s) const;     ///< length [m] from σ = 0 to parameter s (the carrot's measure)
 
   double s1_, s2_;
   ControllerSettings controller_;
@@ -55,6 +67,10 @@ class PathTracker {
   VectorXd seg_len_;  // per segment: larger of the two robots' displacements [m]
   double sigma_ = 0.0;  // carrot position on the path, in points
   double formation_offset_ = 0.0;
+  bool holding_ = false;     // hold_before is in force
+  double limit_ = 0.0;       // the carrot's last parameter under the hold
+  double unclear_ = 0.0;     // the hold's unclear parameter, clamped to the path
+  double speed_fraction_ = 1.0;
 };
 
 }  // namespace hyperspring::detail

@@ -125,6 +125,8 @@ void Recorder::add_event(const SimulationEvent& event) {
     case EventKind::stopped: summary_.stopped = true; break;
     case EventKind::aborted: summary_.aborted = true; break;
     case EventKind::emergency_stop: break;
+    case EventKind::uncertified_slowdown: break;
+    case EventKind::uncertified_stop: ++summary_.uncertified_stops; break;
     case EventKind::goal_reached: break;  // reached_goal is judged on the true pose at the end
   }
 }

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "hyperspring/formation.hpp"
+#include "hyperspring/geometry/formation_certificate.hpp"
 #include "sim/sim_geometry.hpp"
 
 namespace hyperspring::detail {
@@ -20,11 +21,43 @@ double preplanned_arc(const VectorXd& arc, double x) {
   return arc[j] + (x - static_cast<double>(j)) * (arc[j + 1] - arc[j]);
 }
 
+double first_unclear_parameter(const PoseMatrix& poses, double L, double H, double s1, double s2, double robot_radius,
+                               const Obstacles& sensed, const CertificateSettings& cs, double step) {
+  auto clear = [&](const PoseMatrix& two) {
+    return certify_formation(two, L, H, s1, s2, robot_radius, sensed, cs).clearance_lower_bound > 0.0;
+  };
+  const Eigen::Index n = poses.rows();
+  if (n == 0) return std::numeric_limits<double>::infinity();
+  if (!clear(poses.topRows(1))) return 0.0;
+  for (Eigen::Index i = 0; i + 1 < n; ++i) {
+    if (clear(poses.middleRows(i, 2))) continue;
+    // The largest motion of the object's far points over the segment bounds the steps.
+    const Pose2 a = poses.row(i).transpose(), b = poses.row(i + 1).transpose();
+    const double motion = (b.head<2>() - a.head<2>()).norm() + 0.5 * std::hypot(L, H) * std::abs(b.z() - a.z());
+    const int k = std::max(1, static_cast<int>(std::ceil(motion / step)));
+    PoseMatrix two(2, 3);
+    for (int q = 0; q < k; ++q) {
+      two.row(0) = (a + (b - a) * (static_cast<double>(q) / k)).transpose();
+      two.row(1) = (a + (b - a) * (static_cast<double>(q + 1) / k)).transpose();
+      if (!clear(two)) return static_cast<double>(i) + static_cast<double>(q) / k;
+    }
+    return static_cast<double>(i) + 1.0;  // only the whole segment's bound was ≤ 0: its end
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
 Replanner::Replanner(const Scene& scene, const PreplannedPath& preplanned)
-    : s1_(scene.object.s1), controller_(scene.controller), pre_(preplanned) {
+    : s1_(scene.object.s1),
+      s2_(scene.object.s2),
+      L_(scene.object.length),
+      H_(scene.object.width),
+      adaptive_(scene.optimizer.adaptive),
+      controller_(scene.controller),
+      pre_(preplanned) {
   const HyperellipticPotential potential(scene.potential_params());
   OptimizerSettings settings = scene.optimizer;
   settings.adaptive.robot_radius = scene.robot.radius;  // the adaptive self-check's discs (read by it only)
+  adaptive_.robot_radius = scene.robot.radius;
   if (scene.optimizer.model != ObstacleModel::none) optimizer_.emplace(potential, settings);
   const double reach_h = (1.0 + potential.d_min()) * std::hypot(potential.a(), potential.b());
   const double reach_b = scene.optimizer.baseline_radius + std::max(std::abs(scene.object.s1), std::abs(scene.object.s2));
@@ -156,7 +189,34 @@ void Replanner::replan(double time, const std::array<Pose2, 2>& pose_true, const
   rec.obstacle_points = static_cast<int>(count_);
   rec.active_points = out.active_points;
   rec.wall_time = std::chrono::duration<double>(wall1 - wall0).count();
+  if (out.returned_attempt >= 0 && out.certified_attempt < 0) {
+    hold_uncertified(time, out, pose_true, tracker, recorder, &rec);
+  } else {
+    uncertified_ = false;
+  }
   recorder.add_replan(std::move(rec));
+}
+
+void Replanner::hold_uncertified(double time, const OptimizerResult& out, const std::array<Pose2, 2>& pose_true,
+                                 PathTracker& tracker, Recorder& recorder, ReplanRecord* rec) {
+  Obstacles sensed;
+  sensed.points = scan_points_.topRows(count_);
+  CertificateSettings cs;
+  cs.corner_tolerance = adaptive_.check_tolerance;
+  const double unclear = first_unclear_parameter(out.object_poses, L_, H_, s1_, s2_, adaptive_.robot_radius, sensed,
+                                                 cs, controller_.point_spacing > 0.0 ? controller_.point_spacing : 0.02);
+  tracker.hold_before(unclear, adaptive_.uncertified_stop_distance, adaptive_.uncertified_speed_fraction);
+  rec->uncertified = true;
+  rec->unclear_parameter = unclear;
+  rec->stop_parameter = tracker.hold_limit();
+  ++recorder.summary().uncertified_replans;
+  if (!uncertified_) {
+    const Vector2d p1 = pose_true[0].head<2>(), p2 = pose_true[1].head<2>();
+    const Vector2d centre = centre_from_support(p1, heading_vector(formation_heading(p1, p2)), s1_);
+    const double clearance = out.attempts[static_cast<std::size_t>(out.returned_attempt)].clearance;
+    recorder.add_event(SimulationEvent{time, EventKind::uncertified_slowdown, centre, -1, clearance});
+  }
+  uncertified_ = true;
 }
 
 }  // namespace hyperspring::detail

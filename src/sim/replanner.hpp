@@ -11,6 +11,7 @@
 #include <optional>
 #include <unordered_set>
 
+#include "hyperspring/geometry/collision_certificate.hpp"
 #include "hyperspring/method/spring_path_optimizer.hpp"
 #include "hyperspring/sim/scene.hpp"
 #include "hyperspring/sim/simulator.hpp"
@@ -32,6 +33,14 @@ struct RemainingPath {
 
 /// Preplanned arc length [m] at fractional index x of a cumulative arc table (clamped).
 double preplanned_arc(const VectorXd& arc, double x);
+
+/// Where a path first is not clear of `sensed` (docs/method.md, "When nothing certifies"): the
+/// path parameter (points, fractional) of the first pose, on the linear interpolation the formation
+/// certificate uses, whose certified clearance (object rectangle and both discs) is ≤ 0; +inf if
+/// the whole path clears. Each segment is certified; an unclear one is cut into steps of at most
+/// `step` [m] of pose motion to find the first unclear step.
+double first_unclear_parameter(const PoseMatrix& poses, double L, double H, double s1, double s2, double robot_radius,
+                               const Obstacles& sensed, const CertificateSettings& cs, double step);
 
 class Replanner {
  public:
@@ -58,7 +67,13 @@ class Replanner {
   double cull_radius() const { return cull_radius_; }
 
  private:
-  double s1_;
+  /// `adaptive` reported nothing certified: slow down, stop short of the first unclear pose, record it.
+  void hold_uncertified(double time, const OptimizerResult& out, const std::array<Pose2, 2>& pose_true,
+                        PathTracker& tracker, Recorder& recorder, ReplanRecord* rec);
+
+  double s1_, s2_, L_, H_;
+  AdaptiveSettings adaptive_;  // its closed-loop fields and the self-check's radius and tolerance
+  bool uncertified_ = false;   // the last replan certified nothing (adaptive)
   ControllerSettings controller_;
   PreplannedPath pre_;
   VectorXd arc_P_, arc_Q_;  // cumulative segment lengths of the preplanned P and Q [m]

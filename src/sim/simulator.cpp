@@ -119,6 +119,7 @@ struct Simulator::Impl {
   std::atomic<bool> stop_requested{false};
   std::atomic<std::thread::id> owner{};  ///< the thread inside step/run/scan/state/result, if any
   bool collision_stop = false;  // stop_on_collision fired in the last physics period
+  bool at_hold = false;  // the carrot stood at an uncertified path's stop after the last control step
   SimulationState st;
   double wall_time = 0.0;
   std::array<Pose2, 2> believed{{Pose2::Zero(), Pose2::Zero()}};  // what the robots act on (refresh_believed)
@@ -227,6 +228,11 @@ void Simulator::Impl::control() {
     return;
   }
   detail::SupportCommand command = tracker.step({{believed[0].head<2>(), believed[1].head<2>()}});
+  // Nothing certified (adaptive): the carrot has come to the stop short of the first unclear pose.
+  if (tracker.at_hold() && !at_hold)
+    recorder.add_event(SimulationEvent{time, EventKind::uncertified_stop, world->object_pose().head<2>(), -1,
+                                       tracker.hold_gap()});
+  at_hold = tracker.at_hold();
   formation.comply(command, force, believed);
   if (safety.active()) safety.apply_wheels(time, &command.velocity);
   robot->command(command, believed);

@@ -18,6 +18,10 @@ struct AdaptiveSettings {
   // ---- escalation ----
   double time_budget = 2.0;  ///< wall-clock safety net of one correction [s] > 0 (checked between attempts)
   int max_attempts = 24;      ///< attempts (optimiser runs) at most, ≥ 1 (the deterministic bound)
+  // ---- the closed loop when nothing certifies (read by the simulator only; docs/method.md,
+  //      "When nothing certifies") ----
+  double uncertified_speed_fraction = 0.3;  ///< the carrot's cruise speed × this on an uncertified path, ∈ (0, 1]
+  double uncertified_stop_distance = 0.1;   ///< the carrot stops this far before the first unclear pose [m] ≥ 0
   // ---- the coefficient rule (docs/method.md) ----
   bool adapt_coefficients = true;  ///< false: the potential's and settings' coefficients as given
   double B_min = 0.02;             ///< push coefficient where the path clears [m] > 0

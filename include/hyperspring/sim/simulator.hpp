@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <random>
 #include <string>
@@ -47,6 +48,10 @@ enum class EventKind {
   stopped,           ///< request_stop() or a stop on collision
   emergency_stop,    ///< the safety monitor stopped the robots (SimulationResult::safety_log says why)
   aborted,           ///< the safety monitor ended the run with the object held (safety_log says why)
+  /// `adaptive` only: a replan certified nothing against the sensed scan after one that did (or
+  /// the first replan): the robots follow the best path slowly and stop short of its first unclear pose.
+  uncertified_slowdown,
+  uncertified_stop,  ///< `adaptive` only: the carrot reached that stop; the robots wait for a certified replan
 };
 
 struct SimulationEvent {
@@ -54,7 +59,10 @@ struct SimulationEvent {
   EventKind kind = EventKind::timeout;
   Vector2d position = Vector2d::Zero();  ///< where: the witness point of a collision, else the object centre [m]
   int robot = -1;                        ///< 0 or 1 for robot events, else −1
-  double value = 0.0;                    ///< clearance [m], formation error [m] or force [N] that triggered it
+  /// Clearance [m], formation error [m] or force [N] that triggered it; uncertified_slowdown: the
+  /// returned path's clearance bound against the scan [m]; uncertified_stop: how far [m] the stop
+  /// lies before the first unclear pose.
+  double value = 0.0;
 };
 
 /// A snapshot after a control step (what the observer sees).
@@ -85,6 +93,12 @@ struct ReplanRecord {
   int obstacle_points = 0;  ///< scan points given to the optimiser (after culling/thinning)
   int active_points = 0;    ///< of those, points with a non-zero push on the final path
   double wall_time = 0.0;   ///< optimiser wall time [s] (not part of hash())
+  /// `adaptive` only (not part of hash()): nothing certified, the path is followed slowly up to
+  /// `stop_parameter`; `unclear_parameter` is where its clearance against the scan first is ≤ 0
+  /// (path parameter in points, +inf if nowhere).
+  bool uncertified = false;
+  double unclear_parameter = std::numeric_limits<double>::infinity();
+  double stop_parameter = std::numeric_limits<double>::infinity();
 };
 
 struct SimulationResult {
@@ -117,6 +131,8 @@ struct SimulationResult {
   /// included) against the prior map and against the truth [m].
   double preplanned_clearance_prior = 0.0, preplanned_clearance_true = 0.0;
   int replans = 0;
+  int uncertified_replans = 0;  ///< `adaptive`: replans that certified nothing (not part of hash(); the events are)
+  int uncertified_stops = 0;    ///< `adaptive`: uncertified_stop events
   long object_robot_contacts = 0;  ///< Box2D contacts between the object and its robots (filtered: 0)
   double wall_time = 0.0;          ///< [s] (not part of hash())
   double optimizer_wall_time = 0.0;///< total over replans [s]

@@ -21,6 +21,9 @@ void AdaptiveModel::validate(const OptimizerSettings& s, const KeyPaths& keys) {
   require_positive(key("check_tolerance").c_str(), a.check_tolerance);
   require_positive(key("time_budget").c_str(), a.time_budget);
   if (a.max_attempts < 1) throw_invalid(key("max_attempts") + " must be >= 1, got " + std::to_string(a.max_attempts));
+  if (!(a.uncertified_speed_fraction > 0.0 && a.uncertified_speed_fraction <= 1.0))
+    throw_invalid(key("uncertified_speed_fraction") + " must be in (0, 1], got " + format_value(a.uncertified_speed_fraction));
+  require_non_negative(key("uncertified_stop_distance").c_str(), a.uncertified_stop_distance);
   require_positive(key("B_min").c_str(), a.B_min);
   if (!(a.B_max >= a.B_min) || !std::isfinite(a.B_max))
     throw_invalid(key("B_max") + " must be finite and >= B_min, got " + format_value(a.B_max));
