@@ -12,7 +12,7 @@ reps="${REPS:-5}"
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DHYPERSPRING_BUILD_BENCHMARKS=ON > /dev/null
 cmake --build "$build" -j"${JOBS:-2}" > /dev/null
 mkdir -p benchmarks/results
-for b in bench_potential bench_optimizer bench_simulator; do
+for b in bench_potential bench_optimizer bench_simulator bench_adaptive; do
   filter=.
   [ "$b" = bench_optimizer ] && filter='Doorway'   # the scaling series: scaling.py
   echo "== $b"

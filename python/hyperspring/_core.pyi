@@ -532,7 +532,11 @@ class AdaptiveSettings:
     ``validate`` (through OptimizerSettings): robot_radius, clearance_margin >= 0 [m];
     check_tolerance, time_budget [s], B_min [m], intrusion_scale [m], clutter_d_min, shift_step [m],
     rotate_step [rad] > 0; B_max >= B_min; max_attempts, iterations_max >= 1;
-    proximity_power in [0, 8]; bending_k in [0, 10].
+    uncertified_speed_fraction in (0, 1]; uncertified_stop_distance >= 0 [m] (both read by the
+    closed loop only: docs/method.md, "When nothing certifies");
+    proximity_power in [0, 8]; bending_k in [0, 10]; lattice_offset, lattice_step [m],
+    lattice_turn_step [rad] > 0; lattice_turn in (0, pi/2]; at most 201 offsets, 61 headings
+    and 4000 lattice states.
     """
     def __init__(self, **kwargs) -> None:
         ...
@@ -635,6 +639,46 @@ class AdaptiveSettings:
     def lateral_push(self, arg0: bool) -> None:
         ...
     @property
+    def lattice(self) -> bool:
+        """
+        a start candidate from the offset x heading lattice (dynamic programming)
+        """
+    @lattice.setter
+    def lattice(self, arg0: bool) -> None:
+        ...
+    @property
+    def lattice_offset(self) -> float:
+        """
+        largest lateral offset of a lattice station [m]
+        """
+    @lattice_offset.setter
+    def lattice_offset(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def lattice_step(self) -> float:
+        """
+        lattice offset resolution [m]
+        """
+    @lattice_step.setter
+    def lattice_step(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def lattice_turn(self) -> float:
+        """
+        largest heading change of a lattice station [rad]
+        """
+    @lattice_turn.setter
+    def lattice_turn(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def lattice_turn_step(self) -> float:
+        """
+        lattice heading resolution [rad]
+        """
+    @lattice_turn_step.setter
+    def lattice_turn_step(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def max_attempts(self) -> int:
         """
         attempts at most
@@ -689,6 +733,22 @@ class AdaptiveSettings:
         """
     @time_budget.setter
     def time_budget(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def uncertified_speed_fraction(self) -> float:
+        """
+        closed loop, nothing certified: the carrot's cruise speed x this, in (0, 1]
+        """
+    @uncertified_speed_fraction.setter
+    def uncertified_speed_fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def uncertified_stop_distance(self) -> float:
+        """
+        closed loop, nothing certified: stop this far before the first unclear pose [m] >= 0
+        """
+    @uncertified_stop_distance.setter
+    def uncertified_stop_distance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class AdaptiveAttempt:
     """
@@ -2381,6 +2441,10 @@ class EventKind:
       emergency_stop : the safety monitor stopped the robots (see safety_log)
     
       aborted : the safety monitor ended the run, object held (see safety_log)
+    
+      uncertified_slowdown : adaptive: a replan certified nothing; the robots follow the best path slowly
+    
+      uncertified_stop : adaptive: stopped short of the uncertified path's first unclear pose, waiting for a replan
     """
     __members__: typing.ClassVar[dict[str, EventKind]]
     aborted: typing.ClassVar[EventKind]
@@ -2391,6 +2455,8 @@ class EventKind:
     robot_collision: typing.ClassVar[EventKind]
     stopped: typing.ClassVar[EventKind]
     timeout: typing.ClassVar[EventKind]
+    uncertified_slowdown: typing.ClassVar[EventKind]
+    uncertified_stop: typing.ClassVar[EventKind]
     @typing.overload
     def __eq__(self, other: EventKind) -> bool:
         ...
@@ -2575,6 +2641,11 @@ class ReplanRecord:
         scan points given to the optimiser
         """
     @property
+    def stop_parameter(self) -> float:
+        """
+        path parameter [points] the carrot stops at (inf: no stop)
+        """
+    @property
     def theta(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         (M,) headings [rad]
@@ -2583,6 +2654,16 @@ class ReplanRecord:
     def time(self) -> float:
         """
         [s]
+        """
+    @property
+    def uncertified(self) -> bool:
+        """
+        adaptive: nothing certified; followed slowly up to stop_parameter
+        """
+    @property
+    def unclear_parameter(self) -> float:
+        """
+        path parameter [points] where the clearance vs the scan is first <= 0 (inf: nowhere)
         """
     @property
     def wall_time(self) -> float:
@@ -2866,6 +2947,16 @@ class SimulationResult:
     @property
     def timed_out(self) -> bool:
         ...
+    @property
+    def uncertified_replans(self) -> int:
+        """
+        adaptive: replans that certified nothing
+        """
+    @property
+    def uncertified_stops(self) -> int:
+        """
+        adaptive: uncertified_stop events
+        """
     @property
     def wall_time(self) -> float:
         """
