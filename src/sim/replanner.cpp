@@ -41,7 +41,7 @@ double first_unclear_parameter(const PoseMatrix& poses, double L, double H, doub
       two.row(1) = (a + (b - a) * (static_cast<double>(q + 1) / k)).transpose();
       if (!clear(two)) return static_cast<double>(i) + static_cast<double>(q) / k;
     }
-    return static_cast<double>(i) + 1.0;  // only the whole segment's bound was ≤ 0: its end
+    // Every step clears: only the whole segment's looser bound was ≤ 0; go on.
   }
   return std::numeric_limits<double>::infinity();
 }

@@ -38,7 +38,8 @@ double preplanned_arc(const VectorXd& arc, double x);
 /// path parameter (points, fractional) of the first pose, on the linear interpolation the formation
 /// certificate uses, whose certified clearance (object rectangle and both discs) is ≤ 0; +inf if
 /// the whole path clears. Each segment is certified; an unclear one is cut into steps of at most
-/// `step` [m] of pose motion to find the first unclear step.
+/// `step` [m] of pose motion (centre plus ½√(L² + H²)·|Δθ|), and the start of the first unclear
+/// step is returned (if every step clears, the search goes on with the next segment).
 double first_unclear_parameter(const PoseMatrix& poses, double L, double H, double s1, double s2, double robot_radius,
                                const Obstacles& sensed, const CertificateSettings& cs, double step);
 
