@@ -60,7 +60,7 @@ and 4000 lattice states.
                             "lattice_offset", "lattice_step", "lattice_turn", "lattice_turn_step"});
       });
   py::class_<AdaptiveAttempt>(m, "AdaptiveAttempt", "One attempt of an adaptive correction.")
-      .def_readonly("kind", &AdaptiveAttempt::kind, "unchanged, rule, escalated, shifted or repair")
+      .def_readonly("kind", &AdaptiveAttempt::kind, "unchanged, rule, escalated, lattice, lattice_springs, repair or shifted")
       .def_readonly("B", &AdaptiveAttempt::B, "push coefficient used [m]")
       .def_readonly("d_min", &AdaptiveAttempt::d_min, "cut-off used")
       .def_readonly("k", &AdaptiveAttempt::k, "spring constant used")
@@ -90,7 +90,7 @@ void bind_adaptive(py::module_& m) {
       .def_readonly("robot", &FormationCertificateResult::robot, "worst robot: 1 or 2");
   m.def(
       "certify_formation",
-      [](py::handle poses, double length, double width, double s1, double s2, double robot_radius,
+      [](ArrayLike poses, double length, double width, double s1, double s2, double robot_radius,
          const Obstacles& obstacles, const CertificateSettings& settings, double robot_cap) {
         auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(poses);
         if (!a || a.ndim() != 2 || a.shape(1) != 3) throw py::value_error("poses must be an (N, 3) array of floats");
