@@ -532,6 +532,8 @@ class AdaptiveSettings:
     ``validate`` (through OptimizerSettings): robot_radius, clearance_margin >= 0 [m];
     check_tolerance, time_budget [s], B_min [m], intrusion_scale [m], clutter_d_min, shift_step [m],
     rotate_step [rad] > 0; B_max >= B_min; max_attempts, iterations_max >= 1;
+    uncertified_speed_fraction in (0, 1]; uncertified_stop_distance >= 0 [m] (both read by the
+    closed loop only: docs/method.md, "When nothing certifies");
     proximity_power in [0, 8]; bending_k in [0, 10]; lattice_offset, lattice_step [m],
     lattice_turn_step [rad] > 0; lattice_turn in (0, pi/2]; at most 201 offsets, 61 headings
     and 4000 lattice states.
@@ -732,6 +734,22 @@ class AdaptiveSettings:
     @time_budget.setter
     def time_budget(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+    @property
+    def uncertified_speed_fraction(self) -> float:
+        """
+        closed loop, nothing certified: the carrot's cruise speed x this, in (0, 1]
+        """
+    @uncertified_speed_fraction.setter
+    def uncertified_speed_fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def uncertified_stop_distance(self) -> float:
+        """
+        closed loop, nothing certified: stop this far before the first unclear pose [m] >= 0
+        """
+    @uncertified_stop_distance.setter
+    def uncertified_stop_distance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
 class AdaptiveAttempt:
     """
     One attempt of an adaptive correction.
@@ -771,7 +789,7 @@ class AdaptiveAttempt:
     @property
     def kind(self) -> str:
         """
-        unchanged, rule, escalated, shifted or repair
+        unchanged, rule, escalated, lattice, lattice_springs, repair or shifted
         """
     @property
     def seconds(self) -> float:
@@ -2423,6 +2441,10 @@ class EventKind:
       emergency_stop : the safety monitor stopped the robots (see safety_log)
     
       aborted : the safety monitor ended the run, object held (see safety_log)
+    
+      uncertified_slowdown : adaptive: a replan certified nothing; the robots follow the best path slowly
+    
+      uncertified_stop : adaptive: stopped short of the uncertified path's first unclear pose, waiting for a replan
     """
     __members__: typing.ClassVar[dict[str, EventKind]]
     aborted: typing.ClassVar[EventKind]
@@ -2433,6 +2455,8 @@ class EventKind:
     robot_collision: typing.ClassVar[EventKind]
     stopped: typing.ClassVar[EventKind]
     timeout: typing.ClassVar[EventKind]
+    uncertified_slowdown: typing.ClassVar[EventKind]
+    uncertified_stop: typing.ClassVar[EventKind]
     @typing.overload
     def __eq__(self, other: EventKind) -> bool:
         ...
@@ -2617,6 +2641,11 @@ class ReplanRecord:
         scan points given to the optimiser
         """
     @property
+    def stop_parameter(self) -> float:
+        """
+        path parameter [points] the carrot stops at (inf: no stop)
+        """
+    @property
     def theta(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         (M,) headings [rad]
@@ -2625,6 +2654,16 @@ class ReplanRecord:
     def time(self) -> float:
         """
         [s]
+        """
+    @property
+    def uncertified(self) -> bool:
+        """
+        adaptive: nothing certified; followed slowly up to stop_parameter
+        """
+    @property
+    def unclear_parameter(self) -> float:
+        """
+        path parameter [points] where the clearance vs the scan is first <= 0 (inf: nowhere)
         """
     @property
     def wall_time(self) -> float:
@@ -2908,6 +2947,16 @@ class SimulationResult:
     @property
     def timed_out(self) -> bool:
         ...
+    @property
+    def uncertified_replans(self) -> int:
+        """
+        adaptive: replans that certified nothing
+        """
+    @property
+    def uncertified_stops(self) -> int:
+        """
+        adaptive: uncertified_stop events
+        """
     @property
     def wall_time(self) -> float:
         """
