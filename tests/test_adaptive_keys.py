@@ -106,3 +106,15 @@ def test_profile_section_round_trips_into_a_scenario_and_a_correction(tmp_path):
 def test_profile_section_errors_name_the_key(coefficients, method, message):
     with pytest.raises(ScenarioError, match="^" + re.escape(message)):
         parse_profile(_profile(coefficients, method), "p.yaml")
+
+
+def test_every_adaptive_setting_has_a_scenario_key(tmp_path):
+    """A field added to AdaptiveSettings without its row in src/io/adaptive_keys.cpp fails here."""
+    s = hs.AdaptiveSettings()
+    fields = re.findall(r"(\w+)=", repr(s))
+    assert "lattice" in fields and "uncertified_stop_distance" in fields
+    section = {f: getattr(s, f) for f in fields if f != "robot_radius"}
+    sc = load_scenario(_doorway(tmp_path, {"default": "adaptive", "adaptive": section}))
+    got = sc.optimizer_settings("adaptive").adaptive
+    for f, v in section.items():
+        assert getattr(got, f) == v, f

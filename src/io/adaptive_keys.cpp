@@ -39,6 +39,8 @@ const std::vector<AdaptiveKey>& adaptive_keys() {
       {"lattice_step", &A::lattice_step},
       {"lattice_turn", &A::lattice_turn, true},
       {"lattice_turn_step", &A::lattice_turn_step, true},
+      {"uncertified_speed_fraction", &A::uncertified_speed_fraction},
+      {"uncertified_stop_distance", &A::uncertified_stop_distance},
   };
   return keys;
 }
