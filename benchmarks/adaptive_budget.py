@@ -3,6 +3,9 @@
 with each option switched off. Prints success (object and robot discs against the truth)
 with Wilson intervals. Usage:
     python benchmarks/adaptive_budget.py FAMILY.yaml --n N --seed S --budget SECONDS --attempts K [--off OPTION]
+        [--failures-of RUN_DIR]
+--failures-of re-runs only the scenes where `adaptive` failed in an evaluation folder
+(`hyperspring evaluate ... --out RUN_DIR`, same family and seed), e.g. with a larger budget.
 """
 import argparse
 
@@ -23,12 +26,21 @@ def main() -> None:
     ap.add_argument("--budget", type=float, default=5.0)
     ap.add_argument("--attempts", type=int, default=24)
     ap.add_argument("--off", default="", help="comma-separated AdaptiveSettings flags to switch off")
+    ap.add_argument("--failures-of", default=None, help="evaluation folder: re-run only its adaptive failures")
     a = ap.parse_args()
     fam = load_family(a.family)
     seed = fam.seed if a.seed is None else a.seed
     ok = certified = 0
     attempts = []
-    for i in range(a.n):
+    scenes = list(range(a.n))
+    if a.failures_of:
+        import pandas as pd
+
+        df = pd.read_parquet(f"{a.failures_of}/results.parquet")
+        scenes = sorted(int(i) for i in df[(df["method"] == "adaptive") & ~df["success"].astype(bool)]["scene"])
+        a.n = len(scenes)
+        print(f"re-running the {a.n} adaptive failures of {a.failures_of}: {scenes}")
+    for i in scenes:
         sc = fam.scene(i, seed).scenario()
         base = optimize_scenario(sc, "none")  # the harness's sensed points
         pre = sc.preplanned()
@@ -42,9 +54,9 @@ def main() -> None:
         ok += bool(f.collision_free)
         certified += r.certified_attempt >= 0
         attempts.append(len(r.attempts))
-    lo, hi = wilson(ok, a.n)
+    lo, hi = wilson(ok, a.n) if a.n else (float("nan"), float("nan"))
     print(f"{fam.name} seed {seed} n {a.n} budget {a.budget}s attempts<={a.attempts} off=[{a.off}]: "
-          f"success {100 * ok / a.n:.1f} % [{100 * lo:.1f}, {100 * hi:.1f}] ({ok}/{a.n}), "
+          f"success {100 * ok / max(a.n, 1):.1f} % [{100 * lo:.1f}, {100 * hi:.1f}] ({ok}/{a.n}), "
           f"self-certified {certified}, median attempts {np.median(attempts):.0f}")
 
 
