@@ -63,6 +63,7 @@ def test_plotting_asked_for_without_the_extra_is_a_clear_error(tmp_path):
 def test_require_plotting_names_what_is_missing(monkeypatch):
     from hyperspring import _optional
 
+    pytest.importorskip("matplotlib")  # imported while Pillow is still there (matplotlib itself imports PIL)
     monkeypatch.setitem(sys.modules, "PIL", None)
     assert _optional.missing_plot_modules() == ["Pillow"]
     with pytest.raises(_optional.PlottingUnavailable, match=r"the GIF draws figures, which needs Pillow"):
