@@ -14,7 +14,7 @@ Settings of the ``adaptive`` correction (docs/method.md, "The adaptive correctio
 struct, every field settable by keyword or from a coefficient profile. Ranges are checked by
 ``validate`` (through OptimizerSettings): robot_radius, clearance_margin >= 0 [m];
 check_tolerance, time_budget [s], B_min [m], intrusion_scale [m], clutter_d_min, shift_step [m],
-rotate_step [rad] > 0; B_max >= B_min; max_attempts, iterations_max >= 1;
+rotate_step [rad] > 0; B_max >= B_min; max_attempts, iterations_max >= 1; check_every >= 0;
 uncertified_speed_fraction in (0, 1]; uncertified_stop_distance >= 0 [m] (both read by the
 closed loop only: docs/method.md, "When nothing certifies");
 proximity_power in [0, 8]; bending_k in [0, 10]; lattice_offset, lattice_step [m],
@@ -27,6 +27,8 @@ and 4000 lattice states.
       .HS_RW(AdaptiveSettings, check_tolerance, "self-check's corner tolerance [m]")
       .HS_RW(AdaptiveSettings, time_budget, "wall-clock budget of one correction [s]")
       .HS_RW(AdaptiveSettings, max_attempts, "attempts at most")
+      .HS_RW(AdaptiveSettings, check_every,
+             "self-check an attempt's path every this many sweeps, ending it when it certifies (0: at its end only)")
       .HS_RW(AdaptiveSettings, uncertified_speed_fraction,
              "closed loop, nothing certified: the carrot's cruise speed x this, in (0, 1]")
       .HS_RW(AdaptiveSettings, uncertified_stop_distance,
@@ -52,7 +54,7 @@ and 4000 lattice states.
       .HS_RW(AdaptiveSettings, lattice_turn_step, "lattice heading resolution [rad]")
       .def("__repr__", [](const AdaptiveSettings& s) {
         return fields_repr(s, "AdaptiveSettings",
-                           {"robot_radius", "clearance_margin", "check_tolerance", "time_budget", "max_attempts",
+                           {"robot_radius", "clearance_margin", "check_tolerance", "time_budget", "max_attempts", "check_every",
                             "uncertified_speed_fraction", "uncertified_stop_distance",
                             "adapt_coefficients", "B_min", "B_max", "intrusion_scale", "clutter_d_min",
                             "iterations_max", "proximity_weighting", "proximity_power", "lateral_push", "bending",
@@ -65,12 +67,13 @@ and 4000 lattice states.
       .def_readonly("d_min", &AdaptiveAttempt::d_min, "cut-off used")
       .def_readonly("k", &AdaptiveAttempt::k, "spring constant used")
       .def_readonly("iterations", &AdaptiveAttempt::iterations, "sweeps allowed")
+      .def_readonly("sweeps", &AdaptiveAttempt::sweeps, "sweeps made (fewer when an in-attempt self-check certified)")
       .def_readonly("shift", &AdaptiveAttempt::shift, "shift of its start candidate [m]")
       .def_readonly("clearance", &AdaptiveAttempt::clearance, "certificate lower bound vs the sensed points [m]")
       .def_readonly("certified", &AdaptiveAttempt::certified, "clearance > clearance_margin")
       .def_readonly("seconds", &AdaptiveAttempt::seconds, "wall time [s]")
       .def("__repr__", [](const AdaptiveAttempt& a) {
-        return fields_repr(a, "AdaptiveAttempt", {"kind", "B", "d_min", "iterations", "shift", "clearance", "certified"});
+        return fields_repr(a, "AdaptiveAttempt", {"kind", "B", "d_min", "iterations", "sweeps", "shift", "clearance", "certified"});
       });
 }
 

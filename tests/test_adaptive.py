@@ -39,6 +39,24 @@ def test_correct_path_adaptive_reports_its_attempts_and_certifies():
     assert len(h.attempts) == 0 and h.certified_attempt == -1
 
 
+def test_an_attempt_ends_at_its_first_certified_checkpoint():
+    pot = hs.HyperellipticPotential(L, H, robot_distance=C)
+    P, theta = _straight()
+    pts = _box(3.5, 0.1, 4.3, 0.9)
+    runs = {}
+    for every in (10, 0):
+        s = hs.OptimizerSettings(adaptive=hs.AdaptiveSettings(time_budget=10.0, check_every=every))
+        runs[every] = hs.correct_path(pot, P, theta, pts, method="adaptive", settings=s)
+    a, b = runs[10], runs[0]
+    assert a.certified_attempt == b.certified_attempt >= 1
+    ra, rb = a.attempts[a.certified_attempt], b.attempts[b.certified_attempt]
+    assert rb.sweeps == rb.iterations and ra.sweeps < ra.iterations and ra.sweeps % 10 == 0
+    assert a.attempts[0].sweeps == 0  # "unchanged": no optimiser run
+    assert np.linalg.norm(a.P - P) < np.linalg.norm(b.P - P)  # stopped earlier, nearer the given path
+    with pytest.raises(ValueError, match="adaptive.check_every must be >= 0"):
+        hs.OptimizerSettings(adaptive=hs.AdaptiveSettings(check_every=-1))
+
+
 def test_correct_path_rejects_unknown_method_and_bad_settings():
     pot = hs.HyperellipticPotential(L, H, robot_distance=C)
     P, theta = _straight()

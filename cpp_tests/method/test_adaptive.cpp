@@ -45,6 +45,15 @@ RowMatrixX2d stack(const RowMatrixX2d& a, const RowMatrixX2d& b) {
   out << a, b;
   return out;
 }
+// Aisle walls at y = ±1.6 m from x = −1.5 m, sampled every 2.5 cm (k_max + 1 points each).
+RowMatrixX2d aisle_walls(int k_max) {
+  RowMatrixX2d walls(2 * (k_max + 1), 2);
+  for (int k = 0; k <= k_max; ++k) {
+    walls.row(2 * k) << -1.5 + 0.025 * k, 1.6;
+    walls.row(2 * k + 1) << -1.5 + 0.025 * k, -1.6;
+  }
+  return walls;
+}
 OptimizerSettings adaptive_settings() {
   OptimizerSettings s;
   s.model = ObstacleModel::adaptive;
@@ -101,6 +110,31 @@ TEST(AdaptiveCorrection, CertifiesAPathThroughAnIntrudingBoxAndReportsTheAttempt
   EXPECT_TRUE(certified_on(r, pts));
   EXPECT_GT(r.correction_seconds, 0.0);
   (void)h;
+}
+
+TEST(AdaptiveCorrection, AnAttemptEndsAtItsFirstCertifiedCheckpoint) {
+  const Straight s = straight();
+  const RowMatrixX2d pts = box_points(3.5, 0.1, 4.3, 0.9);
+  OptimizerSettings every = adaptive_settings(), end_only = adaptive_settings();
+  every.adaptive.check_every = 10;
+  end_only.adaptive.check_every = 0;
+  const OptimizerResult a = SpringPathOptimizer(kObject, every).optimize(s.P, s.theta, pts);
+  const OptimizerResult b = SpringPathOptimizer(kObject, end_only).optimize(s.P, s.theta, pts);
+  ASSERT_GE(a.certified_attempt, 1);
+  ASSERT_EQ(a.certified_attempt, b.certified_attempt);  // nothing before it changed: the same attempt certifies
+  const AdaptiveAttempt& ra = a.attempts[static_cast<std::size_t>(a.certified_attempt)];
+  const AdaptiveAttempt& rb = b.attempts[static_cast<std::size_t>(b.certified_attempt)];
+  EXPECT_EQ(ra.iterations, rb.iterations);
+  EXPECT_EQ(rb.sweeps, rb.iterations);  // end only: the whole budget
+  EXPECT_LT(ra.sweeps, ra.iterations);  // a checkpoint certified first
+  EXPECT_EQ(ra.sweeps % 10, 0);
+  EXPECT_EQ(a.sweeps, ra.sweeps);
+  EXPECT_TRUE(certified_on(a, pts));
+  EXPECT_GT(ra.clearance, every.adaptive.clearance_margin);
+  // Stopping earlier leaves the path nearer the given one.
+  EXPECT_LT((a.P - s.P).norm(), (b.P - s.P).norm());
+  every.adaptive.check_every = -1;
+  EXPECT_INVALID(SpringPathOptimizer(kObject, every), "adaptive.check_every must be >= 0");
 }
 
 TEST(AdaptiveCorrection, WhenNothingCertifiesReturnsTheBestAttemptFlagged) {
@@ -166,12 +200,7 @@ TEST(AdaptiveCorrection, HeadingExplorationReachesTheSlalomWeave) {
   const Straight s = straight(30);
   RowMatrixX2d pts = stack(stack(box_points(2.1, 0.1, 2.9, 0.9), box_points(4.1, -0.9, 4.9, -0.1)),
                            box_points(6.1, 0.1, 6.9, 0.9));
-  RowMatrixX2d walls(2 * 481, 2);
-  for (int k = 0; k <= 480; ++k) {
-    walls.row(2 * k) << -1.5 + 0.025 * k, 1.6;
-    walls.row(2 * k + 1) << -1.5 + 0.025 * k, -1.6;
-  }
-  pts = stack(pts, walls);
+  pts = stack(pts, aisle_walls(480));
   OptimizerSettings on = adaptive_settings(), off = adaptive_settings();
   on.adaptive.max_attempts = off.adaptive.max_attempts = 40;
   off.adaptive.heading_exploration = false;
@@ -188,12 +217,7 @@ namespace {
 RowMatrixX2d tight_slalom() {
   RowMatrixX2d pts = stack(stack(box_points(1.6, -0.92, 2.4, -0.12), box_points(3.6, 0.12, 4.4, 0.92)),
                            stack(box_points(5.6, -0.92, 6.4, -0.12), box_points(7.6, 0.12, 8.4, 0.92)));
-  RowMatrixX2d walls(2 * 521, 2);
-  for (int k = 0; k <= 520; ++k) {
-    walls.row(2 * k) << -1.5 + 0.025 * k, 1.6;
-    walls.row(2 * k + 1) << -1.5 + 0.025 * k, -1.6;
-  }
-  return stack(pts, walls);
+  return stack(pts, aisle_walls(520));
 }
 }  // namespace
 

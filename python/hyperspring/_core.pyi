@@ -531,7 +531,7 @@ class AdaptiveSettings:
     struct, every field settable by keyword or from a coefficient profile. Ranges are checked by
     ``validate`` (through OptimizerSettings): robot_radius, clearance_margin >= 0 [m];
     check_tolerance, time_budget [s], B_min [m], intrusion_scale [m], clutter_d_min, shift_step [m],
-    rotate_step [rad] > 0; B_max >= B_min; max_attempts, iterations_max >= 1;
+    rotate_step [rad] > 0; B_max >= B_min; max_attempts, iterations_max >= 1; check_every >= 0;
     uncertified_speed_fraction in (0, 1]; uncertified_stop_distance >= 0 [m] (both read by the
     closed loop only: docs/method.md, "When nothing certifies");
     proximity_power in [0, 8]; bending_k in [0, 10]; lattice_offset, lattice_step [m],
@@ -581,6 +581,14 @@ class AdaptiveSettings:
         """
     @bending_k.setter
     def bending_k(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def check_every(self) -> int:
+        """
+        self-check an attempt's path every this many sweeps, ending it when it certifies (0: at its end only)
+        """
+    @check_every.setter
+    def check_every(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def check_tolerance(self) -> float:
@@ -800,6 +808,11 @@ class AdaptiveAttempt:
     def shift(self) -> float:
         """
         shift of its start candidate [m]
+        """
+    @property
+    def sweeps(self) -> int:
+        """
+        sweeps made (fewer when an in-attempt self-check certified)
         """
 class FormationCertificateResult:
     """

@@ -20,6 +20,7 @@ const std::vector<AdaptiveKey>& adaptive_keys() {
       {"check_tolerance", &A::check_tolerance},
       {"time_budget", &A::time_budget},
       {"max_attempts", &A::max_attempts},
+      {"check_every", &A::check_every},
       {"adapt_coefficients", &A::adapt_coefficients},
       {"B_min", &A::B_min},
       {"B_max", &A::B_max},

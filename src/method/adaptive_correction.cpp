@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "hyperspring/formation.hpp"
@@ -176,11 +177,27 @@ struct AdaptiveRun {
     const std::optional<VectorXd> none;
     const OptimizeCall c{pot, s, start.P, start.theta, call.obstacles, own_rest ? none : call.rest_p,
                          own_rest ? none : call.rest_q};
-    OptimizerResult r = run_adaptive_attempt(c);
-    const Checked k = check(r.object_poses);
+    // The in-attempt self-check (check_every): the sweeps end at the first certified checkpoint.
+    std::optional<Checked> stop_check;
+    PoseMatrix stop_poses;
+    AdaptiveModel::Checkpoint checkpoint;
+    if (a.check_every > 0)
+      checkpoint = [&](const PathState& w, int sweeps) {
+        if (sweeps % a.check_every != 0) return false;
+        PoseMatrix poses = poses_of(Path{w.P, w.theta}, s1);
+        Checked k = check(poses);
+        if (!(k.clearance > a.clearance_margin)) return false;
+        stop_check = std::move(k);
+        stop_poses = std::move(poses);
+        return true;
+      };
+    OptimizerResult r = run_adaptive_attempt(c, std::move(checkpoint));
+    // The checkpoint's check stands for the result's when the poses are the same bits.
+    const Checked k = stop_check && stop_poses == r.object_poses ? *stop_check : check(r.object_poses);
     last_result = r;
     last_check = k;
-    return record({kind, pp.B, pp.d_min, s.k, iterations, shift}, std::move(r), k, t_start);
+    AdaptiveAttempt at{kind, pp.B, pp.d_min, s.k, iterations, r.sweeps, shift};
+    return record(std::move(at), std::move(r), k, t_start);
   }
   bool out_of_budget() const {
     return static_cast<int>(attempts.size()) >= a.max_attempts || elapsed() >= a.time_budget;
@@ -207,7 +224,7 @@ bool AdaptiveRun::record_poses(const char* kind, const PoseMatrix& poses, double
   r.min_distance = VectorXd::Constant(r.P.rows(), std::numeric_limits<double>::infinity());
   r.smallest_distance = std::numeric_limits<double>::infinity();
   r.converged = true;
-  return record({kind, 0.0, 0.0, call.settings.k, 0, 0.0}, std::move(r), k, t_start);
+  return record({kind, 0.0, 0.0, call.settings.k, 0, 0, 0.0}, std::move(r), k, t_start);
 }
 
 bool AdaptiveRun::unchanged() {

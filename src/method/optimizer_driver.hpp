@@ -41,6 +41,12 @@ template <class M, class = void>
 struct ModelBends : std::false_type {};
 template <class M>
 struct ModelBends<M, std::void_t<decltype(&M::bend)>> : std::true_type {};
+/// Whether a model looks at the path after each sweep and may end the sweeps
+/// (`checkpoint`, models/adaptive.hpp: the adaptive self-check); the others do not.
+template <class M, class = void>
+struct ModelChecks : std::false_type {};
+template <class M>
+struct ModelChecks<M, std::void_t<decltype(&M::checkpoint)>> : std::true_type {};
 
 template <class Model>
 class Driver {
@@ -107,6 +113,8 @@ class Driver {
         ++*sweeps;
         last = move;
         if (move <= s_.tolerance) break;
+        if constexpr (ModelChecks<Model>::value)
+          if (*sweeps < s_.iterations && model_.checkpoint(w_, *sweeps)) break;
       }
       return last;
     }
@@ -199,6 +207,13 @@ class Driver {
 template <class Model>
 OptimizerResult run_driver(const OptimizeCall& call) {
   Model model(ModelInputs{call.potential, call.settings, call.obstacles, call.P});
+  return Driver<Model>(call, model).run();
+}
+/// run_driver with the model configured before the sweeps (e.g. its checkpoint).
+template <class Model, class Configure>
+OptimizerResult run_driver(const OptimizeCall& call, Configure&& configure) {
+  Model model(ModelInputs{call.potential, call.settings, call.obstacles, call.P});
+  configure(model);
   return Driver<Model>(call, model).run();
 }
 

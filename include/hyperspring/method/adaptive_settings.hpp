@@ -16,8 +16,9 @@ struct AdaptiveSettings {
   double clearance_margin = 0.02;  ///< certified: lower bound of the clearance > this [m] ≥ 0
   double check_tolerance = 0.01;   ///< the self-check's corner tolerance [m] > 0
   // ---- escalation ----
-  double time_budget = 2.0;  ///< wall-clock safety net of one correction [s] > 0 (checked between attempts)
+  double time_budget = 5.0;  ///< wall-clock safety net of one correction [s] > 0 (checked between attempts; docs/method.md)
   int max_attempts = 24;      ///< attempts at most (optimiser runs, or certificate checks of a path as it is), ≥ 1 (the deterministic bound)
+  int check_every = 30;       ///< self-check an optimiser attempt's path every this many sweeps and end it when it certifies; 0: after its last sweep only
   // ---- the closed loop when nothing certifies (read by the simulator only; docs/method.md,
   //      "When nothing certifies") ----
   double uncertified_speed_fraction = 0.3;  ///< the carrot's cruise speed × this on an uncertified path, ∈ (0, 1]
@@ -53,6 +54,7 @@ struct AdaptiveAttempt {
   double d_min = 0.0;        ///< cut-off used
   double k = 0.0;            ///< spring constant used
   int iterations = 0;        ///< sweeps allowed
+  int sweeps = 0;            ///< sweeps made (fewer than allowed when an in-attempt self-check certified; 0: no optimiser run)
   double shift = 0.0;        ///< lateral shift of its start candidate [m] (repair: local shift)
   double clearance = 0.0;    ///< certificate lower bound against the sensed points (object and discs) [m]
   bool certified = false;    ///< clearance > clearance_margin

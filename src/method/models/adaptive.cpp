@@ -21,6 +21,7 @@ void AdaptiveModel::validate(const OptimizerSettings& s, const KeyPaths& keys) {
   require_positive(key("check_tolerance").c_str(), a.check_tolerance);
   require_positive(key("time_budget").c_str(), a.time_budget);
   if (a.max_attempts < 1) throw_invalid(key("max_attempts") + " must be >= 1, got " + std::to_string(a.max_attempts));
+  if (a.check_every < 0) throw_invalid(key("check_every") + " must be >= 0, got " + std::to_string(a.check_every));
   if (!(a.uncertified_speed_fraction > 0.0 && a.uncertified_speed_fraction <= 1.0))
     throw_invalid(key("uncertified_speed_fraction") + " must be in (0, 1], got " + format_value(a.uncertified_speed_fraction));
   require_non_negative(key("uncertified_stop_distance").c_str(), a.uncertified_stop_distance);
@@ -115,6 +116,8 @@ void AdaptiveModel::bend(const PathState& w, Eigen::Index i, const StepLimits& l
   *theta += std::clamp(beta_ * (0.5 * (w.theta[i - 1] + w.theta[i + 1]) - *theta), -lim.max_dtheta, lim.max_dtheta);
 }
 
-OptimizerResult run_adaptive_attempt(const OptimizeCall& call) { return run_driver<AdaptiveModel>(call); }
+OptimizerResult run_adaptive_attempt(const OptimizeCall& call, AdaptiveModel::Checkpoint checkpoint) {
+  return run_driver<AdaptiveModel>(call, [&](AdaptiveModel& m) { m.set_checkpoint(std::move(checkpoint)); });
+}
 
 }  // namespace hyperspring::detail

@@ -5,6 +5,8 @@
 // The escalation around it is adaptive_correction.cpp. Private.
 #pragma once
 
+#include <functional>
+
 #include "common/key_paths.hpp"
 #include "method/candidate_lists.hpp"
 #include "method/obstacle_model.hpp"
@@ -27,6 +29,11 @@ class AdaptiveModel {
   /// Bending step: P_i moves by β(P_{i−1} + P_{i+1} − 2P_i)/2 and θ_i by
   /// β((θ_{i−1} + θ_{i+1})/2 − θ_i), β = k_b/(1 + k_b), bounded like the push.
   void bend(const PathState& w, Eigen::Index i, const StepLimits& lim, Vector2d* P, double* theta) const;
+  /// After sweep `sweeps` (< the budget): true ends the sweeps (the escalation's
+  /// in-attempt self-check, AdaptiveSettings::check_every). Without a callback: false.
+  using Checkpoint = std::function<bool(const PathState&, int)>;
+  bool checkpoint(const PathState& w, int sweeps) const { return on_sweep_ && on_sweep_(w, sweeps); }
+  void set_checkpoint(Checkpoint f) { on_sweep_ = std::move(f); }
 
  private:
   struct Sums {
@@ -40,10 +47,12 @@ class AdaptiveModel {
   double s1_, reach_x_, reach_y_, power_, beta_;
   bool proximity_, lateral_, bending_;
   PointGrid grid_;
+  Checkpoint on_sweep_;
 };
 
 /// One optimiser run of the adaptive model (the escalation calls it per attempt).
-OptimizerResult run_adaptive_attempt(const OptimizeCall& call);
+/// `checkpoint` (may be empty) is called after each sweep but the last and can end them.
+OptimizerResult run_adaptive_attempt(const OptimizeCall& call, AdaptiveModel::Checkpoint checkpoint = {});
 /// The whole adaptive correction: the registry's entry (adaptive_correction.cpp).
 OptimizerResult run_adaptive(const OptimizeCall& call);
 
