@@ -3,6 +3,7 @@
 with each option switched off. Prints success (object and robot discs against the truth)
 with Wilson intervals. Usage:
     python benchmarks/adaptive_budget.py FAMILY.yaml --n N --seed S --budget SECONDS --attempts K [--off OPTION]
+(an option name from AdaptiveSettings' switches, or check_every: end-only self-checks)
         [--failures-of RUN_DIR]
 --failures-of re-runs only the scenes where `adaptive` failed in an evaluation folder
 (`hyperspring evaluate ... --out RUN_DIR`, same family and seed), e.g. with a larger budget.
@@ -31,7 +32,7 @@ def main() -> None:
     fam = load_family(a.family)
     seed = fam.seed if a.seed is None else a.seed
     ok = certified = 0
-    attempts = []
+    attempts, seconds, lengths = [], [], []
     scenes = list(range(a.n))
     if a.failures_of:
         import pandas as pd
@@ -47,17 +48,20 @@ def main() -> None:
         s = sc.optimizer_settings("adaptive")
         s.adaptive.time_budget, s.adaptive.max_attempts = a.budget, a.attempts
         for flag in filter(None, a.off.split(",")):
-            setattr(s.adaptive, flag, False)
+            setattr(s.adaptive, flag, 0 if flag == "check_every" else False)  # check_every 0: end-only checks
         r = hs.correct_path(sc.potential_object(), pre.P, pre.theta, base.points, method="adaptive", settings=s)
         f = hs.certify_formation(np.ascontiguousarray(r.object_poses), sc.object["length"], sc.object["width"],
                                  sc.supports[0], sc.supports[1], float(sc.robots["radius"]), truth_of(sc))
         ok += bool(f.collision_free)
         certified += r.certified_attempt >= 0
         attempts.append(len(r.attempts))
+        seconds.append(r.correction_seconds)
+        lengths.append(float(np.linalg.norm(np.diff(r.object_poses[:, :2], axis=0), axis=1).sum()))
     lo, hi = wilson(ok, a.n) if a.n else (float("nan"), float("nan"))
     print(f"{fam.name} seed {seed} n {a.n} budget {a.budget}s attempts<={a.attempts} off=[{a.off}]: "
           f"success {100 * ok / max(a.n, 1):.1f} % [{100 * lo:.1f}, {100 * hi:.1f}] ({ok}/{a.n}), "
-          f"self-certified {certified}, median attempts {np.median(attempts):.0f}")
+          f"self-certified {certified}, median attempts {np.median(attempts):.0f}, "
+          f"median correction {1e3 * np.median(seconds):.1f} ms, median path {np.median(lengths):.2f} m")
 
 
 if __name__ == "__main__":

@@ -9,6 +9,23 @@ namespace hyperspring::bindings {
 namespace {
 
 void bind_adaptive_settings(py::module_& m) {
+  py::class_<AdaptiveCandidate>(m, "AdaptiveCandidate", R"doc(
+A tuned profile's coefficients for the ``adaptive`` correction to try after its rule's attempt
+(docs/method.md, "Profiles as candidates"); scenario files fill them from
+``method.adaptive.profiles``. Checked by ``validate`` (through OptimizerSettings): n >= 1,
+B >= 0 [m], d_max > 0, d_min >= d_max, k > 0, iterations in [1, 100000].
+)doc")
+      .def(py::init([](const py::kwargs& kw) { return from_kwargs<AdaptiveCandidate>(kw, "AdaptiveCandidate"); }))
+      .HS_RW(AdaptiveCandidate, name, "the profile's name (the attempt's profile)")
+      .HS_RW(AdaptiveCandidate, n, "hyperellipse exponent")
+      .HS_RW(AdaptiveCandidate, B, "push coefficient [m]")
+      .HS_RW(AdaptiveCandidate, d_max, "saturation bound")
+      .HS_RW(AdaptiveCandidate, d_min, "cut-off")
+      .HS_RW(AdaptiveCandidate, k, "spring constant")
+      .HS_RW(AdaptiveCandidate, iterations, "sweeps allowed")
+      .def("__repr__", [](const AdaptiveCandidate& c) {
+        return fields_repr(c, "AdaptiveCandidate", {"name", "n", "B", "d_max", "d_min", "k", "iterations"});
+      });
   py::class_<AdaptiveSettings>(m, "AdaptiveSettings", R"doc(
 Settings of the ``adaptive`` correction (docs/method.md, "The adaptive correction"); a plain
 struct, every field settable by keyword or from a coefficient profile. Ranges are checked by
@@ -52,6 +69,8 @@ and 4000 lattice states.
       .HS_RW(AdaptiveSettings, lattice_step, "lattice offset resolution [m]")
       .HS_RW(AdaptiveSettings, lattice_turn, "largest heading change of a lattice station [rad]")
       .HS_RW(AdaptiveSettings, lattice_turn_step, "lattice heading resolution [rad]")
+      .HS_RW(AdaptiveSettings, candidates,
+             "tuned profiles' coefficients, tried in order after the rule's attempt (a list of AdaptiveCandidate; assign a list: reading gives a copy)")
       .def("__repr__", [](const AdaptiveSettings& s) {
         return fields_repr(s, "AdaptiveSettings",
                            {"robot_radius", "clearance_margin", "check_tolerance", "time_budget", "max_attempts", "check_every",
@@ -72,6 +91,7 @@ and 4000 lattice states.
       .def_readonly("clearance", &AdaptiveAttempt::clearance, "certificate lower bound vs the sensed points [m]")
       .def_readonly("certified", &AdaptiveAttempt::certified, "clearance > clearance_margin")
       .def_readonly("seconds", &AdaptiveAttempt::seconds, "wall time [s]")
+      .def_readonly("profile", &AdaptiveAttempt::profile, "kind profile: the candidate's name")
       .def("__repr__", [](const AdaptiveAttempt& a) {
         return fields_repr(a, "AdaptiveAttempt", {"kind", "B", "d_min", "iterations", "sweeps", "shift", "clearance", "certified"});
       });

@@ -118,3 +118,29 @@ def test_every_adaptive_setting_has_a_scenario_key(tmp_path):
     got = sc.optimizer_settings("adaptive").adaptive
     for f, v in section.items():
         assert getattr(got, f) == v, f
+
+
+def test_adaptive_profiles_become_candidates_tried_after_the_rule(tmp_path):
+    prof = ROOT / "scenarios" / "profiles" / "doorway-hyperelliptic.yaml"
+    sc = load_scenario(_doorway(tmp_path, {"default": "adaptive", "adaptive": {"profiles": [str(prof)]}}))
+    assert sc.adaptive_profiles == ["doorway-hyperelliptic"] and "candidates" not in sc.adaptive
+    c = sc.optimizer_settings().adaptive.candidates
+    coeff = yaml.safe_load(prof.read_text())["coefficients"]
+    assert len(c) == 1 and c[0].name == "doorway-hyperelliptic"
+    assert (c[0].n, c[0].B, c[0].d_max, c[0].d_min) == tuple(coeff["potential"][k] for k in ("n", "B", "d_max", "d_min"))
+    assert (c[0].k, c[0].iterations) == (coeff["optimizer"]["k"], coeff["optimizer"]["iterations"])
+    # From Python directly: a weak rule, a strong candidate; the candidate's attempt certifies.
+    P = np.column_stack([np.linspace(-0.75, 7.25, 30), np.zeros(30)])
+    xs = np.arange(3.5, 4.3 + 1e-9, 0.02)
+    pts = np.vstack([np.column_stack([xs, np.full_like(xs, 0.1)]), np.column_stack([xs, np.full_like(xs, 0.9)])])
+    pot = hs.HyperellipticPotential(2.0, 0.4, robot_distance=1.5, B=0.001)
+    s = hs.OptimizerSettings(adaptive=hs.AdaptiveSettings(time_budget=10.0, adapt_coefficients=False))
+    s.adaptive.candidates = [hs.AdaptiveCandidate(name="strong", B=0.08, iterations=120)]
+    r = hs.correct_path(pot, P, np.zeros(30), pts, method="adaptive", settings=s)
+    assert [a.kind for a in r.attempts][:3] == ["unchanged", "rule", "profile"]
+    assert r.attempts[2].profile == "strong" and r.certified_attempt == 2
+    with pytest.raises(ScenarioError, match=r"method\.adaptive\.profiles\[0\]: .* is a baseline profile"):
+        load_scenario(_doorway(tmp_path, {"default": "adaptive", "adaptive": {
+            "profiles": [str(ROOT / "scenarios" / "profiles" / "doorway-baseline.yaml")]}}))
+    with pytest.raises(ValueError, match=r"adaptive\.candidates\[0\] \(bad\)\.iterations must be in \[1, 100000\]"):
+        hs.OptimizerSettings(adaptive=hs.AdaptiveSettings(candidates=[hs.AdaptiveCandidate(name="bad", iterations=0)]))

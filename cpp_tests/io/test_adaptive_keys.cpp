@@ -122,6 +122,40 @@ TEST(AdaptiveKeys, ScenarioMethodProfileSetsAdaptiveKeysOnce) {
   fs::remove_all(dir);
 }
 
+TEST(AdaptiveKeys, ProfilesListFillsTheCandidates) {
+  const fs::path dir = fs::temp_directory_path() / "hyperspring_adaptive_keys_candidates";
+  fs::create_directories(dir);
+  std::ofstream(dir / "h.yaml", std::ios::binary)
+      << "name: tight\n" + profile("hyperelliptic", "{potential: {n: 6, B: 0.05, d_max: 0.5, d_min: 0.9}, "
+                                                      "optimizer: {k: 2.0, iterations: 60}}");
+  std::ofstream(dir / "b.yaml", std::ios::binary) << profile("baseline", "{baseline: {radius: 0.5}}");
+  const io::Scenario sc = io::parse_scenario(
+      scenario("method: {default: adaptive, adaptive: {profiles: [h.yaml], max_attempts: 9}}\n"), "s.yaml", dir.string());
+  const hs::AdaptiveSettings& a = sc.scene.optimizer.adaptive;
+  ASSERT_EQ(a.candidates.size(), 1u);
+  EXPECT_EQ(a.candidates[0].name, "tight");
+  EXPECT_DOUBLE_EQ(a.candidates[0].n, 6.0);
+  EXPECT_DOUBLE_EQ(a.candidates[0].B, 0.05);
+  EXPECT_DOUBLE_EQ(a.candidates[0].d_max, 0.5);
+  EXPECT_DOUBLE_EQ(a.candidates[0].d_min, 0.9);
+  EXPECT_DOUBLE_EQ(a.candidates[0].k, 2.0);
+  EXPECT_EQ(a.candidates[0].iterations, 60);
+  EXPECT_EQ(a.max_attempts, 9);
+  EXPECT_SCENARIO_ERROR(
+      io::parse_scenario(scenario("method: {default: adaptive, adaptive: {profiles: [b.yaml]}}\n"), "s.yaml", dir.string()),
+      "s.yaml: method.adaptive.profiles[0]: b.yaml is a baseline profile; adaptive.profiles takes hyperelliptic profiles");
+  EXPECT_SCENARIO_ERROR(
+      io::parse_scenario(scenario("method: {default: adaptive, adaptive: {profiles: [nope.yaml]}}\n"), "s.yaml", dir.string()),
+      "s.yaml: method.adaptive.profiles[0]: ");
+  EXPECT_SCENARIO_ERROR(
+      io::parse_scenario(scenario("method: {default: adaptive, adaptive: {profiles: h.yaml}}\n"), "s.yaml", dir.string()),
+      "s.yaml: method.adaptive.profiles: expected a list of profile files");
+  // Not in a profile's own adaptive section (a profile does not name other profiles).
+  EXPECT_SCENARIO_ERROR(io::parse_profile(profile("adaptive", "{adaptive: {profiles: [h.yaml]}}"), "p.yaml"),
+                        "p.yaml: coefficients.adaptive.profiles: unknown key");
+  fs::remove_all(dir);
+}
+
 TEST(AdaptiveKeys, MethodNamesComeFromOneTable) {
   const std::vector<std::string>& names = io::method_names();
   ASSERT_EQ(names.size(), io::method_table().size());

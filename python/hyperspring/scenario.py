@@ -147,7 +147,8 @@ class Scenario:
         self.optimizer = _pick(o, ("k", "iterations", "order", "levenberg", "max_step", "max_dtheta", "tolerance"))
         self.baseline = {"radius": o["baseline_radius"], "k": o["baseline_k"]}
         # method.adaptive: the AdaptiveSettings fields a file sets (robot_radius comes from robots.radius)
-        self.adaptive = {k: v for k, v in _fields(opt.adaptive).items() if k != "robot_radius"}
+        self.adaptive = {k: v for k, v in _fields(opt.adaptive).items() if k not in ("robot_radius", "candidates")}
+        self.adaptive_profiles = [c.name for c in opt.adaptive.candidates]  # method.adaptive.profiles, by name
         self.laser, self.controller, self.simulation = _fields(laser), _fields(ctl), _fields(sim)
         self.localization = _fields(s.localization)
         if realistic:

@@ -2,6 +2,9 @@
 // (issue 12's AdaptiveSettings): one table row per key, the key being the C++ field's name.
 // The table gives the type check (number, integer, boolean) and the copy a profile applies;
 // every value rule is AdaptiveModel::validate's, run with the file's key paths.
+#include <filesystem>
+
+#include "hyperspring/io/profile.hpp"
 #include "io/scenario_parts.hpp"
 
 namespace hyperspring::io::detail {
@@ -9,6 +12,37 @@ namespace hyperspring::io::detail {
 namespace {
 
 using A = AdaptiveSettings;
+namespace fs = std::filesystem;
+
+// `profiles:` (scenario files only): hyperelliptic profiles whose potential and spring
+// coefficients the escalation tries after the rule's attempt (AdaptiveSettings::candidates).
+void read_profiles(const Reader& r, const YAML::Node& v, const std::string& path, AdaptiveSettings* out) {
+  if (!v.IsSequence()) r.fail_expected(path, "a list of profile files");
+  out->candidates.clear();
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const std::string p = path + "[" + std::to_string(i) + "]";
+    const std::string given = r.string(v[i], p, "a profile file name");
+    const fs::path file = fs::path(given).is_absolute() ? fs::path(given) : fs::path(r.base_dir()) / given;
+    CoefficientProfile prof;
+    try {
+      prof = load_profile(file.string());
+    } catch (const ScenarioError& e) {
+      r.fail_message(p, e.what());
+    }
+    if (prof.method != Method::hyperelliptic)
+      r.fail_message(p, given + " is a " + method_name(prof.method) +
+                            " profile; adaptive.profiles takes hyperelliptic profiles (potential and spring coefficients)");
+    AdaptiveCandidate c;
+    c.name = prof.name.empty() ? given : prof.name;
+    c.n = prof.potential.n;
+    c.B = prof.potential.B;
+    c.d_max = prof.potential.d_max;
+    c.d_min = prof.potential.d_min;
+    c.k = prof.optimizer.k;
+    c.iterations = prof.optimizer.iterations;
+    out->candidates.push_back(c);
+  }
+}
 
 }  // namespace
 
@@ -47,11 +81,13 @@ const std::vector<AdaptiveKey>& adaptive_keys() {
 }
 
 void read_adaptive(const Reader& r, const YAML::Node& v, const std::string& path, AdaptiveSettings* out,
-                   std::vector<std::string>* given) {
+                   std::vector<std::string>* given, bool allow_profiles) {
   std::vector<std::string> names;
   for (const AdaptiveKey& k : adaptive_keys()) names.emplace_back(k.name);
+  if (allow_profiles) names.emplace_back("profiles");
   const YAML::Node d = r.mapping(v, path, names);
   const YAML::Node& cd = d;
+  if (allow_profiles && cd["profiles"]) read_profiles(r, cd["profiles"], join(path, "profiles"), out);
   for (const AdaptiveKey& k : adaptive_keys()) {
     if (!cd[k.name]) continue;
     const std::string p = join(path, k.name);

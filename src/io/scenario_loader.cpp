@@ -143,7 +143,7 @@ void read_method(const Reader& r, const YAML::Node& v, Scenario* sc) {
   read_potential(r, cd["potential"], "method.potential", &p);
   read_optimizer(r, cd["optimizer"], "method.optimizer", &sc->scene.optimizer);
   read_baseline(r, cd["baseline"], "method.baseline", &sc->scene.optimizer);
-  read_adaptive(r, cd["adaptive"], "method.adaptive", &sc->scene.optimizer.adaptive);
+  read_adaptive(r, cd["adaptive"], "method.adaptive", &sc->scene.optimizer.adaptive, nullptr, true);
   sc->scene.optimizer.adaptive.robot_radius = sc->scene.robot.radius;  // the self-check's discs (robots.radius)
   if (cd["profile"]) read_method_profile(r, cd, sc);
   sc->scene.optimizer.model = obstacle_model(sc->method);

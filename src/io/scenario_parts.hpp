@@ -42,8 +42,10 @@ struct AdaptiveKey {
 /// AdaptiveSettings fields but robot_radius, which comes from robots.radius.
 const std::vector<AdaptiveKey>& adaptive_keys();
 /// `method.adaptive` (or a profile's `coefficients.adaptive`): types only; unknown keys are errors.
+/// With `allow_profiles` (scenario files) also `profiles:`, a list of hyperelliptic profile files
+/// (relative to the file) that fill AdaptiveSettings::candidates.
 void read_adaptive(const Reader& r, const YAML::Node& v, const std::string& path, AdaptiveSettings* out,
-                   std::vector<std::string>* given = nullptr);
+                   std::vector<std::string>* given = nullptr, bool allow_profiles = false);
 /// Copies the field named `key` (an adaptive_keys() name); false when there is none.
 bool copy_adaptive_key(const AdaptiveSettings& from, const std::string& key, AdaptiveSettings* to);
 

@@ -1,7 +1,8 @@
 // The `adaptive` correction (issue 12; docs/method.md, "The adaptive correction"):
 //   0. the given path, if it already certifies against the sensed points, is returned
 //      unchanged (the correction never breaks a path it can prove clear);
-//   1. coefficients from the sensed scan by the documented rule (sense → rule);
+//   1. coefficients from the sensed scan by the documented rule (sense → rule); then the
+//      coefficients of each tuned profile given as a candidate (kind "profile");
 //   2. after each attempt the exact formation certificate (object and both discs,
 //      motion included) against the sensed points; on failure escalate: the rule's
 //      coefficients at full strength and budget, then start candidates (heading
@@ -164,13 +165,21 @@ struct AdaptiveRun {
   }
   /// One optimiser run from `start`; its time counts from t_start (default: now).
   bool attempt(const char* kind, const Path& start, double B, double d_min, int iterations, double shift, bool own_rest,
-               double t_start = -1.0) {
+               double t_start = -1.0, const AdaptiveCandidate* candidate = nullptr) {
     if (t_start < 0.0) t_start = elapsed();
     PotentialParams pp = call.potential.params();
     pp.B = B;
     pp.d_min = std::max(d_min, 1.1 * pp.d_max);
-    const HyperellipticPotential pot(pp);
     OptimizerSettings s = call.settings;
+    if (candidate) {  // a tuned profile's coefficients as they are
+      pp.n = candidate->n;
+      pp.B = candidate->B;
+      pp.d_max = candidate->d_max;
+      pp.d_min = candidate->d_min;
+      s.k = candidate->k;
+      iterations = candidate->iterations;
+    }
+    const HyperellipticPotential pot(pp);
     s.iterations = iterations;
     s.model_name.clear();
     s.model = ObstacleModel::adaptive;
@@ -196,7 +205,8 @@ struct AdaptiveRun {
     const Checked k = stop_check && stop_poses == r.object_poses ? *stop_check : check(r.object_poses);
     last_result = r;
     last_check = k;
-    AdaptiveAttempt at{kind, pp.B, pp.d_min, s.k, iterations, r.sweeps, shift};
+    AdaptiveAttempt at{kind, pp.B, pp.d_min, s.k, iterations, r.sweeps, shift, 0.0, false, 0.0,
+                       candidate ? candidate->name : std::string()};
     return record(std::move(at), std::move(r), k, t_start);
   }
   bool out_of_budget() const {
@@ -224,7 +234,7 @@ bool AdaptiveRun::record_poses(const char* kind, const PoseMatrix& poses, double
   r.min_distance = VectorXd::Constant(r.P.rows(), std::numeric_limits<double>::infinity());
   r.smallest_distance = std::numeric_limits<double>::infinity();
   r.converged = true;
-  return record({kind, 0.0, 0.0, call.settings.k, 0, 0, 0.0}, std::move(r), k, t_start);
+  return record({kind, 0.0, 0.0, call.settings.k, 0, 0, 0.0, 0.0, false, 0.0, {}}, std::move(r), k, t_start);
 }
 
 bool AdaptiveRun::unchanged() {
@@ -256,6 +266,8 @@ void AdaptiveRun::escalate() {
     side = f.side != 0 ? f.side : 1;
   }
   if (attempt("rule", given, B, d_min, iterations, 0.0, false) || out_of_budget()) return;
+  for (const AdaptiveCandidate& c : a.candidates)
+    if (attempt("profile", given, c.B, c.d_min, c.iterations, 0.0, false, -1.0, &c) || out_of_budget()) return;
   const double B_full = std::max(B, a.B_max);
   const int it_full = std::max(iterations, a.iterations_max);
   if (attempt("escalated", given, B_full, d_min, it_full, 0.0, false) || out_of_budget()) return;

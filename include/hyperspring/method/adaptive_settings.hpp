@@ -7,8 +7,22 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace hyperspring {
+
+/// Coefficients of a tuned profile (docs/tuning.md) for the `adaptive` correction to try:
+/// the paper's potential and springs with these values, as one attempt ("profile") after the
+/// rule's (docs/method.md, "Profiles as candidates"). Filled from `method.adaptive.profiles`.
+struct AdaptiveCandidate {
+  std::string name;     ///< the profile's name (reported as the attempt's `profile`)
+  double n = 10.0;      ///< hyperellipse exponent ≥ 1
+  double B = 0.020;     ///< push coefficient [m] ≥ 0
+  double d_max = 1.0;   ///< saturation bound > 0
+  double d_min = 1.25;  ///< cut-off ≥ d_max
+  double k = 3.0;       ///< spring constant > 0
+  int iterations = 30;  ///< sweeps allowed, in [1, 100000]
+};
 
 struct AdaptiveSettings {
   // ---- what counts as certified (against the sensed points) ----
@@ -45,11 +59,13 @@ struct AdaptiveSettings {
   double lattice_step = 0.05;      ///< offset resolution [m] > 0 (at most 201 offsets)
   double lattice_turn = 0.6;       ///< largest heading change of a station [rad] ∈ (0, π/2]
   double lattice_turn_step = 0.1;  ///< heading resolution [rad] > 0 (at most 61 headings, 4000 states)
+  // ---- tuned profiles as candidates (docs/method.md, "Profiles as candidates") ----
+  std::vector<AdaptiveCandidate> candidates;  ///< tried in order after the rule's attempt; the first that certifies is taken
 };
 
 /// One attempt of an adaptive correction.
 struct AdaptiveAttempt {
-  std::string kind;          ///< "unchanged", "rule", "escalated", "lattice", "lattice_springs", "repair", "shifted"
+  std::string kind;          ///< "unchanged", "rule", "profile", "escalated", "lattice", "lattice_springs", "repair", "shifted"
   double B = 0.0;            ///< push coefficient used [m]
   double d_min = 0.0;        ///< cut-off used
   double k = 0.0;            ///< spring constant used
@@ -59,6 +75,7 @@ struct AdaptiveAttempt {
   double clearance = 0.0;    ///< certificate lower bound against the sensed points (object and discs) [m]
   bool certified = false;    ///< clearance > clearance_margin
   double seconds = 0.0;      ///< wall time of the attempt [s]
+  std::string profile;       ///< kind "profile": the candidate's name
 };
 
 }  // namespace hyperspring

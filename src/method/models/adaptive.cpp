@@ -40,6 +40,20 @@ void AdaptiveModel::validate(const OptimizerSettings& s, const KeyPaths& keys) {
   require_positive(key("lattice_step").c_str(), a.lattice_step);
   in_range("lattice_turn", a.lattice_turn, 1e-9, 0.5 * kPi);
   require_positive(key("lattice_turn_step").c_str(), a.lattice_turn_step);
+  for (std::size_t i = 0; i < a.candidates.size(); ++i) {
+    const AdaptiveCandidate& c = a.candidates[i];
+    const std::string at = key("candidates") + "[" + std::to_string(i) + "]" + (c.name.empty() ? "" : " (" + c.name + ")");
+    auto bad = [&](const char* f, const std::string& rule, double v) {
+      throw_invalid(at + "." + f + " must be " + rule + ", got " + format_value(v));
+    };
+    if (!(c.n >= 1.0) || !std::isfinite(c.n)) bad("n", "finite and >= 1", c.n);
+    if (!(c.B >= 0.0) || !std::isfinite(c.B)) bad("B", "finite and >= 0", c.B);
+    if (!(c.d_max > 0.0) || !std::isfinite(c.d_max)) bad("d_max", "finite and > 0", c.d_max);
+    if (!(c.d_min >= c.d_max) || !std::isfinite(c.d_min)) bad("d_min", "finite and >= d_max", c.d_min);
+    if (!(c.k > 0.0) || !std::isfinite(c.k)) bad("k", "finite and > 0", c.k);
+    if (c.iterations < 1 || c.iterations > kMaxOptimizerIterations)
+      bad("iterations", "in [1, " + std::to_string(kMaxOptimizerIterations) + "]", c.iterations);
+  }
   const double offsets = 2.0 * std::floor(a.lattice_offset / a.lattice_step) + 1.0;
   const double turns = 2.0 * std::floor(a.lattice_turn / a.lattice_turn_step) + 1.0;
   if (offsets > 201.0)
