@@ -134,6 +134,15 @@ void BM_AdaptivePaperRuleCertifies(benchmark::State& state) {
 }
 BENCHMARK(BM_AdaptivePaperRuleCertifies)->Unit(benchmark::kMicrosecond);
 
+// The same with end-only self-checks (check_every 0): the rule's attempt runs its whole budget,
+// side by side with the default in one run (docs/method.md, "In-attempt self-check").
+void BM_AdaptivePaperRuleCertifiesEndOnlyCheck(benchmark::State& state) {
+  OptimizerSettings s = adaptive(2.0);
+  s.adaptive.check_every = 0;
+  correct_paper(state, paper(), s);
+}
+BENCHMARK(BM_AdaptivePaperRuleCertifiesEndOnlyCheck)->Unit(benchmark::kMicrosecond);
+
 // The worst case: an unmapped wall of sensed points right across the passage and both stacks
 // (x + y = 6, ±4.5 m from the diagonal), so nothing can certify; unlimited attempts, a 20 ms time budget
 // (checked between attempts): worst_correction_s shows how far one correction overruns it.

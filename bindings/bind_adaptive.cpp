@@ -8,9 +8,9 @@ namespace hyperspring::bindings {
 
 namespace {
 
-void bind_adaptive_settings(py::module_& m) {
+void bind_adaptive_candidate(py::module_& m) {
   py::class_<AdaptiveCandidate>(m, "AdaptiveCandidate", R"doc(
-A tuned profile's coefficients for the ``adaptive`` correction to try after its rule's attempt
+A tuned profile's coefficients for the ``adaptive`` correction to try after its lattice attempts
 (docs/method.md, "Profiles as candidates"); scenario files fill them from
 ``method.adaptive.profiles``. Checked by ``validate`` (through OptimizerSettings): n >= 1,
 B >= 0 [m], d_max > 0, d_min >= d_max, k > 0, iterations in [1, 100000].
@@ -26,6 +26,9 @@ B >= 0 [m], d_max > 0, d_min >= d_max, k > 0, iterations in [1, 100000].
       .def("__repr__", [](const AdaptiveCandidate& c) {
         return fields_repr(c, "AdaptiveCandidate", {"name", "n", "B", "d_max", "d_min", "k", "iterations"});
       });
+}
+
+void bind_adaptive_settings(py::module_& m) {
   py::class_<AdaptiveSettings>(m, "AdaptiveSettings", R"doc(
 Settings of the ``adaptive`` correction (docs/method.md, "The adaptive correction"); a plain
 struct, every field settable by keyword or from a coefficient profile. Ranges are checked by
@@ -70,7 +73,7 @@ and 4000 lattice states.
       .HS_RW(AdaptiveSettings, lattice_turn, "largest heading change of a lattice station [rad]")
       .HS_RW(AdaptiveSettings, lattice_turn_step, "lattice heading resolution [rad]")
       .HS_RW(AdaptiveSettings, candidates,
-             "tuned profiles' coefficients, tried in order after the rule's attempt (a list of AdaptiveCandidate; assign a list: reading gives a copy)")
+             "tuned profiles' coefficients, tried in order after the lattice attempts (a list of AdaptiveCandidate; assign a list: reading gives a copy)")
       .def("__repr__", [](const AdaptiveSettings& s) {
         return fields_repr(s, "AdaptiveSettings",
                            {"robot_radius", "clearance_margin", "check_tolerance", "time_budget", "max_attempts", "check_every",
@@ -100,6 +103,7 @@ and 4000 lattice states.
 }  // namespace
 
 void bind_adaptive(py::module_& m) {
+  bind_adaptive_candidate(m);
   bind_adaptive_settings(m);
   py::class_<FormationCertificateResult>(m, "FormationCertificateResult",
                                          "certify_formation's result: the object's certificate and both robot discs.")

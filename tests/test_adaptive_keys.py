@@ -120,7 +120,7 @@ def test_every_adaptive_setting_has_a_scenario_key(tmp_path):
         assert getattr(got, f) == v, f
 
 
-def test_adaptive_profiles_become_candidates_tried_after_the_rule(tmp_path):
+def test_adaptive_profiles_become_candidates_tried_after_the_lattice(tmp_path):
     prof = ROOT / "scenarios" / "profiles" / "doorway-hyperelliptic.yaml"
     sc = load_scenario(_doorway(tmp_path, {"default": "adaptive", "adaptive": {"profiles": [str(prof)]}}))
     assert sc.adaptive_profiles == ["doorway-hyperelliptic"] and "candidates" not in sc.adaptive
@@ -134,11 +134,12 @@ def test_adaptive_profiles_become_candidates_tried_after_the_rule(tmp_path):
     xs = np.arange(3.5, 4.3 + 1e-9, 0.02)
     pts = np.vstack([np.column_stack([xs, np.full_like(xs, 0.1)]), np.column_stack([xs, np.full_like(xs, 0.9)])])
     pot = hs.HyperellipticPotential(2.0, 0.4, robot_distance=1.5, B=0.001)
-    s = hs.OptimizerSettings(adaptive=hs.AdaptiveSettings(time_budget=10.0, adapt_coefficients=False))
+    s = hs.OptimizerSettings(adaptive=hs.AdaptiveSettings(time_budget=10.0, adapt_coefficients=False, B_min=0.001,
+                                                          B_max=0.001, lattice=False))
     s.adaptive.candidates = [hs.AdaptiveCandidate(name="strong", B=0.08, iterations=120)]
     r = hs.correct_path(pot, P, np.zeros(30), pts, method="adaptive", settings=s)
-    assert [a.kind for a in r.attempts][:3] == ["unchanged", "rule", "profile"]
-    assert r.attempts[2].profile == "strong" and r.certified_attempt == 2
+    assert [a.kind for a in r.attempts][:4] == ["unchanged", "rule", "escalated", "profile"]
+    assert r.attempts[3].profile == "strong" and r.certified_attempt == 3
     with pytest.raises(ScenarioError, match=r"method\.adaptive\.profiles\[0\]: .* is a baseline profile"):
         load_scenario(_doorway(tmp_path, {"default": "adaptive", "adaptive": {
             "profiles": [str(ROOT / "scenarios" / "profiles" / "doorway-baseline.yaml")]}}))

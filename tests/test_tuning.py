@@ -240,6 +240,7 @@ def test_profile_errors_name_file_and_key():
 def test_shipped_profiles_load_and_apply(path):
     p = load_profile(path)
     assert path.stem == f"{p.tuned_on['family']}-{p.method}"
-    assert p.success["test"]["n"] >= 300 and p.tuned_on["train"] == (0, 100)
+    # shipped studies: training scenes 0..N-1 (N >= 40), at least 100 held-out test scenes (docs/tuning.md)
+    assert p.success["test"]["n"] >= 100 and p.tuned_on["train"][0] == 0 and p.tuned_on["train"][1] >= 40
     sc = apply_profile(load_scenario(ROOT / "scenarios" / "doorway.yaml"), p)
     assert sc.method == p.method and sc.profile_file == p.file

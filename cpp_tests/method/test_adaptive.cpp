@@ -137,7 +137,7 @@ TEST(AdaptiveCorrection, AnAttemptEndsAtItsFirstCertifiedCheckpoint) {
   EXPECT_INVALID(SpringPathOptimizer(kObject, every), "adaptive.check_every must be >= 0");
 }
 
-TEST(AdaptiveCorrection, TriesATunedProfilesCoefficientsAfterTheRule) {
+TEST(AdaptiveCorrection, TriesATunedProfilesCoefficientsAfterTheLattice) {
   const Straight s = straight();
   const RowMatrixX2d pts = box_points(3.5, 0.1, 4.3, 0.9);
   PotentialParams weak = kObject.params();
@@ -145,20 +145,23 @@ TEST(AdaptiveCorrection, TriesATunedProfilesCoefficientsAfterTheRule) {
   const HyperellipticPotential pot(weak);
   OptimizerSettings set = adaptive_settings();
   set.adaptive.adapt_coefficients = false;
+  set.adaptive.B_min = set.adaptive.B_max = 0.001;  // "escalated" as weak as the rule
+  set.adaptive.lattice = false;
   AdaptiveCandidate strong;
   strong.name = "strong";
   strong.B = 0.08;
   strong.iterations = 120;
   set.adaptive.candidates = {strong};
   const OptimizerResult r = SpringPathOptimizer(pot, set).optimize(s.P, s.theta, pts);
-  ASSERT_GE(r.attempts.size(), 3u);
+  ASSERT_GE(r.attempts.size(), 4u);
   EXPECT_EQ(r.attempts[1].kind, "rule");
-  EXPECT_FALSE(r.attempts[1].certified);
-  EXPECT_EQ(r.attempts[2].kind, "profile");
-  EXPECT_EQ(r.attempts[2].profile, "strong");
-  EXPECT_DOUBLE_EQ(r.attempts[2].B, 0.08);
-  EXPECT_EQ(r.attempts[2].iterations, 120);
-  EXPECT_EQ(r.certified_attempt, 2);
+  EXPECT_EQ(r.attempts[2].kind, "escalated");
+  EXPECT_FALSE(r.attempts[1].certified || r.attempts[2].certified);
+  EXPECT_EQ(r.attempts[3].kind, "profile");
+  EXPECT_EQ(r.attempts[3].profile, "strong");
+  EXPECT_DOUBLE_EQ(r.attempts[3].B, 0.08);
+  EXPECT_EQ(r.attempts[3].iterations, 120);
+  EXPECT_EQ(r.certified_attempt, 3);
   EXPECT_TRUE(certified_on(r, pts));
   set.adaptive.candidates[0].d_min = 0.5;
   EXPECT_INVALID(SpringPathOptimizer(pot, set), "adaptive.candidates[0] (strong).d_min must be finite and >= d_max, got 0.5");

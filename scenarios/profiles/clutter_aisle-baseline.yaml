@@ -1,11 +1,11 @@
 format: hyperspring-profile/1
 name: clutter_aisle-baseline
 description: baseline coefficients tuned by `hyperspring tune` on 100 training scenes of clutter_aisle (optimize,
-  family seed 103); trial 7 of 9.
+  family seed 103); trial 11 of 12.
 method: baseline
 coefficients:
-  baseline: {radius: 0.7804839824465367, k: 0.5247158632820657}
-  optimizer: {k: 9.703728464498761}
+  baseline: {radius: 0.8750577149795199, k: 0.8866388161593982}
+  optimizer: {k: 6.796230372645804}
 tuned_on:
   family: clutter_aisle
   family_file: clutter_aisle.yaml
@@ -15,19 +15,19 @@ tuned_on:
   test: {first: 1000000, count: 300}
   study: clutter_aisle-baseline-optimize-seed103
   storage: sqlite:///out/tune/clutter_aisle-baseline/study.db
-  trial: 7
-  trials: 9
+  trial: 11
+  trials: 12
 success:
   train:
     n: 100
-    successes: 57
-    rate: 0.57
-    ci95: [0.47215389549212305, 0.6626670147588988]
+    successes: 59
+    rate: 0.59
+    ci95: [0.4920143005341078, 0.6813268697886348]
   test:
     n: 300
-    successes: 179
-    rate: 0.5966666666666667
-    ci95: [0.540271195643406, 0.6506178299198485]
+    successes: 196
+    rate: 0.6533333333333333
+    ci95: [0.5978480299293977, 0.7049414588950748]
   paper_test:
     n: 300
     successes: 1
@@ -40,9 +40,9 @@ success:
     ci95: [0.0, 0.03699349820698568]
   doorway:
     n: 100
-    successes: 85
-    rate: 0.85
-    ci95: [0.7671644040916763, 0.9069401471634337]
+    successes: 81
+    rate: 0.81
+    ci95: [0.7222115462093562, 0.8748524849023126]
   doorway_paper:
     n: 100
     successes: 37

@@ -1,11 +1,11 @@
 format: hyperspring-profile/1
 name: clutter_aisle-hyperelliptic
 description: hyperelliptic coefficients tuned by `hyperspring tune` on 100 training scenes of clutter_aisle (optimize,
-  family seed 103); trial 7 of 6.
+  family seed 103); trial 6 of 12.
 method: hyperelliptic
 coefficients:
-  potential: {n: 5, B: 0.00968522794301764, d_max: 1.900989731469501, d_min: 2.917306377209505, normalization: sum}
-  optimizer: {k: 4.955317236077728, iterations: 57}
+  potential: {n: 18, B: 0.01727629824386948, d_max: 0.25645360442306964, d_min: 1.3566973002131044, normalization: active}
+  optimizer: {k: 3.506198574358576, iterations: 34}
 tuned_on:
   family: clutter_aisle
   family_file: clutter_aisle.yaml
@@ -15,19 +15,19 @@ tuned_on:
   test: {first: 1000000, count: 300}
   study: clutter_aisle-hyperelliptic-optimize-seed103
   storage: sqlite:///out/tune/clutter_aisle-hyperelliptic/study.db
-  trial: 7
-  trials: 6
+  trial: 6
+  trials: 12
 success:
   train:
     n: 100
-    successes: 15
-    rate: 0.15
-    ci95: [0.0930598528365663, 0.23283559590832364]
+    successes: 49
+    rate: 0.49
+    ci95: [0.3942199893044113, 0.5865198806597283]
   test:
     n: 300
-    successes: 53
-    rate: 0.17666666666666667
-    ci95: [0.13767670929949632, 0.22383241209237675]
+    successes: 156
+    rate: 0.52
+    ci95: [0.4635710820137406, 0.5759231991372775]
   paper_test:
     n: 300
     successes: 42
@@ -40,9 +40,9 @@ success:
     ci95: [0.04807254000256516, 0.1622621285271631]
   doorway:
     n: 100
-    successes: 10
-    rate: 0.1
-    ci95: [0.0552291370606751, 0.17436566150491345]
+    successes: 72
+    rate: 0.72
+    ci95: [0.6251197129007884, 0.7986031478881379]
   doorway_paper:
     n: 100
     successes: 93

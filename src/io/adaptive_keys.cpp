@@ -15,7 +15,7 @@ using A = AdaptiveSettings;
 namespace fs = std::filesystem;
 
 // `profiles:` (scenario files only): hyperelliptic profiles whose potential and spring
-// coefficients the escalation tries after the rule's attempt (AdaptiveSettings::candidates).
+// coefficients the escalation tries after the lattice attempts (AdaptiveSettings::candidates).
 void read_profiles(const Reader& r, const YAML::Node& v, const std::string& path, AdaptiveSettings* out) {
   if (!v.IsSequence()) r.fail_expected(path, "a list of profile files");
   out->candidates.clear();

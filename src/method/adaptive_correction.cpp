@@ -1,15 +1,15 @@
 // The `adaptive` correction (issue 12; docs/method.md, "The adaptive correction"):
 //   0. the given path, if it already certifies against the sensed points, is returned
 //      unchanged (the correction never breaks a path it can prove clear);
-//   1. coefficients from the sensed scan by the documented rule (sense → rule); then the
-//      coefficients of each tuned profile given as a candidate (kind "profile");
+//   1. coefficients from the sensed scan by the documented rule (sense → rule);
 //   2. after each attempt the exact formation certificate (object and both discs,
 //      motion included) against the sensed points; on failure escalate: the rule's
 //      coefficients at full strength and budget, then start candidates (heading
 //      exploration): witness repairs (the best path so far, shifted and turned
 //      locally away from its worst contact) alternating with laterally shifted copies;
 //      before them the lattice candidate (lattice_candidate.hpp), as it is and then
-//      polished by the springs,
+//      polished by the springs, then the coefficients of each tuned profile given as a
+//      candidate (kind "profile"),
 //   until one certifies, max_attempts or time_budget. The report is in the result.
 #include <algorithm>
 #include <chrono>
@@ -266,12 +266,12 @@ void AdaptiveRun::escalate() {
     side = f.side != 0 ? f.side : 1;
   }
   if (attempt("rule", given, B, d_min, iterations, 0.0, false) || out_of_budget()) return;
-  for (const AdaptiveCandidate& c : a.candidates)
-    if (attempt("profile", given, c.B, c.d_min, c.iterations, 0.0, false, -1.0, &c) || out_of_budget()) return;
   const double B_full = std::max(B, a.B_max);
   const int it_full = std::max(iterations, a.iterations_max);
   if (attempt("escalated", given, B_full, d_min, it_full, 0.0, false) || out_of_budget()) return;
   if (a.lattice && (lattice_attempts(B_full, d_min, it_full) || out_of_budget())) return;
+  for (const AdaptiveCandidate& c : a.candidates)
+    if (attempt("profile", given, c.B, c.d_min, c.iterations, 0.0, false, -1.0, &c) || out_of_budget()) return;
   if (!a.heading_exploration) return;
   const double spacing = poses0.rows() > 1 ? (poses0.row(1).head<2>() - poses0.row(0).head<2>()).norm() : 1.0;
   int shift_index = 0;

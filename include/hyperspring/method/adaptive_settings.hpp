@@ -13,7 +13,7 @@ namespace hyperspring {
 
 /// Coefficients of a tuned profile (docs/tuning.md) for the `adaptive` correction to try:
 /// the paper's potential and springs with these values, as one attempt ("profile") after the
-/// rule's (docs/method.md, "Profiles as candidates"). Filled from `method.adaptive.profiles`.
+/// lattice attempts (docs/method.md, "Profiles as candidates"). Filled from `method.adaptive.profiles`.
 struct AdaptiveCandidate {
   std::string name;     ///< the profile's name (reported as the attempt's `profile`)
   double n = 10.0;      ///< hyperellipse exponent ≥ 1
@@ -60,7 +60,7 @@ struct AdaptiveSettings {
   double lattice_turn = 0.6;       ///< largest heading change of a station [rad] ∈ (0, π/2]
   double lattice_turn_step = 0.1;  ///< heading resolution [rad] > 0 (at most 61 headings, 4000 states)
   // ---- tuned profiles as candidates (docs/method.md, "Profiles as candidates") ----
-  std::vector<AdaptiveCandidate> candidates;  ///< tried in order after the rule's attempt; the first that certifies is taken
+  std::vector<AdaptiveCandidate> candidates;  ///< tried in order after the lattice attempts; the first that certifies is taken
 };
 
 /// One attempt of an adaptive correction.
