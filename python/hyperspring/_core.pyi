@@ -527,7 +527,7 @@ class HeadingRule:
         ...
 class AdaptiveCandidate:
     """
-    A tuned profile's coefficients for the ``adaptive`` correction to try after its rule's attempt
+    A tuned profile's coefficients for the ``adaptive`` correction to try after its lattice attempts
     (docs/method.md, "Profiles as candidates"); scenario files fill them from
     ``method.adaptive.profiles``. Checked by ``validate`` (through OptimizerSettings): n >= 1,
     B >= 0 [m], d_max > 0, d_min >= d_max, k > 0, iterations in [1, 100000].
@@ -652,7 +652,7 @@ class AdaptiveSettings:
     @property
     def candidates(self) -> list[AdaptiveCandidate]:
         """
-        tuned profiles' coefficients, tried in order after the rule's attempt (a list of AdaptiveCandidate; assign a list: reading gives a copy)
+        tuned profiles' coefficients, tried in order after the lattice attempts (a list of AdaptiveCandidate; assign a list: reading gives a copy)
         """
     @candidates.setter
     def candidates(self, arg0: collections.abc.Sequence[AdaptiveCandidate]) -> None:
