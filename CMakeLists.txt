@@ -31,6 +31,16 @@ if(HYPERSPRING_BUILD_SHARED AND HYPERSPRING_BUILD_PYTHON)
     "the static libraries; configure the shared C++ build separately")
 endif()
 
+# ccache, when installed, caches compilations across the several builds a test run makes
+# (Release, sanitizers, shared libraries, the wheel); HYPERSPRING_CCACHE=OFF turns it off.
+option(HYPERSPRING_CCACHE "Compile through ccache when it is installed" ON)
+if(HYPERSPRING_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(HYPERSPRING_CCACHE_PROGRAM ccache)
+  if(HYPERSPRING_CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER "${HYPERSPRING_CCACHE_PROGRAM}")
+  endif()
+endif()
+
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 include(${PROJECT_SOURCE_DIR}/cmake/ProjectWarnings.cmake)

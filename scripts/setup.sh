@@ -7,9 +7,12 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
+# ccache (when installed) shares compilations between this checkout's builds and other
+# clones of the project on the machine: paths are taken relative to the checkout.
+export CCACHE_BASEDIR="$root"
 
 debs=(build-essential cmake ninja-build pkg-config libeigen3-dev libbox2d-dev libompl-dev
-      libgtest-dev libgmock-dev libbenchmark-dev libyaml-cpp-dev)
+      libgtest-dev libgmock-dev libbenchmark-dev libyaml-cpp-dev ccache)
 missing=()
 for p in "${debs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

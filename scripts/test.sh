@@ -9,6 +9,9 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
+# ccache (when installed) shares compilations between this checkout's builds and other
+# clones of the project on the machine: paths are taken relative to the checkout.
+export CCACHE_BASEDIR="$root"
 jobs="${HYPERSPRING_JOBS:-2}"
 
 bash scripts/setup.sh
