@@ -1,4 +1,4 @@
-"""Issue 12: the `adaptive` correction on a family's scenes with a given attempt/time budget
+"""The `adaptive` correction on a family's scenes with a given attempt/time budget
 (optimize mode, as `hyperspring evaluate` does it: the same scenes, points and truth), and
 with each option switched off. Prints success (object and robot discs against the truth)
 with Wilson intervals. Usage:

@@ -1,4 +1,4 @@
-// Benchmarks of one `adaptive` correction (issue 12) at the paper's configuration on the
+// Benchmarks of one `adaptive` correction at the paper's configuration on the
 // doorway problem of bench_scene.hpp (30 pathway points, two 1000-beam scans): the
 // whole correction (coefficient rule, attempts, formation self-checks), with the
 // attempt that certified and the attempts made as counters; and its parts. On the paper

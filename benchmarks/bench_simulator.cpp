@@ -87,7 +87,7 @@ void BM_ClosedLoopPaper(benchmark::State& state) {
 }
 BENCHMARK(BM_ClosedLoopPaper)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
-// Issue 17: the same closed loop under drift 0.03 m/√m, 0.015 rad/√m and 2 cm laser noise,
+// The same closed loop under drift 0.03 m/√m, 0.015 rad/√m and 2 cm laser noise,
 // with map correction (the default: 5 Hz per robot, every 4th beam) and relative formation;
 // range(0) = 0 runs open-loop drift with independent formation for comparison.
 void BM_ClosedLoopPaperDrift(benchmark::State& state) {

@@ -1,4 +1,4 @@
-"""Closed-loop real-time factor of the shipped scenes (issue 12: "the closed loop stays >= 100x
+"""Closed-loop real-time factor of the shipped scenes (requirement: "the closed loop stays >= 100x
 real time"): each scene simulated REPS times per method, side by side in one run; prints and
 writes the median real-time factor (simulated / wall seconds), its spread (min-max) and the
 outcome.

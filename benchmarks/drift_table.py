@@ -1,5 +1,5 @@
-"""Issue 17's table: the shipped scenes under localisation drift and laser noise,
-before (open-loop drift, independent formation: the behaviour before issue 17) and
+"""The shipped scenes under localisation drift and laser noise,
+before (open-loop drift, independent formation: no map correction) and
 after (the defaults: map correction, automatic -> relative formation with compliance).
 
 Usage: python benchmarks/drift_table.py [--seeds 20] [--drift-xy 0.03] [--drift-theta 0.015]

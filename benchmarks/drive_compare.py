@@ -1,4 +1,4 @@
-"""Issue 16: closed-loop outcome with the paper's off-axle differential drive next to the omni disc,
+"""Closed-loop outcome with the paper's off-axle differential drive next to the omni disc,
 and with the SE(2) preplanned path next to the scene's own (waypoints or A*).
 
 For the paper, doorway and depot scenes (and corridor_turn, slalom), every method, full settings:

@@ -1,4 +1,4 @@
-"""Peak memory per pixel of hyperspring.maps.load_ros_map on PNG maps (issue 15, item 9).
+"""Peak memory per pixel of hyperspring.maps.load_ros_map on PNG maps.
 
 Each case writes, in one interpreter, a SIDE x SIDE PNG of the given Pillow mode
 (random free / occupied / unknown pixels, seeded); a fresh interpreter then measures the process's peak resident set

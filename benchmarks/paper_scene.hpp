@@ -6,7 +6,7 @@
 
 namespace hyperspring::bench {
 
-/// scenarios/paper.yaml (as of 1d74483): 9 × 9 m workspace without walls, a 45° passage
+/// scenarios/paper.yaml as it was when this benchmark was written: 9 × 9 m workspace without walls, a 45° passage
 /// between two pallet stacks (the lower-right one mapped 0.70 m too far away), clutter, an
 /// L = 2.0 m, H = 0.4 m object with C = 1.5 m, start (0, 0, 45°), goal (6, 6, 45°).
 inline Scene paper_scene() {

@@ -1,4 +1,4 @@
-"""Issue 16: closed-loop success with the A* versus the SE(2) preplanned path (docs/planner.md).
+"""Closed-loop success with the A* versus the SE(2) preplanned path (docs/planner.md).
 
 Reads two `hyperspring evaluate` result folders per family, the same scenes (family seed and
 indices) preplanned by A* and by SE(2), keeps scenes 0..N-1 and the methods both have, and

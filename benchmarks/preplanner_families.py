@@ -1,4 +1,4 @@
-"""Issue 16: A* versus SE(2) preplanned paths on the scenes of the map and BARN families.
+"""A* versus SE(2) preplanned paths on the scenes of the map and BARN families.
 
 For scenes 0..N-1 of scenarios/families/{map,barn}.yaml (family seeds 5 and 6, as in
 scripts/evaluate_all.sh), once with the family parameter ``planner: astar`` and once with

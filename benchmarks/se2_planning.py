@@ -1,4 +1,4 @@
-"""Issue 16: the SE(2) planner's time and how often a preplanned path is itself collision-free.
+"""The SE(2) planner's time and how often a preplanned path is itself collision-free.
 
 On the shipped maps (scenarios/maps: depot, turtlebot3_world) with seeded random start/goal
 poses, and on the shipped scenes (their prior maps, start and goal):

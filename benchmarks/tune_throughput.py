@@ -1,4 +1,4 @@
-"""Trials per minute of `hyperspring tune` with 1 and 2 LocalCluster workers (issue 13: about 2x).
+"""Trials per minute of `hyperspring tune` with 1 and 2 LocalCluster workers (about 2x expected).
 
     .venv/bin/python benchmarks/tune_throughput.py [--family scenarios/families/doorway.yaml]
         [--method hyperelliptic] [--trials 8] [--n-train 40]

@@ -1,4 +1,4 @@
-// Bindings of the `adaptive` correction's settings and report (issue 12) and of the
+// Bindings of the `adaptive` correction's settings and report and of the
 // formation certificate (object rectangle and both robot discs).
 #include "common.hpp"
 #include "hyperspring/geometry/formation_certificate.hpp"

@@ -1,4 +1,4 @@
-// Fault injection (issue 15): FaultKind, FaultSpec, SafetyMode, SafetySettings, Scene.faults /
+// Fault injection: FaultKind, FaultSpec, SafetyMode, SafetySettings, Scene.faults /
 // Scene.safety, and what a run reports (SimulationResult.aborted, .safety_log of SafetyRecord).
 #include "common.hpp"
 #include "hyperspring/sim/faults.hpp"

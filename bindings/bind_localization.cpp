@@ -1,4 +1,4 @@
-// Issue 17's bindings (bind_localization.hpp).
+// Bindings of localisation and formation (bind_localization.hpp).
 #include "bind_localization.hpp"
 
 #include "hyperspring/sim/scene.hpp"

@@ -1,5 +1,4 @@
-// Issue 17's bindings, kept apart from bind_simulator.cpp: the localisation and
-// formation enums, and the localisation part of SimulationResult.
+// Bindings of the localisation and formation enums, and the localisation part of SimulationResult.
 #pragma once
 
 #include "common.hpp"

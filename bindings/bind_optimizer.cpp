@@ -93,7 +93,7 @@ void bind_optimizer(py::module_& m) {
       .value("compression_spring", ObstacleModel::compression_spring,
              "the baseline (Motoyashiki et al.): shape-blind compression springs on each robot point")
       .value("none", ObstacleModel::none, "springs only")
-      .value("adaptive", ObstacleModel::adaptive, "issue 12: adapted coefficients, self-check, escalation");
+      .value("adaptive", ObstacleModel::adaptive, "adapted coefficients, self-check, escalation");
   py::enum_<IterationOrder>(m, "IterationOrder", "How the Newton iterations are ordered over the pathway points.")
       .value("point_major", IterationOrder::point_major, "all iterations on point i, then point i + 1")
       .value("sweep_major", IterationOrder::sweep_major, "Gauss-Seidel sweeps over all interior points");

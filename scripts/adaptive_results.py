@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Issue 12's table from held-out evaluations (scripts/evaluate_adaptive.sh): per family and mode,
+"""The adaptive correction's table from held-out evaluations (scripts/evaluate_adaptive.sh): per family and mode,
 `adaptive` over all and over feasible scenes, `none` and `hyperelliptic` over feasible scenes
 (Wilson 95 % intervals), by BARN scale, the preplanned paths that were already free and that
 `adaptive` turned into a collision, and the median path-length ratio adaptive / hyperelliptic where both succeed.

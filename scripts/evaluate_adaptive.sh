@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 12's measurement on held-out scenes: every shipped family with `adaptive` beside `none`
+# The adaptive correction's measurement on held-out scenes: every shipped family with `adaptive` beside `none`
 # and `hyperelliptic`, on a seed (default 2027) that no development run used, into
 # out/eval12/<family>-<mode>/ with the reports (scripts/evaluate_all.sh with these defaults).
 # N_OPT / N_CL set the scene counts; FAMILIES, MODES and METHODS select; resumes interrupted runs.

@@ -2,7 +2,7 @@
 # Runs every shipped family (optimize, then closed loop) into $OUT/<family>-<mode>/ and writes the
 # reports; N_OPT / N_CL set the scene counts (the issue's bar: 1000 / 200). Resumes interrupted runs.
 #   FAMILIES, MODES select; SEED (default: each family file's), METHODS (default: evaluate's) and
-#   OUT (default out/eval) are passed on; scripts/evaluate_adaptive.sh sets them for issue 12.
+#   OUT (default out/eval) are passed on; scripts/evaluate_adaptive.sh sets them for the adaptive correction.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"

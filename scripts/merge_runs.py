@@ -3,7 +3,7 @@
 
     .venv/bin/python scripts/merge_runs.py NEW_DIR OLD_DIR --methods none,hyperelliptic
 
-When only one method's code changed (issue 12's `adaptive`), re-running the unchanged methods
+When only one method's code changed (`adaptive`), re-running the unchanged methods
 would reproduce their rows bit for bit (scenes depend on the family seed and index only, and the
 fingerprints show the methods unchanged), so the new run evaluates the changed method alone and
 this script takes the other methods' rows from the earlier run. It refuses runs whose family

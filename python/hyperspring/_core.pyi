@@ -940,7 +940,7 @@ class ObstacleModel:
     
       none : springs only
     
-      adaptive : issue 12: adapted coefficients, self-check, escalation
+      adaptive : adapted coefficients, self-check, escalation
     """
     __members__: typing.ClassVar[dict[str, ObstacleModel]]
     adaptive: typing.ClassVar[ObstacleModel]

@@ -147,7 +147,7 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--out", metavar="DIR", default=None, help="output folder (default: out/<name>-<method>)")
     r.add_argument("--quick", action="store_true", help="apply the file's `quick:` reduced settings")
     r.add_argument("--realistic", action="store_true",
-                   help="apply the file's `realistic:` drift and laser noise (issue 17; `expected` is not enforced)")
+                   help="apply the file's `realistic:` drift and laser noise (`expected` is not enforced)")
     r.add_argument("--gif", action="store_true", help="also write an animated GIF of the run")
     ros_cli.add_run_args(r)
     _output_options(r)

@@ -1,4 +1,4 @@
-"""``correct_path``: one path correction by any method, by name (issue 12).
+"""``correct_path``: one path correction by any method, by name.
 
 A thin front to :class:`SpringPathOptimizer`: the method picks the obstacle model
 (``adaptive`` adds the self-check and escalation; its report is in the result's

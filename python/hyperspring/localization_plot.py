@@ -1,5 +1,4 @@
-"""Issue 17's figure: the localisation error of a run over time (kept apart from
-hyperspring.plotting, which other work edits). Headless (Agg).
+"""The localisation error of a run over time, one figure. Headless (Agg).
 
     from hyperspring.localization_plot import plot_localization_error
     plot_localization_error(result, "loc.png", goal_tolerance=0.05)

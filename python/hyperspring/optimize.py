@@ -58,7 +58,7 @@ class OptimizeOutcome:
 
 def _truth(sc: Scenario) -> _core.Obstacles:
     # The exact true obstacles with the walls. Built by scenario.exact_obstacles today; when the
-    # scene model binds its own obstacle sets with walls (issue 10), this is the one line to change.
+    # scene model binds its own obstacle sets with walls, this is the one line to change.
     return exact_obstacles(sc.obstacles, sc.workspace)
 
 

@@ -113,7 +113,7 @@ class Scenario:
 
     Attributes are plain Python values in SI units (docs/scenarios.md), read from the C++
     loader's result (``_core.ScenarioFile``); with ``quick`` the file's quick overrides are
-    applied, with ``realistic`` its drift and laser-noise overrides (issue 17). Build the C++
+    applied, with ``realistic`` its drift and laser-noise overrides. Build the C++
     scene with :meth:`scene`.
     """
 

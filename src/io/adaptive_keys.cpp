@@ -1,5 +1,5 @@
 // The `adaptive:` section of a scenario file's `method:` and of a profile's `coefficients:`
-// (issue 12's AdaptiveSettings): one table row per key, the key being the C++ field's name.
+// (AdaptiveSettings): one table row per key, the key being the C++ field's name.
 // The table gives the type check (number, integer, boolean) and the copy a profile applies;
 // every value rule is AdaptiveModel::validate's, run with the file's key paths.
 #include <filesystem>

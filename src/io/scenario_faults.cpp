@@ -1,4 +1,4 @@
-// The scenario file's `faults:` list and `safety:` section (issue 15; faults.hpp,
+// The scenario file's `faults:` list and `safety:` section (faults.hpp,
 // docs/reliability.md "Fault injection"). Types and allowed keys are checked here;
 // the ranges are Scene::validate's (fault_validation.cpp), with the same key paths.
 #include <algorithm>

@@ -179,7 +179,7 @@ void read_quick(const Reader& r, const YAML::Node& v, Scenario* sc) {
   if (cd["simulation"]) read_simulation(r, cd["simulation"], "quick.simulation", &q.simulation, &q.keys["simulation"]);
 }
 
-// Issue 17: drift and laser noise of a realistic run, on top of the full and the quick laser.
+// Drift and laser noise of a realistic run, on top of the full and the quick laser.
 void read_realistic(const Reader& r, const YAML::Node& v, Scenario* sc) {
   const YAML::Node d = r.mapping(v, "realistic", {"laser", "localization"});
   const YAML::Node& cd = d;

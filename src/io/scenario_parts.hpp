@@ -49,7 +49,7 @@ void read_adaptive(const Reader& r, const YAML::Node& v, const std::string& path
 /// Copies the field named `key` (an adaptive_keys() name); false when there is none.
 bool copy_adaptive_key(const AdaptiveSettings& from, const std::string& key, AdaptiveSettings* to);
 
-/// `faults:` (a list) and `safety:` (issue 15, scenario_faults.cpp).
+/// `faults:` (a list) and `safety:` (scenario_faults.cpp).
 void read_faults(const Reader& r, const YAML::Node& v, std::vector<FaultSpec>* out);
 void read_safety(const Reader& r, const YAML::Node& v, SafetySettings* out);
 

@@ -68,7 +68,7 @@ void read_robot(const Reader& r, const YAML::Node& v, const std::string& path, R
   static const std::vector<Field<RobotSpec>> fields = {
       HS_NUM(RobotSpec, radius), HS_NUM(RobotSpec, mass), HS_NUM(RobotSpec, max_speed),
       HS_NUM(RobotSpec, max_acceleration),
-      // robots.drive: the robot model (issue 16); robots.differential: its parameters.
+      // robots.drive: the robot model; robots.differential: its parameters.
       {"drive", [](const Reader& r, const YAML::Node& v, const std::string& p, RobotSpec* o) {
          o->drive = r.choice(v, p, {"omni", "differential_offset"});
        }},
@@ -82,7 +82,7 @@ void read_localization(const Reader& r, const YAML::Node& v, const std::string& 
   using L = LocalizationSettings;
   static const std::vector<Field<L>> fields = {
       HS_NUM(L, drift_xy), HS_NUM(L, drift_theta),
-      // issue 17: map correction (ranges: Scene::validate)
+      // map correction (ranges: Scene::validate)
       {"model",
        [](const Reader& r, const YAML::Node& v, const std::string& p, L* o) {
          o->model = r.choice(v, p, {"map_correction", "open_loop_drift"}) == "map_correction"
@@ -104,7 +104,7 @@ void read_controller(const Reader& r, const YAML::Node& v, const std::string& pa
       HS_NUM(C, kp),            HS_NUM(C, lookahead),     HS_NUM(C, goal_tolerance),
       HS_NUM(C, goal_heading_tolerance), HS_NUM(C, cull_margin), HS_NUM(C, point_spacing),
       HS_BOOL(C, warm_start),
-      // issue 17: formation control (ranges: Scene::validate)
+      // formation control (ranges: Scene::validate)
       {"formation",
        [](const Reader& r, const YAML::Node& v, const std::string& p, C* o) {
          const std::string f = r.choice(v, p, {"automatic", "independent", "relative"});

@@ -1,4 +1,4 @@
-// The `adaptive` correction (issue 12; docs/method.md, "The adaptive correction"):
+// The `adaptive` correction (docs/method.md, "The adaptive correction"):
 //   0. the given path, if it already certifies against the sensed points, is returned
 //      unchanged (the correction never breaks a path it can prove clear);
 //   1. coefficients from the sensed scan by the documented rule (sense → rule);

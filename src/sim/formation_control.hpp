@@ -1,4 +1,4 @@
-// Private: formation control that cannot tear the object (issue 17).
+// Private: formation control that cannot tear the object.
 // In relative mode the robots do not act on two independent global estimates. The
 // object heading is measured at the supports (each support's turntable reads the
 // object's heading relative to its robot, with small noise; the robot adds its own

@@ -1,4 +1,4 @@
-// Private: the localisation seam (issue 17). A Localizer owns how each robot's
+// Private: the localisation seam. A Localizer owns how each robot's
 // believed pose comes about. The simulator asks it for believed poses, tells it how
 // far each robot travelled after every control period, and offers it a chance to
 // correct itself at every control step (the model decides its own rate).
@@ -51,7 +51,7 @@ class Localizer {
 /// correction period in control steps.
 std::unique_ptr<Localizer> make_localizer(const Scene& scene);
 
-/// Open-loop drift only (the paper's setting, and the behaviour before issue 17).
+/// Open-loop drift only (the paper's setting: no correction from the map).
 std::unique_ptr<Localizer> make_open_loop_localizer(const Scene& scene);
 /// Odometry + scan-to-prior-map registration (map_correction_localizer.cpp).
 std::unique_ptr<Localizer> make_map_correction_localizer(const Scene& scene);

@@ -1,4 +1,4 @@
-// Map-corrected localisation (issue 17): each robot's odometry (OdometryDrift, as in
+// Map-corrected localisation: each robot's odometry (OdometryDrift, as in
 // open-loop drift) is registered against the prior map from the robot's own scan,
 // every round(control_rate / correction_rate) control steps, both robots at the same
 // step. The registration scan has its own random streams (correction_robot1/2), uses

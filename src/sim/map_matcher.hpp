@@ -1,5 +1,5 @@
-// Private: 2-D scan-to-prior-map registration for map-corrected localisation
-// (issue 17). Point-to-line ICP against the prior map's exact geometry: every
+// Private: 2-D scan-to-prior-map registration for map-corrected localisation.
+// Point-to-line ICP against the prior map's exact geometry: every
 // polygon edge and circle of the prior map, bucketed in a uniform grid so that a
 // return finds its candidates in one cell. Each Gauss–Newton step minimises the
 // Huber-weighted residuals n·(R p + t − m) along the map normal at the closest map

@@ -1,7 +1,7 @@
 // Private: the localisation of the two robots. Each robot's believed pose is its
 // true pose plus an OdometryDrift error (public class, simulator.hpp) that grows
 // with the distance the robot travelled, drawn from the robot's own random
-// stream (random_streams.hpp). Since issue 17 both localisation models
+// stream (random_streams.hpp). Both localisation models
 // (localizer.hpp: open-loop drift, map correction) own one Odometry; the
 // simulator talks to the Localizer only.
 #pragma once

@@ -22,9 +22,9 @@ enum class Stream : std::uint64_t {
   external_scan = 3,  ///< Simulator::scan() from outside the loop
   drift_robot1 = 4,
   drift_robot2 = 5,
-  correction_robot1 = 6,  ///< the registration scans of map correction (issue 17)
+  correction_robot1 = 6,  ///< the registration scans of map correction
   correction_robot2 = 7,
-  relative_heading = 8,   ///< the supports' relative-heading measurement (issue 17)
+  relative_heading = 8,   ///< the supports' relative-heading measurement
 };
 
 inline std::uint64_t splitmix64(std::uint64_t x) {

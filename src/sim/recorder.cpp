@@ -137,7 +137,7 @@ void Recorder::add_replan(ReplanRecord record) {
   ++summary_.replans;
 }
 
-// Issue 17: the localisation error series, derived from the recorded poses (not hashed).
+// The localisation error series, derived from the recorded poses (not hashed).
 void Recorder::localization_series(SimulationResult& r) const {
   const Eigen::Index T = r.t.size();
   r.localization_error.resize(T, 2);

@@ -4,8 +4,8 @@
 // per physics step, and knows the robot's footprint (the adapter builds the body
 // from it, the clearance monitor checks it against the truth).
 //
-// A new model (issue 16: differential drive with the support ahead of the axle)
-// is one new file src/sim/<name>_robot.cpp with a class derived from RobotModel
+// A new model (such as differential_offset: a differential drive with the support ahead
+// of the axle) is one new file src/sim/<name>_robot.cpp with a class derived from RobotModel
 // and one line in the registry in robot_model.cpp. The omnidirectional disc
 // (omni_disc_robot.cpp, "omni") is the default; differential_offset_robot.cpp is
 // the paper's off-axle differential drive.

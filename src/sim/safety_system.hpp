@@ -1,5 +1,5 @@
-// Private: fault injection and the safety monitor of the closed loop (issue 15;
-// include/hyperspring/sim/faults.hpp, docs/reliability.md "Fault injection").
+// Private: fault injection and the safety monitor of the closed loop
+// (include/hyperspring/sim/faults.hpp, docs/reliability.md "Fault injection").
 // The simulator calls it at fixed points of a control step:
 //   begin_step   faults that start or end now (log), an obstacle that appears, a pose jump
 //   filter_scan  laser blackout / dropout on every scan the loop takes

@@ -356,7 +356,7 @@ void Simulator::Impl::update_state() {
   st.dropped = res.dropped;
 }
 
-// Issue 17: the believed object pose against the goal and against the truth.
+// The believed object pose against the goal and against the truth.
 void Simulator::Impl::final_errors(SimulationResult& res) const {
   const Pose2 obj = world->object_pose(), bel = object_believed();
   res.final_believed_position_error = (bel.head<2>() - scene.goal.head<2>()).norm();

@@ -28,7 +28,7 @@ class ScenarioError : public std::invalid_argument {
 };
 
 /// The path methods a scenario names: the paper's, the compression-spring baseline, none,
-/// the adaptive correction (issue 12).
+/// the adaptive correction.
 enum class Method { hyperelliptic, baseline, none, adaptive };
 
 /// One row per method, the one place a method is described (scenario.cpp): adding a method
@@ -61,7 +61,7 @@ struct Expected {
 };
 
 /// `path.planner`: A* (plan_path) on a rasterised prior map, or (type se2) the SE(2) planner
-/// of the object and both robots on the prior map's exact obstacles (issue 16).
+/// of the object and both robots on the prior map's exact obstacles.
 struct PathPlannerSpec {
   std::string type = "astar";  ///< "astar" or "se2"
   PlannerSettings settings;  ///< A*: clearance, diagonal, shortcut, unknown_is_occupied (points: path.points)
@@ -87,7 +87,7 @@ struct QuickOverrides {
   std::map<std::string, std::vector<std::string>> keys;
 };
 
-/// `realistic:` overrides (issue 17): localisation drift and laser noise a user meets. The
+/// `realistic:` overrides: localisation drift and laser noise a user meets. The
 /// file's keys applied on top of the full settings (`laser`, `localization`) and, for a
 /// quick realistic run, on top of the quick laser (`quick_laser`); `keys` as in QuickOverrides.
 struct RealisticOverrides {
@@ -129,7 +129,7 @@ struct Scenario {
   Scene build_scene(Method method, bool quick, const RowMatrixX2d& waypoints) const {
     return build_scene(method, quick, waypoints, false);
   }
-  /// The same with, when `realistic`, the realistic overrides applied (issue 17).
+  /// The same with, when `realistic`, the realistic overrides applied.
   Scene build_scene(Method method, bool quick, const RowMatrixX2d& waypoints, bool realistic) const;
 };
 

@@ -1,4 +1,4 @@
-// Settings and report of the `adaptive` path correction (issue 12; docs/method.md,
+// Settings and report of the `adaptive` path correction (docs/method.md,
 // "The adaptive correction"): the paper's springs and hyperelliptic push with
 // coefficients chosen from the sensed scan, a self-check by the exact certificate
 // (object rectangle and both robot discs, motion between poses included) and an

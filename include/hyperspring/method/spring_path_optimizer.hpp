@@ -25,7 +25,7 @@ enum class ObstacleModel {
   hyperelliptic,       ///< the paper's method: the object's hyperelliptic potential (Eqs. 1–5)
   compression_spring,  ///< the baseline: each robot point pushed by k_c(r0 − r) from points within r0
   none,                ///< springs only (the preplanned path, smoothed)
-  adaptive,            ///< issue 12: adapted coefficients, self-check, escalation (AdaptiveSettings)
+  adaptive,            ///< adapted coefficients, self-check, escalation (AdaptiveSettings)
 };
 
 /// "30 pathway points, 30 iterations per pathway point" read two ways.

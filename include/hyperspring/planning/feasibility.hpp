@@ -1,4 +1,4 @@
-// The feasibility oracle (issue 16): the SE(2) planner run on a scene's TRUE obstacles,
+// The feasibility oracle: the SE(2) planner run on a scene's TRUE obstacles,
 // returning a path the collision certificate proves collision-free (the rectangle, motion
 // included) with both robot discs clear too, or "none found within budget". Used by the
 // evaluation harness to label scenes whose generator could not build a witness. A "none"

@@ -1,4 +1,4 @@
-// A shape-aware preplanned path (issue 16): sampling-based planning in SE(2) for the
+// A shape-aware preplanned path: sampling-based planning in SE(2) for the
 // carried system (the L × H rectangle and both robot discs), with OMPL. The state is the
 // object pose (x, y, θ); a state is valid when the exact clearance of the rectangle and of
 // both discs against the obstacles is ≥ margin; a motion (x, y linear, θ the shorter way)

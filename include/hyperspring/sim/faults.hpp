@@ -1,4 +1,4 @@
-// Fault injection in the closed loop (issue 15; docs/reliability.md "Fault injection"):
+// Fault injection in the closed loop (docs/reliability.md "Fault injection"):
 // faults a scene can schedule (a scenario file's `faults:` list) and the safety
 // monitor that reacts to them (`safety:`). With no faults and the monitor off (the
 // default) a run is bit-identical to one without this header.

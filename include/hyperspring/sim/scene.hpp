@@ -67,7 +67,7 @@ struct ObjectSpec {
   double s2 = kDefaultSupportFraction * 2.0;  ///< support of robot 2 [m], s1 < s2 ≤ L/2; C = s2 − s1
 };
 
-/// The `differential_offset` drive (issue 16, docs/simulator.md "Robot models"): two driven
+/// The `differential_offset` drive (docs/simulator.md "Robot models"): two driven
 /// wheels on one axle and the support point (the disc's centre, where the object rests)
 /// `offset` ahead of the axle, as the paper's Sec. II robots ("an offset from the axle of
 /// driving wheels"). The paper gives no dimensions: these defaults are chosen for the
@@ -95,7 +95,7 @@ struct RobotSpec {
 /// in x, y and θ whose increment over a travelled distance δ has standard
 /// deviation σ·sqrt(δ), so the error after distance D has std σ·sqrt(D).
 /// Both zero: believed == true exactly.
-/// How the believed pose is formed (docs/simulator.md, "Localisation"). Issue 17.
+/// How the believed pose is formed (docs/simulator.md, "Localisation").
 enum class LocalizationModel {
   open_loop_drift,  ///< odometry only: believed = true + accumulated drift (the paper's setting)
   map_correction,   ///< odometry corrected by scan-to-prior-map registration at `correction_rate`
@@ -104,7 +104,7 @@ enum class LocalizationModel {
 struct LocalizationSettings {
   double drift_xy = 0.0;     ///< σ for x and y [m/sqrt(m)], ≥ 0
   double drift_theta = 0.0;  ///< σ for θ [rad/sqrt(m)], ≥ 0
-  // ---- issue 17: map correction (skipped while both σ are 0: the odometry is exact) ----
+  // ---- map correction (skipped while both σ are 0: the odometry is exact) ----
   LocalizationModel model = LocalizationModel::map_correction;
   double correction_rate = 5.0;      ///< scan-to-map registrations per second and robot [Hz], > 0, ≤ control_rate
   int correction_beam_stride = 4;    ///< the registration scan uses every k-th laser beam, ≥ 1
@@ -114,7 +114,7 @@ struct LocalizationSettings {
   double correction_min_inlier_fraction = 0.5;
 };
 
-/// Formation control mode (issue 17; ControllerSettings::formation).
+/// Formation control mode (ControllerSettings::formation).
 enum class FormationControl { automatic, independent, relative };
 
 /// Tracking of the pathway points (see docs/simulator.md, "Tracking").
@@ -140,7 +140,7 @@ struct ControllerSettings {
   /// preplanned pathway points"). Warm keeps corrections made from earlier scans; cold
   /// lets a correction made from stale or sparse returns disappear (docs/simulator.md).
   bool warm_start = true;
-  // ---- issue 17: formation control ----
+  // ---- formation control ----
   /// How robot 2's position is known: automatic (relative whenever localisation drifts, else
   /// independent), independent (its own global estimate, as before) or relative (robot 1's
   /// estimate + C along the object heading measured at the supports).
@@ -188,7 +188,7 @@ struct Scene {
   RowMatrixX2d waypoints = RowMatrixX2d(0, 2);
   int path_points = 30;  ///< N, points of the resampled preplanned path (Sec. IV-A: 30), ≥ 2
   /// The preplanned object poses as given (N×3, N = path_points, continuous θ; e.g. the SE(2)
-  /// planner's, issue 16); when non-empty they replace waypoints + heading_rule.
+  /// planner's); when non-empty they replace waypoints + heading_rule.
   PoseMatrix path_poses = PoseMatrix(0, 3);
   HeadingRule heading_rule = HeadingRule::interpolate;  ///< headings along the preplanned path
   /// The potential's shape parameters (n, B, d_max, d_min, normalization). Its length,
@@ -202,7 +202,7 @@ struct Scene {
   ControllerSettings controller;
   SimulationSettings simulation;
   std::uint64_t seed = 0;  ///< seeds every random draw (noise, dropouts, drift)
-  /// Faults injected into the closed loop (issue 15, faults.hpp); empty: none.
+  /// Faults injected into the closed loop (faults.hpp); empty: none.
   std::vector<FaultSpec> faults;
   SafetySettings safety;  ///< the safety monitor (on by default only when faults are listed)
 

@@ -82,7 +82,7 @@ struct SimulationState {
   int replans = 0;               ///< path corrections so far
   bool finished = false;
   bool reached_goal = false, collided = false, dropped = false;
-  int localization_rejected = 0;  ///< robots whose map registration was rejected this period (issue 17)
+  int localization_rejected = 0;  ///< robots whose map registration was rejected this period
 };
 
 /// The corrected path of one replan, as the robots tracked it.
@@ -137,7 +137,7 @@ struct SimulationResult {
   double wall_time = 0.0;          ///< [s] (not part of hash())
   double optimizer_wall_time = 0.0;///< total over replans [s]
   double real_time_factor = 0.0;   ///< time / wall_time
-  // ---- localisation and formation (issue 17; none of it is part of hash()) ----
+  // ---- localisation and formation (none of it is part of hash()) ----
   RowMatrixX2d localization_error;         ///< T×2, |believed − true| position of robots 1 and 2 [m]
   RowMatrixX2d object_localization_error;  ///< T×2, |believed − true| object centre [m] and |heading| [rad]
   VectorXd localization_rejections;        ///< T, map registrations rejected in the period ending at t
@@ -153,7 +153,7 @@ struct SimulationResult {
   long localization_rejected_degenerate = 0;      ///< rejected: no direction observable
   std::string localization_model;  ///< the model that ran: open_loop_drift or map_correction
   bool relative_formation = false; ///< robot 2 formed from measured relative geometry (formation resolved)
-  // ---- fault injection (issue 15; not part of hash(), though its events are) ----
+  // ---- fault injection (not part of hash(), though its events are) ----
   bool aborted = false;  ///< the safety monitor ended the run (object held, robots stopped)
   std::vector<SafetyRecord> safety_log;  ///< faults that began / ended and the monitor's reactions, in order
 

@@ -22,7 +22,7 @@ from .families import Family, FamilyError, load_family
 
 MODES = ("optimize", "closed_loop")
 METHODS = ("none", "baseline", "hyperelliptic")
-OPTIONAL_METHODS = ("adaptive",)  # issue 12: selectable with --methods, not run by default
+OPTIONAL_METHODS = ("adaptive",)  # selectable with --methods, not run by default
 NONDETERMINISTIC = ("wall_time",)
 COLUMNS = ("family", "mode", "scene", "method", "seed", "success", "failure", "min_clearance", "time", "path_length",
            "replans", "wall_time", "feasible", "witness", "witness_clearance", "preplanned_clearance", "hit_x",
@@ -43,7 +43,7 @@ def _run_optimize(sc, method: str) -> Dict[str, Any]:
     r = optimize_scenario(sc, method)
     c = r.certificate
     hit = np.asarray(c.witness_point, dtype=float) if not c.collision_free else np.full(2, np.nan)
-    # Issue 12: the robots' discs against the truth too (object clear but a robot hitting is a failure).
+    # The robots' discs against the truth too (object clear but a robot hitting is a failure).
     f = _core.certify_formation(np.ascontiguousarray(r.optimized), sc.object["length"], sc.object["width"],
                                 sc.supports[0], sc.supports[1], float(sc.robots["radius"]), truth_of(sc))
     return {"success": bool(c.collision_free), "failure": "" if c.collision_free else "collision",

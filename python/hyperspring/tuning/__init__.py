@@ -1,4 +1,4 @@
-"""Coefficient tuning with Optuna on Dask, judged on held-out scenes (docs/tuning.md, issue 13).
+"""Coefficient tuning with Optuna on Dask, judged on held-out scenes (docs/tuning.md).
 
 ``tune`` runs a study (``hyperspring tune``), ``SEARCH_SPACES`` holds each method's search
 space, ``tune_report`` writes the comparison of paper and tuned coefficients and the plots.

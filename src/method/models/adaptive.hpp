@@ -1,4 +1,4 @@
-// Obstacle model of the `adaptive` correction (issue 12; docs/method.md): the paper's
+// Obstacle model of the `adaptive` correction (docs/method.md): the paper's
 // hyperelliptic push per point, aggregated by proximity weights w = max(d, 0.02)^−p
 // instead of the count average (option), optionally only its component across the
 // object's axis, plus a bending (three-point) step on P and θ after each update.
