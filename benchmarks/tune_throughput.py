@@ -23,7 +23,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def run(fam, method: str, trials: int, n_train: int, workers: int, seed: int) -> dict:
-    from hyperspring.evaluation.harness import _client
+    from hyperspring.evaluation.harness import dask_client
     from hyperspring.tuning.runner import TrialLoop
     from hyperspring.tuning.spaces import space
     from hyperspring.tuning.tune import _config, open_study
@@ -31,7 +31,7 @@ def run(fam, method: str, trials: int, n_train: int, workers: int, seed: int) ->
     with tempfile.TemporaryDirectory() as tmp:
         load0 = os.getloadavg()[0]
         t0 = time.perf_counter()
-        client, cluster = _client(workers, None)
+        client, cluster = dask_client(workers, None)
         try:
             storage = f"sqlite:///{tmp}/study.db"
             st = open_study(storage, "bench", _config(fam, method, n_train, n_train, seed, "optimize"), seed)

@@ -1,6 +1,6 @@
 // Bindings for the SE(2) planner of the carried system (OMPL) and the feasibility oracle.
 #include "common.hpp"
-#include "hyperspring/planning/feasibility.hpp"
+#include "hyperspring/sim/feasibility.hpp"
 #include "hyperspring/planning/se2_planner.hpp"
 
 // The settings and result classes below are bound in the one style of bindings/common.hpp

@@ -5,7 +5,7 @@
 #include "hyperspring/geometry/collision_certificate.hpp"
 #include "sim/box2d_world.hpp"
 #include "sim/clearance_monitor.hpp"
-#include "sim/sim_geometry.hpp"
+#include "geometry/geometry_kernel.hpp"
 #include "sim/sim_test_utils.hpp"
 
 namespace hs = hyperspring;

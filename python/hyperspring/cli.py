@@ -20,7 +20,7 @@ import numpy as np
 from .ros import cli as ros_cli
 from .optimize import OptimizeOutcome, certificate_dict, optimize_scenario, pose_clearances, read_points
 from ._optional import PLOT_HINT, PlottingUnavailable, plotting_available, require_plotting
-from .shipped import resolve
+from .shipped import resolve, scenarios_root, COMMANDS as shipped_commands
 
 if TYPE_CHECKING:
     from ._core import Scene
@@ -30,7 +30,16 @@ if TYPE_CHECKING:
 EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_UNEXPECTED = 0, 1, 2, 3
 GIF_SIZE, GIF_SIZE_QUICK = 640, 420  #: default GIF side [px]
 EXIT_INTERRUPTED = 130  # Ctrl-C (128 + SIGINT), as shells report it
-from .scenario import METHODS  # one list of method names, beside the scenario loader
+from .scenario import METHODS, ScenarioError, load_scenario
+from . import shipped
+from ._core import EventKind
+from .evaluation import cli as evaluation_cli
+from .evaluation.cli import COMMANDS as evaluation_commands
+from .profile import load_scenario_with_profile
+from .runs import metrics, run_scenario, save_result, succeeded, load_result, scenario_of
+from .tuning import cli as tuning_cli
+from .tuning.cli import COMMANDS as tuning_commands
+from .tuning.report import tune_report
 
 EPILOG = """exit codes:
   0  success (the run reached its goal without collision or drop; optimize: path certified collision-free;
@@ -49,8 +58,6 @@ scenario files: `hyperspring scenarios --format` prints the format (docs/scenari
 
 def packaged_scenario(name: str = "paper") -> Path:
     """A scenario file shipped inside the package (the demo works from a fresh install)."""
-    from .shipped import scenarios_root
-
     return scenarios_root() / f"{name}.yaml"
 
 
@@ -87,8 +94,6 @@ def _out_dir(path: Path) -> Path:
 
 def _validated_scene(sc: "Scenario", method: str) -> "Scene":
     """The scenario's scene for `method`, fully validated (start and goal free included), the error naming the file."""
-    from .scenario import ScenarioError
-
     scene = sc.scene(method)
     try:
         scene.validate()
@@ -180,12 +185,9 @@ def build_parser() -> argparse.ArgumentParser:
     ros_cli.add_optimize_args(o)
 
     sub.add_parser("version", help="print the version")
-    from .evaluation import cli as evaluation_cli
-    from . import shipped
 
     evaluation_cli.add_commands(sub)
     shipped.add_commands(sub)
-    from .tuning import cli as tuning_cli
     tuning_cli.add_commands(sub)
     for name in ("run", "optimize"):
         sub.choices[name].add_argument("--profile", metavar="FILE", default=None,
@@ -196,7 +198,6 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: Optional[List[str]] = None) -> int:
     """Run the command line with ``argv`` (default: ``sys.argv[1:]``); returns the exit code."""
     args = build_parser().parse_args(argv)
-    from .scenario import ScenarioError
 
     try:
         if args.command == "version":
@@ -204,12 +205,9 @@ def main(argv: Optional[List[str]] = None) -> int:
 
             print(__version__)
             return EXIT_OK
-        from .evaluation.cli import COMMANDS as evaluation_commands
-        from .shipped import COMMANDS as shipped_commands
-        from .tuning.cli import COMMANDS as tuning_commands
 
         return {"demo": cmd_demo, "run": cmd_run, "plot": cmd_plot, "optimize": cmd_optimize,
-                **evaluation_commands, **shipped_commands, **tuning_commands}[args.command](args)
+                **evaluation_commands, **shipped_commands, **tuning_commands, "report": cmd_report}[args.command](args)
     except ScenarioError as e:
         print(f"hyperspring: scenario error: {e}", file=sys.stderr)
         return EXIT_USAGE
@@ -245,8 +243,6 @@ def _table(rows: Dict[str, dict]) -> str:
 
 
 def _collision_points(result: "ResultLike") -> np.ndarray:
-    from ._core import EventKind
-
     pts = [e.position for e in result.events if e.kind == EventKind.object_collision]
     return np.asarray(pts, dtype=float).reshape(-1, 2)
 
@@ -353,10 +349,16 @@ def _demo_figures(out: Path, sc: "Scenario", results: Mapping[str, "ResultLike"]
                              max_frames=60 if quick else 120, size=_gif_px(gif_size, quick))
 
 
+def cmd_report(args: argparse.Namespace) -> int:
+    """``hyperspring report DIR``: the report of an evaluation folder, or of a tuning folder (it has tune.json)."""
+    if (Path(args.dir) / "tune.json").is_file():
+        print(tune_report(args.dir, plots=not args.no_plots), end="")
+        return 0
+    return evaluation_commands["report"](args)
+
+
 def cmd_demo(args: argparse.Namespace) -> int:
     """``hyperspring demo``: the paper's scene with the three methods, figures, GIF, metrics.json, a table."""
-    from .runs import metrics, run_scenario, save_result, succeeded
-    from .scenario import load_scenario
 
     path = resolve(args.scenario) if args.scenario else packaged_scenario("paper")
     base = load_scenario(path)
@@ -389,8 +391,6 @@ def cmd_demo(args: argparse.Namespace) -> int:
 
 def cmd_run(args: argparse.Namespace) -> int:
     """``hyperspring run``: one scenario, one method; result.npz, metrics.json, figures."""
-    from .profile import load_scenario_with_profile
-    from .runs import metrics, run_scenario, save_result, succeeded
 
     base = load_scenario_with_profile(resolve(args.scenario), args.profile, args.method)
     sc = base.with_overrides(method=args.method, seed=args.seed, quick=args.quick, realistic=args.realistic)
@@ -422,8 +422,6 @@ def cmd_run(args: argparse.Namespace) -> int:
 
 def cmd_plot(args: argparse.Namespace) -> int:
     """``hyperspring plot``: re-draw a saved run's figures; exit 0 once written (the run's status is printed)."""
-    from .runs import load_result, scenario_of, succeeded
-
     require_plotting("hyperspring plot")
     res = load_result(args.result)
     base = scenario_of(res)
@@ -458,8 +456,6 @@ def _optimize_figure(path: Path, sc: "Scenario", r: OptimizeOutcome) -> None:
 
 def cmd_optimize(args: argparse.Namespace) -> int:
     """``hyperspring optimize``: the optimiser alone, certified; path.csv, certificate.json, optimize.png."""
-    from .profile import load_scenario_with_profile
-
     sc = load_scenario_with_profile(resolve(args.scenario), args.profile, args.method)
     m = args.method or sc.method
     points = read_points(args.points) if args.points else None

@@ -21,6 +21,7 @@ from matplotlib.patches import Circle as CirclePatch  # noqa: E402
 from matplotlib.patches import Polygon as PolygonPatch  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import Rectangle  # noqa: E402
+from ._core import make_box, HyperellipticPotential, Scene
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -50,8 +51,6 @@ __all__ = [
 
 def rectangle_corners(pose: Sequence[float], length: float, width: float) -> np.ndarray:
     """(4, 2) corners [m] of the L×H rectangle at pose (x, y, θ), counter-clockwise (``hyperspring.make_box``)."""
-    from ._core import make_box
-
     x, y, th = (float(v) for v in pose)
     return np.asarray(make_box(np.array([x, y]), float(length), float(width), th).vertices)
 
@@ -71,8 +70,6 @@ def plot_hyperellipses(path: PathLike, length: float = 2.0, width: float = 0.4,
 
     Left: the whole object; right: a zoom on one end, where the curves differ.
     """
-    from ._core import HyperellipticPotential
-
     ns = list(ns)
     fig, axes = plt.subplots(1, 2, figsize=(10, 3.6), gridspec_kw={"width_ratios": [2.2, 1]})
     t = np.linspace(0, 2 * np.pi, 721)
@@ -103,8 +100,6 @@ def plot_hyperellipses(path: PathLike, length: float = 2.0, width: float = 0.4,
 
 def plot_repulsion(path: PathLike, B: float = 0.020, d_max: float = 1.0, d_min: float = 1.25) -> Path:
     """Fig. 4: magnitude of the push |F| against the pseudo-distance d (Eq. 4)."""
-    from ._core import HyperellipticPotential
-
     pot = HyperellipticPotential(2.0, 0.4, B=B, d_max=d_max, d_min=d_min)
     d = np.linspace(-0.2, d_min * 1.4, 800)
     f = np.asarray(pot.magnitude(d)) * 1000.0
@@ -132,8 +127,6 @@ def plot_repulsion(path: PathLike, B: float = 0.020, d_max: float = 1.0, d_min: 
 def set_polygons(obstacles: "ObstacleSet") -> List[np.ndarray]:
     """Boxes (by ``hyperspring.make_box``) and convex polygons of a C++ ``ObstacleSet`` as (K, 2)
     counter-clockwise vertex arrays [m]; circles and grids excluded."""
-    from ._core import make_box
-
     boxes = [np.asarray(make_box(np.asarray(b.center, dtype=float), b.size_x, b.size_y, b.theta).vertices)
              for b in obstacles.boxes]
     return boxes + [np.asarray(p.vertices) for p in obstacles.polygons]
@@ -141,8 +134,6 @@ def set_polygons(obstacles: "ObstacleSet") -> List[np.ndarray]:
 
 def _scene(scenario: SceneLike) -> "Scene":
     """The C++ ``Scene`` a figure draws (the one place that owns obstacles, workspace and sizes)."""
-    from ._core import Scene
-
     return scenario if isinstance(scenario, Scene) else scenario.scene()
 
 

@@ -18,6 +18,7 @@ from pathlib import Path, PurePosixPath
 from typing import Dict, List, Mapping
 
 import numpy as np
+from .shipped import referenced_files
 
 __all__ = ["collect", "pack", "unpack", "materialise"]
 
@@ -26,8 +27,6 @@ _TEMP_DIRS: List[Path] = []
 
 def collect(scenario_file: Path) -> Dict[str, bytes]:
     """The files ``scenario_file`` refers to, by their POSIX path relative to its folder (may start with ``..``)."""
-    from .shipped import referenced_files
-
     if not scenario_file.is_file():
         return {}
     base = scenario_file.resolve().parent

@@ -24,7 +24,8 @@ from typing import TYPE_CHECKING, Any, Callable, Dict, List, Optional, TextIO, U
 import numpy as np
 
 from . import _core, result_files
-from .scenario import Scenario, load_scenario
+from .scenario import Scenario, load_scenario, ScenarioError, parse_scenario
+from .yaml_limits import safe_load
 
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike, NDArray
@@ -420,8 +421,6 @@ def scenario_of(result: SavedResult) -> Scenario:
         return load_scenario(source)
     import yaml
 
-    from .scenario import ScenarioError, parse_scenario
-    from .yaml_limits import safe_load
 
     try:
         raw = safe_load(result.scenario_yaml)

@@ -19,6 +19,7 @@ import numpy as np
 import yaml
 
 from . import _core
+from .shipped import resolve
 
 if TYPE_CHECKING:
     from numpy.typing import NDArray
@@ -298,8 +299,6 @@ def load_scenario(path: PathLike) -> Scenario:
         range; the message names the file, the key path and what was expected.
     """
     if not Path(path).is_file():
-        from .shipped import resolve
-
         try:
             path = resolve(path)
         except FileNotFoundError:

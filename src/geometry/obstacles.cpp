@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "common/validation.hpp"
-#include "sim/sim_geometry.hpp"
+#include "geometry/geometry_kernel.hpp"
 
 namespace hyperspring {
 

@@ -3,7 +3,7 @@
 #include "hyperspring/io/scenario.hpp"
 
 #include "common/validation.hpp"
-#include "hyperspring/planning/feasibility.hpp"
+#include "hyperspring/sim/feasibility.hpp"
 #include "io/yaml_reader.hpp"
 
 namespace hyperspring::io {

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "common/validation.hpp"
-#include "sim/sim_geometry.hpp"
+#include "geometry/geometry_kernel.hpp"
 
 namespace hyperspring {
 

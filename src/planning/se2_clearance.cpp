@@ -1,6 +1,6 @@
 // The carried system's exact clearance and the certified motion sweep (se2_clearance.hpp).
 // Kernels: the collision certificate's rectangle–polygon and rectangle–circle clearances
-// (exact), and the discs' exact signed distance (sim_geometry.hpp).
+// (exact), and the discs' exact signed distance (geometry/geometry_kernel.hpp).
 #include "planning/se2_clearance.hpp"
 
 #include <algorithm>
@@ -8,7 +8,7 @@
 #include <limits>
 
 #include "hyperspring/geometry/collision_certificate.hpp"
-#include "sim/sim_geometry.hpp"
+#include "geometry/geometry_kernel.hpp"
 
 namespace hyperspring::detail {
 

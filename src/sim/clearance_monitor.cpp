@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "hyperspring/geometry/collision_certificate.hpp"
-#include "sim/sim_geometry.hpp"
+#include "geometry/geometry_kernel.hpp"
 
 namespace hyperspring::detail {
 

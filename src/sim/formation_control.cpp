@@ -5,7 +5,7 @@
 
 #include "hyperspring/formation.hpp"
 #include "sim/random_streams.hpp"
-#include "sim/sim_geometry.hpp"
+#include "geometry/geometry_kernel.hpp"
 
 namespace hyperspring::detail {
 

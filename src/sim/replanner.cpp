@@ -9,7 +9,7 @@
 
 #include "hyperspring/formation.hpp"
 #include "hyperspring/geometry/formation_certificate.hpp"
-#include "sim/sim_geometry.hpp"
+#include "geometry/geometry_kernel.hpp"
 
 namespace hyperspring::detail {
 

@@ -9,7 +9,7 @@
 #include "sim/box2d_world.hpp"
 #include "sim/clearance_monitor.hpp"
 #include "sim/laser_sensor.hpp"
-#include "sim/sim_geometry.hpp"
+#include "geometry/geometry_kernel.hpp"
 
 namespace hyperspring {
 

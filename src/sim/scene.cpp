@@ -14,7 +14,7 @@
 #include "method/settings_validation.hpp"
 #include "sim/scene_validation.hpp"
 #include "sim/robot_model.hpp"
-#include "sim/sim_geometry.hpp"
+#include "geometry/geometry_kernel.hpp"
 
 namespace hyperspring {
 

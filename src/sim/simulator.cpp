@@ -35,7 +35,7 @@
 #include "sim/replanner.hpp"
 #include "sim/robot_model.hpp"
 #include "sim/safety_system.hpp"
-#include "sim/sim_geometry.hpp"
+#include "geometry/geometry_kernel.hpp"
 
 namespace hyperspring {
 

@@ -4,18 +4,8 @@
 (the ``hyperspring evaluate`` command), ``report`` reads a results folder (the
 ``hyperspring report`` command).
 """
-from .families import FORMAT, Family, FamilyError, load_family, parse_family  # noqa: F401
+from .families import FORMAT, Family, FamilyError, load_family, parse_family
+from .harness import evaluate
+from .report import report
 
-
-def evaluate(*args, **kwargs):
-    """See :func:`hyperspring.evaluation.harness.evaluate`."""
-    from .harness import evaluate as _evaluate
-
-    return _evaluate(*args, **kwargs)
-
-
-def report(*args, **kwargs):
-    """See :func:`hyperspring.evaluation.report.report`."""
-    from .report import report as _report
-
-    return _report(*args, **kwargs)
+__all__ = ["FORMAT", "Family", "FamilyError", "evaluate", "load_family", "parse_family", "report"]

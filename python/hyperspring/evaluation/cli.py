@@ -4,7 +4,10 @@ from __future__ import annotations
 import argparse
 import sys
 
-from .harness import METHODS, MODES, OPTIONAL_METHODS
+from .harness import METHODS, MODES, OPTIONAL_METHODS, evaluate
+from ..profile import load_profile
+from ..shipped import resolve
+from .report import success_table, report
 
 EPILOG = """family files: docs/evaluation.md (format hyperspring-family/1). Exit codes: 0 done,
 2 usage or family-file error (the message names the file and the key)."""
@@ -44,18 +47,12 @@ def add_commands(sub) -> None:
 
 
 def cmd_evaluate(args) -> int:
-    from .harness import evaluate
-    from .report import success_table
     import pandas as pd
 
     methods = [m.strip() for m in args.methods.split(",") if m.strip()]
     if args.profile and args.methods == ",".join(METHODS):   # --methods not given: the profile's method
-        from ..profile import load_profile
-
         methods = [load_profile(args.profile).method]
     try:
-        from ..shipped import resolve
-
         s = evaluate(resolve(args.family, "family"), methods=methods, n=args.n, seed=args.seed, mode=args.mode, out=args.out,
                      workers=args.workers, scheduler=args.scheduler, chunk_size=args.chunk_size,
                      progress=not args.no_progress, profile=args.profile)
@@ -70,15 +67,6 @@ def cmd_evaluate(args) -> int:
 
 
 def cmd_report(args) -> int:
-    from pathlib import Path
-
-    if (Path(args.dir) / "tune.json").is_file():   # a folder of `hyperspring tune`: paper vs tuned
-        from ..tuning.report import tune_report
-
-        print(tune_report(args.dir, plots=not args.no_plots), end="")
-        return 0
-    from .report import report
-
     print(report(args.dir, gallery_method=args.gallery_method, plots=not args.no_plots), end="")
     return 0
 

@@ -11,8 +11,6 @@ the other scenes. The format reference is docs/evaluation.md.
 from __future__ import annotations
 
 import copy
-import difflib
-import math
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Dict, List, Optional, Tuple
@@ -22,127 +20,20 @@ import yaml
 
 from .. import yaml_limits as bounded_yaml
 from ..scenario import ScenarioError
-from ..yaml_limits import short_repr
+from .kinds import registry
+from .params import Distribution, FamilyError, ParamSpec, _fail, _unknown, parse_distribution
 
 FORMAT = "hyperspring-family/1"
 TOP_KEYS = ("format", "name", "kind", "description", "seed", "parameters", "data", "scenario")
 SCENARIO_KEYS = ("method", "sensor", "localization", "controller", "simulation", "quick", "path")
 
-__all__ = ["FORMAT", "FamilyError", "Family", "Distribution", "load_family", "parse_family", "scene_seed"]
-
-
-class FamilyError(ScenarioError):
-    """A family file is unreadable or invalid; the message names the file, the key path and what was expected."""
-
-
-def _fail(source: str, key: str, expected: str, got: Any = None, show: bool = True) -> FamilyError:
-    msg = f"{source}: {key}: expected {expected}"
-    if show:
-        msg += f", got {short_repr(got, 80)}"
-    return FamilyError(msg)
-
-
-def _unknown(source: str, key: str, allowed) -> FamilyError:
-    last = key.rsplit(".", 1)[-1]
-    hint = difflib.get_close_matches(last, list(allowed), n=1, cutoff=0.6)
-    return FamilyError(f"{source}: {key}: unknown key" + (f" (did you mean {hint[0]!r}?)" if hint else "")
-                       + f"; allowed keys: {', '.join(allowed)}")
-
-
-def to_number(v: Any) -> Optional[float]:
-    """A finite number from a number or an ``"<n>deg"`` string (radians); None when it is neither."""
-    if isinstance(v, bool):
-        return None
-    if isinstance(v, (int, float)):
-        return float(v) if math.isfinite(v) else None
-    if isinstance(v, str) and v.strip().endswith("deg"):
-        try:
-            x = float(v.strip()[:-3])
-        except ValueError:
-            return None
-        return math.radians(x) if math.isfinite(x) else None
-    return None
+__all__ = ["FORMAT", "FamilyError", "Family", "Distribution", "family_with_profile", "load_family", "parse_family",
+           "scene_seed"]
 
 
 def scene_seed(family_seed: int, index: int) -> np.random.SeedSequence:
     """The seed sequence of scene ``index``: a function of (family seed, index) only."""
     return np.random.SeedSequence([int(family_seed), int(index)])
-
-
-# --------------------------------------------------------------------------- distributions
-@dataclass(frozen=True)
-class Distribution:
-    """One parameter's distribution: ``const`` (a value), ``uniform`` [lo, hi], ``integer`` [lo, hi], ``choice``."""
-
-    kind: str
-    values: Tuple[Any, ...]
-
-    def sample(self, rng: np.random.Generator) -> Any:
-        if self.kind == "const":
-            return self.values[0]
-        if self.kind == "uniform":
-            return float(rng.uniform(self.values[0], self.values[1]))
-        if self.kind == "integer":
-            return int(rng.integers(self.values[0], self.values[1] + 1))
-        return self.values[int(rng.integers(len(self.values)))]
-
-    def support(self) -> Tuple[Any, ...]:
-        """The values it can take: (lo, hi) for ranges, every value for choices."""
-        return self.values
-
-
-def parse_distribution(source: str, key: str, v: Any, spec: "ParamSpec") -> Distribution:
-    """A distribution from the file: a constant, ``{uniform: [lo, hi]}``, ``{integer: [lo, hi]}`` or ``{choice: [...]}``."""
-    what = ("a constant, {uniform: [lo, hi]}, {integer: [lo, hi]} or {choice: [v1, v2, ...]}"
-            + f" of {spec.what}")
-    if isinstance(v, dict):
-        if len(v) != 1 or next(iter(v)) not in ("uniform", "integer", "choice"):
-            raise _fail(source, key, what, v)
-        (kind, arg), = v.items()
-        sub = f"{key}.{kind}"
-        if not isinstance(arg, list) or (kind != "choice" and len(arg) != 2) or not arg:
-            raise _fail(source, sub, "a list [lo, hi] with lo <= hi" if kind != "choice" else "a non-empty list", arg)
-        vals = tuple(spec.check(source, f"{sub}[{i}]", a) for i, a in enumerate(arg))
-        if kind == "integer" and not all(float(x).is_integer() for x in vals):
-            raise _fail(source, sub, "two integers [lo, hi]", arg)
-        if kind == "uniform" and spec.integer:
-            raise _fail(source, key, f"{{integer: [lo, hi]}} or {{choice: [...]}} ({key.rsplit('.', 1)[-1]} is an integer)", v)
-        if kind != "choice" and vals[0] > vals[1]:
-            raise _fail(source, sub, "a list [lo, hi] with lo <= hi", arg)
-        if kind == "integer":
-            vals = tuple(int(x) for x in vals)
-        return Distribution(kind, vals)
-    return Distribution("const", (spec.check(source, key, v),))
-
-
-@dataclass(frozen=True)
-class ParamSpec:
-    """A generator parameter: its default distribution (file syntax) and the values it accepts."""
-
-    default: Any
-    lo: Optional[float] = None
-    hi: Optional[float] = None
-    integer: bool = False
-    choices: Optional[Tuple[Any, ...]] = None
-    what: str = "numbers"
-    string: bool = False
-    own_stream: bool = False            # drawn on a stream of its own (KIND_STREAM): never shifts the kind's draws
-
-    def check(self, source: str, key: str, v: Any) -> Any:
-        if self.string:
-            if not isinstance(v, str) or not v:
-                raise _fail(source, key, f"a non-empty string ({self.what})", v)
-            return v
-        if self.choices is not None:
-            if v not in self.choices:
-                raise _fail(source, key, "one of " + ", ".join(map(str, self.choices)), v)
-            return v
-        x = to_number(v)
-        if x is None or (self.integer and not x.is_integer()):
-            raise _fail(source, key, f"{'an integer' if self.integer else 'a number'} ({self.what})", v)
-        if (self.lo is not None and x < self.lo) or (self.hi is not None and x > self.hi):
-            raise _fail(source, key, f"a value in [{self.lo:g}, {self.hi:g}] ({self.what})", v)
-        return int(x) if self.integer else x
 
 
 # --------------------------------------------------------------------------- the family
@@ -165,8 +56,6 @@ class Family:
         """Parameters of scene ``index`` (in the kind's fixed order), the scene's generator and its scenario seed."""
         ss = scene_seed(self.seed if seed is None else seed, index)
         rng = np.random.default_rng(ss)
-        from .generators import registry
-
         common = COMMON_PARAMS
         apart = {k for k, s in registry()[self.kind].PARAMS.items() if s.own_stream}
         params = {k: d.sample(rng) for k, d in self.parameters.items() if k not in common and k not in apart}
@@ -179,8 +68,6 @@ class Family:
 
     def scene(self, index: int, seed: Optional[int] = None):
         """Scene ``index``: a :class:`~hyperspring.evaluation.generators.GeneratedScene`."""
-        from .generators import registry
-
         params, rng, sim_seed = self.sample(index, seed)
         gs = registry()[self.kind].build(self, index, params, rng, sim_seed)
         apply_common_parameters(gs.raw, gs.params)
@@ -215,8 +102,6 @@ def load_family(path) -> Family:
 
 def parse_family(raw: Any, source: str = "<string>", base_dir=".") -> Family:
     """Validate an already-parsed family document (see :func:`load_family`)."""
-    from .generators import registry
-
     GENERATORS = registry()
     if not isinstance(raw, dict):
         raise _fail(source, "top level", "a mapping with keys " + ", ".join(TOP_KEYS), raw)
@@ -312,3 +197,23 @@ def _check_scenario_section(fam: Family) -> None:
 def list_params(fam: Family) -> List[str]:
     """The family's parameter names in order."""
     return list(fam.parameters)
+
+
+def family_with_profile(raw: Dict[str, Any], profile) -> Dict[str, Any]:
+    """The family document whose scenes name ``profile`` (a file) in ``method.profile``; the family's own
+    values for the keys the profile sets are dropped (a scenario gives each value in one place)."""
+    out = copy.deepcopy(raw)
+    scen = out.setdefault("scenario", {}) or {}
+    out["scenario"] = scen
+    m = scen.get("method")
+    m = {} if isinstance(m, str) or m is None else copy.deepcopy(m)
+    for sec, vals in profile.coefficients.items():
+        own = {k: v for k, v in (m.get(sec) or {}).items() if k not in vals}
+        if own:
+            m[sec] = own
+        else:
+            m.pop(sec, None)
+    m.pop("default", None)
+    m["profile"] = profile.file
+    scen["method"] = m
+    return out

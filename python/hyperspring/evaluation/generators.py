@@ -13,12 +13,12 @@ import json
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Dict, List, Optional, Type
+from typing import Any, Dict, List, Optional
 
 import numpy as np
 
 from ..scenario import ScenarioError, parse_scenario
-from .families import FamilyError, ParamSpec, _fail
+from .params import FamilyError, ParamSpec, _fail
 
 SCENARIO_FORMAT = "hyperspring-scenario/1"
 
@@ -265,11 +265,3 @@ class Slalom(_Kind):
         sizes = [(params["pallet_size"], params["pallet_size"])] * k
         return _aisle_scene(fam, index, params, seed, xs, sides, sizes, params["intrusion"], params["map_offset"],
                             params["aisle_width"], xs[-1] + 2.5)
-
-
-def registry() -> Dict[str, Type[_Kind]]:
-    """Kind name -> generator class (the two map-based kinds live in maps_kinds.py)."""
-    from .maps_kinds import Barn, MapKind
-
-    return {"doorway": Doorway, "corridor_turn": CorridorTurn, "clutter_aisle": ClutterAisle,
-            "slalom": Slalom, "map": MapKind, "barn": Barn}

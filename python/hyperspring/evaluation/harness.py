@@ -18,7 +18,12 @@ from typing import Any, Dict, Iterable, List, Optional, Sequence, Set
 
 import numpy as np
 
-from .families import Family, FamilyError, load_family
+from .families import Family, FamilyError, family_with_profile, load_family, parse_family
+from .. import _core
+from ..optimize import optimize_scenario
+from ..profile import load_profile
+from .stats import summarize
+from .witness import truth_of, find_witness
 
 MODES = ("optimize", "closed_loop")
 METHODS = ("none", "baseline", "hyperelliptic")
@@ -35,11 +40,6 @@ def _path_length(xy: np.ndarray) -> float:
 
 
 def _run_optimize(sc, method: str) -> Dict[str, Any]:
-    from ..optimize import optimize_scenario
-
-    from .. import _core
-    from .witness import truth_of
-
     r = optimize_scenario(sc, method)
     c = r.certificate
     hit = np.asarray(c.witness_point, dtype=float) if not c.collision_free else np.full(2, np.nan)
@@ -53,8 +53,6 @@ def _run_optimize(sc, method: str) -> Dict[str, Any]:
 
 
 def _run_closed_loop(sc, method: str) -> Dict[str, Any]:
-    from .. import _core
-
     sim = _core.Simulator(sc.scene(method))
     res = sim.run()
     ok = bool(res.reached_goal) and not res.collided and not res.dropped
@@ -71,8 +69,6 @@ def evaluate_scene(fam: Family, index: int, methods: Sequence[str], mode: str, s
                    witness: bool = True) -> List[Dict[str, Any]]:
     """One row per method for scene ``index`` (a scene that cannot be built gives rows with failure 'scene_error').
     ``witness=False`` skips the feasibility witness (``feasible`` is then None; the tuner's trials)."""
-    from .. import _core
-    from .witness import find_witness, truth_of
 
     t0 = time.perf_counter()
     base = {"family": fam.name, "scene": int(index), "mode": mode}
@@ -106,8 +102,6 @@ def evaluate_scene(fam: Family, index: int, methods: Sequence[str], mode: str, s
 def run_chunk(family_raw: Dict[str, Any], source: str, base_dir: str, indices: Sequence[int],
               methods: Sequence[str], mode: str, seed: int, witness: bool = True) -> List[Dict[str, Any]]:
     """A worker's task: the rows of a chunk of scenes (the family is re-parsed on the worker)."""
-    from .families import parse_family
-
     fam = parse_family(family_raw, source=source, base_dir=base_dir)
     rows: List[Dict[str, Any]] = []
     for i in indices:
@@ -116,7 +110,7 @@ def run_chunk(family_raw: Dict[str, Any], source: str, base_dir: str, indices: S
 
 
 # --------------------------------------------------------------------------- storage
-def _frame(rows: List[Dict[str, Any]]):
+def results_frame(rows: List[Dict[str, Any]]):
     import pandas as pd
 
     df = pd.DataFrame(rows)
@@ -131,7 +125,7 @@ def _write_chunk(out: Path, indices: Sequence[int], rows) -> None:
     d = out / "chunks"
     d.mkdir(parents=True, exist_ok=True)
     tmp = d / f".chunk_{indices[0]:07d}_{indices[-1]:07d}.parquet.tmp"
-    _frame(rows).to_parquet(tmp, index=False)
+    results_frame(rows).to_parquet(tmp, index=False)
     tmp.replace(d / f"chunk_{indices[0]:07d}_{indices[-1]:07d}.parquet")   # atomic: a chunk is there or not
 
 
@@ -185,7 +179,7 @@ def _chunks(todo: List[int], size: int) -> List[List[int]]:
     return [todo[i:i + size] for i in range(0, len(todo), size)]
 
 
-def _client(workers: Optional[int], scheduler: Optional[str]):
+def dask_client(workers: Optional[int], scheduler: Optional[str]):
     from dask.distributed import Client, LocalCluster
 
     if scheduler:
@@ -217,8 +211,6 @@ def evaluate(family, *, methods: Sequence[str] = METHODS, n: int = 100, seed: Op
 
     Returns the summary (also in summary.json).
     """
-    from .stats import summarize
-
     fam = family if isinstance(family, Family) else load_family(family)
     methods = list(methods)
     if profile is not None:
@@ -240,7 +232,7 @@ def evaluate(family, *, methods: Sequence[str] = METHODS, n: int = 100, seed: Op
     t0 = time.perf_counter()
     nworkers = 0
     if todo:
-        client, cluster = _client(workers, scheduler)
+        client, cluster = dask_client(workers, scheduler)
         try:
             nworkers = len(client.scheduler_info().get("workers", {})) or (workers or 1)
             size = chunk_size or max(1, min(50, math.ceil(len(todo) / (4 * nworkers))))
@@ -255,9 +247,6 @@ def evaluate(family, *, methods: Sequence[str] = METHODS, n: int = 100, seed: Op
 
 def _with_profile(fam: Family, profile, methods: Sequence[str]) -> Family:
     """The family whose scenes name ``profile`` in ``method.profile`` (checked: one method, the profile's)."""
-    from ..profile import load_profile
-    from ..tuning.study import family_with_profile
-    from .families import parse_family
 
     p = load_profile(profile)
     if list(methods) != [p.method]:
@@ -281,18 +270,18 @@ def _finish(out: Path, fam, config, n, nworkers, elapsed, ran, summarize) -> Dic
     import pandas as pd
 
     frames = [pd.read_parquet(f) for f in sorted((out / "chunks").glob("chunk_*.parquet"))]
-    df = _frame(pd.concat(frames, ignore_index=True).to_dict("records")) if frames else _frame([])
+    df = results_frame(pd.concat(frames, ignore_index=True).to_dict("records")) if frames else results_frame([])
     df = df[df["scene"] < n].reset_index(drop=True)
     df.to_parquet(out / "results.parquet", index=False)
     summary = summarize(df)
     summary.update(config={k: v for k, v in config.items() if k != "family_file_raw"}, n=int(n),
                    workers=int(nworkers), wall_seconds_this_run=round(elapsed, 3), scenes_run_this_run=int(ran),
                    scenes_per_second=round(ran / elapsed, 4) if ran and elapsed > 0 else None)
-    (out / "summary.json").write_text(json.dumps(summary, indent=2, default=_json_default))
+    (out / "summary.json").write_text(json.dumps(summary, indent=2, default=json_default))
     return summary
 
 
-def _json_default(v):
+def json_default(v):
     if isinstance(v, (np.integer,)):
         return int(v)
     if isinstance(v, (np.floating,)):

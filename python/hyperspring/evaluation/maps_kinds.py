@@ -15,8 +15,10 @@ from typing import Any, Dict, List
 
 import numpy as np
 
+from .. import _core
+from ..maps import load_ros_map
 from ..yaml_limits import short_repr
-from .families import FamilyError, ParamSpec
+from .params import FamilyError, ParamSpec
 from .generators import SCENARIO_FORMAT, _Kind, _base_raw, _box, _object_specs, _scene
 
 _PLAN = {"type": "astar", "clearance": 0.3, "resolution": 0.05, "unknown_is_occupied": True}
@@ -64,9 +66,6 @@ def _perturb(rng, count: int, missing: float, moved: float, distance: float, kin
 @lru_cache(maxsize=8)
 def _map_info(path: str):
     """(grid cells, resolution, origin, exact obstacles) of a map file, once per process."""
-    from .. import _core
-    from ..maps import load_ros_map
-
     g = load_ros_map(path)
     cells = np.asarray(g.cells)
     exact = _core.Obstacles(polygons=list(_core.merge_occupied_cells(g, True)), circles=[])
@@ -74,8 +73,6 @@ def _map_info(path: str):
 
 
 def _free_pose(rng, info, L, H, clearance, near=None, dist=(0.0, 1e9)):
-    from .. import _core
-
     cells, res, origin, exact = info
     free = np.argwhere(cells == 0)
     xy = origin + (free[:, ::-1] + 0.5) * res

@@ -8,9 +8,12 @@ from typing import List
 import numpy as np
 
 from .stats import bins, param_columns, rate
+from .. import _core
+from ..optimize import optimize_scenario
+from .families import parse_family
 
 
-def _fmt(r) -> str:
+def format_rate(r) -> str:
     if not r["n"]:
         return "—"
     lo, hi = r["ci95"]
@@ -26,7 +29,7 @@ def success_table(df) -> List[str]:
              "|---|---|---|---|---:|"]
     for m, g in df.groupby("method", sort=True):
         fails = ", ".join(f"{k} {v}" for k, v in g["failure"].value_counts().sort_index().items() if k) or "—"
-        lines.append(f"| {m} | {_fmt(rate(g['success']))} | {_fmt(rate(_feasible(g)['success']))} | {fails} | "
+        lines.append(f"| {m} | {format_rate(rate(g['success']))} | {format_rate(rate(_feasible(g)['success']))} | {fails} | "
                      f"{g['min_clearance'].median():+.3f} |")
     return lines
 
@@ -43,7 +46,7 @@ def breakdown(df, col: str) -> List[str]:
         cells = []
         for m in methods:
             mm = sel & (df["method"] == m)
-            cells += [_fmt(rate(df[mm]["success"])), _fmt(rate(df[mm & feas]["success"]))]
+            cells += [format_rate(rate(df[mm]["success"])), format_rate(rate(df[mm & feas]["success"]))]
         nsc = df[sel]["scene"].nunique()
         nfe = df[sel & feas]["scene"].nunique()
         lines.append(f"| {b} | {nsc} ({nfe}) | " + " | ".join(cells) + " |")
@@ -105,8 +108,6 @@ def gallery(df, run: dict, path: Path, method: str, count: int = 6) -> Path:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from .families import parse_family
-    from ..optimize import optimize_scenario
 
     fails = df[(df["method"] == method) & (~df["success"].astype(bool)) & (df["failure"] != "scene_error")]
     worst = fails.sort_values(["min_clearance", "scene"]).head(count)
@@ -134,8 +135,6 @@ def _draw_failure(ax, fam, r, run, method, optimize) -> None:
     if run["mode"] == "optimize":
         poses = optimize(sc, method).optimized
     else:
-        from .. import _core
-
         poses = np.asarray(_core.Simulator(sc.scene(method)).run().object_true)
     hit = np.array([[r["hit_x"], r["hit_y"]]]) if np.isfinite(r.get("hit_x", np.nan)) else None
     plotting.plot_trajectory(ax, sc, poses, method=method, planned=np.asarray(pre.object_poses), collisions=hit,

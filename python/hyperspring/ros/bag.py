@@ -16,6 +16,7 @@ import numpy as np
 
 from .. import _core
 from .msgdefs import schema_text
+from ..scenario import rasterize
 
 if TYPE_CHECKING:
     from ..runs import ResultLike
@@ -219,8 +220,6 @@ def write_run_bag(path: Union[str, Path], sc: "Scenario", result: "ResultLike", 
 
 
 def _prior_grid(sc: "Scenario", resolution: float) -> Any:
-    from ..scenario import rasterize
-
     return rasterize(sc.prior_map, sc.workspace, resolution)
 
 

@@ -7,6 +7,8 @@ from pathlib import Path
 from typing import Any, Dict, Optional, Tuple
 
 import numpy as np
+from .bag import ScanRecorder, require_mcap, write_run_bag
+from .bag_read import read_path, read_scan_points
 
 __all__ = ["add_run_args", "add_optimize_args", "recorder_for", "write_bag", "bag_inputs"]
 
@@ -34,7 +36,6 @@ def recorder_for(args: argparse.Namespace) -> Optional[Any]:
     """A ScanRecorder when ``--bag`` was given (checked before the run starts), else None."""
     if not getattr(args, "bag", None):
         return None
-    from .bag import ScanRecorder
 
     _need_mcap()
     _check_target(args.bag)
@@ -42,8 +43,6 @@ def recorder_for(args: argparse.Namespace) -> Optional[Any]:
 
 
 def _need_mcap() -> None:
-    from .bag import require_mcap
-
     try:
         require_mcap()
     except ImportError as e:  # a usage error for the CLI (exit 2), not a traceback
@@ -59,16 +58,12 @@ def _check_target(bag: str) -> None:
 
 
 def write_bag(args: argparse.Namespace, sc: Any, result: Any, recorder: Any) -> Dict[str, int]:
-    from .bag import write_run_bag
-
     Path(args.bag).parent.mkdir(parents=True, exist_ok=True)
     return write_run_bag(args.bag, sc, result, recorder.scans, scan_period=recorder.period)
 
 
 def bag_inputs(args: argparse.Namespace) -> Tuple[np.ndarray, np.ndarray, Dict[str, Any]]:
     """(object poses (N, 3), obstacle points (M, 2), a summary) read from ``--bag``."""
-    from .bag_read import read_path, read_scan_points
-
     _need_mcap()
     poses, frame = read_path(args.bag, args.path_topic)
     points, scans = read_scan_points(args.bag, args.scan_topic, frame, args.scan_pose)

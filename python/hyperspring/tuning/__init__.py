@@ -2,16 +2,12 @@
 
 ``tune`` runs a study (``hyperspring tune``), ``SEARCH_SPACES`` holds each method's search
 space, ``tune_report`` writes the comparison of paper and tuned coefficients and the plots.
+Optuna and Dask are imported when a study runs, not with the package.
 """
-from .spaces import SEARCH_SPACES, Param, SearchSpace, space, space_table  # noqa: F401
-from .study import TEST_OFFSET, family_with_method, family_with_profile, splits  # noqa: F401
-# Imported here, not lazily: importing the submodule ``.tune`` binds the package's ``tune`` to the module,
-# so a lazy wrapper named ``tune`` became the module after its first call (optuna and dask load inside it).
-from .tune import tune  # noqa: F401,E402
+from .report import tune_report
+from .spaces import SEARCH_SPACES, Param, SearchSpace, space, space_table
+from .study import TEST_OFFSET, family_with_method, family_with_profile, splits
+from .tune import tune
 
-
-def tune_report(*args, **kwargs):
-    """See :func:`hyperspring.tuning.report.tune_report`."""
-    from .report import tune_report as _report
-
-    return _report(*args, **kwargs)
+__all__ = ["SEARCH_SPACES", "Param", "SearchSpace", "TEST_OFFSET", "family_with_method", "family_with_profile", "space",
+           "space_table", "splits", "tune", "tune_report"]

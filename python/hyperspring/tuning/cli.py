@@ -5,6 +5,9 @@ import argparse
 import sys
 
 from .spaces import SEARCH_SPACES
+from ..evaluation.families import load_family
+from .report import comparison
+from .tune import tune
 
 EPILOG = """Objectives: training success rate (maximise), mean path length (minimise). Training scenes are the
 family's scenes 0..N_TRAIN-1, test scenes 1000000..1000000+N_TEST-1, both at the family seed --seed.
@@ -46,9 +49,6 @@ def add_commands(sub) -> None:
 
 
 def cmd_tune(args) -> int:
-    from ..evaluation.families import load_family
-    from .tune import tune
-
     import signal
 
     def _stop(signum, frame):   # `kill PID` stops as Ctrl-C does: trials in flight failed and re-enqueued
@@ -67,7 +67,6 @@ def cmd_tune(args) -> int:
         print(f"\nhyperspring tune: interrupted; the finished trials are in the study, rerun the same command "
               "to resume", file=sys.stderr)
         return 130
-    from .report import comparison
 
     print("\n".join(comparison(s)))
     print(f"\nprofile: {s['profile']}; report: {args.out}/report.md", file=sys.stderr)

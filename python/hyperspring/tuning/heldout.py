@@ -13,6 +13,7 @@ from typing import Any, Dict, Sequence
 
 from ..evaluation.stats import rate, summarize
 from .study import _chunks
+from ..evaluation.harness import results_frame, json_default, run_chunk
 
 
 def run_split(client, raw: Dict[str, Any], source: str, base_dir: str, indices: Sequence[int], method: str,
@@ -21,7 +22,6 @@ def run_split(client, raw: Dict[str, Any], source: str, base_dir: str, indices: 
     ``{"all": rate, "feasible": rate}`` (rates with Wilson 95 % intervals; "feasible" needs ``witness``)."""
     from dask.distributed import wait
 
-    from ..evaluation.harness import _frame, _json_default, run_chunk
 
     futures = [client.submit(run_chunk, raw, source, base_dir, c, [method], mode, seed, witness, pure=False)
                for c in _chunks(indices, chunk)]
@@ -29,17 +29,17 @@ def run_split(client, raw: Dict[str, Any], source: str, base_dir: str, indices: 
     rows = [r for f in futures for r in f.result()]
     for r in rows:
         r["coefficients"] = label
-    df = _frame(rows)
+    df = results_frame(rows)
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     df.to_parquet(out / "results.parquet", index=False)
     run = {"family": raw["name"], "kind": raw["kind"], "family_file": source, "family_file_raw": raw,
            "family_dir": base_dir, "methods": [method], "seed": seed, "mode": mode, "coefficients": label,
            "scenes": [int(indices[0]), int(indices[-1]) + 1]}
-    (out / "run.json").write_text(json.dumps(run, indent=2, default=_json_default))
+    (out / "run.json").write_text(json.dumps(run, indent=2, default=json_default))
     summary = summarize(df)
     summary["config"] = {k: v for k, v in run.items() if k != "family_file_raw"}
-    (out / "summary.json").write_text(json.dumps(summary, indent=2, default=_json_default))
+    (out / "summary.json").write_text(json.dumps(summary, indent=2, default=json_default))
     feas = df[df["feasible"].fillna(False).astype(bool)] if "feasible" in df else df.iloc[:0]
     return {"all": rate(df["success"]), "feasible": rate(feas["success"]),
             "path_length_mean": float(df["path_length"].mean()) if "path_length" in df else None}

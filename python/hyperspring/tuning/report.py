@@ -8,7 +8,7 @@ import json
 from pathlib import Path
 from typing import Any, Dict, List
 
-from ..evaluation.report import _fmt
+from ..evaluation.report import format_rate
 
 
 def _flat(section: Dict[str, Dict[str, Any]]) -> Dict[str, Any]:
@@ -33,14 +33,14 @@ def comparison(summary: Dict[str, Any]) -> List[str]:
     md += ["", "| scenes | paper: success (all) | tuned: success (all) | paper: feasible only | tuned: feasible only |",
            "|---|---|---|---|---|"]
     tr = summary["train"]
-    md.append(f"| training split ({summary['family']}) | {_fmt(tr['paper']) if tr.get('paper') else '—'} | "
-              f"{_fmt(tr['tuned'])} | — | — |")
+    md.append(f"| training split ({summary['family']}) | {format_rate(tr['paper']) if tr.get('paper') else '—'} | "
+              f"{format_rate(tr['tuned'])} | — | — |")
     t = summary["test"]
-    md.append(f"| **test split ({summary['family']})** | {_fmt(t['paper']['all'])} | {_fmt(t['tuned']['all'])} | "
-              f"{_fmt(t['paper']['feasible'])} | {_fmt(t['tuned']['feasible'])} |")
+    md.append(f"| **test split ({summary['family']})** | {format_rate(t['paper']['all'])} | {format_rate(t['tuned']['all'])} | "
+              f"{format_rate(t['paper']['feasible'])} | {format_rate(t['tuned']['feasible'])} |")
     for name, r in summary.get("cross", {}).items():
-        md.append(f"| other family: {name} | {_fmt(r['paper']['all'])} | {_fmt(r['tuned']['all'])} | "
-                  f"{_fmt(r['paper']['feasible'])} | {_fmt(r['tuned']['feasible'])} |")
+        md.append(f"| other family: {name} | {format_rate(r['paper']['all'])} | {format_rate(r['tuned']['all'])} | "
+                  f"{format_rate(r['paper']['feasible'])} | {format_rate(r['tuned']['feasible'])} |")
     return md
 
 

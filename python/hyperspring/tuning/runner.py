@@ -15,6 +15,8 @@ from typing import Any, Dict, List, Optional, Set
 
 from .spaces import SearchSpace
 from .study import _chunks, _tally, family_with_method
+from ..evaluation.harness import run_chunk
+from ..evaluation.stats import wilson
 
 TUNER = {"host": socket.gethostname(), "pid": os.getpid()}
 
@@ -66,8 +68,6 @@ def best_rate(study) -> Optional[float]:
 
 def should_prune(successes: int, n: int, best: Optional[float]) -> bool:
     """The pruning rule: the upper end of the Wilson 95 % interval of k/n is below the best complete rate."""
-    from ..evaluation.stats import wilson
-
     return best is not None and n > 0 and wilson(successes, n)[1] < best
 
 
@@ -104,8 +104,6 @@ class TrialLoop:
         self._submit(tr, range(0, self.stage1 if self.stage1 < self.n_train else self.n_train), ac)
 
     def _submit(self, tr: _Trial, indices, ac) -> None:
-        from ..evaluation.harness import run_chunk
-
         for c in _chunks(indices, self.chunk):
             f = self.client.submit(run_chunk, tr.raw, self.fam.source, str(self.fam.base_dir), c, [self.sp.method],
                                    self.mode, self.seed, False, pure=False)

@@ -20,7 +20,7 @@ import time
 from pathlib import Path
 from typing import Any, Dict, List, Optional, Sequence, Literal, Tuple
 
-from ..evaluation.families import Family, FamilyError, load_family
+from ..evaluation.families import Family, FamilyError, family_with_profile, load_family
 from ..evaluation.stats import wilson
 from .spaces import SearchSpace, space
 
@@ -53,26 +53,6 @@ def family_with_method(raw: Dict[str, Any], section: Dict[str, Dict[str, Any]], 
         own.update(vals)
         m[sec] = own
     m["default"] = method
-    scen["method"] = m
-    return out
-
-
-def family_with_profile(raw: Dict[str, Any], profile) -> Dict[str, Any]:
-    """The family document whose scenes name ``profile`` (a file) in ``method.profile``; the family's own
-    values for the keys the profile sets are dropped (a scenario gives each value in one place)."""
-    out = copy.deepcopy(raw)
-    scen = out.setdefault("scenario", {}) or {}
-    out["scenario"] = scen
-    m = scen.get("method")
-    m = {} if isinstance(m, str) or m is None else copy.deepcopy(m)
-    for sec, vals in profile.coefficients.items():
-        own = {k: v for k, v in (m.get(sec) or {}).items() if k not in vals}
-        if own:
-            m[sec] = own
-        else:
-            m.pop(sec, None)
-    m.pop("default", None)
-    m["profile"] = profile.file
     scen["method"] = m
     return out
 

@@ -16,16 +16,14 @@ import os
 from pathlib import Path
 from typing import Any, Dict, List, Optional, Sequence
 
-from ..evaluation.families import Family, load_family
+from ..evaluation.families import Family, load_family, parse_family
+from ..evaluation.harness import MODES, dask_client
 from .heldout import record, run_split
 from .spaces import space
 from .study import COEFF_SECTIONS, DIRECTIONS, TEST_OFFSET, family_with_method, family_with_profile, splits
-
-
-def _client(workers: Optional[int], scheduler: Optional[str]):
-    from ..evaluation.harness import _client as harness_client
-
-    return harness_client(workers, scheduler)
+from ..profile import profile_dict, write_profile
+from .report import tune_report
+from .runner import TrialLoop, recover_stale
 
 
 def open_study(storage: str, name: str, config: Dict[str, Any], seed: int):
@@ -77,9 +75,6 @@ def tune(family, *, method: str = "hyperelliptic", trials: int = 30, n_train: in
 
     Returns the summary written to ``out/tune.json``; the profile is ``out/profile.yaml``.
     """
-    from ..evaluation.harness import MODES
-    from .runner import TrialLoop, recover_stale
-
     fam = family if isinstance(family, Family) else load_family(family)
     sp = space(method)
     if mode not in MODES:
@@ -98,7 +93,7 @@ def tune(family, *, method: str = "hyperelliptic", trials: int = 30, n_train: in
     if not st.trials:
         st.enqueue_trial(sp.paper(), user_attrs={"paper": True})
     redone = recover_stale(st)
-    client, cluster = _client(workers, scheduler)
+    client, cluster = dask_client(workers, scheduler)
     try:
         nworkers = len(client.scheduler_info().get("workers", {})) or (workers or 1)
         if not evaluate_only:
@@ -112,7 +107,6 @@ def tune(family, *, method: str = "hyperelliptic", trials: int = 30, n_train: in
             cluster.close()
     summary["recovered_trials"] = redone
     (out / "tune.json").write_text(json.dumps(summary, indent=2, default=str))
-    from .report import tune_report
 
     tune_report(out)
     return summary
@@ -147,8 +141,6 @@ def _heldout(client, fam: Family, sp, sections: Dict[str, Dict], indices, seed: 
 
 
 def _finish(st, fam, sp, client, out: Path, split, seed, mode, storage, cross, n_cross, chunk) -> Dict[str, Any]:
-    from ..profile import profile_dict, write_profile
-
     best = choose(st)
     tuned = best.user_attrs["method_section"]
     paper = sp.to_method(sp.paper())
@@ -190,8 +182,6 @@ def _finish(st, fam, sp, client, out: Path, split, seed, mode, storage, cross, n
 
 def _check_round_trip(fam: Family, prof, section: Dict, method: str, seed: int) -> None:
     """Scene 0 built through the profile file (C++ ``method.profile``) has the coefficients evaluated."""
-    from ..evaluation.families import parse_family
-
     a = parse_family(family_with_method(fam.raw, section, method), fam.source, fam.base_dir).scene(0, seed).scenario()
     b = parse_family(family_with_profile(fam.raw, prof), fam.source, fam.base_dir).scene(0, seed).scenario()
     for what in COEFF_SECTIONS:

@@ -1,5 +1,5 @@
 // The feasibility oracle (feasibility.hpp): plan on the truth, then prove it.
-#include "hyperspring/planning/feasibility.hpp"
+#include "hyperspring/sim/feasibility.hpp"
 
 #include <algorithm>
 #include <cmath>

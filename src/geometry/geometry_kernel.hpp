@@ -1,6 +1,7 @@
-// Private geometry helpers of the scene and the simulator, in double: the exact
-// clearance of a disc (a robot's footprint) against obstacles, bounding circles
-// for culling, angle wrapping, and the polygon checks the scene validation needs.
+// Private geometry kernel, in double, shared by the obstacle checks (geometry/), the occupancy
+// grid and SE(2) clearance (planning/), the scene and the simulator (sim/): the exact clearance
+// of a disc (a robot's footprint) against obstacles, bounding circles for culling, angle
+// wrapping, and the polygon checks the scene validation needs.
 #pragma once
 
 #include <algorithm>

@@ -1,0 +1,15 @@
+"""The scene-family kinds by name: the generator class each ``kind:`` of a family file selects."""
+from __future__ import annotations
+
+from typing import Dict, Type
+
+from .generators import ClutterAisle, CorridorTurn, Doorway, Slalom, _Kind
+from .maps_kinds import Barn, MapKind
+
+__all__ = ["registry"]
+
+
+def registry() -> Dict[str, Type[_Kind]]:
+    """Kind name -> generator class."""
+    return {"doorway": Doorway, "corridor_turn": CorridorTurn, "clutter_aisle": ClutterAisle,
+            "slalom": Slalom, "map": MapKind, "barn": Barn}
