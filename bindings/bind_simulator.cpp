@@ -446,6 +446,11 @@ Both release the GIL.
       .def_property_readonly("finished", &Simulator::finished)
       .def("result", &Simulator::result, "SimulationResult so far")
       .def_property_readonly("scene", [](const Simulator& s) { return s.scene(); }, "a copy of the scene")
+      .def(
+          "command_supports",
+          [](Simulator& s, ArrayLike v1, ArrayLike v2) { s.command_supports(to_xy(v1, "v1"), to_xy(v2, "v2")); },
+          py::arg("v1"), py::arg("v2"),
+          "External control: no replanner or tracker from now on; supports driven at v1, v2 (2,) [m/s], world frame.")
       .def("set_formation_offset", &Simulator::set_formation_offset, py::arg("offset"),
            "Test hook: command the robots `offset` [m] further apart than C.");
 

@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING, Any, Dict, List, Mapping, NoReturn, Optional
 
 import numpy as np
 
-from .ros import cli as ros_cli
+from .ros import cli as ros_cli, nodes_cli as ros_nodes_cli
 from .optimize import OptimizeOutcome, certificate_dict, optimize_scenario, pose_clearances, read_points
 from ._optional import PLOT_HINT, PlottingUnavailable, plotting_available, require_plotting
 from .shipped import resolve
@@ -187,6 +187,7 @@ def build_parser() -> argparse.ArgumentParser:
     shipped.add_commands(sub)
     from .tuning import cli as tuning_cli
     tuning_cli.add_commands(sub)
+    ros_nodes_cli.add_commands(sub)
     for name in ("run", "optimize"):
         sub.choices[name].add_argument("--profile", metavar="FILE", default=None,
                                        help="a coefficient profile (docs/tuning.md): its method and coefficients")
@@ -209,7 +210,7 @@ def main(argv: Optional[List[str]] = None) -> int:
         from .tuning.cli import COMMANDS as tuning_commands
 
         return {"demo": cmd_demo, "run": cmd_run, "plot": cmd_plot, "optimize": cmd_optimize,
-                **evaluation_commands, **shipped_commands, **tuning_commands}[args.command](args)
+                **evaluation_commands, **shipped_commands, **tuning_commands, **ros_nodes_cli.COMMANDS}[args.command](args)
     except ScenarioError as e:
         print(f"hyperspring: scenario error: {e}", file=sys.stderr)
         return EXIT_USAGE

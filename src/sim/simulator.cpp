@@ -36,6 +36,7 @@
 #include "sim/robot_model.hpp"
 #include "sim/safety_system.hpp"
 #include "sim/sim_geometry.hpp"
+#include "sim/use_guard.hpp"
 
 namespace hyperspring {
 
@@ -72,30 +73,6 @@ struct PeriodStats {
 
 }  // namespace
 
-/// One thread at a time: another thread entering while one is inside gets std::runtime_error
-/// (the same thread may nest: run() calls step(), an observer may call scan()).
-class UseGuard {
- public:
-  explicit UseGuard(std::atomic<std::thread::id>& owner) : owner_(owner) {
-    const std::thread::id me = std::this_thread::get_id();
-    std::thread::id none{};
-    if (owner_.load() == me) return;
-    if (!owner_.compare_exchange_strong(none, me))
-      throw std::runtime_error("Simulator is in use by another thread: one Simulator must not be stepped, run or "
-                               "read from two threads at once (use one Simulator per thread)");
-    owns_ = true;
-  }
-  ~UseGuard() {
-    if (owns_) owner_.store(std::thread::id{});
-  }
-  UseGuard(const UseGuard&) = delete;
-  UseGuard& operator=(const UseGuard&) = delete;
-
- private:
-  std::atomic<std::thread::id>& owner_;
-  bool owns_ = false;
-};
-
 struct Simulator::Impl {
   Scene scene;
   Obstacles truth;  // the true obstacles' exact geometry
@@ -120,6 +97,8 @@ struct Simulator::Impl {
   std::atomic<std::thread::id> owner{};  ///< the thread inside step/run/scan/state/result, if any
   bool collision_stop = false;  // stop_on_collision fired in the last physics period
   bool at_hold = false;  // the carrot stood at an uncertified path's stop after the last control step
+  bool external = false;  // command_supports was called: no replanner, no tracker, these velocities [m/s]
+  std::array<Vector2d, 2> external_velocity{{Vector2d::Zero(), Vector2d::Zero()}};
   SimulationState st;
   double wall_time = 0.0;
   std::array<Pose2, 2> believed{{Pose2::Zero(), Pose2::Zero()}};  // what the robots act on (refresh_believed)
@@ -227,6 +206,13 @@ void Simulator::Impl::control() {
     robot->command(hold, believed);
     return;
   }
+  if (external) {  // commanded from outside (Simulator::command_supports): the velocities as given
+    detail::SupportCommand ext;
+    ext.velocity = external_velocity;
+    for (std::size_t i = 0; i < 2; ++i) ext.setpoint[i] = believed[i].head<2>() + tm.dt * external_velocity[i];
+    robot->command(ext, believed);
+    return;
+  }
   detail::SupportCommand command = tracker.step({{believed[0].head<2>(), believed[1].head<2>()}});
   // Nothing certified (adaptive): the carrot has come to the stop short of the first unclear pose.
   if (tracker.at_hold() && !at_hold)
@@ -313,7 +299,7 @@ void Simulator::Impl::judge(const PeriodStats& p) {
   } else {
     const Pose2 bel = object_believed();
     const double miss = (bel.head<2>() - scene.goal.head<2>()).norm();
-    if (tracker.at_end() && miss <= c.goal_tolerance &&
+    if ((external || tracker.at_end()) && miss <= c.goal_tolerance &&
         std::abs(detail::wrap_angle(bel.z() - scene.goal.z())) <= c.goal_heading_tolerance) {
       finish(EventKind::goal_reached, obj.head<2>(), miss);
     } else if (time >= scene.simulation.timeout - 1e-12) {
@@ -402,7 +388,7 @@ bool Simulator::step() {
   if (s.localizer->correct(s.steps, *s.world, s.robots_true(), &s.st.localization_rejected)) s.refresh_believed();
 
   // 1. Scan and correct the remaining path at the replan rate.
-  if (s.replanner->enabled() && s.steps % s.tm.replan_every == 0)
+  if (!s.external && s.replanner->enabled() && s.steps % s.tm.replan_every == 0)
     s.replanner->replan(s.time, s.robots_true(), s.robots_believed(), *s.world, s.laser, s.tracker, s.recorder);
 
   // 2. Move the carrot and command the robots.
@@ -450,6 +436,13 @@ LaserScan Simulator::scan(int robot) const {
 SimulationState Simulator::state() const {
   const UseGuard guard(impl_->owner);
   return impl_->st;
+}
+
+void Simulator::command_supports(const Vector2d& v1, const Vector2d& v2) {
+  const UseGuard guard(impl_->owner);
+  for (const double v : {v1.x(), v1.y(), v2.x(), v2.y()}) require_finite("support velocity", v);
+  impl_->external = true;
+  impl_->external_velocity = {{v1, v2}};
 }
 
 void Simulator::request_stop() { impl_->stop_requested.store(true); }

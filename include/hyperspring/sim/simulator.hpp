@@ -192,6 +192,12 @@ class Simulator {
   SimulationResult result() const;
   const Scene& scene() const;
 
+  /// External control (the ROS 2 sim node): from this call on, step() runs no replanner and no
+  /// tracker; the supports are driven at v1, v2 [m/s] (world frame) until the next call, and the
+  /// goal counts as reached once the object is within the goal tolerances. std::invalid_argument
+  /// for a non-finite velocity.
+  void command_supports(const Vector2d& v1, const Vector2d& v2);
+
   /// Test hook: adds `offset` [m] to the setpoint distance between the robots
   /// (robot 1 backwards, robot 2 forwards along the object's axis), to provoke a drop.
   void set_formation_offset(double offset);

@@ -1,0 +1,130 @@
+"""Recording live ROS 2 topics to an MCAP bag (rosbag2's layout: ``ros2msg`` schemas from the
+installed interface packages, CDR messages as received, each channel's offered QoS in its
+metadata, log times in simulated time from ``/clock``)."""
+from __future__ import annotations
+
+import os
+import sys
+from pathlib import Path
+from typing import Any, Dict, List, Set, Tuple
+
+from . import live
+
+__all__ = ["LIVE_TOPICS", "ros2msg_schema", "qos_metadata", "BagRecorder"]
+
+#: every topic of a launch: name -> (ROS 2 type, QoS kind of live.qos)
+LIVE_TOPICS: Dict[str, Tuple[str, str]] = {
+    "/clock": ("rosgraph_msgs/msg/Clock", "clock"),
+    "/map": ("nav_msgs/msg/OccupancyGrid", "latched"),
+    "/robot1/scan": ("sensor_msgs/msg/LaserScan", "sensor"),
+    "/robot2/scan": ("sensor_msgs/msg/LaserScan", "sensor"),
+    "/robot1/odom": ("nav_msgs/msg/Odometry", "reliable"),
+    "/robot2/odom": ("nav_msgs/msg/Odometry", "reliable"),
+    "/sim/truth": ("geometry_msgs/msg/PoseArray", "reliable"),
+    "/robot1/cmd_vel": ("geometry_msgs/msg/Twist", "reliable"),
+    "/robot2/cmd_vel": ("geometry_msgs/msg/Twist", "reliable"),
+    "/robot1/plan": ("nav_msgs/msg/Path", "reliable"),
+    "/robot2/plan": ("nav_msgs/msg/Path", "reliable"),
+    "/object/plan": ("nav_msgs/msg/Path", "reliable"),
+    "/object/footprint": ("geometry_msgs/msg/PolygonStamped", "latched"),
+    "/hyperspring/markers": ("visualization_msgs/msg/MarkerArray", "reliable"),
+    "/diagnostics": ("diagnostic_msgs/msg/DiagnosticArray", "reliable"),
+}
+
+_PRIMITIVES = {"bool", "byte", "char", "float32", "float64", "int8", "uint8", "int16", "uint16", "int32", "uint32",
+               "int64", "uint64", "string", "wstring"}
+
+
+def _msg_file(pkg: str, name: str) -> Path:
+    """The installed interface file: under a prefix of AMENT_PREFIX_PATH or this environment's (the wheels')."""
+    prefixes = [p for p in os.environ.get("AMENT_PREFIX_PATH", "").split(os.pathsep) if p] + [sys.prefix]
+    for prefix in prefixes:
+        f = Path(prefix) / "share" / pkg / "msg" / f"{name}.msg"
+        if f.is_file():
+            return f
+    raise FileNotFoundError(f"no interface definition {pkg}/msg/{name}.msg under {', '.join(prefixes)}")
+
+
+def _deps(pkg: str, text: str) -> List[str]:
+    out = []
+    for line in text.splitlines():
+        parts = line.split("#", 1)[0].split()
+        if len(parts) < 2 or "=" in parts[1] or (len(parts) > 2 and parts[2].startswith("=")):
+            continue  # blank, comment or constant
+        ty = parts[0].split("[", 1)[0].split("<=", 1)[0]
+        if ty in _PRIMITIVES:
+            continue
+        out.append(ty if "/" in ty else ("std_msgs/Header" if ty == "Header" else f"{pkg}/{ty}"))
+    return out
+
+
+def ros2msg_schema(type_name: str) -> str:
+    """The ``ros2msg`` schema text of a type (``pkg/msg/Name``): its .msg file, then each dependency's."""
+    pkg, _, name = type_name.replace("/msg/", "/").partition("/")
+    main = _msg_file(pkg, name).read_text()
+    seen: Set[str] = set()
+    parts: List[str] = []
+    todo = _deps(pkg, main)
+    while todo:
+        dep = todo.pop(0)
+        if dep in seen:
+            continue
+        seen.add(dep)
+        dpkg, _, dname = dep.partition("/")
+        text = _msg_file(dpkg, dname).read_text()
+        parts.append("=" * 80 + f"\nMSG: {dpkg}/{dname}\n{text}")
+        todo.extend(_deps(dpkg, text))
+    return "\n".join([main] + parts)
+
+
+def qos_metadata(kind: str) -> str:
+    """rosbag2's ``offered_qos_profiles`` YAML for a QoS kind of :func:`live.qos`."""
+    q = live.qos(kind)
+    forever = "{sec: 9223372036, nsec: 854775807}"
+    return (f"- history: {int(q.history)}\n  depth: {int(q.depth)}\n  reliability: {int(q.reliability)}\n"
+            f"  durability: {int(q.durability)}\n  deadline: {forever}\n  lifespan: {forever}\n"
+            f"  liveliness: {int(q.liveliness)}\n  liveliness_lease_duration: {forever}\n"
+            "  avoid_ros_namespace_conventions: false\n")
+
+
+class BagRecorder:
+    """Subscribes to :data:`LIVE_TOPICS` (raw CDR) and writes them to an MCAP file (atomically)."""
+
+    def __init__(self, node: Any, path: str) -> None:
+        from importlib import import_module
+
+        from mcap.writer import Writer
+
+        self.path = Path(path)
+        self.tmp = self.path.with_name(f".{self.path.name}.{os.getpid()}.tmp")
+        self.file = open(self.tmp, "wb")
+        self.writer = Writer(self.file)
+        self.writer.start(profile="ros2", library="hyperspring")
+        self.channels: Dict[str, int] = {}
+        self.counts: Dict[str, int] = {t: 0 for t in LIVE_TOPICS}
+        self.clock_ns = live.SIM_EPOCH * 1_000_000_000
+        self.subs = []
+        for topic, (ty, kind) in LIVE_TOPICS.items():
+            pkg, _, name = ty.replace("/msg/", "/").partition("/")
+            cls = getattr(import_module(f"{pkg}.msg"), name)
+            schema = self.writer.register_schema(name=ty, encoding="ros2msg", data=ros2msg_schema(ty).encode())
+            self.channels[topic] = self.writer.register_channel(
+                topic=topic, message_encoding="cdr", schema_id=schema,
+                metadata={"offered_qos_profiles": qos_metadata(kind)})
+            self.subs.append(node.create_subscription(cls, topic, lambda b, t=topic: self._on(t, b), live.qos(kind),
+                                                      raw=True))
+
+    def _on(self, topic: str, data: bytes) -> None:
+        if topic == "/clock" and len(data) >= 12:  # CDR: 4-byte header, int32 sec, uint32 nanosec
+            sec = int.from_bytes(data[4:8], "little", signed=True)
+            self.clock_ns = max(self.clock_ns, sec * 1_000_000_000 + int.from_bytes(data[8:12], "little"))
+        self.writer.add_message(channel_id=self.channels[topic], log_time=self.clock_ns, data=bytes(data),
+                                publish_time=self.clock_ns, sequence=self.counts[topic])
+        self.counts[topic] += 1
+
+    def close(self) -> Dict[str, int]:
+        """Finishes the file (renamed into place); returns the message count per topic."""
+        self.writer.finish()
+        self.file.close()
+        os.replace(self.tmp, self.path)
+        return dict(self.counts)
