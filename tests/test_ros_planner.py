@@ -141,4 +141,4 @@ def test_plain_client_receives_plans_footprint_markers_and_status(tmp_path):
     assert float(st["scan_points"]) > 50 and float(st["latency"]) > 0 and int(st["attempts"]) >= 1
     assert math.isfinite(float(st["clearance"]))
     # QoS: plans reliable + volatile, footprint reliable + transient local (1: reliable, 1: transient local, 2: volatile)
-    assert out["qos"]["/object/plan"] == [(1, 2)] and out["qos"]["/object/footprint"] == [(1, 1)]
+    assert out["qos"]["/object/plan"] == [[1, 2]] and out["qos"]["/object/footprint"] == [[1, 1]]

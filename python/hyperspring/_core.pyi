@@ -3065,6 +3065,10 @@ class Simulator:
     """
     def __init__(self, scene: Scene) -> None:
         ...
+    def command_supports(self, v1: numpy.typing.ArrayLike, v2: numpy.typing.ArrayLike) -> None:
+        """
+        External control: no replanner or tracker from now on; supports driven at v1, v2 (2,) [m/s], world frame.
+        """
     def request_stop(self) -> None:
         """
         End the run at the next step (thread-safe).

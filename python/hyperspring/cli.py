@@ -182,7 +182,6 @@ def build_parser() -> argparse.ArgumentParser:
     sub.add_parser("version", help="print the version")
     from .evaluation import cli as evaluation_cli
     from . import shipped
-
     evaluation_cli.add_commands(sub)
     shipped.add_commands(sub)
     from .tuning import cli as tuning_cli

@@ -296,8 +296,9 @@ class _Node:
     def _on_scan(self, i: int, msg: Any) -> None:
         self.scan_msgs[i] = msg
         self.core.scan_wall = time.monotonic()
-        if all(m is not None for m in self.scan_msgs):  # a new scan of each robot: correct
-            for r, m in enumerate(self.scan_msgs):
+        msgs = [m for m in self.scan_msgs if m is not None]
+        if len(msgs) == 2:  # a new scan of each robot: correct
+            for r, m in enumerate(msgs):
                 pose = self.pose_at(r, m.header.stamp)
                 if pose is not None:
                     self.core.scans[r] = live.scan_points(m, pose)
