@@ -64,11 +64,18 @@ class PlannerCore:
         self.arc = [np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(self._support(poses, s), axis=0).T))])
                     for s in (self.s1, self.s2)]
 
-    def set_goal(self, goal: np.ndarray) -> None:
-        """A straight line of ``path.points`` poses from the object's pose to ``goal`` (heading interpolated)."""
+    def set_goal(self, goal: np.ndarray, grid: Optional[Any] = None) -> None:
+        """A path of ``path.points`` poses from the object's pose to ``goal``: planned on ``grid``
+        (an OccupancyGrid, inflated by half the object's width; ValueError when no path) when given,
+        else the straight line (headings interpolated)."""
         start = self.object_pose()
         if start is None:
             start = np.asarray(self.sc.start, dtype=float)
+        if grid is not None:
+            settings = _core.PlannerSettings(points=max(2, self.points), clearance=0.5 * self.sc.object["width"])
+            res = _core.plan_path(grid, start[:2], goal[:2], settings, float(start[2]), float(goal[2]))
+            self.set_path(np.column_stack([np.asarray(res.path, dtype=float), np.asarray(res.headings, dtype=float)]))
+            return
         f = np.linspace(0.0, 1.0, max(2, self.points))[:, None]
         turn = math.remainder(float(goal[2] - start[2]), 2.0 * math.pi)
         xy = start[:2] + f * (goal[:2] - start[:2])
@@ -322,7 +329,15 @@ class _Node:
             del h[next(iter(h))]
 
     def _on_goal(self, msg: Any) -> None:
-        self.core.set_goal(live.odometry_pose(msg))
+        grid = None
+        if self.map_msg is not None:
+            info = self.map_msg.info
+            cells = np.asarray(self.map_msg.data, dtype=np.int8).reshape(info.height, info.width)
+            grid = _core.OccupancyGrid(cells, info.resolution, [info.origin.position.x, info.origin.position.y])
+        try:
+            self.core.set_goal(live.odometry_pose(msg), grid)
+        except ValueError as e:
+            self.node.get_logger().error(f"/goal_pose ignored: {e}")
 
     def _on_plan(self, msg: Any) -> None:
         try:
