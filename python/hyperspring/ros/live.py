@@ -16,8 +16,11 @@ from typing import Any, Dict, Iterable, List, Mapping, Optional, Tuple
 
 import numpy as np
 
-#: the environment every ROS 2 process of hyperspring runs with (besides ROS_DOMAIN_ID)
-DISCOVERY = {"ROS_AUTOMATIC_DISCOVERY_RANGE": "LOCALHOST", "ROS_LOCALHOST_ONLY": "1"}
+#: the environment every ROS 2 process of hyperspring runs with (besides ROS_DOMAIN_ID): discovery on
+#: localhost only, and Fast DDS's UDP transport alone (no shared-memory segments: every message crosses
+#: the loopback interface, and a process that dies leaves nothing mapped in the others)
+DISCOVERY = {"ROS_AUTOMATIC_DISCOVERY_RANGE": "LOCALHOST", "ROS_LOCALHOST_ONLY": "1",
+             "FASTDDS_BUILTIN_TRANSPORTS": "UDPv4"}
 #: ROS_DOMAIN_ID values hyperspring picks from (the localhost-safe range of the DDS port mapping)
 DOMAIN_RANGE = (1, 101)
 #: the epoch of simulated time [s]: stamps = EPOCH + simulated seconds (not 1970: tools show a real date)
