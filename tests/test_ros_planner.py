@@ -142,3 +142,34 @@ def test_plain_client_receives_plans_footprint_markers_and_status(tmp_path):
     assert math.isfinite(float(st["clearance"]))
     # QoS: plans reliable + volatile, footprint reliable + transient local (1: reliable, 1: transient local, 2: volatile)
     assert out["qos"]["/object/plan"] == [[1, 2]] and out["qos"]["/object/footprint"] == [[1, 1]]
+
+
+TOPICS_PROBE = r'''
+import sys, time, rclpy
+rclpy.init()
+n = rclpy.create_node("topics_probe")
+end = time.monotonic() + 15
+names = set()
+while time.monotonic() < end and "/tb1/scan" not in names:
+    rclpy.spin_once(n, timeout_sec=0.2)
+    names = {t for t, _ in n.get_topic_names_and_types()}
+print(" ".join(sorted(names)))
+'''
+
+
+def test_the_planner_takes_ros_remapping_arguments():
+    dom = live.pick_domain_id(os.getpid() + 19)
+    env = live.discovery_environment(dom)
+    planner = subprocess.Popen([sys.executable, "-m", "hyperspring", "ros", "planner", "doorway", "--quick",
+                                "--domain-id", str(dom), "--duration", "30", "--ros-args", "-r",
+                                "/robot1/scan:=/tb1/scan", "-r", "/object/plan:=/object_path"], env=env,
+                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        probe = subprocess.run([sys.executable, "-c", TOPICS_PROBE], env=env, capture_output=True, text=True,
+                               timeout=40)
+    finally:
+        planner.terminate()
+        planner.wait(timeout=20)
+    names = set(probe.stdout.split())
+    assert {"/tb1/scan", "/object_path", "/robot2/scan"} <= names, probe.stdout + probe.stderr
+    assert "/robot1/scan" not in names and "/object/plan" not in names

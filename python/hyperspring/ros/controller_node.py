@@ -12,7 +12,7 @@ on the believed pose. One command pair per odometry pair (the same stamp on both
 from __future__ import annotations
 
 import math
-from typing import Any, Dict, List, Optional, Tuple
+from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -142,7 +142,8 @@ class _ControllerNode:
         self.commands += 1
 
 
-def run_controller(sc: Scenario, *, domain_id: Optional[int] = None, duration: float = 120.0) -> int:
+def run_controller(sc: Scenario, *, domain_id: Optional[int] = None, duration: float = 120.0,
+                   ros_args: Sequence[str] = ()) -> int:
     """Runs the controller node for ``duration`` wall seconds (then it stops); returns the commands sent."""
     if not (duration > 0 and math.isfinite(duration)):
         raise ValueError(f"--duration must be a finite number of seconds > 0, got {duration!r}")
@@ -150,7 +151,7 @@ def run_controller(sc: Scenario, *, domain_id: Optional[int] = None, duration: f
     live.apply_discovery(domain_id)
     import rclpy
 
-    rclpy.init(args=[])
+    rclpy.init(args=["hyperspring", "--ros-args", *ros_args] if ros_args else [])
     try:
         c = _ControllerNode(sc, Tracker(sc, 1.0 / float(sc.controller["control_rate"])))
         live.spin_for(c.node, duration)

@@ -41,6 +41,12 @@ def _common(p: argparse.ArgumentParser, method: bool = True) -> None:
                    "discovery is always localhost-only")
 
 
+def _ros_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--ros-args", dest="ros_args", nargs=argparse.REMAINDER, default=[], metavar="ARG",
+                   help="the rest goes to ROS 2 as its arguments, e.g. --ros-args -r /robot1/scan:=/tb1/scan "
+                   "(remapping; last on the command line)")
+
+
 def add_commands(sub: Any) -> None:
     """Registers ``hyperspring ros ...`` on the CLI's sub-parsers."""
     ros = sub.add_parser("ros", help="ROS 2 nodes: planner, simulator, controller, launch (needs hyperspring[ros2])",
@@ -57,6 +63,7 @@ def add_commands(sub: Any) -> None:
     pl.add_argument("--use-sim-time", action="store_true", help="stamp by /clock")
     pl.add_argument("--no-preplanned", action="store_true",
                     help="wait for /plan or /goal_pose instead of starting from the scenario's preplanned path")
+    _ros_args(pl)
     sm = rs.add_parser("sim", help="the Box2D simulator on simulated time")
     _common(sm)
     sm.add_argument("--result", metavar="FILE.npz", default=None, help="write the run (as `hyperspring run`)")
@@ -67,6 +74,7 @@ def add_commands(sub: Any) -> None:
     ct = rs.add_parser("controller", help="path tracking and formation control to cmd_vel")
     _common(ct, method=False)
     ct.add_argument("--duration", type=_seconds, default=3600.0, metavar="S", help="stop after S wall seconds")
+    _ros_args(ct)
     la = rs.add_parser("launch", help="planner + sim + controller as three processes, recorded to a bag")
     _common(la)
     la.add_argument("--out", metavar="DIR", default=None, help="output folder (default out/<name>-<method>-ros)")
@@ -102,7 +110,7 @@ def _planner(args: argparse.Namespace) -> int:
     sc = _scenario(args)
     n = run_planner(sc, _method(args, sc, "adaptive"), params_file=args.params_file, domain_id=args.domain_id,
                     duration=args.duration, frame=args.frame, use_sim_time=args.use_sim_time,
-                    preplanned=not args.no_preplanned)
+                    preplanned=not args.no_preplanned, ros_args=args.ros_args)
     print(f"hyperspring ros planner: {n} plans published", file=sys.stderr)
     return 0
 
@@ -125,7 +133,7 @@ def _sim(args: argparse.Namespace) -> int:
 def _controller(args: argparse.Namespace) -> int:
     from .controller_node import run_controller
 
-    n = run_controller(_scenario(args), domain_id=args.domain_id, duration=args.duration)
+    n = run_controller(_scenario(args), domain_id=args.domain_id, duration=args.duration, ros_args=args.ros_args)
     print(f"hyperspring ros controller: {n} command pairs sent", file=sys.stderr)
     return 0
 

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import math
 import time
-from typing import Any, Dict, List, Optional, Tuple
+from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -368,7 +368,7 @@ class _Node:
 
 def run_planner(sc: Scenario, method: str, *, params_file: Optional[str] = None, domain_id: Optional[int] = None,
                 duration: float = 60.0, frame: str = "map", use_sim_time: bool = False,
-                preplanned: bool = True) -> int:
+                preplanned: bool = True, ros_args: Sequence[str] = ()) -> int:
     """Runs the planner node for ``duration`` wall seconds (then stops by itself); returns plans published."""
     if not (duration > 0 and math.isfinite(duration)):
         raise ValueError(f"--duration must be a finite number of seconds > 0, got {duration!r}")
@@ -385,7 +385,7 @@ def run_planner(sc: Scenario, method: str, *, params_file: Optional[str] = None,
     core = PlannerCore(sc, method, groups)
     if preplanned:
         core.set_path(sc.preplanned().object_poses)
-    rclpy.init(args=[])
+    rclpy.init(args=["hyperspring", "--ros-args", *ros_args] if ros_args else [])
     try:
         node = _Node(core, frame, plist)
         node.node.set_parameters([RosParameter("use_sim_time", value=use_sim_time)])
