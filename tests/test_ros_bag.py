@@ -16,6 +16,7 @@ mcap_decoder = pytest.importorskip("mcap_ros2.decoder", reason="ROS bags need mc
 import hyperspring as hs  # noqa: E402
 from hyperspring import cli  # noqa: E402
 from hyperspring.ros import TOPICS, ScanRecorder, read_path, read_scan_points, write_run_bag  # noqa: E402
+from hyperspring.ros.bag import QOS_KIND, SIM_EPOCH  # noqa: E402
 from hyperspring.ros.bag_read import BagError, yaw_of  # noqa: E402
 from hyperspring.ros.msgdefs import schema_text  # noqa: E402
 from hyperspring.runs import run_scenario  # noqa: E402
@@ -74,10 +75,14 @@ def test_schemas_topics_and_counts(tiny_run):
         assert times == sorted(times)
     n_scans = len(rec.scans) // 2
     assert n_scans >= 3 and len(got["/robot1/scan"]) == len(got["/robot2/scan"]) == n_scans
-    assert len(got["/plan_corrected"]) == len(res.replans_log) >= 1
-    assert len(got["/map"]) == len(got["/obstacles"]) == len(got["/plan"]) == 1
+    assert len(got["/object/plan"]) == len(res.replans_log) >= 1
+    assert len(got["/map"]) == len(got["/obstacles"]) == len(got["/plan"]) == len(got["/tf_static"]) == 1
     # /tf: one message per 0.2 s of the series (plus the last sample) plus one per scan
-    assert len(got["/tf"]) == len(got["/object/polygon"]) + len(rec.scans)
+    assert len(got["/tf"]) == len(got["/object/footprint"]) + len(rec.scans)
+    assert len(got["/clock"]) == len(got["/robot1/odom"]) == len(got["/hyperspring/markers"]) == len(
+        got["/object/footprint"])
+    first = min(m[3] for msgs in got.values() for m in msgs)
+    assert first >= SIM_EPOCH * 10**9  # simulated time from 2026, not 1970
 
 
 def test_values_read_back(tiny_run):
@@ -100,17 +105,25 @@ def test_values_read_back(tiny_run):
     assert [mk.type for mk in markers] == [1, 3, 4]  # box CUBE, circle CYLINDER, walls LINE_STRIP
     assert (markers[0].pose.position.x, markers[0].scale.x, markers[1].scale.x) == (1.2, pytest.approx(0.3), 0.4)
     tf = got["/tf"][0][4].transforms
-    assert [t.child_frame_id for t in tf] == ["object", "robot1", "robot2"]
-    assert tf[0].header.frame_id == "map"
+    assert [(t.header.frame_id, t.child_frame_id) for t in tf] == [
+        ("map", "object"), ("map", "robot1/odom"), ("robot1/odom", "robot1/base_link"),
+        ("map", "robot2/odom"), ("robot2/odom", "robot2/base_link")]  # REP 105 per robot
     np.testing.assert_allclose([tf[0].transform.translation.x, tf[0].transform.translation.y,
                                 yaw_of(tf[0].transform.rotation)], res.object_true[0], atol=1e-12)
-    poly = got["/object/polygon"][0][4].polygon.points
+    static = got["/tf_static"][0][4].transforms
+    assert [(t.header.frame_id, t.child_frame_id) for t in static] == [("robot1/base_link", "robot1/laser"),
+                                                                       ("robot2/base_link", "robot2/laser")]
+    odom = got["/robot1/odom"][0][4]
+    assert (odom.header.frame_id, odom.child_frame_id) == ("map", "robot1/base_link")
+    np.testing.assert_allclose([odom.pose.pose.position.x, odom.pose.pose.position.y], res.robot1_believed[0][:2])
+    assert {mk.ns for mk in got["/hyperspring/markers"][0][4].markers} == {"object", "robot1", "robot2"}
+    poly = got["/object/footprint"][0][4].polygon.points
     corners = np.array([[p.x, p.y] for p in poly])
     np.testing.assert_allclose(corners.mean(axis=0), res.object_true[0][:2], atol=1e-5)
     np.testing.assert_allclose(np.linalg.norm(corners[1] - corners[0]), 1.0, atol=1e-5)
-    corrected = got["/plan_corrected"][0][4]
+    corrected = got["/object/plan"][0][4]
     r0 = res.replans_log[0]
-    assert corrected.header.stamp.sec + 1e-9 * corrected.header.stamp.nanosec == pytest.approx(r0.time)
+    assert corrected.header.stamp.sec - SIM_EPOCH + 1e-9 * corrected.header.stamp.nanosec == pytest.approx(r0.time)
     assert len(corrected.poses) == len(r0.theta)
 
 
@@ -123,6 +136,20 @@ def test_our_reader_recovers_the_run(tiny_run):
     want = np.vstack([np.asarray(s.to_points(s.pose_true)) for s in rec.scans if s.robot == 0])
     assert n == len(rec.scans) // 2
     np.testing.assert_allclose(pts, want, atol=1e-5)  # float32 ranges in the bag
+
+
+def test_channels_carry_the_live_nodes_qos(tiny_run):
+    from mcap.reader import make_reader
+
+    bag = tiny_run[3]
+    with open(bag, "rb") as f:
+        channels = {c.topic: c for c in make_reader(f).get_summary().channels.values()}
+    assert set(channels) == set(TOPICS)
+    for topic, c in channels.items():
+        meta = c.metadata["offered_qos_profiles"]
+        kind = QOS_KIND.get(topic, "reliable")
+        assert ("durability: 1" in meta) == (kind == "latched"), topic  # transient local: /map, /tf_static, ...
+        assert ("reliability: 2" in meta) == (kind == "sensor"), topic  # best effort: the scans
 
 
 def test_schema_text_lists_each_dependency_once():

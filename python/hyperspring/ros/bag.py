@@ -2,8 +2,8 @@
 
 :class:`ScanRecorder` keeps both robots' laser scans during :func:`hyperspring.runs.run_scenario`
 (its ``on_step`` hook); :func:`write_run_bag` then writes the run: topics, frames and types in
-docs/ros.md. Stamps are simulated time (the run starts at t = 0 s, i.e. the Unix epoch), so a
-bag is deterministic. Needs the ``mcap`` and ``mcap-ros2-support`` packages
+docs/ros.md. Stamps are simulated time from :data:`SIM_EPOCH` (2026-01-01), so a bag is
+deterministic. Needs the ``mcap`` and ``mcap-ros2-support`` packages
 (``pip install hyperspring[ros]``).
 """
 from __future__ import annotations
@@ -15,25 +15,36 @@ from typing import TYPE_CHECKING, Any, Dict, List, Optional, Sequence, Union
 import numpy as np
 
 from .. import _core
+from .live import SIM_EPOCH
 from .msgdefs import schema_text
 
 if TYPE_CHECKING:
     from ..runs import ResultLike
     from ..scenario import Scenario
 
-__all__ = ["ScanRecorder", "write_run_bag", "TOPICS", "stamp", "quaternion", "require_mcap"]
+__all__ = ["ScanRecorder", "write_run_bag", "TOPICS", "QOS_KIND", "SIM_EPOCH", "stamp", "quaternion", "require_mcap"]
 
-#: topic -> ROS 2 type of everything write_run_bag writes (robot topics for robot1 and robot2)
+#: topic -> ROS 2 type of everything write_run_bag writes (robot topics for robot1 and robot2); the
+#: topics, frames and QoS of the live nodes (docs/ros.md) plus /tf, /tf_static and /obstacles
 TOPICS: Dict[str, str] = {
+    "/clock": "rosgraph_msgs/msg/Clock",
     "/tf": "tf2_msgs/msg/TFMessage",
+    "/tf_static": "tf2_msgs/msg/TFMessage",
     "/map": "nav_msgs/msg/OccupancyGrid",
     "/obstacles": "visualization_msgs/msg/MarkerArray",
     "/plan": "nav_msgs/msg/Path",
-    "/plan_corrected": "nav_msgs/msg/Path",
-    "/object/polygon": "geometry_msgs/msg/PolygonStamped",
+    "/object/plan": "nav_msgs/msg/Path",
+    "/object/footprint": "geometry_msgs/msg/PolygonStamped",
+    "/hyperspring/markers": "visualization_msgs/msg/MarkerArray",
+    "/sim/truth": "geometry_msgs/msg/PoseArray",
+    "/robot1/odom": "nav_msgs/msg/Odometry",
+    "/robot2/odom": "nav_msgs/msg/Odometry",
     "/robot1/scan": "sensor_msgs/msg/LaserScan",
     "/robot2/scan": "sensor_msgs/msg/LaserScan",
 }
+#: each topic's QoS kind (hyperspring.ros.live.qos; written as rosbag2's offered_qos_profiles)
+QOS_KIND: Dict[str, str] = {"/clock": "clock", "/tf_static": "latched", "/map": "latched", "/obstacles": "latched",
+                            "/object/footprint": "latched", "/robot1/scan": "sensor", "/robot2/scan": "sensor"}
 MAP_FRAME = "map"
 
 
@@ -48,8 +59,8 @@ def require_mcap() -> None:
 
 
 def stamp(t: float) -> Dict[str, int]:
-    """builtin_interfaces/Time of a time [s] >= 0."""
-    ns = int(round(t * 1e9))
+    """builtin_interfaces/Time of a simulated time [s] >= 0 (from :data:`SIM_EPOCH`)."""
+    ns = int(round(t * 1e9)) + SIM_EPOCH * 1_000_000_000
     return {"sec": ns // 1_000_000_000, "nanosec": ns % 1_000_000_000}
 
 
@@ -187,7 +198,7 @@ def write_run_bag(path: Union[str, Path], sc: "Scenario", result: "ResultLike", 
     scans : sequence of LaserScan
         Scans to write (e.g. ``ScanRecorder.scans``); robot 0 goes to /robot1/scan, 1 to /robot2/scan.
     rate : float
-        Rate [Hz] of /tf and /object/polygon, taken from the control-rate time series.
+        Rate [Hz] of /clock, /tf, odometry, truth, footprint and markers, from the control-rate series.
     scan_period : float
         The scans' period [s] (sensor_msgs/LaserScan ``scan_time``).
     map_resolution : float
@@ -196,19 +207,28 @@ def write_run_bag(path: Union[str, Path], sc: "Scenario", result: "ResultLike", 
     require_mcap()
     from mcap_ros2.writer import Writer
 
+    from .recorder import qos_metadata
+
     if not (rate > 0 and math.isfinite(rate)):
         raise ValueError(f"bag rate must be a finite number > 0 [Hz], got {rate!r}")
     counts = {k: 0 for k in TOPICS}
     with open(path, "wb") as f:
         w = Writer(f)
         schemas = {ty: w.register_msgdef(ty, schema_text(ty)) for ty in sorted(set(TOPICS.values()))}
+        for topic, ty in TOPICS.items():  # channels with their QoS first (mcap_ros2 would add them bare)
+            w._channel_ids[topic] = w._writer.register_channel(
+                topic=topic, message_encoding="cdr", schema_id=schemas[ty].id,
+                metadata={"offered_qos_profiles": qos_metadata(QOS_KIND.get(topic, "reliable"))})
 
         def put(topic: str, msg: Dict[str, Any], t: float) -> None:
-            w.write_message(topic, schemas[TOPICS[topic]], msg, log_time=int(round(t * 1e9)))
+            w.write_message(topic, schemas[TOPICS[topic]], msg,
+                            log_time=int(round(t * 1e9)) + SIM_EPOCH * 1_000_000_000, sequence=counts[topic])
             counts[topic] += 1
 
         t_series = np.asarray(result.t, dtype=float)
         t0 = float(t_series[0]) if len(t_series) else 0.0
+        statics = [_transform(t0, f"robot{i}/base_link", f"robot{i}/laser", 0.0, 0.0, 0.0) for i in (1, 2)]
+        put("/tf_static", {"transforms": statics}, t0)
         put("/map", _grid_msg(t0, _prior_grid(sc, map_resolution)), t0)
         put("/obstacles", obstacle_markers(sc, t0), t0)
         pre = result.preplanned
@@ -224,28 +244,63 @@ def _prior_grid(sc: "Scenario", resolution: float) -> Any:
     return rasterize(sc.prior_map, sc.workspace, resolution)
 
 
+def _robot_tf(t: float, robot: int, true: Sequence[float], believed: Sequence[float]) -> List[Dict[str, Any]]:
+    """REP 105 per robot: map -> robotN/odom (the localisation's correction: true pose composed with
+    the inverse of the believed one) and robotN/odom -> robotN/base_link (the believed pose)."""
+    dth = float(true[2]) - float(believed[2])
+    c, s = math.cos(dth), math.sin(dth)
+    tx = float(true[0]) - (c * float(believed[0]) - s * float(believed[1]))
+    ty = float(true[1]) - (s * float(believed[0]) + c * float(believed[1]))
+    odom = f"robot{robot}/odom"
+    return [_transform(t, MAP_FRAME, odom, tx, ty, dth), _transform(t, odom, f"robot{robot}/base_link", *believed)]
+
+
+def _odometry_msg(t: float, robot: int, believed: Sequence[float]) -> Dict[str, Any]:
+    zero3 = {"x": 0.0, "y": 0.0, "z": 0.0}
+    return {"header": _header(t, MAP_FRAME), "child_frame_id": f"robot{robot}/base_link",
+            "pose": {"pose": _pose(*believed), "covariance": [0.0] * 36},
+            "twist": {"twist": {"linear": zero3, "angular": zero3}, "covariance": [0.0] * 36}}
+
+
+def _state_markers(sc: "Scenario", t: float, obj: Sequence[float], r1: Sequence[float],
+                   r2: Sequence[float]) -> Dict[str, Any]:
+    L, H, d = sc.object["length"], sc.object["width"], 2.0 * float(sc.robots["radius"])
+    return {"markers": [_marker(0, CUBE, t, obj, (L, H, 0.1), (0.9, 0.6, 0.1, 0.8), ns="object"),
+                        _marker(1, CYLINDER, t, r1, (d, d, 0.2), (0.2, 0.4, 0.9, 0.9), ns="robot1"),
+                        _marker(2, CYLINDER, t, r2, (d, d, 0.2), (0.2, 0.4, 0.9, 0.9), ns="robot2")]}
+
+
 def _write_series(put: Any, sc: "Scenario", result: "ResultLike", scans: Sequence[Any], rate: float,
                   scan_period: float) -> None:
-    """The time-ordered part: /tf and /object/polygon at ``rate``, scans, corrected paths."""
+    """The time-ordered part at ``rate``: /clock, /tf, odometry, truth, footprint, markers; scans
+    (with /tf at their stamps); corrected paths."""
     t = np.asarray(result.t, dtype=float)
     events: List[tuple] = []
     if len(t):
         keep = np.unique(np.concatenate([np.searchsorted(t, np.arange(t[0], t[-1], 1.0 / rate)), [len(t) - 1]]))
-        obj, r1, r2 = (np.asarray(getattr(result, k), dtype=float) for k in ("object_true", "robot1_true", "robot2_true"))
+        obj, r1, r2, b1, b2 = (np.asarray(getattr(result, k), dtype=float) for k in (
+            "object_true", "robot1_true", "robot2_true", "robot1_believed", "robot2_believed"))
         for i in keep:
-            tf = [_transform(t[i], MAP_FRAME, "object", *obj[i]), _transform(t[i], MAP_FRAME, "robot1", *r1[i]),
-                  _transform(t[i], MAP_FRAME, "robot2", *r2[i])]
-            events.append((t[i], 0, "/tf", {"transforms": tf}))
-            events.append((t[i], 1, "/object/polygon",
-                           {"header": _header(t[i], MAP_FRAME), "polygon": {"points": _object_corners(sc, obj[i])}}))
+            ti = float(t[i])
+            events.append((ti, 0, "/clock", {"clock": stamp(ti)}))
+            tf = [_transform(ti, MAP_FRAME, "object", *obj[i])] + _robot_tf(ti, 1, r1[i], b1[i]) + _robot_tf(
+                ti, 2, r2[i], b2[i])
+            events.append((ti, 1, "/tf", {"transforms": tf}))
+            events.append((ti, 2, "/robot1/odom", _odometry_msg(ti, 1, b1[i])))
+            events.append((ti, 2, "/robot2/odom", _odometry_msg(ti, 2, b2[i])))
+            events.append((ti, 2, "/sim/truth", {"header": _header(ti, MAP_FRAME),
+                                                 "poses": [_pose(*p) for p in (obj[i], r1[i], r2[i])]}))
+            events.append((ti, 2, "/object/footprint",
+                           {"header": _header(ti, MAP_FRAME), "polygon": {"points": _object_corners(sc, obj[i])}}))
+            events.append((ti, 2, "/hyperspring/markers", _state_markers(sc, ti, obj[i], r1[i], r2[i])))
     for s in scans:
-        p = np.asarray(s.pose_true, dtype=float)
-        frame = f"robot{s.robot + 1}/laser"
-        events.append((float(s.time), 0, "/tf", {"transforms": [_transform(float(s.time), MAP_FRAME, frame, *p)]}))
-        events.append((float(s.time), 2, f"/robot{s.robot + 1}/scan", _scan_msg(s, scan_period)))
+        robot = int(s.robot) + 1
+        events.append((float(s.time), 1, "/tf", {"transforms": _robot_tf(float(s.time), robot, s.pose_true,
+                                                                        s.pose_believed)}))
+        events.append((float(s.time), 3, f"/robot{robot}/scan", _scan_msg(s, scan_period)))
     for r in result.replans_log:
         poses = _centre_poses(sc, np.asarray(r.P), np.asarray(r.Q), np.asarray(r.theta))
-        events.append((float(r.time), 3, "/plan_corrected", _path_msg(float(r.time), poses)))
+        events.append((float(r.time), 4, "/object/plan", _path_msg(float(r.time), poses)))
     events.sort(key=lambda e: (e[0], e[1]))
     for time_s, _, topic, msg in events:
         put(topic, msg, time_s)

@@ -13,8 +13,8 @@ __all__ = ["add_run_args", "add_optimize_args", "recorder_for", "write_bag", "ba
 
 def add_run_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--bag", metavar="FILE.mcap", default=None,
-                   help="also write the run as a ROS 2 bag (MCAP: /tf, /robot1/scan, /robot2/scan, /plan, "
-                   "/plan_corrected, /object/polygon, /map, /obstacles; docs/ros.md); needs hyperspring[ros]")
+                   help="also write the run as a ROS 2 bag (MCAP: the live nodes' topics, frames and QoS plus /tf, "
+                   "/tf_static, /obstacles; docs/ros.md); needs hyperspring[ros]")
 
 
 def add_optimize_args(p: argparse.ArgumentParser) -> None:

@@ -26,7 +26,7 @@ DOMAIN_RANGE = (1, 101)
 #: the epoch of simulated time [s]: stamps = EPOCH + simulated seconds (not 1970: tools show a real date)
 SIM_EPOCH = 1_767_225_600  # 2026-01-01T00:00:00Z
 
-__all__ = ["DISCOVERY", "DOMAIN_RANGE", "SIM_EPOCH", "require_rclpy", "pick_domain_id", "discovery_environment",
+__all__ = ["DISCOVERY", "DOMAIN_RANGE", "SIM_EPOCH", "QOS_SPEC", "require_rclpy", "pick_domain_id", "discovery_environment",
            "apply_discovery", "check_discovery", "qos", "stamp", "stamp_seconds", "yaw_quaternion", "quaternion_yaw",
            "pose_stamped", "path_message", "path_poses", "scan_points", "odometry_pose", "spin_for", "key_values"]
 
@@ -86,24 +86,24 @@ def check_discovery() -> None:
                            f"ROS_DOMAIN_ID={os.environ.get('ROS_DOMAIN_ID')!r}")
 
 
-def qos(kind: str) -> Any:
-    """The QoS profile of a kind of topic: ``sensor`` (scans: best effort, keep last 5, volatile),
-    ``latched`` (/map, footprint: reliable, transient local, depth 1), ``reliable`` (plans, poses,
-    commands, status: reliable, volatile, keep last 10), ``clock`` (reliable, keep last 1)."""
-    from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy,
-                           qos_profile_sensor_data)
+#: the QoS of each kind of topic as (reliability, durability, depth) in ROS 2's numbering
+#: (reliability 1 reliable, 2 best effort; durability 1 transient local, 2 volatile; history keep last)
+QOS_SPEC: Dict[str, Tuple[int, int, int]] = {"sensor": (2, 2, 5), "latched": (1, 1, 1), "reliable": (1, 2, 10),
+                                             "clock": (1, 2, 1)}
 
-    if kind == "sensor":
-        return qos_profile_sensor_data
-    if kind == "latched":
-        return QoSProfile(depth=1, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE,
-                          durability=DurabilityPolicy.TRANSIENT_LOCAL)
-    if kind == "reliable":
-        return QoSProfile(depth=10, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE,
-                          durability=DurabilityPolicy.VOLATILE)
-    if kind == "clock":
-        return QoSProfile(depth=1, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE)
-    raise ValueError(f"unknown QoS kind {kind!r} (sensor, latched, reliable, clock)")
+
+def qos(kind: str) -> Any:
+    """The rclpy QoS profile of a kind of topic (:data:`QOS_SPEC`): ``sensor`` (scans: best effort,
+    keep last 5, volatile, as ``qos_profile_sensor_data``), ``latched`` (/map, footprint: reliable,
+    transient local, depth 1), ``reliable`` (plans, poses, commands, status: reliable, volatile,
+    keep last 10), ``clock`` (reliable, volatile, keep last 1)."""
+    from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+
+    if kind not in QOS_SPEC:
+        raise ValueError(f"unknown QoS kind {kind!r} ({', '.join(QOS_SPEC)})")
+    rel, dur, depth = QOS_SPEC[kind]
+    return QoSProfile(depth=depth, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy(rel),
+                      durability=DurabilityPolicy(dur))
 
 
 def spin_for(node: Any, seconds: float) -> None:

@@ -3,7 +3,7 @@
 Each schema is the message's own fields followed by its dependencies, each after a line of
 80 ``=`` and ``MSG: <package>/<Name>``, as rosbag2's MCAP storage writes them. The field
 lists are those of the ROS 2 interface packages (builtin_interfaces, std_msgs, geometry_msgs,
-sensor_msgs, nav_msgs, tf2_msgs, visualization_msgs as of Humble and later), so the CDR bytes
+sensor_msgs, nav_msgs, tf2_msgs, visualization_msgs, rosgraph_msgs as of Humble and later), so the CDR bytes
 written with them are what a ROS 2 node publishing these types sends. Comments and constants
 are left out: they do not change the wire format.
 """
@@ -38,6 +38,13 @@ FIELDS: Dict[str, str] = {
                              "geometry_msgs/Pose origin"),
     "nav_msgs/OccupancyGrid": "std_msgs/Header header\nMapMetaData info\nint8[] data",
     "tf2_msgs/TFMessage": "geometry_msgs/TransformStamped[] transforms",
+    "rosgraph_msgs/Clock": "builtin_interfaces/Time clock",
+    "geometry_msgs/Twist": "Vector3 linear\nVector3 angular",
+    "geometry_msgs/PoseWithCovariance": "Pose pose\nfloat64[36] covariance",
+    "geometry_msgs/TwistWithCovariance": "Twist twist\nfloat64[36] covariance",
+    "geometry_msgs/PoseArray": "std_msgs/Header header\nPose[] poses",
+    "nav_msgs/Odometry": ("std_msgs/Header header\nstring child_frame_id\ngeometry_msgs/PoseWithCovariance pose\n"
+                          "geometry_msgs/TwistWithCovariance twist"),
     "visualization_msgs/UVCoordinate": "float32 u\nfloat32 v",
     "visualization_msgs/MeshFile": "string filename\nuint8[] data",
     "visualization_msgs/Marker": (

@@ -78,12 +78,11 @@ def ros2msg_schema(type_name: str) -> str:
 
 
 def qos_metadata(kind: str) -> str:
-    """rosbag2's ``offered_qos_profiles`` YAML for a QoS kind of :func:`live.qos`."""
-    q = live.qos(kind)
+    """rosbag2's ``offered_qos_profiles`` YAML for a QoS kind of :data:`live.QOS_SPEC` (no ROS 2 needed)."""
+    rel, dur, depth = live.QOS_SPEC[kind]
     forever = "{sec: 9223372036, nsec: 854775807}"
-    return (f"- history: {int(q.history)}\n  depth: {int(q.depth)}\n  reliability: {int(q.reliability)}\n"
-            f"  durability: {int(q.durability)}\n  deadline: {forever}\n  lifespan: {forever}\n"
-            f"  liveliness: {int(q.liveliness)}\n  liveliness_lease_duration: {forever}\n"
+    return (f"- history: 1\n  depth: {depth}\n  reliability: {rel}\n  durability: {dur}\n  deadline: {forever}\n"
+            f"  lifespan: {forever}\n  liveliness: 1\n  liveliness_lease_duration: {forever}\n"
             "  avoid_ros_namespace_conventions: false\n")
 
 

@@ -56,7 +56,7 @@ def _scan_message(s: Any, robot: int, period: float, t: Any) -> Any:
     from sensor_msgs.msg import LaserScan
 
     m = LaserScan()
-    m.header.frame_id, m.header.stamp = f"robot{robot + 1}/base_link", t
+    m.header.frame_id, m.header.stamp = f"robot{robot + 1}/laser", t  # at base_link (identity)
     m.angle_min, m.angle_max, m.angle_increment = float(s.angle_min), float(s.angle_max), float(s.angle_increment)
     m.time_increment, m.scan_time = 0.0, float(period)
     m.range_min, m.range_max = float(s.range_min), float(s.range_max)
