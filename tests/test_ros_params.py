@@ -72,3 +72,18 @@ def test_params_command_prints_a_loadable_file(tmp_path, capsys):
     plist = params.settings_parameters(planner_groups(load_scenario(resolve("doorway")), "adaptive"))
     values = params.load_params_file(str(f), "hyperspring_planner", plist)
     assert set(values) == {q.name for q in plist}
+
+
+def test_bad_node_arguments_are_usage_errors(tmp_path, capsys):
+    from hyperspring import cli
+
+    for argv, match in ((["ros", "launch", "doorway", "--timeout", "-1"], "seconds > 0"),
+                        (["ros", "sim", "doorway", "--domain-id", "0"], "domain id in [1, 100]"),
+                        (["ros", "planner", "doorway", "--method", "magic"], "unknown method 'magic'"),
+                        (["ros", "planner", "doorway", "--params-file", str(tmp_path / "no.yaml")], "does not exist")):
+        try:
+            rc = cli.main(argv)
+        except SystemExit as e:  # argparse's usage errors
+            rc = e.code
+        assert rc == 2, argv
+        assert match in capsys.readouterr().err, argv

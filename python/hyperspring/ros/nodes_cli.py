@@ -13,19 +13,22 @@ __all__ = ["add_commands", "COMMANDS"]
 
 
 def _seconds(text: str) -> float:
-    v = float(text)
+    try:
+        v = float(text)
+    except ValueError:
+        v = math.nan
     if not (v > 0 and math.isfinite(v)):
-        raise ValueError(f"expected a finite number of seconds > 0, got {text!r}")
+        raise argparse.ArgumentTypeError(f"expected a finite number of seconds > 0, got {text!r}")
     return v
 
 
 def _domain(text: str) -> int:
     from .live import DOMAIN_RANGE
 
-    v = int(text)
-    if not DOMAIN_RANGE[0] <= v < DOMAIN_RANGE[1]:
-        raise ValueError(f"expected a ROS domain id in [{DOMAIN_RANGE[0]}, {DOMAIN_RANGE[1] - 1}], got {text!r}")
-    return v
+    if not text.isdigit() or not DOMAIN_RANGE[0] <= int(text) < DOMAIN_RANGE[1]:
+        raise argparse.ArgumentTypeError(f"expected a ROS domain id in [{DOMAIN_RANGE[0]}, {DOMAIN_RANGE[1] - 1}], "
+                                         f"got {text!r}")
+    return int(text)
 
 
 def _common(p: argparse.ArgumentParser, method: bool = True) -> None:
