@@ -6,7 +6,8 @@ Latency: this process plays both robots to a planner node (its own process, a pr
 localhost-only discovery): it publishes both robots' odometry and the simulator's scans at the
 scene's start and measures the wall time from the second scan's publication to the arrival of
 ``/object/plan`` carrying that scan's stamp, REPS times (median, p99). Real-time factor:
-``hyperspring ros launch`` per scene (no bag) against ``Simulator.run`` in process.
+``hyperspring ros launch`` per scene (no bag; wall time of the whole launch, start-up included)
+against ``Simulator.run`` in process.
 
     .venv/bin/python benchmarks/ros_nodes.py [--scene doorway] [--reps 100] [--loops doorway,paper]
         [--quick] [--out benchmarks/results/ros_nodes.md]
@@ -84,12 +85,17 @@ def latency(scene: str, reps: int, quick: bool) -> list:
     return out
 
 
-def loop(scene: str, quick: bool) -> dict:
+def in_process(scene: str, quick: bool) -> dict:
     sc = load_scenario(resolve(scene)).with_overrides(quick=quick)
     sim = hs.Simulator(sc.scene())
     t0 = time.perf_counter()
     ref = sim.run()
     wall_in = time.perf_counter() - t0
+    return {"rtf_in_process": ref.time / wall_in, "reached_in_process": ref.reached_goal,
+            "collided_in_process": ref.collided, "min_clearance_in_process": ref.min_clearance, "time_in_process": ref.time}
+
+
+def loop(scene: str, quick: bool, ref: dict) -> dict:
     with tempfile.TemporaryDirectory() as d:
         t0 = time.perf_counter()
         p = subprocess.run([sys.executable, "-m", "hyperspring", "ros", "launch", scene, "--out", d, "--no-bag",
@@ -97,11 +103,8 @@ def loop(scene: str, quick: bool) -> dict:
         wall_ros = time.perf_counter() - t0
         met = json.loads((Path(d) / "metrics.json").read_text()) if (Path(d) / "metrics.json").is_file() else {}
     return {"scene": scene, "rc": p.returncode, "sim_time": met.get("time"), "wall_ros": wall_ros,
-            "rtf_ros": (met.get("time") or 0.0) / wall_ros, "rtf_in_process": ref.time / wall_in,
-            "reached_ros": met.get("reached_goal"), "reached_in_process": ref.reached_goal,
-            "collided_ros": met.get("collided"), "collided_in_process": ref.collided,
-            "min_clearance_ros": met.get("min_clearance"), "min_clearance_in_process": ref.min_clearance,
-            "time_in_process": ref.time}
+            "rtf_ros": (met.get("time") or 0.0) / wall_ros, "reached_ros": met.get("reached_goal"),
+            "collided_ros": met.get("collided"), "min_clearance_ros": met.get("min_clearance"), **ref}
 
 
 def main() -> None:
@@ -112,6 +115,8 @@ def main() -> None:
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--out", default=None)
     a = ap.parse_args()
+    scenes = [s for s in a.loops.split(",") if s]
+    refs = {name: in_process(name, a.quick) for name in scenes}  # before this process starts ROS 2
     lat = latency(a.scene, a.reps, a.quick)
     ms = sorted(1e3 * x for x in lat)
     lines = [f"# ROS 2 nodes over DDS on loopback ({'quick' if a.quick else 'full'} settings)", "",
@@ -121,8 +126,8 @@ def main() -> None:
              f"min {ms[0]:.1f} ms, max {ms[-1]:.1f} ms", "",
              "| scene | outcome ROS (reached, collided) | in process | sim time ROS / in process [s] | "
              "min clearance ROS / in process [m] | RTF ROS | RTF in process |", "|---|---|---|---|---|---|---|"]
-    for name in [s for s in a.loops.split(",") if s]:
-        r = loop(name, a.quick)
+    for name in scenes:
+        r = loop(name, a.quick, refs[name])
         lines.append(f"| {name} | {r['reached_ros']}, {r['collided_ros']} | {r['reached_in_process']}, "
                      f"{r['collided_in_process']} | {r['sim_time']} / {r['time_in_process']:.2f} | "
                      f"{r['min_clearance_ros']} / {r['min_clearance_in_process']:.3f} | {r['rtf_ros']:.2f} | "
