@@ -50,7 +50,7 @@ def main() -> None:
         for flag in filter(None, a.off.split(",")):
             setattr(s.adaptive, flag, 0 if flag == "check_every" else False)  # check_every 0: end-only checks
         r = hs.correct_path(sc.potential_object(), pre.P, pre.theta, base.points, method="adaptive", settings=s)
-        f = hs.certify_formation(np.ascontiguousarray(r.object_poses), sc.object["length"], sc.object["width"],
+        f = hs.geometry.certify_formation(np.ascontiguousarray(r.object_poses), sc.object["length"], sc.object["width"],
                                  sc.supports[0], sc.supports[1], float(sc.robots["radius"]), truth_of(sc))
         ok += bool(f.collision_free)
         certified += r.certified_attempt >= 0

@@ -61,13 +61,13 @@ def main():
         sh = rng.uniform(-0.3, 0.3, 2)
         problems.append((P @ R.T + sh, theta + a, obstacles @ R.T + sh))
     serial = [opt.optimize(*q) for q in problems]
-    batch = hs.optimize_batch(opt, problems, threads=2)
+    batch = hs.method.optimize_batch(opt, problems, threads=2)
     identical = all(a.P.tobytes() == b.P.tobytes() and a.theta.tobytes() == b.theta.tobytes()
                     for a, b in zip(serial, batch))
     t1s, t2s = [], []
     for _ in range(args.repeats):
-        t1s.append(median_time(lambda: hs.optimize_batch(opt, problems, threads=1), 1)[0])
-        t2s.append(median_time(lambda: hs.optimize_batch(opt, problems, threads=2), 1)[0])
+        t1s.append(median_time(lambda: hs.method.optimize_batch(opt, problems, threads=1), 1)[0])
+        t2s.append(median_time(lambda: hs.method.optimize_batch(opt, problems, threads=2), 1)[0])
     t1, t2 = statistics.median(t1s), statistics.median(t2s)
     print(f"optimize_batch, 100 problems: 1 thread {t1 * 1e3:.1f} ms, 2 threads {t2 * 1e3:.1f} ms, "
           f"speed-up {t1 / t2:.2f}x; identical to serial: {identical}")

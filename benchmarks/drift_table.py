@@ -23,14 +23,14 @@ def configure(scene, seed, args, after):
     loc = scene.localization
     loc.drift_xy, loc.drift_theta = args.drift_xy, args.drift_theta
     if not after:
-        loc.model = hs.LocalizationModel.open_loop_drift
+        loc.model = hs.sim.LocalizationModel.open_loop_drift
     scene.localization = loc
     laser = scene.laser
     laser.noise_std = args.noise
     scene.laser = laser
     ctl = scene.controller
     if not after:
-        ctl.formation = hs.FormationControl.independent
+        ctl.formation = hs.sim.FormationControl.independent
     scene.controller = ctl
     return scene
 

@@ -18,7 +18,7 @@ METHODS = ("hyperelliptic", "baseline", "none")
 
 
 def run(scene):
-    r = hs.simulate(scene)
+    r = hs.sim.simulate(scene)
     return {"collided": bool(r.collided), "reached": bool(r.reached_goal), "dropped": bool(r.dropped),
             "min_clearance": float(r.min_clearance), "time": float(r.time),
             "max_formation_error_mm": 1e3 * float(r.max_formation_error), "max_joint_force": float(r.max_joint_force)}
@@ -35,9 +35,9 @@ def main():
                 rows.append({"scene": name, "method": method, "drive": drive, "path": "scene", **run(scene)})
             # The SE(2) preplanned path on the prior map (omni robots).
             scene = sc.scene(method)
-            settings = hs.se2_settings_for(scene, hs.Se2PlannerSettings(margin=0.05, iterations=50000, seed=0))
+            settings = hs.sim.se2_settings_for(scene, hs.Se2PlannerSettings(margin=0.05, iterations=50000, seed=0))
             try:
-                plan = hs.plan_se2(scene.prior_obstacles(), scene.start, scene.goal, hs.se2_system_for(scene), settings)
+                plan = hs.plan_se2(scene.prior_obstacles(), scene.start, scene.goal, hs.sim.se2_system_for(scene), settings)
             except ValueError as e:
                 rows.append({"scene": name, "method": method, "drive": "omni", "path": "se2", "error": str(e)})
                 continue

@@ -21,20 +21,20 @@ from hyperspring.maps import load_ros_map
 from hyperspring.scenario import load_scenario
 
 ROOT = Path(__file__).resolve().parents[1]
-SYSTEM = hs.Se2System()  # 2.0 x 0.4 m object, supports +-0.75 m, robot radius 0.2 m
+SYSTEM = hs.planning.Se2System()  # 2.0 x 0.4 m object, supports +-0.75 m, robot radius 0.2 m
 MARGIN = 0.05
 
 
 def system_clear(poses, obstacles, system=SYSTEM, tol=0.002):
     """Rectangle certified (motion included) and both discs too (sampled at tol): (collision-free, bound)."""
     cert = hs.certify_path(poses, system.length, system.width, obstacles)
-    discs = hs.se2_path_clearance(obstacles, poses, system, tol) - tol / 2
+    discs = hs.planning.se2_path_clearance(obstacles, poses, system, tol) - tol / 2
     worst = min(cert.clearance_lower_bound, discs)
     return worst > 0.0, worst
 
 
 def astar_poses(grid, start, goal, points=30, clearance=0.3):
-    s = hs.PlannerSettings(clearance=clearance, points=points, heading_rule=hs.HeadingRule.interpolate)
+    s = hs.PlannerSettings(clearance=clearance, points=points, heading_rule=hs.geometry.HeadingRule.interpolate)
     try:
         r = hs.plan_path(grid, start[:2], goal[:2], s, start_heading=start[2], goal_heading=goal[2])
     except (RuntimeError, ValueError):
@@ -54,7 +54,7 @@ def map_pairs(grid, obstacles, n, seed):
         while True:
             r, c = free[rng.integers(len(free))]
             q = np.r_[origin + grid.resolution * (np.array([c, r]) + rng.uniform(0, 1, 2)), rng.uniform(-math.pi, math.pi)]
-            if hs.se2_system_clearance(obstacles, q, SYSTEM) >= MARGIN + 0.05:
+            if hs.planning.se2_system_clearance(obstacles, q, SYSTEM) >= MARGIN + 0.05:
                 return q
 
     pairs = []
@@ -85,7 +85,7 @@ def on_map(name, pairs_n, seeds):
     sets = hs.ObstacleSet()
     sets.add_grid(grid)
     sets.grid_unknown_is_occupied = True
-    obstacles = hs.to_obstacles(sets)
+    obstacles = hs.geometry.to_obstacles(sets)
     out = {"map": name, "polygons": len(obstacles.polygons), "pairs": []}
     times = {"rrt_connect": [], "rrt_star": []}
     for a, b in map_pairs(grid, obstacles, pairs_n, seed=k_seed(name)):
@@ -115,13 +115,13 @@ def on_scene(name, seeds):
     sc = load_scenario(ROOT / f"scenarios/{name}.yaml")
     scene = sc.scene()
     prior = scene.prior_obstacles()
-    system = hs.se2_system_for(scene)
+    system = hs.sim.se2_system_for(scene)
     pre = scene.preplanned_path().object_poses
     row = {"scene": name, "preplanned_clear": system_clear(pre, prior, system)[0],
            "preplanned_min": system_clear(pre, prior, system)[1], "times": []}
     solved = clear = 0
     for seed in range(seeds):
-        s = hs.se2_settings_for(scene, hs.Se2PlannerSettings(margin=MARGIN, iterations=50000, seed=seed))
+        s = hs.sim.se2_settings_for(scene, hs.Se2PlannerSettings(margin=MARGIN, iterations=50000, seed=seed))
         try:
             r = hs.plan_se2(prior, scene.start, scene.goal, system, s)
         except ValueError as e:  # start or goal within the margin on the prior map

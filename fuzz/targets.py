@@ -22,7 +22,7 @@ from hyperspring.evaluation import families
 from hyperspring.yaml_limits import safe_load
 
 SCENARIOS = Path(__file__).resolve().parent.parent / "scenarios"
-ALLOWED = (ValueError, hs.NoPathError, FileNotFoundError)
+ALLOWED = (ValueError, hs.planning.NoPathError, FileNotFoundError)
 
 
 class FuzzFinding(AssertionError):
@@ -81,9 +81,9 @@ class Reader:
 # ---- loaders -------------------------------------------------------------------------------
 
 def scenario_yaml(data: bytes) -> None:
-    """A scenario file's text through the C++ loader (hs.parse_scenario_text), then Scene.validate."""
+    """A scenario file's text through the C++ loader (hs.io.parse_scenario_text), then Scene.validate."""
     try:
-        sc = hs.parse_scenario_text(_text(data), "fuzz.yaml", os.fspath(SCENARIOS))
+        sc = hs.io.parse_scenario_text(_text(data), "fuzz.yaml", os.fspath(SCENARIOS))
         scene = sc.build_scene("hyperelliptic")
     except ALLOWED:
         return
@@ -113,7 +113,7 @@ def map_yaml(data: bytes) -> None:
         y = Path(d) / "m.yaml"
         y.write_bytes(data)
         try:
-            grid = hs.load_ros_map(os.fspath(y))
+            grid = hs.maps.load_ros_map(os.fspath(y))
         except ALLOWED:
             return
         _finite("map.origin", grid.origin, grid.resolution)
@@ -203,7 +203,7 @@ def scene(data: bytes) -> None:
         # A validated scene may still be refused by the run with a clear ValueError (e.g. a goal
         # heading 1e300 rad from the start heading, found by this target: the preplanned path's
         # heading rule names it); anything else, or a non-finite result, is a finding.
-        res = hs.simulate(s)
+        res = hs.sim.simulate(s)
     except ALLOWED:
         return
     _finite("simulate", res.time, res.path_length)

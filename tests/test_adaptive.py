@@ -32,7 +32,7 @@ def test_correct_path_adaptive_reports_its_attempts_and_certifies():
     assert r.certified_attempt >= 1 and r.attempts[r.certified_attempt].certified
     obstacles = hs.Obstacles()
     obstacles.points = pts
-    cert = hs.certify_formation(r.object_poses, L, H, -0.75, 0.75, 0.2, obstacles)
+    cert = hs.geometry.certify_formation(r.object_poses, L, H, -0.75, 0.75, 0.2, obstacles)
     assert cert.collision_free
     assert s.model == hs.ObstacleModel.hyperelliptic  # the caller's settings are not modified
     h = hs.correct_path(pot, P, theta, pts, method="hyperelliptic")

@@ -136,7 +136,7 @@ def test_adaptive_profiles_become_candidates_tried_after_the_lattice(tmp_path):
     pot = hs.HyperellipticPotential(2.0, 0.4, robot_distance=1.5, B=0.001)
     s = hs.OptimizerSettings(adaptive=hs.AdaptiveSettings(time_budget=10.0, adapt_coefficients=False, B_min=0.001,
                                                           B_max=0.001, lattice=False))
-    s.adaptive.candidates = [hs.AdaptiveCandidate(name="strong", B=0.08, iterations=120)]
+    s.adaptive.candidates = [hs.method.AdaptiveCandidate(name="strong", B=0.08, iterations=120)]
     r = hs.correct_path(pot, P, np.zeros(30), pts, method="adaptive", settings=s)
     assert [a.kind for a in r.attempts][:4] == ["unchanged", "rule", "escalated", "profile"]
     assert r.attempts[3].profile == "strong" and r.certified_attempt == 3
@@ -144,4 +144,4 @@ def test_adaptive_profiles_become_candidates_tried_after_the_lattice(tmp_path):
         load_scenario(_doorway(tmp_path, {"default": "adaptive", "adaptive": {
             "profiles": [str(ROOT / "scenarios" / "profiles" / "doorway-baseline.yaml")]}}))
     with pytest.raises(ValueError, match=r"adaptive\.candidates\[0\] \(bad\)\.iterations must be in \[1, 100000\]"):
-        hs.OptimizerSettings(adaptive=hs.AdaptiveSettings(candidates=[hs.AdaptiveCandidate(name="bad", iterations=0)]))
+        hs.OptimizerSettings(adaptive=hs.AdaptiveSettings(candidates=[hs.method.AdaptiveCandidate(name="bad", iterations=0)]))

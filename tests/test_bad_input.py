@@ -28,7 +28,7 @@ def open_scene(**kw):
     """Open 12 x 6 m field, no walls; the object goes 3 m along +x with no correction."""
     s = hs.Scene(workspace=hs.Workspace(lower=(-3.0, -3.0), upper=(9.0, 3.0), walls=False),
                  start=(0.0, 0.0, 0.0), goal=(3.0, 0.0, 0.0), method=hs.ObstacleModel.none,
-                 laser=hs.LaserSettings(beams=360, angle_increment=2 * math.pi / 360))
+                 laser=hs.sim.LaserSettings(beams=360, angle_increment=2 * math.pi / 360))
     for k, v in kw.items():
         setattr(s, k, v)
     return s
@@ -65,7 +65,7 @@ API_TABLE = [
      ValueError, r"velocity_iterations must be in \[1, 1000\]"),
     ("optimizer iterations 2**31 - 1", lambda: hs.OptimizerSettings(iterations=2**31 - 1),
      ValueError, r"iterations must be in \[1, 100000\]"),
-    ("batch threads above the cap", lambda: hs.optimize_batch(optimizer(), [straight()[:2]], threads=100000),
+    ("batch threads above the cap", lambda: hs.method.optimize_batch(optimizer(), [straight()[:2]], threads=100000),
      ValueError, r"threads must be <= 256"),
     ("L = 1e-320", lambda: hs.HyperellipticPotential(1e-320, 0.4, robot_distance=1e-321),
      ValueError, r"length must be in \[1e-100, 1e100\] m"),
@@ -266,8 +266,8 @@ def test_utm_sized_scenario_runs_through_the_cli(tmp_path):
 
 LONG_CALLS = {
     "optimize": "opt.optimize(P, th, obs)",
-    "optimize_batch": "hs.optimize_batch(opt, [(P, th, obs)] * 8, threads=2)",
-    "run_batch": "hs.run_batch([long_scene()] * 4, threads=2)",
+    "optimize_batch": "hs.method.optimize_batch(opt, [(P, th, obs)] * 8, threads=2)",
+    "run_batch": "hs.sim.run_batch([long_scene()] * 4, threads=2)",
     "Simulator.run": "hs.Simulator(long_scene()).run()",
     "certify_path": "hs.certify_path([[0, 0, 0], [1e4, 0, 0]], 2.0, 0.4, hs.Obstacles(points=[[0, 5]]),"
                     " hs.CertificateSettings(corner_tolerance=1e-5, max_checks=2 * 10**9))",

@@ -28,7 +28,7 @@ def opt():
 @pytest.mark.parametrize("threads", [0, 1, 2, 5])
 def test_optimize_batch_matches_serial_bitwise(threads):
     o, ps = opt(), problems(23)
-    batch = hs.optimize_batch(o, ps, threads=threads)
+    batch = hs.method.optimize_batch(o, ps, threads=threads)
     assert len(batch) == len(ps)
     for r, (P, th, obs) in zip(batch, ps):
         s = o.optimize(P, th, obs)
@@ -40,7 +40,7 @@ def test_optimize_batch_accepts_short_and_long_tuples():
     o = opt()
     P, th, obs = problems(1)[0]
     rest = np.linalg.norm(np.diff(P, axis=0), axis=1)
-    a, b, c = hs.optimize_batch(o, [(P, th), (P, th, None), (P, th, obs, rest, None)])
+    a, b, c = hs.method.optimize_batch(o, [(P, th), (P, th, None), (P, th, obs, rest, None)])
     assert a.P.tobytes() == o.optimize(P, th).P.tobytes() == b.P.tobytes()
     assert c.P.tobytes() == o.optimize(P, th, obs, rest_lengths_p=rest).P.tobytes()
 
@@ -49,15 +49,15 @@ def test_optimize_batch_bad_input():
     o = opt()
     P, th, obs = problems(1)[0]
     with pytest.raises(ValueError, match=r"problems\[1\]: theta must have one entry per pathway point"):
-        hs.optimize_batch(o, [(P, th), (P, th[:2])])
+        hs.method.optimize_batch(o, [(P, th), (P, th[:2])])
     with pytest.raises(ValueError, match=r"problems\[0\]\.P must have shape \(N, 2\)"):
-        hs.optimize_batch(o, [(np.zeros((3, 3)), th)])
+        hs.method.optimize_batch(o, [(np.zeros((3, 3)), th)])
     with pytest.raises(ValueError, match="must be .P, theta."):
-        hs.optimize_batch(o, [(P,)])
+        hs.method.optimize_batch(o, [(P,)])
     with pytest.raises(TypeError, match=r"problems\[0\] must be a tuple"):
-        hs.optimize_batch(o, [3.0])
+        hs.method.optimize_batch(o, [3.0])
     with pytest.raises(ValueError, match="threads must be >= 0"):
-        hs.optimize_batch(o, [(P, th)], threads=-1)
+        hs.method.optimize_batch(o, [(P, th)], threads=-1)
 
 
 def test_optimize_batch_releases_the_gil():
@@ -76,7 +76,7 @@ def test_optimize_batch_releases_the_gil():
     try:
         t0 = time.perf_counter()
         for _ in range(3):
-            hs.optimize_batch(o, big, threads=1)
+            hs.method.optimize_batch(o, big, threads=1)
         t1 = time.perf_counter()
     finally:
         stop.set()
@@ -92,8 +92,8 @@ def test_run_batch_matches_simulate():
     root = pathlib.Path(__file__).resolve().parent.parent
     scene = load_scenario(root / "scenarios" / "doorway.yaml").with_overrides(quick=True).scene()
     scene.simulation.timeout = 3.0
-    single = hs.simulate(scene)
-    batch = hs.run_batch([scene, scene, scene], threads=2)
+    single = hs.sim.simulate(scene)
+    batch = hs.sim.run_batch([scene, scene, scene], threads=2)
     assert [r.hash() for r in batch] == [single.hash()] * 3
     with pytest.raises(ValueError, match="threads must be >= 0"):
-        hs.run_batch([scene], threads=-1)
+        hs.sim.run_batch([scene], threads=-1)

@@ -24,7 +24,7 @@ def certify(sc, result_or_poses):
     return hs.certify_path(poses, sc.object["length"], sc.object["width"], sc.true_obstacles())
 
 
-def optimize(sc, method="hyperelliptic", order=hs.IterationOrder.sweep_major):
+def optimize(sc, method="hyperelliptic", order=hs.method.IterationOrder.sweep_major):
     settings = sc.optimizer_settings(method)
     settings.order = order
     pre = sc.preplanned()
@@ -52,8 +52,8 @@ def test_baseline_and_none_collide_where_the_method_clears(sc, method):
 def test_point_major_order_does_not_reproduce_the_paper(sc):
     # Measured: point-major moves each point alone against springs to unmoved
     # neighbours; the path does not leave the preplanned line far enough.
-    assert not certify(sc, optimize(sc, order=hs.IterationOrder.point_major)).collision_free
-    assert certify(sc, optimize(sc, order=hs.IterationOrder.sweep_major)).collision_free
+    assert not certify(sc, optimize(sc, order=hs.method.IterationOrder.point_major)).collision_free
+    assert certify(sc, optimize(sc, order=hs.method.IterationOrder.sweep_major)).collision_free
 
 
 def test_optimised_path_keeps_the_formation(sc):

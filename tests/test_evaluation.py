@@ -199,7 +199,7 @@ def test_drift_and_laser_noise_are_family_parameters_on_their_own_stream():
     _error(raw, r"bad.yaml: parameters.drift_xy.uniform\[0\]: expected a value in \[0, 1\]")
 
 
-@pytest.mark.skipif(not hs.se2_planner_available(), reason="built without OMPL: no SE(2) planner")
+@pytest.mark.skipif(not hs.planning.se2_planner_available(), reason="built without OMPL: no SE(2) planner")
 def test_map_and_barn_planner_parameter_chooses_the_preplanner_and_nothing_else():
     raw = _raw("barn")
     astar = parse_family(raw, source="barn.yaml", base_dir=FAMILIES)

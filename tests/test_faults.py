@@ -25,8 +25,8 @@ simulation: {timeout: 30}
 def run(text: str, tmp_path: Path):
     p = tmp_path / "f.yaml"
     p.write_text(text)
-    sc = hs.load_scenario_file(str(p))
-    return hs.simulate(sc.build_scene("none"))
+    sc = hs.io.load_scenario_file(str(p))
+    return hs.sim.simulate(sc.build_scene("none"))
 
 
 def test_obstacle_appearing_is_stopped_for_and_reported(tmp_path):
@@ -36,7 +36,7 @@ def test_obstacle_appearing_is_stopped_for_and_reported(tmp_path):
     whats = [(e.what, e.fault) for e in r.safety_log]
     assert ("fault_start", "obstacle_appears") in whats
     assert any(w == "emergency_stop" and "sensed return" in f for w, f in whats)
-    assert hs.EventKind.emergency_stop in [e.kind for e in r.events]
+    assert hs.sim.EventKind.emergency_stop in [e.kind for e in r.events]
     off = run(BASE + "safety: {mode: off}\nfaults:\n  - {kind: obstacle_appears, start: 2, distance: 0.5}\n", tmp_path)
     assert off.object_collided and not off.safety_log[1:]
 
@@ -45,7 +45,7 @@ def test_kidnapped_robot_aborts_with_the_object_held(tmp_path):
     r = run(BASE + "faults:\n  - {kind: localization_jump, robot: 1, start: 2, offset: [0.5, 0.3, 0]}\n", tmp_path)
     assert r.aborted and not r.dropped and not r.collided
     assert r.safety_log[-1].what == "aborted" and "localization jump" in r.safety_log[-1].fault
-    assert r.events[-1].kind == hs.EventKind.aborted
+    assert r.events[-1].kind == hs.sim.EventKind.aborted
 
 
 def test_no_faults_no_log(tmp_path):
@@ -61,9 +61,9 @@ def test_bad_fault_names_file_and_key(tmp_path):
 
 
 def test_scene_faults_from_python():
-    s = hs.load_scenario_file(str(Path(__file__).resolve().parent.parent / "scenarios" / "paper.yaml")).build_scene("none")
-    f = hs.FaultSpec()
-    f.kind = hs.FaultKind.wheel_slowdown
+    s = hs.io.load_scenario_file(str(Path(__file__).resolve().parent.parent / "scenarios" / "paper.yaml")).build_scene("none")
+    f = hs.sim.FaultSpec()
+    f.kind = hs.sim.FaultKind.wheel_slowdown
     f.fraction = 1.5
     s.faults = [f]
     with pytest.raises(ValueError, match=r"faults\[0\].fraction must be in \[0, 1\)"):

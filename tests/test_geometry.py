@@ -14,9 +14,9 @@ import hyperspring as hs
 
 
 def brute_force(pose, length, width, points=(), polygons=(), circles=()):
-    values = [hs.rectangle_point_clearance(pose, length, width, p) for p in points]
-    values += [hs.rectangle_polygon_clearance(pose, length, width, p) for p in polygons]
-    values += [hs.rectangle_circle_clearance(pose, length, width, c) for c in circles]
+    values = [hs.geometry.rectangle_point_clearance(pose, length, width, p) for p in points]
+    values += [hs.geometry.rectangle_polygon_clearance(pose, length, width, p) for p in polygons]
+    values += [hs.geometry.rectangle_circle_clearance(pose, length, width, c) for c in circles]
     return min(values, default=math.inf)
 
 
@@ -32,25 +32,25 @@ def boundary_points(vertices, spacing):
 
 def test_point_touching_is_exactly_zero_and_inside_is_minus_depth():
     pose = (0.0, 0.0, 0.0)
-    assert hs.rectangle_point_clearance(pose, 2.0, 1.0, (1.0, 0.3)) == 0.0
-    assert hs.rectangle_point_clearance(pose, 2.0, 1.0, (1.0, 0.5)) == 0.0
-    assert hs.rectangle_point_clearance(pose, 2.0, 1.0, (1.5, 0.0)) == 0.5
-    assert hs.rectangle_point_clearance(pose, 2.0, 1.0, (0.0, 0.0)) == -0.5
-    assert hs.rectangle_point_clearance(pose, 2.0, 1.0, (0.75, 0.0)) == -0.25
-    assert hs.rectangle_point_clearance((1.0, 1.0, math.pi / 2), 2.0, 1.0, (1.0, 2.5)) == pytest.approx(0.5, abs=1e-15)
+    assert hs.geometry.rectangle_point_clearance(pose, 2.0, 1.0, (1.0, 0.3)) == 0.0
+    assert hs.geometry.rectangle_point_clearance(pose, 2.0, 1.0, (1.0, 0.5)) == 0.0
+    assert hs.geometry.rectangle_point_clearance(pose, 2.0, 1.0, (1.5, 0.0)) == 0.5
+    assert hs.geometry.rectangle_point_clearance(pose, 2.0, 1.0, (0.0, 0.0)) == -0.5
+    assert hs.geometry.rectangle_point_clearance(pose, 2.0, 1.0, (0.75, 0.0)) == -0.25
+    assert hs.geometry.rectangle_point_clearance((1.0, 1.0, math.pi / 2), 2.0, 1.0, (1.0, 2.5)) == pytest.approx(0.5, abs=1e-15)
 
 
 def test_polygon_and_circle_clearances():
     pose = (0.0, 0.0, 0.0)
-    assert hs.rectangle_polygon_clearance(pose, 2.0, 1.0, hs.make_box((1.5, 0.0), 1.0, 2.0)) == 0.0
-    assert hs.rectangle_polygon_clearance(pose, 2.0, 1.0, hs.make_box((2.0, 0.0), 1.0, 2.0)) == 0.5
-    assert hs.rectangle_polygon_clearance(pose, 2.0, 1.0, hs.make_box((0.0, 0.0), 10.0, 10.0)) == -5.5
+    assert hs.geometry.rectangle_polygon_clearance(pose, 2.0, 1.0, hs.make_box((1.5, 0.0), 1.0, 2.0)) == 0.0
+    assert hs.geometry.rectangle_polygon_clearance(pose, 2.0, 1.0, hs.make_box((2.0, 0.0), 1.0, 2.0)) == 0.5
+    assert hs.geometry.rectangle_polygon_clearance(pose, 2.0, 1.0, hs.make_box((0.0, 0.0), 10.0, 10.0)) == -5.5
     # A plain (K, 2) array is accepted as a polygon too.
     tri = [[2.0, -1.0], [3.0, -1.0], [2.0, 1.0]]
-    assert hs.rectangle_polygon_clearance(pose, 2.0, 1.0, tri) == 1.0
-    assert hs.rectangle_circle_clearance(pose, 2.0, 1.0, hs.Circle((1.5, 0.0), 0.5)) == 0.0
-    assert hs.rectangle_circle_clearance(pose, 2.0, 1.0, (0.75, 0.0, 0.25)) == -0.5
-    assert hs.rectangle_circle_clearance(pose, 2.0, 1.0, hs.Circle((2.0, 1.5), 0.5)) == pytest.approx(
+    assert hs.geometry.rectangle_polygon_clearance(pose, 2.0, 1.0, tri) == 1.0
+    assert hs.geometry.rectangle_circle_clearance(pose, 2.0, 1.0, hs.Circle((1.5, 0.0), 0.5)) == 0.0
+    assert hs.geometry.rectangle_circle_clearance(pose, 2.0, 1.0, (0.75, 0.0, 0.25)) == -0.5
+    assert hs.geometry.rectangle_circle_clearance(pose, 2.0, 1.0, hs.Circle((2.0, 1.5), 0.5)) == pytest.approx(
         math.sqrt(2) - 0.5, abs=1e-15)
 
 
@@ -66,7 +66,7 @@ def test_polygon_agrees_with_dense_boundary_points(x, y, theta, size, phase):
     spacing = 0.02
     box = hs.make_box((0.5, 0.2), size, 0.5 * size, phase)
     pose = (x, y, theta)
-    exact = hs.rectangle_polygon_clearance(pose, 1.5, 0.4, box)
+    exact = hs.geometry.rectangle_polygon_clearance(pose, 1.5, 0.4, box)
     pts = boundary_points(box.vertices, spacing)
     sampled = hs.certify_path(np.array([pose]), 1.5, 0.4, points=pts).min_clearance
     if exact > 0:
@@ -94,7 +94,7 @@ def test_single_pose_touching_and_no_obstacles():
 def test_thin_obstacles_between_two_poses_are_caught():
     poses = np.array([[-3.0, 0.0, 0.0], [3.0, 0.0, 0.0]])
     for pose in poses:
-        assert hs.rectangle_point_clearance(pose, 2.0, 0.4, (0.0, 0.05)) > 1.9
+        assert hs.geometry.rectangle_point_clearance(pose, 2.0, 0.4, (0.0, 0.05)) > 1.9
     r = hs.certify_path(poses, 2.0, 0.4, points=[[0.0, 0.05]])
     assert r.min_clearance == pytest.approx(-0.15, abs=1e-12)
     assert not r.collision_free
@@ -110,7 +110,7 @@ def test_thin_obstacles_between_two_poses_are_caught():
 def test_rotation_only_sweeps_a_corner_through_a_point():
     point = (0.7 * math.cos(math.pi / 4), 0.7 * math.sin(math.pi / 4))
     poses = np.array([[0.0, 0.0, 0.0], [0.0, 0.0, math.pi / 2]])
-    assert all(hs.rectangle_point_clearance(p, 2.0, 0.2, point) > 0.3 for p in poses)
+    assert all(hs.geometry.rectangle_point_clearance(p, 2.0, 0.2, point) > 0.3 for p in poses)
     r = hs.certify_path(poses, 2.0, 0.2, points=[point], corner_tolerance=1e-3)
     assert r.min_clearance == pytest.approx(-0.1, abs=1e-3)
     assert r.fraction == pytest.approx(0.5, abs=0.01)
@@ -197,32 +197,32 @@ def test_resample_endpoints_bit_exact_and_spacing_equal():
     line = a + ts[:, None] * (b - a)
     line[-1] = b
     for count in (2, 3, 31, 1000):
-        r = hs.resample_polyline(line, count)
+        r = hs.geometry.resample_polyline(line, count)
         assert r.shape == (count, 2)
         assert r[0].tobytes() == line[0].tobytes() and r[-1].tobytes() == line[-1].tobytes()
         spacing = np.linalg.norm(b - a) / (count - 1)
         np.testing.assert_allclose(np.linalg.norm(np.diff(r, axis=0), axis=1), spacing, rtol=1e-12)
-    np.testing.assert_array_equal(hs.arc_length([[0, 0], [3, 4], [3, 4], [3, 0]]), [0, 5, 5, 9])
+    np.testing.assert_array_equal(hs.geometry.arc_length([[0, 0], [3, 4], [3, 4], [3, 0]]), [0, 5, 5, 9])
 
 
 def test_headings_of_a_spiral_winding_four_times_are_continuous():
     t = np.linspace(0, 8 * np.pi, 400)
     r = 0.5 + 0.1 * t
     spiral = np.column_stack([r * np.cos(t), r * np.sin(t)])
-    h = hs.path_headings(spiral)
+    h = hs.geometry.path_headings(spiral)
     assert np.all(np.abs(np.diff(h)) <= np.pi)
     assert np.all(np.diff(h) > 0)
     assert h[-1] - h[0] == pytest.approx(8 * np.pi, abs=0.2)
-    g = hs.path_headings(spiral, hs.HeadingRule.tangent, start_heading=h[0] + 6 * np.pi,
+    g = hs.geometry.path_headings(spiral, hs.geometry.HeadingRule.tangent, start_heading=h[0] + 6 * np.pi,
                          goal_heading=math.remainder(h[-1], 2 * np.pi))
     assert g[0] == h[0] + 6 * np.pi
     assert np.all(np.abs(np.diff(g)) <= np.pi)
-    u = hs.unwrap_angles(np.angle(np.exp(1j * h)))
+    u = hs.geometry.unwrap_angles(np.angle(np.exp(1j * h)))
     np.testing.assert_allclose(u - u[0], h - h[0], atol=1e-9)
 
 
 def test_interpolated_headings():
-    h = hs.path_headings([[0, 0], [1, 0], [1, 0], [1, 3]], hs.HeadingRule.interpolate, 0.5, 2.5)
+    h = hs.geometry.path_headings([[0, 0], [1, 0], [1, 0], [1, 3]], hs.geometry.HeadingRule.interpolate, 0.5, 2.5)
     np.testing.assert_allclose(h, [0.5, 1.0, 1.0, 2.5], atol=1e-15)
 
 
@@ -258,25 +258,25 @@ ok_poses = np.zeros((2, 3))
     (lambda: hs.Circle((0, 0, 0), 1.0), r"center must be \(x, y\)"),
     (lambda: hs.make_box((0, 0), 0.0, 1.0), "size_x must be finite and > 0, got 0"),
     (lambda: hs.make_box((0, 0), 1.0, 1.0, math.inf), "theta must be finite"),
-    (lambda: hs.rectangle_point_clearance((0, 0), 1, 1, (0, 0)), r"pose must be \(x, y, theta\)"),
-    (lambda: hs.rectangle_point_clearance((0, 0, math.nan), 1, 1, (0, 0)), "pose must be finite"),
-    (lambda: hs.rectangle_point_clearance((0, 0, 0), 1, 1, (0, math.nan)), "point must be finite"),
-    (lambda: hs.rectangle_polygon_clearance((0, 0, 0), 1, 1, [[0, 0], [1, 0]]), "polygon must have at least 3"),
-    (lambda: hs.rectangle_circle_clearance((0, 0, 0), 1, 1, (0, 0, -1)), r"circle.radius must be finite and > 0"),
-    (lambda: hs.arc_length(np.zeros((0, 2))), "polyline must be N×2 with N ≥ 1"),
-    (lambda: hs.resample_polyline([[0, 0]], 5), "polyline must be N×2 with N ≥ 2"),
-    (lambda: hs.resample_polyline([[0, 0], [1, 0]], 1), "count must be >= 2, got 1"),
-    (lambda: hs.resample_polyline([[1, 1], [1, 1]], 5), "finite total length > 0, got 0"),
-    (lambda: hs.resample_polyline([[0, 0], [math.nan, 1]], 5), "polyline must be finite"),
-    (lambda: hs.resample_polyline(np.zeros((3, 3)), 5), r"polyline must have shape \(N, 2\)"),
-    (lambda: hs.unwrap_angles([0.0, math.nan]), "angles must be finite, got nan at index 1"),
-    (lambda: hs.unwrap_angles(np.zeros((2, 2))), r"angles must have shape \(N,\)"),
-    (lambda: hs.path_headings([[0, 0], [1, 0]], hs.HeadingRule.interpolate), "needs both start_heading"),
-    (lambda: hs.path_headings([[0, 0], [1, 0]], hs.HeadingRule.interpolate, 0.0), "no goal_heading"),
-    (lambda: hs.path_headings([[0, 0], [1, 0]], hs.HeadingRule.interpolate, 0.0, 4.0), "more than π"),
-    (lambda: hs.path_headings([[0, 0], [1, 0]], start_heading=math.nan), "start_heading must be finite"),
-    (lambda: hs.path_headings([[0, 0]]), "path must be N×2 with N ≥ 2"),
-    (lambda: hs.path_headings([[2, 2], [2, 2]]), "path must have a finite total length"),
+    (lambda: hs.geometry.rectangle_point_clearance((0, 0), 1, 1, (0, 0)), r"pose must be \(x, y, theta\)"),
+    (lambda: hs.geometry.rectangle_point_clearance((0, 0, math.nan), 1, 1, (0, 0)), "pose must be finite"),
+    (lambda: hs.geometry.rectangle_point_clearance((0, 0, 0), 1, 1, (0, math.nan)), "point must be finite"),
+    (lambda: hs.geometry.rectangle_polygon_clearance((0, 0, 0), 1, 1, [[0, 0], [1, 0]]), "polygon must have at least 3"),
+    (lambda: hs.geometry.rectangle_circle_clearance((0, 0, 0), 1, 1, (0, 0, -1)), r"circle.radius must be finite and > 0"),
+    (lambda: hs.geometry.arc_length(np.zeros((0, 2))), "polyline must be N×2 with N ≥ 1"),
+    (lambda: hs.geometry.resample_polyline([[0, 0]], 5), "polyline must be N×2 with N ≥ 2"),
+    (lambda: hs.geometry.resample_polyline([[0, 0], [1, 0]], 1), "count must be >= 2, got 1"),
+    (lambda: hs.geometry.resample_polyline([[1, 1], [1, 1]], 5), "finite total length > 0, got 0"),
+    (lambda: hs.geometry.resample_polyline([[0, 0], [math.nan, 1]], 5), "polyline must be finite"),
+    (lambda: hs.geometry.resample_polyline(np.zeros((3, 3)), 5), r"polyline must have shape \(N, 2\)"),
+    (lambda: hs.geometry.unwrap_angles([0.0, math.nan]), "angles must be finite, got nan at index 1"),
+    (lambda: hs.geometry.unwrap_angles(np.zeros((2, 2))), r"angles must have shape \(N,\)"),
+    (lambda: hs.geometry.path_headings([[0, 0], [1, 0]], hs.geometry.HeadingRule.interpolate), "needs both start_heading"),
+    (lambda: hs.geometry.path_headings([[0, 0], [1, 0]], hs.geometry.HeadingRule.interpolate, 0.0), "no goal_heading"),
+    (lambda: hs.geometry.path_headings([[0, 0], [1, 0]], hs.geometry.HeadingRule.interpolate, 0.0, 4.0), "more than π"),
+    (lambda: hs.geometry.path_headings([[0, 0], [1, 0]], start_heading=math.nan), "start_heading must be finite"),
+    (lambda: hs.geometry.path_headings([[0, 0]]), "path must be N×2 with N ≥ 2"),
+    (lambda: hs.geometry.path_headings([[2, 2], [2, 2]]), "path must have a finite total length"),
 ])
 def test_bad_input_raises_value_error(call, match):
     with pytest.raises(ValueError, match=match):
@@ -292,7 +292,7 @@ def test_non_numeric_input_raises_type_error():
 
 def test_polygon_signed_distance_and_the_one_validator():
     box = hs.make_box(np.array([0.0, 0.0]), 2.0, 1.0)
-    d = hs.polygon_signed_distance(box, np.array([[0.0, 0.0], [2.0, 0.0], [1.0, 0.5]]))
+    d = hs.geometry.polygon_signed_distance(box, np.array([[0.0, 0.0], [2.0, 0.0], [1.0, 0.5]]))
     np.testing.assert_allclose(d, [-0.5, 1.0, 0.0], atol=1e-15)
     # a straight turn is a valid polygon for the certificate, but not for a Scene (Box2D)
     straight = [[0, 0], [1, 0], [2, 0], [2, 1], [0, 1]]

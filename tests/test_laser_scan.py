@@ -12,7 +12,7 @@ def scan(**kw):
     args = dict(angle_min=-math.pi / 2, angle_max=math.pi / 2, angle_increment=math.pi / 2, range_min=0.1,
                 range_max=5.0, ranges=[1.0, 2.0, 3.0])
     args.update(kw)
-    return hs.LaserScan(**args)
+    return hs.sim.LaserScan(**args)
 
 
 def test_fields_and_points():
@@ -64,6 +64,6 @@ def test_simulator_scans_are_valid_scans():
     sim = hs.Simulator(sc.scene())
     sim.step()
     s = sim.scan(0)
-    copy = hs.LaserScan(angle_min=s.angle_min, angle_max=s.angle_max, angle_increment=s.angle_increment,
+    copy = hs.sim.LaserScan(angle_min=s.angle_min, angle_max=s.angle_max, angle_increment=s.angle_increment,
                         range_min=s.range_min, range_max=s.range_max, ranges=s.ranges)
     np.testing.assert_array_equal(copy.to_points(s.pose_believed), s.points_believed())

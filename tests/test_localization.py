@@ -11,14 +11,14 @@ from hyperspring.localization_plot import plot_localization_error
 
 def drifting_doorway(seed=0, **loc):
     """The doorway test scene with the map right, drift 0.03 m/sqrt(m), 0.015 rad/sqrt(m), 2 cm noise."""
-    prior = [hs.BoxObstacle(center=(3.15, -1.8), size_x=0.3, size_y=2.4),
-             hs.BoxObstacle(center=(3.15, 1.8), size_x=0.3, size_y=2.4)]
+    prior = [hs.sim.BoxObstacle(center=(3.15, -1.8), size_x=0.3, size_y=2.4),
+             hs.sim.BoxObstacle(center=(3.15, 1.8), size_x=0.3, size_y=2.4)]
     s = hs.Scene(
         workspace=hs.Workspace(lower=(-1.5, -3.0), upper=(7.5, 3.0)),
         start=(0.0, 0.0, 0.0),
         goal=(6.0, 0.0, 0.0),
-        laser=hs.LaserSettings(beams=360, angle_increment=2 * math.pi / 360, noise_std=0.02),
-        localization=hs.LocalizationSettings(drift_xy=0.03, drift_theta=0.015, **loc),
+        laser=hs.sim.LaserSettings(beams=360, angle_increment=2 * math.pi / 360, noise_std=0.02),
+        localization=hs.sim.LocalizationSettings(drift_xy=0.03, drift_theta=0.015, **loc),
         seed=seed,
     )
     s.obstacles = hs.ObstacleSet(boxes=prior)
@@ -27,10 +27,10 @@ def drifting_doorway(seed=0, **loc):
 
 
 def test_defaults():
-    loc, ctl = hs.LocalizationSettings(), hs.ControllerSettings()
-    assert loc.model == hs.LocalizationModel.map_correction
+    loc, ctl = hs.sim.LocalizationSettings(), hs.sim.ControllerSettings()
+    assert loc.model == hs.sim.LocalizationModel.map_correction
     assert loc.correction_rate == 5.0 and loc.correction_beam_stride == 4
-    assert ctl.formation == hs.FormationControl.automatic
+    assert ctl.formation == hs.sim.FormationControl.automatic
     assert ctl.compliance == pytest.approx(1e-4)
     assert "correction_rate" in repr(loc) and "formation" in repr(ctl)
 
@@ -50,9 +50,9 @@ def test_map_correction_in_the_loop_and_the_series():
 
 
 def test_open_loop_is_still_available():
-    s = drifting_doorway(2, model=hs.LocalizationModel.open_loop_drift)
+    s = drifting_doorway(2, model=hs.sim.LocalizationModel.open_loop_drift)
     c = s.controller
-    c.formation = hs.FormationControl.independent
+    c.formation = hs.sim.FormationControl.independent
     s.controller = c
     r = hs.Simulator(s).run()
     assert r.localization_model == "open_loop_drift" and not r.relative_formation
@@ -119,10 +119,10 @@ def test_issue17_keys_in_a_scenario_file():
                         " relative_heading_noise: 0.001, compliance: 0.0}")
     s = parse_scenario(text, base_dir=ROOT / "scenarios").scene()
     loc, ctl = s.localization, s.controller
-    assert loc.model == hs.LocalizationModel.open_loop_drift and loc.correction_rate == 2
+    assert loc.model == hs.sim.LocalizationModel.open_loop_drift and loc.correction_rate == 2
     assert (loc.correction_beam_stride, loc.correction_min_points) == (3, 12)
     assert loc.correction_max_distance == 0.3 and loc.correction_min_inlier_fraction == 0.4
-    assert ctl.formation == hs.FormationControl.relative
+    assert ctl.formation == hs.sim.FormationControl.relative
     assert ctl.relative_heading_noise == 0.001 and ctl.compliance == 0.0
     with pytest.raises(ScenarioError, match="localization.model"):
         parse_scenario(text.replace("model: open_loop_drift", "model: amcl"), base_dir=ROOT / "scenarios")

@@ -134,7 +134,7 @@ def test_huge_pgm_header_is_refused(tmp_path):
 def test_p2_raster_line_starting_with_hash_is_an_error(tmp_path):
     (tmp_path / "m.pgm").write_text("P2\n2 2\n255\n#0 0\n254 254\n254 254\n")
     with pytest.raises(ValueError, match="comments are allowed only in the header"):
-        hs.read_pgm(str(tmp_path / "m.pgm"))
+        hs.maps.read_pgm(str(tmp_path / "m.pgm"))
 
 
 # ---- ROS occupancy arrays ------------------------------------------------------------------

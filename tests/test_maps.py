@@ -58,7 +58,7 @@ def test_depot_loads_with_known_cells():
 def test_merge_covers_the_real_maps_exactly_with_few_boxes(name):
     g = load_ros_map(MAPS / name / "map.yaml")
     for unknown in (False, True):
-        boxes = hs.merge_occupied_boxes(g, unknown_is_occupied=unknown)
+        boxes = hs.planning.merge_occupied_boxes(g, unknown_is_occupied=unknown)
         cover = np.zeros((g.rows, g.cols), dtype=int)
         idx = np.rint((boxes - np.r_[g.origin, g.origin]) / g.resolution).astype(int)
         for c0, r0, c1, r1 in idx:
@@ -67,8 +67,8 @@ def test_merge_covers_the_real_maps_exactly_with_few_boxes(name):
         blocked = (g.cells == 100) | (unknown & (g.cells == -1))
         np.testing.assert_array_equal(cover, blocked.astype(int))
         assert len(boxes) < blocked.sum() / 3
-    polys = hs.merge_occupied_cells(g)
-    assert polys.shape == (len(hs.merge_occupied_boxes(g)), 4, 2)
+    polys = hs.planning.merge_occupied_cells(g)
+    assert polys.shape == (len(hs.planning.merge_occupied_boxes(g)), 4, 2)
     x, y = polys[..., 0], polys[..., 1]
     area = 0.5 * (x * np.roll(y, -1, axis=1) - np.roll(x, -1, axis=1) * y).sum(axis=1)
     assert (area > 0).all()  # counter-clockwise
@@ -76,7 +76,7 @@ def test_merge_covers_the_real_maps_exactly_with_few_boxes(name):
 
 def test_boundary_points_lie_on_occupied_cells():
     g = load_ros_map(MAPS / "depot" / "map.yaml")
-    pts = hs.occupied_boundary_points(g)
+    pts = hs.planning.occupied_boundary_points(g)
     assert pts.shape[1] == 2 and 0 < len(pts) <= (g.cells == 100).sum()
     rc = np.floor((pts - g.origin) / g.resolution).astype(int)
     assert (g.cells[rc[:, 1], rc[:, 0]] == 100).all()
@@ -231,9 +231,9 @@ def test_inflate_single_cell_by_known_radii():
     cells = np.zeros((9, 9), np.int8)
     cells[4, 4] = 100
     g = hs.OccupancyGrid(cells, 0.05, (0, 0))
-    assert (hs.inflate(g, 0.0).cells == 100).sum() == 1
-    assert (hs.inflate(g, 0.05).cells == 100).sum() == 9
-    inflated = hs.inflate(g, 0.06).cells == 100
+    assert (hs.geometry.inflate(g, 0.0).cells == 100).sum() == 1
+    assert (hs.geometry.inflate(g, 0.05).cells == 100).sum() == 9
+    inflated = hs.geometry.inflate(g, 0.06).cells == 100
     expected = np.zeros((9, 9), bool)
     expected[2:7, 2:7] = True
     expected[[2, 2, 6, 6], [2, 6, 2, 6]] = False  # corners are sqrt(2)*0.05 away
@@ -241,6 +241,6 @@ def test_inflate_single_cell_by_known_radii():
     # A disc of radius 0.2: a cell is marked when the gap between squares is < 4 cells.
     dr, dc = np.mgrid[-4:5, -4:5]
     gap = np.hypot(np.maximum(abs(dr) - 1, 0), np.maximum(abs(dc) - 1, 0)) * 0.05
-    np.testing.assert_array_equal(hs.inflate(g, 0.2).cells == 100, gap < 0.2)
+    np.testing.assert_array_equal(hs.geometry.inflate(g, 0.2).cells == 100, gap < 0.2)
     with pytest.raises(ValueError, match="radius"):
-        hs.inflate(g, -1.0)
+        hs.geometry.inflate(g, -1.0)

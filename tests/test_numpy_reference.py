@@ -29,10 +29,10 @@ TOL = 1e-9
 
 def cpp(geometry, obstacles, P, theta, *, n=10.0, normalization="active", **settings):
     pot = hs.HyperellipticPotential(geometry["length"], geometry["width"], s1=geometry["s1"], s2=geometry["s2"], n=n,
-                                    normalization=getattr(hs.Normalization, normalization))
+                                    normalization=getattr(hs.method.Normalization, normalization))
     kw = dict(settings)
     if "order" in kw:
-        kw["order"] = getattr(hs.IterationOrder, kw["order"])
+        kw["order"] = getattr(hs.method.IterationOrder, kw["order"])
     if "model" in kw:
         kw["model"] = getattr(hs.ObstacleModel, kw["model"])
     return hs.SpringPathOptimizer(pot, hs.OptimizerSettings(**kw)).optimize(P, theta, obstacles)

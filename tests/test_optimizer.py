@@ -32,7 +32,7 @@ def random_path(rng, n):
     seed=st.integers(0, 2**31),
     n=st.integers(2, 40),
     model=st.sampled_from([hs.ObstacleModel.hyperelliptic, hs.ObstacleModel.compression_spring, hs.ObstacleModel.none]),
-    order=st.sampled_from([hs.IterationOrder.sweep_major, hs.IterationOrder.point_major]),
+    order=st.sampled_from([hs.method.IterationOrder.sweep_major, hs.method.IterationOrder.point_major]),
     m=st.integers(0, 300),
 )
 def test_invariants(seed, n, model, order, m):
@@ -172,7 +172,7 @@ def test_model_name_selects_a_registered_model_and_parameters_are_checked():
     obs = np.array([[2.5, 0.3]])
     by_name = hs.SpringPathOptimizer(pot, hs.OptimizerSettings(model_name="none")).optimize(P, np.zeros(3), obs)
     assert by_name.active_points == 0
-    assert "none" in hs.obstacle_model_names()
+    assert "none" in hs.method.obstacle_model_names()
     with pytest.raises(ValueError, match="model must be one of hyperelliptic, compression_spring, none"):
         hs.OptimizerSettings(model_name="potential")
     with pytest.raises(ValueError, match="'gain' is not a parameter of model hyperelliptic"):

@@ -30,9 +30,9 @@ def check(grid, res, settings):
     for p in res.path:
         assert not inflated.blocked(*inflated.cell_of(p), settings.unknown_is_occupied), p
     for a, b in zip(res.path[:-1], res.path[1:]):
-        assert hs.segment_free(inflated, a, b, settings.unknown_is_occupied), (a, b)
+        assert hs.geometry.segment_free(inflated, a, b, settings.unknown_is_occupied), (a, b)
     np.testing.assert_array_equal(
-        inflated.cells, hs.inflate(grid, settings.clearance, settings.unknown_is_occupied).cells)
+        inflated.cells, hs.geometry.inflate(grid, settings.clearance, settings.unknown_is_occupied).cells)
     h = res.headings
     assert h.shape == (settings.points,) and np.isfinite(h).all()
     assert (np.abs(np.diff(h)) <= np.pi).all()
@@ -72,8 +72,8 @@ def test_enclosed_goal_raises_no_path_error():
     occ = np.zeros((40, 60), bool)
     occ[10:21, 10] = occ[10:21, 20] = occ[10, 10:21] = occ[20, 10:21] = True
     g = grid_from_array(occ, 0.1, (-1.0, -2.0))
-    assert issubclass(hs.NoPathError, RuntimeError)
-    with pytest.raises(hs.NoPathError, match="no path from start"):
+    assert issubclass(hs.planning.NoPathError, RuntimeError)
+    with pytest.raises(hs.planning.NoPathError, match="no path from start"):
         hs.plan_path(g, (3.0, 1.0), g.cell_center(15, 15), hs.PlannerSettings(clearance=0.0))
 
 
@@ -103,7 +103,7 @@ def test_bad_input_is_named():
     with pytest.raises(ValueError, match="clearance"):
         s.clearance = np.nan
     with pytest.raises(ValueError, match="goal_heading"):
-        hs.plan_path(g, (0.0, 0.0), (4.0, 0.0), hs.PlannerSettings(heading_rule=hs.HeadingRule.interpolate),
+        hs.plan_path(g, (0.0, 0.0), (4.0, 0.0), hs.PlannerSettings(heading_rule=hs.geometry.HeadingRule.interpolate),
                      start_heading=0.0)
     with pytest.raises(TypeError):
         hs.PlannerSettings(0.3)  # keyword-only
@@ -111,9 +111,9 @@ def test_bad_input_is_named():
 
 def test_settings_round_trip_fields():
     s = hs.PlannerSettings(clearance=0.4, unknown_is_occupied=False, diagonal=False, shortcut=False, points=7,
-                           heading_rule=hs.HeadingRule.interpolate)
+                           heading_rule=hs.geometry.HeadingRule.interpolate)
     assert (s.clearance, s.unknown_is_occupied, s.diagonal, s.shortcut, s.points) == (0.4, False, False, False, 7)
-    assert s.heading_rule == hs.HeadingRule.interpolate
+    assert s.heading_rule == hs.geometry.HeadingRule.interpolate
     s.points = 12
     assert s.points == 12
     d = hs.PlannerSettings()
@@ -127,7 +127,7 @@ def test_headings_honour_the_ends_and_interpolate():
     assert res.headings[0] == 2 * np.pi + 0.1
     assert np.remainder(res.headings[-1] + 0.2 + np.pi, 2 * np.pi) - np.pi == pytest.approx(0.0, abs=1e-12)
     assert (np.abs(np.diff(res.headings)) <= np.pi).all()
-    res, _ = plan(g, (0.0, -1.5), (4.0, -1.5), clearance=0.15, points=40, heading_rule=hs.HeadingRule.interpolate,
+    res, _ = plan(g, (0.0, -1.5), (4.0, -1.5), clearance=0.15, points=40, heading_rule=hs.geometry.HeadingRule.interpolate,
                   start_heading=0.5, goal_heading=2.5)
     s = np.r_[0.0, np.cumsum(np.linalg.norm(np.diff(res.path, axis=0), axis=1))]
     np.testing.assert_allclose(res.headings, 0.5 + 2.0 * s / s[-1], atol=1e-12)
@@ -158,9 +158,9 @@ def test_real_map_paths_stay_clear_of_the_inflated_obstacles(name, start, goal, 
     np.testing.assert_array_equal(res.path[-1], goal)
     check(g, res, settings)
     for a, b in zip(res.shortcut[:-1], res.shortcut[1:]):
-        assert hs.segment_free(res.inflated, a, b)
+        assert hs.geometry.segment_free(res.inflated, a, b)
     # Every path point keeps the clearance from every occupied cell (as a square).
-    occ = hs.occupied_boundary_points(g, True)
+    occ = hs.planning.occupied_boundary_points(g, True)
     gap = np.maximum(np.abs(res.path[:, None, :] - occ[None, :, :]) - g.resolution / 2, 0.0)
     assert np.hypot(gap[..., 0], gap[..., 1]).min() >= clearance - 1e-9
     # Equal spacing: arc length along the shortcut of point k is k L / (N - 1) (chords are

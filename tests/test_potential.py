@@ -27,7 +27,7 @@ def test_properties_and_semi_axes(pot):
     assert pot.length == 2.0 and pot.width == 0.5 and pot.n == 10.0
     assert pot.B == 0.020 and pot.d_max == 1.0 and pot.d_min == 1.25
     assert pot.s1 == -0.75 and pot.s2 == 0.75 and pot.robot_distance == 1.5
-    assert pot.normalization == hs.Normalization.active
+    assert pot.normalization == hs.method.Normalization.active
     assert pot.a == pytest.approx(2 ** (1 / 20), rel=1e-15)
     assert pot.b == pytest.approx(0.25 * 2 ** (1 / 20), rel=1e-15)
 
@@ -115,12 +115,12 @@ def test_normalisation_modes():
     pts = np.array([[0.0, 0.5], [0.0, 0.45], [50.0, 50.0], [-60.0, 0.0]])
     res = {
         mode: hs.HyperellipticPotential(2.0, 0.5, robot_distance=1.5, normalization=mode).net_repulsion(pts, (0, 0, 0))
-        for mode in (hs.Normalization.active, hs.Normalization.all_points, hs.Normalization.sum)
+        for mode in (hs.method.Normalization.active, hs.method.Normalization.all_points, hs.method.Normalization.sum)
     }
-    assert res[hs.Normalization.active].active == 2
-    np.testing.assert_allclose(res[hs.Normalization.active].force * 2, res[hs.Normalization.sum].force, atol=1e-15)
-    np.testing.assert_allclose(res[hs.Normalization.all_points].force * 4, res[hs.Normalization.sum].force, atol=1e-15)
-    empty = res[hs.Normalization.active]
+    assert res[hs.method.Normalization.active].active == 2
+    np.testing.assert_allclose(res[hs.method.Normalization.active].force * 2, res[hs.method.Normalization.sum].force, atol=1e-15)
+    np.testing.assert_allclose(res[hs.method.Normalization.all_points].force * 4, res[hs.method.Normalization.sum].force, atol=1e-15)
+    empty = res[hs.method.Normalization.active]
     assert empty.force[1] == pytest.approx(-0.020)
     none = hs.HyperellipticPotential(2.0, 0.5).net_repulsion(np.zeros((0, 2)), (0, 0, 0))
     assert none.active == 0 and math.isinf(none.min_distance) and not none.force.any()

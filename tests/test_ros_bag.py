@@ -19,7 +19,8 @@ from hyperspring.ros import TOPICS, ScanRecorder, read_path, read_scan_points, w
 from hyperspring.ros.bag_read import BagError, yaw_of  # noqa: E402
 from hyperspring.ros.msgdefs import schema_text  # noqa: E402
 from hyperspring.runs import run_scenario  # noqa: E402
-from hyperspring.scenario import load_scenario, obstacle_boundary_points, parse_scenario, rasterize  # noqa: E402
+from hyperspring.planning import rasterize  # noqa: E402
+from hyperspring.scenario import load_scenario, obstacle_boundary_points, parse_scenario  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 

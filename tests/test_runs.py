@@ -53,12 +53,12 @@ def test_event_kinds_stay_enum_members(doorway_none, tmp_path):
     for r in (saved, loaded):
         assert len(r.events) == len(core.events) > 0
         for e, c in zip(r.events, core.events):
-            assert isinstance(e.kind, hs.EventKind) and e.kind == c.kind
+            assert isinstance(e.kind, hs.sim.EventKind) and e.kind == c.kind
             assert e.time == c.time and e.robot == c.robot and e.value == c.value
             np.testing.assert_array_equal(e.position, c.position)
     # stored by name in the file (no pickles), restored to the enum on load
     with np.load(tmp_path / "r.npz", allow_pickle=False) as z:
-        assert set(z["event_kind"]) <= set(hs.EventKind.__members__)
+        assert set(z["event_kind"]) <= set(hs.sim.EventKind.__members__)
 
 
 def test_round_trip_keeps_series_replans_and_meta(doorway_none, tmp_path):
@@ -77,8 +77,8 @@ def test_round_trip_keeps_series_replans_and_meta(doorway_none, tmp_path):
 
 
 def test_event_kind_by_name():
-    assert runs.event_kind("robot_collision") is hs.EventKind.robot_collision
-    assert runs.event_kind(hs.EventKind.dropped) is hs.EventKind.dropped
+    assert runs.event_kind("robot_collision") is hs.sim.EventKind.robot_collision
+    assert runs.event_kind(hs.sim.EventKind.dropped) is hs.sim.EventKind.dropped
     with pytest.raises(ValueError, match="unknown event kind 'crash'"):
         runs.event_kind("crash")
 
@@ -99,7 +99,7 @@ def test_progress_is_a_share_of_the_path():
     centre = sc.preplanned().object_poses
     meter = runs._ProgressLine(centre, sc.goal)
     assert meter.fraction(centre[0]) == pytest.approx(0.0, abs=1e-12)
-    s = hs.arc_length(np.ascontiguousarray(centre[:, :2]))
+    s = hs.geometry.arc_length(np.ascontiguousarray(centre[:, :2]))
     mid = len(centre) // 2
     assert meter.fraction(centre[mid]) == pytest.approx(s[mid] / s[-1], rel=1e-9)
     assert meter.fraction(centre[-1]) == pytest.approx(1.0)

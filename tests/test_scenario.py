@@ -10,7 +10,8 @@ import pytest
 import yaml
 
 import hyperspring as hs
-from hyperspring.scenario import ScenarioError, load_scenario, obstacle_boundary_points, rasterize
+from hyperspring.planning import rasterize
+from hyperspring.scenario import ScenarioError, load_scenario, obstacle_boundary_points
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENARIOS = sorted((ROOT / "scenarios").glob("*.yaml"))
@@ -199,13 +200,13 @@ def test_boundary_points_lie_on_obstacles():
 def test_loader_is_the_cpp_one_and_its_error_is_value_error():
     assert ScenarioError is hs.ScenarioError and issubclass(hs.ScenarioError, ValueError)
     sc = load_scenario(ROOT / "scenarios" / "doorway.yaml")
-    cpp = hs.load_scenario_file(str(ROOT / "scenarios" / "doorway.yaml"))
+    cpp = hs.io.load_scenario_file(str(ROOT / "scenarios" / "doorway.yaml"))
     # enums (issue 17's controller.formation) by name, as the wrapper gives them
     assert sc.controller == {k: getattr(getattr(cpp.scene.controller, k), "name", getattr(cpp.scene.controller, k))
                              for k in sc.controller}
     # keys the file omits keep the C++ struct's value
-    assert sc.controller["replan_rate"] == hs.ControllerSettings().replan_rate
-    assert sc.simulation["max_joint_force"] == hs.SimulationSettings().max_joint_force
+    assert sc.controller["replan_rate"] == hs.sim.ControllerSettings().replan_rate
+    assert sc.simulation["max_joint_force"] == hs.sim.SimulationSettings().max_joint_force
 
 
 def test_wall_thickness_rule_is_the_scenes(tmp_path):
@@ -251,7 +252,7 @@ def test_default_supports_are_three_eighths_of_the_length(tmp_path):
     sc = load_scenario(_write(tmp_path, doc))
     assert sc.supports == (-2.4 * 3 / 8, 2.4 * 3 / 8)  # bit for bit the earlier Python rule
     assert sc.supports == pytest.approx((-0.9, 0.9))
-    assert hs.ObjectSpec().s2 == 2.0 * 3 / 8  # the struct's default is the same rule for its L = 2 m
+    assert hs.sim.ObjectSpec().s2 == 2.0 * 3 / 8  # the struct's default is the same rule for its L = 2 m
 
 
 def test_preplanned_and_obstacles_are_the_scenes():
@@ -265,7 +266,7 @@ def test_preplanned_and_obstacles_are_the_scenes():
 def test_depot_boundary_points_are_the_maps_occupied_boundary():
     sc = load_scenario(ROOT / "scenarios" / "depot.yaml")
     grid = sc.obstacles.maps[0]["grid"]
-    cells = np.asarray(hs.occupied_boundary_points(grid, False))
+    cells = np.asarray(hs.planning.occupied_boundary_points(grid, False))
     spec = type(sc.obstacles)(maps=sc.obstacles.maps)
     np.testing.assert_array_equal(obstacle_boundary_points(spec, None, 0.02), cells)
     assert len(cells) == 5825

@@ -11,7 +11,7 @@ from hyperspring.scenario import load_scenario
 
 ROOT = Path(__file__).resolve().parents[1]
 
-needs_ompl = pytest.mark.skipif(not hs.se2_planner_available(), reason="built without OMPL")
+needs_ompl = pytest.mark.skipif(not hs.planning.se2_planner_available(), reason="built without OMPL")
 
 
 def wall_with_gap(gap=0.9):
@@ -48,7 +48,7 @@ def test_plan_se2_bad_input_names_the_field():
 @needs_ompl
 def test_feasibility_witness_on_the_doorway_is_certified():
     scene = load_scenario("scenarios/doorway.yaml").scene()
-    f = hs.feasibility_witness(scene)
+    f = hs.sim.feasibility_witness(scene)
     assert f.found and f.status == "certified"
     assert f.object_poses.shape == (scene.path_points, 3)
     assert hs.certify_path(f.object_poses, scene.object.length, scene.object.width,
@@ -59,9 +59,9 @@ def test_feasibility_witness_on_the_doorway_is_certified():
 @needs_ompl
 def test_feasibility_witness_reports_none_within_budget():
     scene = load_scenario("scenarios/doorway.yaml").scene()
-    box = hs.BoxObstacle((4.0, 0.0), 0.5, 20.0)  # closes the room
+    box = hs.sim.BoxObstacle((4.0, 0.0), 0.5, 20.0)  # closes the room
     scene.obstacles.boxes = list(scene.obstacles.boxes) + [box]
-    f = hs.feasibility_witness(scene, hs.Se2PlannerSettings(iterations=500, margin=0.01))
+    f = hs.sim.feasibility_witness(scene, hs.Se2PlannerSettings(iterations=500, margin=0.01))
     assert not f.found and f.status == "none found within budget"
 
 
@@ -72,7 +72,7 @@ def test_robot_spec_drive_fields_and_closed_loop():
     scene.robot.differential.offset = 0.12
     assert scene.robot.differential.offset == 0.12
     assert "differential_offset" in repr(scene.robot)
-    result = hs.simulate(scene)
+    result = hs.sim.simulate(scene)
     assert result.reached_goal and not result.collided
     scene.robot.drive = "tank"
     with pytest.raises(ValueError, match="robots.drive"):

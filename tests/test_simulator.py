@@ -17,7 +17,7 @@ def open_scene(**kw):
         start=(0.0, 0.0, 0.0),
         goal=(3.0, 0.0, 0.0),
         method=hs.ObstacleModel.none,
-        laser=hs.LaserSettings(beams=360, angle_increment=2 * math.pi / 360),
+        laser=hs.sim.LaserSettings(beams=360, angle_increment=2 * math.pi / 360),
     )
     for k, v in kw.items():
         setattr(s, k, v)
@@ -35,8 +35,8 @@ def doorway_scene(door_truth, door_prior, door_width=1.0):
     def wall(centre):
         lo, hi = centre - door_width / 2, centre + door_width / 2
         return [
-            hs.BoxObstacle((3.15, (-3.0 + lo) / 2), 0.3, lo + 3.0),
-            hs.BoxObstacle((3.15, (hi + 3.0) / 2), 0.3, 3.0 - hi),
+            hs.sim.BoxObstacle((3.15, (-3.0 + lo) / 2), 0.3, lo + 3.0),
+            hs.sim.BoxObstacle((3.15, (hi + 3.0) / 2), 0.3, 3.0 - hi),
         ]
 
     s.obstacles = hs.ObstacleSet(boxes=wall(door_truth))
@@ -49,7 +49,7 @@ def doorway_scene(door_truth, door_prior, door_width=1.0):
 
 
 def test_scene_fields_are_read_write_and_keywords():
-    s = hs.Scene(seed=3, path_points=20, object=hs.ObjectSpec(length=2.5, width=0.5))
+    s = hs.Scene(seed=3, path_points=20, object=hs.sim.ObjectSpec(length=2.5, width=0.5))
     assert s.seed == 3 and s.path_points == 20
     assert s.object.length == 2.5
     s.object.length = 2.2  # nested settings are references
@@ -111,7 +111,7 @@ def test_preplanned_path():
 
 
 def test_scan_of_a_wall_at_a_known_distance():
-    s = open_scene(goal=(-1.0, 0.0, 0.0), laser=hs.LaserSettings())
+    s = open_scene(goal=(-1.0, 0.0, 0.0), laser=hs.sim.LaserSettings())
     s.obstacles.add_box((2.5, 0.0), 1.0, 4.0)  # left face at x = 2.0
     sim = hs.Simulator(s)
     scan = sim.scan(1)  # robot 2 at (0.75, 0)
@@ -138,23 +138,23 @@ def test_noise_and_dropouts_follow_the_settings():
         method=hs.ObstacleModel.none,
     )
     exact = hs.Simulator(hs.Scene(**base))
-    noisy = hs.Simulator(hs.Scene(laser=hs.LaserSettings(noise_std=0.01), **base))
+    noisy = hs.Simulator(hs.Scene(laser=hs.sim.LaserSettings(noise_std=0.01), **base))
     err = np.concatenate([noisy.scan(r).ranges - exact.scan(r).ranges for r in (0, 1, 0, 1)])
     assert err.size == 4000 and np.all(np.isfinite(err))
     assert abs(err.mean()) < 4 * 0.01 / math.sqrt(err.size)
     assert err.std() == pytest.approx(0.01, rel=0.08)
-    drop = hs.Simulator(hs.Scene(laser=hs.LaserSettings(dropout_probability=0.3), **base))
+    drop = hs.Simulator(hs.Scene(laser=hs.sim.LaserSettings(dropout_probability=0.3), **base))
     r = np.concatenate([drop.scan(k).ranges for k in (0, 1, 0, 1, 0)])
     assert np.mean(np.isinf(r)) == pytest.approx(0.3, abs=0.03)
 
 
 def test_odometry_drift():
-    exact = hs.OdometryDrift(hs.LocalizationSettings(), 1)
+    exact = hs.sim.OdometryDrift(hs.sim.LocalizationSettings(), 1)
     exact.advance(10.0)
     np.testing.assert_array_equal(exact.error, [0.0, 0.0, 0.0])
     xs = []
     for seed in range(2000):
-        d = hs.OdometryDrift(hs.LocalizationSettings(drift_xy=0.02, drift_theta=0.0), seed)
+        d = hs.sim.OdometryDrift(hs.sim.LocalizationSettings(drift_xy=0.02, drift_theta=0.0), seed)
         for _ in range(9):
             d.advance(1.0)
         xs.append(d.error[0])
@@ -181,17 +181,17 @@ def test_formation_offset_drops_the_object():
     sim.set_formation_offset(0.5)
     r = sim.run()
     assert r.dropped and not r.reached_goal
-    assert [e.kind for e in r.events].count(hs.EventKind.dropped) == 1
+    assert [e.kind for e in r.events].count(hs.sim.EventKind.dropped) == 1
     assert r.object_robot_contacts == 0
 
 
 def test_doorway_none_collides_hyperelliptic_passes():
     none = doorway_scene(0.4, 0.0)
     none.method = hs.ObstacleModel.none
-    r0 = hs.simulate(none)
+    r0 = hs.sim.simulate(none)
     assert r0.preplanned_clearance_prior > 0.0 >= r0.preplanned_clearance_true
     assert r0.clearance.min() <= 0.0 and r0.collided and not r0.reached_goal
-    assert any(e.kind == hs.EventKind.object_collision for e in r0.events)
+    assert any(e.kind == hs.sim.EventKind.object_collision for e in r0.events)
 
     he = doorway_scene(0.4, 0.0)
     he.method = hs.ObstacleModel.hyperelliptic
@@ -213,20 +213,20 @@ def test_same_seed_same_hash_and_different_seed_differs():
     s.laser.dropout_probability = 0.05
     s.localization.drift_xy = 0.005
     s.simulation.timeout = 6.0
-    a, b = hs.simulate(s), hs.simulate(s)
+    a, b = hs.sim.simulate(s), hs.sim.simulate(s)
     assert a.hash() == b.hash()
     np.testing.assert_array_equal(a.object_true, b.object_true)
     s.seed = 11
-    assert hs.simulate(s).hash() != a.hash()
+    assert hs.sim.simulate(s).hash() != a.hash()
 
 
 def test_drift_and_noise_with_room_to_spare_reach_the_goal():
     s = doorway_scene(0.0, 0.0, door_width=2.0)
-    s.laser = hs.LaserSettings(noise_std=0.01, dropout_probability=0.05)
-    s.localization = hs.LocalizationSettings(drift_xy=0.01, drift_theta=0.005)
+    s.laser = hs.sim.LaserSettings(noise_std=0.01, dropout_probability=0.05)
+    s.localization = hs.sim.LocalizationSettings(drift_xy=0.01, drift_theta=0.005)
     s.controller.goal_tolerance = 0.15
     s.controller.goal_heading_tolerance = 0.1
-    r = hs.simulate(s)
+    r = hs.sim.simulate(s)
     assert r.reached_goal and not r.collided
     assert np.any(r.robot1_believed != r.robot1_true)
 
@@ -275,6 +275,6 @@ def test_cold_start_replans_from_the_preplanned_points():
     cold.method = hs.ObstacleModel.hyperelliptic
     cold.controller.warm_start = False
     assert warm.controller.warm_start and not cold.controller.warm_start
-    rw, rc = hs.simulate(warm), hs.simulate(cold)
+    rw, rc = hs.sim.simulate(warm), hs.sim.simulate(cold)
     assert rc.reached_goal and not rc.collided and rc.clearance.min() > 0.0
     assert rw.hash() != rc.hash()  # the option changes the run

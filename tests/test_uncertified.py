@@ -19,9 +19,9 @@ def blocked_corridor(method):
         start=(0.0, 0.0, 0.0),
         goal=(5.0, 0.0, 0.0),
         method=method,
-        laser=hs.LaserSettings(beams=360, angle_increment=2 * math.pi / 360),
+        laser=hs.sim.LaserSettings(beams=360, angle_increment=2 * math.pi / 360),
     )
-    s.obstacles = hs.ObstacleSet(boxes=[hs.BoxObstacle((2.0, 0.0), 0.2, 2.0)])  # the prior map has no wall
+    s.obstacles = hs.ObstacleSet(boxes=[hs.sim.BoxObstacle((2.0, 0.0), 0.2, 2.0)])  # the prior map has no wall
     opt = s.optimizer
     adaptive = opt.adaptive
     adaptive.max_attempts = 4  # nothing can certify: keep each correction short
@@ -36,11 +36,11 @@ def kinds(result):
 
 
 def test_adaptive_stops_short_and_times_out_and_reports_it():
-    r = hs.simulate(blocked_corridor(hs.ObstacleModel.adaptive))
+    r = hs.sim.simulate(blocked_corridor(hs.ObstacleModel.adaptive))
     assert not r.collided and r.min_clearance > 0 and r.min_robot_clearance > 0
     assert r.timed_out and not r.reached_goal
-    assert hs.EventKind.uncertified_slowdown in kinds(r)
-    assert kinds(r).count(hs.EventKind.uncertified_stop) == r.uncertified_stops >= 1
+    assert hs.sim.EventKind.uncertified_slowdown in kinds(r)
+    assert kinds(r).count(hs.sim.EventKind.uncertified_stop) == r.uncertified_stops >= 1
     assert 0 < r.uncertified_replans <= r.replans
     unc = [rec for rec in r.replans_log if rec.uncertified]
     assert len(unc) == r.uncertified_replans
@@ -51,7 +51,7 @@ def test_adaptive_stops_short_and_times_out_and_reports_it():
 
 
 def test_hyperelliptic_drives_into_it_unchanged():
-    r = hs.simulate(blocked_corridor(hs.ObstacleModel.hyperelliptic))
+    r = hs.sim.simulate(blocked_corridor(hs.ObstacleModel.hyperelliptic))
     assert r.collided
     assert r.uncertified_replans == 0 and r.uncertified_stops == 0
     assert not any(rec.uncertified for rec in r.replans_log)
@@ -69,5 +69,5 @@ def test_bad_settings_raise_value_error_naming_the_field(field, value):
     opt.adaptive = adaptive
     s.optimizer = opt
     with pytest.raises(ValueError, match=field):
-        hs.simulate(s)
+        hs.sim.simulate(s)
     assert field in repr(hs.AdaptiveSettings())

@@ -27,16 +27,16 @@ def test_scenario_file_bomb_refused(tmp_path):
     p = tmp_path / "bomb.yaml"
     p.write_text(laughs() + "start: *l9\n")
     with pytest.raises(hs.ScenarioError, match=r"bomb.yaml: YAML document refused at line \d+: the document expands"):
-        hs.load_scenario_file(str(p))
+        hs.io.load_scenario_file(str(p))
     with pytest.raises(hs.ScenarioError, match="expands to more than 1000000 nodes"):
-        hs.parse_scenario_text(laughs() + "goal: *l9\n", "text.yaml")
+        hs.io.parse_scenario_text(laughs() + "goal: *l9\n", "text.yaml")
 
 
 def test_map_file_bomb_refused(tmp_path):
     p = tmp_path / "map.yaml"
     p.write_text(laughs() + "image: m.pgm\nresolution: *l9\n")
     with pytest.raises(ValueError, match="map.yaml: YAML document refused.*expands to more than"):
-        hs.load_ros_map(str(p))
+        hs.maps.load_ros_map(str(p))
 
 
 def test_family_file_bomb_refused(tmp_path):
@@ -50,7 +50,7 @@ def test_recursive_and_flooding_aliases_refused():
     with pytest.raises(YamlLimitError, match="recursive"):
         safe_load("a: &a [1, *a]\n")
     with pytest.raises(hs.ScenarioError, match="recursive"):
-        hs.parse_scenario_text("a: &a [1, *a]\n", "loop.yaml")
+        hs.io.parse_scenario_text("a: &a [1, *a]\n", "loop.yaml")
     flood = "x: &x 1\nl: [" + ", ".join(["*x"] * (MAX_ALIASES + 1)) + "]\n"
     with pytest.raises(YamlLimitError, match=f"more than {MAX_ALIASES} aliases"):
         safe_load(flood)
@@ -60,7 +60,7 @@ def test_deep_nesting_is_an_error_not_a_crash():
     with pytest.raises(yaml.YAMLError):
         safe_load("[" * 100000)
     with pytest.raises(hs.ScenarioError, match="not valid YAML"):
-        hs.parse_scenario_text("start: " + "[" * 100000, "deep.yaml")
+        hs.io.parse_scenario_text("start: " + "[" * 100000, "deep.yaml")
 
 
 def test_ordinary_aliases_still_load():

@@ -1,13 +1,30 @@
 """hyperspring: obstacle avoidance for two-robot cooperative transport of a long
 object by a hyperelliptic potential and a virtual spring method.
 
-The compiled core lives in :mod:`hyperspring._core`; everything public is
-re-exported here. SI units throughout: metres, radians, seconds.
+The top level holds what a user calls: load a scenario, run it in the closed loop,
+optimise its path, correct or certify a path, plan, and the main settings and result
+types. The rest lives in named submodules: :mod:`hyperspring.geometry`,
+:mod:`hyperspring.method`, :mod:`hyperspring.planning`, :mod:`hyperspring.sim`,
+:mod:`hyperspring.io`, :mod:`hyperspring.maps`, :mod:`hyperspring.scenario`,
+:mod:`hyperspring.runs`. SI units throughout: metres, radians, seconds.
 """
-from . import _core
-from ._core import *  # noqa: F401,F403
+from . import _core, geometry, io, maps, method, planning, sim
+from ._core import (AdaptiveSettings, CertificateResult, CertificateSettings, Circle, ConvexPolygon,
+                    HyperellipticPotential, ObstacleModel, ObstacleSet, Obstacles, OccupancyGrid, OptimizerResult,
+                    OptimizerSettings, PlannerSettings, PotentialParams, ScenarioError, Scene, Se2PlannerSettings,
+                    SimulationResult, Simulator, SpringPathOptimizer, Workspace, certify_path, make_box, plan_path,
+                    plan_se2)
+from .correction import correct_path
+from .optimize import OptimizeOutcome, optimize_scenario
+from .runs import run_scenario
+from .scenario import Scenario, load_scenario, parse_scenario
 
-__version__ = _core.__version__
-from .correction import correct_path  # noqa: E402
+__version__: str = _core.__version__
 
-__all__ = [name for name in dir(_core) if not name.startswith("_")] + ["correct_path"]
+__all__ = ["AdaptiveSettings", "CertificateResult", "CertificateSettings", "Circle", "ConvexPolygon",
+           "HyperellipticPotential", "ObstacleModel", "ObstacleSet", "Obstacles", "OccupancyGrid", "OptimizeOutcome",
+           "OptimizerResult", "OptimizerSettings", "PlannerSettings", "PotentialParams", "Scenario", "ScenarioError",
+           "Scene", "Se2PlannerSettings", "SimulationResult", "Simulator", "SpringPathOptimizer", "Workspace",
+           "__version__", "certify_path", "correct_path", "geometry", "io", "load_scenario", "make_box", "maps",
+           "method", "optimize_scenario", "parse_scenario", "plan_path", "plan_se2", "planning", "run_scenario",
+           "sim"]

@@ -4,7 +4,7 @@
 step (progress on stderr, laser scans kept for the animation) and returns a
 :class:`SavedResult`: a plain copy of the ``SimulationResult`` with the same
 attribute names (time series, summary, ``preplanned``, ``replans_log``,
-``events`` whose ``kind`` is a real :class:`hyperspring.EventKind`) plus the
+``events`` whose ``kind`` is a real :class:`hyperspring.sim.EventKind`) plus the
 scans and the run's metadata. :func:`save_result` writes one to an ``.npz``
 (NumPy arrays only, no pickles; event kinds by name) and :func:`load_result`
 reads it back with the kinds restored to the enum. :func:`metrics` (the summary
@@ -91,7 +91,7 @@ class SavedResult:
     """A run as saved: every ``SimulationResult`` field the package reads, the scans and the run's metadata.
 
     The time series (:data:`SERIES`) and the summary (:data:`SUMMARY`) carry the names and
-    units of ``SimulationResult``; ``events[i].kind`` is a :class:`hyperspring.EventKind`.
+    units of ``SimulationResult``; ``events[i].kind`` is a :class:`hyperspring.sim.EventKind`.
     ``scan_times`` (K,) [s] and ``scan_points`` (K arrays (M_k, 2) [m]) are the scans kept for
     the animation; ``meta`` holds scenario, scenario_file, method, seed (and quick);
     ``scenario_yaml`` is the scenario file's text as run and ``scenario_files`` the bytes of the
@@ -160,7 +160,7 @@ ResultLike = Union[_core.SimulationResult, SavedResult]
 
 
 def event_kind(kind: Union[str, _core.EventKind]) -> _core.EventKind:
-    """The :class:`hyperspring.EventKind` of a kind or its name ("object_collision", ...)."""
+    """The :class:`hyperspring.sim.EventKind` of a kind or its name ("object_collision", ...)."""
     if isinstance(kind, _core.EventKind):
         return kind
     try:

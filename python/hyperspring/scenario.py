@@ -30,7 +30,7 @@ PathLike = Union[str, "os.PathLike[str]"]
 
 __all__ = [
     "FORMAT", "METHODS", "ScenarioError", "Scenario", "ObstacleSpec", "Expected",
-    "load_scenario", "parse_scenario", "rasterize", "obstacle_boundary_points", "exact_obstacles",
+    "load_scenario", "parse_scenario", "obstacle_boundary_points", "exact_obstacles",
     "shape_polygons", "to_obstacle_set", "PreplannedPoses",
 ]
 
@@ -257,13 +257,6 @@ def shape_polygons(spec: ObstacleSpec) -> List["NDArray[np.float64]"]:
     boxes = [np.asarray(_core.make_box(np.array(b["center"]), b["size_x"], b["size_y"], b["theta"]).vertices)
              for b in spec.boxes]
     return boxes + [np.asarray(p) for p in spec.polygons]
-
-
-def rasterize(spec: ObstacleSpec, workspace: Dict[str, Any], resolution: float) -> _core.OccupancyGrid:
-    """``_core.rasterize``: the spec's first map with every other obstacle burnt in, or a free grid over
-    the workspace at ``resolution`` [m]; a cell is occupied when an obstacle comes within half a cell
-    diagonal of its centre."""
-    return _core.rasterize(to_obstacle_set(spec), _workspace(workspace), resolution)
 
 
 def exact_obstacles(spec: ObstacleSpec, workspace: Optional[Dict[str, Any]] = None) -> _core.Obstacles:

@@ -16,7 +16,7 @@ import numpy as np
 
 from .. import _core
 from .msgdefs import schema_text
-from ..scenario import rasterize
+from ..planning import rasterize
 
 if TYPE_CHECKING:
     from ..runs import ResultLike

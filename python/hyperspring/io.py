@@ -1,0 +1,7 @@
+"""Files: scenario files and coefficient profiles read by the C++ loader (C++ ``hyperspring/io``).
+Maps are :mod:`hyperspring.maps`; scenarios as Python objects are :mod:`hyperspring.scenario`."""
+from ._core import (MapFileNotFoundError, ProfileFile, ScenarioError, ScenarioFile, load_profile_file,
+                    load_scenario_file, parse_profile_text, parse_scenario_text, scenario_with_profile)
+
+__all__ = ["MapFileNotFoundError", "ProfileFile", "ScenarioError", "ScenarioFile", "load_profile_file",
+           "load_scenario_file", "parse_profile_text", "parse_scenario_text", "scenario_with_profile"]
