@@ -32,7 +32,7 @@ GIF_SIZE, GIF_SIZE_QUICK = 640, 420  #: default GIF side [px]
 EXIT_INTERRUPTED = 130  # Ctrl-C (128 + SIGINT), as shells report it
 from .scenario import METHODS, ScenarioError, load_scenario
 from . import shipped
-from ._core import EventKind
+from ._core import EventKind, __version__
 from .evaluation import cli as evaluation_cli
 from .evaluation.cli import COMMANDS as evaluation_commands
 from .profile import load_scenario_with_profile
@@ -40,6 +40,7 @@ from .runs import metrics, run_scenario, save_result, succeeded, load_result, sc
 from .tuning import cli as tuning_cli
 from .tuning.cli import COMMANDS as tuning_commands
 from .tuning.report import tune_report
+from ._optional import optional_module
 
 EPILOG = """exit codes:
   0  success (the run reached its goal without collision or drop; optimize: path certified collision-free;
@@ -117,8 +118,6 @@ def _output_options(p: argparse.ArgumentParser) -> None:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from . import __version__
-
     p = _Parser(prog="hyperspring", description=(__doc__ or "").splitlines()[0], epilog=EPILOG,
                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--version", action="version", version=f"hyperspring {__version__}")
@@ -198,14 +197,10 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: Optional[List[str]] = None) -> int:
     """Run the command line with ``argv`` (default: ``sys.argv[1:]``); returns the exit code."""
     args = build_parser().parse_args(argv)
-
     try:
         if args.command == "version":
-            from . import __version__
-
             print(__version__)
             return EXIT_OK
-
         return {"demo": cmd_demo, "run": cmd_run, "plot": cmd_plot, "optimize": cmd_optimize,
                 **evaluation_commands, **shipped_commands, **tuning_commands, "report": cmd_report}[args.command](args)
     except ScenarioError as e:
@@ -276,7 +271,7 @@ def has_randomness(scene: "Scene") -> bool:
 def write_run_figures(out: Path, scenario: "Scenario", result: "ResultLike", method: str, gif: bool = False,
                       quick: bool = False, gif_size: Optional[int] = None) -> List[Path]:
     """Trajectory (Fig. 7 style) and time-series figures of one run; optionally the GIF (``gif_size`` px)."""
-    import matplotlib.pyplot as plt
+    plt = optional_module("matplotlib.pyplot")
 
     from . import plotting
 
@@ -327,7 +322,7 @@ def _exit_code(succeeded_goal: bool, as_expected: bool, quick: bool = False, str
 
 def _demo_figures(out: Path, sc: "Scenario", results: Mapping[str, "ResultLike"], gif: bool, quick: bool,
                   gif_size: Optional[int] = None) -> None:
-    import matplotlib.pyplot as plt
+    plt = optional_module("matplotlib.pyplot")
 
     from . import plotting
 

@@ -22,6 +22,8 @@ import yaml
 
 from . import _core
 from ._core import OccupancyGrid
+import warnings
+from ._optional import optional_module
 
 PathLike = Union[str, "os.PathLike[str]"]
 
@@ -117,9 +119,7 @@ _BAND = 256  # image rows converted at a time: peak memory is the decoded image 
 
 def _load_image_map(path: Path, meta: dict) -> OccupancyGrid:
     """The grid of an image Pillow reads, size checked first, converted band by band by the C++ rules."""
-    import warnings
-
-    from PIL import Image  # PNG and friends; pillow is a declared dependency
+    Image = optional_module("PIL.Image")
 
     try:
         with warnings.catch_warnings():  # our own limit applies, below

@@ -22,6 +22,7 @@ from matplotlib.patches import Polygon as PolygonPatch  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import Rectangle  # noqa: E402
 from ._core import make_box, HyperellipticPotential, Scene
+from ._optional import optional_module
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -340,7 +341,7 @@ def animate_run(path: PathLike, scenario: SceneLike, result: "ResultLike", *, me
     with the time series, ``replans_log`` and, optionally, scans (``scan_times``,
     ``scan_points``) kept by :func:`hyperspring.runs.run_scenario` with ``record_scans``.
     """
-    from matplotlib.animation import PillowWriter
+    PillowWriter = optional_module("matplotlib.animation").PillowWriter
 
     t = np.asarray(result.t)
     obj = np.asarray(result.object_true)

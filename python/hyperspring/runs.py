@@ -26,6 +26,7 @@ import numpy as np
 from . import _core, result_files
 from .scenario import Scenario, load_scenario, ScenarioError, parse_scenario
 from .yaml_limits import safe_load
+import yaml
 
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike, NDArray
@@ -419,7 +420,6 @@ def scenario_of(result: SavedResult) -> Scenario:
     source = Path(result.meta["scenario_file"])
     if not result.scenario_yaml:
         return load_scenario(source)
-    import yaml
 
 
     try:

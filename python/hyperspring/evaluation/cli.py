@@ -8,6 +8,7 @@ from .harness import METHODS, MODES, OPTIONAL_METHODS, evaluate
 from ..profile import load_profile
 from ..shipped import resolve
 from .report import success_table, report
+from .._optional import optional_module
 
 EPILOG = """family files: docs/evaluation.md (format hyperspring-family/1). Exit codes: 0 done,
 2 usage or family-file error (the message names the file and the key)."""
@@ -47,7 +48,7 @@ def add_commands(sub) -> None:
 
 
 def cmd_evaluate(args) -> int:
-    import pandas as pd
+    pd = optional_module("pandas")
 
     methods = [m.strip() for m in args.methods.split(",") if m.strip()]
     if args.profile and args.methods == ",".join(METHODS):   # --methods not given: the profile's method

@@ -24,6 +24,7 @@ from ..optimize import optimize_scenario
 from ..profile import load_profile
 from .stats import summarize
 from .witness import truth_of, find_witness
+from .._optional import optional_module
 
 MODES = ("optimize", "closed_loop")
 METHODS = ("none", "baseline", "hyperelliptic")
@@ -111,7 +112,7 @@ def run_chunk(family_raw: Dict[str, Any], source: str, base_dir: str, indices: S
 
 # --------------------------------------------------------------------------- storage
 def results_frame(rows: List[Dict[str, Any]]):
-    import pandas as pd
+    pd = optional_module("pandas")
 
     df = pd.DataFrame(rows)
     if len(df):
@@ -130,7 +131,7 @@ def _write_chunk(out: Path, indices: Sequence[int], rows) -> None:
 
 
 def _done_scenes(out: Path) -> set:
-    import pandas as pd
+    pd = optional_module("pandas")
 
     done: Set[int] = set()
     for f in sorted((out / "chunks").glob("chunk_*.parquet")):
@@ -180,7 +181,8 @@ def _chunks(todo: List[int], size: int) -> List[List[int]]:
 
 
 def dask_client(workers: Optional[int], scheduler: Optional[str]):
-    from dask.distributed import Client, LocalCluster
+    Client = optional_module("dask.distributed").Client
+    LocalCluster = optional_module("dask.distributed").LocalCluster
 
     if scheduler:
         return Client(scheduler), None
@@ -256,7 +258,7 @@ def _with_profile(fam: Family, profile, methods: Sequence[str]) -> Family:
 
 
 def _submit_all(client, fam, chunks, methods, mode, seed, out, bar) -> None:
-    from dask.distributed import as_completed
+    as_completed = optional_module("dask.distributed").as_completed
 
     futures = {client.submit(run_chunk, fam.raw, fam.source, str(fam.base_dir), c, methods, mode, seed,
                              pure=False): c for c in chunks}
@@ -267,7 +269,7 @@ def _submit_all(client, fam, chunks, methods, mode, seed, out, bar) -> None:
 
 
 def _finish(out: Path, fam, config, n, nworkers, elapsed, ran, summarize) -> Dict[str, Any]:
-    import pandas as pd
+    pd = optional_module("pandas")
 
     frames = [pd.read_parquet(f) for f in sorted((out / "chunks").glob("chunk_*.parquet"))]
     df = results_frame(pd.concat(frames, ignore_index=True).to_dict("records")) if frames else results_frame([])

@@ -11,6 +11,7 @@ from .stats import bins, param_columns, rate
 from .. import _core
 from ..optimize import optimize_scenario
 from .families import parse_family
+from .._optional import optional_module
 
 
 def format_rate(r) -> str:
@@ -54,9 +55,9 @@ def breakdown(df, col: str) -> List[str]:
 
 
 def plot_success(df, col: str, path: Path, title: str = "") -> Path:
-    import matplotlib
+    matplotlib = optional_module("matplotlib")
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = optional_module("matplotlib.pyplot")
 
     labels, lab = bins(df[col])
     fig, ax = plt.subplots(figsize=(6.4, 3.8))
@@ -76,7 +77,7 @@ def plot_success(df, col: str, path: Path, title: str = "") -> Path:
 
 def _finish(fig, ax, title: str, path: Path) -> Path:
     """Title, legend, layout; writes the figure to `path` and closes it."""
-    import matplotlib.pyplot as plt
+    plt = optional_module("matplotlib.pyplot")
 
     ax.set_title(title, fontsize=10)
     ax.legend(fontsize=8)
@@ -87,9 +88,9 @@ def _finish(fig, ax, title: str, path: Path) -> Path:
 
 
 def plot_clearance(df, path: Path, title: str = "") -> Path:
-    import matplotlib
+    matplotlib = optional_module("matplotlib")
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = optional_module("matplotlib.pyplot")
 
     fig, ax = plt.subplots(figsize=(6.4, 3.8))
     vals = df["min_clearance"].dropna()
@@ -104,9 +105,9 @@ def plot_clearance(df, path: Path, title: str = "") -> Path:
 
 def gallery(df, run: dict, path: Path, method: str, count: int = 6) -> Path:
     """The ``count`` worst failures of ``method`` (smallest clearance), re-built from their seeds and re-run."""
-    import matplotlib
+    matplotlib = optional_module("matplotlib")
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = optional_module("matplotlib.pyplot")
 
 
     fails = df[(df["method"] == method) & (~df["success"].astype(bool)) & (df["failure"] != "scene_error")]
@@ -144,7 +145,7 @@ def _draw_failure(ax, fam, r, run, method, optimize) -> None:
 
 def report(folder, *, gallery_method: str = "hyperelliptic", gallery_count: int = 6, plots: bool = True) -> str:
     """Read ``folder/results.parquet``; write ``folder/report.md`` and the PNGs; return the Markdown."""
-    import pandas as pd
+    pd = optional_module("pandas")
 
     d = Path(folder)
     if not (d / "results.parquet").is_file():

@@ -5,6 +5,7 @@ import math
 from typing import Any, Dict, List, Tuple
 
 import numpy as np
+from .._optional import optional_module
 
 Z95 = 1.959963984540054
 
@@ -33,7 +34,7 @@ def param_columns(df) -> List[str]:
 
 def bins(series, count: int = 4) -> Tuple[List[str], Any]:
     """Labels and a per-row bin label: equal-width numeric bins, or the values themselves when few."""
-    import pandas as pd
+    pd = optional_module("pandas")
 
     vals = series.dropna().unique()
     numeric = pd.api.types.is_numeric_dtype(series) and not pd.api.types.is_bool_dtype(series)
@@ -44,7 +45,7 @@ def bins(series, count: int = 4) -> Tuple[List[str], Any]:
     edges = np.linspace(lo, hi, count + 1)
     idx = np.clip(np.searchsorted(edges, series.to_numpy(dtype=float), side="right") - 1, 0, count - 1)
     labels = [f"[{edges[i]:.3g}, {edges[i + 1]:.3g}{']' if i == count - 1 else ')'}" for i in range(count)]
-    import pandas as pd  # noqa: F811
+    pd = optional_module("pandas")
 
     return labels, pd.Series([labels[i] for i in idx], index=series.index)
 

@@ -17,6 +17,7 @@ import numpy as np
 from .. import _core
 from .msgdefs import schema_text
 from ..planning import rasterize
+from .._optional import optional_module
 
 if TYPE_CHECKING:
     from ..runs import ResultLike
@@ -195,7 +196,7 @@ def write_run_bag(path: Union[str, Path], sc: "Scenario", result: "ResultLike", 
         Cell size [m] of the prior map written to /map.
     """
     require_mcap()
-    from mcap_ros2.writer import Writer
+    Writer = optional_module("mcap_ros2.writer").Writer
 
     if not (rate > 0 and math.isfinite(rate)):
         raise ValueError(f"bag rate must be a finite number > 0 [Hz], got {rate!r}")

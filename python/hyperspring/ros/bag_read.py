@@ -16,6 +16,7 @@ import numpy as np
 
 from .. import _core
 from .bag import require_mcap
+from .._optional import optional_module
 
 __all__ = ["read_path", "read_scan_points", "TfBuffer", "yaw_of", "iter_messages", "BagError"]
 
@@ -34,8 +35,8 @@ def yaw_of(q: Any) -> float:
 def iter_messages(path: PathLike, topics: Sequence[str]) -> Iterator[Tuple[str, str, int, Any]]:
     """(topic, schema name, log_time [ns], decoded message) of the bag's messages on ``topics``."""
     require_mcap()
-    from mcap.reader import make_reader
-    from mcap_ros2.decoder import DecoderFactory
+    make_reader = optional_module("mcap.reader").make_reader
+    DecoderFactory = optional_module("mcap_ros2.decoder").DecoderFactory
 
     p = Path(path)
     if not p.is_file():

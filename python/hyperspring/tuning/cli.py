@@ -8,6 +8,7 @@ from .spaces import SEARCH_SPACES
 from ..evaluation.families import load_family
 from .report import comparison
 from .tune import tune
+import signal
 
 EPILOG = """Objectives: training success rate (maximise), mean path length (minimise). Training scenes are the
 family's scenes 0..N_TRAIN-1, test scenes 1000000..1000000+N_TEST-1, both at the family seed --seed.
@@ -49,8 +50,6 @@ def add_commands(sub) -> None:
 
 
 def cmd_tune(args) -> int:
-    import signal
-
     def _stop(signum, frame):   # `kill PID` stops as Ctrl-C does: trials in flight failed and re-enqueued
         raise KeyboardInterrupt
 

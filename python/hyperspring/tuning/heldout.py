@@ -14,13 +14,14 @@ from typing import Any, Dict, Sequence
 from ..evaluation.stats import rate, summarize
 from .study import _chunks
 from ..evaluation.harness import results_frame, json_default, run_chunk
+from .._optional import optional_module
 
 
 def run_split(client, raw: Dict[str, Any], source: str, base_dir: str, indices: Sequence[int], method: str,
               mode: str, seed: int, out, label: str, chunk: int = 25, witness: bool = False) -> Dict[str, Any]:
     """Scenes ``indices`` of the family document ``raw`` with ``method``; writes ``out`` and returns
     ``{"all": rate, "feasible": rate}`` (rates with Wilson 95 % intervals; "feasible" needs ``witness``)."""
-    from dask.distributed import wait
+    wait = optional_module("dask.distributed").wait
 
 
     futures = [client.submit(run_chunk, raw, source, base_dir, c, [method], mode, seed, witness, pure=False)

@@ -9,6 +9,7 @@ from pathlib import Path
 from typing import Any, Dict, List
 
 from ..evaluation.report import format_rate
+from .._optional import optional_module
 
 
 def _flat(section: Dict[str, Dict[str, Any]]) -> Dict[str, Any]:
@@ -45,10 +46,10 @@ def comparison(summary: Dict[str, Any]) -> List[str]:
 
 
 def _plots(study, out: Path) -> List[str]:
-    import matplotlib
+    matplotlib = optional_module("matplotlib")
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    import optuna
+    plt = optional_module("matplotlib.pyplot")
+    optuna = optional_module("optuna")
 
     trials = study.get_trials(deepcopy=False)
     done = [t for t in trials if t.state == optuna.trial.TrialState.COMPLETE]
@@ -90,8 +91,8 @@ def _plots(study, out: Path) -> List[str]:
 
 
 def _importance_plot(study, done, out: Path) -> List[str]:
-    import matplotlib.pyplot as plt
-    import optuna
+    plt = optional_module("matplotlib.pyplot")
+    optuna = optional_module("optuna")
 
     if len(done) < 4:
         return ["(parameter importances need at least 4 completed trials)"]
@@ -118,7 +119,7 @@ def _importance_plot(study, done, out: Path) -> List[str]:
 
 def tune_report(folder, plots: bool = True) -> str:
     """Read ``folder/tune.json`` (and the study for the plots); write ``folder/report.md``; return it."""
-    import optuna
+    optuna = optional_module("optuna")
 
     d = Path(folder)
     summary = json.loads((d / "tune.json").read_text())

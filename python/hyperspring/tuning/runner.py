@@ -17,6 +17,7 @@ from .spaces import SearchSpace
 from .study import _chunks, _tally, family_with_method
 from ..evaluation.harness import run_chunk
 from ..evaluation.stats import wilson
+from .._optional import optional_module
 
 TUNER = {"host": socket.gethostname(), "pid": os.getpid()}
 
@@ -36,7 +37,7 @@ def recover_stale(study) -> List[int]:
 
     A RUNNING trial of a live tuner, or of another host, is left alone (several tuners may share a study).
     A RUNNING trial with no tuner recorded was asked by a tuner killed before it could tag it: stale too."""
-    import optuna
+    optuna = optional_module("optuna")
 
     redone = []
     for t in study.get_trials(deepcopy=False, states=(optuna.trial.TrialState.RUNNING,)):
@@ -53,14 +54,14 @@ def recover_stale(study) -> List[int]:
 
 
 def finished_count(study) -> int:
-    import optuna
+    optuna = optional_module("optuna")
 
     states = (optuna.trial.TrialState.COMPLETE, optuna.trial.TrialState.PRUNED)
     return len(study.get_trials(deepcopy=False, states=states))
 
 
 def best_rate(study) -> Optional[float]:
-    import optuna
+    optuna = optional_module("optuna")
 
     done = study.get_trials(deepcopy=False, states=(optuna.trial.TrialState.COMPLETE,))
     return max((t.values[0] for t in done), default=None)
@@ -117,7 +118,7 @@ class TrialLoop:
 
     def run(self) -> int:
         """Runs to the target; returns the number of trials this call finished."""
-        from dask.distributed import as_completed
+        as_completed = optional_module("dask.distributed").as_completed
 
         ac = as_completed([])
         try:
@@ -131,7 +132,7 @@ class TrialLoop:
         return self.ran
 
     def _collect(self, f, ac) -> None:
-        import optuna
+        optuna = optional_module("optuna")
 
         tr = self.owner.pop(f)
         tr.pending.discard(f)
@@ -160,7 +161,7 @@ class TrialLoop:
         self._end(tr, values=[tally["rate"], tally["path_length_mean"]])
 
     def _maybe_prune(self, tr: _Trial) -> bool:
-        import optuna
+        optuna = optional_module("optuna")
 
         tally = _tally(tr.rows)
         tr.trial.set_user_attr("stage1", {k: tally[k] for k in ("n", "successes", "rate", "ci95", "path_length_mean")})
@@ -173,7 +174,7 @@ class TrialLoop:
         return True
 
     def _end(self, tr: _Trial, values=None, state=None) -> None:
-        import optuna
+        optuna = optional_module("optuna")
 
         for f in list(tr.pending):
             f.cancel()
@@ -198,7 +199,7 @@ class TrialLoop:
 
     def _abandon(self) -> None:
         """On an interrupt: fail the trials in flight and re-enqueue their values (the restart reruns them)."""
-        import optuna
+        optuna = optional_module("optuna")
 
         for tr in list(self.running):
             for f in tr.pending:

@@ -24,13 +24,13 @@ from .study import COEFF_SECTIONS, DIRECTIONS, TEST_OFFSET, family_with_method, 
 from ..profile import profile_dict, write_profile
 from .report import tune_report
 from .runner import TrialLoop, recover_stale
+import warnings
+from .._optional import optional_module
 
 
 def open_study(storage: str, name: str, config: Dict[str, Any], seed: int):
     """Create or load the study; a study made with other settings (family, method, split, mode) is refused."""
-    import warnings
-
-    import optuna
+    optuna = optional_module("optuna")
 
     optuna.logging.set_verbosity(optuna.logging.WARNING)
     sampler = optuna.samplers.TPESampler(seed=seed, multivariate=True, constant_liar=True,
@@ -52,7 +52,7 @@ def open_study(storage: str, name: str, config: Dict[str, Any], seed: int):
 
 def choose(study) -> Any:
     """The completed trial with the highest success rate; ties: the shorter mean path, then the earlier."""
-    import optuna
+    optuna = optional_module("optuna")
 
     done = study.get_trials(deepcopy=False, states=(optuna.trial.TrialState.COMPLETE,))
     if not done:
@@ -119,7 +119,7 @@ def _trial_record(t) -> Dict[str, Any]:
 
 
 def _paper_trial(study):
-    import optuna
+    optuna = optional_module("optuna")
 
     done = study.get_trials(deepcopy=False, states=(optuna.trial.TrialState.COMPLETE,))
     return next((t for t in done if t.user_attrs.get("paper")), None)
@@ -158,7 +158,7 @@ def _finish(st, fam, sp, client, out: Path, split, seed, mode, storage, cross, n
         others[cf.name] = _heldout(client, cf, sp, sections, idx, cf.seed, mode, out, f"cross-{cf.name}", chunk)
         success[cf.name] = record(others[cf.name]["tuned"]["all"])
         success[f"{cf.name}_paper"] = record(others[cf.name]["paper"]["all"])
-    import optuna
+    optuna = optional_module("optuna")
 
     finished = len(st.get_trials(deepcopy=False, states=(optuna.trial.TrialState.COMPLETE,
                                                           optuna.trial.TrialState.PRUNED)))
