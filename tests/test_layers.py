@@ -52,7 +52,8 @@ def test_the_tree_keeps_its_layers():
 
 def test_the_order_is_read_from_the_architecture_page():
     names = [name for name, _ in check_layers.read_layers(ROOT)]
-    assert names == ["common", "geometry", "method", "planning", "sim", "io", "bindings", "python"]
+    assert names == ["common", "geometry", "method", "planning", "sim", "io", "bindings", "python", "ros",
+                     "evaluation", "tuning", "cli"]
 
 
 def test_a_clean_tree_passes(tmp_path):
