@@ -17,7 +17,8 @@ import numpy as np
 from .. import _core
 from .live import SIM_EPOCH
 from .msgdefs import schema_text
-from ..scenario import rasterize
+from ..planning import rasterize
+from .._optional import optional_module
 
 if TYPE_CHECKING:
     from ..runs import ResultLike
@@ -206,7 +207,7 @@ def write_run_bag(path: Union[str, Path], sc: "Scenario", result: "ResultLike", 
         Cell size [m] of the prior map written to /map.
     """
     require_mcap()
-    from mcap_ros2.writer import Writer
+    Writer = optional_module("mcap_ros2.writer").Writer
 
     from .recorder import qos_metadata
 
