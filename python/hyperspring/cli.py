@@ -209,7 +209,8 @@ def main(argv: Optional[List[str]] = None) -> int:
         from .tuning.cli import COMMANDS as tuning_commands
 
         return {"demo": cmd_demo, "run": cmd_run, "plot": cmd_plot, "optimize": cmd_optimize,
-                **evaluation_commands, **shipped_commands, **tuning_commands, **ros_nodes_cli.COMMANDS}[args.command](args)
+                **evaluation_commands, **shipped_commands, **tuning_commands,
+                **ros_nodes_cli.COMMANDS}[args.command](args)
     except ScenarioError as e:
         print(f"hyperspring: scenario error: {e}", file=sys.stderr)
         return EXIT_USAGE
