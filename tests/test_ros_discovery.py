@@ -18,6 +18,7 @@ def test_discovery_environment_is_localhost_only_with_the_given_domain():
     assert env["ROS_AUTOMATIC_DISCOVERY_RANGE"] == "LOCALHOST"
     assert env["ROS_LOCALHOST_ONLY"] == "1"
     assert env["ROS_DOMAIN_ID"] == "42" and env["PATH"] == "/bin"
+    assert env["FASTDDS_BUILTIN_TRANSPORTS"] == "UDPv4"  # UDP on loopback, no shared memory
     for bad in (0, 101, -1, True, 3.0):
         with pytest.raises(ValueError, match="domain id"):
             live.discovery_environment(bad, {})
@@ -33,6 +34,10 @@ def test_check_discovery_names_the_wrong_setting(monkeypatch):
     with pytest.raises(RuntimeError, match="ROS_AUTOMATIC_DISCOVERY_RANGE"):
         live.check_discovery()
     monkeypatch.setenv("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    monkeypatch.setenv("FASTDDS_BUILTIN_TRANSPORTS", "SHM")
+    with pytest.raises(RuntimeError, match="FASTDDS_BUILTIN_TRANSPORTS"):
+        live.check_discovery()
+    monkeypatch.setenv("FASTDDS_BUILTIN_TRANSPORTS", "UDPv4")
     live.check_discovery()
 
 
