@@ -173,3 +173,49 @@ def test_the_planner_takes_ros_remapping_arguments():
     names = set(probe.stdout.split())
     assert {"/tb1/scan", "/object_path", "/robot2/scan"} <= names, probe.stdout + probe.stderr
     assert "/robot1/scan" not in names and "/object/plan" not in names
+
+
+PARAM_CLIENT = r'''
+import json, sys, time, rclpy
+from rcl_interfaces.srv import DescribeParameters, GetParameters, SetParameters
+from rcl_interfaces.msg import Parameter, ParameterValue, ParameterType
+rclpy.init()
+n = rclpy.create_node("param_client")
+def call(srv, name, req):
+    c = n.create_client(srv, f"/hyperspring_planner/{name}")
+    if not c.wait_for_service(timeout_sec=20):
+        raise SystemExit(f"no service {name}")
+    f = c.call_async(req)
+    rclpy.spin_until_future_complete(n, f, timeout_sec=20)
+    return f.result()
+d = call(DescribeParameters, "describe_parameters", DescribeParameters.Request(names=["potential.n", "controller.kp"]))
+out = {"describe": [(x.name, x.description, [(r.from_value, r.to_value) for r in x.floating_point_range]) for x in d.descriptors]}
+def set_n(v):
+    p = Parameter(name="potential.n", value=ParameterValue(type=ParameterType.PARAMETER_DOUBLE, double_value=v))
+    return [r.successful for r in call(SetParameters, "set_parameters", SetParameters.Request(parameters=[p])).results]
+out["set_bad"] = set_n(0.5)
+out["set_good"] = set_n(6.0)
+g = call(GetParameters, "get_parameters", GetParameters.Request(names=["potential.n"]))
+out["value"] = g.values[0].double_value
+print(json.dumps(out))
+'''
+
+
+def test_parameters_carry_descriptions_and_ranges_over_ros():
+    dom = live.pick_domain_id(os.getpid() + 23)
+    env = live.discovery_environment(dom)
+    planner = subprocess.Popen([sys.executable, "-m", "hyperspring", "ros", "planner", "doorway", "--quick",
+                                "--domain-id", str(dom), "--duration", "40"], env=env,
+                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        client = subprocess.run([sys.executable, "-c", PARAM_CLIENT], env=env, capture_output=True, text=True,
+                                timeout=60)
+    finally:
+        planner.terminate()
+        planner.wait(timeout=20)
+    assert client.returncode == 0, client.stderr
+    out = json.loads(client.stdout.strip().splitlines()[-1])
+    (n_name, n_doc, n_range), (kp_name, kp_doc, kp_range) = out["describe"]
+    assert n_name == "potential.n" and "shape exponent" in n_doc and n_range[0][0] == 1.0
+    assert kp_name == "controller.kp" and "gain" in kp_doc and kp_range[0][0] == 0.0
+    assert out["set_bad"] == [False] and out["set_good"] == [True] and out["value"] == 6.0
