@@ -1,4 +1,4 @@
-"""Trials per minute of `hyperspring tune` with 1 and 2 LocalCluster workers (issue 13: about 2x).
+"""Trials per minute of `hyperspring tune` with 1 and 2 LocalCluster workers (about 2x expected).
 
     .venv/bin/python benchmarks/tune_throughput.py [--family scenarios/families/doorway.yaml]
         [--method hyperelliptic] [--trials 8] [--n-train 40]
@@ -23,7 +23,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def run(fam, method: str, trials: int, n_train: int, workers: int, seed: int) -> dict:
-    from hyperspring.evaluation.harness import _client
+    from hyperspring.evaluation.harness import dask_client
     from hyperspring.tuning.runner import TrialLoop
     from hyperspring.tuning.spaces import space
     from hyperspring.tuning.tune import _config, open_study
@@ -31,7 +31,7 @@ def run(fam, method: str, trials: int, n_train: int, workers: int, seed: int) ->
     with tempfile.TemporaryDirectory() as tmp:
         load0 = os.getloadavg()[0]
         t0 = time.perf_counter()
-        client, cluster = _client(workers, None)
+        client, cluster = dask_client(workers, None)
         try:
             storage = f"sqlite:///{tmp}/study.db"
             st = open_study(storage, "bench", _config(fam, method, n_train, n_train, seed, "optimize"), seed)

@@ -19,6 +19,7 @@ import numpy as np
 import yaml
 
 from . import _core
+from .shipped import resolve
 
 if TYPE_CHECKING:
     from numpy.typing import NDArray
@@ -113,7 +114,7 @@ class Scenario:
 
     Attributes are plain Python values in SI units (docs/scenarios.md), read from the C++
     loader's result (``_core.ScenarioFile``); with ``quick`` the file's quick overrides are
-    applied, with ``realistic`` its drift and laser-noise overrides (issue 17). Build the C++
+    applied, with ``realistic`` its drift and laser-noise overrides. Build the C++
     scene with :meth:`scene`.
     """
 
@@ -298,8 +299,6 @@ def load_scenario(path: PathLike) -> Scenario:
         range; the message names the file, the key path and what was expected.
     """
     if not Path(path).is_file():
-        from .shipped import resolve
-
         try:
             path = resolve(path)
         except FileNotFoundError:

@@ -35,7 +35,7 @@
 #include "sim/replanner.hpp"
 #include "sim/robot_model.hpp"
 #include "sim/safety_system.hpp"
-#include "sim/sim_geometry.hpp"
+#include "geometry/geometry_kernel.hpp"
 #include "sim/use_guard.hpp"
 
 namespace hyperspring {
@@ -342,7 +342,7 @@ void Simulator::Impl::update_state() {
   st.dropped = res.dropped;
 }
 
-// Issue 17: the believed object pose against the goal and against the truth.
+// The believed object pose against the goal and against the truth.
 void Simulator::Impl::final_errors(SimulationResult& res) const {
   const Pose2 obj = world->object_pose(), bel = object_believed();
   res.final_believed_position_error = (bel.head<2>() - scene.goal.head<2>()).norm();
