@@ -1,41 +1,15 @@
 // Issue 17's bindings (bind_localization.hpp).
 #include "bind_localization.hpp"
 
+#include "declared.hpp"
 #include "hyperspring/sim/scene.hpp"
+#include "sim/scene_fields.hpp"
 
 namespace hyperspring::bindings {
 
 void bind_localization_enums(py::module_& m) {
-  py::enum_<LocalizationModel>(m, "LocalizationModel", "How the believed pose is formed (docs/simulator.md).")
-      .value("open_loop_drift", LocalizationModel::open_loop_drift, "odometry only: believed = true + drift")
-      .value("map_correction", LocalizationModel::map_correction,
-             "odometry registered against the prior map from the robot's scan (skipped while drift is 0)");
-  py::enum_<FormationControl>(m, "FormationControl", "How robot 2's position is known (docs/simulator.md).")
-      .value("automatic", FormationControl::automatic, "relative whenever localisation drifts, else independent")
-      .value("independent", FormationControl::independent, "each robot its own global estimate")
-      .value("relative", FormationControl::relative,
-             "robot 2 = robot 1 + C along the heading measured at the supports, with compliance");
-
-}
-
-void bind_localization_result(py::class_<SimulationResult>& result) {
-  result
-      // Deliberately one field per line, as the rest of SimulationResult in bind_simulator.cpp.
-      .HS_RO(SimulationResult, localization_error, "(T, 2) |believed - true| position of robots 1, 2 [m]")
-      .HS_RO(SimulationResult, object_localization_error, "(T, 2) |believed - true| object centre [m], heading [rad]")
-      .HS_RO(SimulationResult, localization_rejections, "(T,) map registrations rejected in each period")
-      .HS_RO(SimulationResult, final_believed_position_error, "|believed centre - goal| at the end [m]")
-      .HS_RO(SimulationResult, final_believed_heading_error, "[rad]")
-      .HS_RO(SimulationResult, final_localization_error, "|believed - true| object centre at the end [m]")
-      .HS_RO(SimulationResult, final_localization_heading_error, "[rad]")
-      .HS_RO(SimulationResult, max_localization_error, "largest robot position error [m]")
-      .HS_RO(SimulationResult, localization_corrections, "map registrations accepted")
-      .HS_RO(SimulationResult, localization_partial, "accepted with a direction unobserved")
-      .HS_RO(SimulationResult, localization_rejected_few_points, "")
-      .HS_RO(SimulationResult, localization_rejected_map_mismatch, "")
-      .HS_RO(SimulationResult, localization_rejected_degenerate, "")
-      .HS_RO(SimulationResult, localization_model, "open_loop_drift or map_correction (what ran)")
-      .HS_RO(SimulationResult, relative_formation, "robot 2 formed from relative geometry");
+  bind_enum<LocalizationModel>(m);
+  bind_enum<FormationControl>(m);
 }
 
 }  // namespace hyperspring::bindings

@@ -1,5 +1,5 @@
 // Issue 17's bindings, kept apart from bind_simulator.cpp: the localisation and
-// formation enums, and the localisation part of SimulationResult.
+// formation enums (the localisation part of SimulationResult is declared in sim/result_fields.hpp).
 #pragma once
 
 #include "common.hpp"
@@ -9,7 +9,5 @@ namespace hyperspring::bindings {
 
 /// LocalizationModel and FormationControl (before the settings that use them).
 void bind_localization_enums(py::module_& m);
-/// The localisation error series, final errors and registration counts of SimulationResult.
-void bind_localization_result(py::class_<SimulationResult>& result);
 
 }  // namespace hyperspring::bindings

@@ -1,5 +1,7 @@
 // Bindings for SpringPathOptimizer, its settings and result.
 #include "common.hpp"
+#include "declared.hpp"
+#include "method/method_fields.hpp"
 #include "cancellation.hpp"
 #include "hyperspring/method/spring_path_optimizer.hpp"
 
@@ -20,26 +22,8 @@ void bind_settings_fields(py::class_<OptimizerSettings>& cls) {
         validate(s);
         return s;
       }))
-      .def_readwrite("k", &OptimizerSettings::k)
-      .def_readwrite("iterations", &OptimizerSettings::iterations)
-      .def_readwrite("order", &OptimizerSettings::order)
-      .def_readwrite("model", &OptimizerSettings::model)
-      .def_readwrite("levenberg", &OptimizerSettings::levenberg)
-      .def_readwrite("max_step", &OptimizerSettings::max_step)
-      .def_readwrite("max_dtheta", &OptimizerSettings::max_dtheta)
-      .def_readwrite("tolerance", &OptimizerSettings::tolerance)
-      .def_readwrite("baseline_radius", &OptimizerSettings::baseline_radius)
-      .def_readwrite("baseline_k", &OptimizerSettings::baseline_k)
-      .def_readwrite("model_name", &OptimizerSettings::model_name,
-                     "a registered obstacle model by name (obstacle_model_names()); overrides `model` when set")
-      .def_readwrite("model_parameters", &OptimizerSettings::model_parameters,
-                     "coefficients of a plug-in model, by name (dict[str, float]); built-in models take none")
-      .def_readwrite("adaptive", &OptimizerSettings::adaptive, "the adaptive method's settings (AdaptiveSettings)")
-      .def("__repr__", [](const OptimizerSettings& s) {
-        return fields_repr(s, "OptimizerSettings",
-                           {"k", "iterations", "order", "model", "model_name", "model_parameters", "levenberg",
-                            "max_step", "max_dtheta", "tolerance", "baseline_radius", "baseline_k"});
-      });
+      .def("__repr__", [](const OptimizerSettings& s) { return declared_repr(s); });
+  def_declared_fields(cls);
 }
 
 void bind_optimize_method(py::class_<SpringPathOptimizer>& cls) {
@@ -94,56 +78,18 @@ void bind_optimizer(py::module_& m) {
              "the baseline (Motoyashiki et al.): shape-blind compression springs on each robot point")
       .value("none", ObstacleModel::none, "springs only")
       .value("adaptive", ObstacleModel::adaptive, "issue 12: adapted coefficients, self-check, escalation");
-  py::enum_<IterationOrder>(m, "IterationOrder", "How the Newton iterations are ordered over the pathway points.")
-      .value("point_major", IterationOrder::point_major, "all iterations on point i, then point i + 1")
-      .value("sweep_major", IterationOrder::sweep_major, "Gauss-Seidel sweeps over all interior points");
+  bind_enum<IterationOrder>(m);
 
   py::class_<OptimizerSettings> settings(m, "OptimizerSettings", R"doc(
-Settings of SpringPathOptimizer. Defaults are the paper's where it gives them.
-
-Attributes
-----------
-k : float
-    Spring constant (Eq. 6), > 0, non-dimensional (U = k/2 (l - l0)^2 in m^2). Paper: 3.
-iterations : int
-    Newton iterations per pathway point, >= 1. Paper: 30.
-order : IterationOrder
-    sweep_major (default) or point_major.
-model : ObstacleModel
-    hyperelliptic (default), compression_spring (baseline) or none.
-levenberg : float
-    Levenberg term relative to k added to the spring Hessian, > 0.
-max_step : float
-    Bound on |dP| of one update [m], > 0.
-max_dtheta : float
-    Bound on |dtheta| of one update [rad], > 0.
-tolerance : float
-    Converged when the largest move of a sweep is <= tolerance [m], >= 0.
-baseline_radius, baseline_k : float
-    The baseline's influence radius r0 [m] > 0 and spring constant k_c >= 0 (push = k_c (r0 - r) [m]).
+Settings of SpringPathOptimizer. Defaults are the paper's where it gives them (k = 3, 30
+iterations); the model chooses the method: hyperelliptic (default), compression_spring
+(baseline), none or adaptive.
 )doc");
   bind_settings_fields(settings);
 
-  py::class_<OptimizerResult>(m, "OptimizerResult", "Result of SpringPathOptimizer.optimize.")
-      .def_readonly("P", &OptimizerResult::P, "(N, 2) robot 1's pathway points [m]")
-      .def_readonly("Q", &OptimizerResult::Q, "(N, 2) robot 2's pathway points [m]")
-      .def_readonly("theta", &OptimizerResult::theta, "(N,) object headings, continuous [rad]")
-      .def_readonly("object_poses", &OptimizerResult::object_poses, "(N, 3) object centre (x, y) [m] and heading [rad]")
-      .def_readonly("repulsion", &OptimizerResult::repulsion, "(N, 2) final normalised push per pose, world [m], as the model defines it (none: zero)")
-      .def_readonly("min_distance", &OptimizerResult::min_distance, "(N,) smallest distance per final pose: d (hyperelliptic), r [m] (compression_spring), +inf (none)")
-      .def_readonly("updates", &OptimizerResult::updates, "point updates made")
-      .def_readonly("sweeps", &OptimizerResult::sweeps, "sweeps made")
-      .def_readonly("spring_energy", &OptimizerResult::spring_energy, "final spring energy of P and Q [m^2]")
-      .def_readonly("max_move_last_sweep", &OptimizerResult::max_move_last_sweep, "largest move in the last sweep [m]")
-      .def_readonly("converged", &OptimizerResult::converged, "max_move_last_sweep <= tolerance")
-      .def_readonly("active_points", &OptimizerResult::active_points, "most pushing points (springs for compression_spring, 0 for none) at one final pose")
-      .def_readonly("smallest_distance", &OptimizerResult::smallest_distance, "min of min_distance")
-      .def_readonly("attempts", &OptimizerResult::attempts, "adaptive: every attempt, in order (empty otherwise)")
-      .def_readonly("certified_attempt", &OptimizerResult::certified_attempt,
-                    "adaptive: index of the certified attempt returned, -1 if none certified")
-      .def_readonly("returned_attempt", &OptimizerResult::returned_attempt,
-                    "adaptive: index of the attempt returned (best clearance if none certified), -1 otherwise")
-      .def_readonly("correction_seconds", &OptimizerResult::correction_seconds, "adaptive: wall time [s]")
+  py::class_<OptimizerResult> result(m, "OptimizerResult", "Result of SpringPathOptimizer.optimize.");
+  def_declared_fields(result, false);
+  result
       .def("__repr__", [](const OptimizerResult& r) {
         return "OptimizerResult(N=" + std::to_string(r.P.rows()) + ", updates=" + std::to_string(r.updates) +
                ", spring_energy=" + std::to_string(r.spring_energy) + ", max_move_last_sweep=" +

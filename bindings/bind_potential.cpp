@@ -1,5 +1,7 @@
 // Bindings for HyperellipticPotential, NetRepulsion and Normalization.
 #include "common.hpp"
+#include "declared.hpp"
+#include "method/method_fields.hpp"
 #include "hyperspring/method/hyperelliptic_potential.hpp"
 
 #include <optional>
@@ -142,10 +144,7 @@ void bind_potential_properties(py::class_<HyperellipticPotential>& cls) {
 }  // namespace
 
 void bind_potential(py::module_& m) {
-  py::enum_<Normalization>(m, "Normalization", "How the summed push of the obstacle points is normalised.")
-      .value("active", Normalization::active, "divide by the points with d <= d_min (default)")
-      .value("all_points", Normalization::all_points, "divide by every obstacle point (the paper's literal text)")
-      .value("sum", Normalization::sum, "no division");
+  bind_enum<Normalization>(m);
 
   py::class_<NetRepulsion>(m, "NetRepulsion", "Normalised net push of a set of obstacle points on the object.")
       .def_readonly("force", &NetRepulsion::force, "(2,) normalised total push, world frame [m]")
@@ -160,27 +159,16 @@ void bind_potential(py::module_& m) {
                ", min_distance=" + std::to_string(r.min_distance) + ")";
       });
 
-  py::class_<PotentialParams>(m, "PotentialParams", R"doc(
+  py::class_<PotentialParams> params(m, "PotentialParams", R"doc(
 Parameters of the hyperelliptic potential (Eqs. 1-5); keywords set fields. Defaults are the paper's.
 
 Attributes: length, width [m] > 0; n >= 1; B [m] >= 0; 0 < d_max <= d_min; s1, s2, robot_distance
 (optional, [m]); normalization (Normalization). In a Scene, length, width, s1, s2 and
 robot_distance are taken from Scene.object.
-)doc")
-      .def(py::init([](const py::kwargs& kw) { return from_kwargs<PotentialParams>(kw, "PotentialParams"); }))
-      .HS_RW(PotentialParams, length, "L [m], > 0")
-      .HS_RW(PotentialParams, width, "H [m], > 0")
-      .HS_RW(PotentialParams, n, "shape exponent (Eq. 1), >= 1")
-      .HS_RW(PotentialParams, B, "push coefficient (Eq. 4) [m], >= 0")
-      .HS_RW(PotentialParams, d_max, "saturation bound of d (Eq. 4), > 0")
-      .HS_RW(PotentialParams, d_min, "cut-off of d (Eq. 4), >= d_max")
-      .HS_RW(PotentialParams, s1, "support of robot 1 [m] or None")
-      .HS_RW(PotentialParams, s2, "support of robot 2 [m] or None")
-      .HS_RW(PotentialParams, robot_distance, "C [m] or None")
-      .HS_RW(PotentialParams, normalization, "Normalization")
-      .def("__repr__", [](const PotentialParams& p) {
-        return fields_repr(p, "PotentialParams", {"length", "width", "n", "B", "d_max", "d_min", "normalization"});
-      });
+)doc");
+  params.def(py::init([](const py::kwargs& kw) { return from_kwargs<PotentialParams>(kw, "PotentialParams"); }))
+      .def("__repr__", [](const PotentialParams& p) { return declared_repr(p); });
+  def_declared_fields(params);
 
   py::class_<HyperellipticPotential> cls(m, "HyperellipticPotential", R"doc(
 Hyperelliptic approximation of the carried L x H rectangle and its repulsion (Eqs. 1-5).

@@ -1,6 +1,8 @@
 // Bindings for what the simulator's sensors produce: LaserScan (ROS conventions) and
 // OdometryDrift. Registered by bind_simulator before the types that return them.
 #include "common.hpp"
+#include "declared.hpp"
+#include "sim/result_fields.hpp"
 #include "hyperspring/sim/laser_scan.hpp"
 #include "hyperspring/sim/simulator.hpp"
 
@@ -63,19 +65,7 @@ len(ranges) = (angle_max - angle_min) / angle_increment + 1. Bad values raise Va
           py::arg("true_pose"), "true pose + accumulated error")
       .def_property_readonly("error", &OdometryDrift::error, "(3,) accumulated error");
 
-  py::enum_<EventKind>(m, "EventKind", "What happened at a SimulationEvent.")
-      .value("object_collision", EventKind::object_collision, "object clearance fell to <= 0")
-      .value("robot_collision", EventKind::robot_collision, "a robot's clearance fell to <= 0")
-      .value("dropped", EventKind::dropped, "formation error or joint force past its threshold")
-      .value("goal_reached", EventKind::goal_reached, "the robots believe the object is at the goal")
-      .value("timeout", EventKind::timeout, "simulated time ran out")
-      .value("stopped", EventKind::stopped, "request_stop() or stop_on_collision")
-      .value("emergency_stop", EventKind::emergency_stop, "the safety monitor stopped the robots (see safety_log)")
-      .value("aborted", EventKind::aborted, "the safety monitor ended the run, object held (see safety_log)")
-      .value("uncertified_slowdown", EventKind::uncertified_slowdown,
-             "adaptive: a replan certified nothing; the robots follow the best path slowly")
-      .value("uncertified_stop", EventKind::uncertified_stop,
-             "adaptive: stopped short of the uncertified path's first unclear pose, waiting for a replan");
+  bind_enum<EventKind>(m);
 }
 
 }  // namespace hyperspring::bindings

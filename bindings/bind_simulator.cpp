@@ -6,6 +6,9 @@
 
 #include "bind_localization.hpp"
 #include "common.hpp"
+#include "declared.hpp"
+#include "sim/result_fields.hpp"
+#include "sim/scene_fields.hpp"
 #include "cancellation.hpp"
 #include "hyperspring/sim/laser_scan.hpp"
 #include "hyperspring/sim/scene.hpp"
@@ -18,13 +21,7 @@ namespace {
 namespace {
 
 void bind_workspace_and_obstacles(py::module_& m) {
-  py::class_<Workspace>(m, "Workspace", "Rectangular workspace [m]; with walls, four boxes just outside it are obstacles.")
-      .def(py::init([](const py::kwargs& kw) { return from_kwargs<Workspace>(kw, "Workspace"); }))
-      .HS_XY(Workspace, lower, "(2,) lower-left corner [m]")
-      .HS_XY(Workspace, upper, "(2,) upper-right corner [m], > lower")
-      .HS_RW(Workspace, walls, "bool: add physical walls around the workspace")
-      .HS_RW(Workspace, wall_thickness, "[m], >= 0.05")
-      .def("__repr__", [](const Workspace& w) { return fields_repr(w, "Workspace", {"lower", "upper", "walls", "wall_thickness"}); });
+  bind_declared<Workspace>(m, "Rectangular workspace [m]; with walls, four boxes just outside it are obstacles.");
 
   py::class_<BoxObstacle>(m, "BoxObstacle", "A box obstacle: centre (2,) [m], full sizes size_x, size_y [m] > 0, rotation theta [rad].")
       .def(py::init([](ArrayLike center, double size_x, double size_y, double theta) {
@@ -82,125 +79,26 @@ Occupied grid cells are merged into boxes (merge_occupied_cells).
 }
 
 void bind_object_and_robot(py::module_& m) {
-  py::class_<ObjectSpec>(m, "ObjectSpec", "The carried L x H rectangle and its supports s1 < s2 on its x-axis [m].")
-      .def(py::init([](const py::kwargs& kw) { return from_kwargs<ObjectSpec>(kw, "ObjectSpec"); }))
-      .HS_RW(ObjectSpec, length, "L [m], > 0")
-      .HS_RW(ObjectSpec, width, "H [m], > 0")
-      .HS_RW(ObjectSpec, mass, "[kg], > 0")
-      .HS_RW(ObjectSpec, s1, "support of robot 1 [m], in [-L/2, L/2]")
-      .HS_RW(ObjectSpec, s2, "support of robot 2 [m], s1 < s2 <= L/2")
-      .def("__repr__", [](const ObjectSpec& o) { return fields_repr(o, "ObjectSpec", {"length", "width", "mass", "s1", "s2"}); });
-
-  using DD = DifferentialDriveSpec;
-  py::class_<DD>(m, "DifferentialDriveSpec", "drive='differential_offset': wheels on one axle, support e ahead of it.")
-      .def(py::init([](const py::kwargs& kw) { return from_kwargs<DD>(kw, "DifferentialDriveSpec"); }))
-      .HS_RW(DD, wheel_base, "[m], > 0").HS_RW(DD, wheel_radius, "[m], > 0")
-      .HS_RW(DD, max_wheel_speed, "[rad/s], > 0").HS_RW(DD, max_wheel_acceleration, "[rad/s^2], > 0")
-      .HS_RW(DD, offset, "e: support ahead of the axle [m], > 0")
-      .def("__repr__", [](const DD& d) {
-        return fields_repr(d, "DifferentialDriveSpec",
-                           {"wheel_base", "wheel_radius", "max_wheel_speed", "max_wheel_acceleration", "offset"});
-      });
-  py::class_<RobotSpec>(m, "RobotSpec", "Both robots: omnidirectional discs or off-axle differential drives.")
-      .def(py::init([](const py::kwargs& kw) { return from_kwargs<RobotSpec>(kw, "RobotSpec"); }))
-      .HS_RW(RobotSpec, radius, "footprint radius [m], > 0")
-      .HS_RW(RobotSpec, mass, "[kg], > 0")
-      .HS_RW(RobotSpec, max_speed, "[m/s], > 0")
-      .HS_RW(RobotSpec, max_acceleration, "[m/s^2], > 0")
-      .HS_RW(RobotSpec, drive, "robot model: 'omni' or 'differential_offset'")
-      .HS_RW(RobotSpec, differential, "DifferentialDriveSpec (drive='differential_offset')")
-      .def("__repr__", [](const RobotSpec& r) {
-        return fields_repr(r, "RobotSpec", {"radius", "mass", "max_speed", "max_acceleration", "drive", "differential"});
-      });
+  bind_declared<ObjectSpec>(m, "The carried L x H rectangle and its supports s1 < s2 on its x-axis [m].");
+  bind_declared<DifferentialDriveSpec>(m, "drive='differential_offset': wheels on one axle, support e ahead of it.");
+  bind_declared<RobotSpec>(m, "Both robots: omnidirectional discs or off-axle differential drives.");
 }
 
 void bind_sensor_and_control_settings(py::module_& m) {
-  // Deliberately parallel (binding boilerplate, one field per line): every settings struct is bound
-  // the same way -- keyword init from the struct's defaults, one HS_RW per field, a fields repr --
-  // as PotentialParams in bind_potential.cpp and the settings in bind_optimizer.cpp.
-  py::class_<LaserSettings>(m, "LaserSettings", R"doc(
+  bind_declared<LaserSettings>(m, R"doc(
 The laser at each robot's centre (ROS LaserScan conventions). Defaults: the paper's 360 deg,
 1000 beams (0.36 deg), 4.0 m, no noise.
-
-Attributes: beams (>= 1); angle_min [rad]; angle_increment [rad] > 0; range_min [m] >= 0;
-range_max [m] > range_min; noise_std [m] >= 0 (Gaussian); dropout_probability in [0, 1).
-)doc")
-      .def(py::init([](const py::kwargs& kw) { return from_kwargs<LaserSettings>(kw, "LaserSettings"); }))
-      .HS_RW(LaserSettings, beams, "number of beams, >= 1")
-      .HS_RW(LaserSettings, angle_min, "angle of beam 0, sensor frame [rad]")
-      .HS_RW(LaserSettings, angle_increment, "[rad], > 0; (beams - 1) * angle_increment < 2 pi")
-      .HS_RW(LaserSettings, range_min, "[m], >= 0; closer returns are -inf")
-      .HS_RW(LaserSettings, range_max, "[m], > range_min; no return is +inf")
-      .HS_RW(LaserSettings, noise_std, "Gaussian range noise [m], >= 0")
-      .HS_RW(LaserSettings, dropout_probability, "chance of no return per beam, in [0, 1)")
-      .def("__repr__", [](const LaserSettings& l) {
-        return fields_repr(l, "LaserSettings",
-                           {"beams", "angle_min", "angle_increment", "range_min", "range_max", "noise_std", "dropout_probability"});
-      });
-
+)doc");
   bind_localization_enums(m);
-
-  py::class_<LocalizationSettings>(m, "LocalizationSettings",
-                                   "Odometry drift (random walk, std sigma*sqrt(distance); zero: exact) and map correction.")
-      .def(py::init([](const py::kwargs& kw) { return from_kwargs<LocalizationSettings>(kw, "LocalizationSettings"); }))
-      .HS_RW(LocalizationSettings, drift_xy, "sigma for x and y [m/sqrt(m)], >= 0")
-      .HS_RW(LocalizationSettings, drift_theta, "sigma for theta [rad/sqrt(m)], >= 0")
-      .HS_RW(LocalizationSettings, model, "LocalizationModel (default map_correction)")
-      .HS_RW(LocalizationSettings, correction_rate, "map registrations per second and robot [Hz], > 0, <= control_rate")
-      .HS_RW(LocalizationSettings, correction_beam_stride, "registration scan uses every k-th beam, >= 1")
-      .HS_RW(LocalizationSettings, correction_min_points, "fewer matched returns: odometry kept, >= 3")
-      .HS_RW(LocalizationSettings, correction_max_distance, "correspondence gate to the prior map [m], > 0")
-      .HS_RW(LocalizationSettings, correction_min_inlier_fraction, "matched/valid returns below this: map wrong here, in [0, 1]")
-      .def("__repr__", [](const LocalizationSettings& l) {
-        return fields_repr(l, "LocalizationSettings",
-                           {"drift_xy", "drift_theta", "model", "correction_rate", "correction_beam_stride",
-                            "correction_min_points", "correction_max_distance", "correction_min_inlier_fraction"});
-      });
-
-  py::class_<ControllerSettings>(m, "ControllerSettings", "Tracking, replanning and goal tolerances (docs/simulator.md).")
-      .def(py::init([](const py::kwargs& kw) { return from_kwargs<ControllerSettings>(kw, "ControllerSettings"); }))
-      .HS_RW(ControllerSettings, control_rate, "[Hz], > 0, <= simulation.physics_rate")
-      .HS_RW(ControllerSettings, replan_rate, "scans + path corrections per second [Hz], <= control_rate")
-      .HS_RW(ControllerSettings, cruise_speed, "reference speed at the faster robot [m/s], <= robot.max_speed")
-      .HS_RW(ControllerSettings, kp, "position gain [1/s], > 0")
-      .HS_RW(ControllerSettings, lookahead, "the reference waits while a robot lags more than this [m], > 0")
-      .HS_RW(ControllerSettings, goal_tolerance, "[m], > 0")
-      .HS_RW(ControllerSettings, goal_heading_tolerance, "[rad], > 0")
-      .HS_RW(ControllerSettings, cull_margin, "extra reach when culling scan points [m], >= 0")
-      .HS_RW(ControllerSettings, point_spacing, "thin scan points to one per cell of this size [m], >= 0 (0: all)")
-      .HS_RW(ControllerSettings, warm_start, "replan from the last corrected path (True) or the preplanned one (False)")
-      .HS_RW(ControllerSettings, formation, "FormationControl (default automatic)")
-      .HS_RW(ControllerSettings, relative_heading_noise, "std of the supports' relative-heading reading [rad], >= 0")
-      .HS_RW(ControllerSettings, compliance, "command += compliance * axial support force [m/(s N)], >= 0")
-      .def("__repr__", [](const ControllerSettings& c) {
-        return fields_repr(c, "ControllerSettings",
-                           {"control_rate", "replan_rate", "cruise_speed", "kp", "lookahead", "goal_tolerance",
-                            "goal_heading_tolerance", "cull_margin", "point_spacing", "warm_start", "formation",
-                            "relative_heading_noise", "compliance"});
-      });
-
-  py::class_<SimulationSettings>(m, "SimulationSettings", "Physics rate, time limit, drop thresholds.")
-      .def(py::init([](const py::kwargs& kw) { return from_kwargs<SimulationSettings>(kw, "SimulationSettings"); }))
-      .HS_RW(SimulationSettings, physics_rate, "[Hz], >= controller.control_rate")
-      .HS_RW(SimulationSettings, velocity_iterations, "Box2D solver iterations, >= 1")
-      .HS_RW(SimulationSettings, position_iterations, ">= 1")
-      .HS_RW(SimulationSettings, timeout, "simulated time limit [s], > 0")
-      .HS_RW(SimulationSettings, max_formation_error, "drop threshold on | |r1 - r2| - C | [m], > 0")
-      .HS_RW(SimulationSettings, max_joint_force, "drop threshold on a support's reaction force [N], > 0")
-      .HS_RW(SimulationSettings, stop_on_collision, "bool: end the run at the first collision")
-      .def("__repr__", [](const SimulationSettings& s) {
-        return fields_repr(s, "SimulationSettings",
-                           {"physics_rate", "velocity_iterations", "position_iterations", "timeout",
-                            "max_formation_error", "max_joint_force", "stop_on_collision"});
-      });
+  bind_declared<LocalizationSettings>(
+      m, "Odometry drift (random walk, std sigma*sqrt(distance); zero: exact) and map correction.");
+  bind_declared<ControllerSettings>(m, "Tracking, replanning and goal tolerances (docs/simulator.md).");
+  bind_declared<SimulationSettings>(m, "Physics rate, time limit, drop thresholds.");
 }
 
 void bind_scene_class(py::module_& m) {
-  py::class_<PreplannedPath>(m, "PreplannedPath", "The preplanned path of a scene (read-only).")
-      .HS_RO(PreplannedPath, object_poses, "(N, 3) object centre and heading [m, rad]")
-      .HS_RO(PreplannedPath, P, "(N, 2) robot 1's pathway points [m]")
-      .HS_RO(PreplannedPath, Q, "(N, 2) robot 2's pathway points [m]")
-      .HS_RO(PreplannedPath, theta, "(N,) headings [rad]");
+  py::class_<PreplannedPath> preplanned(m, "PreplannedPath", "The preplanned path of a scene (read-only).");
+  def_declared_fields(preplanned, false);
 
   py::class_<Scene>(m, "Scene", R"doc(
 A simulation scene. Every field is a keyword of the constructor and read/write.
@@ -280,12 +178,9 @@ void bind_scene(py::module_& m) {
 namespace {
 
 void bind_events_and_state(py::module_& m) {
-  py::class_<SimulationEvent>(m, "SimulationEvent", "An event: time [s], kind, position (2,) [m], robot (-1: none), value.")
-      .HS_RO(SimulationEvent, time, "[s]")
-      .HS_RO(SimulationEvent, kind, "EventKind")
-      .HS_RO(SimulationEvent, position, "(2,) witness point or object centre [m]")
-      .HS_RO(SimulationEvent, robot, "0 or 1 for robot events, else -1")
-      .HS_RO(SimulationEvent, value, "clearance [m], formation error [m] or force [N] that triggered it")
+  py::class_<SimulationEvent> event(m, "SimulationEvent", "An event: time [s], kind, position (2,) [m], robot (-1: none), value.");
+  def_declared_fields(event, false);
+  event
       .def("__repr__", [](const SimulationEvent& e) {
         return "SimulationEvent(time=" + std::to_string(e.time) + ", kind=" +
                py::repr(py::cast(e.kind)).cast<std::string>() + ", position=(" + std::to_string(e.position.x()) +
@@ -315,17 +210,13 @@ void bind_events_and_state(py::module_& m) {
       .HS_RO(SimulationState, dropped, "")
       .HS_RO(SimulationState, localization_rejected, "robots whose map registration was rejected this period");
 
-  py::class_<ReplanRecord>(m, "ReplanRecord", "One path correction.")
-      .HS_RO(ReplanRecord, time, "[s]")
-      .HS_RO(ReplanRecord, P, "(M, 2) robot 1's pathway points [m]")
-      .HS_RO(ReplanRecord, Q, "(M, 2) robot 2's pathway points [m]")
-      .HS_RO(ReplanRecord, theta, "(M,) headings [rad]")
-      .HS_RO(ReplanRecord, obstacle_points, "scan points given to the optimiser")
-      .HS_RO(ReplanRecord, active_points, "points with a push on the final path")
-      .HS_RO(ReplanRecord, wall_time, "optimiser wall time [s]")
-      .HS_RO(ReplanRecord, uncertified, "adaptive: nothing certified; followed slowly up to stop_parameter")
-      .HS_RO(ReplanRecord, unclear_parameter, "path parameter [points] where the clearance vs the scan is first <= 0 (inf: nowhere)")
-      .HS_RO(ReplanRecord, stop_parameter, "path parameter [points] the carrot stops at (inf: no stop)");
+  py::class_<ReplanRecord> replan(m, "ReplanRecord", "One path correction.");
+  def_declared_fields(replan, false);
+  py::class_<SafetyRecord> safety(m, "SafetyRecord", "A fault that began or ended, or a reaction of the safety monitor.");
+  def_declared_fields(safety, false);
+  safety.def("__repr__", [](const SafetyRecord& r) {
+    return "SafetyRecord(" + r.what + " at " + std::to_string(r.time) + " s: " + r.detail + ")";
+  });
 }
 
 void bind_result(py::module_& m) {
@@ -335,23 +226,8 @@ t (T,) [s]; object_true, object_believed, object_reference, robot1_true, robot2_
 robot1_believed, robot2_believed (T, 3) [m, m, rad]; clearance, robot_clearance (T,) [m]
 (smallest exact clearance in each period); formation_error (T,) [m]; joint_force (T,) [N].
 )doc");
-  bind_localization_result(result);
+  def_declared_fields(result, false);
   result
-      .HS_RO(SimulationResult, t, "(T,) [s]")
-      .HS_RO(SimulationResult, object_true, "(T, 3)")
-      .HS_RO(SimulationResult, object_believed, "(T, 3)")
-      .HS_RO(SimulationResult, object_reference, "(T, 3)")
-      .HS_RO(SimulationResult, robot1_true, "(T, 3)")
-      .HS_RO(SimulationResult, robot2_true, "(T, 3)")
-      .HS_RO(SimulationResult, robot1_believed, "(T, 3)")
-      .HS_RO(SimulationResult, robot2_believed, "(T, 3)")
-      .HS_RO(SimulationResult, clearance, "(T,) [m]")
-      .HS_RO(SimulationResult, robot_clearance, "(T,) [m]")
-      .HS_RO(SimulationResult, formation_error, "(T,) [m]")
-      .HS_RO(SimulationResult, joint_force, "(T,) [N]")
-      .HS_RO(SimulationResult, preplanned, "PreplannedPath")
-      .HS_RO(SimulationResult, replans_log, "list[ReplanRecord]")
-      .HS_RO(SimulationResult, events, "list[SimulationEvent]")
       .def_property_readonly(
           "replan_paths",
           [](const SimulationResult& r) {
@@ -369,30 +245,6 @@ robot1_believed, robot2_believed (T, 3) [m, m, rad]; clearance, robot_clearance 
           },
           "(R,) time of each replan [s]")
       .def_property_readonly("replan_wall_times", &SimulationResult::replan_wall_times, "(R,) optimiser wall time [s]")
-      .HS_RO(SimulationResult, reached_goal, "the true object pose ended within the goal tolerances")
-      .HS_RO(SimulationResult, collided, "any exact clearance <= 0 (object or robot)")
-      .HS_RO(SimulationResult, object_collided, "")
-      .HS_RO(SimulationResult, robot_collided, "")
-      .HS_RO(SimulationResult, dropped, "")
-      .HS_RO(SimulationResult, timed_out, "")
-      .HS_RO(SimulationResult, stopped, "")
-      .HS_RO(SimulationResult, time, "simulated duration [s]")
-      .HS_RO(SimulationResult, path_length, "length travelled by the object's centre [m]")
-      .HS_RO(SimulationResult, min_clearance, "[m]")
-      .HS_RO(SimulationResult, min_robot_clearance, "[m]")
-      .HS_RO(SimulationResult, max_formation_error, "[m]")
-      .HS_RO(SimulationResult, max_joint_force, "[N]")
-      .HS_RO(SimulationResult, goal_position_error, "[m]")
-      .HS_RO(SimulationResult, goal_heading_error, "[rad]")
-      .HS_RO(SimulationResult, preplanned_clearance_prior, "certified clearance of the preplanned path, prior map [m]")
-      .HS_RO(SimulationResult, preplanned_clearance_true, "... against the truth [m]")
-      .HS_RO(SimulationResult, replans, "")
-      .HS_RO(SimulationResult, uncertified_replans, "adaptive: replans that certified nothing")
-      .HS_RO(SimulationResult, uncertified_stops, "adaptive: uncertified_stop events")
-      .HS_RO(SimulationResult, object_robot_contacts, "Box2D contacts object-robots (filtered: 0)")
-      .HS_RO(SimulationResult, wall_time, "[s]")
-      .HS_RO(SimulationResult, optimizer_wall_time, "[s]")
-      .HS_RO(SimulationResult, real_time_factor, "simulated time / wall time")
       .def("hash", &SimulationResult::hash, "FNV-1a 64-bit over the time series, replans and events (wall times excluded).")
       .def("summary", [](const SimulationResult& r) {
         py::dict d;

@@ -36,9 +36,10 @@ done
 echo "== shared libraries without the simulator (no Box2D) and with it: install + find_package consumers (scripts/check_shared.sh)"
 bash scripts/check_shared.sh
 
-echo "== size rules (files <= 500 lines, functions <= 80) and Python stubs in sync"
+echo "== size rules (files <= 500 lines, functions <= 80), Python stubs and field tables in sync"
 .venv/bin/python scripts/check_sizes.py
 .venv/bin/python scripts/check_stubs.py
+.venv/bin/python scripts/field_tables.py
 
 echo "== mypy on python/ and examples/ (pinned; settings in pyproject.toml)"
 .venv/bin/python -m mypy

@@ -109,11 +109,12 @@ def test_profile_section_errors_name_the_key(coefficients, method, message):
 
 
 def test_every_adaptive_setting_has_a_scenario_key(tmp_path):
-    """A field added to AdaptiveSettings without its row in src/io/adaptive_keys.cpp fails here."""
+    """Every declared AdaptiveSettings field that is a key of `adaptive:` is read from a file."""
     s = hs.AdaptiveSettings()
-    fields = re.findall(r"(\w+)=", repr(s))
-    assert "lattice" in fields and "uncertified_stop_distance" in fields
-    section = {f: getattr(s, f) for f in fields if f != "robot_radius"}
+    fields = [f["name"] for f in hs._core.fields(hs.AdaptiveSettings) if not f["key"]]
+    assert "lattice" in fields and "uncertified_stop_distance" in fields and "robot_radius" not in fields
+    assert set(re.findall(r"(\w+)=", repr(s))) == {f["name"] for f in hs._core.fields(hs.AdaptiveSettings)}
+    section = {f: getattr(s, f) for f in fields}
     sc = load_scenario(_doorway(tmp_path, {"default": "adaptive", "adaptive": section}))
     got = sc.optimizer_settings("adaptive").adaptive
     for f, v in section.items():

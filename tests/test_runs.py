@@ -1,7 +1,6 @@
 """Saved results: real EventKind members, save/load round trip, metrics identical on core and saved results."""
 from __future__ import annotations
 
-import dataclasses
 import io
 from pathlib import Path
 
@@ -25,9 +24,10 @@ def doorway_none():
     return sc, core
 
 
-def test_saved_result_has_every_series_and_summary_field():
-    names = {f.name for f in dataclasses.fields(runs.SavedResult)}
-    assert set(runs.SERIES) <= names and set(runs.SUMMARY) <= names
+def test_series_and_summary_are_declared_result_fields():
+    declared = {f["name"] for f in hs._core.fields(hs.SimulationResult)}
+    assert set(runs.SERIES) <= declared and set(runs.SUMMARY) <= declared
+    assert {"t", "joint_force", "localization_error", "localization_rejections"} <= set(runs.SERIES)
     core_names = set(dir(hs.SimulationResult))
     assert set(runs.SERIES) <= core_names and set(runs.SUMMARY) <= core_names
 

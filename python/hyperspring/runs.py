@@ -17,13 +17,12 @@ import json
 import math
 import time as _time
 import zipfile
-from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Callable, Dict, List, Optional, TextIO, Union
 
 import numpy as np
 
-from . import _core, result_files
+from . import _core, result_files, saved
 from .scenario import Scenario, load_scenario
 
 if TYPE_CHECKING:
@@ -31,8 +30,9 @@ if TYPE_CHECKING:
 
 PathLike = Union[str, Path]
 
-SERIES = ("t", "object_true", "object_believed", "object_reference", "robot1_true", "robot2_true",
-          "robot1_believed", "robot2_believed", "clearance", "robot_clearance", "formation_error", "joint_force")
+#: the declared array fields of SimulationResult (time series, one row per control step)
+SERIES = tuple(f["name"] for f in saved.declared("SimulationResult") if saved.kind(f["type"]) in ("rows", "vector"))
+#: the summary metrics reported in metrics.json and by ``summary()``
 SUMMARY = ("reached_goal", "collided", "object_collided", "robot_collided", "dropped", "timed_out", "stopped",
            "time", "path_length", "min_clearance", "min_robot_clearance", "max_formation_error", "max_joint_force",
            "goal_position_error", "goal_heading_error", "preplanned_clearance_prior", "preplanned_clearance_true",
@@ -41,108 +41,44 @@ SUMMARY = ("reached_goal", "collided", "object_collided", "robot_collided", "dro
 #: the event kinds that are collisions (metrics.json lists them)
 COLLISION_KINDS = (_core.EventKind.object_collision, _core.EventKind.robot_collision)
 
-__all__ = ["SERIES", "SUMMARY", "COLLISION_KINDS", "SavedEvent", "SavedReplan", "SavedPath", "SavedResult",
+__all__ = ["SERIES", "SUMMARY", "COLLISION_KINDS", "SavedRecord", "SavedResult",
            "ResultLike", "run_scenario", "from_simulation", "save_result", "load_result", "metrics", "succeeded",
            "scenario_of", "event_kind"]
 
 
 # --------------------------------------------------------------------------- the saved types
-@dataclass
-class SavedEvent:
-    """A ``SimulationEvent`` as saved: time [s], kind, position (2,) [m], robot (-1: none), value."""
-
-    time: float
-    kind: _core.EventKind
-    position: "NDArray[np.float64]"
-    robot: int
-    value: float
+SavedRecord = saved.SavedRecord
 
 
-@dataclass
-class SavedReplan:
-    """A ``ReplanRecord`` as saved: one path correction."""
+class SavedResult(saved.SavedRecord):
+    """A run as saved: every field ``SimulationResult`` declares, the scans and the run's metadata.
 
-    time: float
-    P: "NDArray[np.float64]"
-    Q: "NDArray[np.float64]"
-    theta: "NDArray[np.float64]"
-    obstacle_points: int
-    active_points: int
-    wall_time: float = 0.0
-
-
-@dataclass
-class SavedPath:
-    """A ``PreplannedPath`` as saved: object poses (N, 3), P, Q (N, 2), theta (N,)."""
-
-    object_poses: "NDArray[np.float64]"
-    P: "NDArray[np.float64]"
-    Q: "NDArray[np.float64]"
-    theta: "NDArray[np.float64]"
-
-
-def _array() -> "NDArray[np.float64]":
-    return np.zeros(0)
-
-
-@dataclass
-class SavedResult:
-    """A run as saved: every ``SimulationResult`` field the package reads, the scans and the run's metadata.
-
-    The time series (:data:`SERIES`) and the summary (:data:`SUMMARY`) carry the names and
-    units of ``SimulationResult``; ``events[i].kind`` is a :class:`hyperspring.EventKind`.
-    ``scan_times`` (K,) [s] and ``scan_points`` (K arrays (M_k, 2) [m]) are the scans kept for
-    the animation; ``meta`` holds scenario, scenario_file, method, seed (and quick);
-    ``scenario_yaml`` is the scenario file's text as run and ``scenario_files`` the bytes of the
-    files it refers to (maps, images, data; by path relative to its folder), so that a saved
-    result is self-contained (:mod:`hyperspring.result_files`).
+    The declared fields (``hyperspring._core.fields(SimulationResult)``) carry the names and
+    units of ``SimulationResult``; nested records (``preplanned``, ``replans_log[i]``,
+    ``events[i]``, ``safety_log[i]``) are :class:`SavedRecord` with their declared fields;
+    ``events[i].kind`` is a :class:`hyperspring.EventKind`. ``scan_times`` (K,) [s] and
+    ``scan_points`` (K arrays (M_k, 2) [m]) are the scans kept for the animation; ``meta``
+    holds scenario, scenario_file, method, seed (and quick); ``scenario_yaml`` is the scenario
+    file's text as run and ``scenario_files`` the bytes of the files it refers to (maps, images,
+    data; by path relative to its folder), so that a saved result is self-contained
+    (:mod:`hyperspring.result_files`).
     """
 
-    # Deliberately one field per line, as SimulationResult has them (bindings/bind_simulator.cpp):
-    # the repeated ``field(default_factory=_array)`` / scalar-default lines are the schema, not logic.
-    preplanned: SavedPath
-    replans_log: List[SavedReplan]
-    events: List[SavedEvent]
-    t: "NDArray[np.float64]" = field(default_factory=_array)
-    object_true: "NDArray[np.float64]" = field(default_factory=_array)
-    object_believed: "NDArray[np.float64]" = field(default_factory=_array)
-    object_reference: "NDArray[np.float64]" = field(default_factory=_array)
-    robot1_true: "NDArray[np.float64]" = field(default_factory=_array)
-    robot2_true: "NDArray[np.float64]" = field(default_factory=_array)
-    robot1_believed: "NDArray[np.float64]" = field(default_factory=_array)
-    robot2_believed: "NDArray[np.float64]" = field(default_factory=_array)
-    clearance: "NDArray[np.float64]" = field(default_factory=_array)
-    robot_clearance: "NDArray[np.float64]" = field(default_factory=_array)
-    formation_error: "NDArray[np.float64]" = field(default_factory=_array)
-    joint_force: "NDArray[np.float64]" = field(default_factory=_array)
-    reached_goal: bool = False
-    collided: bool = False
-    object_collided: bool = False
-    robot_collided: bool = False
-    dropped: bool = False
-    timed_out: bool = False
-    stopped: bool = False
-    time: float = 0.0
-    path_length: float = 0.0
-    min_clearance: float = math.inf
-    min_robot_clearance: float = math.inf
-    max_formation_error: float = 0.0
-    max_joint_force: float = 0.0
-    goal_position_error: float = 0.0
-    goal_heading_error: float = 0.0
-    preplanned_clearance_prior: float = math.inf
-    preplanned_clearance_true: float = math.inf
-    replans: int = 0
-    uncertified_replans: int = 0
-    uncertified_stops: int = 0
-    wall_time: float = 0.0
-    optimizer_wall_time: float = 0.0
-    real_time_factor: float = 0.0
-    scan_times: "NDArray[np.float64]" = field(default_factory=_array)
-    scan_points: List["NDArray[np.float64]"] = field(default_factory=list)
-    meta: Dict[str, Any] = field(default_factory=dict)
-    scenario_yaml: str = ""
-    scenario_files: Dict[str, bytes] = field(default_factory=dict)
+    scan_times: "NDArray[np.float64]"
+    scan_points: List["NDArray[np.float64]"]
+    meta: Dict[str, Any]
+    scenario_yaml: str
+    scenario_files: Dict[str, bytes]
+
+    def __init__(self, *, scan_times: "Optional[ArrayLike]" = None,
+                 scan_points: "Optional[List[NDArray[np.float64]]]" = None, meta: Optional[Dict[str, Any]] = None,
+                 scenario_yaml: str = "", scenario_files: Optional[Dict[str, bytes]] = None, **values: Any) -> None:
+        super().__init__("SimulationResult", **values)
+        self.scan_times = np.asarray(scan_times if scan_times is not None else np.zeros(0), dtype=float)
+        self.scan_points = list(scan_points or [])
+        self.meta = dict(meta or {})
+        self.scenario_yaml = scenario_yaml
+        self.scenario_files = dict(scenario_files or {})
 
     def summary(self) -> Dict[str, Any]:
         """The summary metrics (:data:`SUMMARY`) as plain Python values."""
@@ -275,15 +211,6 @@ def run_scenario(scenario: Scenario, method: Optional[str] = None, *, progress: 
 
 def from_simulation(res: ResultLike, scenario: Optional[Scenario] = None, method: Optional[str] = None) -> SavedResult:
     """A :class:`SavedResult` holding copies of a ``SimulationResult`` (or of another SavedResult)."""
-    pre = res.preplanned
-    preplanned = SavedPath(object_poses=np.array(pre.object_poses, dtype=float), P=np.array(pre.P, dtype=float),
-                           Q=np.array(pre.Q, dtype=float), theta=np.array(pre.theta, dtype=float))
-    replans = [SavedReplan(time=float(r.time), P=np.array(r.P, dtype=float), Q=np.array(r.Q, dtype=float),
-                           theta=np.array(r.theta, dtype=float), obstacle_points=int(r.obstacle_points),
-                           active_points=int(r.active_points), wall_time=float(getattr(r, "wall_time", 0.0)))
-               for r in res.replans_log]
-    events = [SavedEvent(time=float(e.time), kind=event_kind(e.kind), position=np.array(e.position, dtype=float),
-                         robot=int(e.robot), value=float(e.value)) for e in res.events]
     meta: Dict[str, Any] = dict(getattr(res, "meta", {}))
     text = str(getattr(res, "scenario_yaml", ""))
     files: Dict[str, bytes] = dict(getattr(res, "scenario_files", {}))
@@ -293,10 +220,8 @@ def from_simulation(res: ResultLike, scenario: Optional[Scenario] = None, method
                     seed=scenario.seed)
         text = source.read_text() if source.is_file() else text
         files = result_files.collect(source) if source.is_file() else files
-    values: Dict[str, Any] = {k: np.array(getattr(res, k), dtype=np.float64) for k in SERIES}
-    values.update({k: _plain(getattr(res, k)) for k in SUMMARY})
-    return SavedResult(preplanned=preplanned, replans_log=replans, events=events, meta=meta, scenario_yaml=text,
-                       scenario_files=files, **values)
+    return SavedResult(meta=meta, scenario_yaml=text, scenario_files=files,
+                       **saved.copy_fields(res, "SimulationResult"))
 
 
 def succeeded(result: ResultLike) -> bool:
@@ -325,42 +250,20 @@ def metrics(result: ResultLike, scenario: Optional[Scenario] = None, method: Opt
 
 # --------------------------------------------------------------------------- npz I/O
 def save_result(path: PathLike, result: SavedResult) -> Path:
-    """Write a run to ``path`` (.npz): time series, summary, preplanned path, replans, events (kinds by name), scans."""
+    """Write a run to ``path`` (.npz): every declared field (:mod:`hyperspring.saved`), the scans and the metadata."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    data: Dict[str, np.ndarray] = {f"series_{k}": np.asarray(getattr(result, k), dtype=float) for k in SERIES}
-    for k in ("object_poses", "P", "Q", "theta"):
-        data[f"pre_{k}"] = np.asarray(getattr(result.preplanned, k))
-    rl = result.replans_log
-    data["replan_time"] = np.array([r.time for r in rl], dtype=float)
-    data["replan_count"] = np.array([len(r.theta) for r in rl], dtype=np.int64)
-    data["replan_obstacle_points"] = np.array([r.obstacle_points for r in rl], dtype=np.int64)
-    data["replan_active_points"] = np.array([r.active_points for r in rl], dtype=np.int64)
-    data["replan_wall_time"] = np.array([r.wall_time for r in rl], dtype=float)
-    for k in ("P", "Q"):
-        data[f"replan_{k}"] = np.vstack([getattr(r, k) for r in rl]) if rl else np.zeros((0, 2))
-    data["replan_theta"] = np.concatenate([r.theta for r in rl]) if rl else np.zeros(0)
-    ev = result.events
-    data["event_time"] = np.array([e.time for e in ev], dtype=float)
-    data["event_kind"] = np.array([event_kind(e.kind).name for e in ev], dtype="U24")
-    data["event_position"] = np.array([e.position for e in ev], dtype=float).reshape(-1, 2)
-    data["event_robot"] = np.array([e.robot for e in ev], dtype=np.int64)
-    data["event_value"] = np.array([e.value for e in ev], dtype=float)
+    data, scalars = saved.columns(result, "SimulationResult")
     data["scan_times"] = np.asarray(result.scan_times, dtype=float)
     data["scan_count"] = np.array([len(s) for s in result.scan_points], dtype=np.int64)
     data["scan_points"] = np.vstack(result.scan_points) if result.scan_points else np.zeros((0, 2))
-    data["summary_json"] = np.array(json.dumps(result.summary()))
+    data["summary_json"] = np.array(json.dumps(scalars))
     data["meta_json"] = np.array(json.dumps(result.meta))
     data["scenario_yaml"] = np.array(result.scenario_yaml)
     data.update(result_files.pack(result.scenario_files))
     write: Callable[..., None] = np.savez_compressed  # (its stub types every keyword as allow_pickle's bool)
     write(path, **data)
     return path
-
-
-def _split(flat: np.ndarray, counts: np.ndarray) -> List[np.ndarray]:
-    offs = np.concatenate([[0], np.cumsum(counts)]).astype(int)
-    return [flat[offs[i]:offs[i + 1]] for i in range(len(counts))]
 
 
 def load_result(path: PathLike) -> SavedResult:
@@ -383,28 +286,14 @@ def _read_saved(z: Any, path: Path) -> SavedResult:
     """The arrays of an open result file as a SavedResult (load_result maps any failure to ValueError)."""
     if "meta_json" not in z.files:
         raise ValueError(f"{path}: not a hyperspring result (no meta_json)")
-    pre = SavedPath(**{k: z[f"pre_{k}"] for k in ("object_poses", "P", "Q", "theta")})
-    counts = z["replan_count"]
-    walls = z["replan_wall_time"] if "replan_wall_time" in z.files else np.zeros(len(counts))
-    Ps, Qs, ths = (_split(z[f"replan_{k}"], counts) for k in ("P", "Q", "theta"))
-    replans = [SavedReplan(time=float(z["replan_time"][i]), P=Ps[i], Q=Qs[i], theta=ths[i],
-                           obstacle_points=int(z["replan_obstacle_points"][i]),
-                           active_points=int(z["replan_active_points"][i]), wall_time=float(walls[i]))
-               for i in range(len(counts))]
-    events = [SavedEvent(time=float(z["event_time"][i]), kind=event_kind(str(z["event_kind"][i])),
-                         position=z["event_position"][i], robot=int(z["event_robot"][i]),
-                         value=float(z["event_value"][i])) for i in range(len(z["event_time"]))]
     summary = json.loads(str(z["summary_json"]))
     meta = json.loads(str(z["meta_json"]))
     if not isinstance(meta, dict) or not isinstance(meta.get("method"), str) or not isinstance(summary, dict):
         raise ValueError(f"{path}: not a hyperspring result (meta_json has no method, or summary_json is not a table)")
-    values: Dict[str, Any] = {k: z[f"series_{k}"] for k in SERIES if f"series_{k}" in z.files}
-    values.update({k: summary[k] for k in SUMMARY if k in summary})
-    return SavedResult(preplanned=pre, replans_log=replans, events=events, scan_times=z["scan_times"],
-                       scan_points=_split(z["scan_points"], z["scan_count"]),
+    return SavedResult(scan_times=z["scan_times"], scan_points=saved.split(z["scan_points"], z["scan_count"]),
                        meta=meta,
                        scenario_yaml=str(z["scenario_yaml"]) if "scenario_yaml" in z.files else "",
-                       scenario_files=result_files.unpack(z), **values)
+                       scenario_files=result_files.unpack(z), **saved.read_columns(z, summary, "SimulationResult"))
 
 
 def scenario_of(result: SavedResult) -> Scenario:

@@ -1,19 +1,17 @@
 // The scenario file's `faults:` list and `safety:` section (issue 15; faults.hpp,
 // docs/reliability.md "Fault injection"). Types and allowed keys are checked here;
 // the ranges are Scene::validate's (fault_validation.cpp), with the same key paths.
-#include <algorithm>
 #include <limits>
 #include <string>
 #include <vector>
 
+#include "io/field_reader.hpp"
 #include "io/scenario_parts.hpp"
+#include "sim/fault_fields.hpp"
 
 namespace hyperspring::io::detail {
 
 namespace {
-
-const std::vector<std::string> kKinds = {"laser_blackout", "laser_dropout",     "wheel_stall",
-                                         "wheel_slowdown", "localization_jump", "obstacle_appears"};
 
 std::vector<std::string> allowed_keys(FaultKind kind) {
   std::vector<std::string> keys = {"kind", "start"};
@@ -39,8 +37,7 @@ FaultSpec read_fault(const Reader& r, const YAML::Node& v, const std::string& pa
   if (!v.IsDefined() || !v.IsMap()) r.fail(path, "a mapping with keys kind, start, ...", v);
   const YAML::Node& cv = v;
   FaultSpec f;
-  f.kind = static_cast<FaultKind>(
-      std::find(kKinds.begin(), kKinds.end(), r.choice(cv["kind"], join(path, "kind"), kKinds)) - kKinds.begin());
+  fields::enum_from_name(r.choice(cv["kind"], join(path, "kind"), fields::enum_names<FaultKind>()), &f.kind);
   const YAML::Node d = r.mapping(v, path, allowed_keys(f.kind), {"kind", "start"});
   const YAML::Node& cd = d;
   f.start = r.number(cd["start"], join(path, "start"), Range::non_negative());
@@ -67,24 +64,7 @@ void read_faults(const Reader& r, const YAML::Node& v, std::vector<FaultSpec>* o
 }
 
 void read_safety(const Reader& r, const YAML::Node& v, SafetySettings* out) {
-  const YAML::Node d = r.mapping(v, "safety", {"mode", "margin", "reaction_time", "blind_time", "jump_threshold",
-                                               "resume_after", "abort_after"});
-  const YAML::Node& cd = d;
-  if (cd["mode"] && kind_of(cd["mode"]) == ScalarKind::boolean) {  // YAML 1.1 reads bare on / off as booleans
-    out->mode = as_bool(cd["mode"]) ? SafetyMode::on : SafetyMode::off;
-  } else if (cd["mode"]) {
-    const std::string m = r.choice(cd["mode"], "safety.mode", {"automatic", "on", "off"});
-    out->mode = m == "on" ? SafetyMode::on : m == "off" ? SafetyMode::off : SafetyMode::automatic;
-  }
-  const auto num = [&](const char* key, double* x) {
-    if (cd[key]) *x = r.number(cd[key], join("safety", key));
-  };
-  num("margin", &out->margin);
-  num("reaction_time", &out->reaction_time);
-  num("blind_time", &out->blind_time);
-  num("jump_threshold", &out->jump_threshold);
-  num("resume_after", &out->resume_after);
-  num("abort_after", &out->abort_after);
+  read_section(r, v, "safety", out);
 }
 
 }  // namespace hyperspring::io::detail

@@ -4,7 +4,6 @@
 #pragma once
 
 #include <string>
-#include <variant>
 #include <vector>
 
 #include "hyperspring/io/scenario.hpp"
@@ -32,21 +31,12 @@ void read_optimizer(const Reader& r, const YAML::Node& v, const std::string& pat
 /// `method.baseline` keys (radius, k) into optimizer.baseline_radius, baseline_k.
 void read_baseline(const Reader& r, const YAML::Node& v, const std::string& path, OptimizerSettings* out);
 
-/// One key of the `adaptive:` section: its name (the AdaptiveSettings field's) and the field.
-struct AdaptiveKey {
-  const char* name;
-  std::variant<double AdaptiveSettings::*, int AdaptiveSettings::*, bool AdaptiveSettings::*> member;
-  bool angle = false;  ///< a number field read as an angle (radians, or a string like "20deg")
-};
-/// Every key of `method.adaptive` / `coefficients.adaptive` (adaptive_keys.cpp): all the
-/// AdaptiveSettings fields but robot_radius, which comes from robots.radius.
-const std::vector<AdaptiveKey>& adaptive_keys();
 /// `method.adaptive` (or a profile's `coefficients.adaptive`): types only; unknown keys are errors.
 /// With `allow_profiles` (scenario files) also `profiles:`, a list of hyperelliptic profile files
 /// (relative to the file) that fill AdaptiveSettings::candidates.
 void read_adaptive(const Reader& r, const YAML::Node& v, const std::string& path, AdaptiveSettings* out,
                    std::vector<std::string>* given = nullptr, bool allow_profiles = false);
-/// Copies the field named `key` (an adaptive_keys() name); false when there is none.
+/// Copies the field named `key` (a declared key of `adaptive:`); false when there is none.
 bool copy_adaptive_key(const AdaptiveSettings& from, const std::string& key, AdaptiveSettings* to);
 
 /// `faults:` (a list) and `safety:` (issue 15, scenario_faults.cpp).

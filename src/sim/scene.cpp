@@ -10,10 +10,12 @@
 #include <string>
 
 #include "hyperspring/geometry/collision_certificate.hpp"
+#include "common/field_checks.hpp"
 #include "common/validation.hpp"
 #include "method/settings_validation.hpp"
 #include "sim/scene_validation.hpp"
 #include "sim/robot_model.hpp"
+#include "sim/scene_fields.hpp"
 #include "sim/sim_geometry.hpp"
 
 namespace hyperspring {
@@ -26,7 +28,6 @@ constexpr std::size_t kMaxGridRectangles = 20'000;
 std::string idx(const std::string& base, std::size_t i) { return base + "[" + std::to_string(i) + "]"; }
 
 void positive(const std::string& name, double v) { require_positive(name.c_str(), v); }
-void non_negative(const std::string& name, double v) { require_non_negative(name.c_str(), v); }
 void finite(const std::string& name, double v) { require_finite(name.c_str(), v); }
 
 ConvexPolygon box_polygon(const BoxObstacle& b) { return make_box(b.center, b.size_x, b.size_y, b.theta); }
@@ -102,73 +103,46 @@ void validate_pose_free(const std::string& name, const Scene& s, const Pose2& po
   }
 }
 
-// The localisation model (map correction) and formation control settings.
+// The localisation model (map correction) and formation control settings: the rules beyond
+// the declared ranges (validate_closed_loop checks those).
 void validate_localization_and_formation(const Scene& scene) {
   const LocalizationSettings& l = scene.localization;
   if (l.model != LocalizationModel::open_loop_drift && l.model != LocalizationModel::map_correction)
     throw_invalid("localization.model must be open_loop_drift or map_correction, got " +
                   std::to_string(static_cast<int>(l.model)));
-  positive("localization.correction_rate", l.correction_rate);
   if (l.correction_rate > scene.controller.control_rate)
     throw_invalid("localization.correction_rate must be <= controller.control_rate, got " +
                   format_value(l.correction_rate) + " > " + format_value(scene.controller.control_rate));
-  if (l.correction_beam_stride < 1)
-    throw_invalid("localization.correction_beam_stride must be >= 1, got " + std::to_string(l.correction_beam_stride));
-  if (l.correction_min_points < 3)
-    throw_invalid("localization.correction_min_points must be >= 3, got " + std::to_string(l.correction_min_points));
-  positive("localization.correction_max_distance", l.correction_max_distance);
-  finite("localization.correction_min_inlier_fraction", l.correction_min_inlier_fraction);
-  if (l.correction_min_inlier_fraction < 0.0 || l.correction_min_inlier_fraction > 1.0)
-    throw_invalid("localization.correction_min_inlier_fraction must be in [0, 1], got " +
-                  format_value(l.correction_min_inlier_fraction));
-  const ControllerSettings& c = scene.controller;
-  const int f = static_cast<int>(c.formation);
+  const int f = static_cast<int>(scene.controller.formation);
   if (f < 0 || f > 2)
     throw_invalid("controller.formation must be automatic, independent or relative, got " + std::to_string(f));
-  non_negative("controller.relative_heading_noise", c.relative_heading_noise);
-  non_negative("controller.compliance", c.compliance);
 }
 
-// Sensors, localisation, control and timing of a scene (part of Scene::validate).
+// Sensors, localisation, control and timing of a scene (part of Scene::validate): the declared
+// ranges (sim/scene_fields.hpp), then the rules between fields.
 void validate_closed_loop(const Scene& s, const detail::SceneKeys& keys) {
   hyperspring::validate(s.laser, keys.laser.c_str());
-  non_negative("localization.drift_xy", s.localization.drift_xy);
-  non_negative("localization.drift_theta", s.localization.drift_theta);
   const ControllerSettings& c = s.controller;
+  const SimulationSettings& m = s.simulation;
   const std::string ctl = keys.controller + ".", sim = keys.simulation + ".";
-  positive(ctl + "control_rate", c.control_rate);
-  positive(ctl + "replan_rate", c.replan_rate);
+  fields::check_bounds(s.localization, "localization.");
+  fields::check_bounds(c, ctl);
+  fields::check_bounds(m, sim);
   if (c.replan_rate > c.control_rate)
     throw_invalid(ctl + "replan_rate must be <= " + ctl + "control_rate, got " + format_value(c.replan_rate) + " > " +
                   format_value(c.control_rate));
-  positive(ctl + "cruise_speed", c.cruise_speed);
   if (c.cruise_speed > s.robot.max_speed)
     throw_invalid(ctl + "cruise_speed must be <= robots.max_speed, got " + format_value(c.cruise_speed) + " > " +
                   format_value(s.robot.max_speed));
-  positive(ctl + "kp", c.kp);
-  positive(ctl + "lookahead", c.lookahead);
-  positive(ctl + "goal_tolerance", c.goal_tolerance);
-  positive(ctl + "goal_heading_tolerance", c.goal_heading_tolerance);
-  non_negative(ctl + "cull_margin", c.cull_margin);
-  non_negative(ctl + "point_spacing", c.point_spacing);
-  const SimulationSettings& m = s.simulation;
-  positive(sim + "physics_rate", m.physics_rate);
   if (m.physics_rate < c.control_rate)
     throw_invalid(ctl + "control_rate must be <= " + sim + "physics_rate, got " + format_value(c.control_rate) +
                   " > " + format_value(m.physics_rate));
   if (m.physics_rate / c.control_rate > 1000.0)
     throw_invalid(sim + "physics_rate / " + ctl + "control_rate must be <= 1000 physics steps per control step, got " +
                   format_value(m.physics_rate / c.control_rate));
-  if (m.velocity_iterations < 1 || m.velocity_iterations > 1000)
-    throw_invalid(sim + "velocity_iterations must be in [1, 1000], got " + std::to_string(m.velocity_iterations));
-  if (m.position_iterations < 1 || m.position_iterations > 1000)
-    throw_invalid(sim + "position_iterations must be in [1, 1000], got " + std::to_string(m.position_iterations));
-  positive(sim + "timeout", m.timeout);
   if (m.timeout * c.control_rate > 1e8)
     throw_invalid(sim + "timeout * " + ctl + "control_rate must be <= 1e8 control steps, got " +
                   format_value(m.timeout * c.control_rate));
-  positive(sim + "max_formation_error", m.max_formation_error);
-  positive(sim + "max_joint_force", m.max_joint_force);
 }
 
 }  // namespace
