@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AdaptiveAttempt', 'AdaptiveCandidate', 'AdaptiveSettings', 'BoxObstacle', 'CertificateResult', 'CertificateSettings', 'Circle', 'ControllerSettings', 'ConvexPolygon', 'DifferentialDriveSpec', 'EventKind', 'FaultKind', 'FaultSpec', 'FeasibilityResult', 'FormationCertificateResult', 'FormationControl', 'HeadingRule', 'HyperellipticPotential', 'IterationOrder', 'LaserScan', 'LaserSettings', 'LocalizationModel', 'LocalizationSettings', 'MAX_MAP_PIXELS', 'MapFileNotFoundError', 'NetRepulsion', 'NoPathError', 'Normalization', 'ObjectSpec', 'ObstacleModel', 'ObstacleSet', 'Obstacles', 'OccupancyGrid', 'OdometryDrift', 'OptimizerResult', 'OptimizerSettings', 'PlannerResult', 'PlannerSettings', 'PotentialParams', 'PreplannedPath', 'ProfileFile', 'ReplanRecord', 'RobotSpec', 'SafetyMode', 'SafetyRecord', 'SafetySettings', 'ScenarioError', 'ScenarioFile', 'Scene', 'Se2PlanResult', 'Se2PlannerSettings', 'Se2System', 'SimulationEvent', 'SimulationResult', 'SimulationSettings', 'SimulationState', 'Simulator', 'SpringPathOptimizer', 'Workspace', 'add_walls', 'arc_length', 'boundary_points', 'certify_formation', 'certify_path', 'feasibility_settings', 'feasibility_witness', 'grid_from_ros_data', 'inflate', 'load_profile_file', 'load_ros_map', 'load_scenario_file', 'make_box', 'map_image_path', 'map_image_to_grid', 'map_metadata', 'map_pixel_values', 'merge_occupied_boxes', 'merge_occupied_cells', 'obstacle_model_names', 'occupied_boundary_points', 'optimize_batch', 'parse_profile_text', 'parse_scenario_text', 'path_headings', 'plan_path', 'plan_se2', 'polygon_signed_distance', 'rasterize', 'rasterize_obstacles', 'read_pgm', 'rectangle_circle_clearance', 'rectangle_point_clearance', 'rectangle_polygon_clearance', 'resample_polyline', 'run_batch', 'scenario_with_profile', 'se2_path_clearance', 'se2_planner_available', 'se2_settings_for', 'se2_system_clearance', 'se2_system_for', 'segment_free', 'simulate', 'to_obstacles', 'unwrap_angles']
+__all__: list[str] = ['AdaptiveAttempt', 'AdaptiveCandidate', 'AdaptiveSettings', 'BoxObstacle', 'CertificateResult', 'CertificateSettings', 'Circle', 'ControllerSettings', 'ConvexPolygon', 'DifferentialDriveSpec', 'EventKind', 'FaultKind', 'FaultSpec', 'FeasibilityResult', 'FormationCertificateResult', 'FormationControl', 'HeadingRule', 'HyperellipticPotential', 'IterationOrder', 'LaserScan', 'LaserSettings', 'LocalizationModel', 'LocalizationSettings', 'MAX_MAP_PIXELS', 'MapFileNotFoundError', 'NetRepulsion', 'NoPathError', 'Normalization', 'ObjectSpec', 'ObstacleModel', 'ObstacleSet', 'Obstacles', 'OccupancyGrid', 'OdometryDrift', 'OptimizerResult', 'OptimizerSettings', 'PlannerResult', 'PlannerSettings', 'PotentialParams', 'PreplannedPath', 'ProfileFile', 'ReplanRecord', 'RobotSpec', 'SafetyMode', 'SafetyRecord', 'SafetySettings', 'ScenarioError', 'ScenarioFile', 'Scene', 'Se2PlanResult', 'Se2PlannerSettings', 'Se2System', 'SimulationEvent', 'SimulationResult', 'SimulationSettings', 'SimulationState', 'Simulator', 'SpringPathOptimizer', 'Workspace', 'add_walls', 'arc_length', 'boundary_points', 'certify_formation', 'certify_path', 'declared_classes', 'feasibility_settings', 'feasibility_witness', 'fields', 'grid_from_ros_data', 'inflate', 'load_profile_file', 'load_ros_map', 'load_scenario_file', 'make_box', 'map_image_path', 'map_image_to_grid', 'map_metadata', 'map_pixel_values', 'merge_occupied_boxes', 'merge_occupied_cells', 'obstacle_model_names', 'occupied_boundary_points', 'optimize_batch', 'parse_profile_text', 'parse_scenario_text', 'path_headings', 'plan_path', 'plan_se2', 'polygon_signed_distance', 'rasterize', 'rasterize_obstacles', 'read_pgm', 'rectangle_circle_clearance', 'rectangle_point_clearance', 'rectangle_polygon_clearance', 'resample_polyline', 'run_batch', 'scenario_with_profile', 'se2_path_clearance', 'se2_planner_available', 'se2_settings_for', 'se2_system_clearance', 'se2_system_for', 'segment_free', 'simulate', 'to_obstacles', 'unwrap_angles']
 class Normalization:
     """
     How the summed push of the obstacle points is normalised.
@@ -111,7 +111,7 @@ class PotentialParams:
     @property
     def d_max(self) -> float:
         """
-        saturation bound of d (Eq. 4), > 0
+        inner bound of d where the push saturates (Eq. 4), > 0
         """
     @d_max.setter
     def d_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -119,7 +119,7 @@ class PotentialParams:
     @property
     def d_min(self) -> float:
         """
-        cut-off of d (Eq. 4), >= d_max
+        outer cut-off of d (Eq. 4), > 0; >= d_max
         """
     @d_min.setter
     def d_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -127,7 +127,7 @@ class PotentialParams:
     @property
     def length(self) -> float:
         """
-        L [m], > 0
+        L, object length along its x-axis [m], > 0
         """
     @length.setter
     def length(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -143,7 +143,7 @@ class PotentialParams:
     @property
     def normalization(self) -> Normalization:
         """
-        Normalization
+        how the summed push is normalised
         """
     @normalization.setter
     def normalization(self, arg0: Normalization) -> None:
@@ -151,7 +151,7 @@ class PotentialParams:
     @property
     def robot_distance(self) -> float | None:
         """
-        C [m] or None
+        C, used when s1, s2 are None [m], > 0
         """
     @robot_distance.setter
     def robot_distance(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
@@ -159,7 +159,7 @@ class PotentialParams:
     @property
     def s1(self) -> float | None:
         """
-        support of robot 1 [m] or None
+        support of robot 1, or None [m]
         """
     @s1.setter
     def s1(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
@@ -167,7 +167,7 @@ class PotentialParams:
     @property
     def s2(self) -> float | None:
         """
-        support of robot 2 [m] or None
+        support of robot 2, or None [m], > s1
         """
     @s2.setter
     def s2(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
@@ -175,7 +175,7 @@ class PotentialParams:
     @property
     def width(self) -> float:
         """
-        H [m], > 0
+        H, object width [m], > 0
         """
     @width.setter
     def width(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -612,7 +612,7 @@ class AdaptiveSettings:
     @property
     def B_max(self) -> float:
         """
-        B at full intrusion [m]
+        B at full intrusion [m], > 0; >= B_min
         """
     @B_max.setter
     def B_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -620,7 +620,7 @@ class AdaptiveSettings:
     @property
     def B_min(self) -> float:
         """
-        B where the path clears [m]
+        B where the path clears [m], > 0
         """
     @B_min.setter
     def B_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -644,7 +644,7 @@ class AdaptiveSettings:
     @property
     def bending_k(self) -> float:
         """
-        bending stiffness relative to k
+        bending stiffness relative to k, in [0, 10]
         """
     @bending_k.setter
     def bending_k(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -652,7 +652,7 @@ class AdaptiveSettings:
     @property
     def candidates(self) -> list[AdaptiveCandidate]:
         """
-        tuned profiles' coefficients, tried in order after the lattice attempts (a list of AdaptiveCandidate; assign a list: reading gives a copy)
+        hyperelliptic profiles tried in order after the lattice attempts
         """
     @candidates.setter
     def candidates(self, arg0: collections.abc.Sequence[AdaptiveCandidate]) -> None:
@@ -660,7 +660,7 @@ class AdaptiveSettings:
     @property
     def check_every(self) -> int:
         """
-        self-check an attempt's path every this many sweeps, ending it when it certifies (0: at its end only)
+        self-check an attempt every this many sweeps (0: after its last sweep only), >= 0
         """
     @check_every.setter
     def check_every(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -668,7 +668,7 @@ class AdaptiveSettings:
     @property
     def check_tolerance(self) -> float:
         """
-        self-check's corner tolerance [m]
+        self-check's corner tolerance [m], > 0
         """
     @check_tolerance.setter
     def check_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -676,7 +676,7 @@ class AdaptiveSettings:
     @property
     def clearance_margin(self) -> float:
         """
-        certified: clearance lower bound > this [m]
+        certified: clearance lower bound > this [m], >= 0
         """
     @clearance_margin.setter
     def clearance_margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -684,7 +684,7 @@ class AdaptiveSettings:
     @property
     def clutter_d_min(self) -> float:
         """
-        cut-off d_min where returns are near on both sides
+        cut-off d_min where returns are near on both sides, > 0
         """
     @clutter_d_min.setter
     def clutter_d_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -700,7 +700,7 @@ class AdaptiveSettings:
     @property
     def intrusion_scale(self) -> float:
         """
-        intrusion depth at which B reaches B_max [m]
+        intrusion depth at which B reaches B_max [m], > 0
         """
     @intrusion_scale.setter
     def intrusion_scale(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -708,7 +708,7 @@ class AdaptiveSettings:
     @property
     def iterations_max(self) -> int:
         """
-        iteration budget at full intrusion
+        iteration budget at full intrusion, >= 1
         """
     @iterations_max.setter
     def iterations_max(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -732,7 +732,7 @@ class AdaptiveSettings:
     @property
     def lattice_offset(self) -> float:
         """
-        largest lateral offset of a lattice station [m]
+        largest lateral offset of a lattice station [m], > 0
         """
     @lattice_offset.setter
     def lattice_offset(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -740,7 +740,7 @@ class AdaptiveSettings:
     @property
     def lattice_step(self) -> float:
         """
-        lattice offset resolution [m]
+        lattice offset resolution [m], > 0; at most 201 offsets
         """
     @lattice_step.setter
     def lattice_step(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -748,7 +748,7 @@ class AdaptiveSettings:
     @property
     def lattice_turn(self) -> float:
         """
-        largest heading change of a lattice station [rad]
+        largest heading change of a lattice station [rad], in (0, 1.570796]
         """
     @lattice_turn.setter
     def lattice_turn(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -756,7 +756,7 @@ class AdaptiveSettings:
     @property
     def lattice_turn_step(self) -> float:
         """
-        lattice heading resolution [rad]
+        lattice heading resolution [rad], > 0; at most 61 headings, 4000 lattice states
         """
     @lattice_turn_step.setter
     def lattice_turn_step(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -764,7 +764,7 @@ class AdaptiveSettings:
     @property
     def max_attempts(self) -> int:
         """
-        attempts at most
+        attempts at most, >= 1
         """
     @max_attempts.setter
     def max_attempts(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -772,7 +772,7 @@ class AdaptiveSettings:
     @property
     def proximity_power(self) -> float:
         """
-        p of the proximity weights
+        p of the proximity weights, in [0, 8]
         """
     @proximity_power.setter
     def proximity_power(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -780,7 +780,7 @@ class AdaptiveSettings:
     @property
     def proximity_weighting(self) -> bool:
         """
-        weight pushes by (1 + d)^-p instead of count-averaging
+        weight pushes by proximity instead of count-averaging
         """
     @proximity_weighting.setter
     def proximity_weighting(self, arg0: bool) -> None:
@@ -788,7 +788,7 @@ class AdaptiveSettings:
     @property
     def robot_radius(self) -> float:
         """
-        robot disc radius [m] (the Scene fills it from robots.radius)
+        robot disc radius [m], >= 0
         """
     @robot_radius.setter
     def robot_radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -796,7 +796,7 @@ class AdaptiveSettings:
     @property
     def rotate_step(self) -> float:
         """
-        heading change of a repair [rad]
+        heading change of a repair [rad], > 0
         """
     @rotate_step.setter
     def rotate_step(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -804,7 +804,7 @@ class AdaptiveSettings:
     @property
     def shift_step(self) -> float:
         """
-        lateral shift of the shifted candidates [m]
+        lateral shift of the shifted candidates [m], > 0
         """
     @shift_step.setter
     def shift_step(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -812,7 +812,7 @@ class AdaptiveSettings:
     @property
     def time_budget(self) -> float:
         """
-        wall-clock budget of one correction [s]
+        wall-clock budget of one correction [s], > 0
         """
     @time_budget.setter
     def time_budget(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -820,7 +820,7 @@ class AdaptiveSettings:
     @property
     def uncertified_speed_fraction(self) -> float:
         """
-        closed loop, nothing certified: the carrot's cruise speed x this, in (0, 1]
+        cruise speed x this on an uncertified path (closed loop), in (0, 1]
         """
     @uncertified_speed_fraction.setter
     def uncertified_speed_fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -828,7 +828,7 @@ class AdaptiveSettings:
     @property
     def uncertified_stop_distance(self) -> float:
         """
-        closed loop, nothing certified: stop this far before the first unclear pose [m] >= 0
+        the carrot stops this far before the first unclear pose (closed loop) [m], >= 0
         """
     @uncertified_stop_distance.setter
     def uncertified_stop_distance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -872,7 +872,7 @@ class AdaptiveAttempt:
     @property
     def kind(self) -> str:
         """
-        unchanged, rule, escalated, lattice, lattice_springs, repair or shifted
+        unchanged, rule, profile, escalated, lattice, lattice_springs, repair or shifted
         """
     @property
     def profile(self) -> str:
@@ -987,9 +987,9 @@ class IterationOrder:
     
     Members:
     
-      point_major : all iterations on point i, then point i + 1
-    
       sweep_major : Gauss-Seidel sweeps over all interior points
+    
+      point_major : all iterations on point i, then point i + 1
     """
     __members__: typing.ClassVar[dict[str, IterationOrder]]
     point_major: typing.ClassVar[IterationOrder]
@@ -1030,31 +1030,10 @@ class IterationOrder:
         ...
 class OptimizerSettings:
     """
-    Settings of SpringPathOptimizer. Defaults are the paper's where it gives them.
-    
-    Attributes
-    ----------
-    k : float
-        Spring constant (Eq. 6), > 0, non-dimensional (U = k/2 (l - l0)^2 in m^2). Paper: 3.
-    iterations : int
-        Newton iterations per pathway point, >= 1. Paper: 30.
-    order : IterationOrder
-        sweep_major (default) or point_major.
-    model : ObstacleModel
-        hyperelliptic (default), compression_spring (baseline) or none.
-    levenberg : float
-        Levenberg term relative to k added to the spring Hessian, > 0.
-    max_step : float
-        Bound on |dP| of one update [m], > 0.
-    max_dtheta : float
-        Bound on |dtheta| of one update [rad], > 0.
-    tolerance : float
-        Converged when the largest move of a sweep is <= tolerance [m], >= 0.
-    baseline_radius, baseline_k : float
-        The baseline's influence radius r0 [m] > 0 and spring constant k_c >= 0 (push = k_c (r0 - r) [m]).
+    Settings of SpringPathOptimizer. Defaults are the paper's where it gives them (k = 3, 30
+    iterations); the model chooses the method: hyperelliptic (default), compression_spring
+    (baseline), none or adaptive.
     """
-    model: ObstacleModel
-    order: IterationOrder
     def __init__(self, **kwargs) -> None:
         ...
     def __repr__(self) -> str:
@@ -1069,45 +1048,67 @@ class OptimizerSettings:
         ...
     @property
     def baseline_k(self) -> float:
-        ...
+        """
+        baseline: spring constant k_c; push = k_c (r0 - r) [m], >= 0
+        """
     @baseline_k.setter
     def baseline_k(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def baseline_radius(self) -> float:
-        ...
+        """
+        baseline: influence radius r0 [m], > 0
+        """
     @baseline_radius.setter
     def baseline_radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def iterations(self) -> int:
-        ...
+        """
+        Newton iterations per pathway point, in [1, 100000]
+        """
     @iterations.setter
     def iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def k(self) -> float:
-        ...
+        """
+        spring constant (Eq. 6); U = k/2 (l - l0)^2 [m^2], > 0
+        """
     @k.setter
     def k(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def levenberg(self) -> float:
-        ...
+        """
+        Levenberg term added to the spring Hessian, relative to k, > 0
+        """
     @levenberg.setter
     def levenberg(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def max_dtheta(self) -> float:
-        ...
+        """
+        bound on |dtheta| of one update [rad], > 0
+        """
     @max_dtheta.setter
     def max_dtheta(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def max_step(self) -> float:
-        ...
+        """
+        bound on |dP| of one update [m], > 0
+        """
     @max_step.setter
     def max_step(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def model(self) -> ObstacleModel:
+        """
+        the obstacle model (the method)
+        """
+    @model.setter
+    def model(self, arg0: ObstacleModel) -> None:
         ...
     @property
     def model_name(self) -> str:
@@ -1120,14 +1121,24 @@ class OptimizerSettings:
     @property
     def model_parameters(self) -> dict[str, float]:
         """
-        coefficients of a plug-in model, by name (dict[str, float]); built-in models take none
+        coefficients of a plug-in model, by name; built-in models take none
         """
     @model_parameters.setter
     def model_parameters(self, arg0: collections.abc.Mapping[str, typing.SupportsFloat | typing.SupportsIndex]) -> None:
         ...
     @property
-    def tolerance(self) -> float:
+    def order(self) -> IterationOrder:
+        """
+        how the iterations are ordered
+        """
+    @order.setter
+    def order(self, arg0: IterationOrder) -> None:
         ...
+    @property
+    def tolerance(self) -> float:
+        """
+        converged when a sweep's largest move is below this [m], >= 0
+        """
     @tolerance.setter
     def tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
@@ -1150,7 +1161,7 @@ class OptimizerResult:
     @property
     def active_points(self) -> int:
         """
-        most pushing points (springs for compression_spring, 0 for none) at one final pose
+        most pushing points at one final pose
         """
     @property
     def attempts(self) -> list[AdaptiveAttempt]:
@@ -1160,7 +1171,7 @@ class OptimizerResult:
     @property
     def certified_attempt(self) -> int:
         """
-        adaptive: index of the certified attempt returned, -1 if none certified
+        adaptive: index of the certified attempt returned, -1 if none
         """
     @property
     def converged(self) -> bool:
@@ -1170,7 +1181,7 @@ class OptimizerResult:
     @property
     def correction_seconds(self) -> float:
         """
-        adaptive: wall time [s]
+        adaptive: wall time of the whole correction [s]
         """
     @property
     def max_move_last_sweep(self) -> float:
@@ -1185,17 +1196,17 @@ class OptimizerResult:
     @property
     def object_poses(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
         """
-        (N, 3) object centre (x, y) [m] and heading [rad]
+        (N, 3) object centre (x, y) and heading [m, rad]
         """
     @property
     def repulsion(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
         """
-        (N, 2) final normalised push per pose, world [m], as the model defines it (none: zero)
+        (N, 2) final normalised push per pose, world frame (none: zero) [m]
         """
     @property
     def returned_attempt(self) -> int:
         """
-        adaptive: index of the attempt returned (best clearance if none certified), -1 otherwise
+        adaptive: index of the attempt returned, -1 otherwise
         """
     @property
     def smallest_distance(self) -> float:
@@ -1476,7 +1487,7 @@ class Workspace:
     @property
     def wall_thickness(self) -> float:
         """
-        [m], >= 0.05
+        thickness of the walls [m], >= 0.05
         """
     @wall_thickness.setter
     def wall_thickness(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1484,7 +1495,7 @@ class Workspace:
     @property
     def walls(self) -> bool:
         """
-        bool: add physical walls around the workspace
+        add physical walls around the workspace
         """
     @walls.setter
     def walls(self, arg0: bool) -> None:
@@ -1607,7 +1618,7 @@ class ObjectSpec:
     @property
     def length(self) -> float:
         """
-        L [m], > 0
+        L, along the object's x-axis [m], > 0
         """
     @length.setter
     def length(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1615,7 +1626,7 @@ class ObjectSpec:
     @property
     def mass(self) -> float:
         """
-        [kg], > 0
+        mass of the object [kg], in [0.000001, 1000000000000]
         """
     @mass.setter
     def mass(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1623,7 +1634,7 @@ class ObjectSpec:
     @property
     def s1(self) -> float:
         """
-        support of robot 1 [m], in [-L/2, L/2]
+        support of robot 1 on the object's x-axis [m], in [-L/2, L/2]
         """
     @s1.setter
     def s1(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1655,7 +1666,7 @@ class DifferentialDriveSpec:
     @property
     def max_wheel_acceleration(self) -> float:
         """
-        [rad/s^2], > 0
+        bound on each wheel's |d omega/dt| [rad/s^2], > 0
         """
     @max_wheel_acceleration.setter
     def max_wheel_acceleration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1663,7 +1674,7 @@ class DifferentialDriveSpec:
     @property
     def max_wheel_speed(self) -> float:
         """
-        [rad/s], > 0
+        bound on each wheel's |omega| [rad/s], > 0
         """
     @max_wheel_speed.setter
     def max_wheel_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1671,7 +1682,7 @@ class DifferentialDriveSpec:
     @property
     def offset(self) -> float:
         """
-        e: support ahead of the axle [m], > 0
+        e: support point ahead of the axle [m], > 0
         """
     @offset.setter
     def offset(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1679,7 +1690,7 @@ class DifferentialDriveSpec:
     @property
     def wheel_base(self) -> float:
         """
-        [m], > 0
+        distance between the two wheels [m], > 0
         """
     @wheel_base.setter
     def wheel_base(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1687,7 +1698,7 @@ class DifferentialDriveSpec:
     @property
     def wheel_radius(self) -> float:
         """
-        [m], > 0
+        wheel radius [m], > 0
         """
     @wheel_radius.setter
     def wheel_radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1703,7 +1714,7 @@ class RobotSpec:
     @property
     def differential(self) -> DifferentialDriveSpec:
         """
-        DifferentialDriveSpec (drive='differential_offset')
+        parameters of drive 'differential_offset'
         """
     @differential.setter
     def differential(self, arg0: DifferentialDriveSpec) -> None:
@@ -1711,7 +1722,7 @@ class RobotSpec:
     @property
     def drive(self) -> str:
         """
-        robot model: 'omni' or 'differential_offset'
+        robot model: 'omni', 'differential_offset'
         """
     @drive.setter
     def drive(self, arg0: str) -> None:
@@ -1719,7 +1730,7 @@ class RobotSpec:
     @property
     def mass(self) -> float:
         """
-        [kg], > 0
+        mass of each robot [kg], in [0.000001, 1000000000000]
         """
     @mass.setter
     def mass(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1727,7 +1738,7 @@ class RobotSpec:
     @property
     def max_acceleration(self) -> float:
         """
-        [m/s^2], > 0
+        bound on |dv/dt| [m/s^2], > 0
         """
     @max_acceleration.setter
     def max_acceleration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1735,7 +1746,7 @@ class RobotSpec:
     @property
     def max_speed(self) -> float:
         """
-        [m/s], > 0
+        bound on |v| of the support point [m/s], > 0
         """
     @max_speed.setter
     def max_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1752,9 +1763,6 @@ class LaserSettings:
     """
     The laser at each robot's centre (ROS LaserScan conventions). Defaults: the paper's 360 deg,
     1000 beams (0.36 deg), 4.0 m, no noise.
-    
-    Attributes: beams (>= 1); angle_min [rad]; angle_increment [rad] > 0; range_min [m] >= 0;
-    range_max [m] > range_min; noise_std [m] >= 0 (Gaussian); dropout_probability in [0, 1).
     """
     def __init__(self, **kwargs) -> None:
         ...
@@ -1763,7 +1771,7 @@ class LaserSettings:
     @property
     def angle_increment(self) -> float:
         """
-        [rad], > 0; (beams - 1) * angle_increment < 2 pi
+        angle between consecutive beams [rad], > 0; (beams - 1) * angle_increment < 2 pi
         """
     @angle_increment.setter
     def angle_increment(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1795,7 +1803,7 @@ class LaserSettings:
     @property
     def noise_std(self) -> float:
         """
-        Gaussian range noise [m], >= 0
+        std of Gaussian range noise [m], >= 0
         """
     @noise_std.setter
     def noise_std(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1803,7 +1811,7 @@ class LaserSettings:
     @property
     def range_max(self) -> float:
         """
-        [m], > range_min; no return is +inf
+        longest return; no return is +inf [m], > 0
         """
     @range_max.setter
     def range_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1811,7 +1819,7 @@ class LaserSettings:
     @property
     def range_min(self) -> float:
         """
-        [m], >= 0; closer returns are -inf
+        closer returns are -inf [m], >= 0; < range_max
         """
     @range_min.setter
     def range_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1822,9 +1830,9 @@ class LocalizationModel:
     
     Members:
     
-      open_loop_drift : odometry only: believed = true + drift
-    
       map_correction : odometry registered against the prior map from the robot's scan (skipped while drift is 0)
+    
+      open_loop_drift : odometry only: believed = true + drift
     """
     __members__: typing.ClassVar[dict[str, LocalizationModel]]
     map_correction: typing.ClassVar[LocalizationModel]
@@ -1956,7 +1964,7 @@ class LocalizationSettings:
     @property
     def correction_rate(self) -> float:
         """
-        map registrations per second and robot [Hz], > 0, <= control_rate
+        map registrations per second and robot [Hz], > 0; <= controller.control_rate
         """
     @correction_rate.setter
     def correction_rate(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1964,7 +1972,7 @@ class LocalizationSettings:
     @property
     def drift_theta(self) -> float:
         """
-        sigma for theta [rad/sqrt(m)], >= 0
+        odometry drift sigma for theta [rad/sqrt(m)], >= 0
         """
     @drift_theta.setter
     def drift_theta(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1972,7 +1980,7 @@ class LocalizationSettings:
     @property
     def drift_xy(self) -> float:
         """
-        sigma for x and y [m/sqrt(m)], >= 0
+        odometry drift sigma for x and y [m/sqrt(m)], >= 0
         """
     @drift_xy.setter
     def drift_xy(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1980,7 +1988,7 @@ class LocalizationSettings:
     @property
     def model(self) -> LocalizationModel:
         """
-        LocalizationModel (default map_correction)
+        how the believed pose is formed
         """
     @model.setter
     def model(self, arg0: LocalizationModel) -> None:
@@ -2004,7 +2012,7 @@ class ControllerSettings:
     @property
     def control_rate(self) -> float:
         """
-        [Hz], > 0, <= simulation.physics_rate
+        control steps per second [Hz], > 0; <= simulation.physics_rate
         """
     @control_rate.setter
     def control_rate(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2012,7 +2020,7 @@ class ControllerSettings:
     @property
     def cruise_speed(self) -> float:
         """
-        reference speed at the faster robot [m/s], <= robot.max_speed
+        reference speed at the faster robot [m/s], > 0; <= robots.max_speed
         """
     @cruise_speed.setter
     def cruise_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2028,7 +2036,7 @@ class ControllerSettings:
     @property
     def formation(self) -> FormationControl:
         """
-        FormationControl (default automatic)
+        how robot 2's position is known
         """
     @formation.setter
     def formation(self, arg0: FormationControl) -> None:
@@ -2036,7 +2044,7 @@ class ControllerSettings:
     @property
     def goal_heading_tolerance(self) -> float:
         """
-        [rad], > 0
+        believed heading within this of the goal [rad], > 0
         """
     @goal_heading_tolerance.setter
     def goal_heading_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2044,7 +2052,7 @@ class ControllerSettings:
     @property
     def goal_tolerance(self) -> float:
         """
-        [m], > 0
+        believed centre within this of the goal [m], > 0
         """
     @goal_tolerance.setter
     def goal_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2068,7 +2076,7 @@ class ControllerSettings:
     @property
     def point_spacing(self) -> float:
         """
-        thin scan points to one per cell of this size [m], >= 0 (0: all)
+        thin scan points to one per cell of this size (0: all) [m], >= 0
         """
     @point_spacing.setter
     def point_spacing(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2084,7 +2092,7 @@ class ControllerSettings:
     @property
     def replan_rate(self) -> float:
         """
-        scans + path corrections per second [Hz], <= control_rate
+        scans + path corrections per second [Hz], > 0; <= control_rate
         """
     @replan_rate.setter
     def replan_rate(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2092,7 +2100,7 @@ class ControllerSettings:
     @property
     def warm_start(self) -> bool:
         """
-        replan from the last corrected path (True) or the preplanned one (False)
+        replan from the last corrected path (true) or the preplanned one (false)
         """
     @warm_start.setter
     def warm_start(self, arg0: bool) -> None:
@@ -2124,7 +2132,7 @@ class SimulationSettings:
     @property
     def physics_rate(self) -> float:
         """
-        [Hz], >= controller.control_rate
+        Box2D steps per second [Hz], > 0; >= controller.control_rate, <= 1000 * controller.control_rate
         """
     @physics_rate.setter
     def physics_rate(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2132,7 +2140,7 @@ class SimulationSettings:
     @property
     def position_iterations(self) -> int:
         """
-        >= 1
+        Box2D position iterations, in [1, 1000]
         """
     @position_iterations.setter
     def position_iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -2140,7 +2148,7 @@ class SimulationSettings:
     @property
     def stop_on_collision(self) -> bool:
         """
-        bool: end the run at the first collision
+        end the run at the first collision
         """
     @stop_on_collision.setter
     def stop_on_collision(self, arg0: bool) -> None:
@@ -2148,7 +2156,7 @@ class SimulationSettings:
     @property
     def timeout(self) -> float:
         """
-        simulated time limit [s], > 0
+        simulated time limit [s], > 0; timeout * controller.control_rate <= 1e8
         """
     @timeout.setter
     def timeout(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2156,7 +2164,7 @@ class SimulationSettings:
     @property
     def velocity_iterations(self) -> int:
         """
-        Box2D solver iterations, >= 1
+        Box2D velocity iterations, in [1, 1000]
         """
     @velocity_iterations.setter
     def velocity_iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -2593,7 +2601,7 @@ class SimulationEvent:
     @property
     def kind(self) -> EventKind:
         """
-        EventKind
+        what happened
         """
     @property
     def position(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
@@ -2608,7 +2616,7 @@ class SimulationEvent:
     @property
     def time(self) -> float:
         """
-        [s]
+        when [s]
         """
     @property
     def value(self) -> float:
@@ -2736,7 +2744,7 @@ class ReplanRecord:
     @property
     def stop_parameter(self) -> float:
         """
-        path parameter [points] the carrot stops at (inf: no stop)
+        path parameter the carrot stops at (inf: no stop) [points]
         """
     @property
     def theta(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -2746,7 +2754,7 @@ class ReplanRecord:
     @property
     def time(self) -> float:
         """
-        [s]
+        when [s]
         """
     @property
     def uncertified(self) -> bool:
@@ -2756,12 +2764,43 @@ class ReplanRecord:
     @property
     def unclear_parameter(self) -> float:
         """
-        path parameter [points] where the clearance vs the scan is first <= 0 (inf: nowhere)
+        path parameter where the clearance vs the scan is first <= 0 (inf: nowhere) [points]
         """
     @property
     def wall_time(self) -> float:
         """
         optimiser wall time [s]
+        """
+class SafetyRecord:
+    """
+    A fault that began or ended, or a reaction of the safety monitor.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def detail(self) -> str:
+        """
+        text
+        """
+    @property
+    def fault(self) -> str:
+        """
+        the fault's name, or the reason of a reaction
+        """
+    @property
+    def robot(self) -> int:
+        """
+        0, 1 or -1
+        """
+    @property
+    def time(self) -> float:
+        """
+        when [s]
+        """
+    @property
+    def what(self) -> str:
+        """
+        fault_start, fault_end, emergency_stop, resumed or aborted
         """
 class SimulationResult:
     """
@@ -2786,7 +2825,7 @@ class SimulationResult:
     @property
     def clearance(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
-        (T,) [m]
+        (T,) smallest exact object clearance in each period [m]
         """
     @property
     def collided(self) -> bool:
@@ -2795,16 +2834,18 @@ class SimulationResult:
         """
     @property
     def dropped(self) -> bool:
-        ...
+        """
+        formation error or joint force past its threshold
+        """
     @property
     def events(self) -> list[SimulationEvent]:
         """
-        list[SimulationEvent]
+        SimulationEvents, in order
         """
     @property
     def final_believed_heading_error(self) -> float:
         """
-        [rad]
+        |believed heading - goal heading| at the end [rad]
         """
     @property
     def final_believed_position_error(self) -> float:
@@ -2819,27 +2860,27 @@ class SimulationResult:
     @property
     def final_localization_heading_error(self) -> float:
         """
-        [rad]
+        |believed - true| object heading at the end [rad]
         """
     @property
     def formation_error(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
-        (T,) [m]
+        (T,) largest | |r1 - r2| - C | in each period [m]
         """
     @property
     def goal_heading_error(self) -> float:
         """
-        [rad]
+        |true heading - goal heading| at the end [rad]
         """
     @property
     def goal_position_error(self) -> float:
         """
-        [m]
+        |true centre - goal| at the end [m]
         """
     @property
     def joint_force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
-        (T,) [N]
+        (T,) largest support-joint reaction force in each period [N]
         """
     @property
     def localization_corrections(self) -> int:
@@ -2863,13 +2904,19 @@ class SimulationResult:
         """
     @property
     def localization_rejected_degenerate(self) -> int:
-        ...
+        """
+        rejected: no direction observable
+        """
     @property
     def localization_rejected_few_points(self) -> int:
-        ...
+        """
+        rejected: too few matched returns
+        """
     @property
     def localization_rejected_map_mismatch(self) -> int:
-        ...
+        """
+        rejected: the map disagrees with the scan
+        """
     @property
     def localization_rejections(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
@@ -2878,12 +2925,12 @@ class SimulationResult:
     @property
     def max_formation_error(self) -> float:
         """
-        [m]
+        largest formation error of the run [m]
         """
     @property
     def max_joint_force(self) -> float:
         """
-        [N]
+        largest joint reaction force of the run [N]
         """
     @property
     def max_localization_error(self) -> float:
@@ -2893,30 +2940,32 @@ class SimulationResult:
     @property
     def min_clearance(self) -> float:
         """
-        [m]
+        smallest exact object clearance of the run [m]
         """
     @property
     def min_robot_clearance(self) -> float:
         """
-        [m]
+        smallest exact robot clearance of the run [m]
         """
     @property
     def object_believed(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
         """
-        (T, 3)
+        (T, 3) object pose the robots believe [m, rad]
         """
     @property
     def object_collided(self) -> bool:
-        ...
+        """
+        the object's clearance fell to <= 0
+        """
     @property
     def object_localization_error(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
         """
-        (T, 2) |believed - true| object centre [m], heading [rad]
+        (T, 2) |believed - true| object centre and heading [m, rad]
         """
     @property
     def object_reference(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
         """
-        (T, 3)
+        (T, 3) the carrot [m, rad]
         """
     @property
     def object_robot_contacts(self) -> int:
@@ -2926,12 +2975,12 @@ class SimulationResult:
     @property
     def object_true(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
         """
-        (T, 3)
+        (T, 3) object pose in the physics world [m, rad]
         """
     @property
     def optimizer_wall_time(self) -> float:
         """
-        [s]
+        optimiser wall time over all replans [s]
         """
     @property
     def path_length(self) -> float:
@@ -2941,7 +2990,7 @@ class SimulationResult:
     @property
     def preplanned(self) -> PreplannedPath:
         """
-        PreplannedPath
+        the preplanned path
         """
     @property
     def preplanned_clearance_prior(self) -> float:
@@ -2951,7 +3000,7 @@ class SimulationResult:
     @property
     def preplanned_clearance_true(self) -> float:
         """
-        ... against the truth [m]
+        certified clearance of the preplanned path, truth [m]
         """
     @property
     def reached_goal(self) -> bool:
@@ -2985,52 +3034,58 @@ class SimulationResult:
         """
     @property
     def replans(self) -> int:
-        ...
+        """
+        path corrections made
+        """
     @property
     def replans_log(self) -> list[ReplanRecord]:
         """
-        list[ReplanRecord]
+        one ReplanRecord per replan, in order
         """
     @property
     def robot1_believed(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
         """
-        (T, 3)
+        (T, 3) [m, rad]
         """
     @property
     def robot1_true(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
         """
-        (T, 3)
+        (T, 3) [m, rad]
         """
     @property
     def robot2_believed(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
         """
-        (T, 3)
+        (T, 3) [m, rad]
         """
     @property
     def robot2_true(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
         """
-        (T, 3)
+        (T, 3) [m, rad]
         """
     @property
     def robot_clearance(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
-        (T,) [m]
+        (T,) smallest exact robot clearance in each period [m]
         """
     @property
     def robot_collided(self) -> bool:
-        ...
+        """
+        a robot's clearance fell to <= 0
+        """
     @property
     def safety_log(self) -> list[SafetyRecord]:
         """
-        list of SafetyRecord: faults and the monitor's reactions
+        SafetyRecords: faults and the monitor's reactions
         """
     @property
     def stopped(self) -> bool:
-        ...
+        """
+        request_stop() or stop_on_collision
+        """
     @property
     def t(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
-        (T,) [s]
+        (T,) time of each control step [s]
         """
     @property
     def time(self) -> float:
@@ -3039,7 +3094,9 @@ class SimulationResult:
         """
     @property
     def timed_out(self) -> bool:
-        ...
+        """
+        simulated time ran out
+        """
     @property
     def uncertified_replans(self) -> int:
         """
@@ -3053,7 +3110,7 @@ class SimulationResult:
     @property
     def wall_time(self) -> float:
         """
-        [s]
+        wall time of the run [s]
         """
 class Simulator:
     """
@@ -3542,12 +3599,14 @@ class FaultSpec:
     """
     One scheduled fault (a scenario file's faults: entry).
     """
-    def __init__(self) -> None:
+    def __init__(self, **kwargs) -> None:
+        ...
+    def __repr__(self) -> str:
         ...
     @property
     def distance(self) -> float:
         """
-        obstacle_appears: gap ahead of the object's front [m]
+        obstacle_appears: gap ahead of the object's front [m], > 0
         """
     @distance.setter
     def distance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3555,7 +3614,7 @@ class FaultSpec:
     @property
     def duration(self) -> float:
         """
-        [s], > 0 (inf: to the end); interval faults
+        interval faults: how long (inf: to the end) [s], > 0
         """
     @duration.setter
     def duration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3563,7 +3622,7 @@ class FaultSpec:
     @property
     def fraction(self) -> float:
         """
-        dropout: beams lost, (0, 1]; slowdown: speed factor, [0, 1)
+        dropout: beams lost, (0, 1]; slowdown: speed factor, [0, 1), in [0, 1]
         """
     @fraction.setter
     def fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3571,7 +3630,7 @@ class FaultSpec:
     @property
     def kind(self) -> FaultKind:
         """
-        FaultKind
+        the fault
         """
     @kind.setter
     def kind(self, arg0: FaultKind) -> None:
@@ -3587,7 +3646,7 @@ class FaultSpec:
     @property
     def radius(self) -> float:
         """
-        obstacle_appears: circle radius [m]
+        obstacle_appears: circle radius [m], > 0
         """
     @radius.setter
     def radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3595,7 +3654,7 @@ class FaultSpec:
     @property
     def robot(self) -> int:
         """
-        0, 1, or -1 for both
+        0, 1, or -1 for both (a file says 1, 2 or both), in [-1, 1]
         """
     @robot.setter
     def robot(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -3603,7 +3662,7 @@ class FaultSpec:
     @property
     def start(self) -> float:
         """
-        [s], >= 0
+        when it begins [s], >= 0
         """
     @start.setter
     def start(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3616,9 +3675,9 @@ class SafetyMode:
     
       automatic : when the scene lists faults
     
-      on
+      on : always
     
-      off
+      off : never
     """
     __members__: typing.ClassVar[dict[str, SafetyMode]]
     automatic: typing.ClassVar[SafetyMode]
@@ -3662,12 +3721,14 @@ class SafetySettings:
     """
     The safety monitor (docs/reliability.md).
     """
-    def __init__(self) -> None:
+    def __init__(self, **kwargs) -> None:
+        ...
+    def __repr__(self) -> str:
         ...
     @property
     def abort_after(self) -> float:
         """
-        total hold that aborts the run [s]
+        total hold that aborts the run [s], > 0
         """
     @abort_after.setter
     def abort_after(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3675,7 +3736,7 @@ class SafetySettings:
     @property
     def blind_time(self) -> float:
         """
-        no scan for longer: hold [s]
+        no scan for longer: hold [s], > 0
         """
     @blind_time.setter
     def blind_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3683,7 +3744,7 @@ class SafetySettings:
     @property
     def jump_threshold(self) -> float:
         """
-        believed move per period that aborts [m]
+        believed move per period that aborts [m], > 0
         """
     @jump_threshold.setter
     def jump_threshold(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3691,7 +3752,7 @@ class SafetySettings:
     @property
     def margin(self) -> float:
         """
-        [m] added to the stopping distance
+        added to the stopping distance [m], >= 0
         """
     @margin.setter
     def margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3699,7 +3760,7 @@ class SafetySettings:
     @property
     def mode(self) -> SafetyMode:
         """
-        SafetyMode
+        when the monitor runs
         """
     @mode.setter
     def mode(self, arg0: SafetyMode) -> None:
@@ -3707,7 +3768,7 @@ class SafetySettings:
     @property
     def reaction_time(self) -> float:
         """
-        [s]
+        reaction time in the stopping distance [s], >= 0
         """
     @reaction_time.setter
     def reaction_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3715,42 +3776,11 @@ class SafetySettings:
     @property
     def resume_after(self) -> float:
         """
-        [s]
+        a hold ends this long after its reason is gone [s], > 0
         """
     @resume_after.setter
     def resume_after(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
-class SafetyRecord:
-    """
-    A fault that began or ended, or a reaction of the safety monitor.
-    """
-    def __repr__(self) -> str:
-        ...
-    @property
-    def detail(self) -> str:
-        """
-        text
-        """
-    @property
-    def fault(self) -> str:
-        """
-        the fault's name, or the reason of a reaction
-        """
-    @property
-    def robot(self) -> int:
-        """
-        0, 1 or -1
-        """
-    @property
-    def time(self) -> float:
-        """
-        [s]
-        """
-    @property
-    def what(self) -> str:
-        """
-        fault_start, fault_end, emergency_stop, resumed or aborted
-        """
 def _view_address(points: numpy.typing.ArrayLike) -> int:
     """
     Address of the data the core sees for `points` (testing aid: equals the array's own address when no copy is made).
@@ -3861,6 +3891,10 @@ def certify_path(poses: numpy.typing.ArrayLike, length: typing.SupportsFloat | t
     ValueError
         Bad shapes, non-finite values, length/width/tolerance <= 0, invalid polygons or circles.
     """
+def declared_classes() -> list:
+    """
+    Every class that declares its fields (see fields()), in binding order.
+    """
 def feasibility_settings() -> Se2PlannerSettings:
     """
     The oracle's default Se2PlannerSettings.
@@ -3870,6 +3904,10 @@ def feasibility_witness(scene: Scene, settings: Se2PlannerSettings = ...) -> Fea
     The feasibility oracle: plan_se2 on the scene's TRUE obstacles (bounds = workspace, points =
     scene.path_points) and certify_path of the result. found/status 'certified', or 'none found
     within budget' (not a proof of infeasibility).
+    """
+def fields(cls: type) -> list:
+    """
+    The declared fields of a settings or result class, in order: dicts with name, type, unit, range (text; lo and hi as numbers), rule (one naming other fields), default, doc, key (where a scenario file gives it, when not under its own name in its section) and, for choices, choices.
     """
 def grid_from_ros_data(data: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], width: typing.SupportsInt | typing.SupportsIndex, height: typing.SupportsInt | typing.SupportsIndex, resolution: typing.SupportsFloat | typing.SupportsIndex, origin: numpy.typing.ArrayLike, occupied_threshold: typing.SupportsInt | typing.SupportsIndex = 100, free_threshold: typing.SupportsInt | typing.SupportsIndex = 0) -> OccupancyGrid:
     """
