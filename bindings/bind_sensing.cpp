@@ -75,7 +75,11 @@ len(ranges) = (angle_max - angle_min) / angle_increment + 1. Bad values raise Va
       .value("uncertified_slowdown", EventKind::uncertified_slowdown,
              "adaptive: a replan certified nothing; the robots follow the best path slowly")
       .value("uncertified_stop", EventKind::uncertified_stop,
-             "adaptive: stopped short of the uncertified path's first unclear pose, waiting for a replan");
+             "adaptive: stopped short of the uncertified path's first unclear pose, waiting for a replan")
+      .value("global_replan", EventKind::global_replan,
+             "a global SE(2) replan on the sensed occupancy gave a new path (value: its length [m])")
+      .value("blocked", EventKind::blocked, "the run ends: no certified way on in what was sensed (see outcome_reason)")
+      .value("gave_up", EventKind::gave_up, "the run ends: global replanning could not get on (see outcome_reason)");
 }
 
 }  // namespace hyperspring::bindings

@@ -325,7 +325,8 @@ void bind_events_and_state(py::module_& m) {
       .HS_RO(ReplanRecord, wall_time, "optimiser wall time [s]")
       .HS_RO(ReplanRecord, uncertified, "adaptive: nothing certified; followed slowly up to stop_parameter")
       .HS_RO(ReplanRecord, unclear_parameter, "path parameter [points] where the clearance vs the scan is first <= 0 (inf: nowhere)")
-      .HS_RO(ReplanRecord, stop_parameter, "path parameter [points] the carrot stops at (inf: no stop)");
+      .HS_RO(ReplanRecord, stop_parameter, "path parameter [points] the carrot stops at (inf: no stop)")
+      .HS_RO(ReplanRecord, global_plan, "this replan planned the remaining way globally in SE(2)");
 }
 
 void bind_result(py::module_& m) {

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "hyperspring/sim/scene.hpp"
 #include "hyperspring/sim/simulator.hpp"
@@ -28,6 +30,7 @@ hs::Scene blocked_corridor(hs::ObstacleModel model) {
   s.optimizer.model = model;
   s.optimizer.adaptive.max_attempts = 4;  // nothing can certify here: keep each correction short
   s.simulation.timeout = 12.0;
+  s.replanning.enabled = false;  // the stop-and-wait behaviour alone (global replanning: below)
   return s;
 }
 
@@ -72,6 +75,31 @@ TEST(Uncertified, AdaptiveStopsShortOfAnUnmappedWallAndTimesOut) {
   for (Eigen::Index i = 1; i < rows; ++i)
     v_seen = std::max(v_seen, (r.object_true.row(i).head<2>() - r.object_true.row(i - 1).head<2>()).norm() / dt);
   EXPECT_LT(v_seen, 1.5 * v_max);
+}
+
+// With global replanning (the default): the SE(2) planner finds no way on the sensed map, the
+// run ends blocked, with why, long before the timeout, and still without contact.
+TEST(Uncertified, GlobalReplanningEndsBlockedBeforeTheTimeout) {
+  hs::Scene scene = blocked_corridor(hs::ObstacleModel::adaptive);
+  scene.replanning = hs::GlobalReplanSettings{};
+  scene.replanning.iterations = 3000;
+  const hs::SimulationResult r = hs::simulate(scene);
+  EXPECT_FALSE(r.collided);
+  EXPECT_FALSE(r.timed_out);
+  EXPECT_EQ(r.outcome, "blocked");
+  EXPECT_NE(r.outcome_reason.find("no path on the sensed map"), std::string::npos) << r.outcome_reason;
+  EXPECT_EQ(count_events(r, hs::EventKind::blocked), 1);
+  EXPECT_LT(r.time, scene.simulation.timeout - 2.0);
+  EXPECT_EQ(r.global_replans, 0);
+}
+
+TEST(Uncertified, ReplanningSettingsAreValidated) {
+  hs::Scene scene = blocked_corridor(hs::ObstacleModel::adaptive);
+  scene.replanning.after_uncertified = 0;
+  EXPECT_THROW(scene.validate(), std::invalid_argument);
+  scene.replanning.after_uncertified = 3;
+  scene.replanning.cell = 0.0;
+  EXPECT_THROW(scene.validate(), std::invalid_argument);
 }
 
 TEST(Uncertified, HyperellipticDrivesIntoTheSameWall) {

@@ -14,6 +14,7 @@ const std::vector<MethodInfo>& method_table() {
       {Method::baseline, "baseline", ObstacleModel::compression_spring, {"baseline", "optimizer"}},
       {Method::none, "none", ObstacleModel::none, {"optimizer"}},
       {Method::adaptive, "adaptive", ObstacleModel::adaptive, {"potential", "optimizer", "adaptive"}},
+      {Method::se2_replan, "se2_replan", ObstacleModel::none, {"optimizer"}},
   };
   return table;
 }
@@ -95,6 +96,7 @@ Scene Scenario::build_scene(Method m, bool quick_settings, const RowMatrixX2d& v
     s.localization = realistic.localization;
   }
   s.optimizer.model = obstacle_model(m);
+  s.replanning.every_replan = m == Method::se2_replan;
   s.waypoints = via;
   if (planner && planner->type == "se2") s.path_poses = se2_path();  // the poses, headings included
   try {

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include <cmath>
+#include <cstdio>
 #include <utility>
 
 namespace hyperspring {
@@ -128,6 +129,9 @@ void Recorder::add_event(const SimulationEvent& event) {
     case EventKind::uncertified_slowdown: break;
     case EventKind::uncertified_stop: ++summary_.uncertified_stops; break;
     case EventKind::goal_reached: break;  // reached_goal is judged on the true pose at the end
+    case EventKind::global_replan: break;
+    case EventKind::blocked: break;
+    case EventKind::gave_up: break;
   }
 }
 
@@ -173,6 +177,45 @@ SimulationResult Recorder::result() const {
   r.collided = r.object_collided || r.robot_collided;
   localization_series(r);
   return r;
+}
+
+namespace {
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+}  // namespace
+
+void classify_outcome(SimulationResult& r, bool finished, const std::string& replan_reason,
+                      const ControllerSettings& controller) {
+  r.outcome_reason.clear();
+  if (!finished) {
+    r.outcome = "running";
+    return;
+  }
+  if (r.reached_goal) {
+    r.outcome = "reached";
+    return;
+  }
+  EventKind last = EventKind::timeout;
+  for (const SimulationEvent& e : r.events)
+    if (e.kind != EventKind::global_replan && e.kind != EventKind::uncertified_slowdown &&
+        e.kind != EventKind::uncertified_stop && e.kind != EventKind::emergency_stop)
+      last = e.kind;
+  r.outcome = last == EventKind::blocked ? "blocked" : "failed";
+  const std::string unc = " (" + std::to_string(r.uncertified_replans) + " uncertified replans)";
+  if (last == EventKind::blocked || last == EventKind::gave_up) r.outcome_reason = replan_reason;
+  else if (r.dropped) r.outcome_reason = "the object was dropped (formation error or joint force past its threshold)";
+  else if (r.aborted) r.outcome_reason = "the safety monitor aborted the run";
+  else if (r.stopped && r.collided) r.outcome_reason = "stopped at a collision";
+  else if (r.stopped) r.outcome_reason = "stopped on request";
+  else if (r.timed_out) r.outcome_reason = "timed out at " + fmt(r.time) + " s" + unc;
+  else
+    r.outcome_reason = "the robots believed the object at the goal; its true pose is " + fmt(r.goal_position_error) +
+                       " m and " + fmt(r.goal_heading_error) + " rad off (tolerances " + fmt(controller.goal_tolerance) +
+                       " m, " + fmt(controller.goal_heading_tolerance) + " rad)";
+  if (r.collided && r.outcome_reason.find("collision") == std::string::npos) r.outcome_reason += "; it collided";
 }
 
 }  // namespace detail

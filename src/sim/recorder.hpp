@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "hyperspring/sim/simulator.hpp"
@@ -46,5 +47,10 @@ class Recorder {
   std::vector<double> clear_, rclear_, form_, force_, loc_rej_;
   std::size_t max_rows_, calls_ = 0, stride_ = 1;
 };
+
+/// Sets r.outcome and r.outcome_reason from how the run ended (its last ending event, the
+/// flags): reached, blocked (`replan_reason`), failed (with why) or running.
+void classify_outcome(SimulationResult& r, bool finished, const std::string& replan_reason,
+                      const ControllerSettings& controller);
 
 }  // namespace hyperspring::detail

@@ -9,6 +9,8 @@
 
 #include "hyperspring/formation.hpp"
 #include "hyperspring/geometry/formation_certificate.hpp"
+#include "hyperspring/planning/feasibility.hpp"
+#include "hyperspring/planning/se2_planner.hpp"
 #include "sim/sim_geometry.hpp"
 
 namespace hyperspring::detail {
@@ -47,7 +49,9 @@ double first_unclear_parameter(const PoseMatrix& poses, double L, double H, doub
 }
 
 Replanner::Replanner(const Scene& scene, const PreplannedPath& preplanned)
-    : s1_(scene.object.s1),
+    : scene_(&scene),
+      every_replan_(scene.replanning.every_replan),
+      s1_(scene.object.s1),
       s2_(scene.object.s2),
       L_(scene.object.length),
       H_(scene.object.width),
@@ -63,7 +67,13 @@ Replanner::Replanner(const Scene& scene, const PreplannedPath& preplanned)
   const double reach_b = scene.optimizer.baseline_radius + std::max(std::abs(scene.object.s1), std::abs(scene.object.s2));
   cull_radius_ = (scene.optimizer.model == ObstacleModel::compression_spring ? reach_b : reach_h) + controller_.cull_margin;
   scan_points_.resize(2 * scene.laser.beams, 2);
+  if (every_replan_ || (scene.replanning.enabled && scene.optimizer.model == ObstacleModel::adaptive))
+    sensed_.emplace(scene);
+  rebase(preplanned);
+}
 
+void Replanner::rebase(const PreplannedPath& path) {
+  pre_ = path;
   const Eigen::Index n = pre_.P.rows();
   arc_P_ = VectorXd::Zero(n);
   arc_Q_ = VectorXd::Zero(n);
@@ -162,39 +172,107 @@ void Replanner::gather(const LaserScan& scan, const RemainingPath& path) {
   }
 }
 
+OptimizerResult Replanner::correct(const PathTracker& tracker, const std::array<Pose2, 2>& pose_believed,
+                                   const std::array<LaserScan, 2>& scans, RemainingPath* path) {
+  const Pose2& r1b = pose_believed[0];
+  *path = remaining_path(tracker, locate(tracker, r1b.head<2>()), r1b, pose_believed[1]);
+  // Both robots' returns (robot 1 first) that can reach a remaining pose, in the believed world.
+  count_ = 0;
+  cells_.clear();
+  for (const LaserScan& scan : scans) gather(scan, *path);
+  return optimizer_->optimize(path->P, path->theta, scan_points_.topRows(count_), path->l0p, path->l0q);
+}
+
 void Replanner::replan(double time, const std::array<Pose2, 2>& pose_true, const std::array<Pose2, 2>& pose_believed,
                        const Box2dWorld& world, LaserSensor& laser, PathTracker& tracker, Recorder& recorder) {
   const auto wall0 = std::chrono::steady_clock::now();
-  const Pose2& r1b = pose_believed[0];
-  const double s_robot = locate(tracker, r1b.head<2>());
-  const RemainingPath path = remaining_path(tracker, s_robot, r1b, pose_believed[1]);
-
-  // Scan with both robots (robot 1 first); keep believed-world points that can reach a remaining pose.
-  count_ = 0;
-  cells_.clear();
-  for (int r = 0; r < 2; ++r) {
-    const std::size_t rr = static_cast<std::size_t>(r);
-    gather(laser.scan(world, r, time, pose_true[rr], pose_believed[rr]), path);
-  }
-
-  const OptimizerResult out = optimizer_->optimize(path.P, path.theta, scan_points_.topRows(count_), path.l0p, path.l0q);
-  const auto wall1 = std::chrono::steady_clock::now();
-
-  tracker.set_path(out.object_poses, out.P, out.Q, path.pre_index);
+  const bool stopped = tracker.at_hold();  // standing before an unclear pose since an earlier replan
+  const std::array<LaserScan, 2> scans{{laser.scan(world, 0, time, pose_true[0], pose_believed[0]),
+                                        laser.scan(world, 1, time, pose_true[1], pose_believed[1])}};
+  if (sensed_)
+    for (const LaserScan& scan : scans) sensed_->add(scan);
   ReplanRecord rec;
   rec.time = time;
-  rec.P = out.P;
-  rec.Q = out.Q;
-  rec.theta = out.theta;
-  rec.obstacle_points = static_cast<int>(count_);
-  rec.active_points = out.active_points;
-  rec.wall_time = std::chrono::duration<double>(wall1 - wall0).count();
-  if (out.returned_attempt >= 0 && out.certified_attempt < 0) {
-    hold_uncertified(time, out, pose_true, tracker, recorder, &rec);
+  if (every_replan_) {
+    replan_se2(time, pose_believed, tracker, recorder, &rec);
   } else {
-    uncertified_ = false;
+    RemainingPath path;
+    OptimizerResult out = correct(tracker, pose_believed, scans, &path);
+    bool uncertified = out.returned_attempt >= 0 && out.certified_attempt < 0;
+    streak_ = uncertified ? streak_ + 1 : 0;
+    // The local correction cannot certify a way on: plan globally, then correct and certify that.
+    if (uncertified && sensed_ && (streak_ >= scene_->replanning.after_uncertified || stopped) &&
+        plan_global(time, pose_believed, tracker, recorder)) {
+      rec.global_plan = true;
+      out = correct(tracker, pose_believed, scans, &path);
+      uncertified = out.returned_attempt >= 0 && out.certified_attempt < 0;
+      streak_ = uncertified ? 1 : 0;
+    }
+    tracker.set_path(out.object_poses, out.P, out.Q, path.pre_index);
+    rec.P = out.P;
+    rec.Q = out.Q;
+    rec.theta = out.theta;
+    rec.obstacle_points = static_cast<int>(count_);
+    rec.active_points = out.active_points;
+    if (uncertified) hold_uncertified(time, out, pose_true, tracker, recorder, &rec);
+    else uncertified_ = false;
   }
+  rec.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   recorder.add_replan(std::move(rec));
+}
+
+bool Replanner::plan_global(double time, const std::array<Pose2, 2>& pose_believed, PathTracker& tracker,
+                            Recorder& recorder) {
+  const Vector2d p1 = pose_believed[0].head<2>(), p2 = pose_believed[1].head<2>();
+  const Pose2 start = object_pose_from_support(p1, formation_heading(p1, p2), s1_);
+  const int max_replans = scene_->replanning.max_replans;
+  if (global_count_ >= max_replans && !every_replan_) {
+    end_run(ReplanVerdict::gave_up, "the local correction certified no way on after " + std::to_string(max_replans) +
+                                        " global SE(2) replans (replanning.max_replans)");
+    return false;
+  }
+  const GlobalPlan plan = plan_globally(*scene_, sensed_->obstacles(), start, global_count_);
+  SimulationResult& res = recorder.summary();
+  res.global_replan_wall_time += plan.seconds;
+  if (!plan.solved) {
+    end_run(plan.blocked ? ReplanVerdict::blocked : ReplanVerdict::gave_up, plan.reason);
+    return false;
+  }
+  ++global_count_;
+  ++res.global_replans;
+  rebase(plan.path);
+  VectorXd index(plan.path.P.rows());
+  for (Eigen::Index i = 0; i < index.size(); ++i) index[i] = static_cast<double>(i);
+  tracker.set_path(plan.path.object_poses, plan.path.P, plan.path.Q, index);
+  double length = 0.0;
+  for (Eigen::Index i = 0; i + 1 < plan.path.object_poses.rows(); ++i)
+    length += (plan.path.object_poses.row(i + 1).head<2>() - plan.path.object_poses.row(i).head<2>()).norm();
+  recorder.add_event(SimulationEvent{time, EventKind::global_replan, start.head<2>(), -1, length});
+  return true;
+}
+
+void Replanner::replan_se2(double time, const std::array<Pose2, 2>& pose_believed, PathTracker& tracker,
+                           Recorder& recorder, ReplanRecord* rec) {
+  // The remaining way: the tracked poses from the segment robot 1 is on.
+  const Eigen::Index m = tracker.poses().rows();
+  const Eigen::Index j = std::min<Eigen::Index>(
+      m - 1, static_cast<Eigen::Index>(std::floor(locate(tracker, pose_believed[0].head<2>()))));
+  // Sampled every `margin` of displacement: a sampled clearance above margin/2 keeps the motion clear.
+  const Obstacles sensed = sensed_->obstacles();
+  const double tol = std::max(scene_->replanning.margin, 0.005);
+  const double clearance = se2_path_clearance(sensed, se2_system_for(*scene_), tracker.poses().bottomRows(m - j), tol);
+  if (!(clearance > 0.5 * tol) && plan_global(time, pose_believed, tracker, recorder)) rec->global_plan = true;
+  const PoseMatrix& poses = tracker.poses();
+  rec->P = tracker.P();
+  rec->Q.resize(poses.rows(), 2);
+  for (Eigen::Index i = 0; i < poses.rows(); ++i) rec->Q.row(i) = support_position(poses.row(i).transpose(), s2_).transpose();
+  rec->theta = poses.col(2);
+  rec->obstacle_points = static_cast<int>(sensed_->cells());
+}
+
+void Replanner::end_run(ReplanVerdict verdict, const std::string& reason) {
+  verdict_ = verdict;
+  reason_ = reason;
 }
 
 void Replanner::hold_uncertified(double time, const OptimizerResult& out, const std::array<Pose2, 2>& pose_true,

@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <unordered_set>
 
 #include "hyperspring/geometry/collision_certificate.hpp"
@@ -17,6 +18,7 @@
 #include "hyperspring/sim/simulator.hpp"
 #include "hyperspring/types.hpp"
 #include "sim/box2d_world.hpp"
+#include "sim/global_replan.hpp"
 #include "sim/laser_sensor.hpp"
 #include "sim/path_tracker.hpp"
 #include "sim/recorder.hpp"
@@ -43,14 +45,20 @@ double preplanned_arc(const VectorXd& arc, double x);
 double first_unclear_parameter(const PoseMatrix& poses, double L, double H, double s1, double s2, double robot_radius,
                                const Obstacles& sensed, const CertificateSettings& cs, double step);
 
+/// How global replanning ended the run (none: it did not).
+enum class ReplanVerdict { none, blocked, gave_up };
+
 class Replanner {
  public:
   Replanner(const Scene& scene, const PreplannedPath& preplanned);
   Replanner(const Replanner&) = delete;
   Replanner& operator=(const Replanner&) = delete;
 
-  /// False for optimizer.model none: no scans, no corrections.
-  bool enabled() const { return optimizer_.has_value(); }
+  /// False for optimizer.model none without replanning.every_replan: no scans, no corrections.
+  bool enabled() const { return optimizer_.has_value() || every_replan_; }
+  /// Set once global replanning found no way on (blocked) or gave up; reason() says why.
+  ReplanVerdict verdict() const { return verdict_; }
+  const std::string& reason() const { return reason_; }
 
   /// One replan at `time` (robots' true and believed poses as now): scans with both
   /// lasers, corrects the remaining path, hands it to the tracker, records it.
@@ -72,6 +80,25 @@ class Replanner {
   void hold_uncertified(double time, const OptimizerResult& out, const std::array<Pose2, 2>& pose_true,
                         PathTracker& tracker, Recorder& recorder, ReplanRecord* rec);
 
+  /// Global replanning (docs/planner.md): plans the remaining way in SE(2) on the sensed map and
+  /// makes it the path the corrections start from; false (verdict set) when there is none.
+  bool plan_global(double time, const std::array<Pose2, 2>& pose_believed, PathTracker& tracker, Recorder& recorder);
+  /// The se2_replan method's replan: a global replan when the tracked path is not clear of the sensed map.
+  void replan_se2(double time, const std::array<Pose2, 2>& pose_believed, PathTracker& tracker, Recorder& recorder,
+                  ReplanRecord* rec);
+  /// Corrects the tracked path from the believed poses with the gathered points and hands it on.
+  OptimizerResult correct(const PathTracker& tracker, const std::array<Pose2, 2>& pose_believed,
+                          const std::array<LaserScan, 2>& scans, RemainingPath* path);
+  void end_run(ReplanVerdict verdict, const std::string& reason);
+  void rebase(const PreplannedPath& path);  ///< the path the rest lengths and cold starts come from
+
+  const Scene* scene_;  // the simulator's scene (it outlives the replanner)
+  bool every_replan_ = false;
+  std::optional<SensedMap> sensed_;  // with global replanning only
+  int streak_ = 0;        // consecutive uncertified replans
+  int global_count_ = 0;  // global replans that gave a path
+  ReplanVerdict verdict_ = ReplanVerdict::none;
+  std::string reason_;
   double s1_, s2_, L_, H_;
   AdaptiveSettings adaptive_;  // its closed-loop fields and the self-check's radius and tolerance
   bool uncertified_ = false;   // the last replan certified nothing (adaptive)

@@ -12,6 +12,7 @@
 #include "hyperspring/geometry/collision_certificate.hpp"
 #include "common/validation.hpp"
 #include "method/settings_validation.hpp"
+#include "sim/global_replan.hpp"
 #include "sim/scene_validation.hpp"
 #include "sim/robot_model.hpp"
 #include "sim/sim_geometry.hpp"
@@ -403,6 +404,7 @@ void detail::validate_scene(const Scene& scene, const SceneKeys& keys) {
   validate_closed_loop(scene, keys);
   validate_localization_and_formation(scene);
   validate_faults(scene);
+  validate_replanning(scene);
 
   // ---- start and goal against the truth (exact geometry) ----
   const Obstacles truth = scene.true_obstacles();

@@ -356,7 +356,6 @@ void Simulator::Impl::update_state() {
   st.dropped = res.dropped;
 }
 
-// Issue 17: the believed object pose against the goal and against the truth.
 void Simulator::Impl::final_errors(SimulationResult& res) const {
   const Pose2 obj = world->object_pose(), bel = object_believed();
   res.final_believed_position_error = (bel.head<2>() - scene.goal.head<2>()).norm();
@@ -378,10 +377,7 @@ void Simulator::Impl::finish(EventKind kind, const Vector2d& where, double value
                      res.goal_heading_error <= scene.controller.goal_heading_tolerance;
 }
 
-Simulator::Simulator(const Scene& scene) {
-  scene.validate();
-  impl_ = std::make_unique<Impl>(scene);
-}
+Simulator::Simulator(const Scene& scene) : impl_((scene.validate(), std::make_unique<Impl>(scene))) {}
 
 Simulator::~Simulator() = default;
 
@@ -404,6 +400,13 @@ bool Simulator::step() {
   // 1. Scan and correct the remaining path at the replan rate.
   if (s.replanner->enabled() && s.steps % s.tm.replan_every == 0)
     s.replanner->replan(s.time, s.robots_true(), s.robots_believed(), *s.world, s.laser, s.tracker, s.recorder);
+  // Global replanning found no way on, or gave up: the run ends here (outcome_reason says why).
+  if (s.replanner->verdict() != detail::ReplanVerdict::none) {
+    s.finish(s.replanner->verdict() == detail::ReplanVerdict::blocked ? EventKind::blocked : EventKind::gave_up,
+             s.world->object_pose().head<2>(), 0.0);
+    s.update_state();
+    return false;
+  }
 
   // 2. Move the carrot and command the robots.
   s.control();
@@ -451,11 +454,9 @@ SimulationState Simulator::state() const {
   const UseGuard guard(impl_->owner);
   return impl_->st;
 }
-
 void Simulator::request_stop() { impl_->stop_requested.store(true); }
 
 bool Simulator::finished() const { return impl_->finished; }
-
 const Scene& Simulator::scene() const { return impl_->scene; }
 
 void Simulator::set_formation_offset(double offset) {
@@ -484,6 +485,7 @@ SimulationResult Simulator::result() const {
   r.localization_rejected_map_mismatch = ls.rejected_map_mismatch;
   r.localization_rejected_degenerate = ls.rejected_degenerate;
   r.safety_log = s.safety.log();
+  detail::classify_outcome(r, s.finished, s.replanner->reason(), s.scene.controller);
   return r;
 }
 

@@ -28,8 +28,9 @@ class ScenarioError : public std::invalid_argument {
 };
 
 /// The path methods a scenario names: the paper's, the compression-spring baseline, none,
-/// the adaptive correction (issue 12).
-enum class Method { hyperelliptic, baseline, none, adaptive };
+/// the adaptive correction (issue 12), and se2_replan (no correction: an SE(2) replan of the
+/// carried system on the sensed occupancy whenever the tracked path is blocked).
+enum class Method { hyperelliptic, baseline, none, adaptive, se2_replan };
 
 /// One row per method, the one place a method is described (scenario.cpp): adding a method
 /// is its enum value and its row; the loaders' choice lists, the names and the models follow.

@@ -167,6 +167,25 @@ struct SimulationSettings {
   bool stop_on_collision = false;    ///< end the run at the first object or robot collision
 };
 
+/// Global replanning in the closed loop (docs/planner.md, "Global replanning"): the carried
+/// system (object rectangle and both robot discs) planned again in SE(2) with OMPL on the sensed
+/// occupancy (the prior map plus every cell the scans have hit that the prior map does not explain).
+struct GlobalReplanSettings {
+  /// `adaptive`: when its local correction cannot certify a way on, replan globally, then correct
+  /// and certify that path; a run then ends reached, blocked or failed, never in a silent wait.
+  bool enabled = true;
+  /// Every replan is an SE(2) replan of the remaining way when the tracked path is no longer clear
+  /// of the sensed occupancy, instead of a path correction (the `se2_replan` method).
+  bool every_replan = false;
+  int after_uncertified = 3;    ///< consecutive uncertified replans that trigger it (a stop before an unclear pose at once), ≥ 1
+  int max_replans = 6;          ///< global replans allowed in one run; one more trigger fails the run, ≥ 1
+  double cell = 0.05;           ///< cell of the sensed occupancy [m], > 0; a hit cell is a disc of half its diagonal
+  double explained = 0.10;      ///< a hit cell within this of the prior map's obstacles is the map's [m], ≥ 0
+  double margin = 0.03;         ///< clearance the SE(2) path keeps from the sensed occupancy [m], ≥ 0
+  std::int64_t iterations = 20000;  ///< SE(2) planner budget per replan (deterministic), ≥ 1
+  double point_spacing = 0.25;  ///< the new path has a point at least every this [m] of its length, > 0
+};
+
 /// The preplanned path derived from a scene: object poses and both robots' pathway points.
 struct PreplannedPath {
   PoseMatrix object_poses;  ///< N×3 object centre and heading [m, rad]
@@ -205,6 +224,7 @@ struct Scene {
   /// Faults injected into the closed loop (issue 15, faults.hpp); empty: none.
   std::vector<FaultSpec> faults;
   SafetySettings safety;  ///< the safety monitor (on by default only when faults are listed)
+  GlobalReplanSettings replanning;  ///< global SE(2) replanning in the closed loop
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;

@@ -52,6 +52,12 @@ enum class EventKind {
   /// the first replan): the robots follow the best path slowly and stop short of its first unclear pose.
   uncertified_slowdown,
   uncertified_stop,  ///< `adaptive` only: the carrot reached that stop; the robots wait for a certified replan
+  /// A global SE(2) replan on the sensed occupancy gave a new path (value: its length [m]).
+  global_replan,
+  /// The run ends: no certified way on exists in what was sensed (SimulationResult::outcome_reason says why).
+  blocked,
+  /// The run ends: global replanning could not get the robots on (outcome_reason says why).
+  gave_up,
 };
 
 struct SimulationEvent {
@@ -99,6 +105,8 @@ struct ReplanRecord {
   bool uncertified = false;
   double unclear_parameter = std::numeric_limits<double>::infinity();
   double stop_parameter = std::numeric_limits<double>::infinity();
+  /// Not part of hash(): this replan planned the remaining way globally in SE(2) on the sensed occupancy.
+  bool global_plan = false;
 };
 
 struct SimulationResult {
@@ -133,6 +141,14 @@ struct SimulationResult {
   int replans = 0;
   int uncertified_replans = 0;  ///< `adaptive`: replans that certified nothing (not part of hash(); the events are)
   int uncertified_stops = 0;    ///< `adaptive`: uncertified_stop events
+  // ---- how the run ended (not part of hash(); the events are) ----
+  /// "reached" (the goal, judged on the true pose), "blocked" (no certified way on in what was
+  /// sensed), "failed" (collision stop, drop, abort, timeout, stop, or replanning gave up) or
+  /// "running" (not finished yet).
+  std::string outcome = "running";
+  std::string outcome_reason;  ///< why it was blocked or failed ("" when reached)
+  int global_replans = 0;      ///< global SE(2) replans that gave a new path
+  double global_replan_wall_time = 0.0;  ///< wall time of every global SE(2) plan, successful or not [s]
   long object_robot_contacts = 0;  ///< Box2D contacts between the object and its robots (filtered: 0)
   double wall_time = 0.0;          ///< [s] (not part of hash())
   double optimizer_wall_time = 0.0;///< total over replans [s]
