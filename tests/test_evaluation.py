@@ -165,7 +165,7 @@ def test_cli_evaluate_usage_errors(tmp_path, capsys):
     err = capsys.readouterr().err
     assert "bad.yaml: parameters.door_width: expected a value in [0.3, 3]" in err
     assert cli.main(["evaluate", str(CI), "--n", "2", "--methods", "magic", "--out", str(tmp_path / "o")]) == 2
-    assert "--methods: expected names from none, baseline, hyperelliptic, adaptive, got 'magic'" in capsys.readouterr().err
+    assert "--methods: expected names from none, baseline, hyperelliptic, adaptive, se2_replan, got 'magic'" in capsys.readouterr().err
     assert cli.main(["report", str(tmp_path / "nothing")]) == 2
 
 

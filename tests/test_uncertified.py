@@ -28,6 +28,7 @@ def blocked_corridor(method):
     opt.adaptive = adaptive
     s.optimizer = opt
     s.simulation.timeout = 12.0
+    s.replanning.enabled = False  # the stop-and-wait behaviour alone (global replanning: test_global_replan.py)
     return s
 
 
@@ -48,6 +49,14 @@ def test_adaptive_stops_short_and_times_out_and_reports_it():
     assert r.object_true[-1, 0] + 1.0 < 1.9  # the object's front ends short of the wall
     m = runs.metrics(r)
     assert m["uncertified_replans"] == r.uncertified_replans and m["uncertified_stops"] == r.uncertified_stops
+
+
+def test_with_global_replanning_it_ends_blocked_and_says_why():
+    scene = blocked_corridor(hs.ObstacleModel.adaptive)
+    scene.replanning.enabled = True
+    r = hs.simulate(scene)
+    assert r.outcome == "blocked" and "no path on the sensed map" in r.outcome_reason
+    assert not r.collided and not r.timed_out and r.time < scene.simulation.timeout
 
 
 def test_hyperelliptic_drives_into_it_unchanged():

@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AdaptiveAttempt', 'AdaptiveCandidate', 'AdaptiveSettings', 'BoxObstacle', 'CertificateResult', 'CertificateSettings', 'Circle', 'ControllerSettings', 'ConvexPolygon', 'DifferentialDriveSpec', 'EventKind', 'FaultKind', 'FaultSpec', 'FeasibilityResult', 'FormationCertificateResult', 'FormationControl', 'HeadingRule', 'HyperellipticPotential', 'IterationOrder', 'LaserScan', 'LaserSettings', 'LocalizationModel', 'LocalizationSettings', 'MAX_MAP_PIXELS', 'MapFileNotFoundError', 'NetRepulsion', 'NoPathError', 'Normalization', 'ObjectSpec', 'ObstacleModel', 'ObstacleSet', 'Obstacles', 'OccupancyGrid', 'OdometryDrift', 'OptimizerResult', 'OptimizerSettings', 'PlannerResult', 'PlannerSettings', 'PotentialParams', 'PreplannedPath', 'ProfileFile', 'ReplanRecord', 'RobotSpec', 'SafetyMode', 'SafetyRecord', 'SafetySettings', 'ScenarioError', 'ScenarioFile', 'Scene', 'Se2PlanResult', 'Se2PlannerSettings', 'Se2System', 'SimulationEvent', 'SimulationResult', 'SimulationSettings', 'SimulationState', 'Simulator', 'SpringPathOptimizer', 'Workspace', 'add_walls', 'arc_length', 'boundary_points', 'certify_formation', 'certify_path', 'feasibility_settings', 'feasibility_witness', 'grid_from_ros_data', 'inflate', 'load_profile_file', 'load_ros_map', 'load_scenario_file', 'make_box', 'map_image_path', 'map_image_to_grid', 'map_metadata', 'map_pixel_values', 'merge_occupied_boxes', 'merge_occupied_cells', 'obstacle_model_names', 'occupied_boundary_points', 'optimize_batch', 'parse_profile_text', 'parse_scenario_text', 'path_headings', 'plan_path', 'plan_se2', 'polygon_signed_distance', 'rasterize', 'rasterize_obstacles', 'read_pgm', 'rectangle_circle_clearance', 'rectangle_point_clearance', 'rectangle_polygon_clearance', 'resample_polyline', 'run_batch', 'scenario_with_profile', 'se2_path_clearance', 'se2_planner_available', 'se2_settings_for', 'se2_system_clearance', 'se2_system_for', 'segment_free', 'simulate', 'to_obstacles', 'unwrap_angles']
+__all__: list[str] = ['AdaptiveAttempt', 'AdaptiveCandidate', 'AdaptiveSettings', 'BoxObstacle', 'CertificateResult', 'CertificateSettings', 'Circle', 'ControllerSettings', 'ConvexPolygon', 'DifferentialDriveSpec', 'EventKind', 'FaultKind', 'FaultSpec', 'FeasibilityResult', 'FormationCertificateResult', 'FormationControl', 'GlobalReplanSettings', 'HeadingRule', 'HyperellipticPotential', 'IterationOrder', 'LaserScan', 'LaserSettings', 'LocalizationModel', 'LocalizationSettings', 'MAX_MAP_PIXELS', 'MapFileNotFoundError', 'NetRepulsion', 'NoPathError', 'Normalization', 'ObjectSpec', 'ObstacleModel', 'ObstacleSet', 'Obstacles', 'OccupancyGrid', 'OdometryDrift', 'OptimizerResult', 'OptimizerSettings', 'PlannerResult', 'PlannerSettings', 'PotentialParams', 'PreplannedPath', 'ProfileFile', 'ReplanRecord', 'RobotSpec', 'SafetyMode', 'SafetyRecord', 'SafetySettings', 'ScenarioError', 'ScenarioFile', 'Scene', 'Se2PlanResult', 'Se2PlannerSettings', 'Se2System', 'SimulationEvent', 'SimulationResult', 'SimulationSettings', 'SimulationState', 'Simulator', 'SpringPathOptimizer', 'Workspace', 'add_walls', 'arc_length', 'boundary_points', 'certify_formation', 'certify_path', 'feasibility_settings', 'feasibility_witness', 'grid_from_ros_data', 'inflate', 'load_profile_file', 'load_ros_map', 'load_scenario_file', 'make_box', 'map_image_path', 'map_image_to_grid', 'map_metadata', 'map_pixel_values', 'merge_occupied_boxes', 'merge_occupied_cells', 'obstacle_model_names', 'occupied_boundary_points', 'optimize_batch', 'parse_profile_text', 'parse_scenario_text', 'path_headings', 'plan_path', 'plan_se2', 'polygon_signed_distance', 'rasterize', 'rasterize_obstacles', 'read_pgm', 'rectangle_circle_clearance', 'rectangle_point_clearance', 'rectangle_polygon_clearance', 'resample_polyline', 'run_batch', 'scenario_with_profile', 'se2_path_clearance', 'se2_planner_available', 'se2_settings_for', 'se2_system_clearance', 'se2_system_for', 'segment_free', 'simulate', 'to_obstacles', 'unwrap_angles']
 class Normalization:
     """
     How the summed push of the obstacle points is normalised.
@@ -2357,6 +2357,14 @@ class Scene:
     def prior_map(self, arg0: ObstacleSet) -> None:
         ...
     @property
+    def replanning(self) -> GlobalReplanSettings:
+        """
+        GlobalReplanSettings
+        """
+    @replanning.setter
+    def replanning(self, arg0: GlobalReplanSettings) -> None:
+        ...
+    @property
     def robot(self) -> RobotSpec:
         """
         RobotSpec
@@ -2538,11 +2546,20 @@ class EventKind:
       uncertified_slowdown : adaptive: a replan certified nothing; the robots follow the best path slowly
     
       uncertified_stop : adaptive: stopped short of the uncertified path's first unclear pose, waiting for a replan
+    
+      global_replan : a global SE(2) replan on the sensed occupancy gave a new path (value: its length [m])
+    
+      blocked : the run ends: no certified way on in what was sensed (see outcome_reason)
+    
+      gave_up : the run ends: global replanning could not get on (see outcome_reason)
     """
     __members__: typing.ClassVar[dict[str, EventKind]]
     aborted: typing.ClassVar[EventKind]
+    blocked: typing.ClassVar[EventKind]
     dropped: typing.ClassVar[EventKind]
     emergency_stop: typing.ClassVar[EventKind]
+    gave_up: typing.ClassVar[EventKind]
+    global_replan: typing.ClassVar[EventKind]
     goal_reached: typing.ClassVar[EventKind]
     object_collision: typing.ClassVar[EventKind]
     robot_collision: typing.ClassVar[EventKind]
@@ -2729,6 +2746,11 @@ class ReplanRecord:
         points with a push on the final path
         """
     @property
+    def global_plan(self) -> bool:
+        """
+        this replan planned the remaining way globally in SE(2)
+        """
+    @property
     def obstacle_points(self) -> int:
         """
         scan points given to the optimiser
@@ -2825,6 +2847,16 @@ class SimulationResult:
     def formation_error(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         (T,) [m]
+        """
+    @property
+    def global_replan_wall_time(self) -> float:
+        """
+        wall time of every global SE(2) plan [s]
+        """
+    @property
+    def global_replans(self) -> int:
+        """
+        global SE(2) replans that gave a new path
         """
     @property
     def goal_heading_error(self) -> float:
@@ -2932,6 +2964,16 @@ class SimulationResult:
     def optimizer_wall_time(self) -> float:
         """
         [s]
+        """
+    @property
+    def outcome(self) -> str:
+        """
+        'reached', 'blocked', 'failed' or 'running'
+        """
+    @property
+    def outcome_reason(self) -> str:
+        """
+        why it was blocked or failed ('' when reached)
         """
     @property
     def path_length(self) -> float:
@@ -3101,6 +3143,86 @@ class Simulator:
         """
         a copy of the scene
         """
+class GlobalReplanSettings:
+    """
+    Global SE(2) replanning on the sensed occupancy in the closed loop (docs/planner.md).
+    """
+    def __init__(self, **kwargs) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def after_uncertified(self) -> int:
+        """
+        consecutive uncertified replans that trigger it, >= 1
+        """
+    @after_uncertified.setter
+    def after_uncertified(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def cell(self) -> float:
+        """
+        sensed occupancy cell [m], > 0
+        """
+    @cell.setter
+    def cell(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def enabled(self) -> bool:
+        """
+        bool: adaptive replans globally when its correction certifies no way on
+        """
+    @enabled.setter
+    def enabled(self, arg0: bool) -> None:
+        ...
+    @property
+    def every_replan(self) -> bool:
+        """
+        bool: every replan is an SE(2) replan when the path is blocked (se2_replan)
+        """
+    @every_replan.setter
+    def every_replan(self, arg0: bool) -> None:
+        ...
+    @property
+    def explained(self) -> float:
+        """
+        hit cells this close to the prior map are the map's [m], >= 0
+        """
+    @explained.setter
+    def explained(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def iterations(self) -> int:
+        """
+        SE(2) planner budget per replan, >= 1
+        """
+    @iterations.setter
+    def iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def margin(self) -> float:
+        """
+        clearance the SE(2) path keeps from the sensed occupancy [m], >= 0
+        """
+    @margin.setter
+    def margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_replans(self) -> int:
+        """
+        global replans allowed in one run, >= 1
+        """
+    @max_replans.setter
+    def max_replans(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def point_spacing(self) -> float:
+        """
+        the new path has a point at least every this [m], > 0
+        """
+    @point_spacing.setter
+    def point_spacing(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
 class ScenarioError(ValueError):
     pass
 class MapFileNotFoundError(FileNotFoundError):

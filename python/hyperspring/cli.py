@@ -141,8 +141,8 @@ def build_parser() -> argparse.ArgumentParser:
                        epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
     r.add_argument("scenario", metavar="SCENARIO", help="scenario file, or a shipped scenario's name (doorway)")
     r.add_argument("--method", choices=METHODS, default=None,
-                   help="path correction: hyperelliptic (the paper), baseline (compression springs) or none "
-                   "(track the preplanned path); default: the file's method.default")
+                   help="path correction: hyperelliptic (the paper), baseline (compression springs), none "
+                   "(track the preplanned path), adaptive, se2_replan (SE(2) replanning); default: method.default")
     r.add_argument("--seed", type=_seed, default=None, metavar="N", help="override the file's seed (noise, drift)")
     r.add_argument("--out", metavar="DIR", default=None, help="output folder (default: out/<name>-<method>)")
     r.add_argument("--quick", action="store_true", help="apply the file's `quick:` reduced settings")
@@ -173,7 +173,7 @@ def build_parser() -> argparse.ArgumentParser:
     o.add_argument("scenario", metavar="SCENARIO", help="scenario file, or a shipped scenario's name (doorway)")
     o.add_argument("--points", metavar="FILE", default=None,
                    help="obstacle points [m], world frame: .csv (two columns x,y; '#' comments) or .npy (M×2)")
-    o.add_argument("--method", choices=METHODS, default=None, help="obstacle model (default: the file's)")
+    o.add_argument("--method", choices=[m for m in METHODS if m != "se2_replan"], default=None, help="obstacle model")
     o.add_argument("--spacing", type=_positive, default=0.02, metavar="M",
                    help="spacing of the sampled boundary points [m] (default 0.02)")
     o.add_argument("--out", metavar="DIR", default=None, help="output folder (default: out/<name>-optimize)")
@@ -234,13 +234,13 @@ def _log(msg: str) -> None:
 
 def _table(rows: Dict[str, dict]) -> str:
     head = f"{'method':<15}{'collided':>9}{'reached':>9}{'min clear [m]':>15}{'time [s]':>10}" \
-           f"{'path [m]':>10}{'max form. err [mm]':>20}"
+           f"{'path [m]':>10}{'max form. err [mm]':>20}{'outcome':>10}  why"
     lines = [head, "-" * len(head)]
     for m, r in rows.items():
         t = f"{r['time']:.1f}" if r["reached_goal"] else "—"
         lines.append(f"{m:<15}{'yes' if r['collided'] else 'no':>9}{'yes' if r['reached_goal'] else 'no':>9}"
                      f"{r['min_clearance']:>+15.3f}{t:>10}{r['path_length']:>10.2f}"
-                     f"{r['max_formation_error'] * 1000:>20.1f}")
+                     f"{r['max_formation_error'] * 1000:>20.1f}{r.get('outcome', ''):>10}  {r.get('outcome_reason', '')}")
     return "\n".join(lines)
 
 
@@ -254,7 +254,8 @@ def _collision_points(result: "ResultLike") -> np.ndarray:
 def _status(result: "ResultLike") -> str:
     s = "collided" if result.collided else "no collision"
     s += ", dropped" if result.dropped else ""
-    return s + (", reached goal" if result.reached_goal else ", goal NOT reached")
+    why = f" ({result.outcome}: {result.outcome_reason})" if getattr(result, "outcome_reason", "") else ""
+    return s + (", reached goal" if result.reached_goal else ", goal NOT reached") + why
 
 
 def _check_expected(name: str, method: str, met: Mapping[str, Any], quick: bool = False) -> bool:

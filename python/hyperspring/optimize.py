@@ -97,6 +97,8 @@ def optimize_scenario(sc: Scenario, method: Optional[str] = None, points: Option
     OptimizeOutcome
     """
     m = method or sc.method
+    if m == "se2_replan":
+        raise ValueError("method se2_replan replans in the closed loop (hyperspring run); it has no one-shot correction")
     pre = sc.preplanned() if object_poses is None else path_from_poses(sc, object_poses)
     if points is None:
         sampled = obstacle_boundary_points(sc.obstacles, sc.workspace, spacing)

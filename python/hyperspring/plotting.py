@@ -40,6 +40,7 @@ METHOD_STYLE = {
     "baseline": {"color": "tab:orange", "label": "baseline (compression springs)"},
     "hyperelliptic": {"color": "tab:blue", "label": "hyperelliptic potential (paper)"},
     "adaptive": {"color": "tab:green", "label": "adaptive (sensed coefficients, certified, escalating)"},
+    "se2_replan": {"color": "tab:purple", "label": "SE(2) replanning on the sensed map (OMPL)"},
 }
 
 __all__ = [

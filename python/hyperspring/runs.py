@@ -37,7 +37,7 @@ SUMMARY = ("reached_goal", "collided", "object_collided", "robot_collided", "dro
            "time", "path_length", "min_clearance", "min_robot_clearance", "max_formation_error", "max_joint_force",
            "goal_position_error", "goal_heading_error", "preplanned_clearance_prior", "preplanned_clearance_true",
            "replans", "uncertified_replans", "uncertified_stops", "wall_time", "optimizer_wall_time",
-           "real_time_factor")
+           "real_time_factor", "outcome", "outcome_reason", "global_replans", "global_replan_wall_time")
 #: the event kinds that are collisions (metrics.json lists them)
 COLLISION_KINDS = (_core.EventKind.object_collision, _core.EventKind.robot_collision)
 
@@ -138,6 +138,10 @@ class SavedResult:
     wall_time: float = 0.0
     optimizer_wall_time: float = 0.0
     real_time_factor: float = 0.0
+    outcome: str = "running"   # reached, blocked, failed (or running)
+    outcome_reason: str = ""   # why it was blocked or failed
+    global_replans: int = 0
+    global_replan_wall_time: float = 0.0
     scan_times: "NDArray[np.float64]" = field(default_factory=_array)
     scan_points: List["NDArray[np.float64]"] = field(default_factory=list)
     meta: Dict[str, Any] = field(default_factory=dict)
@@ -168,7 +172,9 @@ def event_kind(kind: Union[str, _core.EventKind]) -> _core.EventKind:
         raise ValueError(f"unknown event kind {kind!r} (known: {', '.join(_core.EventKind.__members__)})") from None
 
 
-def _plain(v: Any) -> Union[bool, int, float]:
+def _plain(v: Any) -> Union[bool, int, float, str]:
+    if isinstance(v, str):
+        return v
     if isinstance(v, (bool, np.bool_)):
         return bool(v)
     if isinstance(v, (int, np.integer)):

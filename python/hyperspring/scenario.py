@@ -24,7 +24,7 @@ if TYPE_CHECKING:
     from numpy.typing import NDArray
 
 FORMAT = "hyperspring-scenario/1"
-METHODS = ("hyperelliptic", "baseline", "none", "adaptive")
+METHODS = ("hyperelliptic", "baseline", "none", "adaptive", "se2_replan")
 PathLike = Union[str, "os.PathLike[str]"]
 
 __all__ = [
@@ -229,7 +229,8 @@ class Scenario:
         settings = self._file.quick_scene_settings()[1] if self._quick else self._file.scene.optimizer
         out = _core.OptimizerSettings(**{k: getattr(settings, k) for k in _fields(settings)})
         out.model = {"hyperelliptic": _core.ObstacleModel.hyperelliptic, "baseline": _core.ObstacleModel.compression_spring,
-                     "none": _core.ObstacleModel.none, "adaptive": _core.ObstacleModel.adaptive}[method or self.method]
+                     "none": _core.ObstacleModel.none, "adaptive": _core.ObstacleModel.adaptive,
+                     "se2_replan": _core.ObstacleModel.none}[method or self.method]  # se2_replan: no correction
         out.adaptive.robot_radius = float(self.robots["radius"])  # the adaptive self-check's discs
         return out
 

@@ -22,7 +22,8 @@ from .families import Family, FamilyError, load_family
 
 MODES = ("optimize", "closed_loop")
 METHODS = ("none", "baseline", "hyperelliptic")
-OPTIONAL_METHODS = ("adaptive",)  # issue 12: selectable with --methods, not run by default
+OPTIONAL_METHODS = ("adaptive", "se2_replan")  # selectable with --methods, not run by default
+CLOSED_LOOP_ONLY = ("se2_replan",)  # replanning methods: nothing to run once in optimize mode
 NONDETERMINISTIC = ("wall_time",)
 COLUMNS = ("family", "mode", "scene", "method", "seed", "success", "failure", "min_clearance", "time", "path_length",
            "replans", "wall_time", "feasible", "witness", "witness_clearance", "preplanned_clearance", "hit_x",
@@ -59,7 +60,8 @@ def _run_closed_loop(sc, method: str) -> Dict[str, Any]:
     res = sim.run()
     ok = bool(res.reached_goal) and not res.collided and not res.dropped
     failure = "" if ok else ("collision" if res.collided else "dropped" if res.dropped else
-                             "timeout" if res.timed_out else "stopped")
+                             "blocked" if res.outcome == "blocked" else "timeout" if res.timed_out else
+                             "gave_up" if any(e.kind == _core.EventKind.gave_up for e in res.events) else "stopped")
     hits = [e.position for e in res.events if getattr(e.kind, "name", str(e.kind)).endswith("collision")]
     hit = np.asarray(hits[0], dtype=float) if hits else np.full(2, np.nan)
     return {"success": ok, "failure": failure, "min_clearance": float(res.min_clearance), "time": float(res.time),
@@ -228,6 +230,8 @@ def evaluate(family, *, methods: Sequence[str] = METHODS, n: int = 100, seed: Op
             raise FamilyError(f"--methods: expected names from {', '.join(METHODS + OPTIONAL_METHODS)}, got {m!r}")
     if mode not in MODES:
         raise FamilyError(f"--mode: expected one of {', '.join(MODES)}, got {mode!r}")
+    if mode == "optimize" and set(methods) & set(CLOSED_LOOP_ONLY):
+        raise FamilyError(f"--methods: {', '.join(CLOSED_LOOP_ONLY)} replans in the closed loop; use --mode closed_loop")
     if n < 1:
         raise FamilyError(f"--n: expected a positive number of scenes, got {n}")
     seed = fam.seed if seed is None else int(seed)
