@@ -33,12 +33,15 @@ from hyperspring.evaluation.stats import wilson
 
 HERE = Path(__file__).resolve().parent
 ARMS = ("adaptive_local", "adaptive", "se2_replan")
+EXTRA_ARMS = ("adaptive_k5",)   # adaptive with replanning.after_uncertified = 5 (the trigger's sensitivity)
 
 
 def scene_for(sc, arm):
     scene = sc.scene("se2_replan" if arm == "se2_replan" else "adaptive")
     if arm == "adaptive_local":
         scene.replanning.enabled = False
+    if arm == "adaptive_k5":
+        scene.replanning.after_uncertified = 5
     return scene
 
 
@@ -55,10 +58,10 @@ def run(scene):
             "global_replan_wall_time": float(r.global_replan_wall_time), "wall_time": time.perf_counter() - t0}
 
 
-def table(rows, n):
+def table(rows, n, arms=ARMS):
     out = [f"{'arm':<15}{'reached':>9}{'95 % CI':>15}{'blocked':>9}{'failed':>8}{'collided':>9}"
            f"{'t goal [s]':>11}{'path [m]':>9}{'ms/replan':>10}{'p99 ms':>8}{'glob.':>6}"]
-    for arm in ARMS:
+    for arm in arms:
         rs = [r[arm] for r in rows]
         k = sum(r["outcome"] == "reached" for r in rs)
         lo, hi = wilson(k, n)
@@ -79,7 +82,11 @@ def main(argv=None):
     ap.add_argument("--n", type=int, default=30, help="scenes to draw (feasible ones are run)")
     ap.add_argument("--seed", type=int, default=41, help="family seed (a development seed)")
     ap.add_argument("--out", type=Path, default=None, help="JSON file for every run")
+    ap.add_argument("--arms", default=",".join(ARMS), help=f"comma-separated from {', '.join(ARMS + EXTRA_ARMS)}")
     args = ap.parse_args(argv)
+    args.arms = tuple(a for a in args.arms.split(",") if a)
+    if not args.arms or set(args.arms) - set(ARMS + EXTRA_ARMS):
+        ap.error(f"--arms: expected names from {', '.join(ARMS + EXTRA_ARMS)}, got {','.join(args.arms)!r}")
     fam = load_family(HERE / "depot_pallets.yaml")
     rows, skipped, text = [], {}, ""
     for i in range(args.n):
@@ -88,9 +95,9 @@ def main(argv=None):
         if not w.found:
             skipped[w.status] = skipped.get(w.status, 0) + 1
             continue
-        row = {"scene": i, **{arm: run(scene_for(sc, arm)) for arm in ARMS}}
+        row = {"scene": i, **{arm: run(scene_for(sc, arm)) for arm in args.arms}}
         rows.append(row)
-        print(f"scene {i:>3}: " + "  ".join(f"{a} {row[a]['outcome']:<8}{row[a]['time']:5.1f} s" for a in ARMS),
+        print(f"scene {i:>3}: " + "  ".join(f"{a} {row[a]['outcome']:<8}{row[a]['time']:5.1f} s" for a in args.arms),
               file=sys.stderr, flush=True)
         text = save(args, rows, skipped, i + 1)   # after every scene: an interrupted run keeps what it measured
     print(text)
@@ -99,7 +106,7 @@ def main(argv=None):
 def save(args, rows, skipped, drawn):
     n = len(rows)
     text = (f"depot_pallets, seed {args.seed}: {drawn} scenes drawn, {n} certified feasible by the SE(2) oracle"
-            f" (not run: {skipped or 'none'})\n" + table(rows, n))
+            f" (not run: {skipped or 'none'})\n" + table(rows, n, args.arms))
     if args.out:
         tmp = args.out.with_suffix(".tmp")
         tmp.write_text(json.dumps({"seed": args.seed, "drawn": drawn, "feasible": n, "not_run": skipped,
