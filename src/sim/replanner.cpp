@@ -11,6 +11,7 @@
 #include "hyperspring/geometry/formation_certificate.hpp"
 #include "hyperspring/planning/feasibility.hpp"
 #include "hyperspring/planning/se2_planner.hpp"
+#include "planning/se2_clearance.hpp"
 #include "sim/sim_geometry.hpp"
 
 namespace hyperspring::detail {
@@ -257,11 +258,16 @@ void Replanner::replan_se2(double time, const std::array<Pose2, 2>& pose_believe
   const Eigen::Index m = tracker.poses().rows();
   const Eigen::Index j = std::min<Eigen::Index>(
       m - 1, static_cast<Eigen::Index>(std::floor(locate(tracker, pose_believed[0].head<2>()))));
-  // Sampled every `margin` of displacement: a sampled clearance above margin/2 keeps the motion clear.
-  const Obstacles sensed = sensed_->obstacles();
+  // The planner's motion check on each remaining segment (steps of at least `margin`, clearance
+  // kept ≥ margin/2 at every checked pose, so the motion between them stays clear).
   const double tol = std::max(scene_->replanning.margin, 0.005);
-  const double clearance = se2_path_clearance(sensed, se2_system_for(*scene_), tracker.poses().bottomRows(m - j), tol);
-  if (!(clearance > 0.5 * tol) && plan_global(time, pose_believed, tracker, recorder)) rec->global_plan = true;
+  const Se2Clearance field(sensed_->obstacles(), se2_system_for(*scene_), scene_->workspace.lower,
+                           scene_->workspace.upper);
+  bool clear = true;
+  for (Eigen::Index i = j; i + 1 < m && clear; ++i)
+    clear = field.sweep(tracker.poses().row(i).transpose(), tracker.poses().row(i + 1).transpose(), 0.5 * tol, tol,
+                        nullptr, nullptr);
+  if (!clear && plan_global(time, pose_believed, tracker, recorder)) rec->global_plan = true;
   const PoseMatrix& poses = tracker.poses();
   rec->P = tracker.P();
   rec->Q.resize(poses.rows(), 2);
