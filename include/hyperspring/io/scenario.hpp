@@ -28,7 +28,7 @@ class ScenarioError : public std::invalid_argument {
 };
 
 /// The path methods a scenario names: the paper's, the compression-spring baseline, none,
-/// the adaptive correction (issue 12), and se2_replan (no correction: an SE(2) replan of the
+/// the adaptive correction, and se2_replan (no correction: an SE(2) replan of the
 /// carried system on the sensed occupancy whenever the tracked path is blocked).
 enum class Method { hyperelliptic, baseline, none, adaptive, se2_replan };
 
