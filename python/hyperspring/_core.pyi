@@ -2365,6 +2365,14 @@ class Scene:
     def prior_map(self, arg0: ObstacleSet) -> None:
         ...
     @property
+    def replanning(self) -> GlobalReplanSettings:
+        """
+        GlobalReplanSettings
+        """
+    @replanning.setter
+    def replanning(self, arg0: GlobalReplanSettings) -> None:
+        ...
+    @property
     def robot(self) -> RobotSpec:
         """
         RobotSpec
@@ -2546,11 +2554,20 @@ class EventKind:
       uncertified_slowdown : adaptive: a replan certified nothing; the robots follow the best path slowly
     
       uncertified_stop : adaptive: stopped short of the uncertified path's first unclear pose, waiting for a replan
+    
+      global_replan : a global SE(2) replan on the sensed occupancy gave a new path (value: its length [m])
+    
+      blocked : the run ends: no certified way on in what was sensed (see outcome_reason)
+    
+      gave_up : the run ends: global replanning could not get on (see outcome_reason)
     """
     __members__: typing.ClassVar[dict[str, EventKind]]
     aborted: typing.ClassVar[EventKind]
+    blocked: typing.ClassVar[EventKind]
     dropped: typing.ClassVar[EventKind]
     emergency_stop: typing.ClassVar[EventKind]
+    gave_up: typing.ClassVar[EventKind]
+    global_replan: typing.ClassVar[EventKind]
     goal_reached: typing.ClassVar[EventKind]
     object_collision: typing.ClassVar[EventKind]
     robot_collision: typing.ClassVar[EventKind]
@@ -2737,6 +2754,11 @@ class ReplanRecord:
         points with a push on the final path
         """
     @property
+    def global_plan(self) -> bool:
+        """
+        this replan planned the remaining way globally in SE(2)
+        """
+    @property
     def obstacle_points(self) -> int:
         """
         scan points given to the optimiser
@@ -2868,6 +2890,16 @@ class SimulationResult:
         (T,) largest | |r1 - r2| - C | in each period [m]
         """
     @property
+    def global_replan_wall_time(self) -> float:
+        """
+        wall time of every global SE(2) plan [s]
+        """
+    @property
+    def global_replans(self) -> int:
+        """
+        global SE(2) replans that gave a new path
+        """
+    @property
     def goal_heading_error(self) -> float:
         """
         |true heading - goal heading| at the end [rad]
@@ -2981,6 +3013,16 @@ class SimulationResult:
     def optimizer_wall_time(self) -> float:
         """
         optimiser wall time over all replans [s]
+        """
+    @property
+    def outcome(self) -> str:
+        """
+        'reached', 'blocked', 'failed' or 'running'
+        """
+    @property
+    def outcome_reason(self) -> str:
+        """
+        why it was blocked or failed ('' when reached)
         """
     @property
     def path_length(self) -> float:
@@ -3162,6 +3204,86 @@ class Simulator:
         """
         a copy of the scene
         """
+class GlobalReplanSettings:
+    """
+    Global SE(2) replanning on the sensed occupancy in the closed loop (docs/planner.md).
+    """
+    def __init__(self, **kwargs) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def after_uncertified(self) -> int:
+        """
+        consecutive uncertified replans that trigger it, >= 1
+        """
+    @after_uncertified.setter
+    def after_uncertified(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def cell(self) -> float:
+        """
+        sensed occupancy cell [m], > 0
+        """
+    @cell.setter
+    def cell(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def enabled(self) -> bool:
+        """
+        bool: adaptive replans globally when its correction certifies no way on
+        """
+    @enabled.setter
+    def enabled(self, arg0: bool) -> None:
+        ...
+    @property
+    def every_replan(self) -> bool:
+        """
+        bool: every replan is an SE(2) replan when the path is blocked (se2_replan)
+        """
+    @every_replan.setter
+    def every_replan(self, arg0: bool) -> None:
+        ...
+    @property
+    def explained(self) -> float:
+        """
+        hit cells this close to the prior map are the map's [m], >= 0
+        """
+    @explained.setter
+    def explained(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def iterations(self) -> int:
+        """
+        SE(2) planner budget per replan, >= 1
+        """
+    @iterations.setter
+    def iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def margin(self) -> float:
+        """
+        clearance the SE(2) path keeps from the sensed occupancy [m], >= 0
+        """
+    @margin.setter
+    def margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_replans(self) -> int:
+        """
+        global replans allowed in one run, >= 1
+        """
+    @max_replans.setter
+    def max_replans(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def point_spacing(self) -> float:
+        """
+        the new path has a point at least every this [m], > 0
+        """
+    @point_spacing.setter
+    def point_spacing(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
 class ScenarioError(ValueError):
     pass
 class MapFileNotFoundError(FileNotFoundError):

@@ -39,7 +39,7 @@ SUMMARY = ("reached_goal", "collided", "object_collided", "robot_collided", "dro
            "time", "path_length", "min_clearance", "min_robot_clearance", "max_formation_error", "max_joint_force",
            "goal_position_error", "goal_heading_error", "preplanned_clearance_prior", "preplanned_clearance_true",
            "replans", "uncertified_replans", "uncertified_stops", "wall_time", "optimizer_wall_time",
-           "real_time_factor")
+           "real_time_factor", "outcome", "outcome_reason", "global_replans", "global_replan_wall_time")
 #: the event kinds that are collisions (metrics.json lists them)
 COLLISION_KINDS = (_core.EventKind.object_collision, _core.EventKind.robot_collision)
 
@@ -106,7 +106,9 @@ def event_kind(kind: Union[str, _core.EventKind]) -> _core.EventKind:
         raise ValueError(f"unknown event kind {kind!r} (known: {', '.join(_core.EventKind.__members__)})") from None
 
 
-def _plain(v: Any) -> Union[bool, int, float]:
+def _plain(v: Any) -> Union[bool, int, float, str]:
+    if isinstance(v, str):
+        return v
     if isinstance(v, (bool, np.bool_)):
         return bool(v)
     if isinstance(v, (int, np.integer)):

@@ -12,7 +12,7 @@ template <>
 struct EnumNames<EventKind> {
   static constexpr const char* name = "EventKind";
   static constexpr const char* doc = "What happened at a SimulationEvent.";
-  static constexpr std::array<EnumEntry<EventKind>, 10> entries{{
+  static constexpr std::array<EnumEntry<EventKind>, 13> entries{{
       {EventKind::object_collision, "object_collision", "object clearance fell to <= 0"},
       {EventKind::robot_collision, "robot_collision", "a robot's clearance fell to <= 0"},
       {EventKind::dropped, "dropped", "formation error or joint force past its threshold"},
@@ -25,6 +25,10 @@ struct EnumNames<EventKind> {
        "adaptive: a replan certified nothing; the robots follow the best path slowly"},
       {EventKind::uncertified_stop, "uncertified_stop",
        "adaptive: stopped short of the uncertified path's first unclear pose, waiting for a replan"},
+      {EventKind::global_replan, "global_replan",
+       "a global SE(2) replan on the sensed occupancy gave a new path (value: its length [m])"},
+      {EventKind::blocked, "blocked", "the run ends: no certified way on in what was sensed (see outcome_reason)"},
+      {EventKind::gave_up, "gave_up", "the run ends: global replanning could not get on (see outcome_reason)"},
   }};
 };
 
@@ -56,7 +60,8 @@ struct Declared<ReplanRecord> {
         field("uncertified", &R::uncertified, "", any, "adaptive: nothing certified; followed slowly up to stop_parameter"),
         field("unclear_parameter", &R::unclear_parameter, "points", any,
               "path parameter where the clearance vs the scan is first <= 0 (inf: nowhere)"),
-        field("stop_parameter", &R::stop_parameter, "points", any, "path parameter the carrot stops at (inf: no stop)"));
+        field("stop_parameter", &R::stop_parameter, "points", any, "path parameter the carrot stops at (inf: no stop)"),
+        field("global_plan", &R::global_plan, "", any, "this replan planned the remaining way globally in SE(2)"));
   }
 };
 
@@ -132,7 +137,11 @@ struct Declared<SimulationResult> {
         field("object_robot_contacts", &R::object_robot_contacts, "", any, "Box2D contacts object-robots (filtered: 0)"),
         field("wall_time", &R::wall_time, "s", any, "wall time of the run"),
         field("optimizer_wall_time", &R::optimizer_wall_time, "s", any, "optimiser wall time over all replans"),
-        field("real_time_factor", &R::real_time_factor, "", any, "simulated time / wall time"));
+        field("real_time_factor", &R::real_time_factor, "", any, "simulated time / wall time"),
+        field("outcome", &R::outcome, "", any, "'reached', 'blocked', 'failed' or 'running'"),
+        field("outcome_reason", &R::outcome_reason, "", any, "why it was blocked or failed ('' when reached)"),
+        field("global_replans", &R::global_replans, "", any, "global SE(2) replans that gave a new path"),
+        field("global_replan_wall_time", &R::global_replan_wall_time, "s", any, "wall time of every global SE(2) plan"));
   }
   static auto localization() {
     using R = SimulationResult;

@@ -13,6 +13,7 @@
 #include "common/field_checks.hpp"
 #include "common/validation.hpp"
 #include "method/settings_validation.hpp"
+#include "sim/global_replan.hpp"
 #include "sim/scene_validation.hpp"
 #include "sim/robot_model.hpp"
 #include "sim/scene_fields.hpp"
@@ -377,6 +378,7 @@ void detail::validate_scene(const Scene& scene, const SceneKeys& keys) {
   validate_closed_loop(scene, keys);
   validate_localization_and_formation(scene);
   validate_faults(scene);
+  validate_replanning(scene);
 
   // ---- start and goal against the truth (exact geometry) ----
   const Obstacles truth = scene.true_obstacles();

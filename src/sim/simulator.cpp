@@ -364,10 +364,7 @@ void Simulator::Impl::finish(EventKind kind, const Vector2d& where, double value
                      res.goal_heading_error <= scene.controller.goal_heading_tolerance;
 }
 
-Simulator::Simulator(const Scene& scene) {
-  scene.validate();
-  impl_ = std::make_unique<Impl>(scene);
-}
+Simulator::Simulator(const Scene& scene) : impl_((scene.validate(), std::make_unique<Impl>(scene))) {}
 
 Simulator::~Simulator() = default;
 
@@ -390,6 +387,13 @@ bool Simulator::step() {
   // 1. Scan and correct the remaining path at the replan rate.
   if (!s.external && s.replanner->enabled() && s.steps % s.tm.replan_every == 0)
     s.replanner->replan(s.time, s.robots_true(), s.robots_believed(), *s.world, s.laser, s.tracker, s.recorder);
+  // Global replanning found no way on, or gave up: the run ends here (outcome_reason says why).
+  if (s.replanner->verdict() != detail::ReplanVerdict::none) {
+    s.finish(s.replanner->verdict() == detail::ReplanVerdict::blocked ? EventKind::blocked : EventKind::gave_up,
+             s.world->object_pose().head<2>(), 0.0);
+    s.update_state();
+    return false;
+  }
 
   // 2. Move the carrot and command the robots.
   s.control();
@@ -448,7 +452,6 @@ void Simulator::command_supports(const Vector2d& v1, const Vector2d& v2) {
 void Simulator::request_stop() { impl_->stop_requested.store(true); }
 
 bool Simulator::finished() const { return impl_->finished; }
-
 const Scene& Simulator::scene() const { return impl_->scene; }
 
 void Simulator::set_formation_offset(double offset) {
@@ -477,6 +480,7 @@ SimulationResult Simulator::result() const {
   r.localization_rejected_map_mismatch = ls.rejected_map_mismatch;
   r.localization_rejected_degenerate = ls.rejected_degenerate;
   r.safety_log = s.safety.log();
+  detail::classify_outcome(r, s.finished, s.replanner->reason(), s.scene.controller);
   return r;
 }
 
