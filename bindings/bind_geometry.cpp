@@ -7,6 +7,8 @@
 #include <string>
 
 #include "cancellation.hpp"
+#include "declared.hpp"
+#include "geometry/certificate_fields.hpp"
 #include "shape_hints.hpp"  // and common.hpp
 #include "hyperspring/geometry/collision_certificate.hpp"
 #include "hyperspring/geometry/obstacles.hpp"
@@ -217,7 +219,7 @@ theta : float
 
 void bind_certificate_types(py::module_& m) {
   // ---- certificate ---------------------------------------------------------------
-  py::class_<CertificateSettings>(m, "CertificateSettings", R"doc(
+  bind_declared<CertificateSettings>(m, R"doc(
 Settings of certify_path.
 
 Parameters
@@ -227,13 +229,7 @@ corner_tolerance : float
     Anywhere between checks the true clearance is >= min_clearance - corner_tolerance/2.
 max_checks : int
     Upper bound on the poses to check, >= 1; a path needing more raises ValueError.
-)doc")
-      .def(py::init([](const py::kwargs& kw) { return from_kwargs<CertificateSettings>(kw, "CertificateSettings"); }))
-      .def_readwrite("corner_tolerance", &CertificateSettings::corner_tolerance, "[m], > 0")
-      .def_readwrite("max_checks", &CertificateSettings::max_checks, ">= 1")
-      .def("__repr__", [](const CertificateSettings& s) {
-        return fields_repr(s, "CertificateSettings", {"corner_tolerance", "max_checks"});
-      });
+)doc");
 
   py::class_<CertificateResult>(m, "CertificateResult", "Outcome of certify_path (read-only).")
       .def_readonly("min_clearance", &CertificateResult::min_clearance,

@@ -1,29 +1,19 @@
 // Bindings for the SE(2) planner of the carried system (OMPL) and the feasibility oracle.
 #include "common.hpp"
+#include "declared.hpp"
+#include "planning/se2_fields.hpp"
 #include "hyperspring/planning/feasibility.hpp"
 #include "hyperspring/planning/se2_planner.hpp"
 
-// The settings and result classes below are bound in the one style of bindings/common.hpp
-// (from_kwargs, HS_RW/HS_RO one field per line): deliberately the same shape as the other
-// bind_<area>.cpp files.
+// The settings classes come from their field declarations (planning/se2_fields.hpp).
 namespace hyperspring::bindings {
 
 namespace {
 
 void bind_se2_types(py::module_& m) {
-  py::class_<Se2System>(m, "Se2System", "The carried system: L x H rectangle and two robot discs at s1 < s2.")
-      .def(py::init([](const py::kwargs& kw) { return from_kwargs<Se2System>(kw, "Se2System"); }))
-      .HS_RW(Se2System, length, "L [m], > 0")
-      .HS_RW(Se2System, width, "H [m], > 0")
-      .HS_RW(Se2System, s1, "robot 1's support [m]")
-      .HS_RW(Se2System, s2, "robot 2's support [m], > s1")
-      .HS_RW(Se2System, robot_radius, "[m], > 0")
-      .def("__repr__", [](const Se2System& s) {
-        return fields_repr(s, "Se2System", {"length", "width", "s1", "s2", "robot_radius"});
-      });
+  bind_declared<Se2System>(m, "The carried system: L x H rectangle and two robot discs at s1 < s2.");
 
-  using S = Se2PlannerSettings;
-  py::class_<S>(m, "Se2PlannerSettings", R"doc(
+  bind_declared<Se2PlannerSettings>(m, R"doc(
 Settings of plan_se2 (keyword arguments set the fields).
 
 planner: 'rrt_connect' (first solution) or 'rrt_star' (spends every iteration, keeps the shortest);
@@ -32,25 +22,7 @@ motion_tolerance [m] > 0; iterations >= 1: the deterministic budget (OMPL termin
 evaluations); time_limit [s] >= 0: optional wall-clock cap (0: none; makes results machine-dependent);
 range [m] >= 0 (0: OMPL's default); goal_tolerance [m] > 0; seed; simplify; points >= 2;
 lower, upper: (2,) bounds of the object's centre [m].
-)doc")
-      .def(py::init([](const py::kwargs& kw) { return from_kwargs<S>(kw, "Se2PlannerSettings"); }))
-      .HS_RW(S, planner, "'rrt_connect' or 'rrt_star'")
-      .HS_RW(S, margin, "[m], >= 0")
-      .HS_RW(S, motion_tolerance, "[m], > 0")
-      .HS_RW(S, iterations, "deterministic budget, >= 1")
-      .HS_RW(S, time_limit, "wall-clock cap [s], >= 0 (0: none)")
-      .HS_RW(S, range, "planner step [m], >= 0 (0: OMPL default)")
-      .HS_RW(S, goal_tolerance, "[m], > 0")
-      .HS_RW(S, seed, "seeds samplers, planner and simplifier")
-      .HS_RW(S, simplify, "OMPL simplification (seeded)")
-      .HS_RW(S, points, "output poses, >= 2")
-      .HS_XY(S, lower, "(2,) lower bound of the centre [m]")
-      .HS_XY(S, upper, "(2,) upper bound of the centre [m]")
-      .def("__repr__", [](const S& s) {
-        return fields_repr(s, "Se2PlannerSettings",
-                           {"planner", "margin", "motion_tolerance", "iterations", "time_limit", "range",
-                            "goal_tolerance", "seed", "simplify", "points", "lower", "upper"});
-      });
+)doc");
 
   py::class_<Se2PlanResult>(m, "Se2PlanResult", "Outcome of plan_se2 (read-only).")
       .HS_RO(Se2PlanResult, solved, "an exact solution was found")

@@ -16,7 +16,9 @@ from hyperspring.scenario import load_scenario
 
 ROOT = Path(__file__).resolve().parents[1]
 SETTINGS = [_core.Workspace, _core.ObjectSpec, _core.DifferentialDriveSpec, _core.RobotSpec, _core.LaserSettings,
-            _core.LocalizationSettings, _core.ControllerSettings, _core.SimulationSettings]
+            _core.LocalizationSettings, _core.ControllerSettings, _core.SimulationSettings, _core.PotentialParams,
+            _core.OptimizerSettings, _core.AdaptiveSettings, _core.AdaptiveCandidate, _core.FaultSpec,
+            _core.SafetySettings, _core.Se2System, _core.Se2PlannerSettings, _core.CertificateSettings]
 
 
 @pytest.mark.parametrize("cls", SETTINGS)

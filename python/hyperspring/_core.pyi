@@ -414,7 +414,7 @@ class CertificateSettings:
     @property
     def corner_tolerance(self) -> float:
         """
-        [m], > 0
+        largest motion of any point of the rectangle between two checked poses [m], > 0
         """
     @corner_tolerance.setter
     def corner_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -422,7 +422,7 @@ class CertificateSettings:
     @property
     def max_checks(self) -> int:
         """
-        >= 1
+        upper bound on the poses to check, >= 1
         """
     @max_checks.setter
     def max_checks(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -3299,7 +3299,7 @@ class Se2System:
     @property
     def robot_radius(self) -> float:
         """
-        [m], > 0
+        robot disc radius [m], > 0
         """
     @robot_radius.setter
     def robot_radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3307,7 +3307,7 @@ class Se2System:
     @property
     def s1(self) -> float:
         """
-        robot 1's support [m]
+        robot 1's support on the object's x-axis [m]
         """
     @s1.setter
     def s1(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3346,7 +3346,7 @@ class Se2PlannerSettings:
     @property
     def goal_tolerance(self) -> float:
         """
-        [m], > 0
+        the goal is reached within this [m], > 0
         """
     @goal_tolerance.setter
     def goal_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3354,7 +3354,7 @@ class Se2PlannerSettings:
     @property
     def iterations(self) -> int:
         """
-        deterministic budget, >= 1
+        deterministic budget (termination-condition evaluations), >= 1
         """
     @iterations.setter
     def iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -3362,7 +3362,7 @@ class Se2PlannerSettings:
     @property
     def lower(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         """
-        (2,) lower bound of the centre [m]
+        (2,) lower bound of the object's centre [m]
         """
     @lower.setter
     def lower(self, arg1: numpy.typing.ArrayLike) -> None:
@@ -3370,7 +3370,7 @@ class Se2PlannerSettings:
     @property
     def margin(self) -> float:
         """
-        [m], >= 0
+        clearance of every pose (motions: margin - motion_tolerance/2) [m], >= 0
         """
     @margin.setter
     def margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3378,7 +3378,7 @@ class Se2PlannerSettings:
     @property
     def motion_tolerance(self) -> float:
         """
-        [m], > 0
+        smallest step of the motion check [m], > 0
         """
     @motion_tolerance.setter
     def motion_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3386,7 +3386,7 @@ class Se2PlannerSettings:
     @property
     def planner(self) -> str:
         """
-        'rrt_connect' or 'rrt_star'
+        rrt_connect: first solution; rrt_star: keeps the shortest: 'rrt_connect', 'rrt_star'
         """
     @planner.setter
     def planner(self, arg0: str) -> None:
@@ -3402,7 +3402,7 @@ class Se2PlannerSettings:
     @property
     def range(self) -> float:
         """
-        planner step [m], >= 0 (0: OMPL default)
+        planner step (0: OMPL's default) [m], >= 0
         """
     @range.setter
     def range(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3426,7 +3426,7 @@ class Se2PlannerSettings:
     @property
     def time_limit(self) -> float:
         """
-        wall-clock cap [s], >= 0 (0: none)
+        wall-clock cap (0: none; machine-dependent) [s], >= 0
         """
     @time_limit.setter
     def time_limit(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3434,7 +3434,7 @@ class Se2PlannerSettings:
     @property
     def upper(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         """
-        (2,) upper bound of the centre [m]
+        (2,) upper bound of the object's centre [m]
         """
     @upper.setter
     def upper(self, arg1: numpy.typing.ArrayLike) -> None:
