@@ -200,4 +200,7 @@ if(HYPERSPRING_BUILD_PYTHON)
   # file-format documents `hyperspring scenarios --format` prints (python/hyperspring/shipped.py).
   install(DIRECTORY scenarios/ DESTINATION hyperspring/scenarios COMPONENT python)
   install(FILES docs/scenarios.md docs/evaluation.md DESTINATION hyperspring/docs COMPONENT python)
+  # The examples (`hyperspring examples` lists and copies them; each runs on its own).
+  install(DIRECTORY examples/ DESTINATION hyperspring/examples COMPONENT python
+          FILES_MATCHING PATTERN "*.py" PATTERN "*.cpp" PATTERN "CMakeLists.txt")
 endif()

@@ -52,6 +52,7 @@ returns the complete, validated Scene. hyperspring.scenario.Scenario wraps this.
       .def_readonly("scene", &io::Scenario::scene, "the Scene as read (file waypoints; default method's model)")
       .def_property_readonly("method", [](const io::Scenario& s) { return io::method_name(s.method); })
       .def_readonly("profile_file", &io::Scenario::profile_file, "method.profile's file ('' if none)")
+      .def_readonly("path_spacing", &io::Scenario::path_spacing, "path.spacing [m] between pathway points (0: path.points)")
       .def_property_readonly("planner",
                              [](const io::Scenario& s) -> py::object {
                                if (!s.planner) return py::none();

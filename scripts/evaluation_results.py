@@ -1,4 +1,4 @@
-"""Collects the shipped families' evaluations into the results section of docs/evaluation.md and README.md.
+"""Collects the shipped families' evaluations into the results section of docs/evaluation.md.
 
     .venv/bin/python scripts/evaluation_results.py [--runs out/eval ...] [--copy docs/evaluation]
 
@@ -9,7 +9,7 @@ committed runs (they carry results.parquet, run.json and summary.json) and repla
 re-run into out/eval. Writes one success table per family and mode (Wilson
 95 % intervals over all and over feasible scenes) with n, seed, the command that
 made it and its wall time, between the `evaluation-results` markers of
-docs/evaluation.md and README.md, and copies each run's summary.json, report.md,
+docs/evaluation.md, and copies each run's summary.json, report.md,
 results.parquet and plots to COPY/<family>-<mode>/.
 """
 from __future__ import annotations
@@ -94,8 +94,7 @@ def main() -> None:
     ap.add_argument("--copy", default=str(ROOT / "docs" / "evaluation"))
     a = ap.parse_args()
     text = section([Path(r) for r in a.runs], Path(a.copy))
-    for f in (ROOT / "docs" / "evaluation.md", ROOT / "README.md"):
-        replace_block(f, text)
+    replace_block(ROOT / "docs" / "evaluation.md", text)
     print(text)
 
 

@@ -1,8 +1,8 @@
-"""Writes the tuning results table (docs/tuning/*/tune.json) into docs/tuning.md and README.md.
+"""Writes the tuning results table (docs/tuning/*/tune.json) into docs/tuning.md.
 
     .venv/bin/python scripts/tuning_results.py
 
-Between the markers <!-- tuning-results:begin --> and <!-- tuning-results:end --> of both files.
+Between the markers <!-- tuning-results:begin --> and <!-- tuning-results:end --> of docs/tuning.md.
 """
 from __future__ import annotations
 
@@ -50,8 +50,7 @@ def splice(path: Path, body: str) -> None:
 
 def main() -> None:
     body = table()
-    for p in (ROOT / "docs" / "tuning.md", ROOT / "README.md"):
-        splice(p, body)
+    splice(ROOT / "docs" / "tuning.md", body)
     print(body)
 
 

@@ -108,13 +108,16 @@ def test_progress_is_a_share_of_the_path():
 def test_progress_lines_while_running():
     sc = load_scenario(ROOT / "scenarios" / "doorway.yaml")
     buf = io.StringIO()
-    res = runs.run_scenario(sc, "hyperelliptic", progress=buf, progress_interval=2.0)
+    res = runs.run_scenario(sc, "hyperelliptic", progress=buf, progress_interval=2.0, progress_wall=0.0)
     lines = buf.getvalue().splitlines()
     assert res.reached_goal and len(lines) >= 3
     shares = [float(line.split("s  ")[1].split("%")[0]) for line in lines]
     assert shares == sorted(shares) and 0.0 <= shares[0] and shares[-1] <= 100.0
     assert shares[-1] > 80.0  # the last report is close to the goal, as a share of the whole path
     assert all("m to the goal" in line and "s wall" in line for line in lines)
+    quiet = io.StringIO()  # by default a line waits for a second of wall time: this fast run prints none
+    runs.run_scenario(sc, "hyperelliptic", progress=quiet, progress_interval=2.0)
+    assert res.wall_time > 1.0 or quiet.getvalue() == ""
 
 
 def test_saved_result_embeds_its_scenario(tmp_path):

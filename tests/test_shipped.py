@@ -49,7 +49,9 @@ def test_resolve_by_name_and_by_path(tmp_path, monkeypatch):
     assert shipped.resolve("doorway") == shipped.scenarios_root() / "doorway.yaml"
     assert shipped.resolve("doorway.yaml") == shipped.scenarios_root() / "doorway.yaml"
     assert shipped.resolve("doorway", "family") == shipped.scenarios_root() / "families" / "doorway.yaml"
-    assert shipped.resolve("families/map") == shipped.scenarios_root() / "families" / "map.yaml"
+    assert shipped.resolve("families/map", "any") == shipped.scenarios_root() / "families" / "map.yaml"
+    with pytest.raises(ValueError, match=r"families/map: is a scene family .*hyperspring evaluate families/map"):
+        shipped.resolve("families/map")  # where a scenario is expected
     own = tmp_path / "doorway"  # an existing file wins over a shipped name
     own.write_text("x")
     assert shipped.resolve("doorway").resolve() == own

@@ -11,3 +11,4 @@ __version__ = _core.__version__
 from .correction import correct_path  # noqa: E402
 
 __all__ = [name for name in dir(_core) if not name.startswith("_")] + ["correct_path"]
+from .figures import plot_result as plot_result  # noqa: E402

@@ -3155,6 +3155,11 @@ class ScenarioFile:
         [(file, offset)] of scene.obstacles.grids
         """
     @property
+    def path_spacing(self) -> float:
+        """
+        path.spacing [m] between pathway points (0: path.points)
+        """
+    @property
     def planner(self) -> typing.Any:
         ...
     @property

@@ -5,16 +5,26 @@ PyYAML. Figures and GIFs need matplotlib and Pillow, installed by
 ``pip install 'hyperspring[plot]'``; asking for a figure without them raises
 :class:`PlottingUnavailable`, an ImportError whose message names what was asked,
 what is missing and the install command.
+
+The other extras (``eval``, ``tune``, ``ros``) work the same way: :func:`missing_extra`
+turns the ImportError of a module an extra provides into the one-line message the command
+line prints (``... needs pandas: pip install 'hyperspring[eval]'``) before exiting 2.
 """
 from __future__ import annotations
 
 import importlib
-from typing import List
+from typing import List, Optional
 
 PLOT_MODULES = ("matplotlib", "PIL")
 PLOT_HINT = "pip install 'hyperspring[plot]'"
+#: the extra that provides each optional top-level module (pyproject.toml's optional-dependencies)
+EXTRA_OF = {"matplotlib": "plot", "PIL": "plot", "dask": "eval", "distributed": "eval", "pandas": "eval",
+            "pyarrow": "eval", "optuna": "tune", "sqlalchemy": "tune", "alembic": "tune", "mcap": "ros",
+            "mcap_ros2": "ros"}
+#: commands whose whole work needs one extra (a module of it missing names that extra)
+COMMAND_EXTRA = {"evaluate": "eval", "report": "eval", "tune": "tune"}
 
-__all__ = ["PLOT_MODULES", "PLOT_HINT", "PlottingUnavailable", "missing_plot_modules", "plotting_available",
+__all__ = ["PLOT_MODULES", "PLOT_HINT", "EXTRA_OF", "COMMAND_EXTRA", "extra_hint", "missing_extra", "PlottingUnavailable", "missing_plot_modules", "plotting_available",
            "require_plotting"]
 
 
@@ -44,3 +54,26 @@ def require_plotting(what: str) -> None:
     if missing:
         raise PlottingUnavailable(f"{what} draws figures, which needs {' and '.join(missing)} (not installed): "
                                   f"{PLOT_HINT}")
+
+
+def extra_hint(extra: str) -> str:
+    """The install command of an extra: ``pip install 'hyperspring[EXTRA]'``."""
+    return f"pip install 'hyperspring[{extra}]'"
+
+
+def missing_extra(error: ImportError, command: str) -> Optional[str]:
+    """The one-line message for an optional module missing in ``command``, or None (not an extra's module).
+
+    A missing module that several extras provide (pandas is in ``eval`` and ``tune``) names the
+    command's own extra (:data:`COMMAND_EXTRA`).
+    """
+    if isinstance(error, PlottingUnavailable):
+        return str(error)
+    top = (error.name or "").split(".")[0]
+    if top not in EXTRA_OF:
+        return None
+    extra = EXTRA_OF[top]
+    if extra in ("eval", "tune") and command in COMMAND_EXTRA:
+        extra = COMMAND_EXTRA[command]
+    shown = "Pillow" if top == "PIL" else top
+    return f"hyperspring {command} needs {shown}, which is not installed: {extra_hint(extra)}"

@@ -18,9 +18,11 @@ from typing import TYPE_CHECKING, Any, Dict, List, Mapping, NoReturn, Optional
 import numpy as np
 
 from .ros import cli as ros_cli
-from .optimize import OptimizeOutcome, certificate_dict, optimize_scenario, pose_clearances, read_points
-from ._optional import PLOT_HINT, PlottingUnavailable, plotting_available, require_plotting
+from .optimize import certificate_dict, optimize_scenario, read_points
+from ._optional import PLOT_HINT, missing_extra, plotting_available, require_plotting
 from .shipped import resolve
+from .run_figures import (GIF_SIZE, GIF_SIZE_QUICK, demo_figures, gif_px, optimize_figure, plotting_dpi, status,
+                          step, write_run_figures)
 
 if TYPE_CHECKING:
     from ._core import Scene
@@ -28,7 +30,6 @@ if TYPE_CHECKING:
     from .scenario import Scenario
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_UNEXPECTED = 0, 1, 2, 3
-GIF_SIZE, GIF_SIZE_QUICK = 640, 420  #: default GIF side [px]
 EXIT_INTERRUPTED = 130  # Ctrl-C (128 + SIGINT), as shells report it
 from .scenario import METHODS  # one list of method names, beside the scenario loader
 
@@ -70,7 +71,16 @@ def _positive(text: str) -> float:
     return value
 
 
+def _dpi(text: str) -> int:
+    """--dpi: an integer in [20, 1200]."""
+    value = int(text)
+    if not 20 <= value <= 1200:
+        raise ValueError(text)
+    return value
+
+
 _seed.__name__ = "seed (an integer in [0, 2**64 - 1])"
+_dpi.__name__ = "dpi (an integer in [20, 1200])"
 _positive.__name__ = "finite number > 0"
 
 
@@ -83,6 +93,13 @@ def _out_dir(path: Path) -> Path:
     except OSError as e:
         raise ValueError(f"--out {path}: cannot create the folder: {e.strerror or e}") from None
     return path
+
+
+def _note_replaced(out: Path, marker: str) -> None:
+    """Says on stderr that ``out`` holds an earlier run's results (``marker``), which this run replaces."""
+    if (out / marker).is_file():
+        _log(f"note: {out}/ holds an earlier run's results ({marker}); this run replaces them "
+             "(--out DIR writes elsewhere)")
 
 
 def _validated_scene(sc: "Scenario", method: str) -> "Scene":
@@ -103,12 +120,20 @@ class _Parser(argparse.ArgumentParser):
         self.exit(EXIT_USAGE, f"{self.prog}: error: {message}\n")
 
 
+def _figure_options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--dpi", type=_dpi, default=110, metavar="N",
+                   help="dots per inch of the figures (default 110; 20 ... 1200)")
+    p.add_argument("--format", choices=("png", "pdf", "svg"), default="png", dest="fig_format",
+                   help="file format of the figures (default png; the GIF stays a GIF)")
+
+
 def _output_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--strict", action="store_true",
                    help="exit 3 when an outcome differs from the scenario's `expected:` also under --quick "
                    "(without --quick a difference always exits 3)")
     p.add_argument("--gif-size", type=int, default=GIF_SIZE, metavar="PX",
                    help=f"width and height of the GIF in pixels (default {GIF_SIZE}; --quick: {GIF_SIZE_QUICK})")
+    _figure_options(p)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -162,6 +187,7 @@ def build_parser() -> argparse.ArgumentParser:
     pl.add_argument("--gif", action="store_true", help="also write the animated GIF")
     pl.add_argument("--gif-size", type=int, default=GIF_SIZE, metavar="PX",
                     help=f"width and height of the GIF in pixels (default {GIF_SIZE})")
+    _figure_options(pl)
 
     o = sub.add_parser("optimize", help="the path optimiser alone (no physics), with the exact certificate",
                        description="Optimise the scenario's preplanned path against obstacle points and certify "
@@ -176,17 +202,16 @@ def build_parser() -> argparse.ArgumentParser:
     o.add_argument("--method", choices=METHODS, default=None, help="obstacle model (default: the file's)")
     o.add_argument("--spacing", type=_positive, default=0.02, metavar="M",
                    help="spacing of the sampled boundary points [m] (default 0.02)")
-    o.add_argument("--out", metavar="DIR", default=None, help="output folder (default: out/<name>-optimize)")
+    o.add_argument("--out", metavar="DIR", default=None, help="output folder (default: out/<name>-optimize-<method>)")
     ros_cli.add_optimize_args(o)
+    _figure_options(o)
 
     sub.add_parser("version", help="print the version")
     from .evaluation import cli as evaluation_cli
-    from . import shipped
-
-    evaluation_cli.add_commands(sub)
-    shipped.add_commands(sub)
     from .tuning import cli as tuning_cli
-    tuning_cli.add_commands(sub)
+    from . import example_files, shipped
+    for module in (evaluation_cli, shipped, example_files, tuning_cli):
+        module.add_commands(sub)
     for name in ("run", "optimize"):
         sub.choices[name].add_argument("--profile", metavar="FILE", default=None,
                                        help="a coefficient profile (docs/tuning.md): its method and coefficients")
@@ -206,17 +231,18 @@ def main(argv: Optional[List[str]] = None) -> int:
             return EXIT_OK
         from .evaluation.cli import COMMANDS as evaluation_commands
         from .shipped import COMMANDS as shipped_commands
+        from .example_files import COMMANDS as example_commands
         from .tuning.cli import COMMANDS as tuning_commands
 
         return {"demo": cmd_demo, "run": cmd_run, "plot": cmd_plot, "optimize": cmd_optimize,
-                **evaluation_commands, **shipped_commands, **tuning_commands}[args.command](args)
+                **evaluation_commands, **shipped_commands, **example_commands, **tuning_commands}[args.command](args)
     except ScenarioError as e:
         print(f"hyperspring: scenario error: {e}", file=sys.stderr)
         return EXIT_USAGE
-    except ImportError as e:  # a figure asked for without the `plot` extra
-        if e.name not in ("matplotlib", "PIL") and not isinstance(e, PlottingUnavailable):
+    except ImportError as e:  # an optional feature without its extra: the one-line install hint
+        msg = missing_extra(e, args.command)
+        if msg is None:
             raise
-        msg = str(e) if isinstance(e, PlottingUnavailable) else f"{args.command} needs {e.name}: {PLOT_HINT}"
         print(f"hyperspring: error: {msg}", file=sys.stderr)
         return EXIT_USAGE
     except (OSError, ValueError) as e:
@@ -244,19 +270,6 @@ def _table(rows: Dict[str, dict]) -> str:
     return "\n".join(lines)
 
 
-def _collision_points(result: "ResultLike") -> np.ndarray:
-    from ._core import EventKind
-
-    pts = [e.position for e in result.events if e.kind == EventKind.object_collision]
-    return np.asarray(pts, dtype=float).reshape(-1, 2)
-
-
-def _status(result: "ResultLike") -> str:
-    s = "collided" if result.collided else "no collision"
-    s += ", dropped" if result.dropped else ""
-    return s + (", reached goal" if result.reached_goal else ", goal NOT reached")
-
-
 def _check_expected(name: str, method: str, met: Mapping[str, Any], quick: bool = False) -> bool:
     """False, after a WARNING on stderr, when a run's metrics differ from the scenario's expectation."""
     if met.get("matches_expected", True):
@@ -277,36 +290,6 @@ def has_randomness(scene: "Scene") -> bool:
     return bool(laser.noise_std > 0 or laser.dropout_probability > 0 or loc.drift_xy > 0 or loc.drift_theta > 0)
 
 
-def write_run_figures(out: Path, scenario: "Scenario", result: "ResultLike", method: str, gif: bool = False,
-                      quick: bool = False, gif_size: Optional[int] = None) -> List[Path]:
-    """Trajectory (Fig. 7 style) and time-series figures of one run; optionally the GIF (``gif_size`` px)."""
-    import matplotlib.pyplot as plt
-
-    from . import plotting
-
-    files = []
-    fig, ax = plt.subplots(figsize=(6.4, 6.4))
-    status = _status(result)
-    plotting.plot_trajectory(ax, scenario, result.object_true, method=method, clearance=result.clearance,
-                             planned=result.preplanned.object_poses, collisions=_collision_points(result),
-                             title=f"{scenario.name}, {plotting.METHOD_STYLE[method]['label']}\n"
-                                   f"{status}; min clearance {result.min_clearance:+.3f} m")
-    files.append(plotting._save(fig, out / f"trajectory_{method}.png"))
-    files.append(plotting.plot_time_series(out / f"time_series_{method}.png", {method: _series(result)},
-                                           scenario.simulation["max_formation_error"]))
-    if gif:
-        files.append(plotting.animate_run(out / f"run_{method}.gif", scenario, result, method=method,
-                                          max_frames=60 if quick else 120, size=_gif_px(gif_size, quick)))
-    return files
-
-
-def _gif_px(size: Optional[int], quick: bool) -> int:
-    px = size if size is not None else (GIF_SIZE_QUICK if quick else GIF_SIZE)
-    if not 100 <= px <= 4000:
-        raise ValueError(f"--gif-size: expected 100 ... 4000 pixels, got {px}")
-    return px
-
-
 def _figures_possible(command: str, gif: bool) -> bool:
     """Whether figures can be drawn; a GIF asked for without matplotlib/Pillow is a usage error."""
     if gif:
@@ -317,40 +300,12 @@ def _figures_possible(command: str, gif: bool) -> bool:
     return False
 
 
-def _series(result: "ResultLike") -> Dict[str, np.ndarray]:
-    return {"t": result.t, "clearance": result.clearance, "formation_error": result.formation_error}
-
-
 # --------------------------------------------------------------------------- commands
 def _exit_code(succeeded_goal: bool, as_expected: bool, quick: bool = False, strict: bool = False) -> int:
     """0 / 1 by the run's goal; 3 when an outcome differs from `expected` (under --quick only with --strict)."""
     if not as_expected and (strict or not quick):
         return EXIT_UNEXPECTED
     return EXIT_OK if succeeded_goal else EXIT_FAILED
-
-
-def _demo_figures(out: Path, sc: "Scenario", results: Mapping[str, "ResultLike"], gif: bool, quick: bool,
-                  gif_size: Optional[int] = None) -> None:
-    import matplotlib.pyplot as plt
-
-    from . import plotting
-
-    plotting.plot_hyperellipses(out / "fig3_hyperellipses.png", sc.object["length"], sc.object["width"])
-    plotting.plot_repulsion(out / "fig4_repulsion.png", sc.potential["B"], sc.potential["d_max"], sc.potential["d_min"])
-    for m, fname, label in (("none", "fig7a_preplanned.png", "Fig. 7(a): preplanned path"),
-                            ("hyperelliptic", "fig7b_hyperelliptic.png", "Fig. 7(b): with the proposed method"),
-                            ("baseline", "fig7c_baseline.png", "baseline: compression springs")):
-        r = results[m]
-        fig, ax = plt.subplots(figsize=(6.4, 6.4))
-        plotting.plot_trajectory(ax, sc, r.object_true, method=m, clearance=r.clearance,
-                                 planned=r.preplanned.object_poses, collisions=_collision_points(r),
-                                 title=f"{label}\n{_status(r)}; min clearance {r.min_clearance:+.3f} m (exact)")
-        plotting._save(fig, out / fname)
-    plotting.plot_time_series(out / "time_series.png", {m: _series(r) for m, r in results.items()},
-                              sc.simulation["max_formation_error"])
-    if gif:
-        plotting.animate_run(out / "run_hyperelliptic.gif", sc, results["hyperelliptic"], method="hyperelliptic",
-                             max_frames=60 if quick else 120, size=_gif_px(gif_size, quick))
 
 
 def cmd_demo(args: argparse.Namespace) -> int:
@@ -363,8 +318,9 @@ def cmd_demo(args: argparse.Namespace) -> int:
     sc = base.with_overrides(quick=args.quick)
     figures = _figures_possible("hyperspring demo", False)
     gif = figures and not args.no_gif
-    _gif_px(args.gif_size, args.quick)
+    gif_px(args.gif_size, args.quick)
     out = _out_dir(Path(args.out))
+    _note_replaced(out, "metrics.json")
     _log(f"hyperspring demo: scenario {base.name!r} ({path}){' [quick]' if args.quick else ''} -> {out}/")
     results, table = {}, {}
     for m in ("none", "baseline", "hyperelliptic"):
@@ -378,7 +334,8 @@ def cmd_demo(args: argparse.Namespace) -> int:
         table[m] = metrics(res, base, m)
         save_result(out / f"result_{m}.npz", res)
     if figures:
-        _demo_figures(out, sc, results, gif=gif, quick=args.quick, gif_size=args.gif_size)
+        demo_figures(out, sc, results, gif=gif, quick=args.quick, gif_size=args.gif_size, fmt=args.fig_format,
+                     dpi=args.dpi)
     summary = {"scenario": base.name, "scenario_file": str(path), "quick": bool(args.quick), "methods": table}
     (out / "metrics.json").write_text(json.dumps(summary, indent=2))
     print(_table(table))
@@ -397,8 +354,9 @@ def cmd_run(args: argparse.Namespace) -> int:
     m = sc.method
     _validated_scene(sc, m)
     figures = _figures_possible("hyperspring run", args.gif)
-    _gif_px(args.gif_size, args.quick)
+    gif_px(args.gif_size, args.quick)
     out = _out_dir(Path(args.out) if args.out else Path("out") / f"{sc.name}-{m}")
+    _note_replaced(out, "result.npz")
     _log(f"hyperspring run: {sc.name!r} method {m} seed {sc.seed} -> {out}/")
     if args.seed is not None and not has_randomness(sc.scene(m)):
         _log(f"note: {sc.name!r} has no randomness (laser noise, dropout and odometry drift are all 0): "
@@ -414,7 +372,8 @@ def cmd_run(args: argparse.Namespace) -> int:
     met = metrics(res, base, m)
     (out / "metrics.json").write_text(json.dumps({"scenario": sc.name, "method": m, "seed": sc.seed, **met}, indent=2))
     if figures:
-        write_run_figures(out, sc, res, m, gif=args.gif, quick=args.quick, gif_size=args.gif_size)
+        write_run_figures(out, sc, res, m, gif=args.gif, quick=args.quick, gif_size=args.gif_size,
+                          fmt=args.fig_format, dpi=args.dpi)
     print(_table({m: met}))
     as_expected = True if args.realistic else _check_expected(sc.name, m, met, args.quick)
     return _exit_code(succeeded(res), as_expected, args.quick, args.strict)
@@ -429,31 +388,14 @@ def cmd_plot(args: argparse.Namespace) -> int:
     base = scenario_of(res)
     sc = base.with_overrides(seed=res.meta.get("seed"), quick=bool(res.meta.get("quick", False)))
     out = Path(args.out) if args.out else Path(args.result).resolve().parent
-    files = write_run_figures(out, sc, res, res.meta["method"], gif=args.gif, gif_size=args.gif_size)
+    files = write_run_figures(out, sc, res, res.meta["method"], gif=args.gif, gif_size=args.gif_size,
+                              fmt=args.fig_format, dpi=args.dpi)
     for f in files:
         print(f)
     verdict = "succeeded" if succeeded(res) else "FAILED"
-    print(f"plotted run: {res.meta.get('scenario', sc.name)}/{res.meta['method']} {verdict} ({_status(res)}; "
+    print(f"plotted run: {res.meta.get('scenario', sc.name)}/{res.meta['method']} {verdict} ({status(res)}; "
           f"min clearance {res.min_clearance:+.3f} m)")
     return EXIT_OK
-
-
-def _optimize_figure(path: Path, sc: "Scenario", r: OptimizeOutcome) -> None:
-    from . import plotting
-
-    fig, axes = plotting.side_by_side(sc, 2, focus=np.vstack([r.preplanned[:, :2], r.optimized[:, :2]]))
-    for ax, poses, cert, label, meth in ((axes[0], r.preplanned, r.certificate_preplanned, "preplanned path", "none"),
-                                         (axes[1], r.optimized, r.certificate, f"optimised ({r.method})", r.method)):
-        plotting.plot_trajectory(ax, sc, poses, method=meth, footprints=len(poses),
-                                 clearance=pose_clearances(sc, poses),
-                                 planned=r.preplanned if meth != "none" else None,
-                                 title=f"{sc.name}: {label}\ncertified min clearance {cert.min_clearance:+.3f} m "
-                                       f"({'collision-free' if cert.collision_free else 'COLLISION'})",
-                                 show_legend=False)
-        ax.plot(r.points[:, 0], r.points[:, 1], ".", color="tab:red", ms=1, zorder=3,
-                label="obstacle points given to the optimiser")
-        plotting.side_legend(ax)
-    plotting._save(fig, path)
 
 
 def cmd_optimize(args: argparse.Namespace) -> int:
@@ -469,8 +411,10 @@ def cmd_optimize(args: argparse.Namespace) -> int:
             raise ValueError("give either --points or --bag, not both")
         poses, points, bag_info = ros_cli.bag_inputs(args)
     _validated_scene(sc, m)
-    out = _out_dir(Path(args.out) if args.out else Path("out") / f"{sc.name}-optimize")
-    r = optimize_scenario(sc, m, points, args.spacing, object_poses=poses)
+    out = _out_dir(Path(args.out) if args.out else Path("out") / f"{sc.name}-optimize-{m}")
+    _note_replaced(out, "certificate.json")
+    with step(f"optimising {sc.name!r} with {m} and certifying it"):
+        r = optimize_scenario(sc, m, points, args.spacing, object_poses=poses)
     c0, c1 = r.certificate_preplanned, r.certificate
     header = "x,y,theta,p_x,p_y,q_x,q_y"
     np.savetxt(out / "path.csv", np.column_stack([r.optimized, r.P, r.Q]), delimiter=",", header=header,
@@ -486,12 +430,13 @@ def cmd_optimize(args: argparse.Namespace) -> int:
     (out / "certificate.json").write_text(json.dumps(report, indent=2))
     figure = _figures_possible("hyperspring optimize", False)
     if figure:
-        _optimize_figure(out / "optimize.png", sc, r)
+        with step("drawing the figure"), plotting_dpi(args.dpi):
+            optimize_figure(out / f"optimize.{args.fig_format}", sc, r)
     print(f"preplanned: min clearance {c0.min_clearance:+.4f} m "
           f"({'collision-free' if c0.collision_free else 'collides'})")
     print(f"optimised ({m}): min clearance {c1.min_clearance:+.4f} m "
           f"({'collision-free' if c1.collision_free else 'collides'}), {len(r.points)} obstacle points")
-    print(f"written: {out}/path.csv, certificate.json{', optimize.png' if figure else ''}")
+    print(f"written: {out}/path.csv, certificate.json{f', optimize.{args.fig_format}' if figure else ''}")
     return EXIT_OK if c1.collision_free else EXIT_FAILED
 
 

@@ -9,8 +9,9 @@ Lengths in metres, time in seconds.
 """
 from __future__ import annotations
 
+from contextlib import contextmanager
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Iterable, List, Mapping, Optional, Sequence, Tuple, Union
+from typing import TYPE_CHECKING, Any, Iterable, Iterator, List, Mapping, Optional, Sequence, Tuple, Union
 
 import matplotlib
 
@@ -43,7 +44,7 @@ METHOD_STYLE = {
 }
 
 __all__ = [
-    "METHOD_STYLE", "side_by_side", "rectangle_corners", "set_polygons", "side_legend", "plot_hyperellipses",
+    "METHOD_STYLE", "DEFAULT_DPI", "FORMATS", "figure_dpi", "draw_robots", "side_by_side", "rectangle_corners", "set_polygons", "side_legend", "plot_hyperellipses",
     "plot_repulsion", "plot_trajectory", "plot_time_series", "draw_obstacles", "animate_run",
 ]
 
@@ -56,11 +57,36 @@ def rectangle_corners(pose: Sequence[float], length: float, width: float) -> np.
     return np.asarray(make_box(np.array([x, y]), float(length), float(width), th).vertices)
 
 
-def _save(fig: "Figure", path: PathLike, dpi: int = 110) -> Path:
+#: dots per inch of saved figures (:func:`figure_dpi` changes it for a block)
+DEFAULT_DPI = 110
+_dpi = [DEFAULT_DPI]
+#: the file formats figures are written in (by the file name's suffix)
+FORMATS = ("png", "pdf", "svg")
+
+
+@contextmanager
+def figure_dpi(dpi: int) -> Iterator[None]:
+    """Figures saved inside the ``with`` block use ``dpi`` (dots per inch; raster output and PDF images)."""
+    if not 20 <= int(dpi) <= 1200:
+        raise ValueError(f"dpi: expected 20 ... 1200, got {dpi}")
+    _dpi.append(int(dpi))
+    try:
+        yield
+    finally:
+        _dpi.pop()
+
+
+def _save(fig: "Figure", path: PathLike, dpi: Optional[int] = None) -> Path:
+    """Write ``fig`` (format by the suffix: .png, .pdf, .svg) atomically and close it."""
     path = Path(path)
+    fmt = path.suffix.lstrip(".").lower()
+    if fmt not in FORMATS:
+        raise ValueError(f"{path}: figures are written as {', '.join(FORMATS)}, not {fmt or 'no suffix'!r}")
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=dpi, bbox_inches="tight")
+    tmp = path.with_name(f".{path.name}.tmp")
+    fig.savefig(tmp, dpi=dpi or _dpi[-1], bbox_inches="tight", format=fmt)
     plt.close(fig)
+    tmp.replace(path)
     return path
 
 
@@ -183,17 +209,21 @@ def view_limits(scenario: SceneLike, focus: Optional["ArrayLike"] = None,
                 margin: float = 0.3) -> Tuple[Tuple[float, float], Tuple[float, float]]:
     """The (x, y) limits [m] of a scene panel: the workspace, or, for a scene on a map
     (occupancy grids) with ``focus`` points (K, ≥2) [m], their bounding box grown by the
-    object's length + 1 m on each side (clipped to the workspace), so that a path through a
-    large map is not a thin line in its corner."""
+    object's length + 1 m on each side (whole map cells, clipped to the workspace), so that a
+    path through a large map is not a thin line in its corner; when that view would still show
+    35 % of the workspace or more, the whole workspace is shown (nothing of a small map is cut)."""
     scene = _scene(scenario)
     ws = scene.workspace
     (x0, y0), (x1, y1) = np.asarray(ws.lower, dtype=float), np.asarray(ws.upper, dtype=float)
     pts = None if focus is None else np.asarray(focus, dtype=float).reshape(-1, np.shape(focus)[-1])[:, :2]
     if len(scene.obstacles.grids) and pts is not None and len(pts):
         grow = scene.object.length + 1.0
-        lo, hi = pts.min(axis=0) - grow, pts.max(axis=0) + grow
-        x0, y0 = max(x0, lo[0]), max(y0, lo[1])
-        x1, y1 = min(x1, hi[0]), min(y1, hi[1])
+        cell = min(g.resolution for g in scene.obstacles.grids)
+        lo = np.floor((pts.min(axis=0) - grow) / cell) * cell  # whole cells: none is cut in half
+        hi = np.ceil((pts.max(axis=0) + grow) / cell) * cell
+        zx0, zy0, zx1, zy1 = max(x0, lo[0]), max(y0, lo[1]), min(x1, hi[0]), min(y1, hi[1])
+        if (zx1 - zx0) * (zy1 - zy0) < 0.35 * (x1 - x0) * (y1 - y0):  # a small map is shown whole
+            x0, y0, x1, y1 = zx0, zy0, zx1, zy1
     return (float(x0 - margin), float(x1 + margin)), (float(y0 - margin), float(y1 + margin))
 
 
@@ -226,8 +256,25 @@ def side_by_side(scenario: SceneLike, count: int, focus: Optional["ArrayLike"] =
     return fig, np.atleast_1d(axes)
 
 
+def draw_robots(ax: "Axes", poses: "ArrayLike", supports: Tuple[float, float], radius: Optional[float],
+                label: bool = True) -> None:
+    """The two robots under the object at each pose (K, 3): discs of ``radius`` [m] centred on the
+    supports (local x = s1, s2 [m], where the object rests; None: supports only) and the supports as +."""
+    p = np.asarray(poses, dtype=float).reshape(-1, 3)
+    u = np.column_stack([np.cos(p[:, 2]), np.sin(p[:, 2])])
+    for k, (s, colour) in enumerate(zip(supports, ("0.15", "0.45"))):
+        xy = p[:, :2] + s * u
+        if radius is not None:
+            for i, c in enumerate(xy):
+                ax.add_patch(CirclePatch(tuple(c), radius, fill=False, ec=colour, lw=0.9, zorder=4,
+                                         label=f"robot {k + 1}" if label and i == 0 else None))
+        ax.plot(xy[:, 0], xy[:, 1], "+", color=colour, ms=5, mew=1.0, zorder=5,
+                label="supports" if label and k == 0 else None)
+
+
 def _draw_footprints(ax: "Axes", poses: np.ndarray, size: Tuple[float, float], color: str, footprints: int,
-                     clearance: Optional[np.ndarray]) -> None:
+                     clearance: Optional[np.ndarray], supports: Tuple[float, float] = (0.0, 0.0),
+                     robot_radius: Optional[float] = None) -> None:
     idx = np.unique(np.linspace(0, len(poses) - 1, max(2, footprints)).round().astype(int))
     hit_drawn = ok_drawn = False
     for i in idx:
@@ -238,6 +285,7 @@ def _draw_footprints(ax: "Axes", poses: np.ndarray, size: Tuple[float, float], c
         elif not bad and not ok_drawn:
             lab, ok_drawn = "object footprint", True
         _draw_object(ax, poses[i], size, "tab:red" if bad else color, alpha=0.45 if bad else 0.25, label=lab)
+    draw_robots(ax, poses[idx], supports, robot_radius)
     if clearance is not None and np.any(clearance <= 0):
         # every colliding pose, thinly, so that no contact hides between footprints
         for i in np.flatnonzero(clearance <= 0)[:: max(1, int(np.sum(clearance <= 0) // 25))]:
@@ -248,7 +296,7 @@ def plot_trajectory(ax: "Axes", scenario: SceneLike, object_poses: np.ndarray, *
                     clearance: Optional[np.ndarray] = None, footprints: int = 14,
                     planned: Optional[np.ndarray] = None, collisions: Optional[np.ndarray] = None,
                     show_legend: bool = True) -> None:
-    """Fig. 7: the carried object along a trajectory.
+    """Fig. 7: the carried object along a trajectory, the two robots at its footprints.
 
     Parameters
     ----------
@@ -269,7 +317,8 @@ def plot_trajectory(ax: "Axes", scenario: SceneLike, object_poses: np.ndarray, *
         ax.plot(planned[:, 0], planned[:, 1], "--", color="0.4", lw=1, label="preplanned centre path", zorder=4)
     ax.plot(poses[:, 0], poses[:, 1], "-", color=style["color"], lw=1.8, label="object centre", zorder=5)
     clr = None if clearance is None else np.asarray(clearance, dtype=float)
-    _draw_footprints(ax, poses, (scene.object.length, scene.object.width), style["color"], footprints, clr)
+    _draw_footprints(ax, poses, (scene.object.length, scene.object.width), style["color"], footprints, clr,
+                     (scene.object.s1, scene.object.s2), scene.robot.radius)
     if collisions is not None and len(collisions):
         ax.plot(collisions[:, 0], collisions[:, 1], "x", color="red", ms=9, mew=2.2, label="collision", zorder=7)
     start, goal = np.asarray(scene.start, dtype=float), np.asarray(scene.goal, dtype=float)

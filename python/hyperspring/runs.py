@@ -216,7 +216,7 @@ class _ProgressLine:
 
 
 def run_scenario(scenario: Scenario, method: Optional[str] = None, *, progress: Optional[TextIO] = None,
-                 record_scans: int = 0, progress_interval: float = 10.0,
+                 record_scans: int = 0, progress_interval: float = 10.0, progress_wall: float = 1.0,
                  on_step: Optional[Callable[[Any, Any], None]] = None) -> SavedResult:
     """Simulate a scenario with one method.
 
@@ -227,8 +227,9 @@ def run_scenario(scenario: Scenario, method: Optional[str] = None, *, progress: 
         Defaults to the scenario's ``method.default``.
     progress : text stream, optional
         Where to report progress (e.g. ``sys.stderr``) every ``progress_interval`` simulated
-        seconds: share of the preplanned path done, distance to the goal, elapsed and expected
-        wall time.
+        seconds once at least ``progress_wall`` seconds of wall time have passed since the
+        last line (a fast run prints none): share of the preplanned path done, distance to the
+        goal, elapsed and expected wall time.
     record_scans : int
         Keep about this many scans (both robots' believed hits merged, (K, 2) [m]) spread over
         the run, for the animation; 0 keeps none.
@@ -249,6 +250,7 @@ def run_scenario(scenario: Scenario, method: Optional[str] = None, *, progress: 
     scan_points: List[np.ndarray] = []
     meter = _ProgressLine(scenario.preplanned().object_poses, scenario.goal) if progress is not None else None
     next_report = progress_interval
+    last_wall = 0.0
     step = 0
     t0 = _time.perf_counter()
     while sim.step():
@@ -261,9 +263,12 @@ def run_scenario(scenario: Scenario, method: Optional[str] = None, *, progress: 
             scan_times.append(st.time)
             scan_points.append(np.vstack(pts)[::4])
         if progress is not None and meter is not None and st.time >= next_report:
-            progress.write(meter.line(f"{scenario.name}/{m}", st, _time.perf_counter() - t0))
-            progress.flush()
             next_report += progress_interval
+            wall = _time.perf_counter() - t0
+            if wall - last_wall >= progress_wall:  # a line only once enough wall time has passed
+                progress.write(meter.line(f"{scenario.name}/{m}", st, wall))
+                progress.flush()
+                last_wall = wall
     saved = from_simulation(sim.result(), scenario, m)
     if scan_times:
         want = min(len(scan_times), record_scans * 2)

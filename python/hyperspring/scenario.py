@@ -140,7 +140,7 @@ class Scenario:
         self.robots = _fields(s.robot)
         self.start = tuple(float(x) for x in s.start)
         self.goal = tuple(float(x) for x in s.goal)
-        self.path = {"points": s.path_points, "heading_rule": s.heading_rule.name,
+        self.path = {"points": s.path_points, "spacing": file.path_spacing, "heading_rule": s.heading_rule.name,
                      "waypoints": np.array(s.waypoints, dtype=np.float64).reshape(-1, 2), "planner": file.planner}
         self.potential = _pick(_fields(s.potential), ("n", "B", "d_max", "d_min", "normalization"))
         o = _fields(opt)

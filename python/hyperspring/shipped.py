@@ -14,6 +14,7 @@ them (:func:`add_commands`).
 from __future__ import annotations
 
 import argparse
+import difflib
 import os
 import shutil
 import sys
@@ -88,11 +89,13 @@ def resolve(name_or_path: PathLike, kind: str = "scenario") -> Path:
 
     Shipped names are paths below the scenarios folder without ``.yaml`` (``doorway``,
     ``families/doorway``); with ``kind="family"`` a bare name is looked up in ``families/``
-    first. Raises FileNotFoundError naming the argument and the shipped names otherwise.
+    first. Raises FileNotFoundError naming the argument, the closest shipped names (did you
+    mean ...?) and all of them otherwise, and ValueError when the file is the other kind (a
+    family where a scenario is expected, or back); ``kind="any"`` takes either.
     """
     given = Path(name_or_path)
     if given.is_file():
-        return given
+        return _of_kind(given, kind, os.fspath(name_or_path))
     text = os.fspath(name_or_path)
     stem = text[:-5] if text.endswith(".yaml") else text
     if not given.is_absolute() and ".." not in Path(stem).parts:
@@ -101,10 +104,40 @@ def resolve(name_or_path: PathLike, kind: str = "scenario") -> Path:
         for candidate in order:
             path = root / f"{candidate}.yaml"
             if path.is_file() and _describe(path) is not None:
-                return path
-    names = ", ".join(s.name for s in shipped() if kind == "scenario" or s.kind == kind)
-    raise FileNotFoundError(f"{text}: no such file, and not a shipped {kind} (shipped: {names}; "
-                            "`hyperspring scenarios` lists them)")
+                return _of_kind(path, kind, text)
+    known = [s for s in shipped() if kind in (s.kind, "any")]
+    names = [s.name for s in known] + [s.name.split("/")[-1] for s in known if "/" in s.name]
+    close = difflib.get_close_matches(stem, names, n=3, cutoff=0.6)
+    hint = f"; did you mean {' or '.join(repr(c) for c in close)}?" if close else ""
+    raise FileNotFoundError(f"{text}: no such file, and not a shipped {kind if kind != 'any' else 'scenario or family'} "
+                            f"(shipped: {', '.join(s.name for s in known)}; `hyperspring scenarios` lists them){hint}")
+
+
+def _of_kind(path: Path, kind: str, given: str) -> Path:
+    """``path``, unless it is the other kind of file (a family given where a scenario is expected, or back)."""
+    other = _format_kind(path) if kind != "any" else None
+    if other is None or other == kind:
+        return path
+    if other == "family":
+        raise ValueError(f"{given}: is a scene family (hyperspring-family/1), not a scenario; run its scenes "
+                         f"with `hyperspring evaluate {given}`, or one scenario with `hyperspring run NAME` "
+                         "(`hyperspring scenarios` lists both)")
+    raise ValueError(f"{given}: is a scenario (hyperspring-scenario/1), not a scene family; run it with "
+                     f"`hyperspring run {given}` (`hyperspring scenarios` lists the families)")
+
+
+def _format_kind(path: Path) -> Optional[str]:
+    """"scenario" or "family" by the file's ``format:`` key; None when it has none (the loader reports that)."""
+    from .yaml_limits import safe_load
+
+    try:
+        raw = safe_load(path.read_text())
+    except (OSError, UnicodeDecodeError, yaml.YAMLError):
+        return None  # the loader names the problem
+    fmt = str(raw.get("format", "")) if isinstance(raw, dict) else ""
+    if fmt.startswith("hyperspring-family/"):
+        return "family"
+    return "scenario" if fmt.startswith("hyperspring-scenario/") else None
 
 
 def _strings(node: object) -> Iterator[str]:
@@ -222,11 +255,11 @@ def cmd_scenarios(args: argparse.Namespace) -> int:
     if not args.name:
         raise ValueError(f"scenarios {args.action}: NAME is missing (`hyperspring scenarios` lists the names)")
     if args.action == "show":
-        sys.stdout.write(resolve(args.name).read_text())
+        sys.stdout.write(resolve(args.name, "any").read_text())
         return 0
     if not args.dir:
         raise ValueError("scenarios copy: DIR is missing (usage: hyperspring scenarios copy NAME DIR)")
-    written = copy(args.name, args.dir, force=args.force)
+    written = copy(args.name, args.dir, force=args.force, kind="any")
     for f in written:
         print(f)
     print(f"run it with: hyperspring run {written[0]}", file=sys.stderr)

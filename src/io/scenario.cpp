@@ -2,11 +2,33 @@
 // and the complete Scene for a method (quick overrides applied on request).
 #include "hyperspring/io/scenario.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "common/validation.hpp"
+#include "hyperspring/geometry/path_utils.hpp"
 #include "hyperspring/planning/feasibility.hpp"
 #include "io/yaml_reader.hpp"
 
 namespace hyperspring::io {
+namespace {
+
+// The point count (≥ 2) that spaces points along a polyline at most `spacing` [m] > 0 apart.
+int points_for_spacing(const RowMatrixX2d& polyline, double spacing) {
+  const VectorXd s = arc_length(polyline);
+  return std::max(2, static_cast<int>(std::ceil(s[s.size() - 1] / spacing - 1e-9)) + 1);
+}
+
+// The object centre's polyline of a scene planned through via-points: start, via-points, goal [m].
+RowMatrixX2d centre_polyline(const Scene& s) {
+  RowMatrixX2d poly(s.waypoints.rows() + 2, 2);
+  poly.row(0) = s.start.head<2>().transpose();
+  poly.middleRows(1, s.waypoints.rows()) = s.waypoints;
+  poly.row(poly.rows() - 1) = s.goal.head<2>().transpose();
+  return poly;
+}
+
+}  // namespace
 
 const std::vector<MethodInfo>& method_table() {
   static const std::vector<MethodInfo> table = {
@@ -71,7 +93,17 @@ RowMatrixX2d Scenario::waypoints() const {
   PlannerSettings settings = planner->settings;
   settings.points = scene.path_points;
   try {
-    return plan_path(planner_grid(), scene.start.head<2>(), scene.goal.head<2>(), settings).path;
+    const OccupancyGrid grid = planner_grid();
+    PlannerResult r = plan_path(grid, scene.start.head<2>(), scene.goal.head<2>(), settings);
+    // path.spacing: plan again with as many points as the path's length needs, so that the
+    // planner's check that no chord crosses a blocked cell applies to them.
+    for (int k = 0; path_spacing > 0.0 && k < 3; ++k) {
+      const int n = points_for_spacing(r.shortcut, path_spacing);
+      if (n == settings.points) break;
+      settings.points = n;
+      r = plan_path(grid, scene.start.head<2>(), scene.goal.head<2>(), settings);
+    }
+    return r.path;
   } catch (const NoPathError& e) {
     throw ScenarioError(source + ": path.planner: no path on the prior map with clearance " +
                         detail::fmt_g(settings.clearance) + " m: " + e.what());
@@ -98,6 +130,8 @@ Scene Scenario::build_scene(Method m, bool quick_settings, const RowMatrixX2d& v
   s.waypoints = via;
   if (planner && planner->type == "se2") s.path_poses = se2_path();  // the poses, headings included
   try {
+    if (path_spacing > 0.0)  // A*'s path is already spaced; waypoints: the polyline start, via-points, goal
+      s.path_points = int(planner ? via.rows() : points_for_spacing(centre_polyline(s), path_spacing));
     s.validate();
   } catch (const std::invalid_argument& e) {
     throw ScenarioError(source + ": " + e.what());

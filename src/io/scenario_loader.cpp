@@ -66,9 +66,12 @@ void read_se2_planner(const Reader& r, const YAML::Node& cp, Se2PlannerSettings*
 }
 
 void read_path(const Reader& r, const YAML::Node& v, Scenario* sc) {
-  const YAML::Node d = r.mapping(v, "path", {"points", "heading_rule", "waypoints", "planner"});
+  const YAML::Node d = r.mapping(v, "path", {"points", "spacing", "heading_rule", "waypoints", "planner"});
   const YAML::Node& cd = d;
   if (cd["points"]) sc->scene.path_points = r.integer(cd["points"], "path.points");
+  if (cd["points"] && cd["spacing"])
+    r.fail_message("path.spacing", "give either path.points or path.spacing, not both");
+  if (cd["spacing"]) sc->path_spacing = r.number(cd["spacing"], "path.spacing", Range::positive());
   if (cd["heading_rule"])
     sc->scene.heading_rule = r.choice(cd["heading_rule"], "path.heading_rule", {"interpolate", "tangent"}) == "tangent"
                                  ? HeadingRule::tangent : HeadingRule::interpolate;
@@ -88,6 +91,8 @@ void read_path(const Reader& r, const YAML::Node& v, Scenario* sc) {
   PathPlannerSpec spec;
   spec.type = r.choice(cp["type"], "path.planner.type", {"astar", "se2"});
   if (spec.type == "se2") {
+    if (cd["spacing"])
+      r.fail_message("path.spacing", "applies to waypoints and the astar planner; se2 gives path.points poses");
     read_se2_planner(r, cp, &spec.se2);
     sc->planner = spec;
     return;
@@ -101,6 +106,7 @@ void read_path(const Reader& r, const YAML::Node& v, Scenario* sc) {
   if (cp["unknown_is_occupied"])
     s.unknown_is_occupied = r.boolean(cp["unknown_is_occupied"], "path.planner.unknown_is_occupied");
   sc->planner = spec;
+  if (!cd["points"] && !cd["spacing"]) sc->path_spacing = 8.0 / 30.0;  // the paper's 30 points on 8 m
 }
 
 // method.profile (docs/tuning.md): a coefficient profile file, relative to the scenario file. Its

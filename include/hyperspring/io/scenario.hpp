@@ -107,6 +107,7 @@ struct Scenario {
   Method method = Method::hyperelliptic;  ///< method.default
   std::string profile_file;  ///< method.profile's absolute path, or the CLI's --profile ("" if none)
   std::optional<PathPlannerSpec> planner;
+  double path_spacing = 0.0;  ///< path.spacing [m]; > 0: build_scene sets scene.path_points from the path's length
   std::vector<MapSource> obstacle_maps;   ///< sources of scene.obstacles.grids
   std::vector<MapSource> prior_maps;      ///< sources of scene.prior_map.grids
   std::map<std::string, Expected> expected;  ///< by method name

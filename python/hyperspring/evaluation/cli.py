@@ -23,7 +23,8 @@ def add_commands(sub) -> None:
     e.add_argument("--n", type=int, default=100, help="number of scenes (default 100)")
     e.add_argument("--seed", type=int, default=None, help="family seed (default: the file's)")
     e.add_argument("--mode", choices=MODES, default="optimize", help="optimize (default) or closed_loop")
-    e.add_argument("--out", metavar="DIR", required=True, help="results folder (resumed when it exists)")
+    e.add_argument("--out", metavar="DIR", default=None,
+                   help="results folder, resumed when it exists (default: out/eval/<family>-<mode>)")
     g = e.add_mutually_exclusive_group()
     g.add_argument("--workers", type=int, default=None, help="LocalCluster worker processes (default: one per core)")
     g.add_argument("--scheduler", metavar="ADDRESS", default=None, help="an existing Dask scheduler, tcp://HOST:8786")
@@ -44,8 +45,16 @@ def add_commands(sub) -> None:
 
 
 def cmd_evaluate(args) -> int:
+    from pathlib import Path
+
+    from ..shipped import resolve
     from .harness import evaluate
     from .report import success_table
+
+    family = resolve(args.family, "family")
+    if args.out is None:
+        args.out = str(Path("out") / "eval" / f"{family.stem}-{args.mode}")
+    print(f"hyperspring evaluate: {family.stem}, {args.mode}, {args.n} scenes -> {args.out}/", file=sys.stderr)
     import pandas as pd
 
     methods = [m.strip() for m in args.methods.split(",") if m.strip()]
@@ -54,9 +63,7 @@ def cmd_evaluate(args) -> int:
 
         methods = [load_profile(args.profile).method]
     try:
-        from ..shipped import resolve
-
-        s = evaluate(resolve(args.family, "family"), methods=methods, n=args.n, seed=args.seed, mode=args.mode, out=args.out,
+        s = evaluate(family, methods=methods, n=args.n, seed=args.seed, mode=args.mode, out=args.out,
                      workers=args.workers, scheduler=args.scheduler, chunk_size=args.chunk_size,
                      progress=not args.no_progress, profile=args.profile)
     except KeyboardInterrupt:

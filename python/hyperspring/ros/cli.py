@@ -8,7 +8,7 @@ from typing import Any, Dict, Optional, Tuple
 
 import numpy as np
 
-__all__ = ["add_run_args", "add_optimize_args", "recorder_for", "write_bag", "bag_inputs"]
+__all__ = ["add_run_args", "add_optimize_args", "recorder_for", "write_bag", "bag_inputs", "bag_topics"]
 
 
 def add_run_args(p: argparse.ArgumentParser) -> None:
@@ -46,8 +46,11 @@ def _need_mcap() -> None:
 
     try:
         require_mcap()
-    except ImportError as e:  # a usage error for the CLI (exit 2), not a traceback
-        raise ValueError(str(e)) from None
+    except ImportError:  # a usage error for the CLI (exit 2), not a traceback
+        from .._optional import extra_hint
+
+        raise ValueError(f"--bag needs mcap and mcap-ros2-support, which are not installed: "
+                         f"{extra_hint('ros')}") from None
 
 
 def _check_target(bag: str) -> None:
@@ -67,11 +70,16 @@ def write_bag(args: argparse.Namespace, sc: Any, result: Any, recorder: Any) -> 
 
 def bag_inputs(args: argparse.Namespace) -> Tuple[np.ndarray, np.ndarray, Dict[str, Any]]:
     """(object poses (N, 3), obstacle points (M, 2), a summary) read from ``--bag``."""
-    from .bag_read import read_path, read_scan_points
+    from .bag_read import BagError, read_path, read_scan_points
 
     _need_mcap()
-    poses, frame = read_path(args.bag, args.path_topic)
-    points, scans = read_scan_points(args.bag, args.scan_topic, frame, args.scan_pose)
+    try:
+        poses, frame = read_path(args.bag, args.path_topic)
+        points, scans = read_scan_points(args.bag, args.scan_topic, frame, args.scan_pose)
+    except BagError as e:
+        if "no messages on" not in str(e):
+            raise
+        raise BagError(f"{e}; the bag's topics: {bag_topics(args.bag)} (--scan-topic, --path-topic)") from None
     raw = len(points)
     if raw and args.spacing > 0:  # one point per spacing-sized cell: repeated scans of a wall add nothing
         _, first = np.unique(np.floor(points / args.spacing).astype(np.int64), axis=0, return_index=True)
@@ -80,3 +88,19 @@ def bag_inputs(args: argparse.Namespace) -> Tuple[np.ndarray, np.ndarray, Dict[s
             "path_poses": int(len(poses)), "scans": int(scans), "scan_points": int(raw),
             "scan_points_kept": int(len(points)), "scan_pose": args.scan_pose or "from /tf"}
     return poses, points, info
+
+
+def bag_topics(bag: str) -> str:
+    """The topics of a bag with their message types and counts, for an error message ("none" when empty)."""
+    from mcap.reader import make_reader
+
+    with open(bag, "rb") as f:
+        summary = make_reader(f).get_summary()
+    if summary is None or not summary.channels:
+        return "none"
+    counts = summary.statistics.channel_message_counts if summary.statistics else {}
+    names = []
+    for cid, ch in sorted(summary.channels.items(), key=lambda kv: kv[1].topic):
+        schema = summary.schemas.get(ch.schema_id)
+        names.append(f"{ch.topic} ({schema.name if schema else '?'}, {counts.get(cid, 0)} messages)")
+    return ", ".join(names)

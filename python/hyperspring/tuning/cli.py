@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+from pathlib import Path
 
 from .spaces import SEARCH_SPACES
 
@@ -19,7 +20,7 @@ def add_commands(sub) -> None:
                        "trials' scenes on Dask; evaluate the chosen and the paper's coefficients on the held-out "
                        "test split (and --cross families); write DIR/profile.yaml, DIR/tune.json, DIR/report.md.",
                        epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
-    t.add_argument("family", metavar="FAMILY.yaml", help="family file")
+    t.add_argument("family", metavar="FAMILY", help="family file, or a shipped family's name (doorway, families/doorway)")
     t.add_argument("--method", choices=list(SEARCH_SPACES), default="hyperelliptic", help="method to tune")
     t.add_argument("--trials", type=int, default=30, help="finished trials the study should hold (default 30)")
     t.add_argument("--n-train", type=int, default=100, help="training scenes per trial (default 100)")
@@ -36,17 +37,19 @@ def add_commands(sub) -> None:
     t.add_argument("--prune-fraction", type=float, default=0.3,
                    help="fraction of the training scenes after which a trial may be pruned (default 0.3)")
     t.add_argument("--cross", default="", metavar="F1.yaml,F2.yaml",
-                   help="other families to evaluate the paper's and the tuned coefficients on")
+                   help="other families (files or shipped names) to evaluate the paper's and the tuned coefficients on")
     t.add_argument("--n-cross", type=int, default=None, help="scenes per --cross family (default: --n-test)")
     t.add_argument("--witness", action="store_true",
                    help="feasibility witnesses on the held-out splits (rates over feasible scenes too; slower)")
     t.add_argument("--evaluate-only", action="store_true", help="no new trials: choose, evaluate and report")
-    t.add_argument("--out", metavar="DIR", required=True, help="output folder")
+    t.add_argument("--out", metavar="DIR", default=None,
+                   help="output folder (default: out/tune/<family>-<method>-<mode>)")
     t.add_argument("--no-progress", action="store_true", help="no per-trial lines on stderr")
 
 
 def cmd_tune(args) -> int:
     from ..evaluation.families import load_family
+    from ..shipped import resolve
     from .tune import tune
 
     import signal
@@ -55,8 +58,11 @@ def cmd_tune(args) -> int:
         raise KeyboardInterrupt
 
     signal.signal(signal.SIGTERM, _stop)
-    fam = load_family(args.family)
-    cross = [c.strip() for c in args.cross.split(",") if c.strip()]
+    fam = load_family(resolve(args.family, "family"))
+    cross = [resolve(c.strip(), "family") for c in args.cross.split(",") if c.strip()]
+    if args.out is None:
+        args.out = str(Path("out") / "tune" / f"{fam.name}-{args.method}-{args.mode}")
+        print(f"hyperspring tune: {fam.name} -> {args.out}/", file=sys.stderr)
     try:
         s = tune(fam, method=args.method, trials=args.trials, n_train=args.n_train, n_test=args.n_test,
                  seed=fam.seed if args.seed is None else args.seed, storage=args.storage, study=args.study,
