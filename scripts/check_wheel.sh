@@ -54,7 +54,7 @@ need = ["hyperspring/scenarios/doorway.yaml", "hyperspring/scenarios/maps/depot/
 missing = [n for n in need if n not in names]
 assert not missing, f"the wheel lacks {missing}"
 assert any(n.endswith("LICENSE") and ".dist-info/" in n for n in names), "no LICENSE in the wheel's metadata"
-libs = sorted(n.rsplit("/", 1)[-1] for n in names if n.startswith("hyperspring.libs/"))
+libs = sorted(n.rsplit("/", 1)[-1] for n in names if n.startswith("hyperspring.libs/") and not n.endswith("/"))
 for want in ("libbox2d", "libyaml-cpp", "libompl"):
     assert any(l.startswith(want) for l in libs), f"the wheel does not carry {want} (hyperspring.libs: {libs})"
 print(f"   {len(names)} files: scenarios, maps, format docs, examples and {len(libs)} libraries "

@@ -136,8 +136,10 @@ def test_demo_quick(tmp_path, capsys):
         assert "WARNING" not in err
     # under --quick a departure only warns (exit 3 needs --strict): the exit code is the method's goal
     assert rc == (0 if (m["hyperelliptic"]["reached_goal"] and not m["hyperelliptic"]["collided"]) else 1)
-    # the progress line reports a share of the path, never the old "points over the original count"
-    assert "% of the path" in err and "m to the goal" in err
+    # a progress line only after a second of wall time (these quick runs take less): never "0.0 s wall";
+    # each run says how long it took (tests/test_runs.py checks the progress line itself)
+    assert "0.0 s wall" not in err and "points over" not in err
+    assert all(f"  {k}: done in " in err and " of wall time, " in err for k in m)
 
 
 def _doorway_expecting(tmp_path, collided):

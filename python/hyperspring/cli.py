@@ -328,7 +328,9 @@ def cmd_demo(args: argparse.Namespace) -> int:
         t0 = time.perf_counter()
         res = run_scenario(sc, m, progress=sys.stderr,
                            record_scans=0 if (not gif or m != "hyperelliptic") else (60 if args.quick else 120))
-        _log(f"  {m}: done in {time.perf_counter() - t0:.1f} s wall, {res.time:.1f} s simulated")
+        wall = time.perf_counter() - t0
+        took = f"{wall * 1000:.0f} ms" if wall < 1.0 else f"{wall:.1f} s"
+        _log(f"  {m}: done in {took} of wall time, {res.time:.1f} s simulated")
         res.meta["quick"] = bool(args.quick)
         results[m] = res
         table[m] = metrics(res, base, m)
