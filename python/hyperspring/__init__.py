@@ -27,4 +27,5 @@ __all__ = ["AdaptiveSettings", "CertificateResult", "CertificateSettings", "Circ
            "Scene", "Se2PlannerSettings", "SimulationResult", "Simulator", "SpringPathOptimizer", "Workspace",
            "__version__", "certify_path", "correct_path", "geometry", "io", "load_scenario", "make_box", "maps",
            "method", "optimize_scenario", "parse_scenario", "plan_path", "plan_se2", "planning", "run_scenario",
-           "sim"]
+           "sim", "plot_result"]
+from .figures import plot_result as plot_result  # noqa: E402

@@ -7,21 +7,29 @@ installs it when it is missing. Figures and GIFs need matplotlib and Pillow, ins
 ``pip install 'hyperspring[plot]'``; asking for a figure without them raises
 :class:`PlottingUnavailable`, an ImportError whose message names what was asked,
 what is missing and the install command.
+
+The other extras (``eval``, ``tune``, ``ros``) work the same way: :func:`missing_extra`
+turns the ImportError of a module an extra provides into the one-line message the command
+line prints (``... needs pandas: pip install 'hyperspring[eval]'``) before exiting 2.
 """
 from __future__ import annotations
 
 import importlib
 from types import ModuleType
-from typing import Dict, List
+from typing import Dict, List, Optional
 
 PLOT_MODULES = ("matplotlib", "PIL")
 PLOT_HINT = "pip install 'hyperspring[plot]'"
 #: the extra of pyproject.toml that installs each optional top-level module
-EXTRAS: Dict[str, str] = {"matplotlib": "plot", "PIL": "plot", "pandas": "eval", "pyarrow": "eval", "dask": "eval",
-                          "distributed": "eval", "optuna": "tune", "mcap": "ros", "mcap_ros2": "ros"}
+EXTRAS: Dict[str, str] = {"matplotlib": "plot", "PIL": "plot", "dask": "eval", "distributed": "eval", "pandas": "eval",
+                          "pyarrow": "eval", "optuna": "tune", "sqlalchemy": "tune", "alembic": "tune", "mcap": "ros",
+                          "mcap_ros2": "ros"}
+EXTRA_OF = EXTRAS
+#: commands whose whole work needs one extra (a module of it missing names that extra)
+COMMAND_EXTRA = {"evaluate": "eval", "report": "eval", "tune": "tune"}
 
-__all__ = ["EXTRAS", "PLOT_MODULES", "PLOT_HINT", "PlottingUnavailable", "missing_plot_modules", "optional_module",
-           "plotting_available", "require_plotting"]
+__all__ = ["EXTRAS", "optional_module", "PLOT_MODULES", "PLOT_HINT", "EXTRA_OF", "COMMAND_EXTRA", "extra_hint", "missing_extra", "PlottingUnavailable", "missing_plot_modules", "plotting_available",
+           "require_plotting"]
 
 
 class PlottingUnavailable(ImportError):
@@ -61,3 +69,24 @@ def optional_module(name: str) -> ModuleType:
         extra = EXTRAS.get(name.split(".")[0])
         hint = f" (pip install 'hyperspring[{extra}]')" if extra else ""
         raise ImportError(f"{name} is needed here and cannot be imported{hint}: {e}") from None
+def extra_hint(extra: str) -> str:
+    """The install command of an extra: ``pip install 'hyperspring[EXTRA]'``."""
+    return f"pip install 'hyperspring[{extra}]'"
+
+
+def missing_extra(error: ImportError, command: str) -> Optional[str]:
+    """The one-line message for an optional module missing in ``command``, or None (not an extra's module).
+
+    A missing module that several extras provide (pandas is in ``eval`` and ``tune``) names the
+    command's own extra (:data:`COMMAND_EXTRA`).
+    """
+    if isinstance(error, PlottingUnavailable):
+        return str(error)
+    top = (error.name or "").split(".")[0]
+    if top not in EXTRA_OF:
+        return None
+    extra = EXTRA_OF[top]
+    if extra in ("eval", "tune") and command in COMMAND_EXTRA:
+        extra = COMMAND_EXTRA[command]
+    shown = "Pillow" if top == "PIL" else top
+    return f"hyperspring {command} needs {shown}, which is not installed: {extra_hint(extra)}"
