@@ -410,7 +410,8 @@ robot1_believed, robot2_believed (T, 3) [m, m, rad]; clearance, robot_clearance 
 }
 
 // The run/simulate callback as a typed handle (common.hpp): called with the state after every
-// control step; its return value is ignored unless it is False, which stops the run.
+// control step; None (no return value) continues, any other false value (False, numpy.False_,
+// 0) stops the run.
 struct ObserverHint {
   static constexpr auto name = py::detail::const_name("collections.abc.Callable[[") +
                                py::detail::make_caster<SimulationState>::name + py::detail::const_name("], object] | None");
@@ -420,11 +421,11 @@ using Observer = Hinted<ObserverHint>;
 void bind_simulator_class(py::module_& m) {
   const auto run = [](Simulator& sim, Observer callback) {
     if (callback.is_none()) return run_cancellable([&] { return sim.run(); });
-    // The GIL is held only while the callback runs. Returning False stops the run.
+    // The GIL is held only while the callback runs. Returning a false value other than None stops the run.
     const SimulationObserver observer = [&callback, &sim](const SimulationState& st) {
       py::gil_scoped_acquire gil;
       const py::object r = callback(st);
-      if (r.is(py::bool_(false))) sim.request_stop();
+      if (!r.is_none() && !py::bool_(r)) sim.request_stop();
     };
     py::gil_scoped_release nogil;
     return sim.run(observer);
@@ -434,7 +435,8 @@ void bind_simulator_class(py::module_& m) {
 The closed-loop simulator of one scene (validated: ValueError names the bad field).
 
 step() advances one control period and returns False once finished; run(callback=None)
-steps to the end, calling callback(state) after every control step (returning False stops).
+steps to the end, calling callback(state) after every control step (returning a false value other than None, e.g. False,
+numpy.False_ or 0, stops).
 Both release the GIL.
 )doc")
       .def(py::init<const Scene&>(), py::arg("scene"))

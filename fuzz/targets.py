@@ -119,6 +119,38 @@ def map_yaml(data: bytes) -> None:
         _finite("map.origin", grid.origin, grid.resolution)
 
 
+def profile_yaml(data: bytes) -> None:
+    """A coefficient profile's text through the C++ profile loader (hs.parse_profile_text)."""
+    try:
+        prof = hs.parse_profile_text(_text(data), "fuzz.yaml")
+    except ALLOWED:
+        return
+    values = [v for section in prof.coefficients.values() if isinstance(section, dict) for v in section.values()
+              if isinstance(v, (int, float)) and not isinstance(v, bool)]
+    _finite("profile.coefficients", *values)
+
+
+def bag(data: bytes) -> None:
+    """An MCAP bag's bytes through the bag reader (CRCs checked): the path and the scans of /plan, /scan."""
+    try:
+        from hyperspring.ros import read_path, read_scan_points
+    except ImportError:
+        return
+    with tempfile.TemporaryDirectory() as d:
+        path = Path(d) / "fuzz.mcap"
+        path.write_bytes(data)
+        try:
+            poses, _ = read_path(path, "/plan")
+        except ALLOWED:
+            return
+        _finite("bag.path", poses)
+        try:
+            points, _ = read_scan_points(path, "/scan", "map", scan_pose=(0.0, 0.0, 0.0))
+        except ALLOWED:
+            return
+        _finite("bag.scan", points)
+
+
 # ---- numerical API -------------------------------------------------------------------------
 
 def potential(data: bytes) -> None:
@@ -209,5 +241,5 @@ def scene(data: bytes) -> None:
     _finite("simulate", res.time, res.path_length)
 
 
-TARGETS = {f.__name__: f for f in (scenario_yaml, family_yaml, map_yaml, potential, optimizer, certificate,
-                                     planner, scene)}
+TARGETS = {f.__name__: f for f in (scenario_yaml, family_yaml, map_yaml, profile_yaml, bag, potential, optimizer,
+                                     certificate, planner, scene)}

@@ -20,6 +20,7 @@ import numpy as np
 from .ros import cli as ros_cli
 from .optimize import OptimizeOutcome, certificate_dict, optimize_scenario, pose_clearances, read_points
 from ._optional import PLOT_HINT, PlottingUnavailable, plotting_available, require_plotting
+from .interrupts import guarded
 from .shipped import resolve
 
 if TYPE_CHECKING:
@@ -30,6 +31,7 @@ if TYPE_CHECKING:
 EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_UNEXPECTED = 0, 1, 2, 3
 GIF_SIZE, GIF_SIZE_QUICK = 640, 420  #: default GIF side [px]
 EXIT_INTERRUPTED = 130  # Ctrl-C (128 + SIGINT), as shells report it
+from .safe_io import atomic_write_text, safe_name  # safe_name: a scenario's name as one path component
 from .scenario import METHODS  # one list of method names, beside the scenario loader
 
 EPILOG = """exit codes:
@@ -193,6 +195,7 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+@guarded  # Ctrl-C: one line, exit 130 within a second (hyperspring.interrupts, docs/reliability.md)
 def main(argv: Optional[List[str]] = None) -> int:
     """Run the command line with ``argv`` (default: ``sys.argv[1:]``); returns the exit code."""
     args = build_parser().parse_args(argv)
@@ -222,9 +225,6 @@ def main(argv: Optional[List[str]] = None) -> int:
     except (OSError, ValueError) as e:
         print(f"hyperspring: error: {e}", file=sys.stderr)
         return EXIT_USAGE
-    except KeyboardInterrupt:
-        print("hyperspring: interrupted", file=sys.stderr)
-        return EXIT_INTERRUPTED
 
 
 # --------------------------------------------------------------------------- helpers
@@ -380,7 +380,7 @@ def cmd_demo(args: argparse.Namespace) -> int:
     if figures:
         _demo_figures(out, sc, results, gif=gif, quick=args.quick, gif_size=args.gif_size)
     summary = {"scenario": base.name, "scenario_file": str(path), "quick": bool(args.quick), "methods": table}
-    (out / "metrics.json").write_text(json.dumps(summary, indent=2))
+    atomic_write_text(out / "metrics.json", json.dumps(summary, indent=2))
     print(_table(table))
     print(f"\n{'figures, animation and ' if figures else ''}metrics.json in {out}/")
     as_expected = all([_check_expected(base.name, m, met, args.quick) for m, met in table.items()])
@@ -398,7 +398,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     _validated_scene(sc, m)
     figures = _figures_possible("hyperspring run", args.gif)
     _gif_px(args.gif_size, args.quick)
-    out = _out_dir(Path(args.out) if args.out else Path("out") / f"{sc.name}-{m}")
+    out = _out_dir(Path(args.out) if args.out else Path("out") / f"{safe_name(sc.name)}-{m}")
     _log(f"hyperspring run: {sc.name!r} method {m} seed {sc.seed} -> {out}/")
     if args.seed is not None and not has_randomness(sc.scene(m)):
         _log(f"note: {sc.name!r} has no randomness (laser noise, dropout and odometry drift are all 0): "
@@ -412,7 +412,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     res.meta["realistic"] = bool(args.realistic)
     save_result(out / "result.npz", res)
     met = metrics(res, base, m)
-    (out / "metrics.json").write_text(json.dumps({"scenario": sc.name, "method": m, "seed": sc.seed, **met}, indent=2))
+    atomic_write_text(out / "metrics.json", json.dumps({"scenario": sc.name, "method": m, "seed": sc.seed, **met}, indent=2))
     if figures:
         write_run_figures(out, sc, res, m, gif=args.gif, quick=args.quick, gif_size=args.gif_size)
     print(_table({m: met}))
@@ -469,7 +469,7 @@ def cmd_optimize(args: argparse.Namespace) -> int:
             raise ValueError("give either --points or --bag, not both")
         poses, points, bag_info = ros_cli.bag_inputs(args)
     _validated_scene(sc, m)
-    out = _out_dir(Path(args.out) if args.out else Path("out") / f"{sc.name}-optimize")
+    out = _out_dir(Path(args.out) if args.out else Path("out") / f"{safe_name(sc.name)}-optimize")
     r = optimize_scenario(sc, m, points, args.spacing, object_poses=poses)
     c0, c1 = r.certificate_preplanned, r.certificate
     header = "x,y,theta,p_x,p_y,q_x,q_y"
@@ -483,7 +483,7 @@ def cmd_optimize(args: argparse.Namespace) -> int:
                             "smallest_distance": float(res.smallest_distance)}}
     if bag_info is not None:
         report["bag"] = bag_info
-    (out / "certificate.json").write_text(json.dumps(report, indent=2))
+    atomic_write_text(out / "certificate.json", json.dumps(report, indent=2))
     figure = _figures_possible("hyperspring optimize", False)
     if figure:
         _optimize_figure(out / "optimize.png", sc, r)

@@ -135,14 +135,26 @@ def pose_clearances(sc: Scenario, poses: "ArrayLike") -> "NDArray[np.float64]":
     return np.array([_core.certify_path(np.ascontiguousarray(p[None, :]), L, H, truth).min_clearance for p in arr])
 
 
+#: the most obstacle points a points file or bag may give (docs/reliability.md, "Limits")
+MAX_OBSTACLE_POINTS = 2_000_000
+
+
 def read_points(path: Union[str, Path]) -> "NDArray[np.float64]":
     """Obstacle points from a .csv (x,y per row, '#' comments) or .npy (M×2) file [m].
 
-    Raises FileNotFoundError for a missing file and ValueError for one that is not M×2 finite numbers.
+    Raises FileNotFoundError for a missing file and ValueError for one that is not M×2 finite numbers,
+    not a regular file, or holds more than :data:`MAX_OBSTACLE_POINTS` points.
     """
+    from .safe_io import MAX_TEXT_BYTES, regular_file_problem
+
     p = Path(path)
-    if not p.is_file():
+    problem = regular_file_problem(p)
+    if problem == "does not exist":
         raise FileNotFoundError(f"points file {str(p)!r} does not exist")
+    if problem:
+        raise ValueError(f"points file {str(p)!r} {problem}")
+    if p.stat().st_size > MAX_TEXT_BYTES:
+        raise ValueError(f"{p}: points file of {p.stat().st_size} bytes is over the limit of {MAX_TEXT_BYTES} bytes")
     if p.suffix == ".npy":
         pts = np.load(p, allow_pickle=False)
     else:
@@ -150,6 +162,8 @@ def read_points(path: Union[str, Path]) -> "NDArray[np.float64]":
     pts = np.asarray(pts, dtype=np.float64)
     if pts.ndim != 2 or pts.shape[1] != 2 or not np.all(np.isfinite(pts)):
         raise ValueError(f"{p}: expected M×2 finite obstacle points (x, y), got shape {pts.shape}")
+    if len(pts) > MAX_OBSTACLE_POINTS:
+        raise ValueError(f"{p}: {len(pts)} obstacle points, over the limit of {MAX_OBSTACLE_POINTS}")
     return np.ascontiguousarray(pts)
 
 

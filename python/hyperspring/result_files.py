@@ -1,9 +1,11 @@
 """The data files a saved result carries with its scenario, so that an ``.npz`` is self-contained.
 
-A result embeds its scenario file's text (``scenario_yaml``) and, here, the bytes of every
-file that scenario refers to (map YAMLs, their images, data files; found by
-:func:`hyperspring.shipped.referenced_files`), keyed by their path relative to the
-scenario's folder. ``hyperspring plot`` then works after the scenario and its maps have
+A result embeds its scenario file's text (``scenario_yaml``) and, here, the bytes of the
+files the scenario loader opened for it (map YAMLs and their images, ``method.profile``
+and ``method.adaptive.profiles`` files), keyed by their path relative to the scenario's
+folder. Only files resolved below the scenario's folder or the shipped scenarios folder
+are embedded, each through the bounded reader (regular files, size limit): no other
+string of the scenario decides what is read. ``hyperspring plot`` then works after the scenario and its maps have
 moved or been deleted: :func:`materialise` writes them into a private temporary folder
 with the same relative layout (removed when the process exits).
 """
@@ -15,24 +17,69 @@ import os
 import shutil
 import tempfile
 from pathlib import Path, PurePosixPath
-from typing import Dict, List, Mapping
+from typing import TYPE_CHECKING, Dict, List, Mapping
 
 import numpy as np
+import yaml
+
+from .safe_io import MAX_TEXT_BYTES, read_text, regular_file_problem
+
+if TYPE_CHECKING:
+    from .scenario import Scenario
 
 __all__ = ["collect", "pack", "unpack", "materialise"]
 
 _TEMP_DIRS: List[Path] = []
 
 
-def collect(scenario_file: Path) -> Dict[str, bytes]:
-    """The files ``scenario_file`` refers to, by their POSIX path relative to its folder (may start with ``..``)."""
-    from .shipped import referenced_files
+def _opened(scenario: "Scenario") -> List[Path]:
+    """The files the C++ loader read for ``scenario`` (maps, their images, profiles)."""
+    from . import _core
+    from .yaml_limits import safe_load
 
-    if not scenario_file.is_file():
-        return {}
-    base = scenario_file.resolve().parent
-    return {PurePosixPath(Path(os.path.relpath(f, base))).as_posix(): f.read_bytes()
-            for f in referenced_files(scenario_file)}
+    files: List[Path] = []
+    for spec in (scenario.obstacles, scenario.prior_map):
+        for m in spec.maps:
+            if m.get("file"):
+                files.append(Path(m["file"]))
+                files.append(Path(_core.map_image_path(m["file"])))
+    if scenario.profile_file:
+        files.append(Path(scenario.profile_file))
+    source = Path(scenario.base_dir) / scenario.source
+    try:
+        raw = safe_load(read_text(source, "scenario file"))
+        given = raw["method"]["adaptive"]["profiles"] if scenario.adaptive_profiles else []
+    except (KeyError, TypeError, ValueError, yaml.YAMLError):
+        given = []
+    for g in given if isinstance(given, list) else []:
+        if isinstance(g, str):
+            files.append(Path(g) if Path(g).is_absolute() else Path(scenario.base_dir) / g)
+    return files
+
+
+def collect(scenario: "Scenario") -> Dict[str, bytes]:
+    """The files the loader opened for ``scenario``, by POSIX path relative to its folder (may start with ``..``).
+
+    A file outside both the scenario's folder and the shipped scenarios folder is left out
+    (the result then needs it at its original place to be plotted).
+    """
+    from .shipped import scenarios_root
+
+    base = Path(scenario.base_dir).resolve()
+    roots = [base]
+    try:
+        roots.append(scenarios_root().resolve())
+    except FileNotFoundError:
+        pass
+    out: Dict[str, bytes] = {}
+    for f in _opened(scenario):
+        f = f.resolve()
+        if not any(f == r or r in f.parents for r in roots) or regular_file_problem(f):
+            continue
+        if os.stat(f).st_size > MAX_TEXT_BYTES:
+            continue
+        out[PurePosixPath(Path(os.path.relpath(f, base))).as_posix()] = f.read_bytes()
+    return out
 
 
 def pack(files: Mapping[str, bytes]) -> Dict[str, np.ndarray]:

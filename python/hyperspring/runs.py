@@ -24,6 +24,7 @@ from typing import TYPE_CHECKING, Any, Callable, Dict, List, Optional, TextIO, U
 import numpy as np
 
 from . import _core, result_files
+from .safe_io import atomic_path, read_text, regular_file_problem
 from .scenario import Scenario, load_scenario
 
 if TYPE_CHECKING:
@@ -291,8 +292,8 @@ def from_simulation(res: ResultLike, scenario: Optional[Scenario] = None, method
         source = Path(scenario.base_dir) / scenario.source
         meta.update(scenario=scenario.name, scenario_file=str(source), method=method or scenario.method,
                     seed=scenario.seed)
-        text = source.read_text() if source.is_file() else text
-        files = result_files.collect(source) if source.is_file() else files
+        text = read_text(source, "scenario file") if source.is_file() else text
+        files = result_files.collect(scenario) if source.is_file() else files
     values: Dict[str, Any] = {k: np.array(getattr(res, k), dtype=np.float64) for k in SERIES}
     values.update({k: _plain(getattr(res, k)) for k in SUMMARY})
     return SavedResult(preplanned=preplanned, replans_log=replans, events=events, meta=meta, scenario_yaml=text,
@@ -354,7 +355,8 @@ def save_result(path: PathLike, result: SavedResult) -> Path:
     data["scenario_yaml"] = np.array(result.scenario_yaml)
     data.update(result_files.pack(result.scenario_files))
     write: Callable[..., None] = np.savez_compressed  # (its stub types every keyword as allow_pickle's bool)
-    write(path, **data)
+    with atomic_path(path) as tmp:  # a full disk or Ctrl-C leaves the old file or none, never a truncated one
+        write(tmp, **data)
     return path
 
 
@@ -366,17 +368,21 @@ def _split(flat: np.ndarray, counts: np.ndarray) -> List[np.ndarray]:
 def load_result(path: PathLike) -> SavedResult:
     """Read a run written by :func:`save_result`. Raises ValueError for a file that is not one."""
     path = Path(path)
-    try:
-        z = np.load(path, allow_pickle=False)
-    except (OSError, ValueError) as e:
-        raise ValueError(f"{path}: not a hyperspring result (.npz): {e}") from None
-    with z:
+    problem = regular_file_problem(path)
+    if problem:
+        raise ValueError(f"{path}: result file {problem}")
+    with open(path, "rb") as f:  # closed on every path (np.load leaks it when the archive is truncated)
         try:
-            return _read_saved(z, path)
-        except (KeyError, IndexError, TypeError, ValueError, OSError, zipfile.BadZipFile, EOFError) as e:
-            if isinstance(e, ValueError) and str(e).startswith(f"{path}: "):
-                raise
-            raise ValueError(f"{path}: not a hyperspring result (.npz): {type(e).__name__}: {e}") from None
+            z = np.load(f, allow_pickle=False)
+        except (OSError, ValueError, EOFError, zipfile.BadZipFile) as e:
+            raise ValueError(f"{path}: not a complete hyperspring result (.npz): {e}") from None
+        with z:
+            try:
+                return _read_saved(z, path)
+            except (KeyError, IndexError, TypeError, ValueError, OSError, zipfile.BadZipFile, EOFError) as e:
+                if isinstance(e, ValueError) and str(e).startswith(f"{path}: "):
+                    raise
+                raise ValueError(f"{path}: not a hyperspring result (.npz): {type(e).__name__}: {e}") from None
 
 
 def _read_saved(z: Any, path: Path) -> SavedResult:
@@ -424,10 +430,14 @@ def scenario_of(result: SavedResult) -> Scenario:
     from .yaml_limits import safe_load
 
     try:
-        raw = safe_load(result.scenario_yaml)
+        safe_load(result.scenario_yaml)  # the bounded, duplicate-key-checking reader first
     except yaml.YAMLError as e:
         raise ScenarioError(f"{source.name} (embedded in the result): not valid YAML: {e}") from None
-    base_dir = source.parent
     if result.scenario_files:
         base_dir = result_files.materialise(source.name, result.scenario_yaml, result.scenario_files).parent
-    return parse_scenario(raw, source=source.name, base_dir=base_dir)
+        try:
+            return parse_scenario(result.scenario_yaml, source=source.name, base_dir=base_dir)
+        except ScenarioError:
+            if not source.parent.is_dir():
+                raise  # a file it refers to was not embedded (outside its folders) and the original is gone
+    return parse_scenario(result.scenario_yaml, source=source.name, base_dir=source.parent)

@@ -21,7 +21,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, Dict, Iterator, List, Optional, Set, TypeVar, Union
 
-import yaml
+from . import yaml_limits
+from .safe_io import regular_file_problem
 
 PathLike = Union[str, "os.PathLike[str]"]
 _Parser = TypeVar("_Parser", bound=argparse.ArgumentParser)
@@ -65,8 +66,8 @@ class Shipped:
 
 def _describe(path: Path) -> Optional[Shipped]:
     try:
-        raw = yaml.safe_load(path.read_text())
-    except (OSError, yaml.YAMLError):
+        raw = yaml_limits.load_file(path)
+    except (OSError, ValueError):
         return None
     if not isinstance(raw, dict) or not str(raw.get("format", "")).startswith(("hyperspring-scenario/",
                                                                                "hyperspring-family/")):
@@ -118,27 +119,30 @@ def _strings(node: object) -> Iterator[str]:
             yield from _strings(v)
 
 
-def referenced_files(path: PathLike) -> List[Path]:
-    """The data files a scenario, family or map YAML refers to, recursively (map YAML → its image).
+def referenced_files(path: PathLike, limit: int = 1000) -> List[Path]:
+    """The data files a shipped scenario, family or map YAML refers to, recursively (map YAML → its image).
 
-    Every string value ending in a data extension that names an existing file relative to
-    the referring file's folder counts. Paths are resolved; the file itself is not included.
+    Every string value ending in a data extension that names an existing regular file
+    relative to the referring file's folder counts. YAML files are read through the bounded
+    loader (a file over its limits, invalid or unreadable is not followed); at most ``limit``
+    files. Paths are resolved; the file itself is not included. ``hyperspring scenarios copy``
+    uses it; results embed only the files the loader opened (:mod:`hyperspring.result_files`).
     """
     seen: Set[Path] = set()
     todo = [Path(path).resolve()]
-    while todo:
+    while todo and len(seen) < limit:
         current = todo.pop()
         if current.suffix not in (".yaml", ".yml"):
             continue
         try:
-            raw = yaml.safe_load(current.read_text())
-        except (OSError, yaml.YAMLError):
+            raw = yaml_limits.load_file(current)
+        except (OSError, ValueError):
             continue
         for s in _strings(raw):
-            if not s.lower().endswith(_DATA_SUFFIXES) or "\n" in s:
+            if not s.lower().endswith(_DATA_SUFFIXES) or "\n" in s or "\0" in s:
                 continue
             target = (current.parent / s).resolve()
-            if target.is_file() and target not in seen and target != Path(path).resolve():
+            if not regular_file_problem(target) and target not in seen and target != Path(path).resolve():
                 seen.add(target)
                 todo.append(target)
     return sorted(seen)

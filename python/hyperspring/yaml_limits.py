@@ -5,29 +5,43 @@ microseconds, but anything that walks the result (a validator, ``repr()`` in an 
 message, ``yaml.safe_dump``) visits every expanded node: 9^9 of them. :func:`safe_load`
 composes the document, refuses it when it uses more than :data:`MAX_ALIASES` aliases,
 expands to more than :data:`MAX_EXPANDED_NODES` nodes or contains itself, and only then
-constructs Python objects. The limits are the C++ loader's (src/io/yaml_limits.hpp).
-:func:`short_repr` is ``repr()`` that stops building after a given length.
+constructs Python objects. The limits are the C++ loader's (src/io/yaml_limits.hpp): only
+nodes that aliases add count, so a large document without aliases (a million
+waypoints) is not mistaken for a bomb. A key given twice in one mapping is an error
+(:class:`DuplicateKeyError`), as in the C++ loader: neither the first nor the last
+value silently wins. Line endings may be LF, CRLF or CR alone. :func:`load_file` reads
+a file through :func:`hyperspring.safe_io.read_text` (regular files only, size-bounded)
+and names it in every error. :func:`short_repr` is ``repr()`` that stops building
+after a given length.
 """
 from __future__ import annotations
 
-from typing import Any, Dict
+import os
+from typing import Any, Dict, Union
 
 import yaml
+
+from .safe_io import read_text
 
 MAX_ALIASES = 10000
 MAX_EXPANDED_NODES = 1000000
 
-__all__ = ["MAX_ALIASES", "MAX_EXPANDED_NODES", "YamlLimitError", "safe_load", "short_repr"]
+__all__ = ["MAX_ALIASES", "MAX_EXPANDED_NODES", "YamlLimitError", "DuplicateKeyError", "safe_load", "load_file",
+           "short_repr"]
 
 
 class YamlLimitError(yaml.YAMLError):
     """The document is over the alias or expanded-size limit (a ``yaml.YAMLError``)."""
 
 
+class DuplicateKeyError(yaml.YAMLError):
+    """A mapping gives the same key twice (a ``yaml.YAMLError``)."""
+
+
 def _refuse(node, what: str) -> YamlLimitError:
     line = node.start_mark.line + 1 if node is not None and node.start_mark else "?"
     return YamlLimitError(f"YAML document refused at line {line}: {what} (limits: {MAX_ALIASES} aliases, "
-                          f"{MAX_EXPANDED_NODES} nodes with aliases expanded)")
+                          f"{MAX_EXPANDED_NODES} nodes added by aliases)")
 
 
 class _BoundedLoader(yaml.SafeLoader):
@@ -51,8 +65,26 @@ def _children(node):
     return []
 
 
+def _check_keys(node) -> None:
+    """Raises DuplicateKeyError for a mapping node whose own keys (merge keys aside) repeat."""
+    seen: Dict[Any, int] = {}
+    for key, _ in node.value:
+        if not isinstance(key, yaml.ScalarNode) or key.tag == "tag:yaml.org,2002:merge":
+            continue
+        ident = (key.tag, key.value)
+        line = key.start_mark.line + 1 if key.start_mark else 0
+        if ident in seen:
+            raise DuplicateKeyError(f"duplicate key {key.value!r} at line {line} (first given at line "
+                                    f"{seen[ident]}); give each key once")
+        seen[ident] = line
+
+
 def _expanded_size(root) -> int:
-    """Nodes of the tree with aliases expanded (memoised per node; a cycle is refused)."""
+    """Nodes of the tree with aliases expanded (memoised per node; a cycle is refused).
+
+    The limit applies to the nodes aliases add: the expanded size minus the distinct nodes.
+    Duplicate keys are checked on the way (each distinct mapping once).
+    """
     size: Dict[int, int] = {}
     on_path = set()
     stack = [(root, False)]
@@ -62,15 +94,17 @@ def _expanded_size(root) -> int:
         if done:
             on_path.discard(key)
             size[key] = 1 + sum(size[id(c)] for c in _children(node))
-            if size[key] > MAX_EXPANDED_NODES:
-                raise _refuse(root, f"the document expands to more than {MAX_EXPANDED_NODES} nodes "
-                                    "(aliases of aliases, a \"billion laughs\")")
+            if size[key] - len(size) > MAX_EXPANDED_NODES:
+                raise _refuse(root, f"the document expands to more than {MAX_EXPANDED_NODES} nodes beyond its "
+                                    "own (aliases of aliases, a \"billion laughs\")")
             continue
         if key in size:
             continue
         if key in on_path:
             raise _refuse(node, "an alias refers to a node that contains it (recursive document)")
         on_path.add(key)
+        if isinstance(node, yaml.MappingNode):
+            _check_keys(node)
         stack.append((node, True))
         for c in _children(node):
             if id(c) in on_path:
@@ -85,7 +119,7 @@ def safe_load(text: str) -> Any:
 
     Very deep nesting, which PyYAML's recursive composer cannot handle, is a ``yaml.YAMLError`` too.
     """
-    loader = _BoundedLoader(text)
+    loader = _BoundedLoader(text.replace("\r\n", "\n").replace("\r", "\n"))
     try:
         node = loader.get_single_node()
         if node is None:
@@ -96,6 +130,15 @@ def safe_load(text: str) -> Any:
         raise YamlLimitError("YAML document refused: nested too deeply") from None
     finally:
         loader.dispose()
+
+
+def load_file(path: Union[str, "os.PathLike[str]"], what: str = "YAML file") -> Any:
+    """A YAML file through :func:`safe_load`; ``ValueError`` naming the file for any problem (a YAMLError too)."""
+    text = read_text(path, what)
+    try:
+        return safe_load(text)
+    except yaml.YAMLError as e:
+        raise ValueError(f"{os.fspath(path)}: not valid YAML: {e}") from None
 
 
 def short_repr(value: Any, limit: int = 80) -> str:

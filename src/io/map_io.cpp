@@ -20,6 +20,23 @@ namespace {
 
 [[noreturn]] void bad(const std::string& path, const std::string& what) { throw std::invalid_argument(path + ": " + what); }
 
+// Throws MapFileNotFound for a missing file and invalid_argument for one that exists but is
+// not a regular file (a FIFO, a device such as /dev/zero, a folder): reading those would block
+// or never end. `what` names the file's role ("PGM file", "map YAML").
+void require_regular(const std::string& path, const std::string& what) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (!fs::exists(st)) throw MapFileNotFound(path + ": " + what + " does not exist");
+  if (fs::is_regular_file(st)) return;
+  const char* kind = fs::is_directory(st) ? "a folder" : fs::is_fifo(st) ? "a FIFO"
+                     : fs::is_character_file(st) || fs::is_block_file(st) ? "a device" : "a special file";
+  bad(path, what + " is not a regular file (" + kind + ")");
+}
+
+// Map origins and resolutions beyond these are refused by their own key (SI units).
+constexpr double kMaxMapResolution = 1000.0;  // [m / cell]
+constexpr double kMaxMapOrigin = 1e7;         // [m], per coordinate
+
 std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw MapFileNotFound(path + ": cannot open the file");
@@ -86,7 +103,7 @@ void read_samples(const std::string& data, std::size_t offset, bool binary, Grey
 }  // namespace
 
 GreyImage read_pgm(const std::string& path) {
-  if (!fs::is_regular_file(path)) throw MapFileNotFound(path + ": PGM file does not exist");
+  require_regular(path, "PGM file");
   const std::string data = read_file(path);
   const std::string magic = data.substr(0, 2);
   if (magic != "P5" && magic != "P2") bad(path, "not a PGM image (magic must be P5 or P2, got '" + magic + "')");
@@ -116,13 +133,12 @@ GreyImage read_pgm(const std::string& path) {
 MapMetadata read_map_metadata(const std::string& yaml_path) {
   using detail::is_number;
   using detail::show;
-  if (!fs::is_regular_file(yaml_path)) throw MapFileNotFound("map YAML '" + yaml_path + "' does not exist");
+  require_regular(yaml_path, "map YAML");
   YAML::Node meta;
   try {
     std::ifstream in(yaml_path, std::ios::binary);
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    detail::check_yaml_limits(text);
-    meta = YAML::Load(text);
+    meta = detail::load_bounded(text);
   } catch (const YAML::Exception& e) {
     bad(yaml_path, std::string("not valid YAML (") + e.what() + ")");
   } catch (const detail::YamlLimitExceeded& e) {
@@ -147,7 +163,9 @@ MapMetadata read_map_metadata(const std::string& yaml_path) {
   const fs::path img(image.Scalar());
   out.image = (img.is_absolute() ? img : fs::path(yaml_path).parent_path() / img).string();
   out.resolution = finite("resolution");
-  if (!(out.resolution > 0.0)) bad(yaml_path, "key 'resolution' must be > 0, got " + show(m["resolution"]));
+  if (!(out.resolution > 0.0 && out.resolution <= kMaxMapResolution))
+    bad(yaml_path, "key 'resolution' must be in (0, 1000] m per cell, got " +
+                       show(m["resolution"]));
   const YAML::Node origin = require("origin");
   if (!origin.IsSequence() || origin.size() != 3 || !is_number(origin[0]) || !is_number(origin[1]) ||
       !is_number(origin[2]) || !std::isfinite(detail::as_double(origin[0])) ||
@@ -156,6 +174,8 @@ MapMetadata read_map_metadata(const std::string& yaml_path) {
   if (detail::as_double(origin[2]) != 0.0)
     bad(yaml_path, "key 'origin' has yaw " + show(origin[2]) + "; rotated maps are unsupported (yaw must be 0)");
   out.origin = Vector2d(detail::as_double(origin[0]), detail::as_double(origin[1]));
+  if (!(std::abs(out.origin.x()) <= kMaxMapOrigin && std::abs(out.origin.y()) <= kMaxMapOrigin))
+    bad(yaml_path, "key 'origin' must have |x|, |y| <= 1e7 m, got " + show(origin));
   const std::string mode = m["mode"] ? (m["mode"].IsScalar() ? m["mode"].Scalar() : show(m["mode"])) : "trinary";
   if (mode == "trinary") out.mode.kind = MapMode::Kind::trinary;
   else if (mode == "scale") out.mode.kind = MapMode::Kind::scale;
@@ -181,8 +201,13 @@ MapMetadata read_map_metadata(const std::string& yaml_path) {
 
 OccupancyGrid load_ros_map(const std::string& yaml_path) {
   const MapMetadata meta = read_map_metadata(yaml_path);
-  if (!fs::is_regular_file(meta.image))
+  try {
+    require_regular(meta.image, "image file");
+  } catch (const MapFileNotFound&) {
     throw MapFileNotFound(yaml_path + ": image file '" + meta.image + "' (key 'image') does not exist");
+  } catch (const std::invalid_argument& e) {
+    bad(yaml_path, std::string("key 'image': ") + e.what());
+  }
   std::string ext = fs::path(meta.image).extension().string();
   for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
   if (ext != ".pgm")

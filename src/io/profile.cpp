@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "io/scenario_parts.hpp"
+#include "io/yaml_limits.hpp"
 #include "method/settings_validation.hpp"
 
 namespace hyperspring::io {
@@ -180,15 +181,20 @@ void CoefficientProfile::apply(Scene* scene) const {
 CoefficientProfile parse_profile(const std::string& yaml_text, const std::string& source) {
   YAML::Node raw;
   try {
-    raw = YAML::Load(yaml_text);
+    raw = detail::load_bounded(yaml_text);
   } catch (const YAML::Exception& e) {
     throw ScenarioError(source + ": not valid YAML: " + e.what());
+  } catch (const detail::YamlLimitExceeded& e) {
+    throw ScenarioError(source + ": " + e.what());
   }
   return parse_document(Reader(source, "."), raw);
 }
 
 CoefficientProfile load_profile(const std::string& path) {
-  if (!fs::is_regular_file(path)) throw ScenarioError(path + ": profile file does not exist");
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (!fs::exists(st)) throw ScenarioError(path + ": profile file does not exist");
+  if (!fs::is_regular_file(st)) throw ScenarioError(path + ": profile file is not a regular file (a FIFO, a device or a folder)");
   std::ifstream in(path, std::ios::binary);
   std::stringstream text;
   text << in.rdbuf();

@@ -130,11 +130,11 @@ void read_method_profile(const Reader& r, const YAML::Node& cd, Scenario* sc) {
 }
 
 void read_method(const Reader& r, const YAML::Node& v, Scenario* sc) {
-  YAML::Node m = v;
-  if (kind_of(v) == ScalarKind::string && v.IsScalar()) {
-    m = YAML::Node(YAML::NodeType::Map);
-    m["default"] = v;
-  }
+  // `method: NAME` is `method: {default: NAME}`: a fresh mapping (assigning to a YAML::Node
+  // that shares `v` would rewrite `v` itself into a mapping that contains itself).
+  const bool named = v.IsScalar() && kind_of(v) == ScalarKind::string;
+  YAML::Node m = named ? YAML::Node(YAML::NodeType::Map) : v;
+  if (named) m["default"] = v.Scalar();
   const YAML::Node d =
       r.mapping(m, "method", {"default", "potential", "optimizer", "baseline", "adaptive", "profile"});
   const YAML::Node& cd = d;
@@ -241,6 +241,10 @@ Scenario parse_document(const Reader& r, const YAML::Node& raw) {
   sc.base_dir = r.base_dir();
   sc.name = r.string(cd["name"], "name", "a non-empty string");
   if (sc.name.empty()) r.fail("name", "a non-empty string", cd["name"]);
+  for (const char ch : sc.name)
+    if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7F)
+      r.fail_message("name", "must not contain control characters (a NUL byte, a line break, ...): it names "
+                             "output folders and figure titles");
   if (cd["description"] && kind_of(cd["description"]) != ScalarKind::null)
     sc.description = strip(r.string(cd["description"], "description", "a string"));
   if (cd["seed"]) sc.scene.seed = static_cast<std::uint64_t>(r.integer(cd["seed"], "seed", 0));
@@ -321,8 +325,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
   require_utf8(yaml_text, source);
   YAML::Node raw;
   try {
-    detail::check_yaml_limits(yaml_text);
-    raw = YAML::Load(yaml_text);
+    raw = detail::load_bounded(yaml_text);
   } catch (const YAML::Exception& e) {
     throw ScenarioError(source + ": not valid YAML: " + e.what());
   } catch (const detail::YamlLimitExceeded& e) {

@@ -62,7 +62,10 @@ OccupancyGrid read_map(const Reader& r, const YAML::Node& v, const std::string& 
   if (f.empty()) r.fail(fpath, "the path of a ROS map yaml (relative to the scenario file)", cd["file"]);
   fs::path file(f);
   if (!file.is_absolute()) file = fs::path(r.base_dir()) / file;
-  if (!fs::is_regular_file(file)) r.fail_message(fpath, "map file '" + file.string() + "' does not exist");
+  std::error_code ec;
+  if (!fs::exists(fs::status(file, ec))) r.fail_message(fpath, "map file '" + file.string() + "' does not exist");
+  if (!fs::is_regular_file(fs::status(file, ec)))
+    r.fail_message(fpath, "map file '" + file.string() + "' is not a regular file (a FIFO, a device or a folder)");
   src->file = file.string();
   src->offset = cd["offset"] ? r.vec2(cd["offset"], join(path, "offset")) : Vector2d::Zero();
   OccupancyGrid g;

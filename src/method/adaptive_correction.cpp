@@ -189,18 +189,19 @@ struct AdaptiveRun {
     // The in-attempt self-check (check_every): the sweeps end at the first certified checkpoint.
     std::optional<Checked> stop_check;
     PoseMatrix stop_poses;
-    AdaptiveModel::Checkpoint checkpoint;
-    if (a.check_every > 0)
-      checkpoint = [&](const PathState& w, int sweeps) {
-        if (sweeps % a.check_every != 0) return false;
-        PoseMatrix poses = poses_of(Path{w.P, w.theta}, s1);
-        Checked k = check(poses);
-        if (!(k.clearance > a.clearance_margin)) return false;
-        stop_check = std::move(k);
-        stop_poses = std::move(poses);
-        return true;
-      };
-    OptimizerResult r = run_adaptive_attempt(c, std::move(checkpoint));
+    // time_budget also ends the sweeps (checked after each one), not only the attempts; while it
+    // does not bind the checkpoint returns false for the sweeps without a self-check, as before.
+    const AdaptiveModel::Checkpoint checkpoint = [&](const PathState& w, int sweeps) {
+      if (elapsed() >= a.time_budget) return true;
+      if (a.check_every <= 0 || sweeps % a.check_every != 0) return false;
+      PoseMatrix poses = poses_of(Path{w.P, w.theta}, s1);
+      Checked k = check(poses);
+      if (!(k.clearance > a.clearance_margin)) return false;
+      stop_check = std::move(k);
+      stop_poses = std::move(poses);
+      return true;
+    };
+    OptimizerResult r = run_adaptive_attempt(c, checkpoint);
     // The checkpoint's check stands for the result's when the poses are the same bits.
     const Checked k = stop_check && stop_poses == r.object_poses ? *stop_check : check(r.object_poses);
     last_result = r;

@@ -22,6 +22,7 @@ namespace {
 
 /// Most merged occupied-cell rectangles in one obstacle set's grids (docs/reliability.md, "Memory").
 constexpr std::size_t kMaxGridRectangles = 20'000;
+constexpr int kMaxPathPoints = 100'000;  // poses of a path (docs/reliability.md, "Limits")
 
 std::string idx(const std::string& base, std::size_t i) { return base + "[" + std::to_string(i) + "]"; }
 
@@ -371,7 +372,9 @@ void detail::validate_scene(const Scene& scene, const SceneKeys& keys) {
   validate_object_and_robots(scene);
 
   // ---- path ----
-  if (scene.path_points < 2) throw_invalid("path.points must be >= 2, got " + std::to_string(scene.path_points));
+  if (scene.path_points < 2 || scene.path_points > kMaxPathPoints)
+    throw_invalid("path.points must be in [2, " + std::to_string(kMaxPathPoints) + "] (poses of the path), got " +
+                  std::to_string(scene.path_points));
   require_finite_points("path.waypoints", waypoints);
   for (Eigen::Index i = 0; i < waypoints.rows(); ++i)
     if (!inside_workspace(workspace, waypoints.row(i).transpose()))

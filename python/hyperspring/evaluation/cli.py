@@ -4,6 +4,7 @@ from __future__ import annotations
 import argparse
 import sys
 
+from ..interrupts import interrupted
 from .harness import METHODS, MODES, OPTIONAL_METHODS
 
 EPILOG = """family files: docs/evaluation.md (format hyperspring-family/1). Exit codes: 0 done,
@@ -60,8 +61,9 @@ def cmd_evaluate(args) -> int:
                      workers=args.workers, scheduler=args.scheduler, chunk_size=args.chunk_size,
                      progress=not args.no_progress, profile=args.profile)
     except KeyboardInterrupt:
-        print(f"\nhyperspring evaluate: interrupted; finished chunks are in {args.out}/chunks, rerun the same "
-              "command to resume", file=sys.stderr)
+        if not interrupted():  # the Ctrl-C handler printed its own line
+            print(f"\nhyperspring evaluate: interrupted; finished chunks are in {args.out}/chunks, rerun the same "
+                  "command to resume", file=sys.stderr)
         return 130
     print("\n".join(success_table(pd.read_parquet(f"{args.out}/results.parquet"))))
     print(f"\n{s['n']} scenes ({s.get('feasible_scenes', 0)} with a feasibility witness); "

@@ -22,6 +22,7 @@ import yaml
 
 from .. import yaml_limits as bounded_yaml
 from ..scenario import ScenarioError
+from ..safe_io import read_text
 from ..yaml_limits import short_repr
 
 FORMAT = "hyperspring-family/1"
@@ -204,10 +205,12 @@ def _deep_merge(dst: dict, src: dict) -> None:
 def load_family(path) -> Family:
     """Read and validate a family file (raises :class:`FamilyError` naming the file, the key path and what was expected)."""
     p = Path(path)
-    if not p.is_file():
+    if not p.exists():
         raise FamilyError(f"{p}: family file does not exist")
     try:
-        raw = bounded_yaml.safe_load(p.read_text())
+        raw = bounded_yaml.safe_load(read_text(p, "family file"))
+    except ValueError as e:
+        raise FamilyError(str(e)) from None
     except yaml.YAMLError as e:
         raise FamilyError(f"{p.name}: not valid YAML: {e}") from None
     return parse_family(raw, source=p.name, base_dir=p.resolve().parent)

@@ -127,33 +127,86 @@ def _frame(rows: List[Dict[str, Any]]):
     return df
 
 
-def _write_chunk(out: Path, indices: Sequence[int], rows) -> None:
+#: what a chunk records and a resume compares (docs/reliability.md)
+CHUNK_SETTINGS = ("family_hash", "seed", "methods", "mode", "version")
+
+
+def chunk_settings(config: Dict[str, Any]) -> Dict[str, str]:
+    """The settings a chunk's rows depend on: family file hash, seed, methods, mode, code version."""
+    import hashlib
+
+    from .. import __version__
+
+    raw = json.dumps(config.get("family_file_raw"), sort_keys=True, default=str).encode()
+    return {"family_hash": hashlib.sha256(raw).hexdigest()[:16], "seed": str(config["seed"]),
+            "methods": ",".join(config["methods"]), "mode": str(config["mode"]), "version": str(__version__)}
+
+
+def _write_chunk(out: Path, indices: Sequence[int], rows, settings: Dict[str, str]) -> None:
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    from ..safe_io import atomic_path
+
+    table = pa.Table.from_pandas(_frame(rows), preserve_index=False)
+    meta = dict(table.schema.metadata or {})
+    meta[b"hyperspring"] = json.dumps(settings, sort_keys=True).encode()
     d = out / "chunks"
-    d.mkdir(parents=True, exist_ok=True)
-    tmp = d / f".chunk_{indices[0]:07d}_{indices[-1]:07d}.parquet.tmp"
-    _frame(rows).to_parquet(tmp, index=False)
-    tmp.replace(d / f"chunk_{indices[0]:07d}_{indices[-1]:07d}.parquet")   # atomic: a chunk is there or not
+    with atomic_path(d / f"chunk_{indices[0]:07d}_{indices[-1]:07d}.parquet") as tmp:  # a chunk is there or not
+        pq.write_table(table.replace_schema_metadata(meta), tmp)
 
 
-def _done_scenes(out: Path) -> set:
+def _chunk_problem(f: Path, settings: Dict[str, str]) -> str:
+    """Why chunk ``f`` cannot be trusted by a run with ``settings`` ("" if it can)."""
+    import pyarrow.parquet as pq
+
+    try:
+        meta = pq.read_schema(f).metadata or {}
+    except (OSError, ValueError) as e:
+        return f"cannot be read ({type(e).__name__}: {e})"
+    try:
+        recorded = json.loads(meta.get(b"hyperspring", b"null"))
+    except ValueError:
+        recorded = None
+    if not isinstance(recorded, dict):
+        return "records no settings (written by an older version)"
+    diff = [f"{k} {recorded.get(k)!r} (this run: {settings[k]!r})" for k in CHUNK_SETTINGS
+            if recorded.get(k) != settings[k]]
+    return ("was computed with other settings: " + "; ".join(diff)) if diff else ""
+
+
+def _done_scenes(out: Path, settings: Dict[str, str]) -> set:
+    """The scenes of the chunks in ``out/chunks``; ValueError naming a chunk whose settings differ."""
     import pandas as pd
 
     done: Set[int] = set()
     for f in sorted((out / "chunks").glob("chunk_*.parquet")):
+        problem = _chunk_problem(f, settings)
+        if problem:
+            raise ValueError(f"{f}: {problem}; its rows are not reused: use another --out folder or delete "
+                             f"{out / 'chunks'}")
         done.update(int(s) for s in pd.read_parquet(f, columns=["scene"])["scene"].unique())
     return done
 
 
 def _check_run(out: Path, config: Dict[str, Any]) -> None:
+    from ..safe_io import atomic_write_text, read_text
+
     f = out / "run.json"
     if f.is_file():
-        old = json.loads(f.read_text())
+        try:
+            old = json.loads(read_text(f, "run file"))
+        except ValueError as e:
+            raise ValueError(f"{f}: not a complete run file ({e}); delete it to start over "
+                             "(chunks are checked against their own settings)") from None
+        if not isinstance(old, dict):
+            raise ValueError(f"{f}: not a run file (expected a JSON object)")
         keys = ("family", "family_file_raw", "methods", "seed", "mode")
         if any(old.get(k) != config.get(k) for k in keys):
             raise ValueError(f"{out}: holds a run with other settings ({', '.join(f'{k}={old.get(k)!r}' for k in keys[2:])}"
                              f", family {old.get('family')!r}); use another --out folder")
     out.mkdir(parents=True, exist_ok=True)
-    f.write_text(json.dumps(config, indent=2, default=str))
+    atomic_write_text(f, json.dumps(config, indent=2, default=str))
 
 
 class Progress:
@@ -235,7 +288,8 @@ def evaluate(family, *, methods: Sequence[str] = METHODS, n: int = 100, seed: Op
     config = {"family": fam.name, "kind": fam.kind, "family_file": fam.source, "family_file_raw": fam.raw, "family_dir": str(fam.base_dir),
               "methods": methods, "seed": seed, "mode": mode}
     _check_run(out, config)
-    done = {s for s in _done_scenes(out) if s < n} if (out / "chunks").is_dir() else set()
+    settings = chunk_settings(config)
+    done = {s for s in _done_scenes(out, settings) if s < n} if (out / "chunks").is_dir() else set()
     todo = [i for i in range(n) if i not in done]
     t0 = time.perf_counter()
     nworkers = 0
@@ -245,7 +299,7 @@ def evaluate(family, *, methods: Sequence[str] = METHODS, n: int = 100, seed: Op
             nworkers = len(client.scheduler_info().get("workers", {})) or (workers or 1)
             size = chunk_size or max(1, min(50, math.ceil(len(todo) / (4 * nworkers))))
             _submit_all(client, fam, _chunks(todo, size), methods, mode, seed, out,
-                        Progress(n, len(done), enabled=progress))
+                        Progress(n, len(done), enabled=progress), settings)
         finally:
             client.close()
             if cluster is not None:
@@ -266,29 +320,32 @@ def _with_profile(fam: Family, profile, methods: Sequence[str]) -> Family:
     return parse_family(family_with_profile(fam.raw, p), source=fam.source, base_dir=fam.base_dir)
 
 
-def _submit_all(client, fam, chunks, methods, mode, seed, out, bar) -> None:
+def _submit_all(client, fam, chunks, methods, mode, seed, out, bar, settings) -> None:
     from dask.distributed import as_completed
 
     futures = {client.submit(run_chunk, fam.raw, fam.source, str(fam.base_dir), c, methods, mode, seed,
                              pure=False): c for c in chunks}
     for fut in as_completed(futures):
         c = futures[fut]
-        _write_chunk(out, c, fut.result())
+        _write_chunk(out, c, fut.result(), settings)
         bar.update(len(c))
 
 
 def _finish(out: Path, fam, config, n, nworkers, elapsed, ran, summarize) -> Dict[str, Any]:
     import pandas as pd
 
+    from ..safe_io import atomic_path, atomic_write_text
+
     frames = [pd.read_parquet(f) for f in sorted((out / "chunks").glob("chunk_*.parquet"))]
     df = _frame(pd.concat(frames, ignore_index=True).to_dict("records")) if frames else _frame([])
     df = df[df["scene"] < n].reset_index(drop=True)
-    df.to_parquet(out / "results.parquet", index=False)
+    with atomic_path(out / "results.parquet") as tmp:
+        df.to_parquet(tmp, index=False)
     summary = summarize(df)
     summary.update(config={k: v for k, v in config.items() if k != "family_file_raw"}, n=int(n),
                    workers=int(nworkers), wall_seconds_this_run=round(elapsed, 3), scenes_run_this_run=int(ran),
                    scenes_per_second=round(ran / elapsed, 4) if ran and elapsed > 0 else None)
-    (out / "summary.json").write_text(json.dumps(summary, indent=2, default=_json_default))
+    atomic_write_text(out / "summary.json", json.dumps(summary, indent=2, default=_json_default))
     return summary
 
 

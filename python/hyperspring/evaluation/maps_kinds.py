@@ -7,7 +7,6 @@ metres, angles in radians.
 """
 from __future__ import annotations
 
-import json
 import math
 from functools import lru_cache
 from pathlib import Path
@@ -15,6 +14,7 @@ from typing import Any, Dict, List
 
 import numpy as np
 
+from ..safe_io import read_json
 from ..yaml_limits import short_repr
 from .families import FamilyError, ParamSpec
 from .generators import SCENARIO_FORMAT, _Kind, _base_raw, _box, _object_specs, _scene
@@ -171,7 +171,7 @@ class MapKind(_Kind):
 # --------------------------------------------------------------------------- BARN
 @lru_cache(maxsize=4)
 def _barn(path: str):
-    d = json.loads(Path(path).read_text())
+    d = read_json(path, "worlds file")
     worlds = [(int(w["world"]), float(w["radius"]), np.asarray(w["centres"], dtype=float)) for w in d["worlds"]]
     return d, worlds
 

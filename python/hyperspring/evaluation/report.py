@@ -1,12 +1,12 @@
 """``report``: success tables (Wilson 95 %), per-parameter breakdowns, plots and a gallery of the worst failures."""
 from __future__ import annotations
 
-import json
 from pathlib import Path
 from typing import List
 
 import numpy as np
 
+from ..safe_io import atomic_write_text, read_json
 from .stats import bins, param_columns, rate
 
 
@@ -151,7 +151,7 @@ def report(folder, *, gallery_method: str = "hyperelliptic", gallery_count: int 
     if not (d / "results.parquet").is_file():
         raise FileNotFoundError(f"{d}: no results.parquet (run `hyperspring evaluate ... --out {d}` first)")
     df = pd.read_parquet(d / "results.parquet")
-    run = json.loads((d / "run.json").read_text())
+    run = read_json(d / "run.json", "run file")
     nfeas = int(df.drop_duplicates("scene")["feasible"].fillna(False).astype(bool).sum())
     md = [f"## {run['family']} ({run['mode']}): {df['scene'].nunique()} scenes, seed {run['seed']}", "",
           f"{nfeas} scenes carry a certified feasibility witness. Success with Wilson 95 % intervals.", ""]
@@ -170,5 +170,5 @@ def report(folder, *, gallery_method: str = "hyperelliptic", gallery_count: int 
             g = gallery(df, run, d / f"worst_failures_{gallery_method}.png", gallery_method, gallery_count)
             md += ["", f"### worst failures ({gallery_method})", "", f"![worst failures]({g.name})"]
     text = "\n".join(md) + "\n"
-    (d / "report.md").write_text(text)
+    atomic_write_text(d / "report.md", text)
     return text

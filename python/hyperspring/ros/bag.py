@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING, Any, Dict, List, Optional, Sequence, Union
 import numpy as np
 
 from .. import _core
+from ..safe_io import atomic_path
 from .msgdefs import schema_text
 
 if TYPE_CHECKING:
@@ -199,7 +200,7 @@ def write_run_bag(path: Union[str, Path], sc: "Scenario", result: "ResultLike", 
     if not (rate > 0 and math.isfinite(rate)):
         raise ValueError(f"bag rate must be a finite number > 0 [Hz], got {rate!r}")
     counts = {k: 0 for k in TOPICS}
-    with open(path, "wb") as f:
+    with atomic_path(path) as tmp, open(tmp, "wb") as f:  # the bag appears complete or not at all
         w = Writer(f)
         schemas = {ty: w.register_msgdef(ty, schema_text(ty)) for ty in sorted(set(TOPICS.values()))}
 

@@ -42,7 +42,7 @@ def iter_messages(path: PathLike, topics: Sequence[str]) -> Iterator[Tuple[str, 
         raise FileNotFoundError(f"bag {str(p)!r} does not exist")
     with open(p, "rb") as f:
         try:
-            reader = make_reader(f, decoder_factories=[DecoderFactory()])
+            reader = make_reader(f, validate_crcs=True, decoder_factories=[DecoderFactory()])  # damage is an error
             for schema, channel, message, decoded in reader.iter_decoded_messages(topics=list(topics)):
                 yield channel.topic, schema.name if schema else "", message.log_time, decoded
         except BagError:

@@ -4,6 +4,7 @@ from __future__ import annotations
 import argparse
 import sys
 
+from ..interrupts import interrupted
 from .spaces import SEARCH_SPACES
 
 EPILOG = """Objectives: training success rate (maximise), mean path length (minimise). Training scenes are the
@@ -64,8 +65,9 @@ def cmd_tune(args) -> int:
                  prune_fraction=args.prune_fraction, cross=cross, n_cross=args.n_cross,
                  progress=not args.no_progress, evaluate_only=args.evaluate_only, witness=args.witness)
     except KeyboardInterrupt:
-        print(f"\nhyperspring tune: interrupted; the finished trials are in the study, rerun the same command "
-              "to resume", file=sys.stderr)
+        if not interrupted():  # the Ctrl-C handler printed its own line
+            print(f"\nhyperspring tune: interrupted; the finished trials are in the study, rerun the same command "
+                  "to resume", file=sys.stderr)
         return 130
     from .report import comparison
 

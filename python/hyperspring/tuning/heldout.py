@@ -12,6 +12,7 @@ from pathlib import Path
 from typing import Any, Dict, Sequence
 
 from ..evaluation.stats import rate, summarize
+from ..safe_io import atomic_path, atomic_write_text
 from .study import _chunks
 
 
@@ -32,14 +33,15 @@ def run_split(client, raw: Dict[str, Any], source: str, base_dir: str, indices: 
     df = _frame(rows)
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    df.to_parquet(out / "results.parquet", index=False)
+    with atomic_path(out / "results.parquet") as tmp:
+        df.to_parquet(tmp, index=False)
     run = {"family": raw["name"], "kind": raw["kind"], "family_file": source, "family_file_raw": raw,
            "family_dir": base_dir, "methods": [method], "seed": seed, "mode": mode, "coefficients": label,
            "scenes": [int(indices[0]), int(indices[-1]) + 1]}
-    (out / "run.json").write_text(json.dumps(run, indent=2, default=_json_default))
+    atomic_write_text(out / "run.json", json.dumps(run, indent=2, default=_json_default))
     summary = summarize(df)
     summary["config"] = {k: v for k, v in run.items() if k != "family_file_raw"}
-    (out / "summary.json").write_text(json.dumps(summary, indent=2, default=_json_default))
+    atomic_write_text(out / "summary.json", json.dumps(summary, indent=2, default=_json_default))
     feas = df[df["feasible"].fillna(False).astype(bool)] if "feasible" in df else df.iloc[:0]
     return {"all": rate(df["success"]), "feasible": rate(feas["success"]),
             "path_length_mean": float(df["path_length"].mean()) if "path_length" in df else None}

@@ -9,6 +9,7 @@ from pathlib import Path
 from typing import Any, Dict, List
 
 from ..evaluation.report import _fmt
+from ..safe_io import atomic_write_text, read_json
 
 
 def _flat(section: Dict[str, Dict[str, Any]]) -> Dict[str, Any]:
@@ -105,7 +106,7 @@ def _importance_plot(study, done, out: Path) -> List[str]:
                                                           evaluator=optuna.importance.PedAnovaImportanceEvaluator())
     except (RuntimeError, ValueError, ImportError) as e:   # e.g. every trial with the same success rate
         return [f"(parameter importances not computed: {e})"]
-    (out / "importances.json").write_text(json.dumps(imp, indent=2))
+    atomic_write_text(out / "importances.json", json.dumps(imp, indent=2))
     fig, ax = plt.subplots(figsize=(6.4, 3.2))
     names = list(imp)[::-1]
     ax.barh(names, [imp[n] for n in names])
@@ -121,7 +122,7 @@ def tune_report(folder, plots: bool = True) -> str:
     import optuna
 
     d = Path(folder)
-    summary = json.loads((d / "tune.json").read_text())
+    summary = read_json(d / "tune.json", "tuning summary")
     md = comparison(summary)
     if plots:
         study = optuna.load_study(study_name=summary["study"], storage=summary["storage"])
@@ -129,5 +130,5 @@ def tune_report(folder, plots: bool = True) -> str:
     md += ["", f"Profile: `{Path(summary['profile']).name}`; per-split folders (`hyperspring report DIR`): "
            + ", ".join(f"`{p.name}`" for p in sorted(d.iterdir()) if (p / "results.parquet").is_file())]
     text = "\n".join(md) + "\n"
-    (d / "report.md").write_text(text)
+    atomic_write_text(d / "report.md", text)
     return text

@@ -9,14 +9,16 @@
 """
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import json
 import math
 import os
 from pathlib import Path
-from typing import Any, Dict, List, Optional, Sequence
+from typing import Any, Dict, Iterator, List, Optional, Sequence
 
 from ..evaluation.families import Family, load_family
+from ..safe_io import atomic_write_text
 from .heldout import record, run_split
 from .spaces import space
 from .study import COEFF_SECTIONS, DIRECTIONS, TEST_OFFSET, family_with_method, family_with_profile, splits
@@ -26,6 +28,21 @@ def _client(workers: Optional[int], scheduler: Optional[str]):
     from ..evaluation.harness import _client as harness_client
 
     return harness_client(workers, scheduler)
+
+
+@contextlib.contextmanager
+def storage_errors(storage: str) -> Iterator[None]:
+    """A database error of the study's storage (read-only folder, full disk) as an OSError naming it."""
+    try:
+        yield
+    except Exception as e:  # noqa: BLE001 -- only the storage's own error types are turned into OSError
+        mod = type(e).__module__
+        if not (mod.startswith("sqlalchemy") or mod.startswith("optuna.storages") or mod.startswith("sqlite3")
+                or type(e).__name__ == "StorageInternalError"):
+            raise
+        cause = getattr(e, "orig", None) or e.__cause__ or e
+        raise OSError(f"study storage {storage}: cannot be read or written ({type(cause).__name__}: "
+                      f"{str(cause).splitlines()[0] if str(cause) else ''})") from None
 
 
 def open_study(storage: str, name: str, config: Dict[str, Any], seed: int):
@@ -94,24 +111,26 @@ def tune(family, *, method: str = "hyperelliptic", trials: int = 30, n_train: in
     storage = storage or f"sqlite:///{out / 'study.db'}"   # as given: relative to the working directory
     name = study or f"{fam.name}-{method}-{mode}-seed{seed}"
     stage1 = max(1, min(n_train, math.ceil(prune_fraction * n_train)))
-    st = open_study(storage, name, _config(fam, method, n_train, stage1, seed, mode), seed)
-    if not st.trials:
-        st.enqueue_trial(sp.paper(), user_attrs={"paper": True})
-    redone = recover_stale(st)
+    with storage_errors(storage):
+        st = open_study(storage, name, _config(fam, method, n_train, stage1, seed, mode), seed)
+        if not st.trials:
+            st.enqueue_trial(sp.paper(), user_attrs={"paper": True})
+        redone = recover_stale(st)
     client, cluster = _client(workers, scheduler)
     try:
-        nworkers = len(client.scheduler_info().get("workers", {})) or (workers or 1)
-        if not evaluate_only:
-            TrialLoop(st, fam, sp, client, target=trials, n_train=n_train, stage1=stage1, mode=mode, seed=seed,
-                      workers=nworkers, chunk=chunk, progress=progress).run()
-        summary = _finish(st, fam, sp, client, out, split, seed, mode, storage, cross, n_cross or n_test,
-                          (chunk, witness))
+        with storage_errors(storage):
+            nworkers = len(client.scheduler_info().get("workers", {})) or (workers or 1)
+            if not evaluate_only:
+                TrialLoop(st, fam, sp, client, target=trials, n_train=n_train, stage1=stage1, mode=mode, seed=seed,
+                          workers=nworkers, chunk=chunk, progress=progress).run()
+            summary = _finish(st, fam, sp, client, out, split, seed, mode, storage, cross, n_cross or n_test,
+                              (chunk, witness))
     finally:
         client.close()
         if cluster is not None:
             cluster.close()
     summary["recovered_trials"] = redone
-    (out / "tune.json").write_text(json.dumps(summary, indent=2, default=str))
+    atomic_write_text(out / "tune.json", json.dumps(summary, indent=2, default=str))
     from .report import tune_report
 
     tune_report(out)

@@ -1,0 +1,3 @@
+format: hyperspring-profile/1
+method: baseline
+method: none

@@ -1,0 +1,130 @@
+"""Ctrl-C for the command line: one line, exit 130 within a second, at any moment.
+
+:func:`install` (called by ``hyperspring``'s ``main``) sets a SIGINT (and SIGTERM) handler
+that prints ``hyperspring: interrupted ...`` once and raises ``KeyboardInterrupt`` so the
+command's own ``except`` / ``finally`` blocks run (a study marks its trials in flight).
+A watchdog then ends the process with exit code 130 after :data:`GRACE` seconds whatever
+is still running: a Dask cluster closing, a held-out wait, a ``KeyboardInterrupt`` that
+landed in a ``Future.__del__`` or a weakref callback (where Python swallows it) or in an
+import. Before it exits it kills the worker processes this process started, so nothing
+is left running. A second Ctrl-C exits at once.
+
+Nothing a resume trusts is lost by the hard exit: every result, chunk, summary, run file
+and bag is written to a temporary file and renamed (:mod:`hyperspring.safe_io`), and a
+study's trials left running are recovered by the next ``tune`` of the same study.
+"""
+from __future__ import annotations
+
+import logging
+import os
+import signal
+import sys
+import threading
+import functools
+from typing import Any, Callable, Optional, Tuple, TypeVar, cast
+
+__all__ = ["GRACE", "EXIT_INTERRUPTED", "install", "restore", "interrupted", "exit_now", "guarded"]
+_F = TypeVar("_F", bound=Callable[..., int])
+
+#: seconds the command's own clean-up may take after Ctrl-C before the process ends
+GRACE = 0.6
+EXIT_INTERRUPTED = 130  # 128 + SIGINT, as shells report it
+MESSAGE = "hyperspring: interrupted (exit 130; rerun the same command to resume)"
+_state: dict = {"hit": False, "message": MESSAGE}
+
+
+def interrupted() -> bool:
+    """Whether Ctrl-C (or SIGTERM) has been received since :func:`install`."""
+    return bool(_state["hit"])
+
+
+def _kill_children() -> None:
+    try:
+        import multiprocessing
+
+        for p in multiprocessing.active_children():
+            try:
+                p.kill()
+            except (OSError, ValueError, AttributeError):
+                pass
+    except Exception:  # noqa: BLE001 -- best effort while exiting
+        pass
+
+
+def exit_now(code: int = EXIT_INTERRUPTED) -> None:
+    """Kill the child processes, flush the streams and end the process with ``code`` (no clean-up)."""
+    _kill_children()
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except (OSError, ValueError, AttributeError):
+            pass
+    os._exit(code)
+
+
+def _quiet_unraisable(hook: Any) -> Any:
+    def quiet(unraisable: Any) -> None:
+        if _state["hit"] and isinstance(unraisable.exc_value, (KeyboardInterrupt, SystemExit)):
+            return  # Ctrl-C that landed in a destructor or a callback: the watchdog ends the process
+        hook(unraisable)
+
+    return quiet
+
+
+def _handler(signum: int, frame: Any) -> None:
+    if _state["hit"]:
+        exit_now()
+    _state["hit"] = True
+    try:
+        os.write(2, (("\n" if sys.stderr.isatty() else "") + str(_state["message"]) + "\n").encode())
+    except OSError:
+        pass
+    for name in ("distributed", "tornado", "asyncio", "optuna"):
+        logging.getLogger(name).setLevel(logging.CRITICAL + 1)  # no shutdown noise after the one line
+    timer = threading.Timer(GRACE, exit_now)
+    timer.daemon = True
+    timer.start()
+    raise KeyboardInterrupt
+
+
+def install(message: Optional[str] = None) -> Optional[Tuple[Any, Any, Any]]:
+    """Install the handlers (main thread only; elsewhere a no-op returning None).
+
+    ``message``: the one line printed. Returns what :func:`restore` puts back.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        return None
+    _state["message"] = message or MESSAGE
+    _state["hit"] = False
+    previous = (signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM), sys.unraisablehook)
+    signal.signal(signal.SIGINT, _handler)
+    signal.signal(signal.SIGTERM, _handler)
+    sys.unraisablehook = _quiet_unraisable(previous[2])
+    return previous
+
+
+def restore(previous: Optional[Tuple[Any, Any, Any]]) -> None:
+    """Put back the handlers :func:`install` replaced (when the command returns normally)."""
+    if previous is None or threading.current_thread() is not threading.main_thread():
+        return
+    sigint, sigterm, hook = previous
+    signal.signal(signal.SIGINT, sigint if sigint is not None else signal.SIG_DFL)
+    signal.signal(signal.SIGTERM, sigterm if sigterm is not None else signal.SIG_DFL)
+    sys.unraisablehook = hook
+
+
+def guarded(command: _F) -> _F:
+    """``command`` (returning an exit code) run with the handlers installed; KeyboardInterrupt → 130."""
+    @functools.wraps(command)
+    def run(*args: Any, **kwargs: Any) -> int:
+        previous = install()
+        try:
+            return command(*args, **kwargs)
+        except KeyboardInterrupt:
+            if not interrupted():  # raised by something else than the handler (which printed its line)
+                print("hyperspring: interrupted", file=sys.stderr)
+            return EXIT_INTERRUPTED
+        finally:
+            restore(previous)
+
+    return cast(_F, run)

@@ -1,0 +1,163 @@
+"""Reliability: writes are atomic, a truncated file is named (exit 2), a damaged bag is an
+error, and a resumed evaluation trusts a chunk only when its recorded settings match.
+docs/reliability.md."""
+from __future__ import annotations
+
+import errno
+import json
+import os
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from hyperspring import cli, safe_io
+from hyperspring.evaluation import harness
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+# ---- atomic writes ---------------------------------------------------------------------------------
+def test_atomic_write_keeps_the_old_file_when_the_write_fails(tmp_path):
+    target = tmp_path / "summary.json"
+    safe_io.atomic_write_text(target, '{"old": true}')
+
+    with pytest.raises(OSError, match="summary.json: cannot be written"):
+        with safe_io.atomic_path(target) as tmp:
+            tmp.write_text('{"new": tr')
+            raise OSError(errno.ENOSPC, "No space left on device")
+    assert json.loads(target.read_text()) == {"old": True}
+    assert [p.name for p in tmp_path.iterdir()] == ["summary.json"]  # no temporary file left
+
+
+def test_atomic_write_leaves_nothing_on_interrupt(tmp_path):
+    target = tmp_path / "result.npz"
+    with pytest.raises(KeyboardInterrupt):
+        with safe_io.atomic_path(target) as tmp:
+            np.savez(tmp, a=np.arange(3))
+            raise KeyboardInterrupt
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_save_result_is_atomic(tmp_path, monkeypatch):
+    from hyperspring import runs
+
+    def full_disk(path, **data):
+        Path(path).write_bytes(b"PK\x03\x04 truncated")
+        raise OSError(errno.ENOSPC, "No space left on device")
+
+    res = runs.SavedResult.__new__(runs.SavedResult)
+    monkeypatch.setattr(np, "savez_compressed", full_disk)
+    monkeypatch.setattr(runs.SavedResult, "summary", lambda self: {}, raising=False)
+    for name in ("t", "replans_log", "events", "scan_times", "scan_points"):
+        setattr(res, name, [])
+    res.preplanned = runs.SavedPath(object_poses=np.zeros((2, 3)), P=np.zeros((2, 2)), Q=np.zeros((2, 2)),
+                                    theta=np.zeros(2))
+    for k in runs.SERIES:
+        setattr(res, k, np.zeros(0))
+    res.meta, res.scenario_yaml, res.scenario_files = {"method": "none"}, "", {}
+    with pytest.raises(OSError, match="result.npz: cannot be written"):
+        runs.save_result(tmp_path / "result.npz", res)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_plot_of_a_truncated_result_names_it_and_exits_2(tmp_path, capsys):
+    bad = tmp_path / "result.npz"
+    np.savez(bad, a=np.arange(1000))
+    bad.write_bytes(bad.read_bytes()[:200])
+    assert cli.main(["plot", str(bad)]) == cli.EXIT_USAGE
+    err = capsys.readouterr().err
+    assert str(bad) in err and "Traceback" not in err
+
+
+# ---- evaluation resume -------------------------------------------------------------------------------
+def _config(seed=1, methods=("none",), mode="optimize", raw=None):
+    return {"family": "f", "family_file_raw": raw or {"name": "f"}, "methods": list(methods), "seed": seed,
+            "mode": mode}
+
+
+def test_truncated_run_json_is_named(tmp_path):
+    (tmp_path / "run.json").write_text('{"family": "f", "meth')
+    with pytest.raises(ValueError, match=r"run\.json: not a complete run file"):
+        harness._check_run(tmp_path, _config())
+
+
+@pytest.mark.parametrize("change,key", [({"seed": 2}, "seed"), ({"methods": ("baseline",)}, "methods"),
+                                        ({"mode": "closed_loop"}, "mode"),
+                                        ({"raw": {"name": "f", "scene": 1}}, "family_hash")])
+def test_a_chunk_from_other_settings_is_not_trusted(tmp_path, change, key):
+    rows = [{"family": "f", "mode": "optimize", "scene": 0, "method": "none", "seed": 1, "success": True}]
+    harness._write_chunk(tmp_path, [0], rows, harness.chunk_settings(_config()))
+    assert harness._done_scenes(tmp_path, harness.chunk_settings(_config())) == {0}
+    other = harness.chunk_settings(_config(**change))
+    with pytest.raises(ValueError, match=rf"chunk_0000000_0000000\.parquet: was computed with other settings: {key}"):
+        harness._done_scenes(tmp_path, other)
+
+
+def test_a_chunk_from_another_code_version_is_not_trusted(tmp_path, monkeypatch):
+    rows = [{"family": "f", "mode": "optimize", "scene": 0, "method": "none", "seed": 1, "success": True}]
+    harness._write_chunk(tmp_path, [0], rows, harness.chunk_settings(_config()))
+    import hyperspring
+
+    monkeypatch.setattr(hyperspring, "__version__", "0.0.0-other")
+    with pytest.raises(ValueError, match="version"):
+        harness._done_scenes(tmp_path, harness.chunk_settings(_config()))
+
+
+def test_a_chunk_without_settings_is_not_trusted(tmp_path):
+    import pandas as pd
+
+    (tmp_path / "chunks").mkdir()
+    pd.DataFrame([{"scene": 0}]).to_parquet(tmp_path / "chunks" / "chunk_0000000_0000000.parquet")
+    with pytest.raises(ValueError, match="records no settings"):
+        harness._done_scenes(tmp_path, harness.chunk_settings(_config()))
+
+
+def test_evaluate_with_another_seed_after_deleting_run_json_refuses_the_old_chunks(tmp_path):
+    fam = ROOT / "scenarios" / "families" / "ci_small.yaml"
+    out = tmp_path / "ev"
+    harness.evaluate(fam, methods=["none"], n=2, out=out, workers=1, progress=False)
+    (out / "run.json").unlink()
+    with pytest.raises(ValueError, match=r"seed '\d+' \(this run: '12345'\)"):
+        harness.evaluate(fam, methods=["none"], n=2, seed=12345, out=out, workers=1, progress=False)
+
+
+# ---- bags ----------------------------------------------------------------------------------------------
+def test_a_damaged_bag_chunk_is_an_error_naming_the_file(tmp_path):
+    pytest.importorskip("mcap_ros2.writer", reason="ROS bags need the mcap packages (hyperspring[ros])")
+    from mcap.writer import CompressionType
+    from mcap_ros2.writer import Writer
+
+    from hyperspring.ros import read_path
+    from hyperspring.ros.bag import quaternion, stamp
+    from hyperspring.ros.bag_read import BagError
+    from hyperspring.ros.msgdefs import schema_text
+
+    bag = tmp_path / "plan.mcap"
+    with open(bag, "wb") as f:
+        w = Writer(f, compression=CompressionType.NONE)
+        s = w.register_msgdef("nav_msgs/msg/Path", schema_text("nav_msgs/msg/Path"))
+        hdr = {"stamp": stamp(0.0), "frame_id": "map"}
+        poses = [{"header": hdr, "pose": {"position": {"x": 6.0 * k, "y": 1.25, "z": 0.0},
+                                          "orientation": quaternion(0.0)}} for k in range(3)]
+        w.write_message("/plan", s, {"header": hdr, "poses": poses}, log_time=0)
+        w.finish()
+    good, _ = read_path(bag, "/plan")
+    assert good[1, 0] == 6.0
+    data = bytearray(bag.read_bytes())
+    at = data.find(np.float64(6.0).tobytes())
+    assert at > 0
+    data[at:at + 8] = np.float64(60.0).tobytes()
+    bag.write_bytes(bytes(data))
+    with pytest.raises(BagError, match=str(bag)):
+        read_path(bag, "/plan")
+
+
+def test_regular_file_problem_names_the_kind(tmp_path):
+    fifo = tmp_path / "f"
+    os.mkfifo(fifo)
+    assert "FIFO" in safe_io.regular_file_problem(fifo)
+    assert "device" in safe_io.regular_file_problem("/dev/zero")
+    assert safe_io.regular_file_problem(tmp_path / "missing") == "does not exist"
+    with pytest.raises(ValueError, match="not a regular file"):
+        safe_io.read_text("/dev/zero")
