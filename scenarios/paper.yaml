@@ -62,9 +62,3 @@ expected:   # measured: optimize_collision_free with `hyperspring optimize` (exa
 realistic:
   laser: {noise_std: 0.02}
   localization: {drift_xy: 0.03, drift_theta: 0.015}
-# Issue 17: `--realistic` / Scenario.with_overrides(realistic=True) runs with the drift and
-# laser noise a user meets (docs/scenarios.md, "realistic": where the values come from);
-# the default localisation (map correction) and formation control (relative) then act.
-realistic:
-  laser: {noise_std: 0.02}
-  localization: {drift_xy: 0.03, drift_theta: 0.015}

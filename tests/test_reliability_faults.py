@@ -136,24 +136,52 @@ def _trials(out: Path):
                   if t.state == optuna.trial.TrialState.COMPLETE)
 
 
+def _is_worker(pid: int) -> bool:
+    try:
+        cmd = Path(f"/proc/{pid}/cmdline").read_bytes()
+    except OSError:
+        return False
+    return b"multiprocessing" in cmd and b"resource_tracker" not in cmd
+
+
+def _running(out: Path) -> bool:
+    import sqlite3
+
+    try:
+        with sqlite3.connect(f"file:{out / 'study.db'}?mode=ro", uri=True, timeout=0.5) as db:
+            return db.execute("select count(*) from trials where state = 'RUNNING'").fetchone()[0] > 0
+    except sqlite3.Error:
+        return False
+
+
+def _completed(out: Path) -> int:
+    import sqlite3
+
+    try:
+        with sqlite3.connect(f"file:{out / 'study.db'}?mode=ro", uri=True, timeout=0.5) as db:
+            return db.execute("select count(*) from trials where state = 'COMPLETE'").fetchone()[0]
+    except sqlite3.Error:
+        return 0
+
+
 def test_worker_killed_mid_tune_study_keeps_the_clean_result(tmp_path):
     pytest.importorskip("optuna", reason="hyperspring tune needs optuna (requirements-dev.txt)")
     code = TUNE.format(ci=str(CI))
     subprocess.run([sys.executable, "-c", code, str(tmp_path / "clean")], check=True, timeout=600)
     proc = subprocess.Popen([sys.executable, "-c", code, str(tmp_path / "killed")], start_new_session=True)
-    killed = False
+    killed, seen = False, None
     try:
         deadline = time.monotonic() + 300
         while not killed and proc.poll() is None and time.monotonic() < deadline:
-            time.sleep(0.3)
-            if (tmp_path / "killed" / "study.db").is_file():
-                workers = [k for k in _children(proc.pid)
-                           if b"multiprocessing" in Path(f"/proc/{k}/cmdline").read_bytes()
-                           and b"resource_tracker" not in Path(f"/proc/{k}/cmdline").read_bytes()]
-                if workers:
-                    time.sleep(1.0)  # in the middle of the first trial's scenes
-                    os.kill(workers[0], signal.SIGKILL)
-                    killed = True
+            time.sleep(0.2)
+            workers = [k for k in _children(proc.pid) if _is_worker(k)]
+            if not workers or not _running(tmp_path / "killed"):
+                continue
+            seen = seen or time.monotonic()
+            if time.monotonic() - seen > 2.0:  # started, and a trial's scenes are running
+                assert _completed(tmp_path / "killed") < 3, "killed in the middle of the study"
+                os.kill(workers[0], signal.SIGKILL)
+                killed = True
         assert proc.wait(timeout=600) == 0
     finally:
         if proc.poll() is None:

@@ -157,7 +157,7 @@ TEST(ReliabilityLoader, MapImagesThatAreNotRegularFilesAreNamedSo) {
 TEST(ReliabilityLoader, HugeMapNumbersBlameTheirKey) {
   const std::string map = depot_map_copy("hs_rel_huge_map");
   rewrite_key(map, "resolution", "resolution: 1e300");
-  EXPECT_THROW_MESSAGE(io::read_map_metadata(map), std::invalid_argument, "key 'resolution' must be in (0, 1000]");
+  EXPECT_THROW_MESSAGE(io::read_map_metadata(map), std::invalid_argument, "key 'resolution' must be <= 1000 m per cell");
   const std::string map2 = depot_map_copy("hs_rel_huge_origin");
   rewrite_key(map2, "origin", "origin: [1e300, 0.0, 0.0]");
   EXPECT_THROW_MESSAGE(io::read_map_metadata(map2), std::invalid_argument, "key 'origin' must have |x|, |y| <= 1e7 m");
@@ -173,8 +173,8 @@ TEST(ReliabilityLoader, ControlCharacterInNameNamesTheFile) {
 TEST(ReliabilityLoader, PathPointsAndBeamsAreBounded) {
   EXPECT_THROW_MESSAGE(io::parse_scenario(replaced(doorway(), "{points: 30,", "{points: 100000000,"), "p.yaml",
                                           kScenarios),
-                       io::ScenarioError, "path.points must be in [2, 100000]");
+                       io::ScenarioError, "p.yaml: path.points must be <= 100000 (poses of the path), got 100000000");
   EXPECT_THROW_MESSAGE(io::parse_scenario(replaced(doorway(), "{beams: 1000,", "{beams: 100000000,"), "b.yaml",
                                           kScenarios),
-                       io::ScenarioError, "beams must be in [1, 100000]");
+                       io::ScenarioError, "b.yaml: sensor.laser.beams must be <= 100000");
 }

@@ -163,9 +163,9 @@ MapMetadata read_map_metadata(const std::string& yaml_path) {
   const fs::path img(image.Scalar());
   out.image = (img.is_absolute() ? img : fs::path(yaml_path).parent_path() / img).string();
   out.resolution = finite("resolution");
-  if (!(out.resolution > 0.0 && out.resolution <= kMaxMapResolution))
-    bad(yaml_path, "key 'resolution' must be in (0, 1000] m per cell, got " +
-                       show(m["resolution"]));
+  if (!(out.resolution > 0.0)) bad(yaml_path, "key 'resolution' must be > 0, got " + show(m["resolution"]));
+  if (!(out.resolution <= kMaxMapResolution))
+    bad(yaml_path, "key 'resolution' must be <= 1000 m per cell, got " + show(m["resolution"]));
   const YAML::Node origin = require("origin");
   if (!origin.IsSequence() || origin.size() != 3 || !is_number(origin[0]) || !is_number(origin[1]) ||
       !is_number(origin[2]) || !std::isfinite(detail::as_double(origin[0])) ||

@@ -13,8 +13,10 @@ namespace hyperspring {
 void validate(const LaserSettings& s, const char* name) {
   const std::string p = std::string(name) + ".";
   constexpr int kMaxBeams = 100'000;  // beams of one scan (docs/reliability.md, "Limits")
-  if (s.beams < 1 || s.beams > kMaxBeams)
-    throw_invalid(p + "beams must be in [1, " + std::to_string(kMaxBeams) + "], got " + std::to_string(s.beams));
+  if (s.beams < 1) throw_invalid(p + "beams must be >= 1, got " + std::to_string(s.beams));
+  if (s.beams > kMaxBeams)
+    throw_invalid(p + "beams must be <= " + std::to_string(kMaxBeams) + " (beams of one scan), got " +
+                  std::to_string(s.beams));
   require_finite((p + "angle_min").c_str(), s.angle_min);
   require_positive((p + "angle_increment").c_str(), s.angle_increment);
   const double span = (s.beams - 1) * s.angle_increment;

@@ -372,8 +372,9 @@ void detail::validate_scene(const Scene& scene, const SceneKeys& keys) {
   validate_object_and_robots(scene);
 
   // ---- path ----
-  if (scene.path_points < 2 || scene.path_points > kMaxPathPoints)
-    throw_invalid("path.points must be in [2, " + std::to_string(kMaxPathPoints) + "] (poses of the path), got " +
+  if (scene.path_points < 2) throw_invalid("path.points must be >= 2, got " + std::to_string(scene.path_points));
+  if (scene.path_points > kMaxPathPoints)
+    throw_invalid("path.points must be <= " + std::to_string(kMaxPathPoints) + " (poses of the path), got " +
                   std::to_string(scene.path_points));
   require_finite_points("path.waypoints", waypoints);
   for (Eigen::Index i = 0; i < waypoints.rows(); ++i)
