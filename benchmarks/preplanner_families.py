@@ -24,7 +24,7 @@ import hyperspring as hs
 from hyperspring.evaluation import parse_family
 from hyperspring.scenario import ScenarioError, exact_obstacles, parse_scenario
 
-import yaml
+from hyperspring.yaml_limits import load_file
 
 ROOT = Path(__file__).resolve().parents[1]
 FAMILIES = {"map": 5, "barn": 6}
@@ -32,7 +32,7 @@ FAMILIES = {"map": 5, "barn": 6}
 
 def family(name, planner):
     path = ROOT / "scenarios" / "families" / f"{name}.yaml"
-    raw = yaml.safe_load(path.read_text())
+    raw = load_file(path, "family file")  # the project's strict, bounded YAML reader
     raw.setdefault("parameters", {})["planner"] = planner
     return parse_family(raw, source=path.name, base_dir=path.parent)
 

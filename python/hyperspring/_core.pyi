@@ -3060,7 +3060,8 @@ class Simulator:
     The closed-loop simulator of one scene (validated: ValueError names the bad field).
     
     step() advances one control period and returns False once finished; run(callback=None)
-    steps to the end, calling callback(state) after every control step (returning False stops).
+    steps to the end, calling callback(state) after every control step (returning a false value other than None, e.g. False,
+    numpy.False_ or 0, stops).
     Both release the GIL.
     """
     def __init__(self, scene: Scene) -> None:

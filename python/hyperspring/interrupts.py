@@ -31,6 +31,7 @@ GRACE = 0.6
 EXIT_INTERRUPTED = 130  # 128 + SIGINT, as shells report it
 MESSAGE = "hyperspring: interrupted (exit 130; rerun the same command to resume)"
 _state: dict = {"hit": False, "message": MESSAGE}
+_TRACKER_QUIET = "ignore::UserWarning:multiprocessing.resource_tracker"
 
 
 def interrupted() -> bool:
@@ -87,7 +88,7 @@ def _handler(signum: int, frame: Any) -> None:
     raise KeyboardInterrupt
 
 
-def install(message: Optional[str] = None) -> Optional[Tuple[Any, Any, Any]]:
+def install(message: Optional[str] = None) -> Optional[Tuple[Any, Any, Any, Any]]:
     """Install the handlers (main thread only; elsewhere a no-op returning None).
 
     ``message``: the one line printed. Returns what :func:`restore` puts back.
@@ -96,18 +97,26 @@ def install(message: Optional[str] = None) -> Optional[Tuple[Any, Any, Any]]:
         return None
     _state["message"] = message or MESSAGE
     _state["hit"] = False
-    previous = (signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM), sys.unraisablehook)
+    previous = (signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM), sys.unraisablehook,
+                os.environ.get("PYTHONWARNINGS"))
+    # multiprocessing's resource tracker (a helper process that outlives the hard exit and frees
+    # the worker pool's semaphores) would otherwise add a warning after the one line
+    os.environ["PYTHONWARNINGS"] = ",".join(w for w in (previous[3], _TRACKER_QUIET) if w)
     signal.signal(signal.SIGINT, _handler)
     signal.signal(signal.SIGTERM, _handler)
     sys.unraisablehook = _quiet_unraisable(previous[2])
     return previous
 
 
-def restore(previous: Optional[Tuple[Any, Any, Any]]) -> None:
+def restore(previous: Optional[Tuple[Any, Any, Any, Any]]) -> None:
     """Put back the handlers :func:`install` replaced (when the command returns normally)."""
     if previous is None or threading.current_thread() is not threading.main_thread():
         return
-    sigint, sigterm, hook = previous
+    sigint, sigterm, hook, warn = previous
+    if warn is None:
+        os.environ.pop("PYTHONWARNINGS", None)
+    else:
+        os.environ["PYTHONWARNINGS"] = warn
     signal.signal(signal.SIGINT, sigint if sigint is not None else signal.SIG_DFL)
     signal.signal(signal.SIGTERM, sigterm if sigterm is not None else signal.SIG_DFL)
     sys.unraisablehook = hook

@@ -22,6 +22,7 @@ import yaml
 
 from . import _core
 from ._core import OccupancyGrid
+from .safe_io import atomic_write_bytes, atomic_write_text
 
 PathLike = Union[str, "os.PathLike[str]"]
 
@@ -73,7 +74,7 @@ def write_pgm(path: PathLike, image: np.ndarray, maxval: int = 255) -> None:
         raise ValueError(f"image values must lie in 0..{maxval}")
     dtype = ">u2" if maxval > 255 else "u1"
     header = f"P5\n{image.shape[1]} {image.shape[0]}\n{maxval}\n".encode()
-    Path(path).write_bytes(header + image.astype(dtype).tobytes())
+    atomic_write_bytes(path, header + image.astype(dtype).tobytes())
 
 
 def load_ros_map(yaml_path: PathLike) -> OccupancyGrid:
@@ -247,7 +248,7 @@ def save_ros_map(grid: OccupancyGrid, yaml_path: PathLike, image: str | None = N
         "occupied_thresh": 0.65,
         "free_thresh": 0.196,
     }
-    yaml_path.write_text(yaml.safe_dump(meta, sort_keys=False))
+    atomic_write_text(yaml_path, yaml.safe_dump(meta, sort_keys=False))
     return image_path
 
 
