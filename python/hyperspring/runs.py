@@ -375,7 +375,7 @@ def load_result(path: PathLike) -> SavedResult:
         try:
             z = np.load(f, allow_pickle=False)
         except (OSError, ValueError, EOFError, zipfile.BadZipFile) as e:
-            raise ValueError(f"{path}: not a complete hyperspring result (.npz): {e}") from None
+            raise ValueError(f"{path}: not a hyperspring result (.npz; truncated or another format): {e}") from None
         with z:
             try:
                 return _read_saved(z, path)
