@@ -161,3 +161,14 @@ def test_regular_file_problem_names_the_kind(tmp_path):
     assert safe_io.regular_file_problem(tmp_path / "missing") == "does not exist"
     with pytest.raises(ValueError, match="not a regular file"):
         safe_io.read_text("/dev/zero")
+
+
+def test_tune_with_unwritable_storage_names_it_and_exits_2(tmp_path, capsys):
+    pytest.importorskip("optuna", reason="hyperspring tune needs optuna (requirements-dev.txt)")
+    storage = f"sqlite:///{tmp_path}/no/such/folder/study.db"  # sqlite cannot create the file (as on a read-only disk)
+    rc = cli.main(["tune", str(ROOT / "scenarios" / "families" / "ci_small.yaml"), "--method", "baseline",
+                   "--trials", "1", "--n-train", "2", "--n-test", "1", "--storage", storage,
+                   "--out", str(tmp_path / "o"), "--no-progress"])
+    err = capsys.readouterr().err
+    assert rc == cli.EXIT_USAGE, err
+    assert f"study storage {storage}: cannot be read or written" in err and "Traceback" not in err

@@ -115,6 +115,9 @@ TEST(ReliabilityLoader, MethodAsAPlainNameLoads) {
     const io::Scenario sc = io::parse_scenario(given, "m.yaml", kScenarios);
     EXPECT_EQ(io::method_name(sc.method), name);
   }
+  // And a file without a method section at all still loads (the default method).
+  EXPECT_EQ(io::method_name(io::parse_scenario(text.substr(0, at) + text.substr(end), "no.yaml", kScenarios).method),
+            std::string("hyperelliptic"));
 }
 
 TEST(ReliabilityLoader, CrOnlyAndCrlfLineBreaksLoad) {

@@ -132,7 +132,7 @@ void read_method_profile(const Reader& r, const YAML::Node& cd, Scenario* sc) {
 void read_method(const Reader& r, const YAML::Node& v, Scenario* sc) {
   // `method: NAME` is `method: {default: NAME}`: a fresh mapping (assigning to a YAML::Node
   // that shares `v` would rewrite `v` itself into a mapping that contains itself).
-  const bool named = v.IsScalar() && kind_of(v) == ScalarKind::string;
+  const bool named = kind_of(v) == ScalarKind::string && v.IsScalar();  // (kind_of first: `v` may be undefined)
   YAML::Node m = named ? YAML::Node(YAML::NodeType::Map) : v;
   if (named) m["default"] = v.Scalar();
   const YAML::Node d =
