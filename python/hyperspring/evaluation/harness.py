@@ -245,7 +245,7 @@ def _client(workers: Optional[int], scheduler: Optional[str]):
         return Client(scheduler), None
     n = workers or os.cpu_count() or 1
     cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0",
-                           silence_logs=40)
+                           silence_logs=40, preload=["hyperspring.evaluation.worker_init"])  # workers ignore Ctrl-C
     return Client(cluster), cluster
 
 
