@@ -25,6 +25,8 @@ from .run_figures import (GIF_SIZE, GIF_SIZE_QUICK, demo_figures, gif_px, optimi
                           step, write_run_figures)
 from . import example_files
 from .example_files import COMMANDS as example_commands
+from ._optional import PlottingUnavailable
+from .interrupts import guarded
 
 if TYPE_CHECKING:
     from ._core import Scene
@@ -44,6 +46,7 @@ from .tuning import cli as tuning_cli
 from .tuning.cli import COMMANDS as tuning_commands
 from .tuning.report import tune_report
 from ._optional import optional_module
+from .safe_io import atomic_write_text, safe_name  # safe_name: a scenario's name as one path component
 
 EPILOG = """exit codes:
   0  success (the run reached its goal without collision or drop; optimize: path certified collision-free;
@@ -222,6 +225,7 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+@guarded  # Ctrl-C: one line, exit 130 within a second (hyperspring.interrupts, docs/reliability.md)
 def main(argv: Optional[List[str]] = None) -> int:
     """Run the command line with ``argv`` (default: ``sys.argv[1:]``); returns the exit code."""
     args = build_parser().parse_args(argv)
@@ -244,9 +248,6 @@ def main(argv: Optional[List[str]] = None) -> int:
     except (OSError, ValueError) as e:
         print(f"hyperspring: error: {e}", file=sys.stderr)
         return EXIT_USAGE
-    except KeyboardInterrupt:
-        print("hyperspring: interrupted", file=sys.stderr)
-        return EXIT_INTERRUPTED
 
 
 # --------------------------------------------------------------------------- helpers
@@ -333,7 +334,7 @@ def cmd_demo(args: argparse.Namespace) -> int:
         demo_figures(out, sc, results, gif=gif, quick=args.quick, gif_size=args.gif_size, fmt=args.fig_format,
                      dpi=args.dpi)
     summary = {"scenario": base.name, "scenario_file": str(path), "quick": bool(args.quick), "methods": table}
-    (out / "metrics.json").write_text(json.dumps(summary, indent=2))
+    atomic_write_text(out / "metrics.json", json.dumps(summary, indent=2))
     print(_table(table))
     print(f"\n{'figures, animation and ' if figures else ''}metrics.json in {out}/")
     as_expected = all([_check_expected(base.name, m, met, args.quick) for m, met in table.items()])
@@ -349,7 +350,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     _validated_scene(sc, m)
     figures = _figures_possible("hyperspring run", args.gif)
     gif_px(args.gif_size, args.quick)
-    out = _out_dir(Path(args.out) if args.out else Path("out") / f"{sc.name}-{m}")
+    out = _out_dir(Path(args.out) if args.out else Path("out") / f"{safe_name(sc.name)}-{m}")
     _note_replaced(out, "result.npz")
     _log(f"hyperspring run: {sc.name!r} method {m} seed {sc.seed} -> {out}/")
     if args.seed is not None and not has_randomness(sc.scene(m)):
@@ -364,7 +365,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     res.meta["realistic"] = bool(args.realistic)
     save_result(out / "result.npz", res)
     met = metrics(res, base, m)
-    (out / "metrics.json").write_text(json.dumps({"scenario": sc.name, "method": m, "seed": sc.seed, **met}, indent=2))
+    atomic_write_text(out / "metrics.json", json.dumps({"scenario": sc.name, "method": m, "seed": sc.seed, **met}, indent=2))
     if figures:
         write_run_figures(out, sc, res, m, gif=args.gif, quick=args.quick, gif_size=args.gif_size,
                           fmt=args.fig_format, dpi=args.dpi)
@@ -401,7 +402,7 @@ def cmd_optimize(args: argparse.Namespace) -> int:
             raise ValueError("give either --points or --bag, not both")
         poses, points, bag_info = ros_cli.bag_inputs(args)
     _validated_scene(sc, m)
-    out = _out_dir(Path(args.out) if args.out else Path("out") / f"{sc.name}-optimize-{m}")
+    out = _out_dir(Path(args.out) if args.out else Path("out") / f"{safe_name(sc.name)}-optimize-{m}")
     _note_replaced(out, "certificate.json")
     with step(f"optimising {sc.name!r} with {m} and certifying it"):
         r = optimize_scenario(sc, m, points, args.spacing, object_poses=poses)
@@ -417,7 +418,7 @@ def cmd_optimize(args: argparse.Namespace) -> int:
                             "smallest_distance": float(res.smallest_distance)}}
     if bag_info is not None:
         report["bag"] = bag_info
-    (out / "certificate.json").write_text(json.dumps(report, indent=2))
+    atomic_write_text(out / "certificate.json", json.dumps(report, indent=2))
     figure = _figures_possible("hyperspring optimize", False)
     if figure:
         with step("drawing the figure"), plotting_dpi(args.dpi):

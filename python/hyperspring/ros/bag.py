@@ -16,6 +16,7 @@ import numpy as np
 
 from .. import _core
 from .live import SIM_EPOCH
+from ..safe_io import atomic_path
 from .msgdefs import schema_text
 from ..planning import rasterize
 from .._optional import optional_module
@@ -214,7 +215,7 @@ def write_run_bag(path: Union[str, Path], sc: "Scenario", result: "ResultLike", 
     if not (rate > 0 and math.isfinite(rate)):
         raise ValueError(f"bag rate must be a finite number > 0 [Hz], got {rate!r}")
     counts = {k: 0 for k in TOPICS}
-    with open(path, "wb") as f:
+    with atomic_path(path) as tmp, open(tmp, "wb") as f:  # the bag appears complete or not at all
         w = Writer(f)
         schemas = {ty: w.register_msgdef(ty, schema_text(ty)) for ty in sorted(set(TOPICS.values()))}
         for topic, ty in TOPICS.items():  # channels with their QoS first (mcap_ros2 would add them bare)

@@ -5,6 +5,7 @@ import argparse
 import sys
 from pathlib import Path
 
+from ..interrupts import interrupted
 from .spaces import SEARCH_SPACES
 from ..evaluation.families import load_family
 from ..shipped import resolve
@@ -69,8 +70,9 @@ def cmd_tune(args) -> int:
                  prune_fraction=args.prune_fraction, cross=cross, n_cross=args.n_cross,
                  progress=not args.no_progress, evaluate_only=args.evaluate_only, witness=args.witness)
     except KeyboardInterrupt:
-        print(f"\nhyperspring tune: interrupted; the finished trials are in the study, rerun the same command "
-              "to resume", file=sys.stderr)
+        if not interrupted():  # the Ctrl-C handler printed its own line
+            print(f"\nhyperspring tune: interrupted; the finished trials are in the study, rerun the same command "
+                  "to resume", file=sys.stderr)
         return 130
 
     print("\n".join(comparison(s)))
