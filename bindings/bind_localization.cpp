@@ -9,7 +9,10 @@ void bind_localization_enums(py::module_& m) {
   py::enum_<LocalizationModel>(m, "LocalizationModel", "How the believed pose is formed (docs/simulator.md).")
       .value("open_loop_drift", LocalizationModel::open_loop_drift, "odometry only: believed = true + drift")
       .value("map_correction", LocalizationModel::map_correction,
-             "odometry registered against the prior map from the robot's scan (skipped while drift is 0)");
+             "odometry registered against the prior map from the robot's scan (skipped while drift is 0)")
+      .value("ekf", LocalizationModel::ekf,
+             "the same registration weighed by an SE(2) EKF: chi-square gated per direction, laser odometry "
+             "(skipped while drift is 0)");
   py::enum_<FormationControl>(m, "FormationControl", "How robot 2's position is known (docs/simulator.md).")
       .value("automatic", FormationControl::automatic, "relative whenever localisation drifts, else independent")
       .value("independent", FormationControl::independent, "each robot its own global estimate")
@@ -34,7 +37,14 @@ void bind_localization_result(py::class_<SimulationResult>& result) {
       .HS_RO(SimulationResult, localization_rejected_few_points, "")
       .HS_RO(SimulationResult, localization_rejected_map_mismatch, "")
       .HS_RO(SimulationResult, localization_rejected_degenerate, "")
-      .HS_RO(SimulationResult, localization_model, "open_loop_drift or map_correction (what ran)")
+      .HS_RO(SimulationResult, localization_gated, "ekf: registration directions rejected by the chi-square gate")
+      .HS_RO(SimulationResult, localization_unobserved, "ekf: registration directions left to odometry")
+      .HS_RO(SimulationResult, localization_laser_odometry, "ekf: scan-to-scan motions fused")
+      .HS_RO(SimulationResult, localization_std,
+             "(T, 6) believed sigma_x, sigma_y [m], sigma_theta [rad] of robot 1, then robot 2")
+      .HS_RO(SimulationResult, final_localization_covariance,
+             "(6, 3) believed covariance (x, y, theta) of robot 1 (rows 0-2), robot 2 (rows 3-5) at the end")
+      .HS_RO(SimulationResult, localization_model, "open_loop_drift, map_correction or ekf (what ran)")
       .HS_RO(SimulationResult, relative_formation, "robot 2 formed from relative geometry");
 }
 

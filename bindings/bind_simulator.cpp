@@ -151,10 +151,15 @@ range_max [m] > range_min; noise_std [m] >= 0 (Gaussian); dropout_probability in
       .HS_RW(LocalizationSettings, correction_min_points, "fewer matched returns: odometry kept, >= 3")
       .HS_RW(LocalizationSettings, correction_max_distance, "correspondence gate to the prior map [m], > 0")
       .HS_RW(LocalizationSettings, correction_min_inlier_fraction, "matched/valid returns below this: map wrong here, in [0, 1]")
+      .HS_RW(LocalizationSettings, ekf_gating, "ekf: reject registration directions failing the chi-square gate")
+      .HS_RW(LocalizationSettings, ekf_gate, "ekf: chi-square threshold per direction (1 dof), > 0")
+      .HS_RW(LocalizationSettings, ekf_measurement_floor, "ekf: smallest registration sigma per direction [m], > 0")
+      .HS_RW(LocalizationSettings, ekf_laser_odometry, "ekf: fuse scan-to-scan motion with the odometry")
       .def("__repr__", [](const LocalizationSettings& l) {
         return fields_repr(l, "LocalizationSettings",
                            {"drift_xy", "drift_theta", "model", "correction_rate", "correction_beam_stride",
-                            "correction_min_points", "correction_max_distance", "correction_min_inlier_fraction"});
+                            "correction_min_points", "correction_max_distance", "correction_min_inlier_fraction",
+                            "ekf_gating", "ekf_gate", "ekf_measurement_floor", "ekf_laser_odometry"});
       });
 
   py::class_<ControllerSettings>(m, "ControllerSettings", "Tracking, replanning and goal tolerances (docs/simulator.md).")

@@ -85,12 +85,14 @@ void read_localization(const Reader& r, const YAML::Node& v, const std::string& 
       // issue 17: map correction (ranges: Scene::validate)
       {"model",
        [](const Reader& r, const YAML::Node& v, const std::string& p, L* o) {
-         o->model = r.choice(v, p, {"map_correction", "open_loop_drift"}) == "map_correction"
-                        ? LocalizationModel::map_correction
-                        : LocalizationModel::open_loop_drift;
+         const std::string m = r.choice(v, p, {"map_correction", "open_loop_drift", "ekf"});
+         o->model = m == "map_correction" ? LocalizationModel::map_correction
+                    : m == "ekf"          ? LocalizationModel::ekf
+                                          : LocalizationModel::open_loop_drift;
        }},
       HS_NUM(L, correction_rate), HS_INT(L, correction_beam_stride), HS_INT(L, correction_min_points),
-      HS_NUM(L, correction_max_distance), HS_NUM(L, correction_min_inlier_fraction)};
+      HS_NUM(L, correction_max_distance), HS_NUM(L, correction_min_inlier_fraction),
+      HS_BOOL(L, ekf_gating), HS_NUM(L, ekf_gate), HS_NUM(L, ekf_measurement_floor), HS_BOOL(L, ekf_laser_odometry)};
   section(r, v, path, fields, out, nullptr);
 }
 

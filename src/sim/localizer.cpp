@@ -1,6 +1,9 @@
 // The localisation seam and its open-loop model (localizer.hpp).
 #include "sim/localizer.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace hyperspring::detail {
 
 namespace {
@@ -41,7 +44,31 @@ std::unique_ptr<Localizer> make_localizer(const Scene& scene) {
   // With both σ zero the odometry is exact: there is nothing to correct, and no scan is drawn.
   const bool exact = l.drift_xy == 0.0 && l.drift_theta == 0.0;
   if (l.model == LocalizationModel::map_correction && !exact) return make_map_correction_localizer(scene);
+  if (l.model == LocalizationModel::ekf && !exact) return make_ekf_localizer(scene);
   return make_open_loop_localizer(scene);
+}
+
+std::array<double, 6> localization_std(const Localizer& localizer) {
+  std::array<double, 6> out{};
+  for (int i = 0; i < 2; ++i) {
+    const Eigen::Matrix3d P = localizer.covariance(i);
+    for (int k = 0; k < 3; ++k) out[static_cast<std::size_t>(3 * i + k)] = std::sqrt(std::max(P(k, k), 0.0));
+  }
+  return out;
+}
+
+void report_localization(const Localizer& localizer, SimulationResult& r) {
+  const LocalizationStats& ls = localizer.stats();
+  r.localization_corrections = ls.corrections;
+  r.localization_partial = ls.partial;
+  r.localization_rejected_few_points = ls.rejected_few_points;
+  r.localization_rejected_map_mismatch = ls.rejected_map_mismatch;
+  r.localization_rejected_degenerate = ls.rejected_degenerate;
+  r.localization_gated = ls.gated;
+  r.localization_unobserved = ls.unobserved;
+  r.localization_laser_odometry = ls.laser_odometry;
+  r.final_localization_covariance.topRows<3>() = localizer.covariance(0);
+  r.final_localization_covariance.bottomRows<3>() = localizer.covariance(1);
 }
 
 }  // namespace hyperspring::detail

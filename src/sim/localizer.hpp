@@ -5,14 +5,21 @@
 //   open_loop_drift  today's odometry: believed = true + OdometryDrift error
 //   map_correction   the same odometry, registered against the prior map from the
 //                    robot's own scan (map_matcher.hpp) at localization.correction_rate
+//   ekf              the same odometry and registration weighed by an SE(2) EKF with
+//                    χ² gating and scan-to-scan laser odometry (ekf_localizer.cpp)
 // A new model is one class derived from Localizer and one case in make_localizer().
 #pragma once
 
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <random>
+#include <vector>
+
+#include <Eigen/Core>
 
 #include "hyperspring/sim/scene.hpp"
+#include "hyperspring/sim/simulator.hpp"
 #include "hyperspring/types.hpp"
 #include "sim/box2d_world.hpp"
 #include "sim/odometry.hpp"
@@ -26,6 +33,9 @@ struct LocalizationStats {
   long rejected_map_mismatch = 0; ///< the map disagrees with the scan around the robot: odometry kept
   long rejected_degenerate = 0;   ///< nothing observable: odometry kept
   long partial = 0;               ///< accepted, but some direction unobserved (kept from odometry)
+  long gated = 0;                 ///< ekf: directions of accepted registrations rejected by the χ² gate
+  long unobserved = 0;            ///< ekf: directions of accepted registrations left to odometry
+  long laser_odometry = 0;        ///< ekf: scan-to-scan motions fused
   long rejected() const { return rejected_few_points + rejected_map_mismatch + rejected_degenerate; }
 };
 
@@ -44,7 +54,23 @@ class Localizer {
   /// Variance of robot i's believed position per axis [m²], as the model knows it
   /// (σ_xy² × distance since the last accepted registration, plus the registration's own).
   virtual double variance(int robot) const = 0;
+  /// Covariance of robot i's believed pose in (x [m], y [m], θ [rad]); models that track
+  /// only the position report diag(variance, variance, 0).
+  virtual Eigen::Matrix3d covariance(int robot) const {
+    const double v = variance(robot);
+    return Eigen::Vector3d(v, v, 0.0).asDiagonal();
+  }
 };
+
+/// σ_x, σ_y, σ_θ of robot 1, then robot 2 (square roots of the covariances' diagonals).
+std::array<double, 6> localization_std(const Localizer& localizer);
+/// The localisation counters and the final covariance into the result.
+void report_localization(const Localizer& localizer, SimulationResult& result);
+
+/// The registration scan: returns of every stride-th beam of `laser` from the true `pose`, in the
+/// sensor frame (x forward), with the laser's dropouts and noise drawn from `rng`.
+std::vector<Vector2d> registration_scan(const Box2dWorld& world, const LaserSettings& laser, int stride,
+                                        const Pose2& pose, std::mt19937_64& rng);
 
 /// The model of scene.localization.model (streams drift_robot1/2 and, for map
 /// correction, correction_robot1/2 of scene.seed). `control_rate` [Hz] sets the
@@ -55,5 +81,7 @@ std::unique_ptr<Localizer> make_localizer(const Scene& scene);
 std::unique_ptr<Localizer> make_open_loop_localizer(const Scene& scene);
 /// Odometry + scan-to-prior-map registration (map_correction_localizer.cpp).
 std::unique_ptr<Localizer> make_map_correction_localizer(const Scene& scene);
+/// Odometry + registration weighed by an SE(2) EKF, gated, with laser odometry (ekf_localizer.cpp).
+std::unique_ptr<Localizer> make_ekf_localizer(const Scene& scene);
 
 }  // namespace hyperspring::detail

@@ -77,22 +77,8 @@ class MapCorrectionLocalizer final : public Localizer {
   const LocalizationStats& stats() const override { return stats_; }
 
  private:
-  /// Returns of every stride-th beam from the true pose, in the sensor frame (x forward).
   std::vector<Vector2d> scan(const Box2dWorld& world, const Pose2& pose, std::mt19937_64& rng) const {
-    std::vector<Vector2d> out;
-    out.reserve(static_cast<std::size_t>(laser_.beams / stride_ + 1));
-    for (int k = 0; k < laser_.beams; k += stride_) {
-      const double a = laser_.angle_min + k * laser_.angle_increment;
-      const Vector2d dir(std::cos(pose.z() + a), std::sin(pose.z() + a));
-      double r = world.ray_cast(pose.head<2>(), dir, laser_.range_max);
-      // Same draw order as the laser: dropout, then noise for a finite range.
-      if (laser_.dropout_probability > 0.0 && uniform01(rng) < laser_.dropout_probability) continue;
-      if (!std::isfinite(r)) continue;
-      if (laser_.noise_std > 0.0) r += laser_.noise_std * standard_normal(rng);
-      if (r > laser_.range_max || r < laser_.range_min) continue;
-      out.emplace_back(r * std::cos(a), r * std::sin(a));
-    }
-    return out;
+    return registration_scan(world, laser_, stride_, pose, rng);
   }
 
   Odometry odometry_;
@@ -109,6 +95,24 @@ class MapCorrectionLocalizer final : public Localizer {
 };
 
 }  // namespace
+
+std::vector<Vector2d> registration_scan(const Box2dWorld& world, const LaserSettings& laser, int stride,
+                                        const Pose2& pose, std::mt19937_64& rng) {
+  std::vector<Vector2d> out;
+  out.reserve(static_cast<std::size_t>(laser.beams / stride + 1));
+  for (int k = 0; k < laser.beams; k += stride) {
+    const double a = laser.angle_min + k * laser.angle_increment;
+    const Vector2d dir(std::cos(pose.z() + a), std::sin(pose.z() + a));
+    double r = world.ray_cast(pose.head<2>(), dir, laser.range_max);
+    // Same draw order as the laser: dropout, then noise for a finite range.
+    if (laser.dropout_probability > 0.0 && uniform01(rng) < laser.dropout_probability) continue;
+    if (!std::isfinite(r)) continue;
+    if (laser.noise_std > 0.0) r += laser.noise_std * standard_normal(rng);
+    if (r > laser.range_max || r < laser.range_min) continue;
+    out.emplace_back(r * std::cos(a), r * std::sin(a));
+  }
+  return out;
+}
 
 std::unique_ptr<Localizer> make_map_correction_localizer(const Scene& scene) {
   return std::make_unique<MapCorrectionLocalizer>(scene);

@@ -80,7 +80,7 @@ MapMatcher::MapMatcher(const Obstacles& prior, double max_distance) : max_distan
   const Vector2d d = Vector2d::Constant(max_distance_);
   for (std::size_t k = 0; k < segments_.size(); ++k)
     insert(k, segments_[k].a.cwiseMin(segments_[k].b) - d, segments_[k].a.cwiseMax(segments_[k].b) + d);
-  for (std::size_t k = 0; k < circles_.size(); ++k) { /*DBG*/
+  for (std::size_t k = 0; k < circles_.size(); ++k) {
     const Vector2d r = Vector2d::Constant(circles_[k].radius) + d;
     insert(segments_.size() + k, circles_[k].center - r, circles_[k].center + r);
   }
@@ -169,22 +169,28 @@ MatchResult MapMatcher::match(const std::vector<Vector2d>& local, const Pose2& g
     Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
     Eigen::Vector3d g = Eigen::Vector3d::Zero();
     int matched = 0;
-    double sum2 = 0.0;
+    double sum2 = 0.0, wsum = 0.0, wsum2 = 0.0;
     for (const Vector2d& p : local) {
       const Vector2d rp(c * p.x() - sn * p.y(), sn * p.x() + c * p.y());
       const Vector2d q = x.head<2>() + rp;
       Vector2d m, n;
       if (!nearest(q, &m, &n)) continue;
       const double r = n.dot(q - m);
-      const double w = std::abs(r) <= s.huber ? 1.0 : s.huber / std::abs(r);
+      const double w = s.cauchy ? 1.0 / (1.0 + (r / s.huber) * (r / s.huber))
+                                : std::abs(r) <= s.huber ? 1.0 : s.huber / std::abs(r);
       const Eigen::Vector3d J(n.x(), n.y(), n.dot(Vector2d(-rp.y(), rp.x())) / kRotationScale);
       H.noalias() += w * J * J.transpose();
       g.noalias() += w * r * J;
       sum2 += r * r;
+      wsum += w;
+      wsum2 += w * r * r;
       ++matched;
     }
     out.matched = matched;
     out.rms = matched > 0 ? std::sqrt(sum2 / matched) : 0.0;
+    out.weighted_variance = wsum > 0.0 ? wsum2 / wsum : 0.0;
+    const Eigen::Vector3d unscale(1.0, 1.0, kRotationScale);  // back to θ in radians
+    out.information = unscale.asDiagonal() * H * unscale.asDiagonal();
     if (matched < s.min_points) break;
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(H);
     const double floor = std::max(kAbsoluteFloor, kRelativeFloor * eig.eigenvalues().maxCoeff());

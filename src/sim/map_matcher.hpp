@@ -31,7 +31,10 @@ struct MatchSettings {
   double max_distance = 0.25;       ///< correspondence gate [m]
   double min_inlier_fraction = 0.5; ///< matched / valid returns needed
   int iterations = 20;              ///< Gauss–Newton steps at most
-  double huber = 0.05;              ///< Huber threshold on residuals [m]
+  double huber = 0.05;              ///< Huber threshold on residuals [m] (the Cauchy scale when cauchy)
+  /// Cauchy weights w = 1 / (1 + (r/c)²) instead of Huber's: a return far from the map (a
+  /// misplaced door's jamb) loses its pull instead of keeping a constant one.
+  bool cauchy = false;
 };
 
 struct MatchResult {
@@ -43,6 +46,10 @@ struct MatchResult {
   double rms = 0.0;            ///< residual RMS of the matched returns [m]
   /// Position variance per axis of the fit [m²]: rms² over the weakest translation eigenvalue.
   double variance = 0.0;
+  /// Huber-weighted normal matrix Σ w J Jᵀ of the last step in (x [m], y [m], θ [rad]):
+  /// the fit's information up to the residual variance (the EKF's measurement covariance).
+  Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
+  double weighted_variance = 0.0;  ///< Σ w r² / Σ w of the matched returns of the last step [m²]
 };
 
 class MapMatcher {

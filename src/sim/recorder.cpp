@@ -77,6 +77,7 @@ Recorder::Recorder(std::size_t expected_rows, std::size_t max_rows)
   for (std::vector<double>* b : {&t_, &clear_, &rclear_, &form_, &force_, &loc_rej_}) b->reserve(expected_rows);
   for (std::vector<double>* b : {&obj_true_, &obj_bel_, &obj_ref_, &r1t_, &r2t_, &r1b_, &r2b_})
     b->reserve(3 * expected_rows);
+  loc_std_.reserve(6 * expected_rows);
 }
 
 void Recorder::record(const SimulationState& st) {
@@ -100,6 +101,7 @@ void Recorder::record(const SimulationState& st) {
   form_.push_back(st.formation_error);
   force_.push_back(st.joint_force);
   loc_rej_.push_back(static_cast<double>(st.localization_rejected));
+  loc_std_.insert(loc_std_.end(), st.localization_std.begin(), st.localization_std.end());
 }
 
 void Recorder::decimate() {
@@ -112,6 +114,7 @@ void Recorder::decimate() {
   };
   for (std::vector<double>* b : {&t_, &clear_, &rclear_, &form_, &force_, &loc_rej_}) keep_even(*b, 1);
   for (std::vector<double>* b : {&obj_true_, &obj_bel_, &obj_ref_, &r1t_, &r2t_, &r1b_, &r2b_}) keep_even(*b, 3);
+  keep_even(loc_std_, 6);
   stride_ *= 2;
 }
 
@@ -149,6 +152,8 @@ void Recorder::localization_series(SimulationResult& r) const {
     r.object_localization_error(k, 1) = std::abs(std::remainder(r.object_believed(k, 2) - r.object_true(k, 2), 2.0 * kPi));
   }
   r.localization_rejections = VectorXd(Eigen::Map<const VectorXd>(loc_rej_.data(), T));
+  using Std = Eigen::Matrix<double, Eigen::Dynamic, 6, Eigen::RowMajor>;
+  r.localization_std = Std(Eigen::Map<const Std>(loc_std_.data(), T, 6));
   r.max_localization_error = T > 0 ? r.localization_error.maxCoeff() : 0.0;
 }
 

@@ -12,7 +12,7 @@
 namespace hyperspring::detail {
 
 /// Memory bound of the time series (docs/reliability.md, "Memory"): at most this many
-/// rows (27 doubles, 216 B each: ≤ 216 MB). A run that would record more keeps every
+/// rows (33 doubles, 264 B each: ≤ 264 MB). A run that would record more keeps every
 /// other row and then records every 2nd control step (then every 4th, ...): the rows'
 /// `t` say which steps they are; events, replans and the summary are never decimated.
 inline constexpr std::size_t kMaxSeriesRows = 1'000'000;
@@ -43,7 +43,7 @@ class Recorder {
  private:
   SimulationResult summary_;
   std::vector<double> t_, obj_true_, obj_bel_, obj_ref_, r1t_, r2t_, r1b_, r2b_;
-  std::vector<double> clear_, rclear_, form_, force_, loc_rej_;
+  std::vector<double> clear_, rclear_, form_, force_, loc_rej_, loc_std_;
   std::size_t max_rows_, calls_ = 0, stride_ = 1;
 };
 

@@ -105,8 +105,9 @@ void validate_pose_free(const std::string& name, const Scene& s, const Pose2& po
 // The localisation model (map correction) and formation control settings.
 void validate_localization_and_formation(const Scene& scene) {
   const LocalizationSettings& l = scene.localization;
-  if (l.model != LocalizationModel::open_loop_drift && l.model != LocalizationModel::map_correction)
-    throw_invalid("localization.model must be open_loop_drift or map_correction, got " +
+  if (l.model != LocalizationModel::open_loop_drift && l.model != LocalizationModel::map_correction &&
+      l.model != LocalizationModel::ekf)
+    throw_invalid("localization.model must be open_loop_drift, map_correction or ekf, got " +
                   std::to_string(static_cast<int>(l.model)));
   positive("localization.correction_rate", l.correction_rate);
   if (l.correction_rate > scene.controller.control_rate)
@@ -117,6 +118,8 @@ void validate_localization_and_formation(const Scene& scene) {
   if (l.correction_min_points < 3)
     throw_invalid("localization.correction_min_points must be >= 3, got " + std::to_string(l.correction_min_points));
   positive("localization.correction_max_distance", l.correction_max_distance);
+  positive("localization.ekf_gate", l.ekf_gate);
+  positive("localization.ekf_measurement_floor", l.ekf_measurement_floor);
   finite("localization.correction_min_inlier_fraction", l.correction_min_inlier_fraction);
   if (l.correction_min_inlier_fraction < 0.0 || l.correction_min_inlier_fraction > 1.0)
     throw_invalid("localization.correction_min_inlier_fraction must be in [0, 1], got " +

@@ -354,6 +354,7 @@ void Simulator::Impl::update_state() {
   st.reached_goal = res.reached_goal;
   st.collided = res.object_collided || res.robot_collided;
   st.dropped = res.dropped;
+  st.localization_std = detail::localization_std(*localizer);
 }
 
 // Issue 17: the believed object pose against the goal and against the truth.
@@ -477,12 +478,7 @@ SimulationResult Simulator::result() const {
     r.goal_heading_error = std::abs(detail::wrap_angle(obj.z() - s.scene.goal.z()));
     s.final_errors(r);
   }
-  const detail::LocalizationStats& ls = s.localizer->stats();
-  r.localization_corrections = ls.corrections;
-  r.localization_partial = ls.partial;
-  r.localization_rejected_few_points = ls.rejected_few_points;
-  r.localization_rejected_map_mismatch = ls.rejected_map_mismatch;
-  r.localization_rejected_degenerate = ls.rejected_degenerate;
+  detail::report_localization(*s.localizer, r);
   r.safety_log = s.safety.log();
   return r;
 }

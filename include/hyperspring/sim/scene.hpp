@@ -99,6 +99,9 @@ struct RobotSpec {
 enum class LocalizationModel {
   open_loop_drift,  ///< odometry only: believed = true + accumulated drift (the paper's setting)
   map_correction,   ///< odometry corrected by scan-to-prior-map registration at `correction_rate`
+  /// The same registration weighed by an SE(2) EKF against the odometry's covariance, χ²-gated
+  /// per observed direction, plus scan-to-scan laser odometry (docs/localization.md).
+  ekf,
 };
 
 struct LocalizationSettings {
@@ -112,6 +115,11 @@ struct LocalizationSettings {
   double correction_max_distance = 0.25;  ///< a return farther than this from the prior map is unmatched [m], > 0
   /// Fewer matched returns than this fraction of the valid ones: the map is wrong around the robot (rejected), in [0, 1].
   double correction_min_inlier_fraction = 0.5;
+  // ---- model ekf (docs/localization.md) ----
+  bool ekf_gating = true;              ///< reject registration directions the odometry covariance makes implausible
+  double ekf_gate = 9.0;               ///< χ² threshold, 1 degree of freedom per direction (9: 3σ), > 0
+  double ekf_measurement_floor = 0.01; ///< smallest σ of a registration along a direction [m, or rad for θ], > 0
+  bool ekf_laser_odometry = true;      ///< fuse scan-to-scan motion with the wheel odometry
 };
 
 /// Formation control mode (issue 17; ControllerSettings::formation).

@@ -6,6 +6,7 @@
 // scene and seed. Rates and conventions: docs/simulator.md.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -83,6 +84,7 @@ struct SimulationState {
   bool finished = false;
   bool reached_goal = false, collided = false, dropped = false;
   int localization_rejected = 0;  ///< robots whose map registration was rejected this period (issue 17)
+  std::array<double, 6> localization_std{};  ///< believed σ_x, σ_y [m], σ_θ [rad] of robot 1, then robot 2
 };
 
 /// The corrected path of one replan, as the robots tracked it.
@@ -151,7 +153,14 @@ struct SimulationResult {
   long localization_rejected_few_points = 0;      ///< rejected: too few matched returns
   long localization_rejected_map_mismatch = 0;    ///< rejected: the map disagrees with the scan
   long localization_rejected_degenerate = 0;      ///< rejected: no direction observable
-  std::string localization_model;  ///< the model that ran: open_loop_drift or map_correction
+  long localization_gated = 0;        ///< ekf: registration directions rejected by the χ² gate
+  long localization_unobserved = 0;   ///< ekf: registration directions left to the odometry
+  long localization_laser_odometry = 0;  ///< ekf: scan-to-scan motions fused
+  /// T×6: believed σ_x, σ_y [m], σ_θ [rad] of robot 1, then robot 2 (models that track only the
+  /// position: σ_x = σ_y = sqrt(variance), σ_θ = 0).
+  Eigen::Matrix<double, Eigen::Dynamic, 6, Eigen::RowMajor> localization_std;
+  Eigen::Matrix<double, 6, 3, Eigen::RowMajor> final_localization_covariance = Eigen::Matrix<double, 6, 3, Eigen::RowMajor>::Zero();  ///< 6×3: robot 1's 3×3 covariance (x, y, θ), then robot 2's
+  std::string localization_model;  ///< the model that ran: open_loop_drift, map_correction or ekf
   bool relative_formation = false; ///< robot 2 formed from measured relative geometry (formation resolved)
   // ---- fault injection (issue 15; not part of hash(), though its events are) ----
   bool aborted = false;  ///< the safety monitor ended the run (object held, robots stopped)

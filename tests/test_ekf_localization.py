@@ -1,0 +1,73 @@
+"""The ``ekf`` localisation model from Python: the scenario key and its settings, validation
+naming the field, and the believed covariance in the result."""
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import hyperspring as hs
+from hyperspring.scenario import ScenarioError, parse_scenario
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def misplaced_doorway_text(**loc):
+    """scenarios/doorway.yaml (the prior map's door 0.4 m off) with drift, 2 cm noise and `loc`."""
+    text = (ROOT / "scenarios" / "doorway.yaml").read_text()
+    keys = ", ".join(f"{k}: {v}" for k, v in {"drift_xy": 0.03, "drift_theta": 0.015, **loc}.items())
+    assert "localization:" not in text
+    return text + f"\nlocalization: {{{keys}}}\n"
+
+
+def test_model_key_and_settings_from_a_scenario_file():
+    s = parse_scenario(misplaced_doorway_text(model="ekf", ekf_gate=6.63, ekf_gating="false",
+                                              ekf_measurement_floor=0.02, ekf_laser_odometry="false"),
+                       base_dir=ROOT / "scenarios").scene()
+    loc = s.localization
+    assert loc.model == hs.LocalizationModel.ekf
+    assert loc.ekf_gate == 6.63 and loc.ekf_gating is False
+    assert loc.ekf_measurement_floor == 0.02 and loc.ekf_laser_odometry is False
+    d = hs.LocalizationSettings()
+    assert d.model == hs.LocalizationModel.map_correction   # the default model is unchanged
+    assert d.ekf_gating and d.ekf_gate == 9.0 and d.ekf_laser_odometry
+    assert "ekf_gate" in repr(d)
+
+
+@pytest.mark.parametrize("key,value", [("ekf_gate", 0), ("ekf_gate", -1.0), ("ekf_measurement_floor", 0.0)])
+def test_bad_ekf_settings_name_the_field(key, value):
+    with pytest.raises(ScenarioError, match=f"localization.{key}"):
+        parse_scenario(misplaced_doorway_text(model="ekf", **{key: value}), base_dir=ROOT / "scenarios").scene()
+    with pytest.raises(ScenarioError, match="localization.model"):
+        parse_scenario(misplaced_doorway_text(model="kalman"), base_dir=ROOT / "scenarios")
+
+
+def test_believed_covariance_in_the_result():
+    sc = parse_scenario(misplaced_doorway_text(model="ekf"), base_dir=ROOT / "scenarios")
+    s = sc.scene("hyperelliptic")
+    laser = s.laser
+    laser.noise_std = 0.02
+    s.laser = laser
+    r = hs.Simulator(s).run()
+    assert r.localization_model == "ekf"
+    T = r.t.shape[0]
+    assert r.localization_std.shape == (T, 6)
+    assert np.all(r.localization_std >= 0.0) and np.all(np.isfinite(r.localization_std))
+    P = r.final_localization_covariance
+    assert P.shape == (6, 3)
+    for block in (P[:3], P[3:]):
+        assert np.allclose(block, block.T, atol=1e-12)
+        assert np.all(np.linalg.eigvalsh(block) > 0.0)
+    np.testing.assert_allclose(np.sqrt(np.diag(P[:3])), r.localization_std[-1, :3], rtol=1e-9)
+    assert r.localization_corrections > 0 and r.localization_laser_odometry > 0
+    # The prior map's door is 0.4 m off: the gate rejects the registrations that would follow it.
+    assert r.localization_gated > 0
+    assert r.reached_goal and r.goal_position_error <= s.controller.goal_tolerance + 0.02
+
+
+def test_other_models_report_position_only_covariance():
+    s = parse_scenario(misplaced_doorway_text(model="open_loop_drift"), base_dir=ROOT / "scenarios").scene()
+    r = hs.Simulator(s).run()
+    assert r.localization_model == "open_loop_drift"
+    assert np.all(r.localization_std[:, 2] == 0.0)
+    np.testing.assert_allclose(r.localization_std[:, 0], r.localization_std[:, 1])
+    assert r.localization_gated == 0 and r.localization_laser_odometry == 0
