@@ -21,6 +21,14 @@ void bind_localization_enums(py::module_& m) {
 
 }
 
+void bind_ekf_settings(py::module_& m) {
+  py::class_<LocalizationSettings> c = py::reinterpret_borrow<py::class_<LocalizationSettings>>(m.attr("LocalizationSettings"));
+  c.HS_RW(LocalizationSettings, ekf_gating, "ekf: reject registration directions failing the chi-square gate")
+      .HS_RW(LocalizationSettings, ekf_gate, "ekf: chi-square threshold per direction (1 dof), > 0")
+      .HS_RW(LocalizationSettings, ekf_measurement_floor, "ekf: smallest registration sigma per direction [m], > 0")
+      .HS_RW(LocalizationSettings, ekf_laser_odometry, "ekf: fuse scan-to-scan motion with the odometry");
+}
+
 void bind_localization_result(py::class_<SimulationResult>& result) {
   result
       // Deliberately one field per line, as the rest of SimulationResult in bind_simulator.cpp.

@@ -140,8 +140,8 @@ range_max [m] > range_min; noise_std [m] >= 0 (Gaussian); dropout_probability in
 
   bind_localization_enums(m);
 
-  py::class_<LocalizationSettings>(m, "LocalizationSettings",
-                                   "Odometry drift (random walk, std sigma*sqrt(distance); zero: exact) and map correction.")
+  py::class_<LocalizationSettings>(m, "LocalizationSettings", "Odometry drift (random walk, std sigma*sqrt(distance); "
+                                   "zero: exact) and map correction or the ekf (docs/localization.md).")
       .def(py::init([](const py::kwargs& kw) { return from_kwargs<LocalizationSettings>(kw, "LocalizationSettings"); }))
       .HS_RW(LocalizationSettings, drift_xy, "sigma for x and y [m/sqrt(m)], >= 0")
       .HS_RW(LocalizationSettings, drift_theta, "sigma for theta [rad/sqrt(m)], >= 0")
@@ -151,15 +151,10 @@ range_max [m] > range_min; noise_std [m] >= 0 (Gaussian); dropout_probability in
       .HS_RW(LocalizationSettings, correction_min_points, "fewer matched returns: odometry kept, >= 3")
       .HS_RW(LocalizationSettings, correction_max_distance, "correspondence gate to the prior map [m], > 0")
       .HS_RW(LocalizationSettings, correction_min_inlier_fraction, "matched/valid returns below this: map wrong here, in [0, 1]")
-      .HS_RW(LocalizationSettings, ekf_gating, "ekf: reject registration directions failing the chi-square gate")
-      .HS_RW(LocalizationSettings, ekf_gate, "ekf: chi-square threshold per direction (1 dof), > 0")
-      .HS_RW(LocalizationSettings, ekf_measurement_floor, "ekf: smallest registration sigma per direction [m], > 0")
-      .HS_RW(LocalizationSettings, ekf_laser_odometry, "ekf: fuse scan-to-scan motion with the odometry")
       .def("__repr__", [](const LocalizationSettings& l) {
-        return fields_repr(l, "LocalizationSettings",
-                           {"drift_xy", "drift_theta", "model", "correction_rate", "correction_beam_stride",
-                            "correction_min_points", "correction_max_distance", "correction_min_inlier_fraction",
-                            "ekf_gating", "ekf_gate", "ekf_measurement_floor", "ekf_laser_odometry"});
+        return fields_repr(l, "LocalizationSettings", {"drift_xy", "drift_theta", "model", "correction_rate",
+            "correction_beam_stride", "correction_min_points", "correction_max_distance",
+            "correction_min_inlier_fraction", "ekf_gating", "ekf_gate", "ekf_measurement_floor", "ekf_laser_odometry"});
       });
 
   py::class_<ControllerSettings>(m, "ControllerSettings", "Tracking, replanning and goal tolerances (docs/simulator.md).")
@@ -279,6 +274,7 @@ void bind_scene(py::module_& m) {
   bind_workspace_and_obstacles(m);
   bind_object_and_robot(m);
   bind_sensor_and_control_settings(m);
+  bind_ekf_settings(m);  // the ekf model's LocalizationSettings fields
   bind_scene_class(m);
 }
 

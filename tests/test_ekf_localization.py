@@ -15,7 +15,7 @@ def misplaced_doorway_text(**loc):
     """scenarios/doorway.yaml (the prior map's door 0.4 m off) with drift, 2 cm noise and `loc`."""
     text = (ROOT / "scenarios" / "doorway.yaml").read_text()
     keys = ", ".join(f"{k}: {v}" for k, v in {"drift_xy": 0.03, "drift_theta": 0.015, **loc}.items())
-    assert "localization:" not in text
+    assert "\nlocalization:" not in text   # only the realistic: section has one
     return text + f"\nlocalization: {{{keys}}}\n"
 
 
@@ -59,8 +59,8 @@ def test_believed_covariance_in_the_result():
         assert np.all(np.linalg.eigvalsh(block) > 0.0)
     np.testing.assert_allclose(np.sqrt(np.diag(P[:3])), r.localization_std[-1, :3], rtol=1e-9)
     assert r.localization_corrections > 0 and r.localization_laser_odometry > 0
-    # The prior map's door is 0.4 m off: the gate rejects the registrations that would follow it.
-    assert r.localization_gated > 0
+    # The prior map's door is 0.4 m off: the belief must not follow it.
+    assert r.final_localization_error < 0.03
     assert r.reached_goal and r.goal_position_error <= s.controller.goal_tolerance + 0.02
 
 
@@ -71,3 +71,17 @@ def test_other_models_report_position_only_covariance():
     assert np.all(r.localization_std[:, 2] == 0.0)
     np.testing.assert_allclose(r.localization_std[:, 0], r.localization_std[:, 1])
     assert r.localization_gated == 0 and r.localization_laser_odometry == 0
+
+
+def test_doorway_misplaced_family_scenes():
+    from hyperspring.evaluation.families import load_family
+
+    fam = load_family(ROOT / "scenarios" / "families" / "doorway_misplaced.yaml")
+    for i in range(3):
+        gs = fam.scene(i)
+        s = gs.scenario().scene()
+        assert s.localization.model == hs.LocalizationModel.ekf
+        assert (s.localization.drift_xy, s.localization.drift_theta, s.laser.noise_std) == (0.03, 0.015, 0.02)
+        assert 0.3 <= gs.params["door_offset"] <= 0.6 and 1.4 <= gs.params["goal_after"] <= 2.2
+        # the hall is wider than the laser's range: no side wall in range of the path
+        assert s.workspace.upper[1] - 0.0 > s.laser.range_max and s.goal[0] == pytest.approx(3.0 + gs.params["goal_after"])

@@ -1825,8 +1825,11 @@ class LocalizationModel:
       open_loop_drift : odometry only: believed = true + drift
     
       map_correction : odometry registered against the prior map from the robot's scan (skipped while drift is 0)
+    
+      ekf : the same registration weighed by an SE(2) EKF: chi-square gated per direction, laser odometry (skipped while drift is 0)
     """
     __members__: typing.ClassVar[dict[str, LocalizationModel]]
+    ekf: typing.ClassVar[LocalizationModel]
     map_correction: typing.ClassVar[LocalizationModel]
     open_loop_drift: typing.ClassVar[LocalizationModel]
     @typing.overload
@@ -1915,7 +1918,7 @@ class FormationControl:
         ...
 class LocalizationSettings:
     """
-    Odometry drift (random walk, std sigma*sqrt(distance); zero: exact) and map correction.
+    Odometry drift (random walk, std sigma*sqrt(distance); zero: exact) and map correction or the ekf (docs/localization.md).
     """
     def __init__(self, **kwargs) -> None:
         ...
@@ -1976,6 +1979,38 @@ class LocalizationSettings:
         """
     @drift_xy.setter
     def drift_xy(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def ekf_gate(self) -> float:
+        """
+        ekf: chi-square threshold per direction (1 dof), > 0
+        """
+    @ekf_gate.setter
+    def ekf_gate(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def ekf_gating(self) -> bool:
+        """
+        ekf: reject registration directions failing the chi-square gate
+        """
+    @ekf_gating.setter
+    def ekf_gating(self, arg0: bool) -> None:
+        ...
+    @property
+    def ekf_laser_odometry(self) -> bool:
+        """
+        ekf: fuse scan-to-scan motion with the odometry
+        """
+    @ekf_laser_odometry.setter
+    def ekf_laser_odometry(self, arg0: bool) -> None:
+        ...
+    @property
+    def ekf_measurement_floor(self) -> float:
+        """
+        ekf: smallest registration sigma per direction [m], > 0
+        """
+    @ekf_measurement_floor.setter
+    def ekf_measurement_floor(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def model(self) -> LocalizationModel:
@@ -2812,6 +2847,11 @@ class SimulationResult:
         |believed centre - goal| at the end [m]
         """
     @property
+    def final_localization_covariance(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 3]"]:
+        """
+        (6, 3) believed covariance (x, y, theta) of robot 1 (rows 0-2), robot 2 (rows 3-5) at the end
+        """
+    @property
     def final_localization_error(self) -> float:
         """
         |believed - true| object centre at the end [m]
@@ -2852,9 +2892,19 @@ class SimulationResult:
         (T, 2) |believed - true| position of robots 1, 2 [m]
         """
     @property
+    def localization_gated(self) -> int:
+        """
+        ekf: registration directions rejected by the chi-square gate
+        """
+    @property
+    def localization_laser_odometry(self) -> int:
+        """
+        ekf: scan-to-scan motions fused
+        """
+    @property
     def localization_model(self) -> str:
         """
-        open_loop_drift or map_correction (what ran)
+        open_loop_drift, map_correction or ekf (what ran)
         """
     @property
     def localization_partial(self) -> int:
@@ -2874,6 +2924,16 @@ class SimulationResult:
     def localization_rejections(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         (T,) map registrations rejected in each period
+        """
+    @property
+    def localization_std(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 6]"]:
+        """
+        (T, 6) believed sigma_x, sigma_y [m], sigma_theta [rad] of robot 1, then robot 2
+        """
+    @property
+    def localization_unobserved(self) -> int:
+        """
+        ekf: registration directions left to odometry
         """
     @property
     def max_formation_error(self) -> float:

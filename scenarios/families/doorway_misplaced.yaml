@@ -1,9 +1,11 @@
 format: hyperspring-family/1
 name: doorway_misplaced
-kind: doorway
+kind: doorway_hall
 description: >
-  The doorway family with a prior map that is wrong where it matters: the real door
-  lies 0.3-0.6 m along its wall from the mapped one, the odometry drifts
+  A doorway in a hall wider than the laser's range, with a prior map that is wrong
+  where it matters: the real door lies 0.3-0.6 m along its wall from the mapped one,
+  the goal 1.4-2.2 m past the wall (there the door's jambs are the only feature along
+  the wall), the odometry drifts
   0.03 m/sqrt(m) and 0.015 rad/sqrt(m), the laser has 2 cm range noise. The robots
   localise with the EKF (localization.model: ekf); the goal counts as reached only
   when the true object pose ends within the goal tolerance (docs/localization.md).
@@ -12,6 +14,7 @@ parameters:
   wall_angle: {uniform: [60deg, 120deg]}
   door_width: {uniform: [0.8, 1.3]}
   door_offset: {uniform: [0.3, 0.6]}
+  goal_after: {uniform: [1.4, 2.2]}
   offset_side: {choice: [-1, 1]}
   length: {uniform: [1.6, 2.4]}
   width: {uniform: [0.3, 0.5]}

@@ -153,6 +153,37 @@ class Doorway(_Kind):
         return _scene(fam, index, seed, params, raw, witness_vias=vias)
 
 
+class DoorwayHall(_Kind):
+    """The doorway in a hall wider than the laser's range: a wall at ``wall_angle`` with a door
+    ``door_width`` wide whose real position is ``door_offset`` along the wall from the mapped one; the goal
+    lies ``goal_after`` beyond the wall, the hall's far end out of range. Near the goal the door's jambs
+    are the only feature along the wall, so a registration against the prior map is pulled along the
+    wall by the door's misplacement."""
+
+    PARAMS = {**Doorway.PARAMS,
+              "door_offset": ParamSpec({"uniform": [0.3, 0.6]}, 0.0, 2.0, what="real door's offset [m]"),
+              "goal_after": ParamSpec({"uniform": [1.4, 2.2]}, 0.5, 4.0, what="goal's distance past the wall [m]")}
+
+    @classmethod
+    def build(cls, fam, index, params, rng, seed) -> GeneratedScene:
+        a, w = params["wall_angle"], params["door_width"]
+        o = params["door_offset"] * params["offset_side"]
+        u = np.array([math.cos(a), math.sin(a)])
+        door, half, goal_x = np.array([3.0, 0.0]) + o * u, 6.0, 3.0 + params["goal_after"]
+        lw = (half + 0.6 + abs(o)) / max(math.sin(a), 0.2)
+        boxes = [_box(door + s * u * (w / 2 + lw / 2), (lw, 0.2), a) for s in (-1, 1)]
+        shift = [float(-o * u[0]), float(-o * u[1])]
+        raw = _base_raw(fam, index, seed, params,
+                        workspace={"lower": [-1.5, -half], "upper": [goal_x + 6.0, half], "walls": True},
+                        obstacles={"boxes": boxes},
+                        prior_map={"moved": {"boxes": [{"index": 0, "offset": shift}, {"index": 1, "offset": shift}]}},
+                        start=[0.0, 0.0, 0.0], goal=[goal_x, 0.0, 0.0],
+                        path={"points": 30, "heading_rule": "interpolate", "waypoints": []})
+        n = np.array([math.sin(a), -math.cos(a)])
+        vias = [np.array([door - k * n, door + k * n]) for k in (1.3, 1.1)]
+        return _scene(fam, index, seed, params, raw, witness_vias=vias)
+
+
 # --------------------------------------------------------------------------- corridor turn
 class CorridorTurn(_Kind):
     """An L-corridor ``corridor_width`` wide turning left by ``turn_angle``; a cabinet (a square of side
@@ -271,5 +302,5 @@ def registry() -> Dict[str, Type[_Kind]]:
     """Kind name -> generator class (the two map-based kinds live in maps_kinds.py)."""
     from .maps_kinds import Barn, MapKind
 
-    return {"doorway": Doorway, "corridor_turn": CorridorTurn, "clutter_aisle": ClutterAisle,
+    return {"doorway": Doorway, "doorway_hall": DoorwayHall, "corridor_turn": CorridorTurn, "clutter_aisle": ClutterAisle,
             "slalom": Slalom, "map": MapKind, "barn": Barn}
