@@ -93,7 +93,7 @@ class EkfLocalizer final : public Localizer {
       if (laser_odometry_) changed |= scan_to_scan(i, local, truth[ii]);
       added_[ii].setZero();
       changed |= map_update(i, local, truth[ii], rejected);
-      previous_[ii].set_reference(local, believed(i, truth[ii]), scan_match_.link);
+      previous_[ii].set_reference(local, believed(i, truth[ii]), scan_match_);
     }
     return changed;
   }

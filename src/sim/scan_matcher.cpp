@@ -1,6 +1,7 @@
 // Scan-to-scan point-to-line registration (scan_matcher.hpp).
 #include "sim/scan_matcher.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -16,7 +17,8 @@ const double kFlat = std::cos(20.0 * kPi / 180.0);
 
 }  // namespace
 
-void ScanToScan::set_reference(const std::vector<Vector2d>& local, const Pose2& pose, double link) {
+void ScanToScan::set_reference(const std::vector<Vector2d>& local, const Pose2& pose, const ScanMatchSettings& st) {
+  const double link = st.link;
   points_.clear();
   normals_.clear();
   const double c = std::cos(pose.z()), s = std::sin(pose.z());
@@ -39,6 +41,35 @@ void ScanToScan::set_reference(const std::vector<Vector2d>& local, const Pose2& 
     points_.push_back(p);
     normals_.push_back(Vector2d(-t.y(), t.x()) / t.norm());
   }
+  cells_.clear();
+  if (points_.empty()) return;
+  Vector2d lo = points_[0], hi = points_[0];
+  for (const Vector2d& p : points_) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  cell_ = std::max(link, st.max_distance);  // the gate lies within the 3 × 3 cells
+  origin_ = lo;
+  nx_ = static_cast<long>((hi.x() - lo.x()) / cell_) + 1;
+  ny_ = static_cast<long>((hi.y() - lo.y()) / cell_) + 1;
+  cells_.assign(static_cast<std::size_t>(nx_ * ny_), {});
+  for (std::size_t k = 0; k < points_.size(); ++k) {
+    const long ix = static_cast<long>((points_[k].x() - lo.x()) / cell_);
+    const long iy = static_cast<long>((points_[k].y() - lo.y()) / cell_);
+    cells_[static_cast<std::size_t>(iy * nx_ + ix)].push_back(k);
+  }
+}
+
+std::size_t ScanToScan::nearest(const Vector2d& q, double gate2) const {
+  const double fx = std::floor((q.x() - origin_.x()) / cell_), fy = std::floor((q.y() - origin_.y()) / cell_);
+  std::size_t best_k = points_.size();
+  if (!(fx >= -1.0 && fy >= -1.0 && fx <= static_cast<double>(nx_) && fy <= static_cast<double>(ny_))) return best_k;
+  const long cx = static_cast<long>(fx), cy = static_cast<long>(fy);
+  double best = gate2;
+  for (long iy = std::max(0L, cy - 1); iy <= std::min(ny_ - 1, cy + 1); ++iy)
+    for (long ix = std::max(0L, cx - 1); ix <= std::min(nx_ - 1, cx + 1); ++ix)
+      for (std::size_t k : cells_[static_cast<std::size_t>(iy * nx_ + ix)]) {
+        const double d2 = (points_[k] - q).squaredNorm();
+        if (d2 < best || (d2 == best && k < best_k)) best = d2, best_k = k;
+      }
+  return best_k;
 }
 
 ScanMatch ScanToScan::match(const std::vector<Vector2d>& local, const Pose2& guess, const ScanMatchSettings& st) const {
@@ -57,12 +88,7 @@ ScanMatch ScanToScan::match(const std::vector<Vector2d>& local, const Pose2& gue
     for (const Vector2d& p : local) {
       const Vector2d rp(c * p.x() - sn * p.y(), sn * p.x() + c * p.y());
       const Vector2d q = x.head<2>() + rp;
-      double best = gate2;
-      std::size_t j = points_.size();
-      for (std::size_t k = 0; k < points_.size(); ++k) {  // a scan has ~100 returns: brute force is cheap
-        const double d2 = (points_[k] - q).squaredNorm();
-        if (d2 < best) best = d2, j = k;
-      }
+      const std::size_t j = nearest(q, gate2);
       if (j == points_.size()) continue;
       const Vector2d& n = normals_[j];
       const double r = n.dot(q - points_[j]);

@@ -33,12 +33,21 @@ struct ScanMatch {
 class ScanToScan {
  public:
   /// Stores `local` (sensor frame) taken at `pose` as the next reference.
-  void set_reference(const std::vector<Vector2d>& local, const Pose2& pose, double link);
+  void set_reference(const std::vector<Vector2d>& local, const Pose2& pose, const ScanMatchSettings& settings);
   bool has_reference() const { return !points_.empty(); }
   ScanMatch match(const std::vector<Vector2d>& local, const Pose2& guess, const ScanMatchSettings& settings) const;
 
  private:
+  /// Index of the reference point nearest q within the gate (points_.size() if none).
+  std::size_t nearest(const Vector2d& q, double gate2) const;
+
   std::vector<Vector2d> points_, normals_;  // world frame; unit normals
+  // Uniform grid over the reference points (cells of max(link, gate)): a return's
+  // candidates are the 3 × 3 cells around it.
+  Vector2d origin_ = Vector2d::Zero();
+  double cell_ = 0.3;
+  long nx_ = 0, ny_ = 0;
+  std::vector<std::vector<std::size_t>> cells_;
 };
 
 }  // namespace hyperspring::detail
