@@ -168,7 +168,15 @@ struct Declared<SimulationResult> {
               "rejected: the map disagrees with the scan"),
         field("localization_rejected_degenerate", &R::localization_rejected_degenerate, "", any,
               "rejected: no direction observable"),
-        field("localization_model", &R::localization_model, "", any, "open_loop_drift or map_correction (what ran)"),
+        field("localization_gated", &R::localization_gated, "", any, "ekf: registration directions rejected by the gate"),
+        field("localization_unobserved", &R::localization_unobserved, "", any,
+              "ekf: registration directions left to the odometry"),
+        field("localization_laser_odometry", &R::localization_laser_odometry, "", any, "ekf: scan-to-scan motions fused"),
+        field("localization_std", &R::localization_std, "m, rad", any,
+              "(T, 6) believed sigma x, y [m], theta [rad] of robot 1, then robot 2"),
+        field("final_localization_covariance", &R::final_localization_covariance, "m, rad", any,
+              "(6, 3) robot 1's 3x3 pose covariance (x, y, theta), then robot 2's"),
+        field("localization_model", &R::localization_model, "", any, "open_loop_drift, map_correction or ekf (what ran)"),
         field("relative_formation", &R::relative_formation, "", any, "robot 2 formed from relative geometry"));
   }
   static auto fields() {

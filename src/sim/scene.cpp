@@ -109,8 +109,9 @@ void validate_pose_free(const std::string& name, const Scene& s, const Pose2& po
 // the declared ranges (validate_closed_loop checks those).
 void validate_localization_and_formation(const Scene& scene) {
   const LocalizationSettings& l = scene.localization;
-  if (l.model != LocalizationModel::open_loop_drift && l.model != LocalizationModel::map_correction)
-    throw_invalid("localization.model must be open_loop_drift or map_correction, got " +
+  if (l.model != LocalizationModel::open_loop_drift && l.model != LocalizationModel::map_correction &&
+      l.model != LocalizationModel::ekf)
+    throw_invalid("localization.model must be open_loop_drift, map_correction or ekf, got " +
                   std::to_string(static_cast<int>(l.model)));
   if (l.correction_rate > scene.controller.control_rate)
     throw_invalid("localization.correction_rate must be <= controller.control_rate, got " +

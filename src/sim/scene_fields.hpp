@@ -12,10 +12,13 @@ template <>
 struct EnumNames<LocalizationModel> {
   static constexpr const char* name = "LocalizationModel";
   static constexpr const char* doc = "How the believed pose is formed (docs/simulator.md).";
-  static constexpr std::array<EnumEntry<LocalizationModel>, 2> entries{{
+  static constexpr std::array<EnumEntry<LocalizationModel>, 3> entries{{
       {LocalizationModel::map_correction, "map_correction",
        "odometry registered against the prior map from the robot's scan (skipped while drift is 0)"},
       {LocalizationModel::open_loop_drift, "open_loop_drift", "odometry only: believed = true + drift"},
+      {LocalizationModel::ekf, "ekf",
+       "the same registration weighed by an SE(2) EKF: chi-square gated per direction, laser odometry "
+       "(skipped while drift is 0)"},
   }};
 };
 
@@ -126,7 +129,12 @@ struct Declared<LocalizationSettings> {
         field("correction_max_distance", &L::correction_max_distance, "m", positive,
               "correspondence gate to the prior map"),
         field("correction_min_inlier_fraction", &L::correction_min_inlier_fraction, "", closed(0.0, 1.0),
-              "matched/valid returns below this: map wrong here"));
+              "matched/valid returns below this: map wrong here"),
+        field("ekf_gating", &L::ekf_gating, "", any, "ekf: reject registration directions failing the chi-square gate"),
+        field("ekf_gate", &L::ekf_gate, "", positive, "ekf: chi-square threshold per direction (1 dof)"),
+        field("ekf_measurement_floor", &L::ekf_measurement_floor, "m", positive,
+              "ekf: smallest registration sigma per direction"),
+        field("ekf_laser_odometry", &L::ekf_laser_odometry, "", any, "ekf: fuse scan-to-scan motion with the odometry"));
   }
 };
 

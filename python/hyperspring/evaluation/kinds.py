@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from typing import Dict, Type
 
-from .generators import ClutterAisle, CorridorTurn, Doorway, Slalom, _Kind
+from .generators import ClutterAisle, CorridorTurn, Doorway, DoorwayHall, Slalom, _Kind
 from .maps_kinds import Barn, MapKind
 
 __all__ = ["registry"]
@@ -11,5 +11,5 @@ __all__ = ["registry"]
 
 def registry() -> Dict[str, Type[_Kind]]:
     """Kind name -> generator class."""
-    return {"doorway": Doorway, "corridor_turn": CorridorTurn, "clutter_aisle": ClutterAisle,
+    return {"doorway": Doorway, "doorway_hall": DoorwayHall, "corridor_turn": CorridorTurn, "clutter_aisle": ClutterAisle,
             "slalom": Slalom, "map": MapKind, "barn": Barn}
