@@ -132,11 +132,9 @@ def chunk_settings(config: Dict[str, Any]) -> Dict[str, str]:
     """The settings a chunk's rows depend on: family file hash, seed, methods, mode, code version."""
     import hashlib
 
-    from .. import __version__
-
     raw = json.dumps(config.get("family_file_raw"), sort_keys=True, default=str).encode()
     return {"family_hash": hashlib.sha256(raw).hexdigest()[:16], "seed": str(config["seed"]),
-            "methods": ",".join(config["methods"]), "mode": str(config["mode"]), "version": str(__version__)}
+            "methods": ",".join(config["methods"]), "mode": str(config["mode"]), "version": str(_core.__version__)}
 
 
 def _write_chunk(out: Path, indices: Sequence[int], rows, settings: Dict[str, str]) -> None:
