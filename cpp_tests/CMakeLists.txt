@@ -17,3 +17,11 @@ target_include_directories(hyperspring_public_headers_alone PRIVATE ${PROJECT_SO
 target_link_libraries(hyperspring_public_headers_alone PRIVATE Eigen3::Eigen)
 target_compile_features(hyperspring_public_headers_alone PRIVATE cxx_std_17)
 hyperspring_warnings(hyperspring_public_headers_alone)
+
+# The pinned determinism test needs result_fingerprint (benchmarks/CMakeLists.txt).
+if(NOT HYPERSPRING_BUILD_BENCHMARKS)
+  add_test(NAME PinnedResultFingerprint
+           COMMAND ${CMAKE_COMMAND} -E echo
+                   "SKIPPED: result_fingerprint is not built (HYPERSPRING_BUILD_BENCHMARKS=OFF)")
+  set_tests_properties(PinnedResultFingerprint PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
+endif()
