@@ -2,10 +2,17 @@
 #include "common.hpp"
 #include "cancellation.hpp"
 #include "hyperspring/method/spring_path_optimizer.hpp"
+#include "method/model_registry.hpp"
+#include "named_choice.hpp"
 
 namespace hyperspring::bindings {
 
 namespace {
+
+py::object model_value(const OptimizerSettings& s) { return choice_value(s.model, detail::model_registry()); }
+void set_model(OptimizerSettings& s, const py::object& value) {
+  s.model = choice_from<ObstacleModel>(value, detail::model_registry(), "model");
+}
 
 std::optional<VectorXd> optional_vector(py::handle obj, const char* name) {
   if (obj.is_none()) return std::nullopt;
@@ -23,21 +30,24 @@ void bind_settings_fields(py::class_<OptimizerSettings>& cls) {
       .def_readwrite("k", &OptimizerSettings::k)
       .def_readwrite("iterations", &OptimizerSettings::iterations)
       .def_readwrite("order", &OptimizerSettings::order)
-      .def_readwrite("model", &OptimizerSettings::model)
+      .def_property("model", &model_value, &set_model,
+                    "the obstacle model: an ObstacleModel, or a registered name (str) for a plug-in")
       .def_readwrite("levenberg", &OptimizerSettings::levenberg)
       .def_readwrite("max_step", &OptimizerSettings::max_step)
       .def_readwrite("max_dtheta", &OptimizerSettings::max_dtheta)
       .def_readwrite("tolerance", &OptimizerSettings::tolerance)
       .def_readwrite("baseline_radius", &OptimizerSettings::baseline_radius)
       .def_readwrite("baseline_k", &OptimizerSettings::baseline_k)
-      .def_readwrite("model_name", &OptimizerSettings::model_name,
-                     "a registered obstacle model by name (obstacle_model_names()); overrides `model` when set")
+      .def_property(
+          "model_name", [](const OptimizerSettings& s) { return s.model.name(); },
+          [](OptimizerSettings& s, const std::string& name) { set_model(s, py::str(name)); },
+          "the same selector as `model`, by registered name (obstacle_model_names())")
       .def_readwrite("model_parameters", &OptimizerSettings::model_parameters,
                      "coefficients of a plug-in model, by name (dict[str, float]); built-in models take none")
       .def_readwrite("adaptive", &OptimizerSettings::adaptive, "the adaptive method's settings (AdaptiveSettings)")
       .def("__repr__", [](const OptimizerSettings& s) {
         return fields_repr(s, "OptimizerSettings",
-                           {"k", "iterations", "order", "model", "model_name", "model_parameters", "levenberg",
+                           {"k", "iterations", "order", "model", "model_parameters", "levenberg",
                             "max_step", "max_dtheta", "tolerance", "baseline_radius", "baseline_k"});
       });
 }

@@ -17,3 +17,22 @@ target_include_directories(hyperspring_public_headers_alone PRIVATE ${PROJECT_SO
 target_link_libraries(hyperspring_public_headers_alone PRIVATE Eigen3::Eigen)
 target_compile_features(hyperspring_public_headers_alone PRIVATE cxx_std_17)
 hyperspring_warnings(hyperspring_public_headers_alone)
+
+# The pinned determinism test needs result_fingerprint (benchmarks/CMakeLists.txt).
+if(NOT HYPERSPRING_BUILD_BENCHMARKS)
+  add_test(NAME PinnedResultFingerprint
+           COMMAND ${CMAKE_COMMAND} -E echo
+                   "SKIPPED: result_fingerprint is not built (HYPERSPRING_BUILD_BENCHMARKS=OFF)")
+  set_tests_properties(PinnedResultFingerprint PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
+endif()
+
+# The toy plug-ins (cpp_tests/plugins/toy_*.cpp) and their tests (plugin_*.cpp): a binary of
+# their own, so that they extend the registries of this binary only.
+if(TARGET hyperspring_simulator)
+  file(GLOB HYPERSPRING_PLUGIN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plugins/*.cpp)
+  add_executable(hyperspring_plugin_tests ${HYPERSPRING_PLUGIN_TEST_SOURCES})
+  target_link_libraries(hyperspring_plugin_tests PRIVATE hyperspring_private hyperspring_io GTest::gtest GTest::gtest_main)
+  hyperspring_warnings(hyperspring_plugin_tests)
+  target_include_directories(hyperspring_plugin_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  gtest_discover_tests(hyperspring_plugin_tests DISCOVERY_TIMEOUT 60)
+endif()

@@ -157,11 +157,11 @@ TEST(AdaptiveKeys, ProfilesListFillsTheCandidates) {
 }
 
 TEST(AdaptiveKeys, MethodNamesComeFromOneTable) {
-  const std::vector<std::string>& names = io::method_names();
+  const std::vector<std::string> names = io::method_names();
   ASSERT_EQ(names.size(), io::method_table().size());
+  ASSERT_EQ(names.size(), hs::obstacle_model_names().size());  // one method per registered obstacle model
   for (const io::MethodInfo& m : io::method_table()) {
-    EXPECT_EQ(io::parse_method(m.name), m.method);
-    EXPECT_STREQ(io::method_name(m.method), m.name);
+    EXPECT_EQ(io::parse_method(m.method.name()), m.method);
     EXPECT_EQ(io::obstacle_model(m.method), m.model);
   }
   EXPECT_SCENARIO_ERROR(io::parse_method("adaptiv"), "method: expected one of hyperelliptic, baseline, none, adaptive, "

@@ -221,6 +221,6 @@ TEST(ScenarioLoader, BadMapIsNamed) {
 TEST(ScenarioLoader, MethodNames) {
   EXPECT_EQ(io::parse_method("baseline"), io::Method::baseline);
   EXPECT_EQ(io::obstacle_model(io::Method::baseline), hs::ObstacleModel::compression_spring);
-  EXPECT_STREQ(io::method_name(io::Method::none), "none");
+  EXPECT_EQ(io::method_name(io::Method::none), "none");
   EXPECT_THROW(io::parse_method("magic"), io::ScenarioError);
 }

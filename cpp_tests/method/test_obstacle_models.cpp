@@ -37,7 +37,7 @@ TEST(ObstacleModelRegistry, ListsTheModelsByNameAndMapsTheEnum) {
   for (ObstacleModel m : {ObstacleModel::hyperelliptic, ObstacleModel::compression_spring, ObstacleModel::none})
     EXPECT_EQ(obstacle_model_from_name(obstacle_model_name(m)), m);
   EXPECT_INVALID(obstacle_model_from_name("potential"), "model must be one of hyperelliptic, compression_spring, none, adaptive");
-  EXPECT_INVALID(detail::find_model(static_cast<ObstacleModel>(42)), "got enum value 42");
+  EXPECT_INVALID(obstacle_model_name(static_cast<ObstacleModel>(42)), "got enum value 42");
 }
 
 TEST(ObstacleModelRegistry, EachModelValidatesItsOwnSettings) {
@@ -51,38 +51,30 @@ TEST(ObstacleModelRegistry, EachModelValidatesItsOwnSettings) {
   EXPECT_INVALID(validate(s), "baseline_k");
 }
 
-namespace {
-// A plug-in as a user would write one: no enum value, its own coefficient names.
-struct ExamplePlugin {
-  static constexpr const char* kName = "example_plugin";
-  static constexpr const char* kParameters[] = {"gain", "radius"};
-  static void validate(const OptimizerSettings&, const KeyPaths&) {}
-};
-OptimizerResult run_example(const detail::OptimizeCall&) { return {}; }
-}  // namespace
-
-TEST(ObstacleModelRegistry, APluginNeedsNoEnumValueAndListsItsParameters) {
-  const detail::ModelEntry e = detail::model_entry<ExamplePlugin>(&run_example);
-  EXPECT_STREQ(e.name, "example_plugin");
-  EXPECT_FALSE(e.id.has_value());
-  EXPECT_EQ(e.parameters, (std::vector<std::string>{"gain", "radius"}));
-  const detail::ModelEntry builtin = detail::find_model("hyperelliptic");
-  EXPECT_EQ(builtin.id, ObstacleModel::hyperelliptic);
+TEST(ObstacleModelRegistry, TheBuiltInsDeclareTheirScenarioNamesAndSections) {
+  const detail::ModelEntry& builtin = detail::find_model("compression_spring");
+  EXPECT_EQ(builtin.id, ObstacleModel::compression_spring);
+  EXPECT_EQ(builtin.method, "baseline");
+  EXPECT_EQ(builtin.sections, (std::vector<std::string>{"baseline", "optimizer"}));
   EXPECT_TRUE(builtin.parameters.empty());
+  EXPECT_INVALID(detail::register_obstacle_model(builtin), "obstacle model 'compression_spring' is already registered");
 }
 
-TEST(ObstacleModelRegistry, ModelNameSelectsByNameAndOverridesTheEnum) {
+TEST(ObstacleModelRegistry, OneSelectorByEnumOrByName) {
   RowMatrixX2d obs(1, 2);
   obs << 0.0, 0.3;
   OptimizerSettings s;  // model = hyperelliptic
-  s.model_name = "none";
+  EXPECT_EQ(s.model, ObstacleModel::hyperelliptic);
+  EXPECT_EQ(s.model.name(), "hyperelliptic");
+  s.model = "none";
+  EXPECT_EQ(s.model, ObstacleModel::none);
   EXPECT_EQ(selected_model_name(s), "none");
   const OptimizerResult r = SpringPathOptimizer(kObject, s).optimize(two_points(), VectorXd::Zero(2), obs);
   EXPECT_EQ(r.active_points, 0);  // none's diagnostics, not the potential's
-  s.model_name = "potential";
+  s.model = "potential";
   EXPECT_INVALID(validate(s), "model must be one of hyperelliptic, compression_spring, none, adaptive, got 'potential'");
-  s.model_name.clear();
-  EXPECT_EQ(selected_model_name(s), "hyperelliptic");
+  s.model = ObstacleModel::compression_spring;
+  EXPECT_EQ(s.model.name(), "compression_spring");
 }
 
 TEST(ObstacleModelRegistry, ModelParametersMustBeTheSelectedModels) {

@@ -37,7 +37,7 @@ std::vector<std::string> all_sections() {
 
 void read_coefficients(const Reader& r, const YAML::Node& v, CoefficientProfile* p) {
   const YAML::Node d = r.mapping(v, "coefficients", all_sections());
-  const std::vector<std::string>& allowed = method_info(p->method).sections;
+  const std::vector<std::string> allowed = method_info(p->method).sections;
   for (const auto& kv : d) {
     const std::string sec = kv.first.Scalar();
     if (std::find(allowed.begin(), allowed.end(), sec) == allowed.end())

@@ -5,45 +5,37 @@
 #include "common/validation.hpp"
 #include "hyperspring/planning/feasibility.hpp"
 #include "io/yaml_reader.hpp"
+#include "method/model_registry.hpp"
 
 namespace hyperspring::io {
 
-const std::vector<MethodInfo>& method_table() {
-  static const std::vector<MethodInfo> table = {
-      {Method::hyperelliptic, "hyperelliptic", ObstacleModel::hyperelliptic, {"potential", "optimizer"}},
-      {Method::baseline, "baseline", ObstacleModel::compression_spring, {"baseline", "optimizer"}},
-      {Method::none, "none", ObstacleModel::none, {"optimizer"}},
-      {Method::adaptive, "adaptive", ObstacleModel::adaptive, {"potential", "optimizer", "adaptive"}},
-  };
+std::vector<MethodInfo> method_table() {
+  std::vector<MethodInfo> table;
+  for (const hyperspring::detail::ModelEntry& e : hyperspring::detail::model_registry().entries()) {
+    MethodInfo row{Method(e.method), e.name, e.sections, {}};
+    for (const hyperspring::detail::ParameterSpec& p : e.parameters) row.parameters.push_back(p.name);
+    table.push_back(std::move(row));
+  }
   return table;
 }
 
-const std::vector<std::string>& method_names() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> out;
-    for (const MethodInfo& m : method_table()) out.emplace_back(m.name);
-    return out;
-  }();
-  return names;
+std::vector<std::string> method_names() {
+  std::vector<std::string> out;
+  for (const MethodInfo& m : method_table()) out.push_back(m.method.name());
+  return out;
 }
 
-const MethodInfo& method_info(Method m) {
-  for (const MethodInfo& row : method_table())
+MethodInfo method_info(const Method& m) {
+  for (MethodInfo& row : method_table())
     if (row.method == m) return row;
-  throw ScenarioError("method: no row in method_table() for method value " + std::to_string(static_cast<int>(m)));
-}
-
-const char* method_name(Method m) { return method_info(m).name; }
-
-Method parse_method(const std::string& name) {
-  for (const MethodInfo& row : method_table())
-    if (name == row.name) return row.method;
   std::string list;
   for (const std::string& n : method_names()) list += (list.empty() ? "" : ", ") + n;
-  throw ScenarioError("method: expected one of " + list + ", got '" + name + "'");
+  throw ScenarioError("method: expected one of " + list + ", got '" + m.name() + "'");
 }
 
-ObstacleModel obstacle_model(Method m) { return method_info(m).model; }
+Method parse_method(const std::string& name) { return method_info(Method(name)).method; }
+
+ModelChoice obstacle_model(const Method& m) { return method_info(m).model; }
 
 OccupancyGrid Scenario::planner_grid() const {
   if (!planner) throw ScenarioError(source + ": path.planner: the scenario has no planner");
@@ -82,7 +74,7 @@ RowMatrixX2d Scenario::waypoints() const {
   }
 }
 
-Scene Scenario::build_scene(Method m, bool quick_settings, const RowMatrixX2d& via, bool realistic_settings) const {
+Scene Scenario::build_scene(const Method& m, bool quick_settings, const RowMatrixX2d& via, bool realistic_settings) const {
   Scene s = scene;
   if (quick_settings) {
     s.laser = quick.laser;
@@ -94,7 +86,10 @@ Scene Scenario::build_scene(Method m, bool quick_settings, const RowMatrixX2d& v
     s.laser = quick_settings ? realistic.quick_laser : realistic.laser;
     s.localization = realistic.localization;
   }
-  s.optimizer.model = obstacle_model(m);
+  const MethodInfo info = method_info(m);
+  s.optimizer.model = info.model;
+  const auto own = model_parameters.find(info.model);
+  s.optimizer.model_parameters = own == model_parameters.end() ? std::map<std::string, double>{} : own->second;
   s.waypoints = via;
   if (planner && planner->type == "se2") s.path_poses = se2_path();  // the poses, headings included
   try {

@@ -2,6 +2,7 @@
 // and types only), then the C++ validation of what was filled: Scene::validate,
 // the planner's settings and the scene with the quick overrides applied. Their
 // messages name the file's key paths; the loader prefixes the file name.
+#include <cmath>
 #include <filesystem>
 #include <cstdio>
 #include <fstream>
@@ -12,6 +13,7 @@
 #include "hyperspring/io/scenario.hpp"
 #include "io/scenario_parts.hpp"
 #include "io/yaml_limits.hpp"
+#include "method/model_registry.hpp"
 #include "sim/scene_validation.hpp"
 
 namespace hyperspring::io {
@@ -129,16 +131,40 @@ void read_method_profile(const Reader& r, const YAML::Node& cd, Scenario* sc) {
   sc->profile_file = profile.file;
 }
 
+// method.<model>: a plug-in model's own coefficients, the parameters its registry entry
+// declares (name, range); the rest keep the entry's defaults.
+void read_model_parameters(const Reader& r, const YAML::Node& v, const std::string& path, const std::string& model,
+                           std::map<std::string, double>* out) {
+  const hyperspring::detail::ModelEntry& entry = hyperspring::detail::find_model(model);
+  std::vector<std::string> names;
+  for (const hyperspring::detail::ParameterSpec& p : entry.parameters) names.push_back(p.name);
+  const YAML::Node d = r.mapping(v, path, names);
+  const YAML::Node& cd = d;
+  for (const hyperspring::detail::ParameterSpec& p : entry.parameters) {
+    Range range;
+    if (std::isfinite(p.min)) range.lo = p.min;
+    if (std::isfinite(p.max)) range.hi = p.max;
+    (*out)[p.name] = cd[p.name] ? r.number(cd[p.name], path + "." + p.name, range) : p.default_value;
+  }
+}
+
 void read_method(const Reader& r, const YAML::Node& v, Scenario* sc) {
   YAML::Node m = v;
-  if (kind_of(v) == ScalarKind::string && v.IsScalar()) {
-    m = YAML::Node(YAML::NodeType::Map);
-    m["default"] = v;
+  if (kind_of(v) == ScalarKind::string && v.IsScalar()) {  // `method: none`: the default alone
+    YAML::Node map(YAML::NodeType::Map);
+    map["default"] = YAML::Clone(v);
+    m.reset(map);  // rebinds m (assigning would overwrite the file's node with a map holding itself)
   }
-  const YAML::Node d =
-      r.mapping(m, "method", {"default", "potential", "optimizer", "baseline", "adaptive", "profile"});
+  std::vector<std::string> keys = {"default", "potential", "optimizer", "baseline", "adaptive", "profile"};
+  const std::vector<MethodInfo> table = method_table();
+  for (const MethodInfo& info : table)
+    if (!info.parameters.empty()) keys.push_back(info.model);  // a plug-in's own section
+  const YAML::Node d = r.mapping(m, "method", keys);
   const YAML::Node& cd = d;
   if (cd["default"]) sc->method = parse_method(r.choice(cd["default"], "method.default", method_names()));
+  for (const MethodInfo& info : table)
+    if (!info.parameters.empty())  // absent: the declared defaults
+      read_model_parameters(r, cd[info.model], "method." + info.model, info.model, &sc->model_parameters[info.model]);
   PotentialParams& p = sc->scene.potential;
   read_potential(r, cd["potential"], "method.potential", &p);
   read_optimizer(r, cd["optimizer"], "method.optimizer", &sc->scene.optimizer);
@@ -147,6 +173,8 @@ void read_method(const Reader& r, const YAML::Node& v, Scenario* sc) {
   sc->scene.optimizer.adaptive.robot_radius = sc->scene.robot.radius;  // the self-check's discs (robots.radius)
   if (cd["profile"]) read_method_profile(r, cd, sc);
   sc->scene.optimizer.model = obstacle_model(sc->method);
+  const auto own = sc->model_parameters.find(sc->scene.optimizer.model.name());
+  if (own != sc->model_parameters.end()) sc->scene.optimizer.model_parameters = own->second;
 }
 
 void read_expected(const Reader& r, const YAML::Node& v, Scenario* sc) {

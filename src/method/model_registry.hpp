@@ -1,59 +1,39 @@
-// The registry of obstacle models, keyed by name: what SpringPathOptimizer
-// dispatches through, once per optimize() call. Private.
+// The registry of obstacle models, keyed by name (common/registry.hpp): what
+// SpringPathOptimizer dispatches through, once per optimize() call, and what the
+// scenario loader, the CLI, evaluation and tuning list (through io::method_table()
+// and the bound `registered("obstacle_model")`). Private.
 #pragma once
 
 #include <optional>
 #include <string>
-#include <iterator>
-#include <type_traits>
 #include <vector>
 
 #include "common/key_paths.hpp"
+#include "common/registry.hpp"
 #include "method/optimizer_driver.hpp"
 
 namespace hyperspring::detail {
 
 struct ModelEntry {
-  const char* name;  ///< e.g. "hyperelliptic"
-  std::optional<ObstacleModel> id;  ///< the public enum value; none for a plug-in reached by name only
-  std::vector<std::string> parameters;  ///< the OptimizerSettings::model_parameters keys it reads
+  std::string name;                 ///< e.g. "hyperelliptic": OptimizerSettings::model
+  std::optional<ObstacleModel> id;  ///< the public enum value; none for a plug-in
+  std::string method;               ///< as scenario files and the CLI name it ("baseline"); "" = name
+  /// The scenario's typed `method:` coefficient sections it reads ("" = {"optimizer"}); a
+  /// plug-in's declared parameters are read from its own section, `method.<name>`.
+  std::vector<std::string> sections;
+  std::vector<ParameterSpec> parameters;  ///< the OptimizerSettings::model_parameters it reads
+  std::string doc;                        ///< one line
   void (*validate)(const OptimizerSettings&, const KeyPaths&);  // throws std::invalid_argument naming the field by keys
   OptimizerResult (*run)(const OptimizeCall&);
 };
 
-/// Every registered model, in registration order.
-const std::vector<ModelEntry>& model_registry();
+/// Every registered model, in registration order (the built-ins first).
+const Registry<ModelEntry>& model_registry();
+/// Adds a plug-in model (one line in its own file); std::invalid_argument for a taken name.
+const ModelEntry& register_obstacle_model(ModelEntry entry);
 /// The entry named `name`; throws std::invalid_argument listing the names.
 const ModelEntry& find_model(const std::string& name);
-/// The entry of an enum value; throws std::invalid_argument listing the names.
-const ModelEntry& find_model(ObstacleModel id);
-/// The entry `settings` select (model_name if set, else model).
+/// The entry `settings` select.
 const ModelEntry& selected_model(const OptimizerSettings& settings);
-
-/// M::kParameters if the model declares it (a list of names), else none.
-template <class M, class = void>
-struct ModelParameters {
-  static std::vector<std::string> get() { return {}; }
-};
-template <class M>
-struct ModelParameters<M, std::void_t<decltype(M::kParameters)>> {
-  static std::vector<std::string> get() { return {std::begin(M::kParameters), std::end(M::kParameters)}; }
-};
-/// M::kId if the model declares one, else none.
-template <class M, class = void>
-struct ModelId {
-  static std::optional<ObstacleModel> get() { return std::nullopt; }
-};
-template <class M>
-struct ModelId<M, std::void_t<decltype(M::kId)>> {
-  static std::optional<ObstacleModel> get() { return M::kId; }
-};
-
-/// A registry entry for model class M: its kName, its kId and kParameters if it
-/// declares them, its validate and its run function.
-template <class M>
-ModelEntry model_entry(OptimizerResult (*run)(const OptimizeCall&)) {
-  return {M::kName, ModelId<M>::get(), ModelParameters<M>::get(), &M::validate, run};
-}
 
 }  // namespace hyperspring::detail

@@ -3,13 +3,9 @@
 // registry, so each model's push inlines into the driver's loop; the measurement
 // behind the choice is in docs/obstacle_models.md). A model M supplies:
 //
-//   static constexpr const char* kName;      // registry key, e.g. "hyperelliptic"
-//   static constexpr ObstacleModel kId;      // optional: the public enum value it answers to
-//                                            // (a plug-in without one is selected by model_name)
-//   static constexpr const char* kParameters[] = {"gain", ...};
-//                                            // optional: the model_parameters keys it reads
 //   static constexpr bool kPushes;           // false: the driver skips the push step
-//   static void validate(const OptimizerSettings&);  // its own fields; throws std::invalid_argument
+//   static void validate(const OptimizerSettings&, const KeyPaths&);  // its own fields; throws
+//                                            // std::invalid_argument naming the key
 //   explicit M(const ModelInputs&);          // builds its index once per call
 //   PushShares push(Eigen::Index i, const Vector2d& P, const Vector2d& e);
 //       // robot 1's and robot 2's push [m, world] on pathway point i at robot 1's
@@ -17,7 +13,10 @@
 //   PoseDiagnostics diagnose(Eigen::Index i, const Vector2d& P, const Vector2d& e);
 //       // the result's repulsion, active points and min distance at a final pose
 //
-// and registers itself with one line in model_registry.cpp.
+// and a run function (run_driver<M>, optimizer_driver.hpp). Its registry entry
+// (model_registry.hpp: name, scenario method name, coefficient sections, declared
+// parameters, doc, validate, run) is one line: in model_registry.cpp for a built-in,
+// register_obstacle_model(...) in its own file for a plug-in (docs/obstacle_models.md).
 #pragma once
 
 #include <limits>

@@ -25,19 +25,13 @@ void detail::validate_optimizer(const OptimizerSettings& s, const KeyPaths& keys
   require_non_negative(keys("tolerance").c_str(), s.tolerance);
   // Every registered model's own settings: they are all fields of one struct, so a
   // settings object stays valid when only its model is switched.
-  for (const detail::ModelEntry& m : detail::model_registry()) m.validate(s, keys);
-  const detail::ModelEntry& selected = detail::selected_model(s);
-  for (const auto& [key, value] : s.model_parameters) {
-    bool known = false;
-    for (const std::string& name : selected.parameters) known = known || name == key;
-    if (!known) {
-      std::string names;
-      for (const std::string& name : selected.parameters) names += (names.empty() ? "" : ", ") + name;
-      throw_invalid(keys("model_parameters") + ": '" + key + "' is not a parameter of model " + selected.name +
-                    (names.empty() ? " (it takes none)" : " (it takes " + names + ")"));
-    }
-    require_finite((keys("model_parameters") + "['" + key + "']").c_str(), value);
-  }
+  for (const detail::ModelEntry& m : detail::model_registry().entries()) m.validate(s, keys);
+  const detail::ModelEntry* selected = detail::model_registry().find(s.model.name());
+  if (!selected)
+    throw_invalid(keys("model") + " must be one of " + detail::model_registry().listed() + ", got '" +
+                  s.model.name() + "'");
+  detail::check_parameters(selected->parameters, s.model_parameters, keys("model_parameters"),
+                           "model " + selected->name);
 }
 
 void validate(const OptimizerSettings& s) { detail::validate_optimizer(s, KeyPaths{}); }

@@ -9,6 +9,7 @@
 
 #include <map>
 #include <optional>
+#include <ostream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -27,30 +28,45 @@ class ScenarioError : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
-/// The path methods a scenario names: the paper's, the compression-spring baseline, none,
-/// the adaptive correction (issue 12).
-enum class Method { hyperelliptic, baseline, none, adaptive };
+/// A path method as scenario files, profiles and the CLI name it: a registered obstacle
+/// model's method name (the paper's, the compression-spring "baseline", none, adaptive, and
+/// any plug-in's). The built-ins have constants (Method::hyperelliptic).
+class Method {
+ public:
+  explicit Method(std::string name) : name_(std::move(name)) {}
+  static const Method hyperelliptic, baseline, none, adaptive;
+  const std::string& name() const { return name_; }
+  friend bool operator==(const Method& a, const Method& b) { return a.name_ == b.name_; }
+  friend bool operator!=(const Method& a, const Method& b) { return a.name_ != b.name_; }
+  friend std::ostream& operator<<(std::ostream& os, const Method& m) { return os << m.name_; }
 
-/// One row per method, the one place a method is described (scenario.cpp): adding a method
-/// is its enum value and its row; the loaders' choice lists, the names and the models follow.
+ private:
+  std::string name_;
+};
+inline const Method Method::hyperelliptic{"hyperelliptic"};
+inline const Method Method::baseline{"baseline"};
+inline const Method Method::none{"none"};
+inline const Method Method::adaptive{"adaptive"};
+
+/// One row per method, derived from the obstacle-model registry (the one place a model is
+/// described): the loaders' choice lists, the names and the models follow from it.
 struct MethodInfo {
   Method method;
-  const char* name;                   ///< as scenario files, profiles and the CLI write it
-  ObstacleModel model;                ///< the optimiser's obstacle model
+  std::string model;                  ///< the optimiser's obstacle model (OptimizerSettings::model)
   std::vector<std::string> sections;  ///< the `method:` coefficient sections a profile for it may give
+  std::vector<std::string> parameters;  ///< a plug-in's own coefficients (its section is named after the model)
 };
-/// Every method, in the order messages list them.
-const std::vector<MethodInfo>& method_table();
+/// Every method, in the order messages list them (the registry's).
+std::vector<MethodInfo> method_table();
 /// The methods' names, in method_table() order.
-const std::vector<std::string>& method_names();
-/// The row of `m`.
-const MethodInfo& method_info(Method m);
-const char* method_name(Method m);
+std::vector<std::string> method_names();
+/// The row of `m`; ScenarioError listing the names for an unknown one.
+MethodInfo method_info(const Method& m);
+inline const std::string& method_name(const Method& m) { return m.name(); }
 /// A method_names() entry to its Method; throws ScenarioError listing the names otherwise.
 Method parse_method(const std::string& name);
-/// hyperelliptic → ObstacleModel::hyperelliptic, baseline → compression_spring, none → none,
-/// adaptive → adaptive.
-ObstacleModel obstacle_model(Method m);
+/// The obstacle model of `m`: hyperelliptic → hyperelliptic, baseline → compression_spring, ...
+ModelChoice obstacle_model(const Method& m);
 
 /// The outcome the scenario's author claims for one method (asserted by the tests).
 struct Expected {
@@ -105,6 +121,9 @@ struct Scenario {
   /// see waypoints()); scene.optimizer.model is the default method's model.
   Scene scene;
   Method method = Method::hyperelliptic;  ///< method.default
+  /// A plug-in model's own coefficients (its `method.<model>` section), by model name;
+  /// build_scene() gives the selected model's as OptimizerSettings::model_parameters.
+  std::map<std::string, std::map<std::string, double>> model_parameters;
   std::string profile_file;  ///< method.profile's absolute path, or the CLI's --profile ("" if none)
   std::optional<PathPlannerSpec> planner;
   std::vector<MapSource> obstacle_maps;   ///< sources of scene.obstacles.grids
@@ -123,14 +142,14 @@ struct Scenario {
   PoseMatrix se2_path() const;
   /// The complete Scene for `method`, with the planner's waypoints and, with `quick`, the quick
   /// overrides applied; validated (a ScenarioError "<file>: scene: ..." when Scene::validate fails).
-  Scene build_scene(Method method, bool quick = false) const { return build_scene(method, quick, waypoints()); }
+  Scene build_scene(const Method& method, bool quick = false) const { return build_scene(method, quick, waypoints()); }
   Scene build_scene(bool quick = false) const { return build_scene(method, quick); }
   /// The same with given waypoints (e.g. a cached waypoints() result).
-  Scene build_scene(Method method, bool quick, const RowMatrixX2d& waypoints) const {
+  Scene build_scene(const Method& method, bool quick, const RowMatrixX2d& waypoints) const {
     return build_scene(method, quick, waypoints, false);
   }
   /// The same with, when `realistic`, the realistic overrides applied (issue 17).
-  Scene build_scene(Method method, bool quick, const RowMatrixX2d& waypoints, bool realistic) const;
+  Scene build_scene(const Method& method, bool quick, const RowMatrixX2d& waypoints, bool realistic) const;
 };
 
 /// Reads and validates a scenario file (maps relative to it). Throws ScenarioError.

@@ -16,6 +16,7 @@
 
 #include "hyperspring/method/adaptive_settings.hpp"
 #include "hyperspring/method/hyperelliptic_potential.hpp"
+#include "hyperspring/named_choice.hpp"
 #include "hyperspring/types.hpp"
 
 namespace hyperspring {
@@ -27,6 +28,12 @@ enum class ObstacleModel {
   none,                ///< springs only (the preplanned path, smoothed)
   adaptive,            ///< issue 12: adapted coefficients, self-check, escalation (AdaptiveSettings)
 };
+
+/// The registered name of a built-in model ("hyperelliptic"); std::invalid_argument otherwise.
+const char* choice_name(ObstacleModel model);
+/// The obstacle model a settings object selects (obstacle_model_names()): one selector,
+/// from an ObstacleModel value or a registered name (a plug-in has a name only).
+using ModelChoice = NamedChoice<ObstacleModel>;
 
 /// "30 pathway points, 30 iterations per pathway point" read two ways.
 enum class IterationOrder {
@@ -41,7 +48,7 @@ struct OptimizerSettings {
   double k = 3.0;              ///< spring constant k_i (Eq. 6), > 0. Non-dimensional: U = ½k(l − l0)² [m²]
   int iterations = 30;         ///< Newton iterations per pathway point (Sec. IV-A), in [1, kMaxOptimizerIterations]
   IterationOrder order = IterationOrder::sweep_major;
-  ObstacleModel model = ObstacleModel::hyperelliptic;
+  ModelChoice model = ObstacleModel::hyperelliptic;  ///< the obstacle model, by registered name
   /// Levenberg term added to the 2×2 spring Hessian, relative to k (λ = levenberg·k), > 0.
   double levenberg = 1e-3;
   double max_step = 0.05;      ///< bound on |ΔP| of one update [m], > 0
@@ -52,11 +59,9 @@ struct OptimizerSettings {
   /// (non-dimensional: push = k_c(r0 − r) [m]) ≥ 0.
   double baseline_radius = 0.6;
   double baseline_k = 0.05;
-  /// Selects a registered obstacle model by name (obstacle_model_names()); when set it
-  /// overrides `model`. A plug-in model without an enum value is reachable only this way.
-  std::string model_name;
-  /// Coefficients of a plug-in model, by name; each model lists the names it accepts and
-  /// validates their values. The built-in models take none (their fields are above).
+  /// Coefficients of a plug-in model, by name: the parameters its registry entry declares
+  /// (name, default, range), checked by validate(). The built-in models take none: their
+  /// coefficients are the typed fields (baseline_*, adaptive, the potential's).
   std::map<std::string, double> model_parameters;
   /// The `adaptive` method's settings (read by it only; docs/method.md).
   AdaptiveSettings adaptive;
@@ -122,9 +127,9 @@ std::vector<std::string> obstacle_model_names();
 /// The registry name of an enum value ("hyperelliptic" for ObstacleModel::hyperelliptic).
 const char* obstacle_model_name(ObstacleModel model);
 /// The enum value of a registered name; throws std::invalid_argument listing the names,
-/// or naming the model when it is a plug-in without an enum value (select it by model_name).
+/// or naming the model when it is a plug-in without an enum value (select it by name).
 ObstacleModel obstacle_model_from_name(const std::string& name);
-/// The registry name of the model `settings` select: model_name if set, else model's name.
+/// The registry name of the model `settings` select (settings.model.name()).
 std::string selected_model_name(const OptimizerSettings& settings);
 
 }  // namespace hyperspring
