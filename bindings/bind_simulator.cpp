@@ -10,6 +10,9 @@
 #include "hyperspring/sim/laser_scan.hpp"
 #include "hyperspring/sim/scene.hpp"
 #include "hyperspring/sim/simulator.hpp"
+#include "method/model_registry.hpp"
+#include "named_choice.hpp"
+#include "sim/localizer_registry.hpp"
 
 namespace hyperspring::bindings {
 
@@ -114,6 +117,11 @@ void bind_object_and_robot(py::module_& m) {
       });
 }
 
+py::object localizer_value(const LocalizationSettings& l) { return choice_value(l.model, detail::localizer_registry()); }
+void set_localizer(LocalizationSettings& l, const py::object& v) {
+  l.model = choice_from<LocalizationModel>(v, detail::localizer_registry(), "localization.model");
+}
+
 void bind_sensor_and_control_settings(py::module_& m) {
   // Deliberately parallel (binding boilerplate, one field per line): every settings struct is bound
   // the same way -- keyword init from the struct's defaults, one HS_RW per field, a fields repr --
@@ -145,7 +153,8 @@ range_max [m] > range_min; noise_std [m] >= 0 (Gaussian); dropout_probability in
       .def(py::init([](const py::kwargs& kw) { return from_kwargs<LocalizationSettings>(kw, "LocalizationSettings"); }))
       .HS_RW(LocalizationSettings, drift_xy, "sigma for x and y [m/sqrt(m)], >= 0")
       .HS_RW(LocalizationSettings, drift_theta, "sigma for theta [rad/sqrt(m)], >= 0")
-      .HS_RW(LocalizationSettings, model, "LocalizationModel (default map_correction)")
+      .def_property("model", &localizer_value, &set_localizer,
+                    "the localiser: a LocalizationModel, or a registered name (str) for a plug-in (default map_correction)")
       .HS_RW(LocalizationSettings, correction_rate, "map registrations per second and robot [Hz], > 0, <= control_rate")
       .HS_RW(LocalizationSettings, correction_beam_stride, "registration scan uses every k-th beam, >= 1")
       .HS_RW(LocalizationSettings, correction_min_points, "fewer matched returns: odometry kept, >= 3")
@@ -252,8 +261,11 @@ seed : int
       .HS_RW(Scene, potential, "PotentialParams")
       .HS_RW(Scene, optimizer, "OptimizerSettings (model chooses the method)")
       .def_property(
-          "method", [](const Scene& s) { return s.optimizer.model; },
-          [](Scene& s, ObstacleModel model) { s.optimizer.model = model; }, "alias of optimizer.model")
+          "method", [](const Scene& s) { return choice_value(s.optimizer.model, detail::model_registry()); },
+          [](Scene& s, const py::object& v) {
+            s.optimizer.model = choice_from<ObstacleModel>(v, detail::model_registry(), "model");
+          },
+          "alias of optimizer.model")
       .HS_RW(Scene, laser, "LaserSettings")
       .HS_RW(Scene, localization, "LocalizationSettings")
       .HS_RW(Scene, controller, "ControllerSettings")

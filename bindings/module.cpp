@@ -23,4 +23,5 @@ PYBIND11_MODULE(_core, m) {
   hyperspring::bindings::bind_io(m);
   hyperspring::bindings::bind_se2(m);
   hyperspring::bindings::bind_faults(m);
+  hyperspring::bindings::bind_registry(m);
 }

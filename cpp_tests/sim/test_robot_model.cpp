@@ -17,7 +17,7 @@ TEST(RobotModel, RegistryKnowsOmniAndNamesTheKnownOnes) {
   EXPECT_STREQ(omni->name(), "omni");
   EXPECT_EQ(omni->footprint().radius, scene.robot.radius);
   EXPECT_EQ(omni->footprint().mass, scene.robot.mass);
-  EXPECT_INVALID(hd::make_robot_model(scene, "tank"), "known: omni");
+  EXPECT_INVALID(hd::make_robot_model(scene, "tank"), "robots.drive must be one of omni, differential_offset, got 'tank'");
 }
 
 TEST(RobotModel, OmniLimitsSpeedAndAccelerationJointly) {

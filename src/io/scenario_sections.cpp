@@ -6,6 +6,8 @@
 #include <functional>
 
 #include "io/scenario_parts.hpp"
+#include "sim/localizer_registry.hpp"
+#include "sim/robot_model.hpp"
 
 namespace hyperspring::io::detail {
 
@@ -68,9 +70,9 @@ void read_robot(const Reader& r, const YAML::Node& v, const std::string& path, R
   static const std::vector<Field<RobotSpec>> fields = {
       HS_NUM(RobotSpec, radius), HS_NUM(RobotSpec, mass), HS_NUM(RobotSpec, max_speed),
       HS_NUM(RobotSpec, max_acceleration),
-      // robots.drive: the robot model (issue 16); robots.differential: its parameters.
+      // robots.drive: a registered robot model (sim/robot_model.hpp); robots.differential: its parameters.
       {"drive", [](const Reader& r, const YAML::Node& v, const std::string& p, RobotSpec* o) {
-         o->drive = r.choice(v, p, {"omni", "differential_offset"});
+         o->drive = r.choice(v, p, hyperspring::detail::robot_model_names());
        }},
       {"differential", [](const Reader& r, const YAML::Node& v, const std::string& p, RobotSpec* o) {
          read_differential(r, v, p, &o->differential);
@@ -85,9 +87,7 @@ void read_localization(const Reader& r, const YAML::Node& v, const std::string& 
       // issue 17: map correction (ranges: Scene::validate)
       {"model",
        [](const Reader& r, const YAML::Node& v, const std::string& p, L* o) {
-         o->model = r.choice(v, p, {"map_correction", "open_loop_drift"}) == "map_correction"
-                        ? LocalizationModel::map_correction
-                        : LocalizationModel::open_loop_drift;
+         o->model = r.choice(v, p, hyperspring::detail::localizer_registry().names());
        }},
       HS_NUM(L, correction_rate), HS_INT(L, correction_beam_stride), HS_INT(L, correction_min_points),
       HS_NUM(L, correction_max_distance), HS_NUM(L, correction_min_inlier_fraction)};

@@ -1,6 +1,8 @@
 // The localisation seam and its open-loop model (localizer.hpp).
 #include "sim/localizer.hpp"
 
+#include "sim/localizer_registry.hpp"
+
 namespace hyperspring::detail {
 
 namespace {
@@ -38,9 +40,11 @@ std::unique_ptr<Localizer> make_open_loop_localizer(const Scene& scene) {
 
 std::unique_ptr<Localizer> make_localizer(const Scene& scene) {
   const LocalizationSettings& l = scene.localization;
+  const LocalizerEntry& entry = selected_localizer(l);
+  if (entry.make) return entry.make(scene);  // a plug-in
   // With both σ zero the odometry is exact: there is nothing to correct, and no scan is drawn.
   const bool exact = l.drift_xy == 0.0 && l.drift_theta == 0.0;
-  if (l.model == LocalizationModel::map_correction && !exact) return make_map_correction_localizer(scene);
+  if (entry.id == LocalizationModel::map_correction && !exact) return make_map_correction_localizer(scene);
   return make_open_loop_localizer(scene);
 }
 

@@ -1,11 +1,13 @@
-// Private: the localisation seam (issue 17). A Localizer owns how each robot's
+// Private: the localisation seam. A Localizer owns how each robot's
 // believed pose comes about. The simulator asks it for believed poses, tells it how
 // far each robot travelled after every control period, and offers it a chance to
 // correct itself at every control step (the model decides its own rate).
 //   open_loop_drift  today's odometry: believed = true + OdometryDrift error
 //   map_correction   the same odometry, registered against the prior map from the
 //                    robot's own scan (map_matcher.hpp) at localization.correction_rate
-// A new model is one class derived from Localizer and one case in make_localizer().
+// A new model is one class derived from Localizer and one registration line,
+// register_localizer({name, {}, parameters, doc, &make}) (localizer_registry.hpp),
+// in its own file.
 #pragma once
 
 #include <array>

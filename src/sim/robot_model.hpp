@@ -4,11 +4,11 @@
 // per physics step, and knows the robot's footprint (the adapter builds the body
 // from it, the clearance monitor checks it against the truth).
 //
-// A new model (issue 16: differential drive with the support ahead of the axle)
-// is one new file src/sim/<name>_robot.cpp with a class derived from RobotModel
-// and one line in the registry in robot_model.cpp. The omnidirectional disc
-// (omni_disc_robot.cpp, "omni") is the default; differential_offset_robot.cpp is
-// the paper's off-axle differential drive.
+// A new model is one file with a class derived from RobotModel and one registration
+// line (RobotModelEntry below): in the list in robot_model.cpp for a built-in, a
+// namespace-scope register_robot_model(...) in its own file for a plug-in. The
+// omnidirectional disc (omni_disc_robot.cpp, "omni") is the default;
+// differential_offset_robot.cpp is the paper's off-axle differential drive.
 #pragma once
 
 #include <array>
@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "common/registry.hpp"
 #include "hyperspring/sim/scene.hpp"
 #include "hyperspring/types.hpp"
 #include "sim/robot_world.hpp"
@@ -54,6 +55,18 @@ class RobotModel {
   /// [ω_R1, ω_L1, ω_R2, ω_L2] wheel speeds [rad/s] for differential_offset.
   virtual std::vector<double> actuators() const { return {}; }
 };
+
+/// A registered robot model (common/registry.hpp).
+struct RobotModelEntry {
+  std::string name;                       ///< RobotSpec::drive, e.g. "omni"
+  std::vector<ParameterSpec> parameters;  ///< declared for listing; a built-in's are RobotSpec fields
+  std::string doc;                        ///< one line
+  std::unique_ptr<RobotModel> (*make)(const Scene&);
+  void (*validate)(const RobotSpec&);  // its own parameters; std::invalid_argument naming them
+};
+const Registry<RobotModelEntry>& robot_model_registry();
+/// Adds a plug-in model; std::invalid_argument for a taken name or a missing function.
+const RobotModelEntry& register_robot_model(RobotModelEntry entry);
 
 /// The model named `drive` for the scene's robots (RobotSpec::drive); std::invalid_argument
 /// naming the known models for an unknown name.

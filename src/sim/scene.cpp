@@ -13,6 +13,7 @@
 #include "common/validation.hpp"
 #include "method/settings_validation.hpp"
 #include "sim/scene_validation.hpp"
+#include "sim/localizer_registry.hpp"
 #include "sim/robot_model.hpp"
 #include "sim/sim_geometry.hpp"
 
@@ -105,9 +106,7 @@ void validate_pose_free(const std::string& name, const Scene& s, const Pose2& po
 // The localisation model (map correction) and formation control settings.
 void validate_localization_and_formation(const Scene& scene) {
   const LocalizationSettings& l = scene.localization;
-  if (l.model != LocalizationModel::open_loop_drift && l.model != LocalizationModel::map_correction)
-    throw_invalid("localization.model must be open_loop_drift or map_correction, got " +
-                  std::to_string(static_cast<int>(l.model)));
+  detail::selected_localizer(l);  // a registered name
   positive("localization.correction_rate", l.correction_rate);
   if (l.correction_rate > scene.controller.control_rate)
     throw_invalid("localization.correction_rate must be <= controller.control_rate, got " +

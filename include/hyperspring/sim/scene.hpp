@@ -17,6 +17,7 @@
 #include "hyperspring/planning/occupancy_grid.hpp"
 #include "hyperspring/geometry/path_utils.hpp"
 #include "hyperspring/method/spring_path_optimizer.hpp"
+#include "hyperspring/named_choice.hpp"
 #include "hyperspring/formation.hpp"
 #include "hyperspring/types.hpp"
 
@@ -101,11 +102,16 @@ enum class LocalizationModel {
   map_correction,   ///< odometry corrected by scan-to-prior-map registration at `correction_rate`
 };
 
+/// The registered name of a built-in localiser ("map_correction"); std::invalid_argument otherwise.
+const char* choice_name(LocalizationModel model);
+/// The localiser a scene selects, by registered name (a plug-in has a name only).
+using LocalizerChoice = NamedChoice<LocalizationModel>;
+
 struct LocalizationSettings {
   double drift_xy = 0.0;     ///< σ for x and y [m/sqrt(m)], ≥ 0
   double drift_theta = 0.0;  ///< σ for θ [rad/sqrt(m)], ≥ 0
   // ---- issue 17: map correction (skipped while both σ are 0: the odometry is exact) ----
-  LocalizationModel model = LocalizationModel::map_correction;
+  LocalizerChoice model = LocalizationModel::map_correction;  ///< the localiser, by registered name
   double correction_rate = 5.0;      ///< scan-to-map registrations per second and robot [Hz], > 0, ≤ control_rate
   int correction_beam_stride = 4;    ///< the registration scan uses every k-th laser beam, ≥ 1
   int correction_min_points = 30;    ///< fewer matched returns: keep the odometry estimate (rejected), ≥ 3
