@@ -19,3 +19,18 @@ hyperspring_warnings(result_fingerprint)
 add_executable(optimize_timer optimize_timer.cpp)
 target_link_libraries(optimize_timer PRIVATE hyperspring_private)
 hyperspring_warnings(optimize_timer)
+
+# The pinned determinism test: result_fingerprint's last line against its golden value in
+# tests/golden/fingerprints.txt. The value is pinned for the Release build without
+# sanitizers (another optimisation level or instrumentation may round differently).
+if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT HYPERSPRING_SANITIZE)
+  add_test(NAME PinnedResultFingerprint
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:result_fingerprint>
+                   -DGOLDEN=${PROJECT_SOURCE_DIR}/tests/golden/fingerprints.txt -DKEY=result_fingerprint
+                   -P ${PROJECT_SOURCE_DIR}/cmake/check_fingerprint.cmake)
+else()
+  add_test(NAME PinnedResultFingerprint
+           COMMAND ${CMAKE_COMMAND} -E echo
+                   "SKIPPED: the golden fingerprint is pinned for the Release build without sanitizers")
+  set_tests_properties(PinnedResultFingerprint PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
+endif()
