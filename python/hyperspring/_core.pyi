@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AdaptiveAttempt', 'AdaptiveCandidate', 'AdaptiveSettings', 'BoxObstacle', 'CertificateResult', 'CertificateSettings', 'Circle', 'ControllerSettings', 'ConvexPolygon', 'DifferentialDriveSpec', 'EventKind', 'FaultKind', 'FaultSpec', 'FeasibilityResult', 'FormationCertificateResult', 'FormationControl', 'HeadingRule', 'HyperellipticPotential', 'IterationOrder', 'LaserScan', 'LaserSettings', 'LocalizationModel', 'LocalizationSettings', 'MAX_MAP_PIXELS', 'MapFileNotFoundError', 'NetRepulsion', 'NoPathError', 'Normalization', 'ObjectSpec', 'ObstacleModel', 'ObstacleSet', 'Obstacles', 'OccupancyGrid', 'OdometryDrift', 'OptimizerResult', 'OptimizerSettings', 'PlannerResult', 'PlannerSettings', 'PotentialParams', 'PreplannedPath', 'ProfileFile', 'ReplanRecord', 'RobotSpec', 'SafetyMode', 'SafetyRecord', 'SafetySettings', 'ScenarioError', 'ScenarioFile', 'Scene', 'Se2PlanResult', 'Se2PlannerSettings', 'Se2System', 'SimulationEvent', 'SimulationResult', 'SimulationSettings', 'SimulationState', 'Simulator', 'SpringPathOptimizer', 'Workspace', 'add_walls', 'arc_length', 'boundary_points', 'certify_formation', 'certify_path', 'feasibility_settings', 'feasibility_witness', 'grid_from_ros_data', 'inflate', 'load_profile_file', 'load_ros_map', 'load_scenario_file', 'make_box', 'map_image_path', 'map_image_to_grid', 'map_metadata', 'map_pixel_values', 'merge_occupied_boxes', 'merge_occupied_cells', 'obstacle_model_names', 'occupied_boundary_points', 'optimize_batch', 'parse_profile_text', 'parse_scenario_text', 'path_headings', 'plan_path', 'plan_se2', 'polygon_signed_distance', 'rasterize', 'rasterize_obstacles', 'read_pgm', 'rectangle_circle_clearance', 'rectangle_point_clearance', 'rectangle_polygon_clearance', 'resample_polyline', 'run_batch', 'scenario_with_profile', 'se2_path_clearance', 'se2_planner_available', 'se2_settings_for', 'se2_system_clearance', 'se2_system_for', 'segment_free', 'simulate', 'to_obstacles', 'unwrap_angles']
+__all__: list[str] = ['AdaptiveAttempt', 'AdaptiveCandidate', 'AdaptiveSettings', 'BoxObstacle', 'CertificateResult', 'CertificateSettings', 'Circle', 'ControllerSettings', 'ConvexPolygon', 'DifferentialDriveSpec', 'EventKind', 'FaultKind', 'FaultSpec', 'FeasibilityResult', 'FormationCertificateResult', 'FormationControl', 'HeadingRule', 'HyperellipticPotential', 'IterationOrder', 'LaserScan', 'LaserSettings', 'LocalizationModel', 'LocalizationSettings', 'MAX_MAP_PIXELS', 'MapFileNotFoundError', 'NetRepulsion', 'NoPathError', 'Normalization', 'ObjectSpec', 'ObstacleModel', 'ObstacleSet', 'Obstacles', 'OccupancyGrid', 'OdometryDrift', 'OptimizerResult', 'OptimizerSettings', 'PlannerResult', 'PlannerSettings', 'PotentialParams', 'PreplannedPath', 'ProfileFile', 'ReplanRecord', 'RobotSpec', 'SafetyMode', 'SafetyRecord', 'SafetySettings', 'ScenarioError', 'ScenarioFile', 'Scene', 'Se2PlanResult', 'Se2PlannerSettings', 'Se2System', 'SimulationEvent', 'SimulationResult', 'SimulationSettings', 'SimulationState', 'Simulator', 'SpringPathOptimizer', 'Workspace', 'add_walls', 'arc_length', 'boundary_points', 'certify_formation', 'certify_path', 'feasibility_settings', 'feasibility_witness', 'grid_from_ros_data', 'inflate', 'load_profile_file', 'load_ros_map', 'load_scenario_file', 'make_box', 'map_image_path', 'map_image_to_grid', 'map_metadata', 'map_pixel_values', 'merge_occupied_boxes', 'merge_occupied_cells', 'obstacle_model_names', 'occupied_boundary_points', 'optimize_batch', 'parse_profile_text', 'parse_scenario_text', 'path_headings', 'plan_path', 'plan_se2', 'polygon_signed_distance', 'rasterize', 'rasterize_obstacles', 'read_pgm', 'rectangle_circle_clearance', 'rectangle_point_clearance', 'rectangle_polygon_clearance', 'registered', 'resample_polyline', 'run_batch', 'scenario_with_profile', 'se2_path_clearance', 'se2_planner_available', 'se2_settings_for', 'se2_system_clearance', 'se2_system_for', 'segment_free', 'simulate', 'to_obstacles', 'unwrap_angles']
 class Normalization:
     """
     How the summed push of the obstacle points is normalised.
@@ -1053,7 +1053,6 @@ class OptimizerSettings:
     baseline_radius, baseline_k : float
         The baseline's influence radius r0 [m] > 0 and spring constant k_c >= 0 (push = k_c (r0 - r) [m]).
     """
-    model: ObstacleModel
     order: IterationOrder
     def __init__(self, **kwargs) -> None:
         ...
@@ -1110,12 +1109,20 @@ class OptimizerSettings:
     def max_step(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def model(self) -> typing.Any:
+        """
+        the obstacle model: an ObstacleModel, or a registered name (str) for a plug-in
+        """
+    @model.setter
+    def model(self, arg1: typing.Any) -> None:
+        ...
+    @property
     def model_name(self) -> str:
         """
-        a registered obstacle model by name (obstacle_model_names()); overrides `model` when set
+        the same selector as `model`, by registered name (obstacle_model_names())
         """
     @model_name.setter
-    def model_name(self, arg0: str) -> None:
+    def model_name(self, arg1: str) -> None:
         ...
     @property
     def model_parameters(self) -> dict[str, float]:
@@ -1978,12 +1985,12 @@ class LocalizationSettings:
     def drift_xy(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def model(self) -> LocalizationModel:
+    def model(self) -> typing.Any:
         """
-        LocalizationModel (default map_correction)
+        the localiser: a LocalizationModel, or a registered name (str) for a plug-in (default map_correction)
         """
     @model.setter
-    def model(self, arg0: LocalizationModel) -> None:
+    def model(self, arg1: typing.Any) -> None:
         ...
 class ControllerSettings:
     """
@@ -2293,12 +2300,12 @@ class Scene:
     def localization(self, arg0: LocalizationSettings) -> None:
         ...
     @property
-    def method(self) -> ObstacleModel:
+    def method(self) -> typing.Any:
         """
         alias of optimizer.model
         """
     @method.setter
-    def method(self, arg1: ObstacleModel) -> None:
+    def method(self, arg1: typing.Any) -> None:
         ...
     @property
     def object(self) -> ObjectSpec:
@@ -4093,6 +4100,17 @@ def rectangle_polygon_clearance(pose: numpy.typing.ArrayLike, length: typing.Sup
     -------
     float
         Distance when apart, minus the separating-axis penetration depth when overlapping [m].
+    """
+def registered(kind: str) -> list:
+    """
+    The registered entries of one C++ extension point, in registration order.
+    
+    kind : {"obstacle_model", "robot_model", "localizer"}
+    
+    Each entry is a dict: name, doc, parameters (a list of dicts: name, default, min, max,
+    unit, doc); obstacle models add method (the scenario-file name, e.g. "baseline"),
+    sections (the typed coefficient sections of a scenario's method:) and builtin; localisers
+    add builtin. Raises ValueError for another kind.
     """
 def resample_polyline(polyline: numpy.typing.ArrayLike, count: typing.SupportsInt | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
     """

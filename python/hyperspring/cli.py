@@ -289,7 +289,7 @@ def write_run_figures(out: Path, scenario: "Scenario", result: "ResultLike", met
     status = _status(result)
     plotting.plot_trajectory(ax, scenario, result.object_true, method=method, clearance=result.clearance,
                              planned=result.preplanned.object_poses, collisions=_collision_points(result),
-                             title=f"{scenario.name}, {plotting.METHOD_STYLE[method]['label']}\n"
+                             title=f"{scenario.name}, {plotting.method_style(method)['label']}\n"
                                    f"{status}; min clearance {result.min_clearance:+.3f} m")
     files.append(plotting._save(fig, out / f"trajectory_{method}.png"))
     files.append(plotting.plot_time_series(out / f"time_series_{method}.png", {method: _series(result)},

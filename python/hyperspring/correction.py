@@ -1,4 +1,4 @@
-"""``correct_path``: one path correction by any method, by name (issue 12).
+"""``correct_path``: one path correction by any method, by name.
 
 A thin front to :class:`SpringPathOptimizer`: the method picks the obstacle model
 (``adaptive`` adds the self-check and escalation; its report is in the result's
@@ -10,9 +10,8 @@ from . import _core
 
 __all__ = ["correct_path", "CORRECTION_METHODS"]
 
-# Scenario-file method names and the obstacle models they select.
-CORRECTION_METHODS = {"hyperelliptic": "hyperelliptic", "baseline": "compression_spring", "none": "none",
-                      "adaptive": "adaptive"}
+#: Scenario-file method names and the obstacle models they select (from the registry).
+CORRECTION_METHODS = {e["method"]: e["name"] for e in _core.registered("obstacle_model")}
 
 
 def _copy_settings(settings):
@@ -24,18 +23,20 @@ def _copy_settings(settings):
 def correct_path(potential, P, theta, points, method: str = "adaptive", settings: Optional["_core.OptimizerSettings"] = None,
                  rest_lengths_p=None, rest_lengths_q=None) -> "_core.OptimizerResult":
     """Correct robot 1's pathway points ``P`` (N, 2) [m] and headings ``theta`` (N,) [rad] against
-    sensed obstacle ``points`` (M, 2) [m] with ``method`` (hyperelliptic, baseline, none, adaptive,
-    or any name in ``obstacle_model_names()``), using ``settings`` (an ``OptimizerSettings``; its
+    sensed obstacle ``points`` (M, 2) [m] with ``method`` (a scenario method name, e.g. hyperelliptic,
+    baseline, none, adaptive, or any name in ``obstacle_model_names()``), using ``settings`` (an ``OptimizerSettings``; its
     model is replaced by ``method``; not modified). Returns the ``OptimizerResult``: ``object_poses``,
     ``P``, ``Q``, ``theta`` and, for ``adaptive``, what it tried (``attempts``: kind, coefficients,
     clearance, certified, seconds; ``certified_attempt``; ``returned_attempt``).
 
     Raises ValueError for an unknown method or bad input (named by the optimiser).
     """
-    names = _core.obstacle_model_names()
-    model = CORRECTION_METHODS.get(method, method)
-    if model not in names:
-        raise ValueError(f"method must be one of {', '.join(list(CORRECTION_METHODS) + [n for n in names if n not in CORRECTION_METHODS.values()])}, got {method!r}")
+    entries = _core.registered("obstacle_model")
+    by_method = {e["method"]: e["name"] for e in entries}
+    model = by_method.get(method, method)
+    if model not in {e["name"] for e in entries}:
+        names = list(by_method) + [e["name"] for e in entries if e["name"] not in by_method]
+        raise ValueError(f"method must be one of {', '.join(names)}, got {method!r}")
     s = _copy_settings(settings) if settings is not None else _core.OptimizerSettings()
     s.model_name = model
     return _core.SpringPathOptimizer(potential, s).optimize(P, theta, points, rest_lengths_p=rest_lengths_p,

@@ -74,13 +74,15 @@ def points_within_range(points: "ArrayLike", robots: "ArrayLike", rng: float) ->
 
 
 def optimize_scenario(sc: Scenario, method: Optional[str] = None, points: Optional["ArrayLike"] = None,
-                      spacing: float = 0.02, object_poses: Optional["ArrayLike"] = None) -> OptimizeOutcome:
+                      spacing: float = 0.02, object_poses: Optional["ArrayLike"] = None,
+                      settings: Optional[_core.OptimizerSettings] = None) -> OptimizeOutcome:
     """Optimise the scenario's preplanned path once and certify it (no physics).
 
     Parameters
     ----------
     sc : Scenario
-    method : {"hyperelliptic", "baseline", "none", "adaptive"}, optional
+    method : str, optional
+        A scenario method name (``registry.methods()``: hyperelliptic, baseline, none, adaptive, ...).
         The obstacle model; default: the scenario's ``method.default``.
     points : array_like, shape (M, 2), optional
         Obstacle points [m], world frame. Default: the true obstacles' boundaries (and the
@@ -91,6 +93,8 @@ def optimize_scenario(sc: Scenario, method: Optional[str] = None, points: Option
     object_poses : array_like, shape (N, 3), optional
         Another path to optimise instead of the scenario's preplanned one: object centre poses
         (x [m], y [m], theta [rad]), e.g. a recorded nav_msgs/Path (``hyperspring optimize --bag``).
+    settings : OptimizerSettings, optional
+        Instead of the scenario's for ``method`` (an evaluation plug-in's configured settings).
 
     Returns
     -------
@@ -103,7 +107,7 @@ def optimize_scenario(sc: Scenario, method: Optional[str] = None, points: Option
         pts = points_within_range(sampled, np.vstack([np.asarray(pre.P), np.asarray(pre.Q)]), sc.laser["range_max"])
     else:
         pts = np.ascontiguousarray(np.asarray(points, dtype=np.float64).reshape(-1, 2))
-    opt = _core.SpringPathOptimizer(sc.potential_object(), sc.optimizer_settings(m))
+    opt = _core.SpringPathOptimizer(sc.potential_object(), settings if settings is not None else sc.optimizer_settings(m))
     res = opt.optimize(np.ascontiguousarray(pre.P), np.ascontiguousarray(pre.theta), pts)
     truth = _truth(sc)
     L, H = sc.object["length"], sc.object["width"]

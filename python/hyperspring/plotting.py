@@ -10,7 +10,7 @@ Lengths in metres, time in seconds.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Iterable, List, Mapping, Optional, Sequence, Tuple, Union
+from typing import TYPE_CHECKING, Any, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple, Union
 
 import matplotlib
 
@@ -35,6 +35,8 @@ PathLike = Union[str, Path]
 #: a figure's scene: a Scenario (its C++ Scene is drawn) or a hyperspring.Scene
 SceneLike = Union["Scenario", "Scene"]
 
+#: The figures' colours and labels of the built-in methods; any other registered method gets
+#: one from method_style() (so a method never lacks a style).
 METHOD_STYLE = {
     "none": {"color": "tab:red", "label": "preplanned path (no avoidance)"},
     "baseline": {"color": "tab:orange", "label": "baseline (compression springs)"},
@@ -42,8 +44,25 @@ METHOD_STYLE = {
     "adaptive": {"color": "tab:green", "label": "adaptive (sensed coefficients, certified, escalating)"},
 }
 
+_PALETTE = ("tab:purple", "tab:brown", "tab:pink", "tab:olive", "tab:cyan", "tab:gray")
+
+
+def method_style(method: str) -> Dict[str, Any]:
+    """The colour and label of ``method``: METHOD_STYLE's, else one derived from the registry
+    (a palette colour by registration order, the entry's doc in the label)."""
+    if method in METHOD_STYLE:
+        return METHOD_STYLE[method]
+    from .registry import EVALUATION_METHODS
+
+    names = EVALUATION_METHODS.names()
+    if method not in names:
+        return {"color": None, "label": method}
+    doc = EVALUATION_METHODS.get(method).doc
+    return {"color": _PALETTE[names.index(method) % len(_PALETTE)], "label": f"{method} ({doc})" if doc else method}
+
+
 __all__ = [
-    "METHOD_STYLE", "side_by_side", "rectangle_corners", "set_polygons", "side_legend", "plot_hyperellipses",
+    "METHOD_STYLE", "method_style", "side_by_side", "rectangle_corners", "set_polygons", "side_legend", "plot_hyperellipses",
     "plot_repulsion", "plot_trajectory", "plot_time_series", "draw_obstacles", "animate_run",
 ]
 
@@ -261,7 +280,7 @@ def plot_trajectory(ax: "Axes", scenario: SceneLike, object_poses: np.ndarray, *
     collisions : (K, 2) float64, optional
         Contact points to mark with crosses [m].
     """
-    style = METHOD_STYLE.get(method, {"color": "tab:green", "label": method})
+    style = method_style(method)
     scene = _scene(scenario)
     draw_obstacles(ax, scene)
     poses = np.asarray(object_poses, dtype=float)
@@ -302,7 +321,7 @@ def plot_time_series(path: PathLike, series: Mapping[str, Mapping[str, np.ndarra
     """
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 3.8))
     for m, s in series.items():
-        st = METHOD_STYLE.get(m, {"color": None, "label": m})
+        st = method_style(m)
         clr = np.asarray(s["clearance"], dtype=float)
         a1.plot(s["t"], np.minimum(clr, 5.0), color=st["color"], lw=1.5, label=st["label"])
         a2.plot(s["t"], np.asarray(s["formation_error"]) * 1000.0, color=st["color"], lw=1.5, label=st["label"])
@@ -371,7 +390,7 @@ def animate_run(path: PathLike, scenario: SceneLike, result: "ResultLike", *, me
     ax.plot(np.asarray(pre.object_poses)[:, 0], np.asarray(pre.object_poses)[:, 1], "--", color="0.5", lw=0.8,
             label="preplanned centre path")
     _scene_axes(ax, scene, focus=np.vstack([obj[:, :2], np.asarray(pre.object_poses)[:, :2]]))
-    style = METHOD_STYLE.get(method, {"color": "tab:green", "label": method})
+    style = method_style(method)
     L, H = scene.object.length, scene.object.width
     body = PolygonPatch(rectangle_corners(obj[0], L, H), closed=True, fc=style["color"], ec="k", alpha=0.6, zorder=5)
     ax.add_patch(body)

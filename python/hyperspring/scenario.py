@@ -19,12 +19,14 @@ import numpy as np
 import yaml
 
 from . import _core
+from . import registry as _registry
 
 if TYPE_CHECKING:
     from numpy.typing import NDArray
 
 FORMAT = "hyperspring-scenario/1"
-METHODS = ("hyperelliptic", "baseline", "none", "adaptive")
+#: The scenario method names, one per registered obstacle model (registry.methods()).
+METHODS = tuple(_registry.methods())
 PathLike = Union[str, "os.PathLike[str]"]
 
 __all__ = [
@@ -172,8 +174,9 @@ class Scenario:
                        quick: bool = False, realistic: bool = False) -> "Scenario":
         """A copy with another default method, seed, and/or the file's ``quick`` or ``realistic``
         overrides applied."""
-        if method is not None and method not in METHODS:
-            raise ScenarioError(f"{self.source}: method: expected one of {', '.join(METHODS)}, got {method!r}")
+        if method is not None and method not in _registry.methods():
+            raise ScenarioError(f"{self.source}: method: expected one of {', '.join(_registry.methods())}, "
+                                f"got {method!r}")
         if seed is not None and (isinstance(seed, bool) or not isinstance(seed, (int, np.integer))
                                  or not 0 <= int(seed) < 2 ** 64):
             raise ScenarioError(f"{self.source}: seed: expected an integer in [0, 2**64 - 1], got {seed!r}")
@@ -228,8 +231,10 @@ class Scenario:
         ``adaptive`` settings are the file's ``method.adaptive`` (or a profile's), robot_radius = robots.radius."""
         settings = self._file.quick_scene_settings()[1] if self._quick else self._file.scene.optimizer
         out = _core.OptimizerSettings(**{k: getattr(settings, k) for k in _fields(settings)})
-        out.model = {"hyperelliptic": _core.ObstacleModel.hyperelliptic, "baseline": _core.ObstacleModel.compression_spring,
-                     "none": _core.ObstacleModel.none, "adaptive": _core.ObstacleModel.adaptive}[method or self.method]
+        model = _registry.method_model(method or self.method)
+        if model != settings.model_name:  # another model's coefficients (a plug-in's) do not apply
+            out.model_parameters = {}
+        out.model_name = model
         out.adaptive.robot_radius = float(self.robots["radius"])  # the adaptive self-check's discs
         return out
 

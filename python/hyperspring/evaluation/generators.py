@@ -17,6 +17,7 @@ from typing import Any, Dict, List, Optional, Type
 
 import numpy as np
 
+from ..registry import Registry
 from ..scenario import ScenarioError, parse_scenario
 from .families import FamilyError, ParamSpec, _fail
 
@@ -267,9 +268,21 @@ class Slalom(_Kind):
                             params["aisle_width"], xs[-1] + 2.5)
 
 
-def registry() -> Dict[str, Type[_Kind]]:
-    """Kind name -> generator class (the two map-based kinds live in maps_kinds.py)."""
+def _builtin_kinds() -> Dict[str, Type[_Kind]]:
     from .maps_kinds import Barn, MapKind
 
     return {"doorway": Doorway, "corridor_turn": CorridorTurn, "clutter_aisle": ClutterAisle,
             "slalom": Slalom, "map": MapKind, "barn": Barn}
+
+
+#: A scene family's generator: subclass it (PARAMS, build, optionally parse_data) and
+#: register it in SCENE_FAMILIES to make a family file's ``kind`` name it.
+SceneKind = _Kind
+
+#: The scene-family kinds by name (the two map-based kinds live in maps_kinds.py).
+SCENE_FAMILIES: Registry[Type[_Kind]] = Registry("scene family kind", _builtin_kinds)
+
+
+def registry() -> Dict[str, Type[_Kind]]:
+    """Kind name -> generator class, built-ins and registered plug-ins (SCENE_FAMILIES)."""
+    return {name: SCENE_FAMILIES.get(name) for name in SCENE_FAMILIES.names()}

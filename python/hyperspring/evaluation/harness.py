@@ -18,11 +18,13 @@ from typing import Any, Dict, Iterable, List, Optional, Sequence, Set
 
 import numpy as np
 
+from ..registry import EVALUATION_METHODS, default_evaluation_methods
 from .families import Family, FamilyError, load_family
 
 MODES = ("optimize", "closed_loop")
-METHODS = ("none", "baseline", "hyperelliptic")
-OPTIONAL_METHODS = ("adaptive",)  # issue 12: selectable with --methods, not run by default
+#: The methods run by default, and those selectable with --methods only (registry.EVALUATION_METHODS).
+METHODS = tuple(default_evaluation_methods())
+OPTIONAL_METHODS = tuple(m for m in EVALUATION_METHODS.names() if m not in METHODS)
 NONDETERMINISTIC = ("wall_time",)
 COLUMNS = ("family", "mode", "scene", "method", "seed", "success", "failure", "min_clearance", "time", "path_length",
            "replans", "wall_time", "feasible", "witness", "witness_clearance", "preplanned_clearance", "hit_x",
@@ -34,13 +36,26 @@ def _path_length(xy: np.ndarray) -> float:
     return float(np.sum(np.linalg.norm(np.diff(xy, axis=0), axis=1))) if len(xy) > 1 else 0.0
 
 
+def _scene(sc, method: str):
+    """The C++ Scene of evaluation method ``method``: its scenario method's, configured by a plug-in."""
+    entry = EVALUATION_METHODS.get(method, "--methods")
+    scene = sc.scene(entry.method)
+    if entry.configure is not None:
+        entry.configure(scene)
+    return scene
+
+
 def _run_optimize(sc, method: str) -> Dict[str, Any]:
     from ..optimize import optimize_scenario
 
     from .. import _core
     from .witness import truth_of
 
-    r = optimize_scenario(sc, method)
+    entry = EVALUATION_METHODS.get(method, "--methods")
+    if entry.configure is None:
+        r = optimize_scenario(sc, entry.method)
+    else:
+        r = optimize_scenario(sc, entry.method, settings=_scene(sc, method).optimizer)
     c = r.certificate
     hit = np.asarray(c.witness_point, dtype=float) if not c.collision_free else np.full(2, np.nan)
     # Issue 12: the robots' discs against the truth too (object clear but a robot hitting is a failure).
@@ -55,7 +70,7 @@ def _run_optimize(sc, method: str) -> Dict[str, Any]:
 def _run_closed_loop(sc, method: str) -> Dict[str, Any]:
     from .. import _core
 
-    sim = _core.Simulator(sc.scene(method))
+    sim = _core.Simulator(_scene(sc, method))
     res = sim.run()
     ok = bool(res.reached_goal) and not res.collided and not res.dropped
     failure = "" if ok else ("collision" if res.collided else "dropped" if res.dropped else
@@ -205,7 +220,8 @@ def evaluate(family, *, methods: Sequence[str] = METHODS, n: int = 100, seed: Op
     ----------
     family : path or Family
         A family file (docs/evaluation.md) or a loaded :class:`Family`.
-    methods : names from ``none``, ``baseline``, ``hyperelliptic``.
+    methods : names from ``registry.evaluation_methods()`` (default: ``METHODS``, the
+        registered ones run by default).
     n, seed : number of scenes; family seed (default: the file's ``seed``).
     mode : ``optimize`` (the optimiser alone, certified) or ``closed_loop`` (the Box2D simulation).
     out : folder; a rerun with the same settings resumes, skipping the scenes already done.
@@ -224,8 +240,8 @@ def evaluate(family, *, methods: Sequence[str] = METHODS, n: int = 100, seed: Op
     if profile is not None:
         fam = _with_profile(fam, profile, methods)
     for m in methods:
-        if m not in METHODS + OPTIONAL_METHODS:
-            raise FamilyError(f"--methods: expected names from {', '.join(METHODS + OPTIONAL_METHODS)}, got {m!r}")
+        if m not in EVALUATION_METHODS:
+            raise FamilyError(f"--methods: expected names from {', '.join(EVALUATION_METHODS.names())}, got {m!r}")
     if mode not in MODES:
         raise FamilyError(f"--mode: expected one of {', '.join(MODES)}, got {mode!r}")
     if n < 1:

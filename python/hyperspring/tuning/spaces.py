@@ -5,10 +5,12 @@ values become a scenario file's ``method:`` section (the sections and keys of
 docs/scenarios.md, which are the C++ settings' own: ``PotentialParams`` n, B, d_max,
 d_min, normalization; ``OptimizerSettings`` k, iterations, and baseline_radius /
 baseline_k as ``baseline.radius`` / ``baseline.k``; ``AdaptiveSettings`` fields in the
-``adaptive`` section). A new method is one more entry in :data:`SEARCH_SPACES`.
+``adaptive`` section). A built-in method is one more entry in :data:`SEARCH_SPACES`; a plug-in
+obstacle model's space comes from the parameters its registry entry declares (:func:`space`).
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 
@@ -104,12 +106,35 @@ SEARCH_SPACES: Dict[str, SearchSpace] = {
 }
 
 
+def _declared_space(method: str) -> Optional[SearchSpace]:
+    """A plug-in obstacle model's space from its registry entry: each declared parameter with a
+    finite range, uniform over it (its default as the 'paper' value), into ``method.<model>``."""
+    from .. import _core
+
+    for e in _core.registered("obstacle_model"):
+        if e["method"] != method or e["builtin"]:
+            continue
+        params = tuple(Param(p["name"], "float", p["min"], p["max"], paper=p["default"], unit=p["unit"],
+                             meaning=p["doc"]) for p in e["parameters"]
+                       if math.isfinite(p["min"]) and math.isfinite(p["max"]))
+        if not params:
+            return None
+        model = str(e["name"])
+        return SearchSpace(method, params, lambda v: {model: {k: float(x) for k, x in v.items()}},
+                           note="from the model's declared parameters (its registry entry)")
+    return None
+
+
 def space(method: str) -> SearchSpace:
-    """The registry entry of ``method``; a ValueError naming the methods that have one otherwise."""
-    if method not in SEARCH_SPACES:
+    """The search space of ``method``: its entry in SEARCH_SPACES, or for a plug-in obstacle model
+    the one its declared parameters give; a ValueError naming the methods that have one otherwise."""
+    if method in SEARCH_SPACES:
+        return SEARCH_SPACES[method]
+    declared = _declared_space(method)
+    if declared is None:
         raise ValueError(f"--method: expected one of {', '.join(SEARCH_SPACES)} (methods with a search space), "
                          f"got {method!r}")
-    return SEARCH_SPACES[method]
+    return declared
 
 
 def space_table(methods: Optional[Sequence[str]] = None) -> List[str]:

@@ -20,13 +20,15 @@ import time
 from pathlib import Path
 from typing import Any, Dict, List, Optional, Sequence, Literal, Tuple
 
+from .. import _core
 from ..evaluation.families import Family, FamilyError, load_family
 from ..evaluation.stats import wilson
 from .spaces import SearchSpace, space
 
 TEST_OFFSET = 1_000_000     # test scene j is family scene TEST_OFFSET + j; training scene j is scene j
 DIRECTIONS: Tuple[Literal["maximize", "minimize"], ...] = ("maximize", "minimize")   # success rate, mean path length [m]
-COEFF_SECTIONS = ("potential", "optimizer", "baseline", "adaptive")
+#: Every typed coefficient section of a scenario's ``method:`` (the obstacle models' registry entries).
+COEFF_SECTIONS = tuple(dict.fromkeys(sec for e in _core.registered("obstacle_model") for sec in e["sections"]))
 
 
 def splits(n_train: int, n_test: int) -> Dict[str, range]:
