@@ -153,8 +153,7 @@ range_max [m] > range_min; noise_std [m] >= 0 (Gaussian); dropout_probability in
       .def(py::init([](const py::kwargs& kw) { return from_kwargs<LocalizationSettings>(kw, "LocalizationSettings"); }))
       .HS_RW(LocalizationSettings, drift_xy, "sigma for x and y [m/sqrt(m)], >= 0")
       .HS_RW(LocalizationSettings, drift_theta, "sigma for theta [rad/sqrt(m)], >= 0")
-      .def_property("model", &localizer_value, &set_localizer,
-                    "the localiser: a LocalizationModel, or a registered name (str) for a plug-in (default map_correction)")
+      .def_property("model", &localizer_value, &set_localizer, "a LocalizationModel, or a plug-in's registered name (str)")
       .HS_RW(LocalizationSettings, correction_rate, "map registrations per second and robot [Hz], > 0, <= control_rate")
       .HS_RW(LocalizationSettings, correction_beam_stride, "registration scan uses every k-th beam, >= 1")
       .HS_RW(LocalizationSettings, correction_min_points, "fewer matched returns: odometry kept, >= 3")

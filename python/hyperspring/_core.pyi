@@ -1987,7 +1987,7 @@ class LocalizationSettings:
     @property
     def model(self) -> typing.Any:
         """
-        the localiser: a LocalizationModel, or a registered name (str) for a plug-in (default map_correction)
+        a LocalizationModel, or a plug-in's registered name (str)
         """
     @model.setter
     def model(self, arg1: typing.Any) -> None:
