@@ -9,8 +9,8 @@ namespace hyperspring::bindings {
 
 namespace {
 
-py::object model_value(const OptimizerSettings& s) { return choice_value(s.model, detail::model_registry()); }
-void set_model(OptimizerSettings& s, const py::object& value) {
+ChoiceValue<ObstacleModel> model_value(const OptimizerSettings& s) { return choice_value(s.model, detail::model_registry()); }
+void set_model(OptimizerSettings& s, const ChoiceValue<ObstacleModel>& value) {
   s.model = choice_from<ObstacleModel>(value, detail::model_registry(), "model");
 }
 
@@ -40,7 +40,7 @@ void bind_settings_fields(py::class_<OptimizerSettings>& cls) {
       .def_readwrite("baseline_k", &OptimizerSettings::baseline_k)
       .def_property(
           "model_name", [](const OptimizerSettings& s) { return s.model.name(); },
-          [](OptimizerSettings& s, const std::string& name) { set_model(s, py::str(name)); },
+          [](OptimizerSettings& s, const std::string& name) { set_model(s, name); },
           "the same selector as `model`, by registered name (obstacle_model_names())")
       .def_readwrite("model_parameters", &OptimizerSettings::model_parameters,
                      "coefficients of a plug-in model, by name (dict[str, float]); built-in models take none")

@@ -117,8 +117,8 @@ void bind_object_and_robot(py::module_& m) {
       });
 }
 
-py::object localizer_value(const LocalizationSettings& l) { return choice_value(l.model, detail::localizer_registry()); }
-void set_localizer(LocalizationSettings& l, const py::object& v) {
+ChoiceValue<LocalizationModel> localizer_value(const LocalizationSettings& l) { return choice_value(l.model, detail::localizer_registry()); }
+void set_localizer(LocalizationSettings& l, const ChoiceValue<LocalizationModel>& v) {
   l.model = choice_from<LocalizationModel>(v, detail::localizer_registry(), "localization.model");
 }
 
@@ -261,7 +261,7 @@ seed : int
       .HS_RW(Scene, optimizer, "OptimizerSettings (model chooses the method)")
       .def_property(
           "method", [](const Scene& s) { return choice_value(s.optimizer.model, detail::model_registry()); },
-          [](Scene& s, const py::object& v) {
+          [](Scene& s, const ChoiceValue<ObstacleModel>& v) {
             s.optimizer.model = choice_from<ObstacleModel>(v, detail::model_registry(), "model");
           },
           "alias of optimizer.model")

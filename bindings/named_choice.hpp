@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <variant>
 
 #include "common.hpp"
 #include "common/registry.hpp"
@@ -11,17 +12,22 @@
 
 namespace hyperspring::bindings {
 
+/// What Python passes and gets: the enum of a built-in or the name of a plug-in.
+template <class Enum>
+using ChoiceValue = std::variant<Enum, std::string>;
+
 template <class Enum, class Entry>
-py::object choice_value(const NamedChoice<Enum>& choice, const detail::Registry<Entry>& registry) {
+ChoiceValue<Enum> choice_value(const NamedChoice<Enum>& choice, const detail::Registry<Entry>& registry) {
   const Entry* e = registry.find(choice.name());
-  if (e && e->id) return py::cast(*e->id);
-  return py::str(choice.name());
+  if (e && e->id) return *e->id;
+  return choice.name();
 }
 
 template <class Enum, class Entry>
-NamedChoice<Enum> choice_from(const py::object& value, const detail::Registry<Entry>& registry, const char* field) {
-  if (py::isinstance<py::str>(value)) return NamedChoice<Enum>(registry.get(value.cast<std::string>(), field).name);
-  return NamedChoice<Enum>(value.cast<Enum>());
+NamedChoice<Enum> choice_from(const ChoiceValue<Enum>& value, const detail::Registry<Entry>& registry,
+                              const char* field) {
+  if (const std::string* name = std::get_if<std::string>(&value)) return NamedChoice<Enum>(registry.get(*name, field).name);
+  return NamedChoice<Enum>(std::get<Enum>(value));
 }
 
 }  // namespace hyperspring::bindings

@@ -1109,12 +1109,12 @@ class OptimizerSettings:
     def max_step(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def model(self) -> typing.Any:
+    def model(self) -> ObstacleModel | str:
         """
         the obstacle model: an ObstacleModel, or a registered name (str) for a plug-in
         """
     @model.setter
-    def model(self, arg1: typing.Any) -> None:
+    def model(self, arg1: ObstacleModel | str) -> None:
         ...
     @property
     def model_name(self) -> str:
@@ -1985,12 +1985,12 @@ class LocalizationSettings:
     def drift_xy(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def model(self) -> typing.Any:
+    def model(self) -> LocalizationModel | str:
         """
         a LocalizationModel, or a plug-in's registered name (str)
         """
     @model.setter
-    def model(self, arg1: typing.Any) -> None:
+    def model(self, arg1: LocalizationModel | str) -> None:
         ...
 class ControllerSettings:
     """
@@ -2300,12 +2300,12 @@ class Scene:
     def localization(self, arg0: LocalizationSettings) -> None:
         ...
     @property
-    def method(self) -> typing.Any:
+    def method(self) -> ObstacleModel | str:
         """
         alias of optimizer.model
         """
     @method.setter
-    def method(self, arg1: typing.Any) -> None:
+    def method(self, arg1: ObstacleModel | str) -> None:
         ...
     @property
     def object(self) -> ObjectSpec:

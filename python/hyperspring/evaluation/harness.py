@@ -241,7 +241,8 @@ def evaluate(family, *, methods: Sequence[str] = METHODS, n: int = 100, seed: Op
         fam = _with_profile(fam, profile, methods)
     for m in methods:
         if m not in EVALUATION_METHODS:
-            raise FamilyError(f"--methods: expected names from {', '.join(EVALUATION_METHODS.names())}, got {m!r}")
+            known = default_evaluation_methods() + [n for n in EVALUATION_METHODS if n not in default_evaluation_methods()]
+            raise FamilyError(f"--methods: expected names from {', '.join(known)}, got {m!r}")
     if mode not in MODES:
         raise FamilyError(f"--mode: expected one of {', '.join(MODES)}, got {mode!r}")
     if n < 1:
