@@ -165,7 +165,7 @@ TEST(AdaptiveKeys, MethodNamesComeFromOneTable) {
     EXPECT_EQ(io::obstacle_model(m.method), m.model);
   }
   EXPECT_SCENARIO_ERROR(io::parse_method("adaptiv"), "method: expected one of hyperelliptic, baseline, none, adaptive, "
-                                                     "got 'adaptiv'");
+                                                     "se2_replan, got 'adaptiv'");
   EXPECT_SCENARIO_ERROR(io::parse_scenario(scenario("method: {default: adaptiv}\n"), "bad.yaml"),
-                        "bad.yaml: method.default: expected one of hyperelliptic, baseline, none, adaptive");
+                        "bad.yaml: method.default: expected one of hyperelliptic, baseline, none, adaptive, se2_replan");
 }
