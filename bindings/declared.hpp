@@ -18,6 +18,16 @@ std::vector<std::pair<PyObject*, std::function<py::list()>>>& declared_listings(
 
 template <class M>
 struct is_vector : std::false_type {};
+
+/// Fixed-width double matrices of any row count: "(N, C) float", or "(R, C) float" when fixed.
+template <class M>
+struct is_double_matrix : std::false_type {};
+template <int R, int C, int O, int MR, int MC>
+struct is_double_matrix<Eigen::Matrix<double, R, C, O, MR, MC>> : std::bool_constant<(C > 1)> {
+  static std::string name() {
+    return "(" + (R == Eigen::Dynamic ? std::string("N") : std::to_string(R)) + ", " + std::to_string(C) + ") float";
+  }
+};
 template <class U>
 struct is_vector<std::vector<U>> : std::true_type {};
 
@@ -33,6 +43,7 @@ std::string field_type_name() {
   else if constexpr (std::is_same_v<M, RowMatrixX2d>) return "(N, 2) float";
   else if constexpr (std::is_same_v<M, PoseMatrix>) return "(N, 3) float";
   else if constexpr (std::is_same_v<M, VectorXd>) return "(N,) float";
+  else if constexpr (is_double_matrix<M>::value) return is_double_matrix<M>::name();
   else if constexpr (fields::is_named_enum_v<M>) return fields::EnumNames<M>::name;
   else if constexpr (fields::is_declared_v<M>) return fields::Declared<M>::name;
   else if constexpr (std::is_same_v<M, std::optional<double>>) return "float | None";
