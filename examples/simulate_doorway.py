@@ -16,7 +16,7 @@ def main(argv):
     method = argv[argv.index("--method") + 1] if "--method" in argv else None
     names = [a for i, a in enumerate(argv) if a != "--method" and (i == 0 or argv[i - 1] != "--method")]
     sc = load_scenario(names[0] if names else "doorway")
-    result = hs.simulate(sc.scene(method))
+    result = hs.sim.simulate(sc.scene(method))
     s = result.summary()
     print(f"{sc.name} / {method or sc.method}: reached goal {s['reached_goal']}, collided {s['collided']}, "
           f"dropped {s['dropped']}, min clearance {s['min_clearance']:+.3f} m, {s['time']:.1f} s simulated, "

@@ -305,6 +305,14 @@ def _exit_code(succeeded_goal: bool, as_expected: bool, quick: bool = False, str
     return EXIT_OK if succeeded_goal else EXIT_FAILED
 
 
+def cmd_report(args: argparse.Namespace) -> int:
+    """``hyperspring report DIR``: the report of an evaluation folder, or of a tuning folder (it has tune.json)."""
+    if (Path(args.dir) / "tune.json").is_file():
+        print(tune_report(args.dir, plots=not args.no_plots), end="")
+        return 0
+    return evaluation_commands["report"](args)
+
+
 def cmd_demo(args: argparse.Namespace) -> int:
     """``hyperspring demo``: the paper's scene with the three methods, figures, GIF, metrics.json, a table."""
 

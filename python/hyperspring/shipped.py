@@ -129,11 +129,9 @@ def _of_kind(path: Path, kind: str, given: str) -> Path:
 
 def _format_kind(path: Path) -> Optional[str]:
     """"scenario" or "family" by the file's ``format:`` key; None when it has none (the loader reports that)."""
-    from .yaml_limits import safe_load
-
     try:
-        raw = safe_load(path.read_text())
-    except (OSError, UnicodeDecodeError, yaml.YAMLError):
+        raw = yaml_limits.load_file(path)
+    except (OSError, UnicodeDecodeError, ValueError):
         return None  # the loader names the problem
     fmt = str(raw.get("format", "")) if isinstance(raw, dict) else ""
     if fmt.startswith("hyperspring-family/"):

@@ -19,7 +19,8 @@ from typing import Any, List, Optional
 import numpy as np
 
 from .. import _core
-from ..scenario import Scenario, rasterize
+from ..planning import rasterize
+from ..scenario import Scenario
 from . import live
 
 __all__ = ["run_sim", "SimStats"]
