@@ -120,9 +120,9 @@ def map_yaml(data: bytes) -> None:
 
 
 def profile_yaml(data: bytes) -> None:
-    """A coefficient profile's text through the C++ profile loader (hs.parse_profile_text)."""
+    """A coefficient profile's text through the C++ profile loader (hs.io.parse_profile_text)."""
     try:
-        prof = hs.parse_profile_text(_text(data), "fuzz.yaml")
+        prof = hs.io.parse_profile_text(_text(data), "fuzz.yaml")
     except ALLOWED:
         return
     values = [v for section in prof.coefficients.values() if isinstance(section, dict) for v in section.values()

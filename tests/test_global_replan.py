@@ -17,11 +17,11 @@ import hyperspring as hs
 from hyperspring import runs
 from hyperspring.scenario import METHODS, load_scenario
 
-pytestmark = pytest.mark.skipif(not hs.se2_planner_available(), reason="hyperspring was built without OMPL")
+pytestmark = pytest.mark.skipif(not hs.planning.se2_planner_available(), reason="hyperspring was built without OMPL")
 
-SHELF = hs.BoxObstacle((4.5, 1.2), 6.0, 0.6)              # the shelf row: x in [1.5, 7.5], y in [0.9, 1.5]
-LOWER_PALLET = hs.BoxObstacle((4.5, -0.15), 1.0, 2.1)     # closes the lower aisle (y in [-1.2, 0.9])
-UPPER_PALLET = hs.BoxObstacle((4.5, 2.55), 1.0, 2.1)      # closes the upper aisle (y in [1.5, 3.6])
+SHELF = hs.sim.BoxObstacle((4.5, 1.2), 6.0, 0.6)              # the shelf row: x in [1.5, 7.5], y in [0.9, 1.5]
+LOWER_PALLET = hs.sim.BoxObstacle((4.5, -0.15), 1.0, 2.1)     # closes the lower aisle (y in [-1.2, 0.9])
+UPPER_PALLET = hs.sim.BoxObstacle((4.5, 2.55), 1.0, 2.1)      # closes the upper aisle (y in [1.5, 3.6])
 
 
 def aisles(method, pallets, timeout=70.0, replanning=True):
@@ -30,7 +30,7 @@ def aisles(method, pallets, timeout=70.0, replanning=True):
         start=(0.0, -0.15, 0.0),
         goal=(9.0, -0.15, 0.0),
         method=method,
-        laser=hs.LaserSettings(beams=360, angle_increment=2 * math.pi / 360),
+        laser=hs.sim.LaserSettings(beams=360, angle_increment=2 * math.pi / 360),
     )
     s.object.length, s.object.width = 1.6, 0.4
     s.object.s1, s.object.s2 = -0.6, 0.6
@@ -52,10 +52,10 @@ def kinds(result):
 
 
 def test_adaptive_takes_the_other_aisle():
-    r = hs.simulate(aisles(hs.ObstacleModel.adaptive, [LOWER_PALLET]))
+    r = hs.sim.simulate(aisles(hs.ObstacleModel.adaptive, [LOWER_PALLET]))
     assert r.outcome == "reached", r.outcome_reason
     assert r.reached_goal and not r.collided and r.min_clearance > 0 and r.min_robot_clearance > 0
-    assert r.global_replans >= 1 and hs.EventKind.global_replan in kinds(r)
+    assert r.global_replans >= 1 and hs.sim.EventKind.global_replan in kinds(r)
     assert any(rec.global_plan for rec in r.replans_log)
     assert r.object_true[:, 1].max() > 1.5  # it went through the upper aisle
     m = runs.metrics(r)
@@ -63,7 +63,7 @@ def test_adaptive_takes_the_other_aisle():
 
 
 def test_without_global_replanning_it_waits_until_the_timeout():
-    r = hs.simulate(aisles(hs.ObstacleModel.adaptive, [LOWER_PALLET], timeout=30.0, replanning=False))
+    r = hs.sim.simulate(aisles(hs.ObstacleModel.adaptive, [LOWER_PALLET], timeout=30.0, replanning=False))
     assert not r.reached_goal and not r.collided
     assert r.timed_out and r.outcome == "failed" and "timed out" in r.outcome_reason
     assert r.uncertified_replans > 0 and r.global_replans == 0
@@ -71,15 +71,15 @@ def test_without_global_replanning_it_waits_until_the_timeout():
 
 def test_no_way_at_all_ends_blocked_quickly():
     scene = aisles(hs.ObstacleModel.adaptive, [LOWER_PALLET, UPPER_PALLET])
-    r = hs.simulate(scene)
+    r = hs.sim.simulate(scene)
     assert r.outcome == "blocked" and not r.reached_goal and not r.collided
     assert "no path on the sensed map" in r.outcome_reason
-    assert kinds(r).count(hs.EventKind.blocked) == 1
+    assert kinds(r).count(hs.sim.EventKind.blocked) == 1
     assert not r.timed_out and r.time < scene.simulation.timeout - 5.0
 
 
 def test_se2_replan_runs_and_is_judged_on_the_truth():
-    r = hs.simulate(_se2_scene([LOWER_PALLET]))
+    r = hs.sim.simulate(_se2_scene([LOWER_PALLET]))
     assert r.outcome in ("reached", "blocked", "failed")
     assert r.replans > 0 and r.global_replans >= 1
     # Judged on the true geometry: the clearance series comes from the true obstacles.

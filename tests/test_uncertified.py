@@ -54,7 +54,7 @@ def test_adaptive_stops_short_and_times_out_and_reports_it():
 def test_with_global_replanning_it_ends_blocked_and_says_why():
     scene = blocked_corridor(hs.ObstacleModel.adaptive)
     scene.replanning.enabled = True
-    r = hs.simulate(scene)
+    r = hs.sim.simulate(scene)
     assert r.outcome == "blocked" and "no path on the sensed map" in r.outcome_reason
     assert not r.collided and not r.timed_out and r.time < scene.simulation.timeout
 

@@ -47,7 +47,7 @@ def scene_for(sc, arm):
 
 def run(scene):
     t0 = time.perf_counter()
-    r = hs.simulate(scene)
+    r = hs.sim.simulate(scene)
     walls = [rec.wall_time for rec in r.replans_log]
     return {"outcome": r.outcome, "reason": r.outcome_reason, "reached": bool(r.reached_goal),
             "collided": bool(r.collided), "dropped": bool(r.dropped), "time": float(r.time),
@@ -91,7 +91,7 @@ def main(argv=None):
     rows, skipped, text = [], {}, ""
     for i in range(args.n):
         sc = fam.scene(i, args.seed).scenario()
-        w = hs.feasibility_witness(sc.scene("adaptive"))
+        w = hs.sim.feasibility_witness(sc.scene("adaptive"))
         if not w.found:
             skipped[w.status] = skipped.get(w.status, 0) + 1
             continue
