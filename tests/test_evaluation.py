@@ -48,7 +48,7 @@ def test_family_errors_name_file_key_and_expectation():
     raw = _raw()
     _error(dict(raw, paramters={}), r"paramters: unknown key \(did you mean 'parameters'\?\)")
     _error(dict(raw, format="hyperspring-family/9"), r"format: expected 'hyperspring-family/1'")
-    _error(dict(raw, kind="hallway"), r"kind: expected one of doorway, corridor_turn")
+    _error(dict(raw, kind="hallway"), r"kind: expected one of doorway, doorway_hall, corridor_turn")
     bad = copy.deepcopy(raw)
     bad["parameters"]["door_width"] = {"uniform": [1.3, 0.8]}
     _error(bad, r"parameters.door_width.uniform: expected a list \[lo, hi\] with lo <= hi, got \[1.3, 0.8\]")

@@ -115,8 +115,8 @@ def test_default_output_folder_stays_below_out(tmp_path):
     done = subprocess.run([sys.executable, "-m", "hyperspring", "optimize", str(path), "--method", "none"],
                           cwd=tmp_path, capture_output=True, text=True, env=env, timeout=300)
     assert done.returncode in (0, 1), done.stderr
-    assert (tmp_path / "out" / "escaped-optimize").is_dir()
-    assert not (tmp_path.parent / "escaped-optimize").exists()
+    assert (tmp_path / "out" / "escaped-optimize-none").is_dir()
+    assert not list(tmp_path.parent.glob("escaped-optimize*"))
 
 
 def test_nul_in_name_names_the_file(tmp_path):

@@ -46,16 +46,8 @@ def test_save_result_is_atomic(tmp_path, monkeypatch):
         Path(path).write_bytes(b"PK\x03\x04 truncated")
         raise OSError(errno.ENOSPC, "No space left on device")
 
-    res = runs.SavedResult.__new__(runs.SavedResult)
+    res = runs.SavedResult(meta={"method": "none"})   # every declared field at its default
     monkeypatch.setattr(np, "savez_compressed", full_disk)
-    monkeypatch.setattr(runs.SavedResult, "summary", lambda self: {}, raising=False)
-    for name in ("t", "replans_log", "events", "scan_times", "scan_points"):
-        setattr(res, name, [])
-    res.preplanned = runs.SavedPath(object_poses=np.zeros((2, 3)), P=np.zeros((2, 2)), Q=np.zeros((2, 2)),
-                                    theta=np.zeros(2))
-    for k in runs.SERIES:
-        setattr(res, k, np.zeros(0))
-    res.meta, res.scenario_yaml, res.scenario_files = {"method": "none"}, "", {}
     with pytest.raises(OSError, match="result.npz: cannot be written"):
         runs.save_result(tmp_path / "result.npz", res)
     assert list(tmp_path.iterdir()) == []
@@ -97,9 +89,9 @@ def test_a_chunk_from_other_settings_is_not_trusted(tmp_path, change, key):
 def test_a_chunk_from_another_code_version_is_not_trusted(tmp_path, monkeypatch):
     rows = [{"family": "f", "mode": "optimize", "scene": 0, "method": "none", "seed": 1, "success": True}]
     harness._write_chunk(tmp_path, [0], rows, harness.chunk_settings(_config()))
-    import hyperspring
+    from hyperspring import _core
 
-    monkeypatch.setattr(hyperspring, "__version__", "0.0.0-other")
+    monkeypatch.setattr(_core, "__version__", "0.0.0-other")
     with pytest.raises(ValueError, match="version"):
         harness._done_scenes(tmp_path, harness.chunk_settings(_config()))
 

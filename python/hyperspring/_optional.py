@@ -68,7 +68,8 @@ def optional_module(name: str) -> ModuleType:
     except ImportError as e:
         extra = EXTRAS.get(name.split(".")[0])
         hint = f" (pip install 'hyperspring[{extra}]')" if extra else ""
-        raise ImportError(f"{name} is needed here and cannot be imported{hint}: {e}") from None
+        raise ImportError(f"{name} is needed here and cannot be imported{hint}: {e}",
+                          name=e.name or name.split(".")[0]) from None
 def extra_hint(extra: str) -> str:
     """The install command of an extra: ``pip install 'hyperspring[EXTRA]'``."""
     return f"pip install 'hyperspring[{extra}]'"

@@ -1,6 +1,7 @@
 """The closed-loop simulator and its scene model: the scene and its settings, the simulator, its
 results and events, fault injection and the feasibility oracle (C++ ``hyperspring/sim``)."""
 from ._core import (BoxObstacle, ControllerSettings, DifferentialDriveSpec, EventKind, FaultKind, FaultSpec,
+                    GlobalReplanSettings,
                     FeasibilityResult, FormationControl, LaserScan, LaserSettings, LocalizationModel,
                     LocalizationSettings, ObjectSpec, ObstacleSet, OdometryDrift, PreplannedPath, ReplanRecord,
                     RobotSpec, SafetyMode, SafetyRecord, SafetySettings, Scene, SimulationEvent, SimulationResult,
@@ -8,6 +9,7 @@ from ._core import (BoxObstacle, ControllerSettings, DifferentialDriveSpec, Even
                     feasibility_settings, feasibility_witness, run_batch, se2_settings_for, se2_system_for, simulate)
 
 __all__ = ["BoxObstacle", "ControllerSettings", "DifferentialDriveSpec", "EventKind", "FaultKind", "FaultSpec",
+           "GlobalReplanSettings",
            "FeasibilityResult", "FormationControl", "LaserScan", "LaserSettings", "LocalizationModel",
            "LocalizationSettings", "ObjectSpec", "ObstacleSet", "OdometryDrift", "PreplannedPath", "ReplanRecord",
            "RobotSpec", "SafetyMode", "SafetyRecord", "SafetySettings", "Scene", "SimulationEvent", "SimulationResult",
