@@ -46,7 +46,10 @@ def test_save_result_is_atomic(tmp_path, monkeypatch):
         Path(path).write_bytes(b"PK\x03\x04 truncated")
         raise OSError(errno.ENOSPC, "No space left on device")
 
-    res = runs.SavedResult(meta={"method": "none"})   # every declared field at its default
+    from hyperspring import saved
+
+    defaults = {f["name"]: f["default"] for f in saved.declared("SimulationResult")}
+    res = runs.SavedResult(meta={"method": "none"}, **defaults)   # every declared field at its default
     monkeypatch.setattr(np, "savez_compressed", full_disk)
     with pytest.raises(OSError, match="result.npz: cannot be written"):
         runs.save_result(tmp_path / "result.npz", res)

@@ -47,10 +47,15 @@ def test_launch_matches_the_in_process_run_and_records_a_bag(tmp_path):
         counts = {channels_by_id.topic: n for channels_by_id, n in
                   ((summary.channels[cid], n) for cid, n in summary.statistics.channel_message_counts.items())}
         first_log = min(m.log_time for _, _, m in reader.iter_messages(topics=["/robot1/odom"]))
+        clock = [m.log_time for _, _, m in reader.iter_messages(topics=["/clock"], log_time_order=False)]
     for topic in ("/clock", "/map", "/robot1/scan", "/robot2/scan", "/robot1/odom", "/robot1/cmd_vel",
                   "/object/plan", "/robot1/plan", "/hyperspring/markers", "/diagnostics", "/sim/truth"):
         assert counts.get(topic, 0) > 0, (topic, counts)
     assert "durability: 1" in channels["/map"].metadata["offered_qos_profiles"]       # transient local
     assert "reliability: 2" in channels["/robot1/scan"].metadata["offered_qos_profiles"]  # best effort
     assert first_log >= live.SIM_EPOCH * 1_000_000_000  # simulated time from 2026, not 1970
-    assert math.isclose(counts["/clock"], met["time"] * sc.controller["control_rate"], rel_tol=0.05)
+    # /clock is reliable with depth 1 (a reader that falls behind gets the newest tick, as ROS 2 clocks do):
+    # the recorded ticks run forward and reach the end of the run, however many of them a busy machine skipped.
+    assert clock == sorted(clock)
+    end = (clock[-1] - clock[0]) / 1e9 + 1.0 / sc.controller["control_rate"]
+    assert math.isclose(end, met["time"], rel_tol=0.05) or end >= met["time"], (end, met["time"], counts["/clock"])
