@@ -156,3 +156,12 @@ def test_huge_map_numbers_blame_their_key(tmp_path, key, value):
                            for ln in m.read_text().splitlines()) + "\n")
     with pytest.raises(ScenarioError, match=rf"map\.yaml: key '{key}' must"):
         load_scenario(tmp_path / "depot.yaml")
+
+
+@pytest.mark.parametrize("text", [",f'", "\0,\0f'\0"])
+def test_a_document_the_parser_cannot_advance_through_is_refused_at_once(text):
+    # yaml-cpp repeats events on some malformed input; the node count is bounded by the text's length
+    with pytest.raises(ScenarioError, match="malformed document"):
+        hs.io.parse_profile_text(text, "loop.yaml")
+    with pytest.raises(ScenarioError, match="malformed document"):
+        hs.io.parse_scenario_text(text, "loop.yaml")

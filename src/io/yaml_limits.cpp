@@ -16,6 +16,9 @@ namespace {
 
 class SizeCounter : public YAML::EventHandler {
  public:
+  // Every node of the document's own takes at least one character of its text: more nodes than
+  // that is a parser that no longer advances (yaml-cpp can repeat events on some malformed input).
+  explicit SizeCounter(std::size_t text_size) : max_own_(text_size + 16) {}
   void OnDocumentStart(const YAML::Mark&) override {}
   void OnDocumentEnd() override {}
   void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override {
@@ -93,12 +96,17 @@ class SizeCounter : public YAML::EventHandler {
   void add(std::size_t n) {
     if (!stack_.empty()) stack_.back().size += n;
   }
-  void leaf(const YAML::Mark&, YAML::anchor_t anchor) {
+  void own(const YAML::Mark& mark) {
+    if (++own_ > max_own_) fail(mark, "the parser reports more nodes than the text has characters (a malformed document)");
+  }
+  void leaf(const YAML::Mark& mark, YAML::anchor_t anchor) {
+    own(mark);
     add(1);
     if (anchor) sizes_[anchor] = 1;
   }
   void open(const YAML::Mark& mark, YAML::anchor_t anchor, bool map) {
     child(mark, nullptr);
+    own(mark);
     std::string path = child_path();
     add(1);
     Open o;
@@ -118,6 +126,7 @@ class SizeCounter : public YAML::EventHandler {
     }
   }
 
+  std::size_t max_own_, own_ = 0;
   std::size_t aliases_ = 0, alias_added_ = 0;
   std::vector<Open> stack_;
   std::unordered_map<YAML::anchor_t, std::size_t> sizes_;
@@ -129,7 +138,7 @@ class SizeCounter : public YAML::EventHandler {
 void check_yaml_limits(const std::string& text) {
   std::istringstream in(text);
   YAML::Parser parser(in);
-  SizeCounter counter;
+  SizeCounter counter(text.size());
   while (parser.HandleNextDocument(counter)) {
   }
 }

@@ -118,12 +118,16 @@ def read_path(path: PathLike, topic: str, index: int = -1) -> Tuple[np.ndarray, 
         raise BagError(f"{path}: path topic {topic!r} has {len(msgs)} messages, no index {index}")
     if ty != "nav_msgs/msg/Path":
         raise BagError(f"{path}: topic {topic!r} holds {ty}, expected nav_msgs/msg/Path")
-    poses = np.array([[p.pose.position.x, p.pose.position.y, yaw_of(p.pose.orientation)] for p in m.poses],
-                     dtype=float).reshape(-1, 3)
+    try:
+        poses = np.array([[p.pose.position.x, p.pose.position.y, yaw_of(p.pose.orientation)] for p in m.poses],
+                         dtype=float).reshape(-1, 3)
+        frame = str(m.header.frame_id or "map")
+    except (AttributeError, TypeError, ValueError) as e:  # the bag's own schema for the type lacks a field
+        raise BagError(f"{path}: the message on {topic!r} does not decode as a nav_msgs/msg/Path ({e})") from None
     if len(poses) < 2 or not np.all(np.isfinite(poses)):
         raise BagError(f"{path}: the Path on {topic!r} needs at least 2 finite poses, got {len(poses)}")
     poses[:, 2] = np.unwrap(poses[:, 2])
-    return poses, (m.header.frame_id or "map").lstrip("/")
+    return poses, frame.lstrip("/")
 
 
 def _scan_from_msg(m: Any) -> Any:
@@ -152,10 +156,11 @@ def read_scan_points(path: PathLike, topic: str, frame: str, scan_pose: Optional
             raise BagError(f"{path}: topic {topic!r} holds {ty}, expected sensor_msgs/msg/LaserScan")
         try:
             scan = _scan_from_msg(m)
-        except ValueError as e:
+            scan_frame = str(m.header.frame_id)
+        except (AttributeError, TypeError, ValueError) as e:  # a bad value, or the bag's schema lacks a field
             raise BagError(f"{path}: {topic} message {n}: {e}") from None
         pose = (np.asarray(scan_pose, dtype=float) if scan_pose is not None
-                else tf.lookup(frame, m.header.frame_id, scan.time, tolerance))
+                else tf.lookup(frame, scan_frame, scan.time, tolerance))
         pts.append(np.asarray(scan.to_points(pose)))
         n += 1
     if n == 0:
