@@ -19,7 +19,9 @@ struct Declared<Se2System> {
   }
 };
 
-inline const std::vector<std::string> kSe2Planners = {"rrt_connect", "rrt_star"};
+// Internal linkage: an inline variable would be defined by both shared libraries (core and io),
+// and each would destroy it at exit.
+static const std::vector<std::string> kSe2Planners = {"rrt_connect", "rrt_star"};
 
 template <>
 struct Declared<Se2PlannerSettings> {

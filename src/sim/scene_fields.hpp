@@ -76,7 +76,9 @@ struct Declared<DifferentialDriveSpec> {
   }
 };
 
-inline const std::vector<std::string> kRobotDrives = {"omni", "differential_offset"};
+// Internal linkage: an inline variable would be defined by both shared libraries (core and io),
+// and each would destroy it at exit.
+static const std::vector<std::string> kRobotDrives = {"omni", "differential_offset"};
 
 template <>
 struct Declared<RobotSpec> {
