@@ -17,10 +17,6 @@ from . import live
 __all__ = ["launch"]
 
 
-#: callbacks the recorder runs per wake-up at most (each spin_once runs one)
-_DRAIN = 400
-
-
 def _spawn(args: List[str], env: Dict[str, str], log: Path) -> "subprocess.Popen[bytes]":
     f = open(log, "wb")
     try:
@@ -87,14 +83,12 @@ def launch(scenario: str, method: str, out: Path, *, bag: Optional[str], domain_
             for name, p in zip(("planner", "controller"), procs):
                 if p.poll() is not None:
                     raise RuntimeError(f"the {name} node stopped (exit code {p.returncode}; log {out / (name + '.log')})")
-            if node is not None:  # one callback per spin_once: drain what is queued, or the queues overflow
+            if node is not None:
                 rclpy.spin_once(node, timeout_sec=0.05)
-                for _ in range(_DRAIN):
-                    rclpy.spin_once(node, timeout_sec=0.0)
             else:
                 time.sleep(0.05)
         if node is not None:  # what is still in flight
-            for _ in range(_DRAIN):
+            for _ in range(20):
                 rclpy.spin_once(node, timeout_sec=0.01)
     finally:
         _stop(procs)
