@@ -235,6 +235,9 @@ TEST(AdaptiveCorrection, HeadingExplorationReachesTheSlalomWeave) {
   on.adaptive.max_attempts = off.adaptive.max_attempts = 40;
   off.adaptive.heading_exploration = false;
   on.adaptive.lattice = off.adaptive.lattice = false;  // the shifted / repaired candidates alone
+  // 40 attempts take longer than the default test budget under the sanitizers, and the budget is
+  // checked inside attempts: the attempt bound, not the clock, is what this test is about.
+  on.adaptive.time_budget = off.adaptive.time_budget = 300.0;
   const OptimizerResult r_off = SpringPathOptimizer(kObject, off).optimize(s.P, s.theta, pts);
   const OptimizerResult r_on = SpringPathOptimizer(kObject, on).optimize(s.P, s.theta, pts);
   EXPECT_EQ(r_off.certified_attempt, -1);
