@@ -46,7 +46,7 @@ if [ "$(cat "$stamp" 2>/dev/null || true)" != "$want" ]; then
   echo "[setup] installing Python packages (requirements-dev.txt)"
   quiet .venv/bin/python -m pip install -q --upgrade pip
   quiet .venv/bin/python -m pip install -q -r requirements-dev.txt
-  .venv/bin/python -c "import pybind11, scikit_build_core, numpy, pytest, hypothesis, matplotlib, yaml, PIL, pybind11_stubgen, dask, distributed, pyarrow, pandas, mcap, mcap_ros2, mypy, build, atheris, optuna, sqlalchemy, rclpy, nav_msgs.msg, sensor_msgs.msg, geometry_msgs.msg, visualization_msgs.msg, diagnostic_msgs.msg, rosgraph_msgs.msg, auditwheel, elftools"
+  .venv/bin/python -c "import pybind11, scikit_build_core, numpy, scipy, pytest, hypothesis, matplotlib, yaml, PIL, pybind11_stubgen, dask, distributed, pyarrow, pandas, mcap, mcap_ros2, mypy, build, atheris, optuna, sqlalchemy, rclpy, nav_msgs.msg, sensor_msgs.msg, geometry_msgs.msg, visualization_msgs.msg, diagnostic_msgs.msg, rosgraph_msgs.msg, auditwheel, elftools"
   echo "$want" > "$stamp"
 fi
 

@@ -22,7 +22,7 @@ PLOT_MODULES = ("matplotlib", "PIL")
 PLOT_HINT = "pip install 'hyperspring[plot]'"
 #: the extra of pyproject.toml that installs each optional top-level module
 EXTRAS: Dict[str, str] = {"matplotlib": "plot", "PIL": "plot", "dask": "eval", "distributed": "eval", "pandas": "eval",
-                          "pyarrow": "eval", "optuna": "tune", "sqlalchemy": "tune", "alembic": "tune", "mcap": "ros",
+                          "pyarrow": "eval", "scipy": "eval", "optuna": "tune", "sqlalchemy": "tune", "alembic": "tune", "mcap": "ros",
                           "mcap_ros2": "ros"}
 EXTRA_OF = EXTRAS
 #: commands whose whole work needs one extra (a module of it missing names that extra)

@@ -6,6 +6,7 @@ import sys
 from pathlib import Path
 
 from .harness import METHODS, MODES, OPTIONAL_METHODS, evaluate
+from .seeds import ROLES
 from ..profile import load_profile
 from ..shipped import resolve
 from .report import success_table, report
@@ -28,6 +29,9 @@ def add_commands(sub) -> None:
                    help=f"comma-separated from {', '.join(METHODS + OPTIONAL_METHODS)} (default: {','.join(METHODS)})")
     e.add_argument("--n", type=int, default=100, help="number of scenes (default 100)")
     e.add_argument("--seed", type=int, default=None, help="family seed (default: the file's)")
+    e.add_argument("--seed-role", choices=ROLES, default="dev",
+                   help="dev (default: any seed but the family's test seed) or test (the family's test seed, "
+                   "used once for the published table; docs/evaluation.md, Seeds)")
     e.add_argument("--mode", choices=MODES, default="optimize", help="optimize (default) or closed_loop")
     e.add_argument("--out", metavar="DIR", default=None,
                    help="results folder, resumed when it exists (default: out/eval/<family>-<mode>)")
@@ -63,14 +67,16 @@ def cmd_evaluate(args) -> int:
     try:
         s = evaluate(family, methods=methods, n=args.n, seed=args.seed, mode=args.mode, out=args.out,
                      workers=args.workers, scheduler=args.scheduler, chunk_size=args.chunk_size,
-                     progress=not args.no_progress, profile=args.profile)
+                     progress=not args.no_progress, profile=args.profile, seed_role=args.seed_role)
     except KeyboardInterrupt:
         if not interrupted():  # the Ctrl-C handler printed its own line
             print(f"\nhyperspring evaluate: interrupted; finished chunks are in {args.out}/chunks, rerun the same "
                   "command to resume", file=sys.stderr)
         return 130
     print("\n".join(success_table(pd.read_parquet(f"{args.out}/results.parquet"))))
-    print(f"\n{s['n']} scenes ({s.get('feasible_scenes', 0)} with a feasibility witness); "
+    print(f"\n{s['n']} scenes ({s.get('feasible_scenes', 0)} feasible, {s.get('infeasible_scenes', 0)} infeasible, "
+          f"{s.get('undecided_scenes', 0)} undecided by the SE(2) oracle; {s['config']['seed_role']} seed "
+          f"{s['config']['seed']}); "
           f"{args.out}/results.parquet, summary.json", file=sys.stderr)
     return 0
 

@@ -23,16 +23,20 @@ from .. import _core
 from ..optimize import optimize_scenario
 from ..profile import load_profile
 from .stats import summarize
-from .witness import truth_of, find_witness
+from .oracle import OracleBudget, classify
+from .seeds import check_seed_role
+from .witness import truth_of
 from .._optional import optional_module
 
 MODES = ("optimize", "closed_loop")
 METHODS = ("none", "baseline", "hyperelliptic")
 OPTIONAL_METHODS = ("adaptive", "se2_replan")  # selectable with --methods, not run by default
 CLOSED_LOOP_ONLY = ("se2_replan",)  # replanning methods: nothing to run once in optimize mode
-NONDETERMINISTIC = ("wall_time",)
+NONDETERMINISTIC = ("wall_time", "oracle_wall_time")
+ORACLE_BUDGET = OracleBudget()  # the feasibility oracle's budget (docs/evaluation.md, "Feasibility oracle")
 COLUMNS = ("family", "mode", "scene", "method", "seed", "success", "failure", "min_clearance", "time", "path_length",
-           "replans", "wall_time", "feasible", "witness", "witness_clearance", "preplanned_clearance", "hit_x",
+           "replans", "wall_time", "feasible", "oracle", "outcome", "outcome_reason", "object_collided",
+           "robot_collided", "witness", "witness_clearance", "preplanned_clearance", "hit_x",
            "hit_y", "error", "robot_clearance", "formation_success")        # the only columns that differ between otherwise identical runs
 
 
@@ -49,6 +53,8 @@ def _run_optimize(sc, method: str) -> Dict[str, Any]:
     f = _core.certify_formation(np.ascontiguousarray(r.optimized), sc.object["length"], sc.object["width"],
                                 sc.supports[0], sc.supports[1], float(sc.robots["radius"]), truth_of(sc))
     return {"success": bool(c.collision_free), "failure": "" if c.collision_free else "collision",
+            "outcome": "reached" if c.collision_free else "failed", "outcome_reason": "" if c.collision_free else "collision",
+            "object_collided": not c.collision_free, "robot_collided": not f.collision_free,
             "robot_clearance": float(f.robot_clearance), "formation_success": bool(f.collision_free),
             "min_clearance": float(c.min_clearance), "time": float("nan"),
             "path_length": _path_length(r.optimized), "replans": 0, "hit_x": float(hit[0]), "hit_y": float(hit[1])}
@@ -63,7 +69,9 @@ def _run_closed_loop(sc, method: str) -> Dict[str, Any]:
                              "gave_up" if any(e.kind == _core.EventKind.gave_up for e in res.events) else "stopped")
     hits = [e.position for e in res.events if getattr(e.kind, "name", str(e.kind)).endswith("collision")]
     hit = np.asarray(hits[0], dtype=float) if hits else np.full(2, np.nan)
-    return {"success": ok, "failure": failure, "min_clearance": float(res.min_clearance), "time": float(res.time),
+    return {"success": ok, "failure": failure, "outcome": str(res.outcome), "outcome_reason": str(res.outcome_reason),
+            "object_collided": bool(res.object_collided), "robot_collided": bool(res.robot_collided),
+            "min_clearance": float(res.min_clearance), "time": float(res.time),
             "path_length": float(res.path_length), "replans": int(res.replans), "hit_x": float(hit[0]),
             "hit_y": float(hit[1])}
 
@@ -71,7 +79,9 @@ def _run_closed_loop(sc, method: str) -> Dict[str, Any]:
 def evaluate_scene(fam: Family, index: int, methods: Sequence[str], mode: str, seed: int,
                    witness: bool = True) -> List[Dict[str, Any]]:
     """One row per method for scene ``index`` (a scene that cannot be built gives rows with failure 'scene_error').
-    ``witness=False`` skips the feasibility witness (``feasible`` is then None; the tuner's trials)."""
+    ``witness=False`` skips the feasibility oracle (``feasible`` and ``oracle`` are then None; the tuner's trials).
+    ``feasible`` is the SE(2) oracle's verdict on the true geometry (:mod:`.oracle`): True when it is
+    ``feasible``, False when ``infeasible`` or ``undecided`` (the ``oracle`` column tells which)."""
 
     t0 = time.perf_counter()
     base = {"family": fam.name, "scene": int(index), "mode": mode}
@@ -79,11 +89,11 @@ def evaluate_scene(fam: Family, index: int, methods: Sequence[str], mode: str, s
         gs = fam.scene(index, seed)
         sc = gs.scenario()
         truth = truth_of(sc)
-        w = find_witness(gs, sc, truth) if witness else None
+        w = classify(sc.scene(), ORACLE_BUDGET) if witness else None
         pre = sc.preplanned()
         cpre = _core.certify_path(np.ascontiguousarray(pre.object_poses), sc.object["length"], sc.object["width"], truth)
-        base.update(seed=gs.seed, feasible=bool(w.feasible) if w else None, witness=w.how if w else "",
-                    witness_clearance=w.clearance if w else float("nan"),
+        base.update(seed=gs.seed, feasible=(w.verdict == "feasible") if w else None, witness=w.how if w else "",
+                    witness_clearance=float("nan"), **(w.row() if w else {"oracle": None}),
                     preplanned_clearance=float(cpre.min_clearance),
                     **{f"param_{k}": v for k, v in gs.params.items()})
     except Exception as e:  # noqa: BLE001 - recorded, not raised: one bad scene must not stop thousands
@@ -247,7 +257,8 @@ def dask_client(workers: Optional[int], scheduler: Optional[str]):
 
 def evaluate(family, *, methods: Sequence[str] = METHODS, n: int = 100, seed: Optional[int] = None,
              mode: str = "optimize", out, workers: Optional[int] = None, scheduler: Optional[str] = None,
-             chunk_size: Optional[int] = None, progress: bool = True, profile=None) -> Dict[str, Any]:
+             chunk_size: Optional[int] = None, progress: bool = True, profile=None,
+             seed_role: str = "dev") -> Dict[str, Any]:
     """Run scenes 0..n-1 of a family with each method; write ``out/results.parquet`` and ``out/summary.json``.
 
     Parameters
@@ -263,6 +274,8 @@ def evaluate(family, *, methods: Sequence[str] = METHODS, n: int = 100, seed: Op
     chunk_size : scenes per task (default: about 4 tasks per worker, at most 50 scenes).
     profile : a coefficient profile file (docs/tuning.md) every scene names in ``method.profile``;
         ``methods`` must then be the profile's method alone.
+    seed_role : ``dev`` (default: any seed but the family's test seed) or ``test`` (the family's test
+        seed alone, :mod:`.seeds`); recorded in run.json and summary.json.
 
     Returns the summary (also in summary.json).
     """
@@ -280,9 +293,11 @@ def evaluate(family, *, methods: Sequence[str] = METHODS, n: int = 100, seed: Op
     if n < 1:
         raise FamilyError(f"--n: expected a positive number of scenes, got {n}")
     seed = fam.seed if seed is None else int(seed)
+    check_seed_role(fam.name, seed, seed_role)
     out = Path(out)
     config = {"family": fam.name, "kind": fam.kind, "family_file": fam.source, "family_file_raw": fam.raw, "family_dir": str(fam.base_dir),
-              "methods": methods, "seed": seed, "mode": mode}
+              "methods": methods, "seed": seed, "mode": mode, "seed_role": seed_role,
+              "oracle_budget": ORACLE_BUDGET.describe()}
     _check_run(out, config)
     settings = chunk_settings(config)
     done = {s for s in _done_scenes(out, settings) if s < n} if (out / "chunks").is_dir() else set()

@@ -4,7 +4,7 @@ from __future__ import annotations
 from typing import Dict, Type
 
 from .generators import ClutterAisle, CorridorTurn, Doorway, DoorwayHall, Slalom, _Kind
-from .maps_kinds import Barn, MapKind
+from .maps_kinds import Barn, Building, MapKind
 
 __all__ = ["registry"]
 
@@ -12,4 +12,4 @@ __all__ = ["registry"]
 def registry() -> Dict[str, Type[_Kind]]:
     """Kind name -> generator class."""
     return {"doorway": Doorway, "doorway_hall": DoorwayHall, "corridor_turn": CorridorTurn, "clutter_aisle": ClutterAisle,
-            "slalom": Slalom, "map": MapKind, "barn": Barn}
+            "slalom": Slalom, "map": MapKind, "building": Building, "barn": Barn}

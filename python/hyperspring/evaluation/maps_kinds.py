@@ -64,9 +64,15 @@ def _perturb(rng, count: int, missing: float, moved: float, distance: float, kin
 
 # --------------------------------------------------------------------------- ROS maps
 @lru_cache(maxsize=8)
+def _grid(path: str):
+    """The occupancy grid of a map file, once per process."""
+    return load_ros_map(path)
+
+
+@lru_cache(maxsize=8)
 def _map_info(path: str):
     """(grid cells, resolution, origin, exact obstacles) of a map file, once per process."""
-    g = load_ros_map(path)
+    g = _grid(path)
     cells = np.asarray(g.cells)
     exact = _core.Obstacles(polygons=list(_core.merge_occupied_cells(g, True)), circles=[])
     return cells, float(g.resolution), np.asarray(g.origin, dtype=float), exact
@@ -165,6 +171,82 @@ class MapKind(_Kind):
         return _scene(fam, index, seed, params, raw, path_fallbacks=_planner_paths(params))
 
 
+# --------------------------------------------------------------------------- real buildings
+def _route(mfile: str, start, goal, clearance: float):
+    """The centre path of A* on the map (``clearance`` [m] around blocked and unknown cells), or None when
+    start and goal are not connected: a necessary condition for a carry, not a sufficient one."""
+    s = _core.PlannerSettings(clearance=clearance, points=60, unknown_is_occupied=True)
+    try:
+        return np.asarray(_core.plan_path(_grid(mfile), start[:2], goal[:2], s).grid_path)
+    except (_core.NoPathError, ValueError):
+        return None
+
+
+class Building(_Kind):
+    """A real building's occupancy map (any ROS map YAML under data.maps): start and goal poses of the object
+    drawn on free space where the object fits (≥ 0.15 m certified clearance), the goal `distance` ±20 %
+    away and connected to the start through the map for the object's width (A* with H/2 clearance);
+    `pallets` unmapped pallets or carts (`pallet_length` × `pallet_width`) on that route, none on the prior
+    map. Feasibility is left to the SE(2) oracle on the true geometry."""
+
+    PARAMS = {"map": ParamSpec({"choice": ["warehouse", "depot"]}, what="a map name from data.maps", string=True),
+              "pallets": ParamSpec({"integer": [1, 2]}, 0, 10, integer=True, what="unmapped pallets or carts"),
+              "pallet_length": ParamSpec({"uniform": [0.8, 1.2]}, 0.1, 3.0, what="[m]"),
+              "pallet_width": ParamSpec({"uniform": [0.6, 0.8]}, 0.1, 3.0, what="[m]"),
+              "offset": ParamSpec({"uniform": [-0.8, 0.8]}, -5.0, 5.0, what="pallet centre beside the route [m]"),
+              "distance": ParamSpec({"uniform": [4.0, 12.0]}, 1.0, 100.0, what="start-goal distance [m]"),
+              **_object_specs(1.6, 0.4, 0.75), "planner": PLANNER_SPEC}
+    parse_data = MapKind.parse_data
+
+    @classmethod
+    def build(cls, fam, index, params, rng, seed):
+        name = params["map"]
+        if name not in fam.data["maps"]:
+            raise FamilyError(f"{fam.source}: parameters.map: expected one of {', '.join(fam.data['maps'])}, "
+                              f"got {name!r}")
+        mfile = fam.data["maps"][name]
+        info = _map_info(mfile)
+        cells, res, origin, _ = info
+        L, H = params["length"], params["width"]
+        start, goal, route = cls._poses(rng, info, mfile, L, H, params["distance"])
+        arc = np.r_[0.0, np.cumsum(np.linalg.norm(np.diff(route, axis=0), axis=1))]
+        keep_off = L / 2 + 0.8                  # pallets this far from start and goal: both stay free
+        pallets = []
+        for k in range(params["pallets"]):
+            u = rng.uniform(0.25, 0.75) * arc[-1]
+            i = int(np.clip(np.searchsorted(arc, u), 1, len(route) - 1))
+            d = route[i] - route[i - 1]
+            t = d / max(np.linalg.norm(d), 1e-9)
+            c = route[i - 1] + t * (u - arc[i - 1]) + np.array([-t[1], t[0]]) * params["offset"] * (-1) ** k
+            th = math.atan2(t[1], t[0]) + rng.uniform(-0.3, 0.3)
+            if min(np.linalg.norm(c - start[:2]), np.linalg.norm(c - goal[:2])) >= keep_off:
+                pallets.append(_box(c, (params["pallet_length"], params["pallet_width"]), th))
+        params.update(pallets_placed=len(pallets), start_goal_distance=float(np.linalg.norm(goal[:2] - start[:2])),
+                      route_length=float(arc[-1]))
+        upper = origin + np.array(cells.shape[::-1]) * res
+        raw = _base_raw(fam, index, seed, params,
+                        workspace={"lower": origin.tolist(), "upper": upper.tolist(), "walls": False},
+                        obstacles={"maps": [{"file": mfile}], "boxes": pallets, "unknown_is_occupied": True},
+                        start=start.tolist(), goal=goal.tolist(), path=_preplanned(params, seed))
+        if pallets:
+            raw["prior_map"] = {"missing": {"boxes": list(range(len(pallets)))}}
+        return _scene(fam, index, seed, params, raw, path_fallbacks=_planner_paths(params))
+
+    @staticmethod
+    def _poses(rng, info, mfile, L, H, distance):
+        """Start, goal and the A* route between them (redrawn up to 10 times when the route does not exist)."""
+        for attempt in range(10):
+            start = _free_pose(rng, info, L, H, 0.15)
+            try:
+                goal = _free_pose(rng, info, L, H, 0.15, start[:2], (distance * 0.8, distance * 1.2))
+            except FamilyError:
+                continue
+            route = _route(mfile, start, goal, H / 2)
+            if route is not None and len(route) >= 2:
+                return start, goal, route
+        raise FamilyError("building: no start/goal pair connected for the object's width in 10 draws")
+
+
 # --------------------------------------------------------------------------- BARN
 @lru_cache(maxsize=4)
 def _barn(path: str):
@@ -229,4 +311,4 @@ class Barn(_Kind):
         return _scene(fam, index, seed, params, raw, path_fallbacks=_planner_paths(params))
 
 
-__all__ = ["MapKind", "Barn", "SCENARIO_FORMAT"]
+__all__ = ["MapKind", "Building", "Barn", "SCENARIO_FORMAT"]

@@ -7,7 +7,7 @@ from typing import List
 import numpy as np
 
 from ..safe_io import atomic_write_text, read_json
-from .stats import bins, param_columns, rate
+from .stats import feasible_mask, bins, oracle_counts, outcome_counts, param_columns, rate, wilson
 from .. import _core
 from ..optimize import optimize_scenario
 from .families import parse_family
@@ -22,24 +22,42 @@ def format_rate(r) -> str:
 
 
 def _feasible(g):
-    return g[g["feasible"].fillna(False).astype(bool)] if "feasible" in g else g.iloc[:0]
+    return g[feasible_mask(g)]
 
 
 def success_table(df) -> List[str]:
-    lines = ["| method | success, all scenes | success, feasible scenes | failures | median min clearance [m] |",
-             "|---|---|---|---|---:|"]
+    """Per method: success over all scenes beside success over the oracle's feasible ones (Wilson 95 %),
+    reached / blocked / failed, collisions caused by the object or a robot, failure kinds, clearance."""
+    lines = ["| method | success, all scenes | success, feasible scenes | reached / blocked / failed | "
+             "collisions (object, robot) | failures | median min clearance [m] |",
+             "|---|---|---|---|---|---|---:|"]
     for m, g in df.groupby("method", sort=True):
         fails = ", ".join(f"{k} {v}" for k, v in g["failure"].value_counts().sort_index().items() if k) or "—"
-        lines.append(f"| {m} | {format_rate(rate(g['success']))} | {format_rate(rate(_feasible(g)['success']))} | {fails} | "
-                     f"{g['min_clearance'].median():+.3f} |")
+        o = outcome_counts(g)
+        err = f" (+{o['errors']} errors)" if o["errors"] else ""
+        lines.append(f"| {m} | {format_rate(rate(g['success']))} | {format_rate(rate(_feasible(g)['success']))} | "
+                     f"{o['reached']} / {o['blocked']} / {o['failed']}{err} | {o['collisions']} ({o['object_collisions']}, "
+                     f"{o['robot_collisions']}) | {fails} | {g['min_clearance'].median():+.3f} |")
     return lines
+
+
+def oracle_line(df, budget: str = "") -> str:
+    """The denominators: how many scenes the SE(2) oracle found feasible, infeasible, or left undecided."""
+    c = oracle_counts(df)
+    n = int(df["scene"].nunique())
+    lo, hi = wilson(c["undecided"], n)
+    text = (f"SE(2) feasibility oracle on the true geometry: {c['feasible']} feasible, {c['infeasible']} infeasible, "
+            f"{c['undecided']} undecided ({100 * c['undecided'] / max(n, 1):.1f} % [{100 * lo:.1f}, {100 * hi:.1f}])")
+    if c["not_run"]:
+        text += f", {c['not_run']} not classified (scene errors or no oracle)"
+    return text + (f"; budget: {budget}." if budget else ".")
 
 
 def breakdown(df, col: str) -> List[str]:
     """Success per bin of one parameter, per method, over all and over feasible scenes."""
     labels, lab = bins(df[col])
     methods = sorted(df["method"].unique())
-    feas = df["feasible"].fillna(False).astype(bool) if "feasible" in df else df["scene"] < 0
+    feas = feasible_mask(df)
     lines = [f"| {col[6:]} | scenes (feasible) | " + " | ".join(f"{m}: all | {m}: feasible" for m in methods) + " |",
              "|---|---:|" + "---|---|" * len(methods)]
     for b in labels:
@@ -152,9 +170,10 @@ def report(folder, *, gallery_method: str = "hyperelliptic", gallery_count: int 
         raise FileNotFoundError(f"{d}: no results.parquet (run `hyperspring evaluate ... --out {d}` first)")
     df = pd.read_parquet(d / "results.parquet")
     run = read_json(d / "run.json", "run file")
-    nfeas = int(df.drop_duplicates("scene")["feasible"].fillna(False).astype(bool).sum())
-    md = [f"## {run['family']} ({run['mode']}): {df['scene'].nunique()} scenes, seed {run['seed']}", "",
-          f"{nfeas} scenes carry a certified feasibility witness. Success with Wilson 95 % intervals.", ""]
+    role = run.get("seed_role", "dev")
+    md = [f"## {run['family']} ({run['mode']}): {df['scene'].nunique()} scenes, {role} seed {run['seed']}", "",
+          oracle_line(df, run.get("oracle_budget", "")) + " Success with Wilson 95 % intervals over all scenes "
+          "and over the feasible ones.", ""]
     md += success_table(df)
     cols = param_columns(df)
     for c in cols:

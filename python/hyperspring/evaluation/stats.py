@@ -50,18 +50,51 @@ def bins(series, count: int = 4) -> Tuple[List[str], Any]:
     return labels, pd.Series([labels[i] for i in idx], index=series.index)
 
 
+def feasible_mask(g):
+    return g["feasible"].astype("boolean").fillna(False).astype(bool) if "feasible" in g else g["scene"] < 0
+
+
+def oracle_counts(df) -> Dict[str, int]:
+    """Scenes per verdict of the feasibility oracle (feasible, infeasible, undecided, not run)."""
+    scenes = df.drop_duplicates("scene")
+    if "oracle" not in scenes:
+        return {"feasible": int(feasible_mask(scenes).sum()), "infeasible": 0, "undecided": 0,
+                "not_run": int(len(scenes) - feasible_mask(scenes).sum())}
+    v = scenes["oracle"].fillna("not_run").astype(str)
+    return {k: int((v == k).sum()) for k in ("feasible", "infeasible", "undecided", "not_run")}
+
+
+def outcome_counts(g) -> Dict[str, int]:
+    """Runs that reached the goal, were blocked (no certified way in what was sensed) or failed; scene
+    errors apart; collisions caused by the object or a robot (closed loop: the run's own flags)."""
+    out = g["outcome"].fillna("").astype(str) if "outcome" in g else g["success"].map(lambda s: "reached" if s else "failed")
+    err = g["failure"].isin(["scene_error", "error"]) if "failure" in g else g["scene"] < 0
+    obj = g["object_collided"].astype("boolean").fillna(False).astype(bool) if "object_collided" in g else g["scene"] < 0
+    rob = g["robot_collided"].astype("boolean").fillna(False).astype(bool) if "robot_collided" in g else g["scene"] < 0
+    return {"reached": int(((out == "reached") & ~err).sum()), "blocked": int(((out == "blocked") & ~err).sum()),
+            "failed": int((~out.isin(["reached", "blocked"]) & ~err).sum()), "errors": int(err.sum()),
+            "collisions": int((obj | rob).sum()), "object_collisions": int(obj.sum()), "robot_collisions": int(rob.sum())}
+
+
 def summarize(df) -> Dict[str, Any]:
-    """Per method: success over all scenes and over feasible ones (Wilson 95 %), failure kinds, clearances."""
+    """Per method: success over all scenes and over the oracle's feasible ones (Wilson 95 %), outcome
+    and failure counts, clearances; the oracle's verdict counts and its undecided fraction."""
     out: Dict[str, Any] = {"methods": {}}
     if not len(df):
         return out
     scenes = df.drop_duplicates("scene")
+    counts = oracle_counts(df)
     out["scenes"] = int(len(scenes))
-    out["feasible_scenes"] = int(scenes["feasible"].fillna(False).astype(bool).sum()) if "feasible" in df else 0
+    out["feasible_scenes"] = counts["feasible"]
+    out["infeasible_scenes"] = counts["infeasible"]
+    out["undecided_scenes"] = counts["undecided"]
+    out["oracle"] = dict(counts, undecided_fraction=counts["undecided"] / len(scenes), undecided_ci95=list(
+        wilson(counts["undecided"], int(len(scenes)))))
     for m, g in df.groupby("method", sort=True):
-        feas = g[g["feasible"].fillna(False).astype(bool)] if "feasible" in g else g.iloc[:0]
+        feas = g[feasible_mask(g)]
         out["methods"][m] = {
-            "all": rate(g["success"]), "feasible": rate(feas["success"]),
+            "all": rate(g["success"]), "feasible": rate(feas["success"]), "outcomes": outcome_counts(g),
+            "outcomes_feasible": outcome_counts(feas),
             "failures": {str(k): int(v) for k, v in g["failure"].value_counts().sort_index().items() if k},
             "min_clearance_median": float(g["min_clearance"].median()) if "min_clearance" in g else None,
             "wall_time_mean": float(g["wall_time"].mean()),

@@ -1,0 +1,238 @@
+"""The SE(2) feasibility oracle that decides each scene's denominator: feasible, infeasible or undecided.
+
+A scene is **feasible** when a carry exists from its start to its goal whose rectangle and robot
+discs keep at least ``margin`` from the TRUE obstacles (the object's centre inside the
+workspace), **infeasible** when no carry exists that does not penetrate them, and
+**undecided** when the oracle's budget shows neither. Two independent arguments, both on the
+true geometry:
+
+1. ``feasibility_witness`` (C++): RRT-Connect in SE(2) for ``iterations`` iterations; a path it
+   finds is certified exactly (motion included). Found: feasible.
+2. A grid over SE(2) (centre cells ``resolution`` apart on the workspace, ``headings`` heading
+   cells). Over a cell, no point of the carried system moves more than
+   δ = resolution·√2/2 + R·π/headings from where it is at the cell's centre pose (R: the
+   system's largest distance from its centre). A cell is *blocked* when the system shrunk by δ
+   at the centre pose contains a point inside an obstacle (so every pose of the cell collides),
+   and *clear* when the system grown by δ + margin + resolution·√2/2 holds no grid point whose
+   cell an obstacle comes near (``rasterize_obstacles``: within half a cell diagonal), so every
+   pose of the cell keeps ``margin``. A continuous carry passes through cells that touch one
+   another (26-neighbours, heading periodic), none blocked: start and goal cells in different
+   components of the unblocked cells prove **infeasible**; start and goal cells in one
+   component of clear cells (6-neighbours) prove **feasible** (the straight moves between
+   neighbouring cell centres stay inside the two cells).
+
+The budget (iterations, resolution, headings, the largest grid) is recorded with every verdict.
+"""
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+from typing import Any, Dict, List, Optional, Tuple
+
+import numpy as np
+
+from .. import _core
+from .._optional import optional_module
+
+FEASIBLE, INFEASIBLE, UNDECIDED = "feasible", "infeasible", "undecided"
+
+
+@dataclass(frozen=True)
+class OracleBudget:
+    """What the oracle may spend on one scene (lengths in metres)."""
+
+    iterations: int = 50000          # RRT-Connect iterations of feasibility_witness
+    margin: float = 0.01             # clearance a feasible carry keeps [m]
+    resolution: float = 0.05         # centre cell of the SE(2) grid [m]
+    headings: int = 72               # heading cells over 2π
+    max_states: int = 60_000_000     # largest grid (cells); a larger workspace is gridded coarser
+    refine: int = 1                  # times the grid is halved in both when undecided (within max_states)
+
+    def describe(self) -> str:
+        return (f"RRT-Connect {self.iterations} iterations; SE(2) grid {self.resolution:g} m x "
+                f"{self.headings} headings (refined {self.refine}x), at most {self.max_states} cells; "
+                f"margin {self.margin:g} m")
+
+
+@dataclass
+class OracleVerdict:
+    verdict: str                     # feasible, infeasible or undecided
+    how: str                         # rrt_connect, grid, grid_blocked or "" (undecided)
+    rrt_iterations: int = 0
+    grid_states: int = 0             # cells of the finest grid used
+    grid_resolution: float = float("nan")
+    grid_headings: int = 0
+    wall_time: float = 0.0
+    poses: Optional[np.ndarray] = field(default=None, repr=False)
+
+    def row(self) -> Dict[str, Any]:
+        """The result-table columns of the verdict."""
+        return {"oracle": self.verdict, "oracle_how": self.how, "oracle_rrt_iterations": int(self.rrt_iterations),
+                "oracle_grid_states": int(self.grid_states), "oracle_resolution": float(self.grid_resolution),
+                "oracle_headings": int(self.grid_headings), "oracle_wall_time": float(self.wall_time)}
+
+
+def classify(scene: _core.Scene, budget: OracleBudget = OracleBudget()) -> OracleVerdict:
+    """The oracle's verdict on a scene's true geometry (see the module's docstring)."""
+    t0 = time.perf_counter()
+    settings = _core.feasibility_settings()
+    settings.iterations = int(budget.iterations)
+    settings.margin = float(budget.margin)
+    fr = _core.feasibility_witness(scene, settings)
+    used = int(fr.plan.iterations)
+    if fr.found:
+        return OracleVerdict(FEASIBLE, "rrt_connect", used, wall_time=time.perf_counter() - t0,
+                             poses=np.asarray(fr.object_poses))
+    grid = _Grid.of(scene)
+    res, heads = grid.first_level(budget)
+    out = OracleVerdict(UNDECIDED, "", used)
+    for level in range(budget.refine + 1):
+        if level and grid.states(res, heads) > budget.max_states:
+            break
+        out.grid_states, out.grid_resolution, out.grid_headings = grid.states(res, heads), res, heads
+        verdict = grid.decide(res, heads, budget.margin)
+        if verdict != UNDECIDED:
+            out.verdict, out.how = verdict, "grid" if verdict == FEASIBLE else "grid_blocked"
+            break
+        res, heads = res / 2.0, heads * 2
+    out.wall_time = time.perf_counter() - t0
+    return out
+
+
+class _Grid:
+    """The true obstacles, the carried system and the workspace of one scene."""
+
+    def __init__(self, truth: _core.Obstacles, system: _core.Se2System, lower, upper, start, goal):
+        self.truth, self.system = truth, system
+        self.lower, self.upper = np.asarray(lower, float), np.asarray(upper, float)
+        self.start, self.goal = np.asarray(start, float), np.asarray(goal, float)
+        s = system
+        corner = math.hypot(s.length / 2, s.width / 2)
+        self.reach = max(corner, abs(s.s1) + s.robot_radius, abs(s.s2) + s.robot_radius)
+
+    @classmethod
+    def of(cls, scene: _core.Scene) -> "_Grid":
+        return cls(scene.true_obstacles(), _core.se2_system_for(scene), scene.workspace.lower,
+                   scene.workspace.upper, scene.start, scene.goal)
+
+    def states(self, res: float, heads: int) -> int:
+        n = self.points(res)
+        return int(n[0] * n[1] * heads)
+
+    def points(self, res: float) -> np.ndarray:
+        """Centre grid points along x and y: lower + k·res up to the first at or past upper."""
+        return (np.ceil((self.upper - self.lower) / res - 1e-9) + 1).astype(int)
+
+    def first_level(self, budget: OracleBudget) -> Tuple[float, int]:
+        res = float(budget.resolution)
+        while self.states(res, budget.headings) > budget.max_states:
+            res *= 1.25
+        return res, int(budget.headings)
+
+    def decide(self, res: float, heads: int, margin: float) -> str:
+        ndimage = optional_module("scipy.ndimage")
+        delta = res * math.sqrt(0.5) + self.reach * math.pi / heads
+        grow = delta + margin + res * math.sqrt(0.5)
+        pad = int(math.ceil((self.reach + grow) / res)) + 1
+        cols, rows = self.points(res)
+        origin = self.lower - pad * res                       # grid point (r, c) at origin + (c, r)·res
+        shape = (rows + 2 * pad, cols + 2 * pad)
+        inside, near = self._masks(origin, res, shape)
+        blocked = np.zeros((heads, rows, cols), bool)
+        clear = np.zeros((heads, rows, cols), bool)
+        for k in range(heads):
+            th = 2 * math.pi * k / heads
+            blocked[k] = _hits(inside, self._kernel(th, res, -delta, pad))[pad:pad + rows, pad:pad + cols]
+            clear[k] = ~_hits(near, self._kernel(th, res, grow, pad))[pad:pad + rows, pad:pad + cols]
+        s, g = self._cell(self.start, res, heads), self._cell(self.goal, res, heads)
+        if blocked[s] or blocked[g] or not _connected(~blocked, s, g, np.ones((3, 3, 3), bool), ndimage, full=True):
+            return INFEASIBLE
+        if clear[s] and clear[g] and _connected(clear, s, g, ndimage.generate_binary_structure(3, 1), ndimage, full=False):
+            return FEASIBLE
+        return UNDECIDED
+
+    def _cell(self, pose, res: float, heads: int) -> Tuple[int, int, int]:
+        c, r = np.rint((pose[:2] - self.lower) / res).astype(int)
+        n = self.points(res)
+        c, r = int(np.clip(c, 0, n[0] - 1)), int(np.clip(r, 0, n[1] - 1))
+        return int(round(pose[2] / (2 * math.pi / heads))) % heads, r, c
+
+    def _masks(self, origin: np.ndarray, res: float, shape) -> Tuple[np.ndarray, np.ndarray]:
+        """Grid points inside an obstacle (exact), and points whose cell an obstacle comes near."""
+        lower = origin - res / 2
+        upper = lower + np.array([shape[1], shape[0]]) * res
+        g = _core.rasterize_obstacles(self.truth, [], False, lower, upper, res)
+        near = np.zeros(shape, bool)
+        cells = np.asarray(g.cells) != 0
+        h, w = min(shape[0], cells.shape[0]), min(shape[1], cells.shape[1])
+        near[:h, :w] = cells[:h, :w]
+        inside = np.zeros(shape, bool)
+        for poly in self.truth.polygons:
+            v = np.asarray(poly.vertices)
+            self._mark(inside, origin, res, v.min(0), v.max(0), lambda p, poly=poly: np.asarray(
+                _core.polygon_signed_distance(poly, p)) < 0.0)
+        for circ in self.truth.circles:
+            c, rad = np.asarray(circ.center, float), float(circ.radius)
+            self._mark(inside, origin, res, c - rad, c + rad,
+                       lambda p, c=c, rad=rad: np.sum((p - c) ** 2, axis=1) < rad * rad)
+        return inside, near | inside
+
+    @staticmethod
+    def _mark(mask: np.ndarray, origin, res: float, lo, hi, test) -> None:
+        c0, r0 = np.maximum(np.ceil((lo - origin) / res).astype(int), 0)
+        c1, r1 = np.minimum(np.floor((hi - origin) / res).astype(int), [mask.shape[1] - 1, mask.shape[0] - 1])
+        if c1 < c0 or r1 < r0:
+            return
+        rr, cc = np.mgrid[r0:r1 + 1, c0:c1 + 1]
+        p = np.column_stack([origin[0] + cc.ravel() * res, origin[1] + rr.ravel() * res])
+        hit = test(np.ascontiguousarray(p))
+        mask[rr.ravel()[hit], cc.ravel()[hit]] = True
+
+    def _kernel(self, th: float, res: float, offset: float, pad: int) -> np.ndarray:
+        """Grid offsets inside the system at heading ``th`` grown by ``offset`` (< 0: shrunk), (2·pad+1)²."""
+        s = self.system
+        k = np.arange(-pad, pad + 1) * res
+        x, y = np.meshgrid(k, k)                             # x along columns, y along rows
+        c, sn = math.cos(th), math.sin(th)
+        bx, by = c * x + sn * y, -sn * x + c * y             # body frame
+        if offset >= 0:
+            dx = np.maximum(np.abs(bx) - s.length / 2, 0.0)
+            dy = np.maximum(np.abs(by) - s.width / 2, 0.0)
+            inside = np.hypot(dx, dy) <= offset
+        else:
+            inside = (np.abs(bx) <= s.length / 2 + offset) & (np.abs(by) <= s.width / 2 + offset)
+        for sup in (s.s1, s.s2):
+            inside |= np.hypot(bx - sup, by) <= s.robot_radius + offset
+        return inside
+
+
+def _hits(mask: np.ndarray, kernel: np.ndarray) -> np.ndarray:
+    """Per grid point: does the kernel centred there cover a true point of ``mask``."""
+    signal = optional_module("scipy.signal")
+    if not mask.any() or not kernel.any():
+        return np.zeros(mask.shape, bool)
+    return signal.fftconvolve(mask.astype(np.float32), kernel[::-1, ::-1].astype(np.float32), mode="same") > 0.5
+
+
+def _connected(free: np.ndarray, s, g, structure: np.ndarray, ndimage, full: bool) -> bool:
+    """Are cells ``s`` and ``g`` in one component of ``free`` (heading axis 0, periodic)?"""
+    labels, count = ndimage.label(free, structure=structure)
+    parent = list(range(count + 1))
+
+    def find(a: int) -> int:
+        while parent[a] != a:
+            parent[a] = parent[parent[a]]
+            a = parent[a]
+        return a
+
+    first, last = labels[0], labels[-1]
+    shifts: List[Tuple[int, int]] = [(dr, dc) for dr in (-1, 0, 1) for dc in (-1, 0, 1)] if full else [(0, 0)]
+    for dr, dc in shifts:
+        a = first[max(dr, 0):first.shape[0] + min(dr, 0), max(dc, 0):first.shape[1] + min(dc, 0)]
+        b = last[max(-dr, 0):last.shape[0] + min(-dr, 0), max(-dc, 0):last.shape[1] + min(-dc, 0)]
+        both = (a > 0) & (b > 0)
+        for x, y in np.unique(np.column_stack([a[both], b[both]]), axis=0) if both.any() else []:
+            parent[find(int(x))] = find(int(y))
+    ls, lg = int(labels[s]), int(labels[g])
+    return ls > 0 and lg > 0 and find(ls) == find(lg)
