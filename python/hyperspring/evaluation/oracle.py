@@ -12,14 +12,16 @@ true geometry:
    cells). Over a cell, no point of the carried system moves more than
    δ = resolution·√2/2 + R·π/headings from where it is at the cell's centre pose (R: the
    system's largest distance from its centre). A cell is *blocked* when the system shrunk by δ
-   at the centre pose contains a point inside an obstacle (so every pose of the cell collides),
-   and *clear* when the system grown by δ + margin + resolution·√2/2 holds no grid point whose
-   cell an obstacle comes near (``rasterize_obstacles``: within half a cell diagonal), so every
-   pose of the cell keeps ``margin``. A continuous carry passes through cells that touch one
-   another (26-neighbours, heading periodic), none blocked: start and goal cells in different
-   components of the unblocked cells prove **infeasible**; start and goal cells in one
-   component of clear cells (6-neighbours) prove **feasible** (the straight moves between
-   neighbouring cell centres stay inside the two cells).
+   at the centre pose contains a point inside an obstacle (so every pose of the cell collides).
+   A continuous carry passes through cells that touch one another (26-neighbours, heading
+   periodic), none blocked: start and goal cells in different components of the unblocked
+   cells prove **infeasible**. A cell centre is *clear* when the system there, grown by
+   margin + ε + resolution·√2/2 with ε = max(resolution/2, R·π/headings), holds no grid point
+   whose cell an obstacle comes near (``rasterize_obstacles``: within half a cell diagonal):
+   the straight move to a neighbouring centre (one coordinate changes) then keeps ``margin``.
+   Start and goal cells in one component of clear centres (6-neighbours), with the moves from
+   the start to its centre and from the goal's centre to the goal certified exactly
+   (``se2_path_clearance``), prove **feasible**.
 
 The budget (iterations, resolution, headings, the largest grid) is recorded with every verdict.
 """
@@ -133,7 +135,7 @@ class _Grid:
     def decide(self, res: float, heads: int, margin: float) -> str:
         ndimage = optional_module("scipy.ndimage")
         delta = res * math.sqrt(0.5) + self.reach * math.pi / heads
-        grow = delta + margin + res * math.sqrt(0.5)
+        grow = margin + max(res / 2, self.reach * math.pi / heads) + res * math.sqrt(0.5)
         pad = int(math.ceil((self.reach + grow) / res)) + 1
         cols, rows = self.points(res)
         origin = self.lower - pad * res                       # grid point (r, c) at origin + (c, r)·res
@@ -148,9 +150,21 @@ class _Grid:
         s, g = self._cell(self.start, res, heads), self._cell(self.goal, res, heads)
         if blocked[s] or blocked[g] or not _connected(~blocked, s, g, np.ones((3, 3, 3), bool), ndimage, full=True):
             return INFEASIBLE
-        if clear[s] and clear[g] and _connected(clear, s, g, ndimage.generate_binary_structure(3, 1), ndimage, full=False):
+        if clear[s] and clear[g] and self._ends_clear(s, g, res, heads, margin) and \
+                _connected(clear, s, g, ndimage.generate_binary_structure(3, 1), ndimage, full=False):
             return FEASIBLE
         return UNDECIDED
+
+    def _ends_clear(self, s, g, res: float, heads: int, margin: float) -> bool:
+        """The moves start → its cell centre and the goal's centre → goal keep ``margin`` (exactly)."""
+        for pose, cell, first in ((self.start, s, True), (self.goal, g, False)):
+            th = 2 * math.pi * cell[0] / heads
+            centre = np.array([self.lower[0] + cell[2] * res, self.lower[1] + cell[1] * res,
+                               th + 2 * math.pi * round((pose[2] - th) / (2 * math.pi))])
+            poses = np.ascontiguousarray(np.vstack([pose, centre] if first else [centre, pose]))
+            if _core.se2_path_clearance(self.truth, poses, self.system, 0.002) < margin + 0.001:
+                return False
+        return True
 
     def _cell(self, pose, res: float, heads: int) -> Tuple[int, int, int]:
         c, r = np.rint((pose[:2] - self.lower) / res).astype(int)
