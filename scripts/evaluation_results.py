@@ -21,11 +21,11 @@ from pathlib import Path
 
 import pandas as pd
 
-from hyperspring.evaluation.report import success_table
+from hyperspring.evaluation.report import oracle_line, success_table
 
 ROOT = Path(__file__).resolve().parents[1]
 BEGIN, END = "<!-- evaluation-results:begin", "<!-- evaluation-results:end -->"
-ORDER = ["doorway", "corridor_turn", "clutter_aisle", "slalom", "map", "barn"]
+ORDER = ["doorway", "corridor_turn", "clutter_aisle", "slalom", "map", "barn", "building"]
 
 
 def section(runs, copy: Path) -> str:
@@ -38,8 +38,10 @@ def section(runs, copy: Path) -> str:
              "`N_OPT=1000 FAMILIES=\"barn map\" MODES=optimize bash scripts/evaluate_all.sh`) replaces its "
              "committed run through `python scripts/evaluation_results.py --runs docs/evaluation out/eval`, "
              "the others' committed runs are kept. Success rate with its Wilson 95 % "
-             "interval and (successes/n); \"feasible\" = scenes with a certified feasibility witness "
-             "(docs/evaluation.md). Full reports with per-parameter breakdowns and plots: "
+             "interval and (successes/n); \"feasible\" = scenes the SE(2) feasibility oracle finds feasible on the "
+             "true geometry (docs/evaluation.md, \"Feasibility oracle\"); runs made before the oracle say so and "
+             "count the generator's witness instead. Each heading names the seed's role (docs/evaluation.md, "
+             "\"Seeds\"): none of these tables is on a test seed yet. Full reports with per-parameter breakdowns and plots: "
              "[docs/evaluation/](docs/evaluation/).", ""]
     found = {}
     for folder in ([runs] if isinstance(runs, Path) else runs):   # a later folder's run replaces an earlier one's
@@ -62,8 +64,13 @@ def section(runs, copy: Path) -> str:
         if el and ran and ran < n:   # a resumed run: say what its last invocation did
             timing += (f"; resumed: {n - ran} scenes from an earlier invocation, the other {ran} in "
                        f"{el / 60:.1f} min elapsed on {summ.get('workers')} workers")
-        lines += [f"### {run['family']}, {run['mode'].replace('_', ' ')}: n = {n}, seed {run['seed']}, "
-                  f"{feas} feasible", "", f"`{cmd}` ({timing})", ""]
+        role = run.get("seed_role", "dev")
+        cmd += f" --seed-role {role}" if "seed_role" in run else ""
+        denom = (oracle_line(df, run.get("oracle_budget", "")) if "oracle" in df else
+                 f"{feas} scenes with the generator's feasibility witness (run before the SE(2) oracle; its "
+                 "\"feasible\" column is the weaker witness).")
+        lines += [f"### {run['family']}, {run['mode'].replace('_', ' ')}: n = {n}, {role} seed {run['seed']}, "
+                  f"{feas} feasible", "", f"`{cmd}` ({timing})", "", denom, ""]
         lines += success_table(df) + [""]
         dst = copy / d.name
         if dst.resolve() == d.resolve():

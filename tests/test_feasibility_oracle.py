@@ -157,3 +157,14 @@ def test_tables_show_both_rates_the_outcomes_and_the_oracle_counts():
     line = oracle_line(df, "RRT-Connect 50000 iterations")
     assert "2 feasible, 1 infeasible, 1 undecided (25.0 %" in line and "budget: RRT-Connect" in line
     assert math.isclose(s["oracle"]["undecided_ci95"][0], 0.0456, abs_tol=1e-3)
+
+
+def test_cli_refuses_a_test_seed_for_development_and_records_the_role(tmp_path, capsys):
+    from hyperspring import cli
+
+    out = tmp_path / "o"
+    assert cli.main(["evaluate", "doorway", "--seed", "7101", "--n", "1", "--out", str(out), "--no-progress"]) == 2
+    assert "--seed 7101: the test seed of 'doorway', kept for the published table" in capsys.readouterr().err
+    assert not out.exists()                                   # refused before anything is written
+    assert cli.main(["evaluate", "doorway", "--seed-role", "test", "--seed", "3", "--n", "1", "--out", str(out)]) == 2
+    assert "the test seed of 'doorway' is 7101, got --seed 3" in capsys.readouterr().err
