@@ -12,8 +12,10 @@ true geometry:
    cells). Over a cell, no point of the carried system moves more than
    δ = resolution·√2/2 + R·π/headings from where it is at the cell's centre pose (R: the
    system's largest distance from its centre). A cell is *blocked* when the system shrunk by δ
-   at the centre pose contains a point inside an obstacle (so every pose of the cell collides).
-   A continuous carry passes through cells that touch one another (26-neighbours, heading
+   at the centre pose contains a point inside an obstacle (so every pose of the cell collides);
+   centres whose disc of radius min(L, H)/2 − δ holds such a point are blocked at every
+   heading, so the grid is cut to the bounding box of the start's 8-connected component of the
+   other centres (a goal outside it: infeasible). A continuous carry passes through cells that touch one another (26-neighbours, heading
    periodic), none blocked: start and goal cells in different components of the unblocked
    cells prove **infeasible**. A cell centre is *clear* when the system there, grown by
    margin + ε + resolution·√2/2 with ε = max(resolution/2, R·π/headings), holds no grid point
@@ -48,7 +50,7 @@ class OracleBudget:
     margin: float = 0.01             # clearance a feasible carry keeps [m]
     resolution: float = 0.05         # centre cell of the SE(2) grid [m]
     headings: int = 72               # heading cells over 2π
-    max_states: int = 60_000_000     # largest grid (cells); a larger workspace is gridded coarser
+    max_states: int = 60_000_000     # largest grid (cells); a larger first level is gridded coarser
     refine: int = 1                  # times the grid is halved in both when undecided (within max_states)
 
     def describe(self) -> str:
@@ -87,17 +89,20 @@ def classify(scene: _core.Scene, budget: OracleBudget = OracleBudget()) -> Oracl
         return OracleVerdict(FEASIBLE, "rrt_connect", used, wall_time=time.perf_counter() - t0,
                              poses=np.asarray(fr.object_poses))
     grid = _Grid.of(scene)
-    res, heads = grid.first_level(budget)
+    res, heads, level = float(budget.resolution), int(budget.headings), 0
     out = OracleVerdict(UNDECIDED, "", used)
-    for level in range(budget.refine + 1):
-        if level and grid.states(res, heads) > budget.max_states:
+    while level <= budget.refine:
+        verdict, states = grid.decide(res, heads, budget.margin, budget.max_states)
+        if not states:                    # the window exceeds max_states
+            if level == 0 and res < 1.0:
+                res *= 1.25               # the first level is gridded coarser until it fits
+                continue
             break
-        out.grid_states, out.grid_resolution, out.grid_headings = grid.states(res, heads), res, heads
-        verdict = grid.decide(res, heads, budget.margin)
+        out.grid_states, out.grid_resolution, out.grid_headings = states, res, heads
         if verdict != UNDECIDED:
             out.verdict, out.how = verdict, "grid" if verdict == FEASIBLE else "grid_blocked"
             break
-        res, heads = res / 2.0, heads * 2
+        res, heads, level = res / 2.0, heads * 2, level + 1
     out.wall_time = time.perf_counter() - t0
     return out
 
@@ -118,42 +123,48 @@ class _Grid:
         return cls(scene.true_obstacles(), _core.se2_system_for(scene), scene.workspace.lower,
                    scene.workspace.upper, scene.start, scene.goal)
 
-    def states(self, res: float, heads: int) -> int:
-        n = self.points(res)
-        return int(n[0] * n[1] * heads)
-
     def points(self, res: float) -> np.ndarray:
         """Centre grid points along x and y: lower + k·res up to the first at or past upper."""
         return (np.ceil((self.upper - self.lower) / res - 1e-9) + 1).astype(int)
 
-    def first_level(self, budget: OracleBudget) -> Tuple[float, int]:
-        res = float(budget.resolution)
-        while self.states(res, budget.headings) > budget.max_states:
-            res *= 1.25
-        return res, int(budget.headings)
-
-    def decide(self, res: float, heads: int, margin: float) -> str:
+    def decide(self, res: float, heads: int, margin: float, max_states: int) -> Tuple[str, int]:
+        """The verdict at one grid level and the cells it gridded (0: more than ``max_states``, undecided)."""
         ndimage = optional_module("scipy.ndimage")
         delta = res * math.sqrt(0.5) + self.reach * math.pi / heads
         grow = margin + max(res / 2, self.reach * math.pi / heads) + res * math.sqrt(0.5)
         pad = int(math.ceil((self.reach + grow) / res)) + 1
         cols, rows = self.points(res)
         origin = self.lower - pad * res                       # grid point (r, c) at origin + (c, r)·res
-        shape = (rows + 2 * pad, cols + 2 * pad)
-        inside, near = self._masks(origin, res, shape)
-        blocked = np.zeros((heads, rows, cols), bool)
-        clear = np.zeros((heads, rows, cols), bool)
+        inside, near = self._masks(origin, res, (rows + 2 * pad, cols + 2 * pad))
+        s, g = self._cell(self.start, res, heads), self._cell(self.goal, res, heads)
+        # Centres whose disc of radius min(L, H)/2 − δ holds a point inside an obstacle are blocked at
+        # every heading: a carry's centre stays in the start's 8-connected component of the others.
+        disc = self._kernel(0.0, res, -delta, pad, disc_only=True)
+        free2 = ~_hits(inside, disc)[pad:pad + rows, pad:pad + cols]
+        lab2, _ = ndimage.label(free2, structure=np.ones((3, 3), bool))
+        if not lab2[s[1:]] or lab2[s[1:]] != lab2[g[1:]]:
+            return INFEASIBLE, int(rows * cols)
+        rr, cc = np.nonzero(lab2 == lab2[s[1:]])
+        r0, r1, c0, c1 = int(rr.min()), int(rr.max()), int(cc.min()), int(cc.max())
+        wr, wc = r1 - r0 + 1, c1 - c0 + 1
+        if wr * wc * heads > max_states:
+            return UNDECIDED, 0
+        win_in, win_near = inside[r0:r1 + 1 + 2 * pad, c0:c1 + 1 + 2 * pad], near[r0:r1 + 1 + 2 * pad, c0:c1 + 1 + 2 * pad]
+        outside = lab2[r0:r1 + 1, c0:c1 + 1] != lab2[s[1:]]
+        blocked = np.zeros((heads, wr, wc), bool)
+        clear = np.zeros((heads, wr, wc), bool)
         for k in range(heads):
             th = 2 * math.pi * k / heads
-            blocked[k] = _hits(inside, self._kernel(th, res, -delta, pad))[pad:pad + rows, pad:pad + cols]
-            clear[k] = ~_hits(near, self._kernel(th, res, grow, pad))[pad:pad + rows, pad:pad + cols]
-        s, g = self._cell(self.start, res, heads), self._cell(self.goal, res, heads)
-        if blocked[s] or blocked[g] or not _connected(~blocked, s, g, np.ones((3, 3, 3), bool), ndimage, full=True):
-            return INFEASIBLE
-        if clear[s] and clear[g] and self._ends_clear(s, g, res, heads, margin) and \
-                _connected(clear, s, g, ndimage.generate_binary_structure(3, 1), ndimage, full=False):
-            return FEASIBLE
-        return UNDECIDED
+            blocked[k] = _hits(win_in, self._kernel(th, res, -delta, pad))[pad:pad + wr, pad:pad + wc] | outside
+            clear[k] = ~_hits(win_near, self._kernel(th, res, grow, pad))[pad:pad + wr, pad:pad + wc]
+        ws, wg = (s[0], s[1] - r0, s[2] - c0), (g[0], g[1] - r0, g[2] - c0)
+        states = int(heads * wr * wc)
+        if blocked[ws] or blocked[wg] or not _connected(~blocked, ws, wg, np.ones((3, 3, 3), bool), ndimage, full=True):
+            return INFEASIBLE, states
+        if clear[ws] and clear[wg] and self._ends_clear(s, g, res, heads, margin) and \
+                _connected(clear, ws, wg, ndimage.generate_binary_structure(3, 1), ndimage, full=False):
+            return FEASIBLE, states
+        return UNDECIDED, states
 
     def _ends_clear(self, s, g, res: float, heads: int, margin: float) -> bool:
         """The moves start → its cell centre and the goal's centre → goal keep ``margin`` (exactly)."""
@@ -203,11 +214,14 @@ class _Grid:
         hit = test(np.ascontiguousarray(p))
         mask[rr.ravel()[hit], cc.ravel()[hit]] = True
 
-    def _kernel(self, th: float, res: float, offset: float, pad: int) -> np.ndarray:
-        """Grid offsets inside the system at heading ``th`` grown by ``offset`` (< 0: shrunk), (2·pad+1)²."""
+    def _kernel(self, th: float, res: float, offset: float, pad: int, disc_only: bool = False) -> np.ndarray:
+        """Grid offsets inside the system at heading ``th`` grown by ``offset`` (< 0: shrunk), (2·pad+1)²;
+        ``disc_only``: inside the disc of radius min(L, H)/2 + offset about the centre (in every heading's system)."""
         s = self.system
         k = np.arange(-pad, pad + 1) * res
         x, y = np.meshgrid(k, k)                             # x along columns, y along rows
+        if disc_only:
+            return np.hypot(x, y) <= min(s.length, s.width) / 2 + offset
         c, sn = math.cos(th), math.sin(th)
         bx, by = c * x + sn * y, -sn * x + c * y             # body frame
         if offset >= 0:
