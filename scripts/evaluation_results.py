@@ -66,9 +66,7 @@ def section(runs, copy: Path) -> str:
                        f"{el / 60:.1f} min elapsed on {summ.get('workers')} workers")
         role = run.get("seed_role", "dev")
         cmd += f" --seed-role {role}" if "seed_role" in run else ""
-        denom = (oracle_line(df, run.get("oracle_budget", "")) if "oracle" in df else
-                 f"{feas} scenes with the generator's feasibility witness (run before the SE(2) oracle; its "
-                 "\"feasible\" column is the weaker witness).")
+        denom = oracle_line(df, run.get("oracle_budget", ""))
         lines += [f"### {run['family']}, {run['mode'].replace('_', ' ')}: n = {n}, {role} seed {run['seed']}, "
                   f"{feas} feasible", "", f"`{cmd}` ({timing})", "", denom, ""]
         lines += success_table(df) + [""]

@@ -36,15 +36,23 @@ def success_table(df) -> List[str]:
         o = outcome_counts(g)
         err = f" (+{o['errors']} errors)" if o["errors"] else ""
         lines.append(f"| {m} | {format_rate(rate(g['success']))} | {format_rate(rate(_feasible(g)['success']))} | "
-                     f"{o['reached']} / {o['blocked']} / {o['failed']}{err} | {o['collisions']} ({o['object_collisions']}, "
-                     f"{o['robot_collisions']}) | {fails} | {g['min_clearance'].median():+.3f} |")
+                     f"{o['reached']} / {o['blocked']} / {o['failed']}{err} | {_collisions(o)} | {fails} | {g['min_clearance'].median():+.3f} |")
     return lines
+
+
+def _collisions(o) -> str:
+    if o["object_collisions"] is None:
+        return f"{o['collisions']} (not recorded)"
+    return f"{o['collisions']} ({o['object_collisions']}, {o['robot_collisions']})"
 
 
 def oracle_line(df, budget: str = "") -> str:
     """The denominators: how many scenes the SE(2) oracle found feasible, infeasible, or left undecided."""
     c = oracle_counts(df)
     n = int(df["scene"].nunique())
+    if "oracle" not in df:
+        return (f"{c['feasible']} of {n} scenes with the generator's feasibility witness (results written before the "
+                "SE(2) oracle: \"feasible\" is that weaker witness).")
     lo, hi = wilson(c["undecided"], n)
     text = (f"SE(2) feasibility oracle on the true geometry: {c['feasible']} feasible, {c['infeasible']} infeasible, "
             f"{c['undecided']} undecided ({100 * c['undecided'] / max(n, 1):.1f} % [{100 * lo:.1f}, {100 * hi:.1f}])")

@@ -64,16 +64,26 @@ def oracle_counts(df) -> Dict[str, int]:
     return {k: int((v == k).sum()) for k in ("feasible", "infeasible", "undecided", "not_run")}
 
 
-def outcome_counts(g) -> Dict[str, int]:
+def outcome_counts(g) -> Dict[str, Any]:
     """Runs that reached the goal, were blocked (no certified way in what was sensed) or failed; scene
-    errors apart; collisions caused by the object or a robot (closed loop: the run's own flags)."""
-    out = g["outcome"].fillna("").astype(str) if "outcome" in g else g["success"].map(lambda s: "reached" if s else "failed")
-    err = g["failure"].isin(["scene_error", "error"]) if "failure" in g else g["scene"] < 0
-    obj = g["object_collided"].astype("boolean").fillna(False).astype(bool) if "object_collided" in g else g["scene"] < 0
-    rob = g["robot_collided"].astype("boolean").fillna(False).astype(bool) if "robot_collided" in g else g["scene"] < 0
-    return {"reached": int(((out == "reached") & ~err).sum()), "blocked": int(((out == "blocked") & ~err).sum()),
-            "failed": int((~out.isin(["reached", "blocked"]) & ~err).sum()), "errors": int(err.sum()),
-            "collisions": int((obj | rob).sum()), "object_collisions": int(obj.sum()), "robot_collisions": int(rob.sum())}
+    errors apart; collisions caused by the object or a robot (closed loop: the run's own flags). Results
+    written before these columns existed: outcome from success and failure, collisions from the failure
+    kind, the object/robot split None."""
+    if "outcome" in g:
+        out = g["outcome"].fillna("").astype(str)
+    else:
+        out = g["success"].astype(bool).map({True: "reached", False: "failed"}).where(g["failure"] != "blocked", "blocked")
+    err = g["failure"].isin(["scene_error", "error"])
+    res: Dict[str, Any] = {"reached": int(((out == "reached") & ~err).sum()),
+                           "blocked": int(((out == "blocked") & ~err).sum()),
+                           "failed": int((~out.isin(["reached", "blocked"]) & ~err).sum()), "errors": int(err.sum())}
+    if "object_collided" in g and "robot_collided" in g:
+        obj = g["object_collided"].astype("boolean").fillna(False).astype(bool)
+        rob = g["robot_collided"].astype("boolean").fillna(False).astype(bool)
+        res.update(collisions=int((obj | rob).sum()), object_collisions=int(obj.sum()), robot_collisions=int(rob.sum()))
+    else:
+        res.update(collisions=int((g["failure"] == "collision").sum()), object_collisions=None, robot_collisions=None)
+    return res
 
 
 def summarize(df) -> Dict[str, Any]:
