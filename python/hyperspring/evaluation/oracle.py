@@ -93,6 +93,8 @@ def classify(scene: _core.Scene, budget: OracleBudget = OracleBudget()) -> Oracl
     out = OracleVerdict(UNDECIDED, "", used)
     while level <= budget.refine:
         verdict, states = grid.decide(res, heads, budget.margin, budget.max_states)
+        how = {FEASIBLE: "grid", INFEASIBLE: "grid_blocked", FEASIBLE + "_path": "grid_path"}.get(verdict, "")
+        verdict = FEASIBLE if verdict == FEASIBLE + "_path" else verdict
         if not states:                    # the window exceeds max_states
             if level == 0 and res < 1.0:
                 res *= 1.25               # the first level is gridded coarser until it fits
@@ -100,7 +102,7 @@ def classify(scene: _core.Scene, budget: OracleBudget = OracleBudget()) -> Oracl
             break
         out.grid_states, out.grid_resolution, out.grid_headings = states, res, heads
         if verdict != UNDECIDED:
-            out.verdict, out.how = verdict, "grid" if verdict == FEASIBLE else "grid_blocked"
+            out.verdict, out.how = verdict, how
             break
         res, heads, level = res / 2.0, heads * 2, level + 1
     out.wall_time = time.perf_counter() - t0
@@ -164,7 +166,31 @@ class _Grid:
         if clear[ws] and clear[wg] and self._ends_clear(s, g, res, heads, margin) and \
                 _connected(clear, ws, wg, ndimage.generate_binary_structure(3, 1), ndimage, full=False):
             return FEASIBLE, states
+        # Last: a path through centres that merely look clear (the system grown by margin + extra holds
+        # no point inside an obstacle), certified exactly; fewest moves, so tried with the most room first.
+        del clear
+        loose = np.zeros((heads, wr, wc), bool)
+        for extra in (0.03, 0.015, 0.0):
+            for k in range(heads):
+                loose[k] = ~_hits(win_in, self._kernel(2 * math.pi * k / heads, res, margin + extra, pad))[
+                    pad:pad + wr, pad:pad + wc]
+            cells = _cell_path(loose & ~blocked, ws, wg)
+            if cells is not None:
+                poses = self._poses(cells, r0, c0, res, heads)
+                if _core.se2_path_clearance(self.truth, poses, self.system, 0.002) >= margin + 0.001:
+                    return FEASIBLE + "_path", states
         return UNDECIDED, states
+
+    def _poses(self, cells: np.ndarray, r0: int, c0: int, res: float, heads: int) -> np.ndarray:
+        """Start, the centres of ``cells`` (K×3 heading, row, column of the window; collinear runs
+        merged) with the heading unwrapped from the start's, and the goal."""
+        th = np.unwrap(np.r_[self.start[2], 2 * math.pi * cells[:, 0] / heads, self.goal[2]])
+        xy = np.column_stack([self.lower[0] + (cells[:, 2] + c0) * res, self.lower[1] + (cells[:, 1] + r0) * res])
+        xy = np.vstack([self.start[:2], xy, self.goal[:2]])
+        pts = np.column_stack([xy, th])
+        step = np.diff(pts, axis=0)
+        keep = np.r_[True, np.any(np.abs(np.diff(step, axis=0)) > 1e-9, axis=1), True]
+        return np.ascontiguousarray(pts[keep])
 
     def _ends_clear(self, s, g, res: float, heads: int, margin: float) -> bool:
         """The moves start → its cell centre and the goal's centre → goal keep ``margin`` (exactly)."""
@@ -241,6 +267,40 @@ def _hits(mask: np.ndarray, kernel: np.ndarray) -> np.ndarray:
     if not mask.any() or not kernel.any():
         return np.zeros(mask.shape, bool)
     return signal.fftconvolve(mask.astype(np.float32), kernel[::-1, ::-1].astype(np.float32), mode="same") > 0.5
+
+
+def _cell_path(free: np.ndarray, s, g) -> Optional[np.ndarray]:
+    """Fewest-move path of 6-neighbour cells (heading axis 0, periodic) from ``s`` to ``g`` through ``free``."""
+    csgraph, sparse = optional_module("scipy.sparse.csgraph"), optional_module("scipy.sparse")
+    if not (free[s] and free[g]):
+        return None
+    ids = np.full(free.shape, -1, np.int64)
+    ids[free] = np.arange(int(free.sum()))
+    rows, cols = [], []
+    for axis in range(3):
+        if axis == 0:
+            a, b = ids, np.roll(ids, -1, axis=0)
+        else:
+            sl = [slice(None)] * 3
+            sl[axis] = slice(0, -1)
+            a = ids[tuple(sl)]
+            sl[axis] = slice(1, None)
+            b = ids[tuple(sl)]
+        both = (a >= 0) & (b >= 0)
+        rows.append(a[both])
+        cols.append(b[both])
+    r, c = np.concatenate(rows), np.concatenate(cols)
+    n = int(ids.max()) + 1
+    graph = sparse.csr_matrix((np.ones(len(r), np.int8), (r, c)), shape=(n, n))
+    _, pred = csgraph.breadth_first_order(graph, int(ids[s]), directed=False, return_predecessors=True)
+    node, chain = int(ids[g]), []
+    while node >= 0:
+        chain.append(node)
+        node = int(pred[node]) if node != ids[s] else -1
+    if chain[-1] != ids[s]:
+        return None
+    where = np.argwhere(free)                       # row i of `where` is the cell of id i (C order)
+    return where[np.array(chain[::-1])]
 
 
 def _connected(free: np.ndarray, s, g, structure: np.ndarray, ndimage, full: bool) -> bool:
