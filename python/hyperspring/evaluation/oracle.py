@@ -23,7 +23,9 @@ true geometry:
    the straight move to a neighbouring centre (one coordinate changes) then keeps ``margin``.
    Start and goal cells in one component of clear centres (6-neighbours), with the moves from
    the start to its centre and from the goal's centre to the goal certified exactly
-   (``se2_path_clearance``), prove **feasible**.
+   (``se2_path_clearance``), prove **feasible**. Failing that, the fewest-move path through
+   centres that merely look clear (the system grown by margin + 3, 1.5, then 0 cm holds no point
+   inside an obstacle) is certified exactly; certified, it proves **feasible** too.
 
 The budget (iterations, resolution, headings, the largest grid) is recorded with every verdict.
 """
