@@ -2,30 +2,17 @@
 // exact obstacle sets with walls, rasterisation for the planner, the polygon
 // signed distance. Scene itself is registered by bind_simulator.
 #include "common.hpp"
+#include "declared.hpp"
 #include "hyperspring/geometry/obstacles.hpp"
 #include "hyperspring/planning/occupancy_grid.hpp"
 #include "hyperspring/sim/scene.hpp"
 #include "hyperspring/sim/simulator.hpp"
+#include "sim/scene_fields.hpp"
 
 namespace hyperspring::bindings {
 
 void bind_scene_model(py::module_& m) {
-  py::class_<GlobalReplanSettings>(m, "GlobalReplanSettings",
-                                   "Global SE(2) replanning on the sensed occupancy in the closed loop (docs/planner.md).")
-      .def(py::init([](const py::kwargs& kw) { return from_kwargs<GlobalReplanSettings>(kw, "GlobalReplanSettings"); }))
-      .HS_RW(GlobalReplanSettings, enabled, "bool: adaptive replans globally when its correction certifies no way on")
-      .HS_RW(GlobalReplanSettings, every_replan, "bool: every replan is an SE(2) replan when the path is blocked (se2_replan)")
-      .HS_RW(GlobalReplanSettings, after_uncertified, "consecutive uncertified replans that trigger it, >= 1")
-      .HS_RW(GlobalReplanSettings, max_replans, "global replans allowed in one run, >= 1")
-      .HS_RW(GlobalReplanSettings, cell, "sensed occupancy cell [m], > 0")
-      .HS_RW(GlobalReplanSettings, explained, "hit cells this close to the prior map are the map's [m], >= 0")
-      .HS_RW(GlobalReplanSettings, margin, "clearance the SE(2) path keeps from the sensed occupancy [m], >= 0")
-      .HS_RW(GlobalReplanSettings, iterations, "SE(2) planner budget per replan, >= 1")
-      .HS_RW(GlobalReplanSettings, point_spacing, "the new path has a point at least every this [m], > 0")
-      .def("__repr__", [](const GlobalReplanSettings& s) {
-        return fields_repr(s, "GlobalReplanSettings", {"enabled", "every_replan", "after_uncertified", "max_replans",
-                                                      "cell", "explained", "margin", "iterations", "point_spacing"});
-      });
+  bind_declared<GlobalReplanSettings>(m, "Global SE(2) replanning on the sensed occupancy in the closed loop (docs/planner.md).");
   auto scene = py::reinterpret_borrow<py::class_<Scene>>(m.attr("Scene"));
   scene.def_readwrite("replanning", &Scene::replanning, "GlobalReplanSettings");
   scene.def("true_obstacles", &Scene::true_obstacles,

@@ -24,4 +24,5 @@ PYBIND11_MODULE(_core, m) {
   hyperspring::bindings::bind_se2(m);
   hyperspring::bindings::bind_faults(m);
   hyperspring::bindings::bind_fields(m);
+  hyperspring::bindings::bind_registry(m);
 }

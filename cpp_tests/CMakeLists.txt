@@ -1,7 +1,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 file(GLOB_RECURSE HYPERSPRING_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-add_executable(hyperspring_tests ${HYPERSPRING_TEST_SOURCES})
+# Toy plug-ins registered from the test tree (the exercise table of docs/architecture.md).
+file(GLOB HYPERSPRING_TEST_PLUGINS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plugins/toy_*.cpp)
+add_executable(hyperspring_tests ${HYPERSPRING_TEST_SOURCES} ${HYPERSPRING_TEST_PLUGINS})
 target_link_libraries(hyperspring_tests PRIVATE hyperspring_private hyperspring_io GTest::gtest GTest::gtest_main GTest::gmock)
 hyperspring_warnings(hyperspring_tests)
 # Tests find shared data through compile-time paths, never the working directory.

@@ -33,7 +33,11 @@ OptimizerResult near_one_point(ObstacleModel model) {
 }  // namespace
 
 TEST(ObstacleModelRegistry, ListsTheModelsByNameAndMapsTheEnum) {
-  EXPECT_EQ(obstacle_model_names(), (std::vector<std::string>{"hyperelliptic", "compression_spring", "none", "adaptive"}));
+  // The built-ins first, in registration order (plug-ins such as the test tree's toy follow).
+  const std::vector<std::string> names = obstacle_model_names();
+  ASSERT_GE(names.size(), 4u);
+  EXPECT_EQ(std::vector<std::string>(names.begin(), names.begin() + 4),
+            (std::vector<std::string>{"hyperelliptic", "compression_spring", "none", "adaptive"}));
   for (ObstacleModel m : {ObstacleModel::hyperelliptic, ObstacleModel::compression_spring, ObstacleModel::none})
     EXPECT_EQ(obstacle_model_from_name(obstacle_model_name(m)), m);
   EXPECT_INVALID(obstacle_model_from_name("potential"), "model must be one of hyperelliptic, compression_spring, none, adaptive");
@@ -80,7 +84,8 @@ TEST(ObstacleModelRegistry, ModelNameSelectsByNameAndOverridesTheEnum) {
   const OptimizerResult r = SpringPathOptimizer(kObject, s).optimize(two_points(), VectorXd::Zero(2), obs);
   EXPECT_EQ(r.active_points, 0);  // none's diagnostics, not the potential's
   s.model_name = "potential";
-  EXPECT_INVALID(validate(s), "model must be one of hyperelliptic, compression_spring, none, adaptive, got 'potential'");
+  EXPECT_INVALID(validate(s), "model must be one of hyperelliptic, compression_spring, none, adaptive");
+  EXPECT_INVALID(validate(s), "got 'potential'");
   s.model_name.clear();
   EXPECT_EQ(selected_model_name(s), "hyperelliptic");
 }

@@ -35,6 +35,7 @@ if TYPE_CHECKING:
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_UNEXPECTED = 0, 1, 2, 3
 EXIT_INTERRUPTED = 130  # Ctrl-C (128 + SIGINT), as shells report it
+from .correction import CORRECTION_METHODS
 from .scenario import METHODS, ScenarioError, load_scenario
 from . import shipped
 from ._core import EventKind, __version__
@@ -208,7 +209,7 @@ def build_parser() -> argparse.ArgumentParser:
     o.add_argument("scenario", metavar="SCENARIO", help="scenario file, or a shipped scenario's name (doorway)")
     o.add_argument("--points", metavar="FILE", default=None,
                    help="obstacle points [m], world frame: .csv (two columns x,y; '#' comments) or .npy (M×2)")
-    o.add_argument("--method", choices=[m for m in METHODS if m != "se2_replan"], default=None, help="obstacle model")
+    o.add_argument("--method", choices=list(CORRECTION_METHODS), default=None, help="obstacle model")
     o.add_argument("--spacing", type=_positive, default=0.02, metavar="M",
                    help="spacing of the sampled boundary points [m] (default 0.02)")
     o.add_argument("--out", metavar="DIR", default=None, help="output folder (default: out/<name>-optimize-<method>)")

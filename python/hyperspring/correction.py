@@ -10,9 +10,9 @@ from . import _core
 
 __all__ = ["correct_path", "CORRECTION_METHODS"]
 
-# Scenario-file method names and the obstacle models they select.
-CORRECTION_METHODS = {"hyperelliptic": "hyperelliptic", "baseline": "compression_spring", "none": "none",
-                      "adaptive": "adaptive"}
+# Scenario-file method names and the obstacle models they select (the C++ method table; a
+# replanning method corrects nothing and is not one of them).
+CORRECTION_METHODS = {m["name"]: m["model"] for m in _core.registered("method") if not m["replans"]}
 
 
 def _copy_settings(settings):

@@ -22,7 +22,7 @@ from matplotlib.patches import Circle as CirclePatch  # noqa: E402
 from matplotlib.patches import Polygon as PolygonPatch  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import Rectangle  # noqa: E402
-from ._core import make_box, HyperellipticPotential, Scene
+from ._core import make_box, registered, HyperellipticPotential, Scene
 from ._optional import optional_module
 
 if TYPE_CHECKING:
@@ -38,13 +38,19 @@ PathLike = Union[str, Path]
 #: a figure's scene: a Scenario (its C++ Scene is drawn) or a hyperspring.Scene
 SceneLike = Union["Scenario", "Scene"]
 
-METHOD_STYLE = {
+_STYLE = {
     "none": {"color": "tab:red", "label": "preplanned path (no avoidance)"},
     "baseline": {"color": "tab:orange", "label": "baseline (compression springs)"},
     "hyperelliptic": {"color": "tab:blue", "label": "hyperelliptic potential (paper)"},
     "adaptive": {"color": "tab:green", "label": "adaptive (sensed coefficients, certified, escalating)"},
     "se2_replan": {"color": "tab:purple", "label": "SE(2) replanning on the sensed map (OMPL)"},
 }
+_SPARE_COLORS = ("tab:brown", "tab:pink", "tab:olive", "tab:cyan", "tab:gray")
+#: A colour and a legend label for every method of the C++ method table: the hand-picked ones
+#: above, a spare colour and the registry's doc for any other.
+METHOD_STYLE = {m["name"]: _STYLE.get(m["name"], {"color": _SPARE_COLORS[i % len(_SPARE_COLORS)],
+                                                 "label": f"{m['name']} ({m['doc']})" if m["doc"] else m["name"]})
+                for i, m in enumerate(registered("method"))}
 
 __all__ = [
     "METHOD_STYLE", "DEFAULT_DPI", "FORMATS", "figure_dpi", "draw_robots", "side_by_side", "rectangle_corners", "set_polygons", "side_legend", "plot_hyperellipses",

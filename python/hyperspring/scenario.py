@@ -25,7 +25,10 @@ if TYPE_CHECKING:
     from numpy.typing import NDArray
 
 FORMAT = "hyperspring-scenario/1"
-METHODS = ("hyperelliptic", "baseline", "none", "adaptive", "se2_replan")
+#: The path methods as scenario files and the CLI name them, from the C++ method table.
+METHODS = tuple(m["name"] for m in _core.registered("method"))
+#: Method name -> the obstacle model it corrects the path with ("none" for a replanning method).
+_METHOD_MODELS = {m["name"]: m["model"] for m in _core.registered("method")}
 PathLike = Union[str, "os.PathLike[str]"]
 
 __all__ = [
@@ -229,9 +232,7 @@ class Scenario:
         ``adaptive`` settings are the file's ``method.adaptive`` (or a profile's), robot_radius = robots.radius."""
         settings = self._file.quick_scene_settings()[1] if self._quick else self._file.scene.optimizer
         out = _core.OptimizerSettings(**{k: getattr(settings, k) for k in _fields(settings)})
-        out.model = {"hyperelliptic": _core.ObstacleModel.hyperelliptic, "baseline": _core.ObstacleModel.compression_spring,
-                     "none": _core.ObstacleModel.none, "adaptive": _core.ObstacleModel.adaptive,
-                     "se2_replan": _core.ObstacleModel.none}[method or self.method]  # se2_replan: no correction
+        out.model = getattr(_core.ObstacleModel, _METHOD_MODELS[method or self.method])
         out.adaptive.robot_radius = float(self.robots["radius"])  # the adaptive self-check's discs
         return out
 

@@ -7,6 +7,11 @@
 #include "hyperspring/method/hyperelliptic_potential.hpp"
 #include "hyperspring/method/spring_path_optimizer.hpp"
 
+namespace hyperspring::detail {
+/// The registered obstacle models' names (method/model_registry.cpp): model_name's allowed values.
+const std::vector<std::string>& obstacle_model_names_ref();
+}  // namespace hyperspring::detail
+
 namespace hyperspring::fields {
 
 template <>
@@ -61,8 +66,8 @@ struct Declared<OptimizerSettings> {
         field("order", &O::order, "", any, "how the iterations are ordered"),
         field("model", &O::model, "", any, "the obstacle model (the method)").from_key("method.default"),
         field("model_name", &O::model_name, "", any,
-              "a registered obstacle model by name (obstacle_model_names()); overrides `model` when set")
-            .from_key("method.default"),
+              "a registered obstacle model by name, plug-ins included; overrides the method's model when set")
+            .one_of(&hyperspring::detail::obstacle_model_names_ref()),
         field("model_parameters", &O::model_parameters, "", any,
               "coefficients of a plug-in model, by name; built-in models take none")
             .from_key("method"),

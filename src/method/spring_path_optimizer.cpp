@@ -25,7 +25,7 @@ void detail::validate_optimizer(const OptimizerSettings& s, const KeyPaths& keys
   require_non_negative(keys("tolerance").c_str(), s.tolerance);
   // Every registered model's own settings: they are all fields of one struct, so a
   // settings object stays valid when only its model is switched.
-  for (const detail::ModelEntry& m : detail::model_registry()) m.validate(s, keys);
+  for (const detail::ModelEntry& m : detail::model_registry().entries()) m.validate(s, keys);
   const detail::ModelEntry& selected = detail::selected_model(s);
   for (const auto& [key, value] : s.model_parameters) {
     bool known = false;

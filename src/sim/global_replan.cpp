@@ -5,12 +5,14 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/field_checks.hpp"
 #include "common/validation.hpp"
 #include "hyperspring/formation.hpp"
 #include "hyperspring/sim/feasibility.hpp"
 #include "hyperspring/planning/se2_planner.hpp"
 #include "planning/se2_clearance.hpp"
 #include "planning/se2_resample.hpp"
+#include "sim/scene_fields.hpp"
 
 namespace hyperspring::detail {
 
@@ -121,14 +123,7 @@ GlobalPlan plan_globally(const Scene& scene, const Obstacles& sensed, const Pose
 
 void validate_replanning(const Scene& scene) {
   const GlobalReplanSettings& g = scene.replanning;
-  if (g.after_uncertified < 1)
-    throw_invalid("replanning.after_uncertified must be >= 1, got " + std::to_string(g.after_uncertified));
-  if (g.max_replans < 1) throw_invalid("replanning.max_replans must be >= 1, got " + std::to_string(g.max_replans));
-  require_positive("replanning.cell", g.cell);
-  require_non_negative("replanning.explained", g.explained);
-  require_non_negative("replanning.margin", g.margin);
-  if (g.iterations < 1) throw_invalid("replanning.iterations must be >= 1, got " + std::to_string(g.iterations));
-  require_positive("replanning.point_spacing", g.point_spacing);
+  fields::check_bounds(g, "replanning.");  // the declared ranges (sim/scene_fields.hpp)
   if (g.every_replan && !se2_planner_available())
     throw_invalid("replanning.every_replan (the se2_replan method) needs the SE(2) planner: hyperspring was built "
                   "without OMPL");

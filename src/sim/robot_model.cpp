@@ -1,4 +1,4 @@
-// The registry of robot models: one line per model.
+// The registry of robot models: one line per built-in model; plug-ins add themselves.
 #include "sim/robot_model.hpp"
 
 #include <string>
@@ -9,45 +9,43 @@ namespace hyperspring::detail {
 
 namespace {
 
-struct Entry {
-  const char* name;
-  std::unique_ptr<RobotModel> (*make)(const Scene&);
-  void (*validate)(const RobotSpec&);  // the model's own parameters; std::invalid_argument naming them
-};
+Registry<RobotModelEntry>& robot_models() {
+  static Registry<RobotModelEntry> registry = [] {
+    Registry<RobotModelEntry> r("robot model");
+    r.add({"omni", "omnidirectional disc: the support point is driven directly", &make_omni_disc_robot,
+           &validate_omni_disc_robot});
+    r.add({"differential_offset", "differential drive with the support point ahead of the axle",
+           &make_differential_offset_robot, &validate_differential_offset_robot});
+    return r;
+  }();
+  return registry;
+}
 
-// One line per model (a new model: its file plus one line here).
-constexpr Entry kRegistry[] = {
-    {"omni", &make_omni_disc_robot, &validate_omni_disc_robot},
-    {"differential_offset", &make_differential_offset_robot, &validate_differential_offset_robot},
-};
+[[noreturn]] void throw_unknown(const std::string& drive) {
+  throw_invalid("robots.drive: unknown robot model '" + drive + "' (known: " + robot_models().listed() + ")");
+}
 
 }  // namespace
 
-[[noreturn]] static void throw_unknown(const std::string& drive) {
-  std::string known;
-  for (const Entry& e : kRegistry) known += std::string(known.empty() ? "" : ", ") + e.name;
-  throw_invalid("robots.drive: unknown robot model '" + drive + "' (known: " + known + ")");
+const Registry<RobotModelEntry>& robot_model_registry() { return robot_models(); }
+
+const RobotModelEntry& register_robot_model(RobotModelEntry entry) {
+  if (!entry.make || !entry.validate) throw_invalid("robot model '" + entry.name + "': make and validate are required");
+  return robot_models().add(std::move(entry));
 }
 
 std::unique_ptr<RobotModel> make_robot_model(const Scene& scene, const std::string& drive) {
-  for (const Entry& e : kRegistry)
-    if (drive == e.name) return e.make(scene);
+  if (const RobotModelEntry* e = robot_models().find(drive)) return e->make(scene);
   throw_unknown(drive);
 }
 
 void validate_robot_drive(const RobotSpec& robot) {
-  bool known = false;
-  for (const Entry& e : kRegistry) known = known || robot.drive == e.name;
-  if (!known) throw_unknown(robot.drive);
+  if (!robot_models().find(robot.drive)) throw_unknown(robot.drive);
   // Every registered model checks its own parameters whichever drive is selected, so that a
   // scene stays valid when only its drive is switched (as the optimiser's model settings).
-  for (const Entry& e : kRegistry) e.validate(robot);
+  for (const RobotModelEntry& e : robot_models().entries()) e.validate(robot);
 }
 
-std::vector<std::string> robot_model_names() {
-  std::vector<std::string> names;
-  for (const Entry& e : kRegistry) names.emplace_back(e.name);
-  return names;
-}
+const std::vector<std::string>& robot_model_names() { return robot_models().names(); }
 
 }  // namespace hyperspring::detail

@@ -5,8 +5,9 @@
 // from it, the clearance monitor checks it against the truth).
 //
 // A new model (such as differential_offset: a differential drive with the support ahead
-// of the axle) is one new file src/sim/<name>_robot.cpp with a class derived from RobotModel
-// and one line in the registry in robot_model.cpp. The omnidirectional disc
+// of the axle) is one new file with a class derived from RobotModel and one registration line:
+// in the list in robot_model.cpp for a built-in, register_robot_model(...) in its own file for
+// a plug-in (a scene selects either by robots.drive). The omnidirectional disc
 // (omni_disc_robot.cpp, "omni") is the default; differential_offset_robot.cpp is
 // the paper's off-axle differential drive.
 #pragma once
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "hyperspring/sim/scene.hpp"
+#include "common/registry.hpp"
 #include "hyperspring/types.hpp"
 #include "sim/robot_world.hpp"
 
@@ -55,12 +57,25 @@ class RobotModel {
   virtual std::vector<double> actuators() const { return {}; }
 };
 
+/// One registered robot model: its name (robots.drive), a one-line doc, its factory and the
+/// check of its own parameters (std::invalid_argument naming them; run for every scene).
+struct RobotModelEntry {
+  std::string name;
+  std::string doc;
+  std::unique_ptr<RobotModel> (*make)(const Scene&);
+  void (*validate)(const RobotSpec&);
+};
+/// Every registered robot model, in registration order (the built-ins first).
+const Registry<RobotModelEntry>& robot_model_registry();
+/// Adds a plug-in model; std::invalid_argument for a taken or empty name or a missing function.
+const RobotModelEntry& register_robot_model(RobotModelEntry entry);
+
 /// The model named `drive` for the scene's robots (RobotSpec::drive); std::invalid_argument
 /// naming the known models for an unknown name.
 std::unique_ptr<RobotModel> make_robot_model(const Scene& scene, const std::string& drive);
 inline constexpr const char* kDefaultRobotModel = "omni";
-/// Names of the registered models, in registry order.
-std::vector<std::string> robot_model_names();
+/// Names of the registered models, in registry order (robots.drive's allowed values).
+const std::vector<std::string>& robot_model_names();
 
 /// Scene::validate's check of robot.drive (a registered name) and of every registered
 /// model's own parameters (std::invalid_argument naming the field).

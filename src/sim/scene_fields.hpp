@@ -6,6 +6,11 @@
 #include "common/fields.hpp"
 #include "hyperspring/sim/scene.hpp"
 
+namespace hyperspring::detail {
+/// The registered robot models' names (sim/robot_model.cpp): robots.drive's allowed values.
+const std::vector<std::string>& robot_model_names();
+}  // namespace hyperspring::detail
+
 namespace hyperspring::fields {
 
 template <>
@@ -76,10 +81,6 @@ struct Declared<DifferentialDriveSpec> {
   }
 };
 
-// Internal linkage: an inline variable would be defined by both shared libraries (core and io),
-// and each would destroy it at exit.
-static const std::vector<std::string> kRobotDrives = {"omni", "differential_offset"};
-
 template <>
 struct Declared<RobotSpec> {
   static constexpr const char* name = "RobotSpec";
@@ -90,7 +91,7 @@ struct Declared<RobotSpec> {
         field("mass", &R::mass, "kg", closed(1e-6, 1e12), "mass of each robot"),
         field("max_speed", &R::max_speed, "m/s", positive, "bound on |v| of the support point"),
         field("max_acceleration", &R::max_acceleration, "m/s^2", positive, "bound on |dv/dt|"),
-        field("drive", &R::drive, "", any, "robot model").one_of(&kRobotDrives),
+        field("drive", &R::drive, "", any, "robot model").one_of(&hyperspring::detail::robot_model_names()),
         field("differential", &R::differential, "", any, "parameters of drive 'differential_offset'"));
   }
 };
@@ -184,6 +185,25 @@ struct Declared<SimulationSettings> {
         field("max_formation_error", &S::max_formation_error, "m", positive, "drop threshold on | |r1 - r2| - C |"),
         field("max_joint_force", &S::max_joint_force, "N", positive, "drop threshold on a support's reaction force"),
         field("stop_on_collision", &S::stop_on_collision, "", any, "end the run at the first collision"));
+  }
+};
+
+template <>
+struct Declared<GlobalReplanSettings> {
+  static constexpr const char* name = "GlobalReplanSettings";
+  static auto fields() {
+    using G = GlobalReplanSettings;
+    return std::make_tuple(
+        field("enabled", &G::enabled, "", any, "adaptive replans globally when its correction certifies no way on"),
+        field("every_replan", &G::every_replan, "", any,
+              "every replan is an SE(2) replan when the path is blocked (the se2_replan method)"),
+        field("after_uncertified", &G::after_uncertified, "", at_least(1), "consecutive uncertified replans that trigger it"),
+        field("max_replans", &G::max_replans, "", at_least(1), "global replans allowed in one run"),
+        field("cell", &G::cell, "m", positive, "sensed occupancy cell"),
+        field("explained", &G::explained, "m", non_negative, "hit cells this close to the prior map are the map's"),
+        field("margin", &G::margin, "m", non_negative, "clearance the SE(2) path keeps from the sensed occupancy"),
+        field("iterations", &G::iterations, "", at_least(1), "SE(2) planner budget per replan"),
+        field("point_spacing", &G::point_spacing, "m", positive, "the new path has a point at least every this"));
   }
 };
 

@@ -6,6 +6,8 @@
 """
 from .families import FORMAT, Family, FamilyError, load_family, parse_family
 from .harness import evaluate
+from .kinds import SceneKind, register_kind, registry as scene_kinds
 from .report import report
 
-__all__ = ["FORMAT", "Family", "FamilyError", "evaluate", "load_family", "parse_family", "report"]
+__all__ = ["FORMAT", "Family", "FamilyError", "evaluate", "load_family", "parse_family", "register_kind", "report",
+           "scene_kinds", "SceneKind"]

@@ -28,8 +28,10 @@ from .._optional import optional_module
 
 MODES = ("optimize", "closed_loop")
 METHODS = ("none", "baseline", "hyperelliptic")
-OPTIONAL_METHODS = ("adaptive", "se2_replan")  # selectable with --methods, not run by default
-CLOSED_LOOP_ONLY = ("se2_replan",)  # replanning methods: nothing to run once in optimize mode
+# Every other method of the C++ method table: selectable with --methods, not run by default.
+OPTIONAL_METHODS = tuple(m["name"] for m in _core.registered("method") if m["name"] not in METHODS)
+# Replanning methods: nothing to run once in optimize mode.
+CLOSED_LOOP_ONLY = tuple(m["name"] for m in _core.registered("method") if m["replans"])
 NONDETERMINISTIC = ("wall_time",)
 COLUMNS = ("family", "mode", "scene", "method", "seed", "success", "failure", "min_clearance", "time", "path_length",
            "replans", "wall_time", "feasible", "witness", "witness_clearance", "preplanned_clearance", "hit_x",

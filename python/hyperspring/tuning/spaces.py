@@ -12,6 +12,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 
+from .. import _core
+
 
 @dataclass(frozen=True)
 class Param:
@@ -75,6 +77,8 @@ def _adaptive(v: Dict[str, Any]) -> Dict[str, Dict[str, Any]]:
 
 
 K = Param("k", "log", 0.3, 30.0, paper=3.0, meaning="spring constant k_i (Eq. 6), non-dimensional")
+# The normalisations as the C++ declaration names them.
+_NORMALIZATIONS = tuple(next(f for f in _core.fields(_core.PotentialParams) if f["name"] == "normalization")["choices"])
 
 SEARCH_SPACES: Dict[str, SearchSpace] = {
     "hyperelliptic": SearchSpace("hyperelliptic", (
@@ -84,7 +88,7 @@ SEARCH_SPACES: Dict[str, SearchSpace] = {
         Param("d_gap", "float", 0.0, 1.5, paper=0.25, meaning="d_min − d_max ≥ 0: the cut-off beyond d_max"),
         K,
         Param("iterations", "int", 10, 80, paper=30, meaning="Newton iterations per point"),
-        Param("normalization", "choice", choices=("active", "all_points", "sum"), paper="active",
+        Param("normalization", "choice", choices=_NORMALIZATIONS, paper="active",
               meaning="how the pushes are normalised (docs/method.md §6)"),
     ), _hyperelliptic, note="d_min is searched as d_max + d_gap so every trial satisfies d_min ≥ d_max"),
     "baseline": SearchSpace("baseline", (

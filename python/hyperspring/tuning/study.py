@@ -20,13 +20,15 @@ import time
 from pathlib import Path
 from typing import Any, Dict, List, Optional, Sequence, Literal, Tuple
 
+from .. import _core
 from ..evaluation.families import Family, FamilyError, family_with_profile, load_family
 from ..evaluation.stats import wilson
 from .spaces import SearchSpace, space
 
 TEST_OFFSET = 1_000_000     # test scene j is family scene TEST_OFFSET + j; training scene j is scene j
 DIRECTIONS: Tuple[Literal["maximize", "minimize"], ...] = ("maximize", "minimize")   # success rate, mean path length [m]
-COEFF_SECTIONS = ("potential", "optimizer", "baseline", "adaptive")
+# The `method:` coefficient sections a profile may give (the C++ method table's, in first-use order).
+COEFF_SECTIONS = tuple(dict.fromkeys(s for m in _core.registered("method") for s in m["sections"]))
 
 
 def splits(n_train: int, n_test: int) -> Dict[str, range]:

@@ -18,6 +18,7 @@ namespace hyperspring::detail {
 class AdaptiveModel {
  public:
   static constexpr const char* kName = "adaptive";
+  static constexpr const char* kDoc = "adapted coefficients, a self-check and escalation";
   static constexpr ObstacleModel kId = ObstacleModel::adaptive;
   static constexpr bool kPushes = true;
   static void validate(const OptimizerSettings& s, const KeyPaths& keys);

@@ -16,6 +16,7 @@ namespace hyperspring::detail {
 class CompressionSpringModel {
  public:
   static constexpr const char* kName = "compression_spring";
+  static constexpr const char* kDoc = "the shape-blind compression-spring baseline";
   static constexpr ObstacleModel kId = ObstacleModel::compression_spring;
   static constexpr bool kPushes = true;
   /// baseline_radius r0 > 0 [m], baseline_k ≥ 0.

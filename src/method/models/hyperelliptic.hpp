@@ -16,6 +16,7 @@ namespace hyperspring::detail {
 class HyperellipticModel {
  public:
   static constexpr const char* kName = "hyperelliptic";
+  static constexpr const char* kDoc = "the paper's hyperelliptic potential (Eqs. 1-5)";
   static constexpr ObstacleModel kId = ObstacleModel::hyperelliptic;
   static constexpr bool kPushes = true;
   /// Its settings are the potential's (validated by its constructor): nothing more.

@@ -14,6 +14,7 @@ namespace hyperspring::detail {
 class NoObstacleModel {
  public:
   static constexpr const char* kName = "none";
+  static constexpr const char* kDoc = "springs only: the preplanned path, smoothed";
   static constexpr ObstacleModel kId = ObstacleModel::none;
   static constexpr bool kPushes = false;
   static void validate(const OptimizerSettings&, const KeyPaths&) {}
