@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AdaptiveAttempt', 'AdaptiveCandidate', 'AdaptiveSettings', 'BoxObstacle', 'CertificateResult', 'CertificateSettings', 'Circle', 'ControllerSettings', 'ConvexPolygon', 'DifferentialDriveSpec', 'EventKind', 'FaultKind', 'FaultSpec', 'FeasibilityResult', 'FormationCertificateResult', 'FormationControl', 'GlobalReplanSettings', 'HeadingRule', 'HyperellipticPotential', 'IterationOrder', 'LaserScan', 'LaserSettings', 'LocalizationModel', 'LocalizationSettings', 'MAX_MAP_PIXELS', 'MapFileNotFoundError', 'NetRepulsion', 'NoPathError', 'Normalization', 'ObjectSpec', 'ObstacleModel', 'ObstacleSet', 'Obstacles', 'OccupancyGrid', 'OdometryDrift', 'OptimizerResult', 'OptimizerSettings', 'PlannerResult', 'PlannerSettings', 'PotentialParams', 'PreplannedPath', 'ProfileFile', 'ReplanRecord', 'RobotSpec', 'SafetyMode', 'SafetyRecord', 'SafetySettings', 'ScenarioError', 'ScenarioFile', 'Scene', 'Se2PlanResult', 'Se2PlannerSettings', 'Se2System', 'SimulationEvent', 'SimulationResult', 'SimulationSettings', 'SimulationState', 'Simulator', 'SpringPathOptimizer', 'Workspace', 'add_walls', 'arc_length', 'boundary_points', 'certify_formation', 'certify_path', 'declared_classes', 'feasibility_settings', 'feasibility_witness', 'fields', 'grid_from_ros_data', 'inflate', 'load_profile_file', 'load_ros_map', 'load_scenario_file', 'make_box', 'map_image_path', 'map_image_to_grid', 'map_metadata', 'map_pixel_values', 'merge_occupied_boxes', 'merge_occupied_cells', 'obstacle_model_names', 'occupied_boundary_points', 'optimize_batch', 'parse_profile_text', 'parse_scenario_text', 'path_headings', 'plan_path', 'plan_se2', 'polygon_signed_distance', 'rasterize', 'rasterize_obstacles', 'read_pgm', 'rectangle_circle_clearance', 'rectangle_point_clearance', 'rectangle_polygon_clearance', 'resample_polyline', 'run_batch', 'scenario_with_profile', 'se2_path_clearance', 'se2_planner_available', 'se2_settings_for', 'se2_system_clearance', 'se2_system_for', 'segment_free', 'simulate', 'to_obstacles', 'unwrap_angles']
+__all__: list[str] = ['AdaptiveAttempt', 'AdaptiveCandidate', 'AdaptiveSettings', 'BoxObstacle', 'CertificateResult', 'CertificateSettings', 'Circle', 'ControllerSettings', 'ConvexPolygon', 'DifferentialDriveSpec', 'EventKind', 'FaultKind', 'FaultSpec', 'FeasibilityResult', 'FormationCertificateResult', 'FormationControl', 'GlobalReplanSettings', 'HeadingRule', 'HyperellipticPotential', 'IterationOrder', 'LaserScan', 'LaserSettings', 'LocalizationModel', 'LocalizationSettings', 'MAX_MAP_PIXELS', 'MapFileNotFoundError', 'NetRepulsion', 'NoPathError', 'Normalization', 'ObjectSpec', 'ObstacleModel', 'ObstacleSet', 'Obstacles', 'OccupancyGrid', 'OdometryDrift', 'OptimizerResult', 'OptimizerSettings', 'PlannerResult', 'PlannerSettings', 'PotentialParams', 'PreplannedPath', 'ProfileFile', 'ReplanRecord', 'RobotSpec', 'SafetyMode', 'SafetyRecord', 'SafetySettings', 'ScenarioError', 'ScenarioFile', 'Scene', 'Se2PlanResult', 'Se2PlannerSettings', 'Se2System', 'SimulationEvent', 'SimulationResult', 'SimulationSettings', 'SimulationState', 'Simulator', 'SpringPathOptimizer', 'Workspace', 'add_walls', 'arc_length', 'boundary_points', 'certify_formation', 'certify_path', 'declared_classes', 'feasibility_settings', 'feasibility_witness', 'fields', 'grid_from_ros_data', 'inflate', 'load_profile_file', 'load_ros_map', 'load_scenario_file', 'make_box', 'map_image_path', 'map_image_to_grid', 'map_metadata', 'map_pixel_values', 'merge_occupied_boxes', 'merge_occupied_cells', 'obstacle_model_names', 'occupied_boundary_points', 'optimize_batch', 'parse_profile_text', 'parse_scenario_text', 'path_headings', 'plan_path', 'plan_se2', 'polygon_signed_distance', 'rasterize', 'rasterize_obstacles', 'read_pgm', 'rectangle_circle_clearance', 'rectangle_point_clearance', 'rectangle_polygon_clearance', 'registered', 'resample_polyline', 'run_batch', 'scenario_with_profile', 'se2_path_clearance', 'se2_planner_available', 'se2_settings_for', 'se2_system_clearance', 'se2_system_for', 'segment_free', 'simulate', 'to_obstacles', 'unwrap_angles']
 class Normalization:
     """
     How the summed push of the obstacle points is normalised.
@@ -1113,7 +1113,7 @@ class OptimizerSettings:
     @property
     def model_name(self) -> str:
         """
-        a registered obstacle model by name (obstacle_model_names()); overrides `model` when set
+        a registered obstacle model by name, plug-ins included; overrides the method's model when set: 'hyperelliptic', 'compression_spring', 'none', 'adaptive'
         """
     @model_name.setter
     def model_name(self, arg0: str) -> None:
@@ -3292,7 +3292,7 @@ class GlobalReplanSettings:
     @property
     def enabled(self) -> bool:
         """
-        bool: adaptive replans globally when its correction certifies no way on
+        adaptive replans globally when its correction certifies no way on
         """
     @enabled.setter
     def enabled(self, arg0: bool) -> None:
@@ -3300,7 +3300,7 @@ class GlobalReplanSettings:
     @property
     def every_replan(self) -> bool:
         """
-        bool: every replan is an SE(2) replan when the path is blocked (se2_replan)
+        every replan is an SE(2) replan when the path is blocked (the se2_replan method)
         """
     @every_replan.setter
     def every_replan(self, arg0: bool) -> None:
@@ -4323,6 +4323,18 @@ def rectangle_polygon_clearance(pose: numpy.typing.ArrayLike, length: typing.Sup
     -------
     float
         Distance when apart, minus the separating-axis penetration depth when overlapping [m].
+    """
+def registered(kind: str) -> list:
+    """
+    The registered entries of one C++ extension point, in registration order.
+    
+    kind : {"obstacle_model", "method", "robot_model", "localizer", "se2_planner"}
+    
+    Each entry is a dict with name and doc. Obstacle models add builtin (False for a plug-in)
+    and parameters (the model_parameters keys it reads); methods (as scenario files and the CLI
+    name them) add model (their obstacle model), sections (the `method:` coefficient sections a
+    profile for them may give) and replans (True for a method that replans in closed loop).
+    Raises ValueError for another kind.
     """
 def resample_polyline(polyline: numpy.typing.ArrayLike, count: typing.SupportsInt | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
     """
