@@ -8,7 +8,8 @@ at the start and to the goal heading at the goal, and is certified by
 included. The robots are discs inside the object's footprint (the generators keep
 r <= H/2 and C/2 + r <= L/2), so the object's certificate covers them too.
 A scene without a certified witness is *not known to be feasible*; it is not shown
-to be infeasible.
+to be infeasible. The denominators of the tables come from the SE(2) oracle
+(:mod:`.oracle`), which is stronger; :func:`truth_of` serves both.
 """
 from __future__ import annotations
 
