@@ -196,7 +196,7 @@ if(HYPERSPRING_BUILD_PYTHON)
   hyperspring_warnings(_core)
   target_compile_definitions(_core PRIVATE HYPERSPRING_VERSION="${PROJECT_VERSION}")
   install(TARGETS _core LIBRARY DESTINATION hyperspring COMPONENT python)
-  # Package data (issue 14): every shipped scenario, family, map and data folder, and the
+  # Package data: every shipped scenario, family, map and data folder, and the
   # file-format documents `hyperspring scenarios --format` prints (python/hyperspring/shipped.py).
   install(DIRECTORY scenarios/ DESTINATION hyperspring/scenarios COMPONENT python)
   install(FILES docs/scenarios.md docs/evaluation.md DESTINATION hyperspring/docs COMPONENT python)

@@ -96,7 +96,7 @@ void BM_ClosedLoopPaperDrift(benchmark::State& state) {
   scene.localization.drift_theta = 0.015;
   scene.laser.noise_std = 0.02;
   if (state.range(0) == 0) {
-    scene.localization.model = LocalizationModel::open_loop_drift;
+    scene.localization.model = "open_loop_drift";
     scene.controller.formation = FormationControl::independent;
   }
   double wall = 0.0;

@@ -26,7 +26,7 @@ VARIANTS = {"ekf": ("ekf", True), "ekf, gating off": ("ekf", False), "map_correc
 def run(sc, method: str, model: str, gating) -> hs.SimulationResult:
     s = sc.scene(method)
     loc = s.localization
-    loc.model = getattr(hs.sim.LocalizationModel, model)
+    loc.model = model
     if gating is not None:
         loc.ekf_gating = gating
     s.localization = loc

@@ -23,7 +23,7 @@ def configure(scene, seed, args, after):
     loc = scene.localization
     loc.drift_xy, loc.drift_theta = args.drift_xy, args.drift_theta
     if not after:
-        loc.model = hs.sim.LocalizationModel.open_loop_drift
+        loc.model = "open_loop_drift"
     scene.localization = loc
     laser = scene.laser
     laser.noise_std = args.noise

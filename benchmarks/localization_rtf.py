@@ -26,7 +26,7 @@ def run_once(name: str, method: str, model: str, quick: bool):
     sc = load_scenario(ROOT / "scenarios" / f"{name}.yaml").with_overrides(method=method, realistic=True, quick=quick)
     s = sc.scene()
     loc = s.localization
-    loc.model = getattr(hs.sim.LocalizationModel, model)
+    loc.model = model
     s.localization = loc
     sim = hs.Simulator(s)
     t0 = time.perf_counter()

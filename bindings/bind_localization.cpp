@@ -8,7 +8,6 @@
 namespace hyperspring::bindings {
 
 void bind_localization_enums(py::module_& m) {
-  bind_enum<LocalizationModel>(m);
   bind_enum<FormationControl>(m);
 }
 

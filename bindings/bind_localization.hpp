@@ -7,7 +7,7 @@
 
 namespace hyperspring::bindings {
 
-/// LocalizationModel and FormationControl (before the settings that use them).
+/// FormationControl (before the settings that use them).
 void bind_localization_enums(py::module_& m);
 
 }  // namespace hyperspring::bindings

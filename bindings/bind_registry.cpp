@@ -6,6 +6,7 @@
 #include "hyperspring/io/scenario.hpp"
 #include "method/model_registry.hpp"
 #include "planning/se2_fields.hpp"
+#include "sim/localizer_registry.hpp"
 #include "sim/robot_model.hpp"
 #include "sim/scene_fields.hpp"
 
@@ -50,9 +51,9 @@ py::list registered(const std::string& kind) {
   if (kind == "robot_model") {
     for (const detail::RobotModelEntry& e : detail::robot_model_registry().entries()) out.append(entry(e.name, e.doc));
   } else if (kind == "localizer") {
-    for (const auto& e : fields::EnumNames<LocalizationModel>::entries) out.append(entry(e.name, e.doc));
+    for (const detail::LocalizerInfo& e : detail::localizer_infos().entries()) out.append(entry(e.name, e.doc));
   } else if (kind == "se2_planner") {
-    for (const std::string& name : fields::kSe2Planners) out.append(entry(name, ""));
+    for (const std::string& name : detail::se2_planner_names()) out.append(entry(name, ""));
   } else {
     throw py::value_error("registered: kind must be one of obstacle_model, method, robot_model, localizer, "
                           "se2_planner, got '" + kind + "'");

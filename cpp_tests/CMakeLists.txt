@@ -10,6 +10,12 @@ hyperspring_warnings(hyperspring_tests)
 target_compile_definitions(hyperspring_tests PRIVATE
   HYPERSPRING_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   HYPERSPRING_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+if(HYPERSPRING_WITH_OMPL)
+  # The SE(2) planner plug-in needs OMPL's headers, as a user's planner would.
+  target_sources(hyperspring_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/plugins/ompl/toy_se2_planner.cpp)
+  target_link_libraries(hyperspring_tests PRIVATE hyperspring::ompl)
+  target_compile_definitions(hyperspring_tests PRIVATE HYPERSPRING_TEST_OMPL_PLUGIN=1)
+endif()
 gtest_discover_tests(hyperspring_tests DISCOVERY_TIMEOUT 60)
 target_include_directories(hyperspring_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 

@@ -1,4 +1,4 @@
-// Issue 15: extreme, careless and concurrent inputs end in a clear exception or a
+// extreme, careless and concurrent inputs end in a clear exception or a
 // correct result, never a crash, a hang, a NaN reported as a result or a false
 // "collision-free". One table of bad inputs (each must throw the named exception with
 // the named text), then the cases that need more than one call. Twin of

@@ -1,4 +1,4 @@
-"""The `adaptive` method (issue 12) from Python: hs.correct_path, the settings struct, the
+"""The `adaptive` method from Python: hs.correct_path, the settings struct, the
 formation certificate, and selection by name in scenario files, the CLI and the harness."""
 import numpy as np
 import pytest

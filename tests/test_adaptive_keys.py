@@ -1,4 +1,4 @@
-"""The ``adaptive:`` section (issue 12's AdaptiveSettings) in scenario files and profiles, from Python.
+"""The ``adaptive:`` section (AdaptiveSettings) in scenario files and profiles, from Python.
 
 The C++ loader reads it (docs/scenarios.md, "method"); these tests check what the Python wrapper
 shows and builds from it (``Scenario.adaptive``, ``optimizer_settings``, ``scene``), the errors it

@@ -1,4 +1,4 @@
-"""Issue 15: extreme, careless and concurrent input ends in a clear exception (or a
+"""Extreme, careless and concurrent input ends in a clear exception (or a
 correct result), never a crash, a hang, a NaN reported as a result, a false
 "collision-free" or a traceback from the command line. Tables of bad inputs (the
 call, the exception type, the message) and the cases that need a subprocess

@@ -24,11 +24,11 @@ def test_model_key_and_settings_from_a_scenario_file():
                                               ekf_measurement_floor=0.02, ekf_laser_odometry="false"),
                        base_dir=ROOT / "scenarios").scene()
     loc = s.localization
-    assert loc.model == hs.sim.LocalizationModel.ekf
+    assert loc.model == "ekf"
     assert loc.ekf_gate == 6.63 and loc.ekf_gating is False
     assert loc.ekf_measurement_floor == 0.02 and loc.ekf_laser_odometry is False
     d = hs.sim.LocalizationSettings()
-    assert d.model == hs.sim.LocalizationModel.map_correction   # the default model is unchanged
+    assert d.model == "map_correction"   # the default model is unchanged
     assert d.ekf_gating and d.ekf_gate == 9.0 and d.ekf_laser_odometry
     assert "ekf_gate" in repr(d)
 
@@ -80,7 +80,7 @@ def test_doorway_misplaced_family_scenes():
     for i in range(3):
         gs = fam.scene(i)
         s = gs.scenario().scene()
-        assert s.localization.model == hs.sim.LocalizationModel.ekf
+        assert s.localization.model == "ekf"
         assert (s.localization.drift_xy, s.localization.drift_theta, s.laser.noise_std) == (0.03, 0.015, 0.02)
         assert 0.3 <= gs.params["door_offset"] <= 0.6 and 1.4 <= gs.params["goal_after"] <= 2.2
         # the hall is wider than the laser's range: no side wall in range of the path

@@ -1,4 +1,4 @@
-"""Fault injection from a scenario file (issue 15; docs/reliability.md "Fault injection"): the
+"""Fault injection from a scenario file (docs/reliability.md "Fault injection"): the
 C++ loader reads `faults:` / `safety:`, the run ends safely and its result names the fault and
 the reaction (safety_log, events, aborted). The per-fault behaviour is tested in
 cpp_tests/sim/test_faults.cpp; this checks the file → Python path end to end."""

@@ -30,7 +30,7 @@ def test_invariant_check_catches_a_nan():
         targets._finite("x", [1.0, float("nan")])
 
 
-# Inputs the fuzzers found, fixed by issue 15 item 5 ("results checked finite before they are
+# Inputs the fuzzers found, fixed with ("results checked finite before they are
 # reported"): a 1e300 m path segment gave NaN optimiser points; H = n = B = 1e300 gave an
 # infinite potential value. Both now raise ValueError or return finite values.
 KNOWN = sorted((FUZZ / "known").glob("*"))

@@ -102,7 +102,7 @@ def test_thin_obstacles_between_two_poses_are_caught():
     assert hs.certify_path(poses, 2.0, 0.4, wall).min_clearance <= 0.0
     coarse = hs.certify_path(poses, 2.0, 0.4, wall, hs.CertificateSettings(corner_tolerance=100.0))
     # Both poses are clear (the sampled verdict), the bound is not: the proof pass bisects
-    # the motion and finds the wall (issue 15: collision_free is a proof).
+    # the motion and finds the wall (collision_free is a proof).
     assert coarse.sampled_collision_free and not coarse.collision_free
     assert coarse.min_clearance <= 0.0 and coarse.checks > 2
 

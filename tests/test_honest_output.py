@@ -1,4 +1,4 @@
-"""Issue 14: the plot extra is optional, --strict, self-contained results (maps too), readable figures."""
+"""The plot extra is optional, --strict, self-contained results (maps too), readable figures."""
 from __future__ import annotations
 
 import json

@@ -1,4 +1,4 @@
-"""A constructible LaserScan with ROS field names (issue 14 item 7): REP 117 values, to_points,
+"""A constructible LaserScan with ROS field names: REP 117 values, to_points,
 validation errors that name the field."""
 import math
 

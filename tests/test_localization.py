@@ -1,4 +1,4 @@
-"""Issue 17 from Python: the localisation and formation settings, the result's
+"""From Python: the localisation and formation settings, the result's
 localisation error series and final errors, validation naming the field, the figure."""
 import math
 
@@ -28,7 +28,7 @@ def drifting_doorway(seed=0, **loc):
 
 def test_defaults():
     loc, ctl = hs.sim.LocalizationSettings(), hs.sim.ControllerSettings()
-    assert loc.model == hs.sim.LocalizationModel.map_correction
+    assert loc.model == "map_correction"
     assert loc.correction_rate == 5.0 and loc.correction_beam_stride == 4
     assert ctl.formation == hs.sim.FormationControl.automatic
     assert ctl.compliance == pytest.approx(1e-4)
@@ -50,7 +50,7 @@ def test_map_correction_in_the_loop_and_the_series():
 
 
 def test_open_loop_is_still_available():
-    s = drifting_doorway(2, model=hs.sim.LocalizationModel.open_loop_drift)
+    s = drifting_doorway(2, model="open_loop_drift")
     c = s.controller
     c.formation = hs.sim.FormationControl.independent
     s.controller = c
@@ -107,7 +107,7 @@ def test_every_shipped_scenario_has_a_realistic_variant(name):
     assert "realistic=True" in repr(quick)
 
 
-def test_issue17_keys_in_a_scenario_file():
+def test_localisation_keys_in_a_scenario_file():
     from hyperspring.scenario import ScenarioError, parse_scenario
     text = (ROOT / "scenarios" / "paper.yaml").read_text()
     text = text.replace("localization: {drift_xy: 0.0, drift_theta: 0.0}",
@@ -119,7 +119,7 @@ def test_issue17_keys_in_a_scenario_file():
                         " relative_heading_noise: 0.001, compliance: 0.0}")
     s = parse_scenario(text, base_dir=ROOT / "scenarios").scene()
     loc, ctl = s.localization, s.controller
-    assert loc.model == hs.sim.LocalizationModel.open_loop_drift and loc.correction_rate == 2
+    assert loc.model == "open_loop_drift" and loc.correction_rate == 2
     assert (loc.correction_beam_stride, loc.correction_min_points) == (3, 12)
     assert loc.correction_max_distance == 0.3 and loc.correction_min_inlier_fraction == 0.4
     assert ctl.formation == hs.sim.FormationControl.relative

@@ -1,4 +1,4 @@
-"""Maps with nav2 map_io's exact rules, pixel by pixel (issue 14 item 6, issue 15 items 9-10).
+"""Maps with nav2 map_io's exact rules, pixel by pixel.
 
 The reference below is written from nav2_map_server's loadMapFromFile rules (not from our C++):
 shade = mean of R, G, B (plus alpha in trinary mode when the image has alpha) over maxval;

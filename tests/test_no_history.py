@@ -9,7 +9,10 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-SCANNED = ("src", "bindings", "include", "python", "docs", "examples", "scripts", "benchmarks", "README.md")
+SCANNED = ("src", "bindings", "include", "python", "docs", "examples", "scripts", "benchmarks", "scenarios",
+           "cpp_tests", "tests", "fuzz/run.py", "fuzz/targets.py", "CMakeLists.txt", "cmake", "README.md")
+# The checks themselves name what they look for.
+CHECKERS = {"tests/test_no_history.py", "tests/test_readme.py"}
 TEXT_SUFFIXES = {".cpp", ".hpp", ".h", ".py", ".pyi", ".md", ".sh", ".txt", ".yaml", ".yml", ".toml", ".cmake"}
 
 ISSUE = re.compile(r"issue ?#?[0-9]+", re.I)
@@ -42,7 +45,7 @@ def product_files(root: Path) -> list[Path]:
             files.append(path)
         elif path.is_dir():
             files += [p for p in sorted(path.rglob("*")) if p.is_file() and p.suffix in TEXT_SUFFIXES]
-    return files
+    return [f for f in files if f.relative_to(root).as_posix() not in CHECKERS]
 
 
 def scan(root: Path) -> list[str]:

@@ -103,7 +103,7 @@ def test_models_differ_and_none_ignores_obstacles():
     obs = np.array([[3.0, 0.4], [3.5, -0.45], [2.0, 0.3]])
     none = make_opt(model=hs.ObstacleModel.none).optimize(P, np.zeros(15), obs)
     np.testing.assert_allclose(none.P, P, atol=1e-12)
-    # model none has no push, so its diagnostics report none (issue 10: they used to be the potential's)
+    # model none has no push, so its diagnostics report none (they used to be the potential's)
     assert math.isinf(none.smallest_distance) and none.active_points == 0 and not none.repulsion.any()
     hyper = make_opt().optimize(P, np.zeros(15), obs)
     base = make_opt(model=hs.ObstacleModel.compression_spring).optimize(P, np.zeros(15), obs)

@@ -29,7 +29,7 @@ def test_registered_lists_each_extension_point_with_docs():
     assert [m["name"] for m in models] == list(hs.method.obstacle_model_names())
     assert all(m["doc"] and m["builtin"] for m in models)
     assert _names("robot_model")[0] == "omni" and "differential_offset" in _names("robot_model")
-    assert set(_names("localizer")) == {e.name for e in _core.LocalizationModel.__members__.values()}
+    assert set(_names("localizer")) == {"map_correction", "open_loop_drift", "ekf"}
     se2 = next(f for f in _core.fields(_core.Se2PlannerSettings) if f["name"] == "planner")
     assert _names("se2_planner") == se2["choices"]
     with pytest.raises(ValueError, match="kind must be one of obstacle_model"):

@@ -1,4 +1,4 @@
-"""ROS 2 bags without ROS 2 (issue 14 item 7): a run written as MCAP and read back with an
+"""ROS 2 bags without ROS 2: a run written as MCAP and read back with an
 independent reader (mcap's reader and mcap_ros2's CDR decoder), checking schemas, topics,
 counts and values; a user's bag (path + scans + a tf chain) corrected by `optimize --bag`."""
 from __future__ import annotations

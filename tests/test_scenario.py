@@ -201,7 +201,7 @@ def test_loader_is_the_cpp_one_and_its_error_is_value_error():
     assert ScenarioError is hs.ScenarioError and issubclass(hs.ScenarioError, ValueError)
     sc = load_scenario(ROOT / "scenarios" / "doorway.yaml")
     cpp = hs.io.load_scenario_file(str(ROOT / "scenarios" / "doorway.yaml"))
-    # enums (issue 17's controller.formation) by name, as the wrapper gives them
+    # enums (controller.formation) by name, as the wrapper gives them
     assert sc.controller == {k: getattr(getattr(cpp.scene.controller, k), "name", getattr(cpp.scene.controller, k))
                              for k in sc.controller}
     # keys the file omits keep the C++ struct's value

@@ -1,4 +1,4 @@
-"""Issue 16 from Python: the SE(2) planner, the feasibility oracle, the differential_offset drive."""
+"""From Python: the SE(2) planner, the feasibility oracle, the differential_offset drive."""
 import math
 
 import numpy as np

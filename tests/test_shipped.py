@@ -1,4 +1,4 @@
-"""Shipped scenarios (issue 14): package data, names, `hyperspring scenarios` list/show/copy/--format."""
+"""Shipped scenarios: package data, names, `hyperspring scenarios` list/show/copy/--format."""
 from __future__ import annotations
 
 import subprocess

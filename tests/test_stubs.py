@@ -1,4 +1,4 @@
-"""The typing of the compiled module (issue 14): array parameters are numpy.typing.ArrayLike,
+"""The typing of the compiled module: array parameters are numpy.typing.ArrayLike,
 never Any, both in the committed stub python/hyperspring/_core.pyi and in the signatures the
 built module reports (from which scripts/check_stubs.py regenerates the stub), and a type
 checker reading the stub accepts array-likes and rejects what is not one."""

@@ -1,4 +1,4 @@
-"""Issue 13: coefficient tuning with Optuna on Dask, judged on held-out scenes.
+"""Coefficient tuning with Optuna on Dask, judged on held-out scenes.
 
 A tiny study end to end through a LocalCluster and SQLite storage, its profile read back
 by the C++ loader and run in a scenario; a study killed half way and restarted keeps its

@@ -1,4 +1,4 @@
-"""Issue 15 item 8: YAML alias bombs ("billion laughs", 1.8 KB, 9^9 nodes expanded), recursive
+"""YAML alias bombs ("billion laughs", 1.8 KB, 9^9 nodes expanded), recursive
 aliases and alias floods are refused with a clear error by every YAML reader: scenario files
 (C++ loader), map files (C++ reader) and family files / embedded scenarios (Python,
 hyperspring.yaml_limits). Before the bound the scenario case took 49 s and 5.6 GB."""

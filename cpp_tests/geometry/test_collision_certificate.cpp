@@ -230,7 +230,7 @@ TEST(CertifyPath, ThinBoxPassedBetweenTwoPosesIsCaught) {
   EXPECT_LE(r.min_clearance, 0.0);
   EXPECT_FALSE(r.collision_free);
   // Without sub-sampling (one huge step) only the clear end poses are sampled; the bound
-  // proves nothing, so the proof pass bisects the motion and finds the wall (issue 15).
+  // proves nothing, so the proof pass bisects the motion and finds the wall.
   const CertificateResult coarse = certify_path(poses, 2.0, 0.4, o, tolerance(100.0));
   EXPECT_TRUE(coarse.sampled_collision_free);
   EXPECT_FALSE(coarse.collision_free);

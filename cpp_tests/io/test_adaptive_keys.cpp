@@ -1,4 +1,4 @@
-// The `adaptive:` section (issue 12's AdaptiveSettings) of a scenario file's `method:` and of
+// The `adaptive:` section (AdaptiveSettings) of a scenario file's `method:` and of
 // a profile's `coefficients:`: every key by its C++ name, robot_radius from robots.radius,
 // unknown keys, wrong types and out-of-range values named by their key paths; a profile's
 // adaptive keys applied to a scenario; and the one method table the loaders' lists come from.

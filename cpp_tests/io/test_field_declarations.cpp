@@ -80,7 +80,7 @@ TEST(FieldDeclarations, ToyStructErrorsNameTheKeyPath) {
 }
 
 TEST(FieldDeclarations, EnumTablesNameEveryValue) {
-  EXPECT_STREQ(hs::fields::enum_name(hs::LocalizationModel::open_loop_drift), "open_loop_drift");
+  EXPECT_STREQ(hs::fields::enum_name(hs::FormationControl::relative), "relative");
   hs::FormationControl f = hs::FormationControl::automatic;
   EXPECT_TRUE(hs::fields::enum_from_name("relative", &f));
   EXPECT_EQ(f, hs::FormationControl::relative);

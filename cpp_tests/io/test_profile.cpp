@@ -1,4 +1,4 @@
-// Coefficient profiles (issue 13): the loader's checks name the file, the key path and
+// Coefficient profiles: the loader's checks name the file, the key path and
 // what was expected; a scenario's method.profile applies the coefficients (and refuses a
 // key given twice or another default method); with_profile is the CLI's --profile.
 #include <gtest/gtest.h>

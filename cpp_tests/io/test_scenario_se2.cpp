@@ -1,4 +1,4 @@
-// Issue 16's scenario keys: robots.drive / robots.differential and path.planner {type: se2}.
+// The scenario keys robots.drive / robots.differential and path.planner {type: se2}.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Issue 15 item 8: a "billion laughs" alias bomb (1.8 KB, 9^9 nodes when expanded),
+// a "billion laughs" alias bomb (1.8 KB, 9^9 nodes when expanded),
 // a recursive alias and a flood of aliases are refused by the scenario and map
 // readers with a ScenarioError / invalid_argument naming the file and the limit,
 // before anything walks the expanded tree. Before the bound the scenario case took

@@ -1,4 +1,4 @@
-// The `adaptive` correction (issue 12): the formation certificate, the self-check and
+// The `adaptive` correction: the formation certificate, the self-check and
 // report, and each option's mechanism on a scene built to show it.
 #include <gtest/gtest.h>
 

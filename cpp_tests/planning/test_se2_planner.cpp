@@ -1,4 +1,4 @@
-// The SE(2) planner (issue 16): a doorway the object can only pass turned, determinism,
+// The SE(2) planner: a doorway the object can only pass turned, determinism,
 // the certificate agreeing with the plan, the resampling keeping the vertices, bad input.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
-// The exercise table of docs/architecture.md, C++ rows: a toy obstacle model and a toy robot
-// model registered from the test tree (plugins/toy_*.cpp, one registration line each) are
+// The exercise table of docs/architecture.md, C++ rows: a toy obstacle model, robot model and
+// localiser registered from the test tree (plugins/toy_*.cpp, one registration line each) are
 // listed by their registries, selected by name from a scenario string, and used by a run.
 #include <gtest/gtest.h>
 
@@ -10,9 +10,12 @@
 
 #include "hyperspring/io/scenario.hpp"
 #include "hyperspring/method/spring_path_optimizer.hpp"
+#include "hyperspring/planning/se2_planner.hpp"
 #include "hyperspring/sim/simulator.hpp"
 #include "method/model_registry.hpp"
 #include "plugins/toys.hpp"
+#include "planning/se2_fields.hpp"
+#include "sim/localizer.hpp"
 #include "sim/robot_model.hpp"
 #include "test_utils.hpp"
 
@@ -87,3 +90,50 @@ TEST(PluginRobotModel, IsSelectedByNameFromAScenarioAndDrivesTheRun) {
                                           "toy.yaml", kDir),
                        io::ScenarioError, "toy_omni");
 }
+
+TEST(PluginLocalizer, IsSelectedByNameFromAScenarioAndLocalisesTheRun) {
+  const std::vector<std::string>& names = hd::localizer_names();
+  ASSERT_TRUE(listed(names, "toy_counting"));
+  EXPECT_EQ(names.front(), "map_correction");
+  EXPECT_INVALID(hd::register_localizer({"toy_counting", "again", &hd::make_open_loop_localizer}),
+                 "'toy_counting' is already registered");
+  const std::string drifting = "localization: {drift_xy: 0.03, drift_theta: 0.015, model: toy_counting}";
+  const io::Scenario sc =
+      io::parse_scenario(paper_with("localization: {drift_xy: 0.0, drift_theta: 0.0}", drifting), "toy.yaml", kDir);
+  hs::Scene scene = sc.build_scene(true);
+  EXPECT_EQ(scene.localization.model, "toy_counting");
+  scene.simulation.timeout = 0.5;
+  const long before = toys::toy_localizer_advances;
+  const hs::SimulationResult r = hs::simulate(scene);
+  EXPECT_GE(toys::toy_localizer_advances - before, 5);  // one advance per control period
+  EXPECT_EQ(r.localization_model, "toy_counting");
+  EXPECT_THROW_MESSAGE(io::parse_scenario(paper_with("localization: {drift_xy: 0.0, drift_theta: 0.0}",
+                                                     "localization: {drift_xy: 0.03, model: toy_countign}"),
+                                          "toy.yaml", kDir),
+                       io::ScenarioError, "toy_counting");
+}
+
+#if HYPERSPRING_TEST_OMPL_PLUGIN
+TEST(PluginSe2Planner, IsListedSelectedByNameFromAScenarioAndPlans) {
+  const std::vector<std::string>& names = hd::se2_planner_names();
+  ASSERT_TRUE(listed(names, "toy_rrt"));
+  EXPECT_EQ(names.front(), "rrt_connect");
+  const std::string path = "  heading_rule: interpolate\n  waypoints: []";
+  const io::Scenario sc = io::parse_scenario(
+      paper_with(path, "  planner: {type: se2, planner: toy_rrt, iterations: 20000}"), "toy.yaml", kDir);
+  ASSERT_TRUE(sc.planner.has_value());
+  EXPECT_EQ(sc.planner->se2.planner, "toy_rrt");
+  // The selected planner plans: an open square, so that plain RRT finds the goal quickly.
+  hs::Se2PlannerSettings s = sc.planner->se2;
+  s.lower = hs::Vector2d(-1.0, -1.0);
+  s.upper = hs::Vector2d(6.0, 6.0);
+  const long before = toys::toy_se2_planners_made;
+  const hs::Se2PlanResult r =
+      hs::plan_se2(hs::Obstacles{}, hs::Se2System{}, hs::Pose2(1.5, 1.5, 0.0), hs::Pose2(3.5, 3.5, 0.5), s);
+  EXPECT_EQ(toys::toy_se2_planners_made - before, 1);
+  EXPECT_TRUE(r.solved);
+  EXPECT_EQ(r.termination, "solved");
+  EXPECT_THROW_MESSAGE(io::parse_scenario(paper_with(path, "  planner: {type: se2, planner: toy_rtr}"), "toy.yaml", kDir),
+                       io::ScenarioError, "toy_rrt");
+}
+#endif

@@ -1,4 +1,4 @@
-// The differential drive with the support ahead of the axle (issue 16): the support point
+// The differential drive with the support ahead of the axle: the support point
 // is omnidirectional (follows any planar velocity), the wheel limits hold, the axle does
 // not slip sideways, the scene validates its fields, and a closed loop reaches the goal.
 #include <gtest/gtest.h>

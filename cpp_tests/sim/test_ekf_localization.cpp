@@ -106,7 +106,7 @@ hs::Scene pillars(std::uint64_t seed, bool laser_odometry) {
       s.obstacles.boxes.push_back(hs::BoxObstacle{hs::Vector2d(2.0 * k + (y > 0 ? 1.0 : 0.0), y), 1.5, 0.1, (k % 2 ? 0.4 : -0.4)});
   s.localization.drift_xy = 0.03;
   s.localization.drift_theta = 0.015;
-  s.localization.model = hs::LocalizationModel::ekf;
+  s.localization.model = "ekf";
   s.localization.ekf_laser_odometry = laser_odometry;
   s.laser.noise_std = 0.02;
   s.seed = seed;

@@ -1,4 +1,4 @@
-// Fault injection in the closed loop (issue 15; faults.hpp, docs/reliability.md): each fault
+// Fault injection in the closed loop (faults.hpp, docs/reliability.md): each fault
 // runs to a safe end (no collision where stopping is possible, the object not dropped) and
 // the result names the fault and the reaction. A run without the monitor shows what the
 // monitor prevents, so each test could fail.

@@ -183,8 +183,8 @@ TEST(Localization, DriftStdGrowsWithSqrtDistance) {
 
 TEST(Localization, DriftOnInTheLoopGrowsWithDistance) {
   hs::Scene s = open_scene();
-  // The drift model itself: open loop, each robot on its own estimate (issue 17's defaults would correct it).
-  s.localization.model = hs::LocalizationModel::open_loop_drift;
+  // The drift model itself: open loop, each robot on its own estimate (defaults would correct it).
+  s.localization.model = "open_loop_drift";
   s.controller.formation = hs::FormationControl::independent;
   s.localization.drift_xy = 0.02;
   s.localization.drift_theta = 0.01;

@@ -1,4 +1,4 @@
-// Issue 17 in the loop: the localisation seam (open-loop drift, map correction) and
+// In the closed loop: the localisation seam (open-loop drift, map correction) and
 // formation control from relative geometry, with compliance.
 #include <gtest/gtest.h>
 
@@ -52,7 +52,7 @@ TEST(Localization17, MapCorrectionBoundsTheErrorThatOpenLoopLetsGrow) {
     EXPECT_GT(on.localization_corrections, 0);
     EXPECT_FALSE(on.dropped);
     corrected_final += on.final_localization_error;
-    s.localization.model = hs::LocalizationModel::open_loop_drift;
+    s.localization.model = "open_loop_drift";
     s.controller.formation = hs::FormationControl::independent;
     open_final += hs::Simulator(s).run().final_localization_error;
   }

@@ -90,7 +90,7 @@ TEST(Recorder, ReplansAreCountedAndWallTimeIsNotHashed) {
   EXPECT_NE(a.result().hash(), c.result().hash());
 }
 
-// Issue 15, memory bound: a run longer than kMaxSeriesRows control steps keeps every
+// memory bound: a run longer than kMaxSeriesRows control steps keeps every
 // other row and then every 2nd step, so the series never exceeds the cap (row k is step 2^j·k).
 TEST(Recorder, LongRunsAreDecimatedToTheRowCap) {
   const std::size_t cap = 1000;  // the default is kMaxSeriesRows; a small cap keeps the test light

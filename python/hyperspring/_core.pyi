@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AdaptiveAttempt', 'AdaptiveCandidate', 'AdaptiveSettings', 'BoxObstacle', 'CertificateResult', 'CertificateSettings', 'Circle', 'ControllerSettings', 'ConvexPolygon', 'DifferentialDriveSpec', 'EventKind', 'FaultKind', 'FaultSpec', 'FeasibilityResult', 'FormationCertificateResult', 'FormationControl', 'GlobalReplanSettings', 'HeadingRule', 'HyperellipticPotential', 'IterationOrder', 'LaserScan', 'LaserSettings', 'LocalizationModel', 'LocalizationSettings', 'MAX_MAP_PIXELS', 'MapFileNotFoundError', 'NetRepulsion', 'NoPathError', 'Normalization', 'ObjectSpec', 'ObstacleModel', 'ObstacleSet', 'Obstacles', 'OccupancyGrid', 'OdometryDrift', 'OptimizerResult', 'OptimizerSettings', 'PlannerResult', 'PlannerSettings', 'PotentialParams', 'PreplannedPath', 'ProfileFile', 'ReplanRecord', 'RobotSpec', 'SafetyMode', 'SafetyRecord', 'SafetySettings', 'ScenarioError', 'ScenarioFile', 'Scene', 'Se2PlanResult', 'Se2PlannerSettings', 'Se2System', 'SimulationEvent', 'SimulationResult', 'SimulationSettings', 'SimulationState', 'Simulator', 'SpringPathOptimizer', 'Workspace', 'add_walls', 'arc_length', 'boundary_points', 'certify_formation', 'certify_path', 'declared_classes', 'feasibility_settings', 'feasibility_witness', 'fields', 'grid_from_ros_data', 'inflate', 'load_profile_file', 'load_ros_map', 'load_scenario_file', 'make_box', 'map_image_path', 'map_image_to_grid', 'map_metadata', 'map_pixel_values', 'merge_occupied_boxes', 'merge_occupied_cells', 'obstacle_model_names', 'occupied_boundary_points', 'optimize_batch', 'parse_profile_text', 'parse_scenario_text', 'path_headings', 'plan_path', 'plan_se2', 'polygon_signed_distance', 'rasterize', 'rasterize_obstacles', 'read_pgm', 'rectangle_circle_clearance', 'rectangle_point_clearance', 'rectangle_polygon_clearance', 'registered', 'resample_polyline', 'run_batch', 'scenario_with_profile', 'se2_path_clearance', 'se2_planner_available', 'se2_settings_for', 'se2_system_clearance', 'se2_system_for', 'segment_free', 'simulate', 'to_obstacles', 'unwrap_angles']
+__all__: list[str] = ['AdaptiveAttempt', 'AdaptiveCandidate', 'AdaptiveSettings', 'BoxObstacle', 'CertificateResult', 'CertificateSettings', 'Circle', 'ControllerSettings', 'ConvexPolygon', 'DifferentialDriveSpec', 'EventKind', 'FaultKind', 'FaultSpec', 'FeasibilityResult', 'FormationCertificateResult', 'FormationControl', 'GlobalReplanSettings', 'HeadingRule', 'HyperellipticPotential', 'IterationOrder', 'LaserScan', 'LaserSettings', 'LocalizationSettings', 'MAX_MAP_PIXELS', 'MapFileNotFoundError', 'NetRepulsion', 'NoPathError', 'Normalization', 'ObjectSpec', 'ObstacleModel', 'ObstacleSet', 'Obstacles', 'OccupancyGrid', 'OdometryDrift', 'OptimizerResult', 'OptimizerSettings', 'PlannerResult', 'PlannerSettings', 'PotentialParams', 'PreplannedPath', 'ProfileFile', 'ReplanRecord', 'RobotSpec', 'SafetyMode', 'SafetyRecord', 'SafetySettings', 'ScenarioError', 'ScenarioFile', 'Scene', 'Se2PlanResult', 'Se2PlannerSettings', 'Se2System', 'SimulationEvent', 'SimulationResult', 'SimulationSettings', 'SimulationState', 'Simulator', 'SpringPathOptimizer', 'Workspace', 'add_walls', 'arc_length', 'boundary_points', 'certify_formation', 'certify_path', 'declared_classes', 'feasibility_settings', 'feasibility_witness', 'fields', 'grid_from_ros_data', 'inflate', 'load_profile_file', 'load_ros_map', 'load_scenario_file', 'make_box', 'map_image_path', 'map_image_to_grid', 'map_metadata', 'map_pixel_values', 'merge_occupied_boxes', 'merge_occupied_cells', 'obstacle_model_names', 'occupied_boundary_points', 'optimize_batch', 'parse_profile_text', 'parse_scenario_text', 'path_headings', 'plan_path', 'plan_se2', 'polygon_signed_distance', 'rasterize', 'rasterize_obstacles', 'read_pgm', 'rectangle_circle_clearance', 'rectangle_point_clearance', 'rectangle_polygon_clearance', 'registered', 'resample_polyline', 'run_batch', 'scenario_with_profile', 'se2_path_clearance', 'se2_planner_available', 'se2_settings_for', 'se2_system_clearance', 'se2_system_for', 'segment_free', 'simulate', 'to_obstacles', 'unwrap_angles']
 class Normalization:
     """
     How the summed push of the obstacle points is normalised.
@@ -1824,56 +1824,6 @@ class LaserSettings:
     @range_min.setter
     def range_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
-class LocalizationModel:
-    """
-    How the believed pose is formed (docs/simulator.md).
-    
-    Members:
-    
-      map_correction : odometry registered against the prior map from the robot's scan (skipped while drift is 0)
-    
-      open_loop_drift : odometry only: believed = true + drift
-    
-      ekf : the same registration weighed by an SE(2) EKF: chi-square gated per direction, laser odometry (skipped while drift is 0)
-    """
-    __members__: typing.ClassVar[dict[str, LocalizationModel]]
-    ekf: typing.ClassVar[LocalizationModel]
-    map_correction: typing.ClassVar[LocalizationModel]
-    open_loop_drift: typing.ClassVar[LocalizationModel]
-    @typing.overload
-    def __eq__(self, other: LocalizationModel) -> bool:
-        ...
-    @typing.overload
-    def __eq__(self, other: typing.Any) -> bool:
-        ...
-    def __getstate__(self) -> int:
-        ...
-    def __hash__(self) -> int:
-        ...
-    def __index__(self) -> int:
-        ...
-    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __int__(self) -> int:
-        ...
-    @typing.overload
-    def __ne__(self, other: LocalizationModel) -> bool:
-        ...
-    @typing.overload
-    def __ne__(self, other: typing.Any) -> bool:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __str__(self) -> str:
-        ...
-    @property
-    def name(self) -> str:
-        ...
-    @property
-    def value(self) -> int:
-        ...
 class FormationControl:
     """
     How robot 2's position is known (docs/simulator.md).
@@ -2021,12 +1971,12 @@ class LocalizationSettings:
     def ekf_measurement_floor(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def model(self) -> LocalizationModel:
+    def model(self) -> str:
         """
-        how the believed pose is formed
+        localiser: how the believed pose is formed: 'map_correction', 'open_loop_drift', 'ekf'
         """
     @model.setter
-    def model(self, arg0: LocalizationModel) -> None:
+    def model(self, arg0: str) -> None:
         ...
 class ControllerSettings:
     """

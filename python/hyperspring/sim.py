@@ -2,7 +2,7 @@
 results and events, fault injection and the feasibility oracle (C++ ``hyperspring/sim``)."""
 from ._core import (BoxObstacle, ControllerSettings, DifferentialDriveSpec, EventKind, FaultKind, FaultSpec,
                     GlobalReplanSettings,
-                    FeasibilityResult, FormationControl, LaserScan, LaserSettings, LocalizationModel,
+                    FeasibilityResult, FormationControl, LaserScan, LaserSettings,
                     LocalizationSettings, ObjectSpec, ObstacleSet, OdometryDrift, PreplannedPath, ReplanRecord,
                     RobotSpec, SafetyMode, SafetyRecord, SafetySettings, Scene, SimulationEvent, SimulationResult,
                     SimulationSettings, SimulationState, Simulator, Workspace, add_walls, boundary_points,
@@ -10,7 +10,7 @@ from ._core import (BoxObstacle, ControllerSettings, DifferentialDriveSpec, Even
 
 __all__ = ["BoxObstacle", "ControllerSettings", "DifferentialDriveSpec", "EventKind", "FaultKind", "FaultSpec",
            "GlobalReplanSettings",
-           "FeasibilityResult", "FormationControl", "LaserScan", "LaserSettings", "LocalizationModel",
+           "FeasibilityResult", "FormationControl", "LaserScan", "LaserSettings",
            "LocalizationSettings", "ObjectSpec", "ObstacleSet", "OdometryDrift", "PreplannedPath", "ReplanRecord",
            "RobotSpec", "SafetyMode", "SafetyRecord", "SafetySettings", "Scene", "SimulationEvent", "SimulationResult",
            "SimulationSettings", "SimulationState", "Simulator", "Workspace", "add_walls", "boundary_points",

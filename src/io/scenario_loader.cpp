@@ -12,6 +12,7 @@
 #include "hyperspring/io/scenario.hpp"
 #include "io/scenario_parts.hpp"
 #include "io/yaml_limits.hpp"
+#include "planning/se2_fields.hpp"
 #include "sim/scene_validation.hpp"
 
 namespace hyperspring::io {
@@ -54,7 +55,7 @@ void read_supports(const Reader& r, const YAML::Node& v, ObjectSpec* obj) {
 void read_se2_planner(const Reader& r, const YAML::Node& cp, Se2PlannerSettings* s) {
   for (const char* key : {"clearance", "resolution", "diagonal", "shortcut", "unknown_is_occupied"})
     if (cp[key]) r.fail_message(std::string("path.planner.") + key, "applies to type astar, not se2");
-  if (cp["planner"]) s->planner = r.choice(cp["planner"], "path.planner.planner", {"rrt_connect", "rrt_star"});
+  if (cp["planner"]) s->planner = r.choice(cp["planner"], "path.planner.planner", hyperspring::detail::se2_planner_names());
   if (cp["margin"]) s->margin = r.number(cp["margin"], "path.planner.margin", Range::non_negative());
   if (cp["iterations"]) s->iterations = r.integer(cp["iterations"], "path.planner.iterations", 1);
   if (cp["seed"]) s->seed = static_cast<std::uint64_t>(r.integer(cp["seed"], "path.planner.seed", 0));

@@ -5,6 +5,11 @@
 #include "common/fields.hpp"
 #include "hyperspring/planning/se2_planner.hpp"
 
+namespace hyperspring::detail {
+/// The registered SE(2) planners' names (planning/se2_planners.hpp): planner's allowed values.
+const std::vector<std::string>& se2_planner_names();
+}  // namespace hyperspring::detail
+
 namespace hyperspring::fields {
 
 template <>
@@ -19,9 +24,6 @@ struct Declared<Se2System> {
   }
 };
 
-// Internal linkage: an inline variable would be defined by both shared libraries (core and io),
-// and each would destroy it at exit.
-static const std::vector<std::string> kSe2Planners = {"rrt_connect", "rrt_star"};
 
 template <>
 struct Declared<Se2PlannerSettings> {
@@ -29,7 +31,7 @@ struct Declared<Se2PlannerSettings> {
   static auto fields() {
     using S = Se2PlannerSettings;
     return std::make_tuple(
-        field("planner", &S::planner, "", any, "rrt_connect: first solution; rrt_star: keeps the shortest").one_of(&kSe2Planners),
+        field("planner", &S::planner, "", any, "rrt_connect: first solution; rrt_star: keeps the shortest").one_of(&hyperspring::detail::se2_planner_names()),
         field("margin", &S::margin, "m", non_negative, "clearance of every pose (motions: margin - motion_tolerance/2)"),
         field("motion_tolerance", &S::motion_tolerance, "m", positive, "smallest step of the motion check"),
         field("iterations", &S::iterations, "", at_least(1), "deterministic budget (termination-condition evaluations)"),

@@ -17,6 +17,7 @@
 
 #include "common/validation.hpp"
 #include "planning/se2_clearance.hpp"
+#include "planning/se2_fields.hpp"
 #include "planning/se2_resample.hpp"
 
 #if HYPERSPRING_WITH_OMPL
@@ -33,6 +34,8 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
+
+#include "planning/se2_planners.hpp"
 #endif
 
 namespace hyperspring {
@@ -46,8 +49,12 @@ namespace {
   require_finite("system.s2", sys.s2);
   if (!(sys.s1 < sys.s2)) throw_invalid("system.s1 must be < system.s2, got " + format_value(sys.s1) + " >= " + format_value(sys.s2));
   require_positive("system.robot_radius", sys.robot_radius);
-  if (s.planner != "rrt_connect" && s.planner != "rrt_star")
-    throw_invalid("settings.planner must be 'rrt_connect' or 'rrt_star', got '" + s.planner + "'");
+  const std::vector<std::string>& planners = detail::se2_planner_names();
+  if (std::find(planners.begin(), planners.end(), s.planner) == planners.end()) {
+    std::string known;
+    for (const std::string& n : planners) known += (known.empty() ? "" : ", ") + n;
+    throw_invalid("settings.planner must be one of " + known + ", got '" + s.planner + "'");
+  }
   require_non_negative("settings.margin", s.margin);
   require_positive("settings.motion_tolerance", s.motion_tolerance);
   if (s.iterations < 1) throw_invalid("settings.iterations must be >= 1, got " + std::to_string(s.iterations));
@@ -191,16 +198,45 @@ class Motion : public ob::MotionValidator {
   double margin_, tol_;
 };
 
-ob::PlannerPtr make_planner(const ob::SpaceInformationPtr& si, const Se2PlannerSettings& s) {
-  const std::uint_fast32_t seed = mix_seed(s.seed, 1000);
-  if (s.planner == "rrt_star") {
-    auto p = std::make_shared<SeededRRTstar>(si, seed);
-    if (s.range > 0.0) p->setRange(s.range);
-    return p;
-  }
-  auto p = std::make_shared<SeededRRTConnect>(si, seed);
+template <class Planner>
+ob::PlannerPtr make_seeded(const ob::SpaceInformationPtr& si, const Se2PlannerSettings& s, std::uint_fast32_t seed) {
+  auto p = std::make_shared<Planner>(si, seed);
   if (s.range > 0.0) p->setRange(s.range);
   return p;
+}
+
+}  // namespace
+
+namespace detail {
+namespace {
+
+Registry<Se2PlannerEntry>& se2_planners() {
+  static Registry<Se2PlannerEntry> registry = [] {
+    Registry<Se2PlannerEntry> r("SE(2) planner");
+    r.add({"rrt_connect", "first solution (bidirectional RRT)", &make_seeded<SeededRRTConnect>, true});
+    r.add({"rrt_star", "keeps the shortest path until the budget ends", &make_seeded<SeededRRTstar>, false});
+    return r;
+  }();
+  return registry;
+}
+
+}  // namespace
+
+const Registry<Se2PlannerEntry>& se2_planner_registry() { return se2_planners(); }
+
+const Se2PlannerEntry& register_se2_planner(Se2PlannerEntry entry) {
+  if (!entry.make) throw std::invalid_argument("SE(2) planner '" + entry.name + "': a factory is required");
+  return se2_planners().add(std::move(entry));
+}
+
+const std::vector<std::string>& se2_planner_names() { return se2_planners().names(); }
+
+}  // namespace detail
+
+namespace {
+
+ob::PlannerPtr make_planner(const ob::SpaceInformationPtr& si, const Se2PlannerSettings& s) {
+  return detail::se2_planner_registry().get(s.planner, "settings.planner").make(si, s, mix_seed(s.seed, 1000));
 }
 
 ob::SpaceInformationPtr make_space(const detail::Se2Clearance& field, const Se2PlannerSettings& s) {
@@ -290,7 +326,8 @@ Se2PlanResult plan_se2(const Obstacles& obstacles, const Se2System& system, cons
   planner->solve(ptc);
   result.iterations = std::min(result.iterations, settings.iterations);
   result.solved = pdef->hasExactSolution();
-  result.termination = timed_out ? "time" : (result.solved && settings.planner == "rrt_connect" ? "solved" : "iterations");
+  result.termination = timed_out ? "time" : (result.solved && detail::se2_planner_registry().get(settings.planner, "settings.planner").stops_at_first_solution
+                                         ? "solved" : "iterations");
   if (result.solved) {
     og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
     if (settings.simplify) {
@@ -310,6 +347,14 @@ Se2PlanResult plan_se2(const Obstacles& obstacles, const Se2System& system, cons
 #else  // built without OMPL
 
 bool se2_planner_available() { return false; }
+
+namespace detail {
+// The built-in names, so that scenario files stay readable (plan_se2 itself refuses to run).
+const std::vector<std::string>& se2_planner_names() {
+  static const std::vector<std::string> names = {"rrt_connect", "rrt_star"};
+  return names;
+}
+}  // namespace detail
 
 Se2PlanResult plan_se2(const Obstacles&, const Se2System&, const Pose2&, const Pose2&, const Se2PlannerSettings&) {
   throw std::runtime_error("plan_se2: hyperspring was built without OMPL (CMake option HYPERSPRING_WITH_OMPL)");

@@ -3,6 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <stdexcept>
+#include <string>
 
 namespace hyperspring::detail {
 
@@ -39,13 +42,34 @@ std::unique_ptr<Localizer> make_open_loop_localizer(const Scene& scene) {
   return std::make_unique<OpenLoopLocalizer>(scene);
 }
 
+namespace {
+
+using Factory = std::unique_ptr<Localizer> (*)(const Scene&);
+
+// The factory of every registered localiser, by name (the names' table: localizer_registry.cpp).
+std::map<std::string, Factory>& factories() {
+  static std::map<std::string, Factory> table = {{"map_correction", &make_map_correction_localizer},
+                                                 {"open_loop_drift", &make_open_loop_localizer},
+                                                 {"ekf", &make_ekf_localizer}};
+  return table;
+}
+
+}  // namespace
+
+void register_localizer(const LocalizerEntry& entry) {
+  if (!entry.make) throw std::invalid_argument("localiser '" + entry.name + "': a factory is required");
+  localizer_infos().add({entry.name, entry.doc});
+  factories()[entry.name] = entry.make;
+}
+
 std::unique_ptr<Localizer> make_localizer(const Scene& scene) {
   const LocalizationSettings& l = scene.localization;
+  localizer_infos().get(l.model, "localization.model");  // an unknown name lists the known ones
+  const auto f = factories().find(l.model);
+  if (f == factories().end()) throw std::invalid_argument("localization.model: '" + l.model + "' has no factory");
   // With both σ zero the odometry is exact: there is nothing to correct, and no scan is drawn.
   const bool exact = l.drift_xy == 0.0 && l.drift_theta == 0.0;
-  if (l.model == LocalizationModel::map_correction && !exact) return make_map_correction_localizer(scene);
-  if (l.model == LocalizationModel::ekf && !exact) return make_ekf_localizer(scene);
-  return make_open_loop_localizer(scene);
+  return exact ? make_open_loop_localizer(scene) : f->second(scene);
 }
 
 std::array<double, 6> localization_std(const Localizer& localizer) {

@@ -7,7 +7,8 @@
 //                    robot's own scan (map_matcher.hpp) at localization.correction_rate
 //   ekf              the same odometry and registration weighed by an SE(2) EKF with
 //                    χ² gating and scan-to-scan laser odometry (ekf_localizer.cpp)
-// A new model is one class derived from Localizer and one case in make_localizer().
+// A new model is one class derived from Localizer and one registration line: in localizer.cpp
+// for a built-in, register_localizer({name, doc, make}) in its own file for a plug-in.
 #pragma once
 
 #include <array>
@@ -21,6 +22,7 @@
 #include "hyperspring/sim/scene.hpp"
 #include "hyperspring/sim/simulator.hpp"
 #include "hyperspring/types.hpp"
+#include "sim/localizer_registry.hpp"
 #include "sim/box2d_world.hpp"
 #include "sim/odometry.hpp"
 
@@ -72,9 +74,19 @@ void report_localization(const Localizer& localizer, SimulationResult& result);
 std::vector<Vector2d> registration_scan(const Box2dWorld& world, const LaserSettings& laser, int stride,
                                         const Pose2& pose, std::mt19937_64& rng);
 
-/// The model of scene.localization.model (streams drift_robot1/2 and, for map
-/// correction, correction_robot1/2 of scene.seed). `control_rate` [Hz] sets the
-/// correction period in control steps.
+/// A plug-in localiser: its name (localization.model), a one-line doc and its factory.
+struct LocalizerEntry {
+  std::string name;
+  std::string doc;
+  std::unique_ptr<Localizer> (*make)(const Scene&);
+};
+/// Adds a plug-in localiser (its name and doc to localizer_infos(), its factory here);
+/// std::invalid_argument for a taken or empty name or a missing factory.
+void register_localizer(const LocalizerEntry& entry);
+
+/// The model named by scene.localization.model (streams drift_robot1/2 and, for the
+/// correcting models, correction_robot1/2 of scene.seed). While both drift σ are zero the
+/// odometry is exact and every model is the open-loop one: there is nothing to correct.
 std::unique_ptr<Localizer> make_localizer(const Scene& scene);
 
 /// Open-loop drift only (the paper's setting: no correction from the map).

@@ -15,6 +15,7 @@
 #include "method/settings_validation.hpp"
 #include "sim/global_replan.hpp"
 #include "sim/scene_validation.hpp"
+#include "sim/localizer_registry.hpp"
 #include "sim/robot_model.hpp"
 #include "sim/scene_fields.hpp"
 #include "geometry/geometry_kernel.hpp"
@@ -109,10 +110,7 @@ void validate_pose_free(const std::string& name, const Scene& s, const Pose2& po
 // the declared ranges (validate_closed_loop checks those).
 void validate_localization_and_formation(const Scene& scene) {
   const LocalizationSettings& l = scene.localization;
-  if (l.model != LocalizationModel::open_loop_drift && l.model != LocalizationModel::map_correction &&
-      l.model != LocalizationModel::ekf)
-    throw_invalid("localization.model must be open_loop_drift, map_correction or ekf, got " +
-                  std::to_string(static_cast<int>(l.model)));
+  detail::localizer_infos().get(l.model, "localization.model");  // a registered localiser
   if (l.correction_rate > scene.controller.control_rate)
     throw_invalid("localization.correction_rate must be <= controller.control_rate, got " +
                   format_value(l.correction_rate) + " > " + format_value(scene.controller.control_rate));

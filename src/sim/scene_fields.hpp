@@ -9,23 +9,11 @@
 namespace hyperspring::detail {
 /// The registered robot models' names (sim/robot_model.cpp): robots.drive's allowed values.
 const std::vector<std::string>& robot_model_names();
+/// The registered localisers' names (sim/localizer.cpp): localization.model's allowed values.
+const std::vector<std::string>& localizer_names();
 }  // namespace hyperspring::detail
 
 namespace hyperspring::fields {
-
-template <>
-struct EnumNames<LocalizationModel> {
-  static constexpr const char* name = "LocalizationModel";
-  static constexpr const char* doc = "How the believed pose is formed (docs/simulator.md).";
-  static constexpr std::array<EnumEntry<LocalizationModel>, 3> entries{{
-      {LocalizationModel::map_correction, "map_correction",
-       "odometry registered against the prior map from the robot's scan (skipped while drift is 0)"},
-      {LocalizationModel::open_loop_drift, "open_loop_drift", "odometry only: believed = true + drift"},
-      {LocalizationModel::ekf, "ekf",
-       "the same registration weighed by an SE(2) EKF: chi-square gated per direction, laser odometry "
-       "(skipped while drift is 0)"},
-  }};
-};
 
 template <>
 struct EnumNames<FormationControl> {
@@ -122,7 +110,8 @@ struct Declared<LocalizationSettings> {
     return std::make_tuple(
         field("drift_xy", &L::drift_xy, "m/sqrt(m)", non_negative, "odometry drift sigma for x and y"),
         field("drift_theta", &L::drift_theta, "rad/sqrt(m)", non_negative, "odometry drift sigma for theta"),
-        field("model", &L::model, "", any, "how the believed pose is formed"),
+        field("model", &L::model, "", any, "localiser: how the believed pose is formed")
+            .one_of(&hyperspring::detail::localizer_names()),
         field("correction_rate", &L::correction_rate, "Hz", positive, "map registrations per second and robot")
             .with_rule("<= controller.control_rate"),
         field("correction_beam_stride", &L::correction_beam_stride, "", at_least(1),

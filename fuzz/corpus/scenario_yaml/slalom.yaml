@@ -38,7 +38,7 @@ expected:   # measured: optimize_collision_free with `hyperspring optimize` (exa
   none: {optimize_collision_free: false, collided: true, reached_goal: false}
   baseline: {optimize_collision_free: false, collided: true, reached_goal: false}
   hyperelliptic: {optimize_collision_free: false, collided: true, reached_goal: false, note: 'measured: the pushes of pallets ahead and behind fight each other; no method clears all three (optimiser alone)'}
-# Issue 17: `--realistic` / Scenario.with_overrides(realistic=True) runs with the drift and
+# `--realistic` / Scenario.with_overrides(realistic=True) runs with the drift and
 # laser noise a user meets (docs/scenarios.md, "realistic": where the values come from);
 # the default localisation (map correction) and formation control (relative) then act.
 realistic:

@@ -95,20 +95,14 @@ struct RobotSpec {
 /// in x, y and θ whose increment over a travelled distance δ has standard
 /// deviation σ·sqrt(δ), so the error after distance D has std σ·sqrt(D).
 /// Both zero: believed == true exactly.
-/// How the believed pose is formed (docs/simulator.md, "Localisation").
-enum class LocalizationModel {
-  open_loop_drift,  ///< odometry only: believed = true + accumulated drift (the paper's setting)
-  map_correction,   ///< odometry corrected by scan-to-prior-map registration at `correction_rate`
-  /// The same registration weighed by an SE(2) EKF against the odometry's covariance, χ²-gated
-  /// per observed direction, plus scan-to-scan laser odometry (docs/localization.md).
-  ekf,
-};
-
 struct LocalizationSettings {
   double drift_xy = 0.0;     ///< σ for x and y [m/sqrt(m)], ≥ 0
   double drift_theta = 0.0;  ///< σ for θ [rad/sqrt(m)], ≥ 0
   // ---- map correction (skipped while both σ are 0: the odometry is exact) ----
-  LocalizationModel model = LocalizationModel::map_correction;
+  /// How the believed pose is formed: a registered localiser's name (docs/localization.md):
+  /// open_loop_drift (odometry only), map_correction (odometry registered against the prior map),
+  /// ekf (the registration weighed by an SE(2) EKF, gated, with laser odometry), or a plug-in.
+  std::string model = "map_correction";
   double correction_rate = 5.0;      ///< scan-to-map registrations per second and robot [Hz], > 0, ≤ control_rate
   int correction_beam_stride = 4;    ///< the registration scan uses every k-th laser beam, ≥ 1
   int correction_min_points = 30;    ///< fewer matched returns: keep the odometry estimate (rejected), ≥ 3
