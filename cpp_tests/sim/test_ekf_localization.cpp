@@ -1,12 +1,19 @@
 // The `ekf` localisation model: the SE(2) pose filter alone (prediction, gated
-// per-direction updates, directions left to odometry) and in the closed loop (laser
-// odometry where the prior map offers nothing, the believed covariance in the result).
+// per-direction updates, directions left to odometry, laser odometry through the keyframe
+// clone and the map registrations it rejects), the scan-to-keyframe matcher (door jambs
+// measure along a wall, a plain wall does not) and in the closed loop (laser odometry
+// where the prior map offers nothing, the believed covariance in the result).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <vector>
 
 #include "hyperspring/sim/simulator.hpp"
 #include "sim/pose_filter.hpp"
+#include "sim/scan_matcher.hpp"
 #include "sim_test_scenes.hpp"
 
 namespace hs = hyperspring;
@@ -91,6 +98,137 @@ TEST(PoseFilter, ADegenerateCorridorDirectionIsLeftToOdometry) {
   EXPECT_LT(f.covariance()(1, 1), 0.1 * pyy);
   f.predict(1.0);
   EXPECT_NEAR(f.covariance()(0, 0), pxx + 0.03 * 0.03, 1e-12);  // and keeps growing with odometry
+}
+
+TEST(PoseFilter, LaserOdometryFromTheKeyframeBoundsTheDriftByTheKeyframesCovariance) {
+  hd::PoseFilter f(drift(), kStart);
+  const hs::Pose2 key(1.0, 2.0, 0.3);
+  f.set_keyframe(key);
+  f.predict(4.0);  // σ_xy = 6 cm since the keyframe
+  // The truth moved by (0.8, 0.1, 0.05) in the keyframe's frame; the odometry believes 4 cm more along x.
+  const hs::Pose2 truth(1.0 + 0.8 * std::cos(0.3) - 0.1 * std::sin(0.3), 2.0 + 0.8 * std::sin(0.3) + 0.1 * std::cos(0.3), 0.35);
+  hs::Pose2 x = truth + hs::Pose2(0.04, 0.0, 0.0);
+  const hd::FilterUpdate u = f.keyframe_update(&x, key, truth, kRich, 4e-4);  // the scans see the true motion
+  EXPECT_EQ(u.applied, 3);
+  EXPECT_NEAR(x.x(), truth.x(), 2e-3);
+  EXPECT_NEAR(x.y(), truth.y(), 2e-3);
+  // The pose is now known about as well as the keyframe was (1 mm) plus the registration's 3 mm floor.
+  EXPECT_LT(f.covariance()(0, 0), 2e-5);
+  EXPECT_GT(f.covariance()(0, 0), 0.003 * 0.003 * 0.5);
+  EXPECT_THROW(hd::PoseFilter(drift(), kStart).keyframe_update(&x, key, truth, kRich, 4e-4), std::invalid_argument);
+}
+
+TEST(PoseFilter, AMapMatchContradictingTheLaserOdometryIsRejected) {
+  // A map registration 10 cm off along x: plausible against the odometry alone (σ 6 cm) …
+  hd::PoseFilter odometry_only(drift(), kStart);
+  odometry_only.set_keyframe(hs::Pose2::Zero());
+  odometry_only.predict(4.0);
+  hs::Pose2 a(2.0, 0.0, 0.0);
+  const hs::Pose2 map_says = a + hs::Pose2(0.10, 0.0, 0.0);
+  EXPECT_EQ(odometry_only.update(&a, map_says, kRich, 4e-4).applied, 3);
+  EXPECT_GT(a.x(), 2.05);
+  // … but not once the laser odometry has measured the motion since the keyframe: the map is wrong there.
+  hd::PoseFilter f(drift(), kStart);
+  f.set_keyframe(hs::Pose2::Zero());
+  f.predict(4.0);
+  hs::Pose2 b(2.0, 0.0, 0.0);
+  ASSERT_EQ(f.keyframe_update(&b, hs::Pose2::Zero(), b, kRich, 4e-4).applied, 3);
+  const hd::FilterUpdate u = f.update(&b, map_says, kRich, 4e-4);
+  EXPECT_EQ(u.gated, 1);
+  EXPECT_EQ(u.applied, 2);
+  EXPECT_GT(u.max_mahalanobis2, 9.0);
+  EXPECT_NEAR(b.x(), 2.0, 1e-9);
+  // Without the gate the map's error comes back.
+  hd::PoseFilterSettings off = drift();
+  off.gating = false;
+  hd::PoseFilter g(off, kStart);
+  g.set_keyframe(hs::Pose2::Zero());
+  g.predict(4.0);
+  hs::Pose2 c(2.0, 0.0, 0.0);
+  g.keyframe_update(&c, hs::Pose2::Zero(), c, kRich, 4e-4);
+  for (int k = 0; k < 20; ++k) {  // the map registration, every 0.2 m, unweighed against the laser odometry
+    g.predict(0.2);
+    EXPECT_EQ(g.update(&c, map_says, kRich, 4e-4).applied, 3);
+  }
+  EXPECT_GT(c.x(), 2.05);
+}
+
+namespace {
+
+/// A scan by exact ray casting against segments (no noise), beams 1° apart over a full turn.
+hd::RangeScan cast(const std::vector<std::array<hs::Vector2d, 2>>& walls, const hs::Pose2& pose, double range_max = 4.0) {
+  hd::RangeScan s;
+  s.angle_min = -hs::kPi;
+  s.angle_increment = hs::kPi / 180.0;
+  s.full_turn = true;
+  for (int k = 0; k < 360; ++k) {
+    const double a = pose.z() + s.angle_min + k * s.angle_increment;
+    const hs::Vector2d d(std::cos(a), std::sin(a)), o = pose.head<2>();
+    double best = std::numeric_limits<double>::quiet_NaN();
+    for (const auto& w : walls) {
+      const hs::Vector2d e = w[1] - w[0];
+      const double den = d.x() * (-e.y()) - d.y() * (-e.x());
+      if (std::abs(den) < 1e-12) continue;
+      const hs::Vector2d r = w[0] - o;
+      const double t = (r.x() * (-e.y()) - r.y() * (-e.x())) / den, u = (d.x() * r.y() - d.y() * r.x()) / den;
+      if (t > 0.0 && t <= range_max && u >= 0.0 && u <= 1.0 && !(t >= best)) best = t;
+    }
+    s.range.push_back(best);
+  }
+  return s;
+}
+
+/// A wall along y at x = 2 (front face), 0.2 m thick; with a door 1 m wide around y = 0.3 if `door`.
+std::vector<std::array<hs::Vector2d, 2>> wall(bool door) {
+  using V = hs::Vector2d;
+  if (!door) return {{V(2.0, -6.0), V(2.0, 6.0)}, {V(2.2, -6.0), V(2.2, 6.0)}};
+  return {{V(2.0, -6.0), V(2.0, -0.2)}, {V(2.0, 0.8), V(2.0, 6.0)},   // front faces
+          {V(2.0, -0.2), V(2.2, -0.2)}, {V(2.0, 0.8), V(2.2, 0.8)},   // jamb faces
+          {V(2.2, -6.0), V(2.2, -0.2)}, {V(2.2, 0.8), V(2.2, 6.0)}};  // back faces
+}
+
+double along_y_information(const Eigen::Matrix3d& information) { return information(1, 1); }
+
+}  // namespace
+
+TEST(ScanToScan, DoorJambEdgesMeasureTheMotionAlongTheWall) {
+  hd::ScanMatchSettings st;
+  const hs::Pose2 key(0.0, 0.0, 0.1), now(0.4, 0.12, 0.12);
+  const hd::ScanFeatures kf = hd::extract_features(cast(wall(true), key), st);
+  EXPECT_GE(kf.edge_count, 2);  // both jambs
+  hd::ScanToScan ref;
+  ref.set_reference(kf, key, st);
+  const hd::ScanFeatures cur = hd::extract_features(cast(wall(true), now), st);
+  const hs::Pose2 guess = now + hs::Pose2(0.02, -0.06, 0.0);  // odometry 6 cm off along the wall
+  const hd::ScanMatch m = ref.match(cur, guess, st);
+  ASSERT_TRUE(m.ok);
+  EXPECT_GE(m.edges, 1);  // the jamb whose end face the sensor does not see
+  EXPECT_NEAR(m.pose.x(), now.x(), 0.005);
+  EXPECT_NEAR(m.pose.y(), now.y(), 0.02);   // along the wall: from the edges alone (beams 1° apart)
+  EXPECT_GE(along_y_information(m.information), 1.0);
+}
+
+TEST(ScanToScan, APlainWallLeavesTheDirectionAlongItToOdometry) {
+  hd::ScanMatchSettings st;
+  const hs::Pose2 key(0.0, 0.0, 0.0), now(0.4, 0.1, 0.0);
+  hd::ScanToScan ref;
+  const hd::ScanFeatures kf = hd::extract_features(cast(wall(false), key), st);
+  EXPECT_EQ(kf.edge_count, 0);  // where the wall runs out of range is no edge
+  ref.set_reference(kf, key, st);
+  const hs::Pose2 guess = now + hs::Pose2(0.03, -0.06, 0.0);
+  const hd::ScanMatch m = ref.match(hd::extract_features(cast(wall(false), now), st), guess, st);
+  ASSERT_TRUE(m.ok);
+  EXPECT_NEAR(m.pose.x(), now.x(), 0.005);     // across the wall: registered
+  EXPECT_NEAR(m.pose.y(), guess.y(), 1e-9);    // along it: nothing observed, the guess kept
+  EXPECT_LT(along_y_information(m.information), 1e-6);
+  // And the filter leaves that direction to the odometry.
+  hd::PoseFilter f(drift(), kStart);
+  f.set_keyframe(key);
+  f.predict(1.0);
+  hs::Pose2 x = guess;
+  const hd::FilterUpdate u = f.keyframe_update(&x, key, m.pose, m.information, 4e-4);
+  EXPECT_GE(u.unobserved, 1);
+  EXPECT_NEAR(x.y(), guess.y(), 1e-3);
 }
 
 namespace {

@@ -2,16 +2,21 @@
 // odometry (OdometryDrift, as in the other models) is the EKF's prediction, with the
 // covariance growing by diag(σ_xy², σ_xy², σ_θ²) per metre travelled. Every
 // round(control_rate / correction_rate) control steps each robot takes a registration
-// scan (streams correction_robot1/2, as map correction) and
-//   1. laser odometry: registers it against its previous scan (scan_matcher.hpp) and
-//      fuses the measured motion with the wheel odometry's over the same stretch;
-//   2. map update: registers it against the prior map (map_matcher.hpp, Cauchy weights)
-//      and updates the EKF per eigen-direction of the fit's information, gating each
-//      direction by its Mahalanobis distance (pose_filter.hpp); directions the scan does
-//      not observe stay with the odometry.
-// The scan is then kept, placed at the updated belief, as the next laser-odometry reference.
+// scan (streams correction_robot1/2, as map correction), beams about 1° apart, and
+//   1. laser odometry: registers it against its keyframe scan (scan_matcher.hpp: surfaces
+//      point-to-line, edges such as door jambs point-to-point) and updates the EKF
+//      through the keyframe's clone (pose_filter.hpp), gated;
+//   2. map update: registers every correction_beam_stride-th beam against the prior map
+//      (map_matcher.hpp, Cauchy weights) and updates the EKF per eigen-direction of the
+//      fit's information, gating each direction by its Mahalanobis distance against the
+//      covariance the laser odometry has tightened: a map registration that disagrees
+//      with the laser odometry beyond both covariances is the map's error. Directions the
+//      scan does not observe stay with the odometry.
+//   3. a new keyframe, placed at the updated belief, when the scan no longer overlaps the
+//      keyframe's (or lies too far from it).
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -27,6 +32,14 @@ namespace {
 
 /// The start pose is known to 1 mm and 1 mrad.
 const Eigen::Matrix3d kInitial = Eigen::Vector3d(1e-6, 1e-6, 1e-6).asDiagonal();
+/// Laser-odometry beams about this far apart [rad].
+const double kOdometrySpacing = kPi / 180.0;
+/// A new keyframe when fewer of the scan's surface and edge returns pair with the keyframe's …
+constexpr double kKeepOverlap = 0.6;
+/// … or when the robot is farther than this from where the keyframe was taken [m].
+constexpr double kKeyframeDistance = 3.0;
+/// A keyframe's error along a direction its returns do not observe [m² or rad²]: as good as unknown.
+constexpr double kUnobservedVariance = 1.0;
 
 PoseFilterSettings filter_settings(const LocalizationSettings& l) {
   PoseFilterSettings f;
@@ -36,6 +49,39 @@ PoseFilterSettings filter_settings(const LocalizationSettings& l) {
   f.gate = l.ekf_gate;
   f.measurement_floor = l.ekf_measurement_floor;
   return f;
+}
+
+/// The registration scan of every `stride`-th beam from the true `pose`, in beam order, with the
+/// laser's dropouts and noise drawn from `rng` (the draw order of registration_scan).
+RangeScan range_scan(const Box2dWorld& world, const LaserSettings& laser, int stride, const Pose2& pose,
+                     std::mt19937_64& rng) {
+  RangeScan out;
+  out.angle_min = laser.angle_min;
+  out.angle_increment = stride * laser.angle_increment;
+  const int n = (laser.beams + stride - 1) / stride;
+  out.full_turn = n * out.angle_increment >= kTwoPi - 0.5 * out.angle_increment;
+  out.range.assign(static_cast<std::size_t>(n), std::numeric_limits<double>::quiet_NaN());
+  for (int k = 0; k < n; ++k) {
+    const double a = laser.angle_min + k * out.angle_increment;
+    const Vector2d dir(std::cos(pose.z() + a), std::sin(pose.z() + a));
+    double r = world.ray_cast(pose.head<2>(), dir, laser.range_max);
+    if (laser.dropout_probability > 0.0 && uniform01(rng) < laser.dropout_probability) continue;
+    if (!std::isfinite(r)) continue;
+    if (laser.noise_std > 0.0) r += laser.noise_std * standard_normal(rng);
+    if (r > laser.range_max || r < laser.range_min) continue;
+    out.range[static_cast<std::size_t>(k)] = r;
+  }
+  return out;
+}
+
+/// Every `every`-th return of `scan` in the sensor frame (the map registration's input).
+std::vector<Vector2d> subsample(const RangeScan& scan, int every) {
+  std::vector<Vector2d> out;
+  for (std::size_t k = 0; k < scan.range.size(); k += static_cast<std::size_t>(every)) {
+    const double r = scan.range[k], a = scan.angle_min + static_cast<double>(k) * scan.angle_increment;
+    if (std::isfinite(r)) out.emplace_back(r * std::cos(a), r * std::sin(a));
+  }
+  return out;
 }
 
 class EkfLocalizer final : public Localizer {
@@ -51,7 +97,9 @@ class EkfLocalizer final : public Localizer {
         laser_odometry_(scene.localization.ekf_laser_odometry) {
     const LocalizationSettings& l = scene.localization;
     every_ = std::max(1L, std::lround(scene.controller.control_rate / l.correction_rate));
-    stride_ = l.correction_beam_stride;
+    scan_stride_ = std::max(1, static_cast<int>(std::lround(kOdometrySpacing / laser_.angle_increment)));
+    map_every_ = std::max(1, static_cast<int>(std::lround(static_cast<double>(l.correction_beam_stride) / scan_stride_)));
+    if (!laser_odometry_) scan_stride_ = l.correction_beam_stride, map_every_ = 1;  // the map registration's beams only
     match_.min_points = l.correction_min_points;
     match_.max_distance = l.correction_max_distance;
     match_.min_inlier_fraction = l.correction_min_inlier_fraction;
@@ -59,6 +107,7 @@ class EkfLocalizer final : public Localizer {
     match_.cauchy = true;
     scan_match_.max_distance = l.correction_max_distance;
     scan_match_.kernel = match_.huber;
+    scan_match_.range_max = laser_.range_max;
     scan_match_.min_points = std::max(3, l.correction_min_points / 2);
     noise2_ = laser_.noise_std * laser_.noise_std;
   }
@@ -71,14 +120,10 @@ class EkfLocalizer final : public Localizer {
 
   void advance(const std::array<double, 2>& distance) override {
     odometry_.advance(distance);
-    for (std::size_t i = 0; i < 2; ++i) {
-      const Eigen::Matrix3d before = filter_[i].covariance();
-      filter_[i].predict(distance[i]);
-      added_[i] += filter_[i].covariance() - before;
-    }
+    for (std::size_t i = 0; i < 2; ++i) filter_[i].predict(distance[i]);
   }
   double variance(int robot) const override {
-    const Eigen::Matrix3d& P = filter_[static_cast<std::size_t>(robot)].covariance();
+    const Eigen::Matrix3d P = filter_[static_cast<std::size_t>(robot)].covariance();
     return 0.5 * (P(0, 0) + P(1, 1));
   }
   Eigen::Matrix3d covariance(int robot) const override { return filter_[static_cast<std::size_t>(robot)].covariance(); }
@@ -89,11 +134,17 @@ class EkfLocalizer final : public Localizer {
     bool changed = false;
     for (int i = 0; i < 2; ++i) {
       const std::size_t ii = static_cast<std::size_t>(i);
-      const std::vector<Vector2d> local = registration_scan(world, laser_, stride_, truth[ii], rng_[ii]);
-      if (laser_odometry_) changed |= scan_to_scan(i, local, truth[ii]);
-      added_[ii].setZero();
-      changed |= map_update(i, local, truth[ii], rejected);
-      previous_[ii].set_reference(local, believed(i, truth[ii]), scan_match_);
+      const RangeScan scan = range_scan(world, laser_, scan_stride_, truth[ii], rng_[ii]);
+      ScanFeatures features;
+      bool keep = false;
+      if (laser_odometry_) {
+        features = extract_features(scan, scan_match_);
+        changed |= keyframe_odometry(i, features, truth[ii], &keep);
+      }
+      changed |= map_update(i, subsample(scan, map_every_), truth[ii], rejected);
+      const Pose2 now = believed(i, truth[ii]);
+      if (laser_odometry_ && (!keep || (now.head<2>() - keyframe_[ii].reference_pose().head<2>()).norm() > kKeyframeDistance))
+        new_keyframe(i, features, now);
     }
     return changed;
   }
@@ -101,20 +152,32 @@ class EkfLocalizer final : public Localizer {
   const LocalizationStats& stats() const override { return stats_; }
 
  private:
-  /// Laser odometry of robot i since its previous scan; true if the belief moved.
-  bool scan_to_scan(int i, const std::vector<Vector2d>& local, const Pose2& truth) {
+  /// Laser odometry of robot i against its keyframe; true if the belief moved. *keep: the
+  /// scan still overlaps the keyframe enough to keep it.
+  bool keyframe_odometry(int i, const ScanFeatures& scan, const Pose2& truth, bool* keep) {
     const std::size_t ii = static_cast<std::size_t>(i);
-    if (!previous_[ii].has_reference()) return false;
+    *keep = false;
+    if (!keyframe_[ii].has_reference()) return false;
     const Pose2 guess = believed(i, truth);
-    const ScanMatch m = previous_[ii].match(local, guess, scan_match_);
+    const ScanMatch m = keyframe_[ii].match(scan, guess, scan_match_);
     if (!m.ok) return false;
+    *keep = m.overlap >= kKeepOverlap;
     Pose2 x = guess;
     const double s2 = std::max(m.weighted_variance, noise2_);
-    // wheel = 0, measured = m.pose − guess: the motion both saw, relative to where the wheels put it.
-    if (filter_[ii].fuse_motion(&x, Pose2::Zero(), m.pose - guess, m.information, s2, added_[ii]) == 0) return false;
+    const FilterUpdate u = filter_[ii].keyframe_update(&x, keyframe_[ii].reference_pose(), m.pose, m.information, s2);
+    if (u.applied == 0) return false;
     ++stats_.laser_odometry;
     offset_[ii] += x - guess;
     return true;
+  }
+
+  /// `scan` taken at the belief `now` becomes robot i's keyframe; registered against itself it
+  /// gives the error every later registration against it shares.
+  void new_keyframe(int i, const ScanFeatures& scan, const Pose2& now) {
+    const std::size_t ii = static_cast<std::size_t>(i);
+    keyframe_[ii].set_reference(scan, now, scan_match_);
+    const ScanMatch self = keyframe_[ii].match(scan, now, scan_match_);
+    filter_[ii].set_keyframe(now, self.information, std::max(self.weighted_variance, noise2_), kUnobservedVariance);
   }
 
   /// Registration of robot i against the prior map and the EKF update; true if the belief moved.
@@ -146,13 +209,13 @@ class EkfLocalizer final : public Localizer {
   LaserSettings laser_;
   MapMatcher matcher_;
   std::array<PoseFilter, 2> filter_;
-  std::array<ScanToScan, 2> previous_;
-  std::array<Eigen::Matrix3d, 2> added_{{Eigen::Matrix3d::Zero(), Eigen::Matrix3d::Zero()}};
+  std::array<ScanToScan, 2> keyframe_;
   std::array<std::mt19937_64, 2> rng_;
   std::array<Pose2, 2> offset_{{Pose2::Zero(), Pose2::Zero()}};  // corrections on top of the drift
   bool laser_odometry_ = true;
   long every_ = 1;
-  int stride_ = 1;
+  int scan_stride_ = 1;  // laser beams per registration-scan beam
+  int map_every_ = 1;    // registration-scan beams per map-registration return
   double noise2_ = 0.0;
   MatchSettings match_;
   ScanMatchSettings scan_match_;

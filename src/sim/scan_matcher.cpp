@@ -1,4 +1,4 @@
-// Scan-to-scan point-to-line registration (scan_matcher.hpp).
+// Scan-to-keyframe registration with surfaces and edges (scan_matcher.hpp).
 #include "sim/scan_matcher.hpp"
 
 #include <algorithm>
@@ -12,52 +12,147 @@ namespace hyperspring::detail {
 namespace {
 
 constexpr double kRelativeFloor = 1e-3;  // as MapMatcher: unobserved below this fraction of the top eigenvalue
-constexpr double kAbsoluteFloor = 2.0;   // … or below a couple of returns' worth of unit normals
-const double kFlat = std::cos(20.0 * kPi / 180.0);
+constexpr double kAbsoluteFloor = 0.5;   // … or below half an edge pair's worth of unit Jacobians
+constexpr double kFlatness = 0.15;       // a surface: smaller principal variance ≤ this fraction of the larger
+constexpr int kReach = 8;                // beams on each side that may fit a return's surface
+const double kAgree = std::cos(45.0 * kPi / 180.0);  // paired normals or edge tangents within 45°
+constexpr double kOffSurface = 0.1;  // a farther return this close to an edge's surface line continues it [m]
+
+Vector2d rotate(double c, double s, const Vector2d& p) { return Vector2d(c * p.x() - s * p.y(), s * p.x() + c * p.y()); }
+
+struct Beams {
+  const RangeScan& scan;
+  std::vector<Vector2d> p;
+  std::vector<char> valid;
+  int n = 0;
+  int at(int i) const {
+    if (scan.full_turn) return ((i % n) + n) % n;
+    return i >= 0 && i < n ? i : -1;
+  }
+  bool linked(int i, int j, double link) const { return j >= 0 && valid[static_cast<std::size_t>(j)] && (p[static_cast<std::size_t>(i)] - p[static_cast<std::size_t>(j)]).norm() <= link; }
+};
+
+/// Principal axes of the returns around beam i on its surface: false if too few or not flat.
+bool fit_surface(const Beams& b, int i, const ScanMatchSettings& st, double radius, Vector2d* normal,
+                 Vector2d* tangent) {
+  std::vector<Vector2d> pts{b.p[static_cast<std::size_t>(i)]};
+  for (int s : {-1, 1}) {
+    int last = i;
+    for (int k = 1; k <= 2 * kReach; ++k) {
+      const int j = b.at(i + s * k);
+      if (j == i || !b.linked(last, j, st.link)) break;
+      if ((b.p[static_cast<std::size_t>(j)] - b.p[static_cast<std::size_t>(i)]).norm() > radius) break;
+      pts.push_back(b.p[static_cast<std::size_t>(j)]);
+      last = j;
+    }
+  }
+  if (pts.size() < 3) return false;
+  Vector2d mean = Vector2d::Zero();
+  for (const Vector2d& q : pts) mean += q;
+  mean /= static_cast<double>(pts.size());
+  Eigen::Matrix2d C = Eigen::Matrix2d::Zero();
+  for (const Vector2d& q : pts) C.noalias() += (q - mean) * (q - mean).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(C);
+  if (!(eig.eigenvalues()[0] <= kFlatness * eig.eigenvalues()[1]) || eig.eigenvalues()[1] <= 0.0) return false;
+  *normal = eig.eigenvectors().col(0);
+  *tangent = eig.eigenvectors().col(1);
+  return true;
+}
+
+/// Whether beam i ends its surface (unit normal `normal`) on side s in front of free space, well
+/// inside the range: the next two beams return nothing, or something farther that does not
+/// continue the surface (a wall seen at grazing incidence is no edge).
+bool is_edge(const Beams& b, int i, int s, const Vector2d& normal, const ScanMatchSettings& st) {
+  const double r = b.scan.range[static_cast<std::size_t>(i)];
+  if (!(r < st.range_max - st.edge_margin) || !b.linked(i, b.at(i - s), st.link)) return false;
+  for (int k = 1; k <= 2; ++k) {
+    const int f = b.at(i + s * k);
+    if (f < 0 || f == i) return false;  // beyond the field of view: unknown
+    if (!b.valid[static_cast<std::size_t>(f)]) continue;
+    const double rf = b.scan.range[static_cast<std::size_t>(f)];
+    const Vector2d d = b.p[static_cast<std::size_t>(f)] - b.p[static_cast<std::size_t>(i)];
+    if (!(rf > r + st.link) || std::abs(normal.dot(d)) < kOffSurface) return false;
+  }
+  return true;
+}
 
 }  // namespace
 
-void ScanToScan::set_reference(const std::vector<Vector2d>& local, const Pose2& pose, const ScanMatchSettings& st) {
-  const double link = st.link;
+ScanFeatures extract_features(const RangeScan& scan, const ScanMatchSettings& st) {
+  Beams b{scan, {}, {}, static_cast<int>(scan.range.size())};
+  b.p.resize(scan.range.size(), Vector2d::Zero());
+  b.valid.resize(scan.range.size(), 0);
+  for (int i = 0; i < b.n; ++i) {
+    const double r = scan.range[static_cast<std::size_t>(i)], a = scan.angle_min + i * scan.angle_increment;
+    if (!std::isfinite(r)) continue;
+    b.valid[static_cast<std::size_t>(i)] = 1;
+    b.p[static_cast<std::size_t>(i)] = Vector2d(r * std::cos(a), r * std::sin(a));
+  }
+  ScanFeatures out;
+  for (int i = 0; i < b.n; ++i) {
+    if (!b.valid[static_cast<std::size_t>(i)]) continue;
+    const Vector2d& p = b.p[static_cast<std::size_t>(i)];
+    Vector2d normal = Vector2d::Zero(), tangent = Vector2d::Zero();
+    if (!fit_surface(b, i, st, st.normal_radius, &normal, &tangent)) normal.setZero(), tangent.setZero();
+    if (normal.dot(p) > 0.0) normal = -normal;  // facing the sensor: a thin wall's two faces differ
+    // An edge needs a flat surface behind it, fitted over twice the radius: its tangent is the
+    // direction the edge's residual measures along.
+    Vector2d edge = Vector2d::Zero(), en = Vector2d::Zero(), et = Vector2d::Zero();
+    if (fit_surface(b, i, st, 2.0 * st.normal_radius, &en, &et)) {
+      const bool lo = is_edge(b, i, -1, en, st), hi = is_edge(b, i, 1, en, st);
+      if (lo != hi) {
+        const Vector2d back = p - b.p[static_cast<std::size_t>(b.at(i - (hi ? 1 : -1)))];
+        edge = et.dot(back) < 0.0 ? Vector2d(-et) : et;
+        ++out.edge_count;
+      }
+    }
+    // The last return lies short of the true corner by a uniform fraction of the beam spacing
+    // along the surface (r Δφ / cos(incidence)): half of it outward is the corner's unbiased
+    // estimate, so that edges seen from near and from far agree.
+    Vector2d at = p;
+    if (edge.squaredNorm() > 0.0) {
+      const double r = p.norm(), incidence = std::max(std::abs(en.dot(p)) / r, 0.05);
+      at += 0.5 * std::min(r * std::abs(scan.angle_increment) / incidence, st.link) * edge;
+    }
+    out.points.push_back(at);
+    out.normals.push_back(normal);
+    out.edges.push_back(edge);
+  }
+  return out;
+}
+
+void ScanToScan::set_reference(const ScanFeatures& scan, const Pose2& pose, const ScanMatchSettings& st) {
+  pose_ = pose;
   points_.clear();
   normals_.clear();
-  const double c = std::cos(pose.z()), s = std::sin(pose.z());
-  std::vector<Vector2d> world;
-  world.reserve(local.size());
-  for (const Vector2d& p : local) world.push_back(pose.head<2>() + Vector2d(c * p.x() - s * p.y(), s * p.x() + c * p.y()));
-  const std::size_t n = world.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    // The local surface: the chord between the neighbours on the same surface (beam order).
-    const Vector2d& p = world[i];
-    const Vector2d& prev = world[(i + n - 1) % n];
-    const Vector2d& next = world[(i + 1) % n];
-    // Only where both neighbours continue the same flat surface (chords within 20°): a corner's
-    // chord normal is nobody's normal, and registering onto it biases the motion.
-    if (n < 3 || (prev - p).norm() > link || (next - p).norm() > link) continue;
-    const Vector2d a = p - prev, b = next - p;
-    if (a.dot(b) < kFlat * a.norm() * b.norm()) continue;
-    const Vector2d t = next - prev;
-    if (t.norm() < 1e-6) continue;
-    points_.push_back(p);
-    normals_.push_back(Vector2d(-t.y(), t.x()) / t.norm());
-  }
+  tangents_.clear();
+  edges_.clear();
   cells_.clear();
+  const double c = std::cos(pose.z()), s = std::sin(pose.z());
+  for (std::size_t k = 0; k < scan.points.size(); ++k) {
+    if (scan.normals[k].squaredNorm() == 0.0 && scan.edges[k].squaredNorm() == 0.0) continue;
+    if (scan.edges[k].squaredNorm() > 0.0) edges_.push_back(points_.size());
+    points_.push_back(pose.head<2>() + rotate(c, s, scan.points[k]));
+    normals_.push_back(rotate(c, s, scan.normals[k]));
+    tangents_.push_back(rotate(c, s, scan.edges[k]));
+  }
   if (points_.empty()) return;
   Vector2d lo = points_[0], hi = points_[0];
   for (const Vector2d& p : points_) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-  cell_ = std::max(link, st.max_distance);  // the gate lies within the 3 × 3 cells
+  cell_ = std::max(st.link, st.max_distance);  // the gate lies within the 3 × 3 cells
   origin_ = lo;
   nx_ = static_cast<long>((hi.x() - lo.x()) / cell_) + 1;
   ny_ = static_cast<long>((hi.y() - lo.y()) / cell_) + 1;
   cells_.assign(static_cast<std::size_t>(nx_ * ny_), {});
   for (std::size_t k = 0; k < points_.size(); ++k) {
+    if (normals_[k].squaredNorm() == 0.0) continue;  // only surfaces take point-to-line pairs
     const long ix = static_cast<long>((points_[k].x() - lo.x()) / cell_);
     const long iy = static_cast<long>((points_[k].y() - lo.y()) / cell_);
     cells_[static_cast<std::size_t>(iy * nx_ + ix)].push_back(k);
   }
 }
 
-std::size_t ScanToScan::nearest(const Vector2d& q, double gate2) const {
+std::size_t ScanToScan::nearest(const Vector2d& q, const Vector2d& normal, double gate2) const {
   const double fx = std::floor((q.x() - origin_.x()) / cell_), fy = std::floor((q.y() - origin_.y()) / cell_);
   std::size_t best_k = points_.size();
   if (!(fx >= -1.0 && fy >= -1.0 && fx <= static_cast<double>(nx_) && fy <= static_cast<double>(ny_))) return best_k;
@@ -67,48 +162,83 @@ std::size_t ScanToScan::nearest(const Vector2d& q, double gate2) const {
     for (long ix = std::max(0L, cx - 1); ix <= std::min(nx_ - 1, cx + 1); ++ix)
       for (std::size_t k : cells_[static_cast<std::size_t>(iy * nx_ + ix)]) {
         const double d2 = (points_[k] - q).squaredNorm();
+        if (normals_[k].dot(normal) < kAgree) continue;  // another face, or a surface seen from its other side
         if (d2 < best || (d2 == best && k < best_k)) best = d2, best_k = k;
       }
   return best_k;
 }
 
-ScanMatch ScanToScan::match(const std::vector<Vector2d>& local, const Pose2& guess, const ScanMatchSettings& st) const {
+std::size_t ScanToScan::nearest_edge(const Vector2d& q, const Vector2d& tangent, double gate2) const {
+  std::size_t best_k = points_.size();
+  double best = gate2;
+  for (std::size_t k : edges_) {
+    const double d2 = (points_[k] - q).squaredNorm();
+    if (d2 < best && tangents_[k].dot(tangent) >= kAgree) best = d2, best_k = k;
+  }
+  return best_k;
+}
+
+namespace {
+
+struct Normal {
+  Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d g = Eigen::Vector3d::Zero();
+  double wsum = 0.0, wsum2 = 0.0;
+  void add(const Eigen::Vector3d& J, double r, double w) {
+    H.noalias() += w * J * J.transpose();
+    g.noalias() += w * r * J;
+    wsum += w;
+    wsum2 += w * r * r;
+  }
+};
+
+}  // namespace
+
+ScanMatch ScanToScan::match(const ScanFeatures& scan, const Pose2& guess, const ScanMatchSettings& st) const {
   ScanMatch out;
   out.pose = guess;
   if (points_.empty()) return out;
   Pose2 x = guess;
   const double gate2 = st.max_distance * st.max_distance;
+  const double k2 = st.kernel * st.kernel;
   bool converged = false;
   for (int it = 0; it < st.iterations && !converged; ++it) {
     const double c = std::cos(x.z()), sn = std::sin(x.z());
-    Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
-    Eigen::Vector3d g = Eigen::Vector3d::Zero();
-    double wsum = 0.0, wsum2 = 0.0;
-    int matched = 0;
-    for (const Vector2d& p : local) {
-      const Vector2d rp(c * p.x() - sn * p.y(), sn * p.x() + c * p.y());
+    Normal ne;
+    int matched = 0, edges = 0, usable = 0;
+    for (std::size_t k = 0; k < scan.points.size(); ++k) {
+      usable += scan.normals[k].squaredNorm() > 0.0 || scan.edges[k].squaredNorm() > 0.0;
+      const Vector2d rp = rotate(c, sn, scan.points[k]);
       const Vector2d q = x.head<2>() + rp;
-      const std::size_t j = nearest(q, gate2);
+      if (scan.edges[k].squaredNorm() > 0.0) {
+        const std::size_t j = nearest_edge(q, rotate(c, sn, scan.edges[k]), gate2);
+        if (j < points_.size()) {  // an edge pair: the offset along the reference edge's tangent
+          const Vector2d& t = tangents_[j];
+          const double r = t.dot(q - points_[j]);
+          ne.add(Eigen::Vector3d(t.x(), t.y(), t.dot(Vector2d(-rp.y(), rp.x()))), r, 1.0 / (1.0 + r * r / k2));
+          ++matched, ++edges;
+          continue;
+        }
+      }
+      if (scan.normals[k].squaredNorm() == 0.0) continue;
+      const std::size_t j = nearest(q, rotate(c, sn, scan.normals[k]), gate2);
       if (j == points_.size()) continue;
       const Vector2d& n = normals_[j];
       const double r = n.dot(q - points_[j]);
-      const double w = 1.0 / (1.0 + (r / st.kernel) * (r / st.kernel));
-      const Eigen::Vector3d J(n.x(), n.y(), n.dot(Vector2d(-rp.y(), rp.x())));
-      H.noalias() += w * J * J.transpose();
-      g.noalias() += w * r * J;
-      wsum += w;
-      wsum2 += w * r * r;
+      ne.add(Eigen::Vector3d(n.x(), n.y(), n.dot(Vector2d(-rp.y(), rp.x()))), r, 1.0 / (1.0 + r * r / k2));
       ++matched;
     }
     out.matched = matched;
-    out.information = H;
-    out.weighted_variance = wsum > 0.0 ? wsum2 / wsum : 0.0;
+    out.edges = edges;
+    out.overlap = usable > 0 ? static_cast<double>(matched) / static_cast<double>(usable) : 0.0;
+    out.information = ne.H;
+    out.weighted_variance = ne.wsum > 0.0 ? ne.wsum2 / ne.wsum : 0.0;
     if (matched < st.min_points) return out;
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(H);
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(ne.H);
     const double floor = std::max(kAbsoluteFloor, kRelativeFloor * eig.eigenvalues().maxCoeff());
     Eigen::Vector3d step = Eigen::Vector3d::Zero();
     for (int k = 0; k < 3; ++k)
-      if (eig.eigenvalues()[k] >= floor) step -= (eig.eigenvectors().col(k).dot(g) / eig.eigenvalues()[k]) * eig.eigenvectors().col(k);
+      if (eig.eigenvalues()[k] >= floor) step -= (eig.eigenvectors().col(k).dot(ne.g) / eig.eigenvalues()[k]) * eig.eigenvectors().col(k);
     x += step;
     converged = step.head<2>().norm() < 1e-5 && std::abs(step.z()) < 1e-5;
   }

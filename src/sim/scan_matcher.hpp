@@ -1,11 +1,25 @@
-// Private: scan-to-scan registration for laser odometry (the `ekf` localisation model).
-// The reference is the previous registration scan placed at the belief it was taken
-// from; each of its returns whose neighbours in beam order lie within `link` of it and
-// continue one flat surface (chords within 20°) gets the line through them as its surface. The current scan is registered by
-// point-to-line Gauss–Newton with Cauchy weights, moving only along the directions its
-// returns observe, as MapMatcher does against the prior map.
+// Private: scan-to-keyframe registration for laser odometry (the `ekf` localisation model).
+// A scan is kept in beam order so that each return knows its neighbours. Every return gets
+//   - a surface normal facing the sensor: the principal axis of the returns around it in
+//     beam order (within `link` of each other and `normal_radius` of it), where they lie on
+//     one flat surface; a return pairs only with reference returns whose normal agrees
+//     (within 45°), so that the two faces of a 0.2 m wall are never taken for one another;
+//   - an edge: where a flat surface ends in front of free space (the next two beams return
+//     nothing, or something farther by more than `link` off the surface's line) and well
+//     inside the range limit —
+//     a door jamb, a pillar's side; not a shadow behind a nearer object, not where a
+//     wall runs out of range. An edge keeps its outward tangent.
+// The reference (keyframe) scan is placed at the belief it was taken from. The current
+// scan is registered by Gauss–Newton with Cauchy weights: an edge of the current scan
+// pairs with the nearest reference edge of the same orientation, its residual the offset
+// along the reference edge's tangent (the only residual that sees along a wall; along the
+// tangent, so that a jamb's front and back corners, 0.2 m apart across the wall, agree),
+// every other return point-to-line with the nearest reference return's surface; the pose
+// moves only along the directions the residuals observe, as MapMatcher does against the
+// prior map.
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include <Eigen/Core>
@@ -15,33 +29,63 @@
 namespace hyperspring::detail {
 
 struct ScanMatchSettings {
-  double max_distance = 0.25;  ///< correspondence gate [m]
-  double link = 0.3;           ///< neighbouring returns farther apart than this are not one surface [m]
-  double kernel = 0.05;        ///< Cauchy scale [m]
-  int min_points = 20;         ///< matched returns needed
+  double max_distance = 0.25;   ///< correspondence gate [m]
+  double link = 0.3;            ///< neighbouring returns farther apart than this are not one surface [m]
+  double normal_radius = 0.2;   ///< returns within this of a return fit its surface [m]
+  double kernel = 0.05;         ///< Cauchy scale [m]
+  double range_max = 4.0;       ///< the laser's range [m]
+  double edge_margin = 0.5;     ///< an edge lies at least this much inside range_max [m]
+  int min_points = 20;          ///< matched returns needed
   int iterations = 15;
 };
+
+/// One registration scan in beam order.
+struct RangeScan {
+  double angle_min = 0.0;        ///< angle of beam 0 in the sensor frame [rad]
+  double angle_increment = 0.0;  ///< [rad]
+  bool full_turn = false;        ///< the last beam neighbours the first
+  std::vector<double> range;     ///< per beam [m]; NaN where the beam returned nothing
+};
+
+/// Returns of a scan with their surfaces and edges, in the sensor frame.
+struct ScanFeatures {
+  std::vector<Vector2d> points;
+  std::vector<Vector2d> normals;  ///< unit, or zero where no flat surface was found
+  std::vector<Vector2d> edges;    ///< outward unit tangent at an edge, zero elsewhere
+  int edge_count = 0;
+};
+
+ScanFeatures extract_features(const RangeScan& scan, const ScanMatchSettings& settings);
 
 struct ScanMatch {
   bool ok = false;                ///< enough matches and a step that converged within the gate
   Pose2 pose = Pose2::Zero();     ///< registered pose (the guess unless ok)
-  int matched = 0;
+  int matched = 0;                ///< returns paired with the reference
+  int edges = 0;                  ///< of them, edge pairs
+  double overlap = 0.0;           ///< matched / returns of the current scan with a surface or an edge
   Eigen::Matrix3d information = Eigen::Matrix3d::Zero();  ///< Σ w J Jᵀ in (x, y, θ)
   double weighted_variance = 0.0;                         ///< Σ w r² / Σ w [m²]
 };
 
 class ScanToScan {
  public:
-  /// Stores `local` (sensor frame) taken at `pose` as the next reference.
-  void set_reference(const std::vector<Vector2d>& local, const Pose2& pose, const ScanMatchSettings& settings);
+  /// Stores `scan` (sensor frame) taken at `pose` as the reference.
+  void set_reference(const ScanFeatures& scan, const Pose2& pose, const ScanMatchSettings& settings);
   bool has_reference() const { return !points_.empty(); }
-  ScanMatch match(const std::vector<Vector2d>& local, const Pose2& guess, const ScanMatchSettings& settings) const;
+  /// The pose at which the reference was placed.
+  const Pose2& reference_pose() const { return pose_; }
+  ScanMatch match(const ScanFeatures& scan, const Pose2& guess, const ScanMatchSettings& settings) const;
 
  private:
-  /// Index of the reference point nearest q within the gate (points_.size() if none).
-  std::size_t nearest(const Vector2d& q, double gate2) const;
+  /// Index of the reference surface point nearest q within the gate whose normal agrees with
+  /// `normal` (points_.size() if none).
+  std::size_t nearest(const Vector2d& q, const Vector2d& normal, double gate2) const;
+  /// Index of the reference edge nearest q within the gate whose tangent agrees with `tangent`.
+  std::size_t nearest_edge(const Vector2d& q, const Vector2d& tangent, double gate2) const;
 
-  std::vector<Vector2d> points_, normals_;  // world frame; unit normals
+  Pose2 pose_ = Pose2::Zero();
+  std::vector<Vector2d> points_, normals_, tangents_;  // world frame
+  std::vector<std::size_t> edges_;                     // indices of the edges
   // Uniform grid over the reference points (cells of max(link, gate)): a return's
   // candidates are the 3 × 3 cells around it.
   Vector2d origin_ = Vector2d::Zero();
