@@ -35,9 +35,11 @@ const Eigen::Matrix3d kInitial = Eigen::Vector3d(1e-6, 1e-6, 1e-6).asDiagonal();
 /// Laser-odometry beams about this far apart [rad].
 const double kOdometrySpacing = kPi / 180.0;
 /// A new keyframe when fewer of the scan's surface and edge returns pair with the keyframe's …
-constexpr double kKeepOverlap = 0.6;
+constexpr double kKeepOverlap = 0.5;
 /// … or when the robot is farther than this from where the keyframe was taken [m].
 constexpr double kKeyframeDistance = 3.0;
+/// The map registration's kernel: Huber (false) or Cauchy (true).
+constexpr bool kMapCauchy = false;
 /// A keyframe's error along a direction its returns do not observe [m² or rad²]: as good as unknown.
 constexpr double kUnobservedVariance = 1.0;
 
@@ -103,8 +105,10 @@ class EkfLocalizer final : public Localizer {
     match_.min_points = l.correction_min_points;
     match_.max_distance = l.correction_max_distance;
     match_.min_inlier_fraction = l.correction_min_inlier_fraction;
-    match_.huber = std::max(0.02, 3.0 * laser_.noise_std);  // Cauchy scale: three laser σ, at least 2 cm
-    match_.cauchy = true;
+    // Huber weights at three laser σ (at least 2 cm), as map correction: the registration sees what
+    // the map says along every direction it constrains, and the filter's gate decides.
+    match_.huber = std::max(0.02, 3.0 * laser_.noise_std);
+    match_.cauchy = kMapCauchy;
     scan_match_.max_distance = l.correction_max_distance;
     scan_match_.kernel = match_.huber;
     scan_match_.range_max = laser_.range_max;

@@ -34,7 +34,7 @@ struct ScanMatchSettings {
   double normal_radius = 0.2;   ///< returns within this of a return fit its surface [m]
   double kernel = 0.05;         ///< Cauchy scale [m]
   double range_max = 4.0;       ///< the laser's range [m]
-  double edge_margin = 0.5;     ///< an edge lies at least this much inside range_max [m]
+  double edge_margin = 0.3;     ///< an edge lies at least this much inside range_max [m]
   int min_points = 20;          ///< matched returns needed
   int iterations = 15;
 };
