@@ -85,3 +85,36 @@ def test_doorway_misplaced_family_scenes():
         assert 0.3 <= gs.params["door_offset"] <= 0.6 and 1.4 <= gs.params["goal_after"] <= 2.2
         # the hall is wider than the laser's range: no side wall in range of the path
         assert s.workspace.upper[1] - 0.0 > s.laser.range_max and s.goal[0] == pytest.approx(3.0 + gs.params["goal_after"])
+
+
+SCENE = 6   # a doorway_misplaced scene (development seed) where the three differ
+
+
+def _doorway_misplaced_run(index: int, model: str, gating: bool = True):
+    from hyperspring.evaluation.families import load_family
+
+    fam = load_family(ROOT / "scenarios" / "families" / "doorway_misplaced.yaml")
+    gs = fam.scene(index)   # the family's development seed
+    s = gs.scenario().scene("adaptive")
+    loc = s.localization
+    loc.model = getattr(hs.sim.LocalizationModel, model)
+    loc.ekf_gating = gating
+    s.localization = loc
+    a = gs.params["wall_angle"]
+    r = hs.Simulator(s).run()
+    e = np.asarray(r.object_believed)[-1, :2] - np.asarray(r.object_true)[-1, :2]
+    return r, s.controller.goal_tolerance, abs(float(e @ np.array([np.cos(a), np.sin(a)])))
+
+
+def test_doorway_misplaced_ekf_ends_within_tolerance_where_map_correction_follows_the_door():
+    ekf, tol, ekf_along = _doorway_misplaced_run(SCENE, "ekf")
+    mc, _, mc_along = _doorway_misplaced_run(SCENE, "map_correction")
+    assert ekf.localization_model == "ekf" and mc.localization_model == "map_correction"
+    assert ekf.reached_goal and not ekf.collided and ekf.goal_position_error <= tol
+    assert ekf_along < 0.03 and ekf.localization_laser_odometry > 0
+    # map correction registers the true jambs onto the mapped ones: the belief follows the door along its wall
+    assert not (mc.reached_goal and not mc.collided)
+    assert mc_along > 0.1
+    # with the gate off the ekf lets the map's error in along the wall
+    off, _, off_along = _doorway_misplaced_run(SCENE, "ekf", gating=False)
+    assert not off.reached_goal and off_along > 2 * ekf_along
