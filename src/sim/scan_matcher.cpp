@@ -16,7 +16,8 @@ constexpr double kAbsoluteFloor = 0.5;   // … or below half an edge pair's wor
 constexpr double kFlatness = 0.15;       // a surface: smaller principal variance ≤ this fraction of the larger
 constexpr int kReach = 8;                // beams on each side that may fit a return's surface
 const double kAgree = std::cos(45.0 * kPi / 180.0);  // paired normals or edge tangents within 45°
-constexpr double kOffSurface = 0.1;  // a farther return this close to an edge's surface line continues it [m]
+constexpr double kOffSurface = 0.1;
+constexpr double kCornerNear = 0.08;  // a corner's intersection lies this close to its return [m]  // a farther return this close to an edge's surface line continues it [m]
 
 Vector2d rotate(double c, double s, const Vector2d& p) { return Vector2d(c * p.x() - s * p.y(), s * p.x() + c * p.y()); }
 
@@ -76,6 +77,59 @@ bool is_edge(const Beams& b, int i, int s, const Vector2d& normal, const ScanMat
   return true;
 }
 
+/// The line through the returns from beam i towards side s on one flat surface (at least three
+/// within `radius` of p_i): its mean and unit tangent.
+bool fit_side(const Beams& b, int i, int s, const ScanMatchSettings& st, double radius, Vector2d* mean,
+              Vector2d* tangent) {
+  std::vector<Vector2d> pts{b.p[static_cast<std::size_t>(i)]};
+  int last = i;
+  for (int k = 1; k <= 2 * kReach; ++k) {
+    const int j = b.at(i + s * k);
+    if (j == i || !b.linked(last, j, st.link)) break;
+    if ((b.p[static_cast<std::size_t>(j)] - b.p[static_cast<std::size_t>(i)]).norm() > radius) break;
+    pts.push_back(b.p[static_cast<std::size_t>(j)]);
+    last = j;
+  }
+  if (pts.size() < 4) return false;
+  Vector2d m = Vector2d::Zero();
+  for (const Vector2d& q : pts) m += q;
+  m /= static_cast<double>(pts.size());
+  Eigen::Matrix2d C = Eigen::Matrix2d::Zero();
+  for (const Vector2d& q : pts) C.noalias() += (q - m) * (q - m).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(C);
+  if (!(eig.eigenvalues()[0] <= kFlatness * eig.eigenvalues()[1]) || eig.eigenvalues()[1] <= 0.0) return false;
+  *mean = m;
+  *tangent = eig.eigenvectors().col(1);
+  return true;
+}
+
+/// Where two flat surfaces meet at beam i at more than 45° (a jamb's front corner, a box's
+/// corner): the intersection of their lines, if it lies near p_i.
+bool find_corner(const Beams& b, int i, const ScanMatchSettings& st, Vector2d* corner) {
+  Vector2d m1, t1, m2, t2;
+  if (!fit_side(b, i, -1, st, st.normal_radius, &m1, &t1) || !fit_side(b, i, 1, st, st.normal_radius, &m2, &t2))
+    return false;
+  if (std::abs(t1.dot(t2)) > kAgree) return false;
+  // m1 + a t1 = m2 + c t2
+  Eigen::Matrix2d A;
+  A << t1.x(), -t2.x(), t1.y(), -t2.y();
+  const Vector2d ac = A.colPivHouseholderQr().solve(m2 - m1);
+  *corner = m1 + ac.x() * t1;
+  return (*corner - b.p[static_cast<std::size_t>(i)]).norm() <= kCornerNear;
+}
+
+/// The cheap part of is_edge on either side: whether the next beam returns nothing or something farther.
+bool may_be_edge(const Beams& b, int i, const ScanMatchSettings& st) {
+  const double r = b.scan.range[static_cast<std::size_t>(i)];
+  if (!(r < st.range_max - st.edge_margin)) return false;
+  for (int s : {-1, 1}) {
+    const int f = b.at(i + s);
+    if (f >= 0 && f != i && (!b.valid[static_cast<std::size_t>(f)] || b.scan.range[static_cast<std::size_t>(f)] > r + st.link))
+      return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 ScanFeatures extract_features(const RangeScan& scan, const ScanMatchSettings& st) {
@@ -89,6 +143,7 @@ ScanFeatures extract_features(const RangeScan& scan, const ScanMatchSettings& st
     b.p[static_cast<std::size_t>(i)] = Vector2d(r * std::cos(a), r * std::sin(a));
   }
   ScanFeatures out;
+  Vector2d last_corner = Vector2d::Zero();
   for (int i = 0; i < b.n; ++i) {
     if (!b.valid[static_cast<std::size_t>(i)]) continue;
     const Vector2d& p = b.p[static_cast<std::size_t>(i)];
@@ -98,7 +153,7 @@ ScanFeatures extract_features(const RangeScan& scan, const ScanMatchSettings& st
     // An edge needs a flat surface behind it, fitted over twice the radius: its tangent is the
     // direction the edge's residual measures along.
     Vector2d edge = Vector2d::Zero(), en = Vector2d::Zero(), et = Vector2d::Zero();
-    if (fit_surface(b, i, st, 2.0 * st.normal_radius, &en, &et)) {
+    if (may_be_edge(b, i, st) && fit_surface(b, i, st, 2.0 * st.normal_radius, &en, &et)) {
       const bool lo = is_edge(b, i, -1, en, st), hi = is_edge(b, i, 1, en, st);
       if (lo != hi) {
         const Vector2d back = p - b.p[static_cast<std::size_t>(b.at(i - (hi ? 1 : -1)))];
@@ -114,9 +169,18 @@ ScanFeatures extract_features(const RangeScan& scan, const ScanMatchSettings& st
       const double r = p.norm(), incidence = std::max(std::abs(en.dot(p)) / r, 0.05);
       at += 0.5 * std::min(r * std::abs(scan.angle_increment) / incidence, st.link) * edge;
     }
+    char corner = 0;
+    Vector2d c;
+    if (edge.squaredNorm() == 0.0 && normal.squaredNorm() == 0.0 && find_corner(b, i, st, &c) &&
+        (last_corner.squaredNorm() == 0.0 || (c - last_corner).norm() > kCornerNear)) {
+      at = last_corner = c;  // one corner feature per corner, however many returns see it
+      corner = 1;
+      ++out.corner_count;
+    }
     out.points.push_back(at);
     out.normals.push_back(normal);
     out.edges.push_back(edge);
+    out.corners.push_back(corner);
   }
   return out;
 }
@@ -127,11 +191,13 @@ void ScanToScan::set_reference(const ScanFeatures& scan, const Pose2& pose, cons
   normals_.clear();
   tangents_.clear();
   edges_.clear();
+  corners_.clear();
   cells_.clear();
   const double c = std::cos(pose.z()), s = std::sin(pose.z());
   for (std::size_t k = 0; k < scan.points.size(); ++k) {
-    if (scan.normals[k].squaredNorm() == 0.0 && scan.edges[k].squaredNorm() == 0.0) continue;
+    if (scan.normals[k].squaredNorm() == 0.0 && scan.edges[k].squaredNorm() == 0.0 && !scan.corners[k]) continue;
     if (scan.edges[k].squaredNorm() > 0.0) edges_.push_back(points_.size());
+    if (scan.corners[k]) corners_.push_back(points_.size());
     points_.push_back(pose.head<2>() + rotate(c, s, scan.points[k]));
     normals_.push_back(rotate(c, s, scan.normals[k]));
     tangents_.push_back(rotate(c, s, scan.edges[k]));
@@ -178,6 +244,16 @@ std::size_t ScanToScan::nearest_edge(const Vector2d& q, const Vector2d& tangent,
   return best_k;
 }
 
+std::size_t ScanToScan::nearest_corner(const Vector2d& q, double gate2) const {
+  std::size_t best_k = points_.size();
+  double best = gate2;
+  for (std::size_t k : corners_) {
+    const double d2 = (points_[k] - q).squaredNorm();
+    if (d2 < best) best = d2, best_k = k;
+  }
+  return best_k;
+}
+
 namespace {
 
 struct Normal {
@@ -207,7 +283,7 @@ ScanMatch ScanToScan::match(const ScanFeatures& scan, const Pose2& guess, const 
     Normal ne;
     int matched = 0, edges = 0, usable = 0;
     for (std::size_t k = 0; k < scan.points.size(); ++k) {
-      usable += scan.normals[k].squaredNorm() > 0.0 || scan.edges[k].squaredNorm() > 0.0;
+      usable += scan.normals[k].squaredNorm() > 0.0 || scan.edges[k].squaredNorm() > 0.0 || scan.corners[k];
       const Vector2d rp = rotate(c, sn, scan.points[k]);
       const Vector2d q = x.head<2>() + rp;
       if (scan.edges[k].squaredNorm() > 0.0) {
@@ -219,6 +295,17 @@ ScanMatch ScanToScan::match(const ScanFeatures& scan, const Pose2& guess, const 
           ++matched, ++edges;
           continue;
         }
+      }
+      if (scan.corners[k]) {  // a corner pair: point-to-point, both axes
+        const std::size_t j = nearest_corner(q, gate2);
+        if (j < points_.size()) {
+          const Vector2d d = q - points_[j];
+          const double w = 1.0 / (1.0 + d.squaredNorm() / k2);
+          ne.add(Eigen::Vector3d(1.0, 0.0, -rp.y()), d.x(), w);
+          ne.add(Eigen::Vector3d(0.0, 1.0, rp.x()), d.y(), w);
+          ++matched, ++edges;
+        }
+        continue;
       }
       if (scan.normals[k].squaredNorm() == 0.0) continue;
       const std::size_t j = nearest(q, rotate(c, sn, scan.normals[k]), gate2);

@@ -8,13 +8,16 @@
 //     nothing, or something farther by more than `link` off the surface's line) and well
 //     inside the range limit —
 //     a door jamb, a pillar's side; not a shadow behind a nearer object, not where a
-//     wall runs out of range. An edge keeps its outward tangent.
+//     wall runs out of range. An edge keeps its outward tangent;
+//   - a corner: where two flat surfaces meet at more than 45° (a jamb's front corner when
+//     its end face is seen), placed at their lines' intersection.
 // The reference (keyframe) scan is placed at the belief it was taken from. The current
 // scan is registered by Gauss–Newton with Cauchy weights: an edge of the current scan
 // pairs with the nearest reference edge of the same orientation, its residual the offset
 // along the reference edge's tangent (the only residual that sees along a wall; along the
 // tangent, so that a jamb's front and back corners, 0.2 m apart across the wall, agree),
-// every other return point-to-line with the nearest reference return's surface; the pose
+// a corner point-to-point with the nearest reference corner, every other return
+// point-to-line with the nearest reference return's surface facing the same way; the pose
 // moves only along the directions the residuals observe, as MapMatcher does against the
 // prior map.
 #pragma once
@@ -52,7 +55,9 @@ struct ScanFeatures {
   std::vector<Vector2d> points;
   std::vector<Vector2d> normals;  ///< unit, or zero where no flat surface was found
   std::vector<Vector2d> edges;    ///< outward unit tangent at an edge, zero elsewhere
+  std::vector<char> corners;      ///< 1 where the point is a corner (two flat surfaces' intersection)
   int edge_count = 0;
+  int corner_count = 0;
 };
 
 ScanFeatures extract_features(const RangeScan& scan, const ScanMatchSettings& settings);
@@ -61,7 +66,7 @@ struct ScanMatch {
   bool ok = false;                ///< enough matches and a step that converged within the gate
   Pose2 pose = Pose2::Zero();     ///< registered pose (the guess unless ok)
   int matched = 0;                ///< returns paired with the reference
-  int edges = 0;                  ///< of them, edge pairs
+  int edges = 0;                  ///< of them, edge and corner pairs
   double overlap = 0.0;           ///< matched / returns of the current scan with a surface or an edge
   Eigen::Matrix3d information = Eigen::Matrix3d::Zero();  ///< Σ w J Jᵀ in (x, y, θ)
   double weighted_variance = 0.0;                         ///< Σ w r² / Σ w [m²]
@@ -82,10 +87,12 @@ class ScanToScan {
   std::size_t nearest(const Vector2d& q, const Vector2d& normal, double gate2) const;
   /// Index of the reference edge nearest q within the gate whose tangent agrees with `tangent`.
   std::size_t nearest_edge(const Vector2d& q, const Vector2d& tangent, double gate2) const;
+  /// Index of the reference corner nearest q within the gate.
+  std::size_t nearest_corner(const Vector2d& q, double gate2) const;
 
   Pose2 pose_ = Pose2::Zero();
   std::vector<Vector2d> points_, normals_, tangents_;  // world frame
-  std::vector<std::size_t> edges_;                     // indices of the edges
+  std::vector<std::size_t> edges_, corners_;           // indices of the edges and corners
   // Uniform grid over the reference points (cells of max(link, gate)): a return's
   // candidates are the 3 × 3 cells around it.
   Vector2d origin_ = Vector2d::Zero();
