@@ -5,6 +5,7 @@
 // where the prior map offers nothing, the believed covariance in the result).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -206,6 +207,17 @@ TEST(ScanToScan, DoorJambEdgesMeasureTheMotionAlongTheWall) {
   EXPECT_NEAR(m.pose.x(), now.x(), 0.005);
   EXPECT_NEAR(m.pose.y(), now.y(), 0.02);   // along the wall: from the edges alone (beams 1° apart)
   EXPECT_GE(along_y_information(m.information), 1.0);
+}
+
+TEST(ScanToScan, AJambsFrontCornerIsFoundWhereItsEndFaceIsInView) {
+  hd::ScanMatchSettings st;
+  const hs::Pose2 at(1.6, 0.3, 0.0);  // 0.4 m before the wall, the lower jamb's end face in view
+  const hd::ScanFeatures f = hd::extract_features(cast(wall(true), at), st);
+  ASSERT_GE(f.corner_count, 1);
+  double best = 1.0;
+  for (std::size_t k = 0; k < f.points.size(); ++k)
+    if (f.corners[k]) best = std::min(best, (f.points[k] - hs::Vector2d(0.4, -0.5)).norm());  // (2, −0.2) − (1.6, 0.3)
+  EXPECT_LT(best, 0.01);  // the two lines' intersection, not the nearest return
 }
 
 TEST(ScanToScan, APlainWallLeavesTheDirectionAlongItToOdometry) {

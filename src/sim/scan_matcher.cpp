@@ -143,7 +143,9 @@ ScanFeatures extract_features(const RangeScan& scan, const ScanMatchSettings& st
     b.p[static_cast<std::size_t>(i)] = Vector2d(r * std::cos(a), r * std::sin(a));
   }
   ScanFeatures out;
-  Vector2d last_corner = Vector2d::Zero();
+  std::size_t corner_at = std::numeric_limits<std::size_t>::max();  // the last corner feature …
+  Vector2d corner_return = Vector2d::Zero();                         // … its return …
+  double corner_gap = 0.0;                                           // … and that return's distance to it
   for (int i = 0; i < b.n; ++i) {
     if (!b.valid[static_cast<std::size_t>(i)]) continue;
     const Vector2d& p = b.p[static_cast<std::size_t>(i)];
@@ -171,11 +173,19 @@ ScanFeatures extract_features(const RangeScan& scan, const ScanMatchSettings& st
     }
     char corner = 0;
     Vector2d c;
-    if (edge.squaredNorm() == 0.0 && normal.squaredNorm() == 0.0 && find_corner(b, i, st, &c) &&
-        (last_corner.squaredNorm() == 0.0 || (c - last_corner).norm() > kCornerNear)) {
-      at = last_corner = c;  // one corner feature per corner, however many returns see it
-      corner = 1;
-      ++out.corner_count;
+    if (edge.squaredNorm() == 0.0 && normal.squaredNorm() == 0.0 && find_corner(b, i, st, &c)) {
+      // One corner feature per corner, however many returns see it: the return nearest the
+      // intersection (its side fits least disturbed by the other surface).
+      const bool same = corner_at < out.points.size() && (c - out.points[corner_at]).norm() <= kCornerNear;
+      if (!same || (c - p).norm() < corner_gap) {
+        if (same) out.points[corner_at] = corner_return, out.corners[corner_at] = 0, --out.corner_count;
+        at = c;
+        corner = 1;
+        ++out.corner_count;
+        corner_at = out.points.size();
+        corner_return = p;
+        corner_gap = (c - p).norm();
+      }
     }
     out.points.push_back(at);
     out.normals.push_back(normal);
