@@ -171,7 +171,7 @@ struct Declared<SimulationResult> {
         field("localization_gated", &R::localization_gated, "", any, "ekf: registration directions rejected by the gate"),
         field("localization_unobserved", &R::localization_unobserved, "", any,
               "ekf: registration directions left to the odometry"),
-        field("localization_laser_odometry", &R::localization_laser_odometry, "", any, "ekf: scan-to-scan motions fused"),
+        field("localization_laser_odometry", &R::localization_laser_odometry, "", any, "ekf: scan-to-keyframe motions fused"),
         field("localization_std", &R::localization_std, "m, rad", any,
               "(T, 6) believed sigma x, y [m], theta [rad] of robot 1, then robot 2"),
         field("final_localization_covariance", &R::final_localization_covariance, "m, rad", any,
