@@ -30,7 +30,7 @@ def child(target: str, argv: list) -> None:
     """In the child: instrument hyperspring's Python code, then hand over to libFuzzer."""
     import atheris
 
-    with atheris.instrument_imports(include=["hyperspring", "targets"]):
+    with atheris.instrument_imports(include=["hyperspring", "targets", "ros_targets", "fuzz_common"]):
         import targets
     fn = targets.TARGETS[target]
     atheris.Setup([sys.argv[0], *argv], fn)

@@ -20,13 +20,10 @@ import numpy as np
 import hyperspring as hs
 from hyperspring.evaluation import families
 from hyperspring.yaml_limits import safe_load
+from fuzz_common import FuzzFinding, Reader  # noqa: F401 - re-exported for the corpus test
 
 SCENARIOS = Path(__file__).resolve().parent.parent / "scenarios"
 ALLOWED = (ValueError, hs.planning.NoPathError, FileNotFoundError)
-
-
-class FuzzFinding(AssertionError):
-    """A result broke the fuzz invariant (a non-finite number, an impossible value)."""
 
 
 # HYPERSPRING_FUZZ_TOLERATE_NONFINITE=1: a non-finite result is printed, not raised (for bisecting
@@ -49,33 +46,6 @@ def _finite(name: str, *values) -> None:
 
 def _text(data: bytes) -> str:
     return data.decode("utf-8", errors="replace")
-
-
-class Reader:
-    """Numbers and choices from the fuzzer's bytes (a small FuzzedDataProvider that works without atheris)."""
-
-    def __init__(self, data: bytes):
-        self.data, self.pos = data, 0
-
-    def byte(self) -> int:
-        if self.pos >= len(self.data):
-            return 0
-        self.pos += 1
-        return self.data[self.pos - 1]
-
-    def real(self, lo: float, hi: float) -> float:
-        """A float in [lo, hi] from 2 bytes, or (1 in 16) an extreme value."""
-        tag = self.byte()
-        if tag % 16 == 0:
-            return [0.0, -0.0, 1e-300, -1e-300, 1e300, -1e300, math.inf, math.nan, 5e-324][self.byte() % 9]
-        u = (self.byte() * 256 + self.byte()) / 65535.0
-        return lo + u * (hi - lo)
-
-    def count(self, hi: int) -> int:
-        return self.byte() % (hi + 1)
-
-    def array(self, rows: int, cols: int, lo: float, hi: float) -> np.ndarray:
-        return np.array([[self.real(lo, hi) for _ in range(cols)] for _ in range(rows)], dtype=float).reshape(rows, cols)
 
 
 # ---- loaders -------------------------------------------------------------------------------
@@ -243,3 +213,8 @@ def scene(data: bytes) -> None:
 
 TARGETS = {f.__name__: f for f in (scenario_yaml, family_yaml, map_yaml, profile_yaml, bag, potential, optimizer,
                                      certificate, planner, scene)}
+
+# the ROS node's message handlers and params files (fuzz/ros_targets.py; they need the ros2 extra)
+import ros_targets  # noqa: E402
+
+TARGETS.update(ros_targets.TARGETS)

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Dict, List, Mapping, Optional, Tuple
 
-import yaml
+from ..yaml_limits import load_file
 
 __all__ = ["Parameter", "settings_parameters", "load_params_file", "apply_values", "declare_all"]
 
@@ -131,13 +131,10 @@ def load_params_file(path: str, node: str, known: List[Parameter]) -> Dict[str, 
 
     Raises ValueError naming the file and the bad key or value.
     """
-    p = Path(path)
-    if not p.is_file():
+    if not Path(path).exists():
         raise ValueError(f"params file {path!r} does not exist")
-    try:
-        raw = yaml.safe_load(p.read_text()) or {}
-    except yaml.YAMLError as e:
-        raise ValueError(f"params file {path}: not YAML ({e})") from None
+    # the bounded reader: regular files of at most 256 MB, alias limits, a key twice is an error
+    raw = load_file(path, "params file") or {}
     if not isinstance(raw, dict):
         raise ValueError(f"params file {path}: expected a mapping of node names")
     values: Dict[str, Any] = {}

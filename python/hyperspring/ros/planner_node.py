@@ -322,6 +322,9 @@ class _Node:
             self.node.get_logger().warn(f"robot{i + 1} pose in frame {msg.header.frame_id!r}, expected {self.frame!r}")
             return
         pose = live.odometry_pose(msg)
+        if not np.all(np.isfinite(pose)):
+            self.node.get_logger().warn(f"robot{i + 1} pose ignored: not finite {pose.tolist()}")
+            return
         self.core.robot[i] = pose
         h = self.history[i]
         h[(int(msg.header.stamp.sec), int(msg.header.stamp.nanosec))] = pose
@@ -329,12 +332,15 @@ class _Node:
             del h[next(iter(h))]
 
     def _on_goal(self, msg: Any) -> None:
-        grid = None
-        if self.map_msg is not None:
-            info = self.map_msg.info
-            cells = np.asarray(self.map_msg.data, dtype=np.int8).reshape(info.height, info.width)
-            grid = _core.OccupancyGrid(cells, info.resolution, [info.origin.position.x, info.origin.position.y])
-        try:
+        try:  # a /map whose data does not fit its size, or a bad goal: say so, keep serving
+            grid = None
+            if self.map_msg is not None:
+                info = self.map_msg.info
+                cells = np.asarray(self.map_msg.data, dtype=np.int8)
+                if cells.size != int(info.width) * int(info.height):
+                    raise ValueError(f"/map has {cells.size} cells, its info says {info.width} x {info.height}")
+                grid = _core.OccupancyGrid(cells.reshape(info.height, info.width), info.resolution,
+                                           [info.origin.position.x, info.origin.position.y])
             self.core.set_goal(live.odometry_pose(msg), grid)
         except ValueError as e:
             self.node.get_logger().error(f"/goal_pose ignored: {e}")

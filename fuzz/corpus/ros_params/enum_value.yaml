@@ -1,0 +1,4 @@
+hyperspring_planner:
+  ros__parameters:
+    controller:
+      warm_start: false
