@@ -8,7 +8,11 @@ types. The rest lives in named submodules: :mod:`hyperspring.geometry`,
 :mod:`hyperspring.io`, :mod:`hyperspring.maps`, :mod:`hyperspring.scenario`,
 :mod:`hyperspring.runs`. SI units throughout: metres, radians, seconds.
 """
-from . import _core, geometry, io, maps, method, planning, sim
+from . import interrupts as _interrupts
+
+_interrupts.install_early()  # the command line only: Ctrl-C during the imports below is one line, exit 130
+
+from . import _core, geometry, io, maps, method, planning, sim  # noqa: E402
 from ._core import (AdaptiveSettings, CertificateResult, CertificateSettings, Circle, ConvexPolygon,
                     HyperellipticPotential, ObstacleModel, ObstacleSet, Obstacles, OccupancyGrid, OptimizerResult,
                     OptimizerSettings, PlannerSettings, PotentialParams, ScenarioError, Scene, Se2PlannerSettings,

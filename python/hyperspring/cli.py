@@ -26,7 +26,7 @@ from .run_figures import (GIF_SIZE, GIF_SIZE_QUICK, demo_figures, gif_px, optimi
 from . import example_files
 from .example_files import COMMANDS as example_commands
 from ._optional import PlottingUnavailable
-from .interrupts import guarded
+from .interrupts import guarded, interrupted
 
 if TYPE_CHECKING:
     from ._core import Scene
@@ -236,16 +236,18 @@ def main(argv: Optional[List[str]] = None) -> int:
         return {"demo": cmd_demo, "run": cmd_run, "plot": cmd_plot, "optimize": cmd_optimize,
                 **evaluation_commands, **shipped_commands, **example_commands, **tuning_commands,
                 **ros_nodes_cli.COMMANDS, "report": cmd_report}[args.command](args)
-    except ScenarioError as e:
-        print(f"hyperspring: scenario error: {e}", file=sys.stderr)
-        return EXIT_USAGE
-    except ImportError as e:  # an optional feature without its extra: the one-line install hint
-        msg = missing_extra(e, args.command)
-        if msg is None:
-            raise
-        print(f"hyperspring: error: {msg}", file=sys.stderr)
-        return EXIT_USAGE
-    except (OSError, ValueError) as e:
+    except (ScenarioError, ImportError, OSError, ValueError) as e:
+        if interrupted():  # what Ctrl-C broke on its way out (an import, a file being written): one line only
+            return EXIT_INTERRUPTED
+        if isinstance(e, ScenarioError):
+            print(f"hyperspring: scenario error: {e}", file=sys.stderr)
+            return EXIT_USAGE
+        if isinstance(e, ImportError):  # an optional feature without its extra: the one-line install hint
+            msg = missing_extra(e, args.command)
+            if msg is None:
+                raise
+            print(f"hyperspring: error: {msg}", file=sys.stderr)
+            return EXIT_USAGE
         print(f"hyperspring: error: {e}", file=sys.stderr)
         return EXIT_USAGE
 

@@ -15,7 +15,6 @@ study's trials left running are recovered by the next ``tune`` of the same study
 """
 from __future__ import annotations
 
-import logging
 import os
 import signal
 import sys
@@ -23,14 +22,15 @@ import threading
 import functools
 from typing import Any, Callable, Optional, Tuple, TypeVar, cast
 
-__all__ = ["GRACE", "EXIT_INTERRUPTED", "install", "restore", "interrupted", "exit_now", "guarded"]
+__all__ = ["GRACE", "EXIT_INTERRUPTED", "install", "install_early", "is_command_line", "restore", "interrupted",
+           "exit_now", "guarded", "track"]
 _F = TypeVar("_F", bound=Callable[..., int])
 
 #: seconds the command's own clean-up may take after Ctrl-C before the process ends
 GRACE = 0.6
 EXIT_INTERRUPTED = 130  # 128 + SIGINT, as shells report it
 MESSAGE = "hyperspring: interrupted (exit 130; rerun the same command to resume)"
-_state: dict = {"hit": False, "message": MESSAGE}
+_state: dict = {"hit": False, "message": MESSAGE, "processes": []}
 _TRACKER_QUIET = "ignore::UserWarning:multiprocessing.resource_tracker"
 
 
@@ -39,7 +39,19 @@ def interrupted() -> bool:
     return bool(_state["hit"])
 
 
+def track(process: Any) -> Any:
+    """Ends ``process`` (a ``subprocess.Popen``) with this one when Ctrl-C's watchdog ends it; returns it."""
+    _state["processes"] = [p for p in _state["processes"] if p.poll() is None] + [process]
+    return process
+
+
 def _kill_children() -> None:
+    for p in _state["processes"]:
+        try:
+            if p.poll() is None:
+                p.kill()
+        except (OSError, ValueError, AttributeError):
+            pass
     try:
         import multiprocessing
 
@@ -80,12 +92,48 @@ def _handler(signum: int, frame: Any) -> None:
         os.write(2, (("\n" if sys.stderr.isatty() else "") + str(_state["message"]) + "\n").encode())
     except OSError:
         pass
-    for name in ("distributed", "tornado", "asyncio", "optuna"):
-        logging.getLogger(name).setLevel(logging.CRITICAL + 1)  # no shutdown noise after the one line
+    # no shutdown noise after the one line; logging is not imported here (it would add 50 ms to the
+    # start of every command, before install_early): without it nothing can log
+    logging = sys.modules.get("logging")
+    if logging is not None:
+        for name in ("distributed", "tornado", "asyncio", "optuna"):
+            logging.getLogger(name).setLevel(logging.CRITICAL + 1)
     timer = threading.Timer(GRACE, exit_now)
     timer.daemon = True
     timer.start()
     raise KeyboardInterrupt
+
+
+def _early(signum: int, frame: Any) -> None:
+    try:
+        os.write(2, (("\n" if sys.stderr.isatty() else "") + MESSAGE + "\n").encode())
+    except OSError:
+        pass
+    os._exit(EXIT_INTERRUPTED)  # nothing to clean up yet: the command has not started
+
+
+def is_command_line(argv0: str) -> bool:
+    """Whether this process is ``hyperspring``'s command line: ``python -m hyperspring`` (while the
+    package is imported for it, ``sys.argv[0]`` is ``-m``) or the ``hyperspring`` entry point."""
+    return argv0 == "-m" or os.path.basename(argv0) == "hyperspring"
+
+
+def install_early() -> bool:
+    """Ctrl-C (or SIGTERM) before the command's :func:`install`: the one line and exit 130 at once.
+
+    Called when the package is imported for the command line (:func:`is_command_line`), before the
+    imports that take most of a command's first second (the compiled module, NumPy, matplotlib,
+    Dask, rclpy), where Python's default handler would end in a traceback. Only default handlers
+    are replaced, only on the main thread; returns whether it installed them.
+    """
+    if threading.current_thread() is not threading.main_thread() or not is_command_line(sys.argv[0] if sys.argv else ""):
+        return False
+    if signal.getsignal(signal.SIGINT) is not signal.default_int_handler:
+        return False
+    signal.signal(signal.SIGINT, _early)
+    if signal.getsignal(signal.SIGTERM) == signal.SIG_DFL:
+        signal.signal(signal.SIGTERM, _early)
+    return True
 
 
 def install(message: Optional[str] = None) -> Optional[Tuple[Any, Any, Any, Any]]:
@@ -128,11 +176,16 @@ def guarded(command: _F) -> _F:
     def run(*args: Any, **kwargs: Any) -> int:
         previous = install()
         try:
-            return command(*args, **kwargs)
+            code = command(*args, **kwargs)
+            return EXIT_INTERRUPTED if interrupted() else code  # a Ctrl-C the command caught still ends it so
         except KeyboardInterrupt:
             if not interrupted():  # raised by something else than the handler (which printed its line)
                 print("hyperspring: interrupted", file=sys.stderr)
             return EXIT_INTERRUPTED
+        except Exception:  # noqa: BLE001 - after Ctrl-C, what it broke (an import, a close) is not news
+            if interrupted():
+                return EXIT_INTERRUPTED
+            raise
         finally:
             restore(previous)
 

@@ -12,6 +12,7 @@ import time
 from pathlib import Path
 from typing import Any, Dict, List, Optional
 
+from ..interrupts import track
 from . import live
 
 __all__ = ["launch"]
@@ -20,8 +21,8 @@ __all__ = ["launch"]
 def _spawn(args: List[str], env: Dict[str, str], log: Path) -> "subprocess.Popen[bytes]":
     f = open(log, "wb")
     try:
-        return subprocess.Popen([sys.executable, "-m", "hyperspring", "ros", *args], env=env, stdout=f,
-                                stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
+        return track(subprocess.Popen([sys.executable, "-m", "hyperspring", "ros", *args], env=env, stdout=f,
+                                      stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL))  # killed on Ctrl-C's exit
     finally:
         f.close()
 
@@ -63,8 +64,11 @@ def launch(scenario: str, method: str, out: Path, *, bag: Optional[str], domain_
     recorder = node = None
     live.apply_discovery(dom)
     import rclpy
+    from rclpy.signals import SignalHandlerOptions
 
-    rclpy.init(args=[])
+    # the command line's Ctrl-C handler stays the only one (rclpy's would shut the context down first,
+    # the loop would then report a node that stopped)
+    rclpy.init(args=[], signal_handler_options=SignalHandlerOptions.NO)
     procs: List["subprocess.Popen[bytes]"] = []
     t0 = time.monotonic()
     try:

@@ -11,7 +11,6 @@ from ..evaluation.families import load_family
 from ..shipped import resolve
 from .report import comparison
 from .tune import tune
-import signal
 
 EPILOG = """Objectives: training success rate (maximise), mean path length (minimise). Training scenes are the
 family's scenes 0..N_TRAIN-1, test scenes 1000000..1000000+N_TEST-1, both at the family seed --seed.
@@ -54,10 +53,8 @@ def add_commands(sub) -> None:
 
 
 def cmd_tune(args) -> int:
-    def _stop(signum, frame):   # `kill PID` stops as Ctrl-C does: trials in flight failed and re-enqueued
-        raise KeyboardInterrupt
-
-    signal.signal(signal.SIGTERM, _stop)
+    # `kill PID` (SIGTERM) stops as Ctrl-C does (the command line's handler, hyperspring.interrupts):
+    # the one line, trials in flight failed and re-enqueued, exit 130 within a second
     fam = load_family(resolve(args.family, "family"))
     cross = [resolve(c.strip(), "family") for c in args.cross.split(",") if c.strip()]
     if args.out is None:

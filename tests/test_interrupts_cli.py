@@ -1,0 +1,163 @@
+"""Ctrl-C at any moment of every command: exit 130 within a second, one line, no traceback.
+
+Each long command (``run``, ``optimize``, ``evaluate``, ``tune``, ``plot``, ``ros launch``) is
+started and sent SIGINT after several delays -- from the first moment hyperspring's code runs,
+through the imports (the compiled module, NumPy, matplotlib, Dask, rclpy), to the middle of the
+work -- alternately to the process alone and to its whole process group (as a terminal does).
+The delays count from the moment the process catches SIGTERM (``SigCgt`` in /proc/PID/status):
+``hyperspring.interrupts.install_early``, the package's first statement, installs that handler;
+before it, Python's own start-up (the site module, runpy) runs no hyperspring code and is
+Python's business (docs/reliability.md). Every sample that was still running when
+the signal came must end with exit status 130 within 1.5 s (1 s promised; slack for the shared
+machine), print exactly one ``interrupted`` line -- nothing after it, and before it only the
+command's own progress lines (no traceback, error, warning or shutdown message) -- and leave no
+process of its group running. docs/reliability.md, "Interrupts".
+"""
+from __future__ import annotations
+
+import os
+import re
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+from typing import Dict, List
+
+import pytest
+
+if not Path("/proc/self/status").is_file():
+    pytest.skip("the samples are timed from /proc/PID/status (Linux)", allow_module_level=True)
+
+ROOT = Path(__file__).resolve().parents[1]
+CI = str(ROOT / "scenarios" / "families" / "ci_small.yaml")
+DELAYS = (0.0, 0.1, 0.4, 1.0, 2.0, 3.5)
+LIMIT = 1.5  # seconds from the signal to the exit (1 s promised)
+
+#: what, in a line printed before the ``interrupted`` one, means the signal made it (not the
+#: command's own progress lines): a traceback, an error or warning, a Dask or Python shutdown message
+NOISE = re.compile(r"Traceback|Error|Exception|Warning|KeyboardInterrupt|^\s+File \"|distributed\.|Fatal|"
+                   r"Killed|Aborted|interrupted")
+
+
+def _argv(command: str, out: Path, result: Path) -> List[str]:
+    args: Dict[str, List[str]] = {
+        "run": ["run", "doorway", "--out", str(out)],
+        "optimize": ["optimize", "doorway", "--spacing", "0.002", "--out", str(out)],
+        "evaluate": ["evaluate", CI, "--n", "200", "--workers", "2", "--chunk-size", "1", "--out", str(out),
+                     "--no-progress"],
+        "tune": ["tune", CI, "--method", "baseline", "--trials", "200", "--n-train", "4", "--n-test", "2",
+                 "--workers", "2", "--out", str(out), "--no-progress"],
+        "plot": ["plot", str(result), "--gif", "--out", str(out)],
+        "ros launch": ["ros", "launch", "doorway", "--quick", "--out", str(out)],
+    }
+    return [sys.executable, "-m", "hyperspring", *args[command]]
+
+
+def _group_alive(pgid: int) -> bool:
+    try:
+        os.killpg(pgid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
+def _catches_sigterm(pid: int) -> bool:
+    try:
+        status = Path(f"/proc/{pid}/status").read_text()
+    except OSError:
+        return False
+    mask = next((int(ln.split()[1], 16) for ln in status.splitlines() if ln.startswith("SigCgt:")), 0)
+    return bool(mask >> (signal.SIGTERM - 1) & 1)
+
+
+def _sample(argv: List[str], cwd: Path, delay: float, group: bool) -> dict:
+    proc = subprocess.Popen(argv, cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+                            start_new_session=True)
+    try:
+        end = time.monotonic() + 60.0
+        while not _catches_sigterm(proc.pid) and proc.poll() is None and time.monotonic() < end:
+            time.sleep(0.002)
+        time.sleep(delay)
+        if proc.poll() is not None:
+            return {"finished": True, "code": proc.returncode, "err": proc.communicate()[1]}
+        t0 = time.monotonic()
+        if group:
+            os.killpg(proc.pid, signal.SIGINT)
+        else:
+            proc.send_signal(signal.SIGINT)
+        _, err = proc.communicate(timeout=60)
+        took = time.monotonic() - t0
+        # whatever the command started must be gone too (workers, ROS nodes); a moment to be reaped
+        end = time.monotonic() + 3.0
+        while _group_alive(proc.pid) and time.monotonic() < end:
+            time.sleep(0.05)
+        left = _group_alive(proc.pid)
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.communicate()
+        if _group_alive(proc.pid):
+            os.killpg(proc.pid, signal.SIGKILL)
+    return {"finished": False, "code": proc.returncode, "err": err, "took": took, "left": left}
+
+
+def _problems(s: dict) -> List[str]:
+    lines = [ln for ln in s["err"].splitlines() if ln.strip()]
+    found = []
+    if s["code"] != 130:
+        found.append(f"exit {s['code']}")
+    if "Traceback" in s["err"]:
+        found.append("a traceback")
+    if sum("interrupted" in ln for ln in lines) != 1:
+        found.append(f"{sum('interrupted' in ln for ln in lines)} 'interrupted' lines")
+    at = next((k for k, ln in enumerate(lines) if "interrupted" in ln), len(lines))
+    extra = [ln for ln in lines[:at] if NOISE.search(ln)] + lines[at + 1:]  # nothing after the one line
+    if extra:
+        found.append(f"{len(extra)} lines besides the one: {extra[:4]}")
+    if s["took"] > LIMIT:
+        found.append(f"{s['took']:.2f} s to exit")
+    if s["left"]:
+        found.append("processes of its group still running")
+    return found
+
+
+@pytest.fixture(scope="module")
+def result(tmp_path_factory) -> Path:
+    """A saved result for ``plot`` (a quick run of the doorway)."""
+    out = tmp_path_factory.mktemp("result")
+    subprocess.run([sys.executable, "-m", "hyperspring", "run", "doorway", "--quick", "--out", str(out)],
+                   check=False, capture_output=True, timeout=600)
+    path = out / "result.npz"
+    assert path.is_file()
+    return path
+
+
+def _needs(command: str) -> None:
+    if command in ("evaluate", "tune"):
+        pytest.importorskip("dask.distributed", reason="evaluate and tune run on Dask (requirements-dev.txt)")
+    if command == "tune":
+        pytest.importorskip("optuna", reason="hyperspring tune needs optuna (requirements-dev.txt)")
+    if command == "ros launch":
+        pytest.importorskip("rclpy", reason="ros launch needs the ros2 extra (pip install 'hyperspring[ros2]')")
+
+
+@pytest.mark.parametrize("command", ["run", "optimize", "evaluate", "tune", "plot", "ros launch"])
+def test_ctrl_c_at_several_moments_exits_130_at_once_with_one_line(command, tmp_path, result):
+    _needs(command)
+    report, interrupted = [], 0
+    for k, delay in enumerate(DELAYS):
+        group = k % 2 == 0
+        s = _sample(_argv(command, tmp_path / f"o{k}", result), tmp_path, delay, group)
+        where = f"{'group' if group else 'process'} SIGINT at {delay:.2f} s"
+        if s["finished"]:
+            report.append(f"{where}: finished before it (exit {s['code']})")
+            continue
+        interrupted += 1
+        bad = _problems(s)
+        if bad:
+            report.append(f"{where}: " + "; ".join(bad) + "\n" + "\n".join(s["err"].splitlines()[-12:]))
+    assert interrupted >= 3, report  # the samples must reach into the work, not only its start
+    assert not [r for r in report if "finished before" not in r], "\n".join(report)
