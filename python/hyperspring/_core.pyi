@@ -1169,6 +1169,11 @@ class OptimizerResult:
         adaptive: every attempt, in order (empty otherwise)
         """
     @property
+    def budget_exhausted(self) -> bool:
+        """
+        adaptive: time_budget ended the correction before an attempt certified
+        """
+    @property
     def certified_attempt(self) -> int:
         """
         adaptive: index of the certified attempt returned, -1 if none

@@ -419,6 +419,7 @@ CertificateResult certify_path(const PosesRef& poses, double length, double widt
   Evaluator ev(obstacles, hx, hy);
   // The given poses first: they set a good bound early, so the motions cull hard.
   for (Eigen::Index i = 0; i < n; ++i) {
+    if ((i & 255) == 0) poll_cancellation();
     const Pose2 p = poses.row(i).transpose();
     ev.gather(p, p);
     if (i + 1 < n || n == 1) ev.evaluate(p, i, 0.0);

@@ -10,6 +10,7 @@
 
 #include "common/validation.hpp"
 #include "geometry/point_grid.hpp"
+#include "hyperspring/cancellation.hpp"
 
 namespace hyperspring {
 
@@ -72,6 +73,7 @@ FormationCertificateResult certify_formation(const PosesRef& poses, double lengt
   };
   if (n == 1) visit(poses.row(0).transpose(), 0);
   for (Eigen::Index i = 0; i + 1 < n; ++i) {
+    poll_cancellation();
     const Pose2 a = poses.row(i).transpose(), b = poses.row(i + 1).transpose();
     const double motion = std::hypot(b.x() - a.x(), b.y() - a.y()) + reach * std::abs(b.z() - a.z());
     const Eigen::Index m = static_cast<Eigen::Index>(std::max(1.0, std::ceil(motion / tol)));

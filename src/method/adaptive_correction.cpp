@@ -11,12 +11,18 @@
 //      polished by the springs, then the coefficients of each tuned profile given as a
 //      candidate (kind "profile"),
 //   until one certifies, max_attempts or time_budget. The report is in the result.
+// time_budget is also checked inside an attempt: after every optimiser sweep, and (through a
+// cancellation scope of the correction, polled every 20 ms) inside the certificate checks and
+// the lattice search; a check the budget cut short counts as unproven (clearance −∞), the
+// lattice candidate it cut is skipped, and the result says budget_exhausted.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <vector>
 
+#include "hyperspring/cancellation.hpp"
 #include "hyperspring/formation.hpp"
 #include "hyperspring/geometry/formation_certificate.hpp"
 #include "method/lattice_candidate.hpp"
@@ -61,6 +67,7 @@ Features sense(const PoseMatrix& poses, double L, double H, double r, double mar
   double side_sum = 0.0, worst = -1.0;
   const double hx = 0.5 * L + r, hy = 0.5 * H, reach = 1.0;
   for (Eigen::Index i = 0; i < poses.rows(); ++i) {
+    poll_cancellation();  // every pose looks at every point: the correction's budget may end it
     const Vector2d c(poses(i, 0), poses(i, 1)), e = heading_vector(poses(i, 2));
     double gl = reach, gr = reach;
     for (Eigen::Index j = 0; j < pts.rows(); ++j) {
@@ -135,6 +142,9 @@ struct AdaptiveRun {
   OptimizerResult last_result, last_repair;  // the latest attempt's result; the latest repair's
   Checked last_check, last_repair_check;
   bool repair_base = false;  // a repair has been made: the next one builds on it
+  CancellationCheck outer = current_cancellation_check();  // the caller's (Ctrl-C): always honoured
+  bool cancelled = false;      // the caller's check asked to stop
+  bool budget_hit = false;     // time_budget has ended (part of) the correction
 
   explicit AdaptiveRun(const OptimizeCall& c)
       : call(c), a(c.settings.adaptive), L(c.potential.length()), H(c.potential.width()), s1(c.potential.s1()),
@@ -143,10 +153,28 @@ struct AdaptiveRun {
     best_check.clearance = -std::numeric_limits<double>::infinity();
   }
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-  Checked check(const PoseMatrix& poses) const {
+  /// The correction's cancellation check: the caller's, then (outside the sweeps) the budget.
+  bool stop_requested() {
+    if (outer && outer()) return cancelled = true;
+    if (elapsed() < a.time_budget) return false;
+    return budget_hit = true;
+  }
+  /// After a Cancelled: rethrows it when the caller asked; otherwise the budget did (returns).
+  void budget_or_rethrow() const {
+    if (cancelled) throw Cancelled();
+  }
+  /// The certificate of `poses`; unproven (clearance −∞) when the budget ends it or has ended.
+  Checked check(const PoseMatrix& poses) {
+    Checked k{{}, -std::numeric_limits<double>::infinity()};
+    if (budget_hit) return k;
     CertificateSettings cs;
     cs.corner_tolerance = a.check_tolerance;
-    Checked k{certify_formation(poses, L, H, s1, s2, a.robot_radius, sensed, cs), 0.0};
+    try {
+      k.cert = certify_formation(poses, L, H, s1, s2, a.robot_radius, sensed, cs);
+    } catch (const Cancelled&) {
+      budget_or_rethrow();
+      return k;
+    }
     k.clearance = k.cert.clearance_lower_bound;
     return k;
   }
@@ -156,7 +184,7 @@ struct AdaptiveRun {
     at.certified = k.clearance > a.clearance_margin;
     at.seconds = elapsed() - t_start;
     attempts.push_back(at);
-    if (k.clearance > best_check.clearance) {
+    if (k.clearance > best_check.clearance || best.object_poses.rows() == 0) {  // the first is kept even unproven
       best = std::move(r);
       best_check = k;
       best.returned_attempt = static_cast<int>(attempts.size()) - 1;
@@ -192,16 +220,30 @@ struct AdaptiveRun {
     // time_budget also ends the sweeps (checked after each one), not only the attempts; while it
     // does not bind the checkpoint returns false for the sweeps without a self-check, as before.
     const AdaptiveModel::Checkpoint checkpoint = [&](const PathState& w, int sweeps) {
-      if (elapsed() >= a.time_budget) return true;
+      if (elapsed() >= a.time_budget) return budget_hit = true;
       if (a.check_every <= 0 || sweeps % a.check_every != 0) return false;
       PoseMatrix poses = poses_of(Path{w.P, w.theta}, s1);
       Checked k = check(poses);
+      if (budget_hit) return true;
       if (!(k.clearance > a.clearance_margin)) return false;
       stop_check = std::move(k);
       stop_poses = std::move(poses);
       return true;
     };
-    OptimizerResult r = run_adaptive_attempt(c, checkpoint);
+    int done = 0;  // sweeps completed (a sweep the budget cuts in the middle is lost)
+    const AdaptiveModel::Checkpoint counted = [&](const PathState& w, int sweeps) {
+      done = sweeps;
+      return checkpoint(w, sweeps);
+    };
+    OptimizerResult r;
+    try {
+      r = run_adaptive_attempt(c, counted);
+    } catch (const Cancelled&) {  // the budget ended a sweep: the attempt stands as its start, unproven
+      budget_or_rethrow();
+      r = result_of(poses_of(start, s1));
+      r.sweeps = done;
+      r.converged = false;
+    }
     // The checkpoint's check stands for the result's when the poses are the same bits.
     const Checked k = stop_check && stop_poses == r.object_poses ? *stop_check : check(r.object_poses);
     last_result = r;
@@ -210,11 +252,15 @@ struct AdaptiveRun {
                        candidate ? candidate->name : std::string()};
     return record(std::move(at), std::move(r), k, t_start);
   }
-  bool out_of_budget() const {
-    return static_cast<int>(attempts.size()) >= a.max_attempts || elapsed() >= a.time_budget;
+  bool out_of_budget() {
+    if (static_cast<int>(attempts.size()) >= a.max_attempts) return true;
+    if (elapsed() >= a.time_budget) budget_hit = true;
+    return budget_hit;
   }
   /// Records poses as an attempt without an optimiser run (their own P, Q, θ).
   bool record_poses(const char* kind, const PoseMatrix& poses, double t_start);
+  /// `poses` as a result (their own P, Q, θ; no push).
+  OptimizerResult result_of(const PoseMatrix& poses) const;
   bool unchanged();
   bool lattice_attempts(double B, double d_min, int iterations);
   void escalate();
@@ -222,8 +268,12 @@ struct AdaptiveRun {
 };
 
 bool AdaptiveRun::record_poses(const char* kind, const PoseMatrix& poses, double t_start) {
-  const Path path = path_of(poses, s1);
   const Checked k = check(poses);
+  return record({kind, 0.0, 0.0, call.settings.k, 0, 0, 0.0, 0.0, false, 0.0, {}}, result_of(poses), k, t_start);
+}
+
+OptimizerResult AdaptiveRun::result_of(const PoseMatrix& poses) const {
+  const Path path = path_of(poses, s1);
   OptimizerResult r;
   r.P = path.P;
   r.theta = path.theta;
@@ -235,7 +285,7 @@ bool AdaptiveRun::record_poses(const char* kind, const PoseMatrix& poses, double
   r.min_distance = VectorXd::Constant(r.P.rows(), std::numeric_limits<double>::infinity());
   r.smallest_distance = std::numeric_limits<double>::infinity();
   r.converged = true;
-  return record({kind, 0.0, 0.0, call.settings.k, 0, 0, 0.0, 0.0, false, 0.0, {}}, std::move(r), k, t_start);
+  return r;
 }
 
 bool AdaptiveRun::unchanged() {
@@ -245,8 +295,14 @@ bool AdaptiveRun::unchanged() {
 
 bool AdaptiveRun::lattice_attempts(double B, double d_min, int iterations) {
   const double t_start = elapsed();
-  const PoseMatrix lat = lattice_candidate(poses_of(Path{call.P, call.theta}, s1), call.obstacles,
-                                           {L, H, s1, s2, a.robot_radius, a.clearance_margin}, a);
+  PoseMatrix lat;
+  try {
+    lat = lattice_candidate(poses_of(Path{call.P, call.theta}, s1), call.obstacles,
+                            {L, H, s1, s2, a.robot_radius, a.clearance_margin}, a);
+  } catch (const Cancelled&) {
+    budget_or_rethrow();
+    return false;  // the budget ended the lattice search: no candidate
+  }
   if (record_poses("lattice", lat, t_start)) return true;
   return !out_of_budget() && attempt("lattice_springs", path_of(lat, s1), B, d_min, iterations, 0.0, true);
 }
@@ -259,7 +315,13 @@ void AdaptiveRun::escalate() {
   double B = p.B(), d_min = p.d_min();
   int iterations = it0, side = 1;
   if (a.adapt_coefficients) {
-    const Features f = sense(poses0, L, H, a.robot_radius, a.clearance_margin, call.obstacles);
+    Features f;
+    try {
+      f = sense(poses0, L, H, a.robot_radius, a.clearance_margin, call.obstacles);
+    } catch (const Cancelled&) {
+      budget_or_rethrow();
+      return;  // the budget ended the sensing: no attempt beyond the given path
+    }
     const double u = std::clamp(f.intrusion / a.intrusion_scale, 0.0, 1.0);
     B = a.B_min + (a.B_max - a.B_min) * u;
     iterations = static_cast<int>(std::lround(it0 + (std::max(a.iterations_max, it0) - it0) * u));
@@ -310,11 +372,13 @@ OptimizerResult AdaptiveRun::finish() {
   for (std::size_t k = 0; k < out.attempts.size(); ++k)
     if (out.attempts[k].certified && static_cast<int>(k) == out.returned_attempt) out.certified_attempt = static_cast<int>(k);
   out.correction_seconds = elapsed();
+  out.budget_exhausted = budget_hit && out.certified_attempt < 0;
   return out;
 }
 
 OptimizerResult run_adaptive(const OptimizeCall& call) {
   AdaptiveRun run(call);
+  const CancellationScope scope([&run] { return run.stop_requested(); });
   if (!run.unchanged()) run.escalate();
   return run.finish();
 }

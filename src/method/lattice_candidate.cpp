@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "geometry/point_grid.hpp"
+#include "hyperspring/cancellation.hpp"
 
 namespace hyperspring::detail {
 
@@ -74,6 +75,7 @@ std::vector<double> node_costs(const PosesRef& base, const PointsRef& points, co
   std::vector<Vector2d> near;
   std::vector<double> dmin(static_cast<std::size_t>(lat.K));
   for (Eigen::Index i = 0; i < n; ++i) {
+    poll_cancellation();  // once per station (the check itself runs at most every 20 ms)
     const Vector2d c(base(i, 0), base(i, 1)), nrm(-std::sin(base(i, 2)), std::cos(base(i, 2)));
     near.clear();
     grid.for_each_in_box(c - Vector2d::Constant(reach), c + Vector2d::Constant(reach),
@@ -140,6 +142,7 @@ PoseMatrix lattice_candidate(const PosesRef& given, const PointsRef& points, con
   std::vector<int> from(static_cast<std::size_t>(n) * S, -1);
   const double inf = std::numeric_limits<double>::infinity();
   for (Eigen::Index i = 1; i < n; ++i) {
+    poll_cancellation();
     for (int k2 = 0; k2 < lat.K; ++k2) {
       for (int m2 = 0; m2 < lat.M; ++m2) {
         const int s2 = k2 * lat.M + m2;

@@ -178,7 +178,9 @@ struct Declared<OptimizerResult> {
         field("attempts", &R::attempts, "", any, "adaptive: every attempt, in order (empty otherwise)"),
         field("certified_attempt", &R::certified_attempt, "", any, "adaptive: index of the certified attempt returned, -1 if none"),
         field("returned_attempt", &R::returned_attempt, "", any, "adaptive: index of the attempt returned, -1 otherwise"),
-        field("correction_seconds", &R::correction_seconds, "s", any, "adaptive: wall time of the whole correction"));
+        field("correction_seconds", &R::correction_seconds, "s", any, "adaptive: wall time of the whole correction"),
+        field("budget_exhausted", &R::budget_exhausted, "", any,
+              "adaptive: time_budget ended the correction before an attempt certified"));
   }
 };
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "common/validation.hpp"
+#include "hyperspring/cancellation.hpp"
 
 namespace hyperspring {
 
@@ -65,7 +66,7 @@ std::vector<int> astar(const OccupancyGrid& g, const OccupancyGrid* margin, bool
     open.pop();
     if (closed[std::size_t(node.index)]) continue;
     closed[std::size_t(node.index)] = 1;
-    ++*expanded;
+    if ((++*expanded & 4095) == 0) poll_cancellation();  // a caller's check (Ctrl-C) every 4096 cells
     if (node.index == goal) break;
     const int r = node.index / cols, c = node.index % cols;
     for (int k = 0; k < moves; ++k) {

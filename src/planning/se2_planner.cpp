@@ -16,6 +16,7 @@
 #include <string>
 
 #include "common/validation.hpp"
+#include "hyperspring/cancellation.hpp"
 #include "planning/se2_clearance.hpp"
 #include "planning/se2_resample.hpp"
 
@@ -279,8 +280,13 @@ Se2PlanResult plan_se2(const Obstacles& obstacles, const Se2System& system, cons
   planner->setProblemDefinition(pdef);
   planner->setup();
   Se2PlanResult result;
-  bool timed_out = false;
+  bool timed_out = false, cancelled = false;
   const ob::PlannerTerminationCondition ptc([&] {
+    try {  // a caller's cancellation check (Ctrl-C, a correction's budget) ends the search; rethrown below
+      poll_cancellation();
+    } catch (const Cancelled&) {
+      return cancelled = true;
+    }
     if (++result.iterations > settings.iterations) return true;
     if (settings.time_limit > 0.0 &&
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > settings.time_limit)
@@ -288,6 +294,7 @@ Se2PlanResult plan_se2(const Obstacles& obstacles, const Se2System& system, cons
     return false;
   });
   planner->solve(ptc);
+  if (cancelled) throw Cancelled();
   result.iterations = std::min(result.iterations, settings.iterations);
   result.solved = pdef->hasExactSolution();
   result.termination = timed_out ? "time" : (result.solved && settings.planner == "rrt_connect" ? "solved" : "iterations");

@@ -90,6 +90,9 @@ struct OptimizerResult {
   int certified_attempt = -1;       ///< index into attempts of the certified one returned, −1 if none
   int returned_attempt = -1;        ///< index into attempts of the one returned, −1 for other methods
   double correction_seconds = 0.0;  ///< `adaptive`: wall time of the whole correction [s]
+  /// `adaptive`: the time_budget ended the correction before an attempt certified (between
+  /// attempts, or inside one: its sweeps, its certificate or the lattice search cut short)
+  bool budget_exhausted = false;
 };
 
 class SpringPathOptimizer {
