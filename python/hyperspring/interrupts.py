@@ -77,8 +77,11 @@ def exit_now(code: int = EXIT_INTERRUPTED) -> None:
 
 def _quiet_unraisable(hook: Any) -> Any:
     def quiet(unraisable: Any) -> None:
-        if _state["hit"] and isinstance(unraisable.exc_value, (KeyboardInterrupt, SystemExit)):
-            return  # Ctrl-C that landed in a destructor or a callback: the watchdog ends the process
+        if _state["hit"]:
+            # after Ctrl-C, nothing "ignored" is news: the KeyboardInterrupt that landed in a destructor
+            # or a callback (the watchdog ends the process), or what it broke in an atexit callback (a
+            # Dask cluster closed while its workers were still starting)
+            return
         hook(unraisable)
 
     return quiet
@@ -157,8 +160,12 @@ def install(message: Optional[str] = None) -> Optional[Tuple[Any, Any, Any, Any]
 
 
 def restore(previous: Optional[Tuple[Any, Any, Any, Any]]) -> None:
-    """Put back the handlers :func:`install` replaced (when the command returns normally)."""
-    if previous is None or threading.current_thread() is not threading.main_thread():
+    """Put back the handlers :func:`install` replaced (when the command returns normally).
+
+    After Ctrl-C nothing is put back: the process is ending, and the interpreter's exit (atexit
+    callbacks, destructors) stays as quiet as the command's last moments.
+    """
+    if previous is None or threading.current_thread() is not threading.main_thread() or interrupted():
         return
     sigint, sigterm, hook, warn = previous
     if warn is None:
