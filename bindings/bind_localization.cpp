@@ -10,6 +10,7 @@ namespace hyperspring::bindings {
 void bind_localization_enums(py::module_& m) {
   bind_enum<LocalizationModel>(m);
   bind_enum<FormationControl>(m);
+  bind_enum<LatencyModel>(m);
 }
 
 }  // namespace hyperspring::bindings

@@ -4,6 +4,7 @@
 #include "declared.hpp"
 #include "sim/result_fields.hpp"
 #include "hyperspring/sim/laser_scan.hpp"
+#include "hyperspring/sim/path_scans.hpp"
 #include "hyperspring/sim/simulator.hpp"
 
 namespace hyperspring::bindings {
@@ -66,6 +67,20 @@ len(ranges) = (angle_max - angle_min) / angle_increment + 1. Bad values raise Va
       .def_property_readonly("error", &OdometryDrift::error, "(3,) accumulated error");
 
   bind_enum<EventKind>(m);
+
+  m.def(
+      "sensed_points_along",
+      [](const Scene& scene, py::handle poses, std::uint64_t seed, double spacing) {
+        const CArray a = to_array(poses, "object_poses");
+        if (a.ndim() != 2 || a.shape(1) != 3) throw py::value_error("object_poses must be an (N, 3) array, got " + shape_string(a));
+        const PoseMatrix p = Eigen::Map<const PoseMatrix>(a.data(), a.shape(0), 3);
+        py::gil_scoped_release release;
+        return sensed_points_along(scene, p, seed, spacing);
+      },
+      py::arg("scene"), py::arg("object_poses"), py::arg("seed"), py::arg("spacing") = 0.02,
+      "(M, 2) returns [m] of laser scans of both robots (robot 1 first) at each object pose (N, 3), cast like "
+      "the simulator's lasers (true obstacles and walls, occlusion, range limit, the scene's laser noise and "
+      "dropouts drawn from seed), thinned to one per spacing x spacing cell [m] (0: all).");
 }
 
 }  // namespace hyperspring::bindings

@@ -18,7 +18,8 @@ from typing import TYPE_CHECKING, Any, Dict, List, Mapping, NoReturn, Optional
 import numpy as np
 
 from .ros import cli as ros_cli, nodes_cli as ros_nodes_cli
-from .optimize import OptimizeOutcome, certificate_dict, optimize_scenario, pose_clearances, read_points
+from .optimize import (SENSING_CHOICES, OptimizeOutcome, certificate_dict, optimize_scenario, pose_clearances,
+                       read_points)
 from ._optional import PLOT_HINT, missing_extra, plotting_available, require_plotting
 from .shipped import resolve, scenarios_root, COMMANDS as shipped_commands
 from .run_figures import (GIF_SIZE, GIF_SIZE_QUICK, demo_figures, gif_px, optimize_figure, plotting_dpi, status,
@@ -80,6 +81,14 @@ def _positive(text: str) -> float:
     """A finite number > 0 (e.g. --spacing)."""
     value = float(text)
     if not (np.isfinite(value) and value > 0.0):
+        raise ValueError(text)
+    return value
+
+
+def _seed(text: str) -> int:
+    """--scan-seed: an integer in [0, 2**64)."""
+    value = int(text)
+    if not 0 <= value < 2 ** 64:
         raise ValueError(text)
     return value
 
@@ -202,7 +211,9 @@ def build_parser() -> argparse.ArgumentParser:
                        description="Optimise the scenario's preplanned path against obstacle points and certify "
                        "the result on the exact true geometry. Points: by default sampled from the true "
                        "obstacles' boundaries (and walls) within laser range (sensor.laser.range_max) of the "
-                       "preplanned path; or read from --points. Writes path.csv (object poses and both robots' "
+                       "preplanned path; with --sensing scans the returns of simulated laser scans of both robots "
+                       "at each preplanned pose (occlusion, range limit, the scenario's noise); or read from "
+                       "--points. Writes path.csv (object poses and both robots' "
                        "points), certificate.json and optimize.png to DIR.",
                        epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
     o.add_argument("scenario", metavar="SCENARIO", help="scenario file, or a shipped scenario's name (doorway)")
@@ -211,6 +222,11 @@ def build_parser() -> argparse.ArgumentParser:
     o.add_argument("--method", choices=[m for m in METHODS if m != "se2_replan"], default=None, help="obstacle model")
     o.add_argument("--spacing", type=_positive, default=0.02, metavar="M",
                    help="spacing of the sampled boundary points [m] (default 0.02)")
+    o.add_argument("--sensing", choices=SENSING_CHOICES, default="truth",
+                   help="obstacle points from the true boundaries (truth, default) or from simulated laser scans "
+                   "along the preplanned path (scans)")
+    o.add_argument("--scan-seed", type=_seed, default=None, metavar="N",
+                   help="seed of the scans' noise and dropouts (default: the scenario's seed)")
     o.add_argument("--out", metavar="DIR", default=None, help="output folder (default: out/<name>-optimize-<method>)")
     ros_cli.add_optimize_args(o)
     _figure_options(o)
@@ -413,13 +429,15 @@ def cmd_optimize(args: argparse.Namespace) -> int:
     out = _out_dir(Path(args.out) if args.out else Path("out") / f"{safe_name(sc.name)}-optimize-{m}")
     _note_replaced(out, "certificate.json")
     with step(f"optimising {sc.name!r} with {m} and certifying it"):
-        r = optimize_scenario(sc, m, points, args.spacing, object_poses=poses)
+        r = optimize_scenario(sc, m, points, args.spacing, object_poses=poses, sensing=args.sensing,
+                              seed=args.scan_seed)
     c0, c1 = r.certificate_preplanned, r.certificate
     header = "x,y,theta,p_x,p_y,q_x,q_y"
     np.savetxt(out / "path.csv", np.column_stack([r.optimized, r.P, r.Q]), delimiter=",", header=header,
                comments="# ", fmt="%.9g")
     res = r.result
     report = {"scenario": sc.name, "method": m, "obstacle_points": int(len(r.points)),
+              "sensing": "points file" if points is not None else args.sensing,
               "certificate_preplanned": certificate_dict(c0), "certificate": certificate_dict(c1),
               "optimizer": {"updates": int(res.updates), "sweeps": int(res.sweeps), "converged": bool(res.converged),
                             "spring_energy": float(res.spring_energy), "active_points": int(res.active_points),

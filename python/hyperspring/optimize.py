@@ -2,7 +2,8 @@
 
 :func:`optimize_scenario` runs the scenario's ``SpringPathOptimizer`` once on its
 preplanned path against obstacle points (by default sampled from the true
-obstacles' boundaries within laser range of the robots) and certifies the
+obstacles' boundaries within laser range of the robots; with ``sensing="scans"``
+the returns of simulated laser scans of both robots along the path) and certifies the
 preplanned and the optimised path on the exact true geometry. It backs
 ``hyperspring optimize`` and ``scripts/results_table.py``. SI units: metres, radians.
 """
@@ -22,7 +23,10 @@ if TYPE_CHECKING:
     from numpy.typing import ArrayLike, NDArray
 
 __all__ = ["OptimizeOutcome", "optimize_scenario", "points_within_range", "read_points", "pose_clearances",
-           "certificate_dict", "path_from_poses"]
+           "certificate_dict", "path_from_poses", "SENSING_CHOICES", "sensed_points"]
+
+#: where optimize_scenario's obstacle points come from when none are given
+SENSING_CHOICES = ("truth", "scans")
 
 
 @dataclass
@@ -73,8 +77,19 @@ def points_within_range(points: "ArrayLike", robots: "ArrayLike", rng: float) ->
     return np.ascontiguousarray(pts[near])
 
 
+def sensed_points(sc: Scenario, pre, seed: Optional[int] = None, spacing: float = 0.02,
+                  method: Optional[str] = None) -> "NDArray[np.float64]":
+    """Obstacle points [m] from laser scans of both robots at each pose of ``pre`` (its ``object_poses``):
+    the scenario's laser (beams, range limit, noise, dropouts) cast against the true obstacles and walls
+    (occlusion), noise drawn from ``seed`` (default: the scenario's), thinned to one per ``spacing`` cell."""
+    scene = sc.scene(method)
+    return np.ascontiguousarray(_core.sensed_points_along(scene, np.ascontiguousarray(pre.object_poses),
+                                                          int(scene.seed if seed is None else seed), spacing))
+
+
 def optimize_scenario(sc: Scenario, method: Optional[str] = None, points: Optional["ArrayLike"] = None,
-                      spacing: float = 0.02, object_poses: Optional["ArrayLike"] = None) -> OptimizeOutcome:
+                      spacing: float = 0.02, object_poses: Optional["ArrayLike"] = None, sensing: str = "truth",
+                      seed: Optional[int] = None) -> OptimizeOutcome:
     """Optimise the scenario's preplanned path once and certify it (no physics).
 
     Parameters
@@ -87,10 +102,16 @@ def optimize_scenario(sc: Scenario, method: Optional[str] = None, points: Option
         walls) sampled every ``spacing`` [m], kept within the laser's ``range_max`` of either
         robot's preplanned pathway points (the lasers sit at the robots' centres).
     spacing : float
-        Spacing of the sampled boundary points [m].
+        Spacing of the sampled boundary points [m] (``scans``: the returns are thinned to one per cell of it).
     object_poses : array_like, shape (N, 3), optional
         Another path to optimise instead of the scenario's preplanned one: object centre poses
         (x [m], y [m], theta [rad]), e.g. a recorded nav_msgs/Path (``hyperspring optimize --bag``).
+    sensing : {"truth", "scans"}
+        Where the default points come from: ``truth`` (above) or ``scans``, the returns of simulated
+        laser scans of both robots at each pose of the path (:func:`sensed_points`: occlusion, range
+        limit, the scenario's laser noise and dropouts). Ignored when ``points`` are given.
+    seed : int, optional
+        Seed of the scans' noise and dropouts (default: the scenario's ``seed``).
 
     Returns
     -------
@@ -99,8 +120,12 @@ def optimize_scenario(sc: Scenario, method: Optional[str] = None, points: Option
     m = method or sc.method
     if m == "se2_replan":
         raise ValueError("method se2_replan replans in the closed loop (hyperspring run); it has no one-shot correction")
+    if sensing not in SENSING_CHOICES:
+        raise ValueError(f"sensing: expected one of {', '.join(SENSING_CHOICES)}, got {sensing!r}")
     pre = sc.preplanned() if object_poses is None else path_from_poses(sc, object_poses)
-    if points is None:
+    if points is None and sensing == "scans":
+        pts = sensed_points(sc, pre, seed, spacing, m)
+    elif points is None:
         sampled = obstacle_boundary_points(sc.obstacles, sc.workspace, spacing)
         pts = points_within_range(sampled, np.vstack([np.asarray(pre.P), np.asarray(pre.Q)]), sc.laser["range_max"])
     else:

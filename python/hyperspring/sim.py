@@ -2,16 +2,17 @@
 results and events, fault injection and the feasibility oracle (C++ ``hyperspring/sim``)."""
 from ._core import (BoxObstacle, ControllerSettings, DifferentialDriveSpec, EventKind, FaultKind, FaultSpec,
                     GlobalReplanSettings,
-                    FeasibilityResult, FormationControl, LaserScan, LaserSettings, LocalizationModel,
+                    FeasibilityResult, FormationControl, LaserScan, LaserSettings, LatencyModel, LocalizationModel,
                     LocalizationSettings, ObjectSpec, ObstacleSet, OdometryDrift, PreplannedPath, ReplanRecord,
                     RobotSpec, SafetyMode, SafetyRecord, SafetySettings, Scene, SimulationEvent, SimulationResult,
                     SimulationSettings, SimulationState, Simulator, Workspace, add_walls, boundary_points,
-                    feasibility_settings, feasibility_witness, run_batch, se2_settings_for, se2_system_for, simulate)
+                    feasibility_settings, feasibility_witness, run_batch, se2_settings_for, se2_system_for, sensed_points_along, simulate)
 
 __all__ = ["BoxObstacle", "ControllerSettings", "DifferentialDriveSpec", "EventKind", "FaultKind", "FaultSpec",
            "GlobalReplanSettings",
-           "FeasibilityResult", "FormationControl", "LaserScan", "LaserSettings", "LocalizationModel",
+           "FeasibilityResult", "FormationControl", "LaserScan", "LaserSettings", "LatencyModel", "LocalizationModel",
            "LocalizationSettings", "ObjectSpec", "ObstacleSet", "OdometryDrift", "PreplannedPath", "ReplanRecord",
            "RobotSpec", "SafetyMode", "SafetyRecord", "SafetySettings", "Scene", "SimulationEvent", "SimulationResult",
            "SimulationSettings", "SimulationState", "Simulator", "Workspace", "add_walls", "boundary_points",
-           "feasibility_settings", "feasibility_witness", "run_batch", "se2_settings_for", "se2_system_for", "simulate"]
+           "feasibility_settings", "feasibility_witness", "run_batch", "se2_settings_for", "se2_system_for",
+           "sensed_points_along", "simulate"]

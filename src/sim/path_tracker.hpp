@@ -6,6 +6,7 @@
 // model. docs/simulator.md, "Tracking", steps 2 and 3.
 #pragma once
 
+#include <algorithm>
 #include <array>
 
 #include "hyperspring/sim/scene.hpp"
@@ -21,6 +22,8 @@ class PathTracker {
 
   /// Tracks a new path from its start (σ = 0), at full speed to its end. `pre_index`: each point's preplanned index.
   void set_path(const PoseMatrix& poses, const RowMatrixX2d& P, const RowMatrixX2d& Q, const VectorXd& pre_index);
+  /// Puts the carrot at path parameter `s` (clamped to the path): where a late correction takes over.
+  void resume_at(double s) { sigma_ = std::clamp(s, 0.0, static_cast<double>(std::max<Eigen::Index>(poses_.rows() - 1, 0))); }
   /// Until the next set_path: the carrot moves at `speed_fraction` × cruise_speed and stops
   /// `stop_distance` [m] (measured like the cruise speed) before path parameter `unclear`
   /// (docs/method.md, "When nothing certifies"); never behind σ = 0.

@@ -104,6 +104,37 @@ double Replanner::locate(const PathTracker& tracker, const Vector2d& p) {
   return s_robot;
 }
 
+double Replanner::anchor(const PathTracker& tracker, const Vector2d& p, double reach) {
+  const RowMatrixX2d& path_P = tracker.P();
+  const Eigen::Index m = path_P.rows();
+  double best = std::numeric_limits<double>::infinity(), s_best = 0.0, walked = 0.0;
+  for (Eigen::Index j = 0; j + 1 < m && walked <= reach; ++j) {
+    const Vector2d a = path_P.row(j).transpose(), b = path_P.row(j + 1).transpose();
+    const double len2 = (b - a).squaredNorm();
+    const double f = len2 > 0.0 ? std::clamp((p - a).dot(b - a) / len2, 0.0, 1.0) : 0.0;
+    const double d = (a + f * (b - a) - p).norm();
+    if (d < best) {
+      best = d;
+      s_best = static_cast<double>(j) + f;
+    }
+    walked += std::sqrt(len2);
+  }
+  return s_best;
+}
+
+void Replanner::charge(const OptimizerResult& out, Eigen::Index poses, Eigen::Index points) {
+  const double per_sweep = static_cast<double>(poses) * static_cast<double>(points);
+  double sweeps = static_cast<double>(out.sweeps);
+  if (!out.attempts.empty()) {
+    sweeps = 0.0;
+    for (const AdaptiveAttempt& a : out.attempts) sweeps += static_cast<double>(a.sweeps);
+  }
+  cost_ += controller_.latency_per_work * sweeps * per_sweep +
+           controller_.latency_per_attempt * static_cast<double>(out.attempts.size());
+  counts_.work += sweeps * per_sweep;
+  counts_.attempts += static_cast<int>(out.attempts.size());
+}
+
 RemainingPath Replanner::remaining_path(const PathTracker& tracker, double s_robot, const Pose2& r1b,
                                         const Pose2& r2b) const {
   const VectorXd& path_pre_index = tracker.pre_index();
@@ -181,13 +212,17 @@ OptimizerResult Replanner::correct(const PathTracker& tracker, const std::array<
   count_ = 0;
   cells_.clear();
   for (const LaserScan& scan : scans) gather(scan, *path);
-  return optimizer_->optimize(path->P, path->theta, scan_points_.topRows(count_), path->l0p, path->l0q);
+  OptimizerResult out = optimizer_->optimize(path->P, path->theta, scan_points_.topRows(count_), path->l0p, path->l0q);
+  charge(out, path->P.rows(), count_);
+  return out;
 }
 
-void Replanner::replan(double time, const std::array<Pose2, 2>& pose_true, const std::array<Pose2, 2>& pose_believed,
+double Replanner::replan(double time, const std::array<Pose2, 2>& pose_true, const std::array<Pose2, 2>& pose_believed,
                        const Box2dWorld& world, LaserSensor& laser, PathTracker& tracker, Recorder& recorder) {
   const auto wall0 = std::chrono::steady_clock::now();
   const bool stopped = tracker.at_hold();  // standing before an unclear pose since an earlier replan
+  cost_ = controller_.latency_base;
+  counts_ = ReplanRecord{};
   const std::array<LaserScan, 2> scans{{laser.scan(world, 0, time, pose_true[0], pose_believed[0]),
                                         laser.scan(world, 1, time, pose_true[1], pose_believed[1])}};
   if (sensed_)
@@ -219,7 +254,16 @@ void Replanner::replan(double time, const std::array<Pose2, 2>& pose_true, const
     else uncertified_ = false;
   }
   rec.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  rec.cost = controller_.latency == LatencyModel::modelled   ? cost_
+             : controller_.latency == LatencyModel::measured ? rec.wall_time
+                                                             : 0.0;
+  rec.applied_time = time + rec.cost;  // the simulator rounds it up to the control step it applies in
+  rec.work = counts_.work;
+  rec.attempts = counts_.attempts;
+  rec.planner_iterations = counts_.planner_iterations;
+  const double cost = rec.cost;
   recorder.add_replan(std::move(rec));
+  return cost;
 }
 
 bool Replanner::plan_global(double time, const std::array<Pose2, 2>& pose_believed, PathTracker& tracker,
@@ -235,6 +279,9 @@ bool Replanner::plan_global(double time, const std::array<Pose2, 2>& pose_believ
   const GlobalPlan plan = plan_globally(*scene_, sensed_->obstacles(), start, global_count_);
   SimulationResult& res = recorder.summary();
   res.global_replan_wall_time += plan.seconds;
+  cost_ += controller_.latency_global_base +
+           controller_.latency_per_planner_iteration * static_cast<double>(plan.iterations);
+  counts_.planner_iterations += plan.iterations;
   if (!plan.solved) {
     end_run(plan.blocked ? ReplanVerdict::blocked : ReplanVerdict::gave_up, plan.reason);
     return false;
@@ -301,6 +348,30 @@ void Replanner::hold_uncertified(double time, const OptimizerResult& out, const 
     recorder.add_event(SimulationEvent{time, EventKind::uncertified_slowdown, centre, -1, clearance});
   }
   uncertified_ = true;
+}
+
+void CorrectionLatency::start(Replanner& replanner, double time, const std::array<Pose2, 2>& pose_true,
+                              const std::array<Pose2, 2>& pose_believed, const Box2dWorld& world, LaserSensor& laser,
+                              PathTracker& tracker, Recorder& recorder) {
+  if (controller_.latency == LatencyModel::none) {
+    replanner.replan(time, pose_true, pose_believed, world, laser, tracker, recorder);
+    return;
+  }
+  pending_.emplace(tracker);
+  from_ = pose_believed[0].head<2>();
+  due_ = time + replanner.replan(time, pose_true, pose_believed, world, laser, *pending_, recorder);
+}
+
+void CorrectionLatency::apply_if_due(double time, const Vector2d& robot1_believed, PathTracker& tracker,
+                                     Recorder& recorder) {
+  if (!pending_ || time < due_ - 1e-12) return;
+  // The new path starts at robot 1's believed pose of the start: look along it as far as the robot moved.
+  const double reach = (robot1_believed - from_).norm() + controller_.lookahead;
+  const double s = Replanner::anchor(*pending_, robot1_believed, reach);
+  tracker = *pending_;
+  tracker.resume_at(s);
+  recorder.summary().replans_log.back().applied_time = time;
+  pending_.reset();
 }
 
 }  // namespace hyperspring::detail

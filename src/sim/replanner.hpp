@@ -61,12 +61,16 @@ class Replanner {
   const std::string& reason() const { return reason_; }
 
   /// One replan at `time` (robots' true and believed poses as now): scans with both
-  /// lasers, corrects the remaining path, hands it to the tracker, records it.
-  void replan(double time, const std::array<Pose2, 2>& pose_true, const std::array<Pose2, 2>& pose_believed,
+  /// lasers, corrects the remaining path, hands it to the tracker, records it. Returns the
+  /// simulated time the correction is charged (controller.latency; 0 with none) [s].
+  double replan(double time, const std::array<Pose2, 2>& pose_true, const std::array<Pose2, 2>& pose_believed,
               const Box2dWorld& world, LaserSensor& laser, PathTracker& tracker, Recorder& recorder);
 
   /// Robot 1's believed position projected onto the tracked path near the carrot, as a path parameter.
   static double locate(const PathTracker& tracker, const Vector2d& p);
+  /// Where a corrected path that applies late takes over: the path parameter nearest to `p` among
+  /// the segments that start within `reach` [m] of the path's start (the distance the robot moved).
+  static double anchor(const PathTracker& tracker, const Vector2d& p, double reach);
   /// The remaining path from robot parameter s_robot, starting at the believed robot 1 pose.
   RemainingPath remaining_path(const PathTracker& tracker, double s_robot, const Pose2& r1b, const Pose2& r2b) const;
   /// Adds the returns of `scan` that can reach a remaining pose to the points (no repeat per cell).
@@ -90,6 +94,8 @@ class Replanner {
   OptimizerResult correct(const PathTracker& tracker, const std::array<Pose2, 2>& pose_believed,
                           const std::array<LaserScan, 2>& scans, RemainingPath* path);
   void end_run(ReplanVerdict verdict, const std::string& reason);
+  /// Adds one optimiser call's modelled cost (controller.latency_*) to cost_.
+  void charge(const OptimizerResult& out, Eigen::Index poses, Eigen::Index points);
   void rebase(const PreplannedPath& path);  ///< the path the rest lengths and cold starts come from
 
   const Scene* scene_;  // the simulator's scene (it outlives the replanner)
@@ -110,6 +116,30 @@ class Replanner {
   RowMatrixX2d scan_points_;  // scratch, 2 scans' worth (no allocation per beam)
   Eigen::Index count_ = 0;
   std::unordered_set<std::int64_t> cells_;
+  double cost_ = 0.0;  // the modelled cost of the replan under way [s]
+  ReplanRecord counts_;  // its work, attempts and planner iterations (the cost model's counts)
+};
+
+/// The correction under way when it costs simulated time (controller.latency; docs/simulator.md,
+/// "Correction latency"): it works on the scans and believed poses of its start on a copy of the
+/// tracker while the robots keep tracking the previous path; the copy takes over at the first
+/// control step at or after start + cost, its carrot re-anchored where robot 1 then is.
+class CorrectionLatency {
+ public:
+  explicit CorrectionLatency(const ControllerSettings& controller) : controller_(controller) {}
+  bool busy() const { return pending_.has_value(); }
+  /// Starts a replan at `time` (Replanner::replan); with latency none its path applies at once.
+  void start(Replanner& replanner, double time, const std::array<Pose2, 2>& pose_true,
+             const std::array<Pose2, 2>& pose_believed, const Box2dWorld& world, LaserSensor& laser,
+             PathTracker& tracker, Recorder& recorder);
+  /// At control step `time`: a due correction's path takes over `tracker` (its record's applied_time set).
+  void apply_if_due(double time, const Vector2d& robot1_believed, PathTracker& tracker, Recorder& recorder);
+
+ private:
+  ControllerSettings controller_;
+  std::optional<PathTracker> pending_;
+  double due_ = 0.0;                     // start + cost [s]
+  Vector2d from_ = Vector2d::Zero();     // robot 1's believed position at the start [m]
 };
 
 }  // namespace hyperspring::detail

@@ -61,7 +61,12 @@ struct Declared<ReplanRecord> {
         field("unclear_parameter", &R::unclear_parameter, "points", any,
               "path parameter where the clearance vs the scan is first <= 0 (inf: nowhere)"),
         field("stop_parameter", &R::stop_parameter, "points", any, "path parameter the carrot stops at (inf: no stop)"),
-        field("global_plan", &R::global_plan, "", any, "this replan planned the remaining way globally in SE(2)"));
+        field("global_plan", &R::global_plan, "", any, "this replan planned the remaining way globally in SE(2)"),
+        field("cost", &R::cost, "s", any, "simulated time the correction was charged (controller.latency)"),
+        field("applied_time", &R::applied_time, "s", any, "when its path took over from the previous one"),
+        field("work", &R::work, "", any, "sum of sweeps x poses x obstacle points over its optimiser calls"),
+        field("attempts", &R::attempts, "", any, "optimiser attempts (adaptive)"),
+        field("planner_iterations", &R::planner_iterations, "", any, "SE(2) planner iterations of its global replans"));
   }
 };
 

@@ -119,6 +119,9 @@ void validate_localization_and_formation(const Scene& scene) {
   const int f = static_cast<int>(scene.controller.formation);
   if (f < 0 || f > 2)
     throw_invalid("controller.formation must be automatic, independent or relative, got " + std::to_string(f));
+  const int lat = static_cast<int>(scene.controller.latency);
+  if (lat < 0 || lat > 2)
+    throw_invalid("controller.latency must be none, modelled or measured, got " + std::to_string(lat));
 }
 
 // Sensors, localisation, control and timing of a scene (part of Scene::validate): the declared

@@ -34,6 +34,17 @@ struct EnumNames<FormationControl> {
 };
 
 template <>
+struct EnumNames<LatencyModel> {
+  static constexpr const char* name = "LatencyModel";
+  static constexpr const char* doc = "What a path correction costs in simulated time (docs/simulator.md).";
+  static constexpr std::array<EnumEntry<LatencyModel>, 3> entries{{
+      {LatencyModel::none, "none", "a correction applies at once, in the control step it started"},
+      {LatencyModel::modelled, "modelled", "the cost model (latency_* coefficients): deterministic"},
+      {LatencyModel::measured, "measured", "the correction's own wall time (not reproducible)"},
+  }};
+};
+
+template <>
 struct Declared<Workspace> {
   static constexpr const char* name = "Workspace";
   static auto fields() {
@@ -165,7 +176,17 @@ struct Declared<ControllerSettings> {
         field("formation", &C::formation, "", any, "how robot 2's position is known"),
         field("relative_heading_noise", &C::relative_heading_noise, "rad", non_negative,
               "std of the supports' relative-heading reading"),
-        field("compliance", &C::compliance, "m/(s N)", non_negative, "command += compliance * axial support force"));
+        field("compliance", &C::compliance, "m/(s N)", non_negative, "command += compliance * axial support force"),
+        field("latency", &C::latency, "", any, "what a correction costs in simulated time"),
+        field("latency_base", &C::latency_base, "s", non_negative, "modelled cost of every replan"),
+        field("latency_per_work", &C::latency_per_work, "s", non_negative,
+              "modelled cost per sweep x pose x obstacle point"),
+        field("latency_per_attempt", &C::latency_per_attempt, "s", non_negative,
+              "modelled cost per optimiser attempt (adaptive)"),
+        field("latency_global_base", &C::latency_global_base, "s", non_negative,
+              "modelled cost of every global SE(2) replan"),
+        field("latency_per_planner_iteration", &C::latency_per_planner_iteration, "s", non_negative,
+              "modelled cost per SE(2) planner iteration"));
   }
 };
 

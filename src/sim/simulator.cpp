@@ -87,6 +87,7 @@ struct Simulator::Impl {
   detail::Recorder recorder;
   detail::PathTracker tracker;
   std::unique_ptr<detail::Replanner> replanner;
+  detail::CorrectionLatency latency;  // a correction under way (controller.latency)
   detail::SafetySystem safety;  // faults and the safety monitor (inactive: never consulted)
 
   // Run state.
@@ -170,6 +171,7 @@ Simulator::Impl::Impl(const Scene& s)
       monitor(truth, s.object.length, s.object.width, robot->footprint().radius),
       recorder(expected_rows(s)),
       tracker(s, tm.dt),
+      latency(s.controller),
       safety(s, tm.dt) {
   if (safety.active()) laser.set_fault_filter(&safety);
   const PreplannedPath pre = scene.preplanned_path();
@@ -385,11 +387,13 @@ bool Simulator::step() {
   // 0. Localisation: map correction when due (the model decides its rate).
   if (s.localizer->correct(s.steps, *s.world, s.robots_true(), &s.st.localization_rejected)) s.refresh_believed();
 
-  // 1. Scan and correct the remaining path at the replan rate.
-  if (!s.external && s.replanner->enabled() && s.steps % s.tm.replan_every == 0)
-    s.replanner->replan(s.time, s.robots_true(), s.robots_believed(), *s.world, s.laser, s.tracker, s.recorder);
+  // 1. Scan and correct the remaining path at the replan rate (not while a correction is under way;
+  // with latency its path takes over once its cost has elapsed).
+  if (!s.external && s.replanner->enabled() && s.steps % s.tm.replan_every == 0 && !s.latency.busy())
+    s.latency.start(*s.replanner, s.time, s.robots_true(), s.robots_believed(), *s.world, s.laser, s.tracker, s.recorder);
+  s.latency.apply_if_due(s.time, s.believed[0].head<2>(), s.tracker, s.recorder);
   // Global replanning found no way on, or gave up: the run ends here (outcome_reason says why).
-  if (s.replanner->verdict() != detail::ReplanVerdict::none) {
+  if (!s.latency.busy() && s.replanner->verdict() != detail::ReplanVerdict::none) {
     s.finish(s.replanner->verdict() == detail::ReplanVerdict::blocked ? EventKind::blocked : EventKind::gave_up,
              s.world->object_pose().head<2>(), 0.0);
     s.update_state();

@@ -125,6 +125,14 @@ struct LocalizationSettings {
 /// Formation control mode (ControllerSettings::formation).
 enum class FormationControl { automatic, independent, relative };
 
+/// What a path correction costs in simulated time (ControllerSettings::latency; docs/simulator.md,
+/// "Correction latency").
+enum class LatencyModel {
+  none,      ///< a correction takes no simulated time (applied in the control step it started)
+  modelled,  ///< the cost model below: deterministic for a seed
+  measured,  ///< the correction's own wall time (not reproducible)
+};
+
 /// Tracking of the pathway points (see docs/simulator.md, "Tracking").
 struct ControllerSettings {
   double control_rate = 20.0;   ///< control period 1/control_rate [Hz], > 0, ≤ physics_rate
@@ -157,6 +165,20 @@ struct ControllerSettings {
   /// Admittance: each robot's command gets compliance × (measured support force along the object
   /// axis), so the robots yield to each other [m/(s·N)], ≥ 0; used with relative formation only.
   double compliance = 1e-4;
+  // ---- correction latency ----
+  /// none: a correction applies at once. modelled / measured: a correction started at t works on
+  /// the scans and believed poses of t while the robots keep tracking the previous path; its
+  /// path applies at the first control step at or after t + cost, re-anchored where robot 1 then is.
+  LatencyModel latency = LatencyModel::none;
+  /// The modelled cost [s] of one replan: latency_base + latency_per_work · Σ sweeps·poses·points
+  /// (over the optimiser's attempts) + latency_per_attempt · attempts, plus for each global SE(2)
+  /// replan latency_global_base + latency_per_planner_iteration · planner iterations. Each ≥ 0.
+  /// Defaults: hyperelliptic's fit (benchmarks/results/correction_cost.json).
+  double latency_base = 5e-4;
+  double latency_per_work = 2e-9;
+  double latency_per_attempt = 0.0;
+  double latency_global_base = 5e-3;
+  double latency_per_planner_iteration = 2e-5;
 };
 
 /// Physics rate, termination, drop thresholds.

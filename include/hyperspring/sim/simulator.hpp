@@ -109,6 +109,15 @@ struct ReplanRecord {
   double stop_parameter = std::numeric_limits<double>::infinity();
   /// Not part of hash(): this replan planned the remaining way globally in SE(2) on the sensed occupancy.
   bool global_plan = false;
+  /// Not part of hash(): the simulated time the correction was charged (controller.latency; 0 with none) [s],
+  /// and when its path took over from the previous one [s] (time + cost, rounded up to a control step).
+  double cost = 0.0;
+  double applied_time = 0.0;
+  /// Not part of hash(): what the cost model counts: Σ sweeps × poses × obstacle points over its optimiser
+  /// calls, the optimiser's attempts (adaptive) and the SE(2) planner iterations of its global replans.
+  double work = 0.0;
+  int attempts = 0;
+  std::int64_t planner_iterations = 0;
 };
 
 struct SimulationResult {

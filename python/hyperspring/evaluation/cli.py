@@ -6,6 +6,7 @@ import sys
 from pathlib import Path
 
 from .harness import METHODS, MODES, OPTIONAL_METHODS, evaluate
+from .sensing import DEFAULT_SENSING
 from ..profile import load_profile
 from ..shipped import resolve
 from .report import success_table, report
@@ -30,7 +31,7 @@ def add_commands(sub) -> None:
     e.add_argument("--seed", type=int, default=None, help="family seed (default: the file's)")
     e.add_argument("--mode", choices=MODES, default="optimize", help="optimize (default) or closed_loop")
     e.add_argument("--out", metavar="DIR", default=None,
-                   help="results folder, resumed when it exists (default: out/eval/<family>-<mode>)")
+                   help="results folder, resumed when it exists (default: out/eval/<family>-<mode>[-ideal])")
     g = e.add_mutually_exclusive_group()
     g.add_argument("--workers", type=int, default=None, help="LocalCluster worker processes (default: one per core)")
     g.add_argument("--scheduler", metavar="ADDRESS", default=None, help="an existing Dask scheduler, tcp://HOST:8786")
@@ -38,6 +39,9 @@ def add_commands(sub) -> None:
     e.add_argument("--no-progress", action="store_true", help="no progress bar")
     e.add_argument("--profile", metavar="FILE", default=None,
                    help="run the scenes with a coefficient profile (docs/tuning.md); --methods must be its method")
+    e.add_argument("--ideal", action="store_true",
+                   help="ideal sensing for comparison: no drift, no laser noise, the true obstacle boundaries in "
+                   "optimize mode, corrections free in the closed loop (default: realistic, docs/evaluation.md)")
 
     # Deliberately parallel to the subcommands of hyperspring/cli.py: one add_parser call each.
     r = sub.add_parser("report", help="success tables, breakdowns, plots and worst failures of an evaluation",
@@ -52,9 +56,11 @@ def add_commands(sub) -> None:
 
 def cmd_evaluate(args) -> int:
     family = resolve(args.family, "family")
+    sensing = "ideal" if args.ideal else DEFAULT_SENSING
     if args.out is None:
-        args.out = str(Path("out") / "eval" / f"{family.stem}-{args.mode}")
-    print(f"hyperspring evaluate: {family.stem}, {args.mode}, {args.n} scenes -> {args.out}/", file=sys.stderr)
+        args.out = str(Path("out") / "eval" / f"{family.stem}-{args.mode}{'-ideal' if args.ideal else ''}")
+    print(f"hyperspring evaluate: {family.stem}, {args.mode}, {sensing} sensing, {args.n} scenes -> {args.out}/",
+          file=sys.stderr)
     pd = optional_module("pandas")
 
     methods = [m.strip() for m in args.methods.split(",") if m.strip()]
@@ -63,7 +69,7 @@ def cmd_evaluate(args) -> int:
     try:
         s = evaluate(family, methods=methods, n=args.n, seed=args.seed, mode=args.mode, out=args.out,
                      workers=args.workers, scheduler=args.scheduler, chunk_size=args.chunk_size,
-                     progress=not args.no_progress, profile=args.profile)
+                     progress=not args.no_progress, profile=args.profile, sensing=sensing)
     except KeyboardInterrupt:
         if not interrupted():  # the Ctrl-C handler printed its own line
             print(f"\nhyperspring evaluate: interrupted; finished chunks are in {args.out}/chunks, rerun the same "

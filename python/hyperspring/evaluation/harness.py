@@ -22,6 +22,7 @@ from .families import Family, FamilyError, family_with_profile, load_family, par
 from .. import _core
 from ..optimize import optimize_scenario
 from ..profile import load_profile
+from .sensing import DEFAULT_SENSING, apply_latency_coefficients, apply_sensing, check_sensing, optimize_points
 from .stats import summarize
 from .witness import truth_of, find_witness
 from .._optional import optional_module
@@ -41,8 +42,8 @@ def _path_length(xy: np.ndarray) -> float:
     return float(np.sum(np.linalg.norm(np.diff(xy, axis=0), axis=1))) if len(xy) > 1 else 0.0
 
 
-def _run_optimize(sc, method: str) -> Dict[str, Any]:
-    r = optimize_scenario(sc, method)
+def _run_optimize(sc, method: str, sensing: str = DEFAULT_SENSING) -> Dict[str, Any]:
+    r = optimize_scenario(sc, method, sensing=optimize_points(sensing))
     c = r.certificate
     hit = np.asarray(c.witness_point, dtype=float) if not c.collision_free else np.full(2, np.nan)
     # The robots' discs against the truth too (object clear but a robot hitting is a failure).
@@ -54,8 +55,10 @@ def _run_optimize(sc, method: str) -> Dict[str, Any]:
             "path_length": _path_length(r.optimized), "replans": 0, "hit_x": float(hit[0]), "hit_y": float(hit[1])}
 
 
-def _run_closed_loop(sc, method: str) -> Dict[str, Any]:
-    sim = _core.Simulator(sc.scene(method))
+def _run_closed_loop(sc, method: str, sensing: str = DEFAULT_SENSING) -> Dict[str, Any]:
+    scene = sc.scene(method)
+    apply_latency_coefficients(scene, method)
+    sim = _core.Simulator(scene)
     res = sim.run()
     ok = bool(res.reached_goal) and not res.collided and not res.dropped
     failure = "" if ok else ("collision" if res.collided else "dropped" if res.dropped else
@@ -69,14 +72,16 @@ def _run_closed_loop(sc, method: str) -> Dict[str, Any]:
 
 
 def evaluate_scene(fam: Family, index: int, methods: Sequence[str], mode: str, seed: int,
-                   witness: bool = True) -> List[Dict[str, Any]]:
+                   witness: bool = True, sensing: str = DEFAULT_SENSING) -> List[Dict[str, Any]]:
     """One row per method for scene ``index`` (a scene that cannot be built gives rows with failure 'scene_error').
-    ``witness=False`` skips the feasibility witness (``feasible`` is then None; the tuner's trials)."""
+    ``witness=False`` skips the feasibility witness (``feasible`` is then None; the tuner's trials);
+    ``sensing``: ``realistic`` or ``ideal`` (evaluation/sensing.py)."""
 
     t0 = time.perf_counter()
     base = {"family": fam.name, "scene": int(index), "mode": mode}
     try:
         gs = fam.scene(index, seed)
+        apply_sensing(gs.raw, sensing)
         sc = gs.scenario()
         truth = truth_of(sc)
         w = find_witness(gs, sc, truth) if witness else None
@@ -94,7 +99,7 @@ def evaluate_scene(fam: Family, index: int, methods: Sequence[str], mode: str, s
     for m in methods:
         t1 = time.perf_counter()
         try:
-            out = (_run_optimize if mode == "optimize" else _run_closed_loop)(sc, m)
+            out = (_run_optimize if mode == "optimize" else _run_closed_loop)(sc, m, sensing)
             out["error"] = ""
         except Exception as e:  # noqa: BLE001
             out = {"success": False, "failure": "error", "error": f"{type(e).__name__}: {e}"}
@@ -103,12 +108,13 @@ def evaluate_scene(fam: Family, index: int, methods: Sequence[str], mode: str, s
 
 
 def run_chunk(family_raw: Dict[str, Any], source: str, base_dir: str, indices: Sequence[int],
-              methods: Sequence[str], mode: str, seed: int, witness: bool = True) -> List[Dict[str, Any]]:
+              methods: Sequence[str], mode: str, seed: int, witness: bool = True,
+              sensing: str = DEFAULT_SENSING) -> List[Dict[str, Any]]:
     """A worker's task: the rows of a chunk of scenes (the family is re-parsed on the worker)."""
     fam = parse_family(family_raw, source=source, base_dir=base_dir)
     rows: List[Dict[str, Any]] = []
     for i in indices:
-        rows.extend(evaluate_scene(fam, i, methods, mode, seed, witness))
+        rows.extend(evaluate_scene(fam, i, methods, mode, seed, witness, sensing))
     return rows
 
 
@@ -125,16 +131,17 @@ def results_frame(rows: List[Dict[str, Any]]):
 
 
 #: what a chunk records and a resume compares (docs/reliability.md)
-CHUNK_SETTINGS = ("family_hash", "seed", "methods", "mode", "version")
+CHUNK_SETTINGS = ("family_hash", "seed", "methods", "mode", "sensing", "version")
 
 
 def chunk_settings(config: Dict[str, Any]) -> Dict[str, str]:
-    """The settings a chunk's rows depend on: family file hash, seed, methods, mode, code version."""
+    """The settings a chunk's rows depend on: family file hash, seed, methods, mode, sensing, code version."""
     import hashlib
 
     raw = json.dumps(config.get("family_file_raw"), sort_keys=True, default=str).encode()
     return {"family_hash": hashlib.sha256(raw).hexdigest()[:16], "seed": str(config["seed"]),
-            "methods": ",".join(config["methods"]), "mode": str(config["mode"]), "version": str(_core.__version__)}
+            "methods": ",".join(config["methods"]), "mode": str(config["mode"]),
+            "sensing": str(config.get("sensing", DEFAULT_SENSING)), "version": str(_core.__version__)}
 
 
 def _write_chunk(out: Path, indices: Sequence[int], rows, settings: Dict[str, str]) -> None:
@@ -196,7 +203,7 @@ def _check_run(out: Path, config: Dict[str, Any]) -> None:
                              "(chunks are checked against their own settings)") from None
         if not isinstance(old, dict):
             raise ValueError(f"{f}: not a run file (expected a JSON object)")
-        keys = ("family", "family_file_raw", "methods", "seed", "mode")
+        keys = ("family", "family_file_raw", "methods", "seed", "mode", "sensing")
         if any(old.get(k) != config.get(k) for k in keys):
             raise ValueError(f"{out}: holds a run with other settings ({', '.join(f'{k}={old.get(k)!r}' for k in keys[2:])}"
                              f", family {old.get('family')!r}); use another --out folder")
@@ -247,7 +254,8 @@ def dask_client(workers: Optional[int], scheduler: Optional[str]):
 
 def evaluate(family, *, methods: Sequence[str] = METHODS, n: int = 100, seed: Optional[int] = None,
              mode: str = "optimize", out, workers: Optional[int] = None, scheduler: Optional[str] = None,
-             chunk_size: Optional[int] = None, progress: bool = True, profile=None) -> Dict[str, Any]:
+             chunk_size: Optional[int] = None, progress: bool = True, profile=None,
+             sensing: str = DEFAULT_SENSING) -> Dict[str, Any]:
     """Run scenes 0..n-1 of a family with each method; write ``out/results.parquet`` and ``out/summary.json``.
 
     Parameters
@@ -263,6 +271,9 @@ def evaluate(family, *, methods: Sequence[str] = METHODS, n: int = 100, seed: Op
     chunk_size : scenes per task (default: about 4 tasks per worker, at most 50 scenes).
     profile : a coefficient profile file (docs/tuning.md) every scene names in ``method.profile``;
         ``methods`` must then be the profile's method alone.
+    sensing : ``realistic`` (default: drift, laser noise, sensed points, charged correction latency) or
+        ``ideal`` (none of them; ``hyperspring evaluate --ideal``): evaluation/sensing.py. Recorded in
+        summary.json and in every chunk (a resume never mixes the two).
 
     Returns the summary (also in summary.json).
     """
@@ -279,10 +290,11 @@ def evaluate(family, *, methods: Sequence[str] = METHODS, n: int = 100, seed: Op
         raise FamilyError(f"--methods: {', '.join(CLOSED_LOOP_ONLY)} replans in the closed loop; use --mode closed_loop")
     if n < 1:
         raise FamilyError(f"--n: expected a positive number of scenes, got {n}")
+    check_sensing(sensing)
     seed = fam.seed if seed is None else int(seed)
     out = Path(out)
     config = {"family": fam.name, "kind": fam.kind, "family_file": fam.source, "family_file_raw": fam.raw, "family_dir": str(fam.base_dir),
-              "methods": methods, "seed": seed, "mode": mode}
+              "methods": methods, "seed": seed, "mode": mode, "sensing": sensing}
     _check_run(out, config)
     settings = chunk_settings(config)
     done = {s for s in _done_scenes(out, settings) if s < n} if (out / "chunks").is_dir() else set()
@@ -295,7 +307,7 @@ def evaluate(family, *, methods: Sequence[str] = METHODS, n: int = 100, seed: Op
             nworkers = len(client.scheduler_info().get("workers", {})) or (workers or 1)
             size = chunk_size or max(1, min(50, math.ceil(len(todo) / (4 * nworkers))))
             _submit_all(client, fam, _chunks(todo, size), methods, mode, seed, out,
-                        Progress(n, len(done), enabled=progress), settings)
+                        Progress(n, len(done), enabled=progress), settings, sensing)
         finally:
             client.close()
             if cluster is not None:
@@ -313,11 +325,11 @@ def _with_profile(fam: Family, profile, methods: Sequence[str]) -> Family:
     return parse_family(family_with_profile(fam.raw, p), source=fam.source, base_dir=fam.base_dir)
 
 
-def _submit_all(client, fam, chunks, methods, mode, seed, out, bar, settings) -> None:
+def _submit_all(client, fam, chunks, methods, mode, seed, out, bar, settings, sensing) -> None:
     as_completed = optional_module("dask.distributed").as_completed
 
-    futures = {client.submit(run_chunk, fam.raw, fam.source, str(fam.base_dir), c, methods, mode, seed,
-                             pure=False): c for c in chunks}
+    futures = {client.submit(run_chunk, fam.raw, fam.source, str(fam.base_dir), c, methods, mode, seed, True,
+                             sensing, pure=False): c for c in chunks}
     for fut in as_completed(futures):
         c = futures[fut]
         _write_chunk(out, c, fut.result(), settings)

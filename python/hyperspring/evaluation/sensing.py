@@ -1,0 +1,90 @@
+"""The sensing an evaluation runs with: ``realistic`` (the default) or ``ideal`` (``--ideal``).
+
+Realistic is the world a user meets (docs/evaluation.md, "Realistic sensing"):
+
+- odometry drift 0.03 m/sqrt(m) and 0.015 rad/sqrt(m) (``localization.drift_xy``, ``drift_theta``)
+  and 2 cm laser range noise (``sensor.laser.noise_std``);
+- in optimize mode, obstacle points from simulated laser scans of both robots at each preplanned
+  pose (occlusion, range limit, noise: :func:`hyperspring.optimize.optimize_scenario` with
+  ``sensing="scans"``) instead of the true boundaries;
+- in the closed loop, each correction charged its modelled cost in simulated time
+  (``controller.latency: modelled`` with the method's calibrated coefficients, below).
+
+A family file that sets one of these keys itself (in ``scenario:`` or as a ``drift_xy`` /
+``drift_theta`` / ``laser_noise`` parameter) keeps its own value. Ideal is what evaluations ran
+before: no drift, no noise, the true boundaries, corrections free. This module is the one place
+that says what each setting means.
+"""
+from __future__ import annotations
+
+from typing import Any, Dict
+
+SENSINGS = ("realistic", "ideal")
+DEFAULT_SENSING = "realistic"
+
+#: drift and noise of the realistic setting: (section path, key) -> value
+REALISTIC_KEYS: Dict[tuple, Any] = {
+    ("localization", "drift_xy"): 0.03,
+    ("localization", "drift_theta"): 0.015,
+    ("sensor", "laser", "noise_std"): 0.02,
+    ("controller", "latency"): "modelled",
+}
+
+#: The correction cost model's coefficients per method [s], fitted by benchmarks/correction_cost.py
+#: (benchmarks/results/correction_cost.json, "fit"): cost = base + per_work * sum(sweeps * poses *
+#: points) + per_attempt * attempts, plus global_base + per_planner_iteration * iterations per
+#: global SE(2) replan. tests/test_latency.py checks that they match the committed fit.
+LATENCY_COEFFICIENTS: Dict[str, Dict[str, float]] = {
+    "hyperelliptic": {"latency_base": 5e-4, "latency_per_work": 2e-9, "latency_per_attempt": 0.0},
+    "baseline": {"latency_base": 5e-4, "latency_per_work": 2e-9, "latency_per_attempt": 0.0},
+    "adaptive": {"latency_base": 5e-4, "latency_per_work": 2e-9, "latency_per_attempt": 0.0},
+    "none": {"latency_base": 0.0, "latency_per_work": 0.0, "latency_per_attempt": 0.0},
+    "se2_replan": {"latency_base": 5e-4, "latency_per_work": 0.0, "latency_per_attempt": 0.0},
+}
+#: the global SE(2) replan's coefficients (the same planner for every method)
+GLOBAL_COEFFICIENTS: Dict[str, float] = {"latency_global_base": 5e-3, "latency_per_planner_iteration": 2e-5}
+
+
+def check_sensing(sensing: str) -> str:
+    """``sensing`` if it is one of :data:`SENSINGS`; ValueError naming the choices otherwise."""
+    if sensing not in SENSINGS:
+        raise ValueError(f"sensing: expected one of {', '.join(SENSINGS)}, got {sensing!r}")
+    return sensing
+
+
+def apply_sensing(raw: Dict[str, Any], sensing: str) -> None:
+    """Writes the realistic drift, noise and latency into a generated scenario dict where it sets none."""
+    if check_sensing(sensing) == "ideal":
+        return
+    for path, value in REALISTIC_KEYS.items():
+        node = raw
+        for key in path[:-1]:
+            nxt = node.get(key)
+            if not isinstance(nxt, dict):
+                nxt = node[key] = {}
+            node = nxt
+        node.setdefault(path[-1], value)
+
+
+def optimize_points(sensing: str) -> str:
+    """The ``sensing`` argument of :func:`hyperspring.optimize.optimize_scenario`: ``scans`` or ``truth``."""
+    return "truth" if check_sensing(sensing) == "ideal" else "scans"
+
+
+def latency_coefficients(method: str) -> Dict[str, float]:
+    """The cost model's ``controller.latency_*`` coefficients for ``method`` [s]."""
+    if method not in LATENCY_COEFFICIENTS:
+        raise ValueError(f"no calibrated correction cost for method {method!r} "
+                         f"(known: {', '.join(LATENCY_COEFFICIENTS)})")
+    return dict(LATENCY_COEFFICIENTS[method], **GLOBAL_COEFFICIENTS)
+
+
+def apply_latency_coefficients(scene, method: str) -> None:
+    """Sets the method's calibrated coefficients on a ``Scene`` whose ``controller.latency`` is modelled
+    (a scene with latency none or measured is left as it is)."""
+    c = scene.controller
+    if str(getattr(c.latency, "name", c.latency)) != "modelled":
+        return
+    for key, value in latency_coefficients(method).items():
+        setattr(c, key, value)
+    scene.controller = c
