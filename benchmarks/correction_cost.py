@@ -5,13 +5,13 @@ Every scene runs under the evaluation's realistic sensing (hyperspring/evaluatio
 a development seed (the family's seed + 1000, never a test seed): once with latency modelled and
 once with latency none, one after the other in one process. Each replan's wall time and the
 counts the cost model uses (sweeps x poses x points, attempts, SE(2) planner iterations) are
-collected; the model's coefficients are fitted per method by least squares with non-negative
-coefficients (a negative one is dropped and the rest refitted), the global replan's pooled over
-the methods. Writes the fit, per family and method the median and p99 of the measured and the
+collected; the model's coefficients are fitted per method by least absolute deviations (the
+median: wall-time spikes of a loaded machine do not pull it up) with non-negative coefficients (a
+negative one is dropped and the rest refitted), the global replan's pooled over the methods. Writes the fit, per family and method the median and p99 of the measured and the
 modelled cost per correction and the median real-time factors, to benchmarks/results/correction_cost.json
 and a Markdown table beside it.
 
-    .venv/bin/python benchmarks/correction_cost.py [--families doorway,clutter_aisle,slalom,corridor_turn,barn]
+    .venv/bin/python benchmarks/correction_cost.py [--families doorway,clutter_aisle,slalom,corridor_turn,barn,map]
         [--methods hyperelliptic,baseline,adaptive] [--scenes 4] [--out benchmarks/results/correction_cost.json]
 """
 from __future__ import annotations
@@ -37,12 +37,26 @@ ROOT = Path(__file__).resolve().parents[1]
 DEV_SEED_OFFSET = 1000
 
 
+def _median_fit(X: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """Least absolute deviations (iteratively reweighted least squares): the conditional median, so the
+    wall-time spikes of a loaded machine (preemption) do not pull the model up."""
+    w = np.ones(len(y))
+    c = np.zeros(X.shape[1])
+    for _ in range(50):
+        sw = np.sqrt(w)
+        c, *_ = np.linalg.lstsq(X * sw[:, None], y * sw, rcond=None)
+        w = 1.0 / np.maximum(np.abs(y - X @ c), 1e-6)
+    return c
+
+
 def _nonnegative_fit(X: np.ndarray, y: np.ndarray) -> np.ndarray:
-    """Least squares with every coefficient >= 0: a negative one is dropped (0) and the rest refitted."""
+    """The median fit with every coefficient >= 0: a negative one is dropped (0) and the rest refitted."""
     keep = list(range(X.shape[1]))
     coef = np.zeros(X.shape[1])
     while keep:
-        c, *_ = np.linalg.lstsq(X[:, keep], y, rcond=None)
+        # Columns that are all zero (no attempts outside adaptive) carry no information: 0.
+        keep = [k for k in keep if np.any(X[:, k] != 0.0)]
+        c = _median_fit(X[:, keep], y)
         if np.all(c >= 0.0):
             coef[keep] = c
             return coef
@@ -161,7 +175,7 @@ def markdown(result: Dict) -> str:
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--families", default="doorway,clutter_aisle,slalom,corridor_turn,barn")
+    ap.add_argument("--families", default="doorway,clutter_aisle,slalom,corridor_turn,barn,map")
     ap.add_argument("--methods", default="hyperelliptic,baseline,adaptive")
     ap.add_argument("--scenes", type=int, default=4)
     ap.add_argument("--out", default=str(ROOT / "benchmarks" / "results" / "correction_cost.json"))

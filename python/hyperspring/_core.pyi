@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AdaptiveAttempt', 'AdaptiveCandidate', 'AdaptiveSettings', 'BoxObstacle', 'CertificateResult', 'CertificateSettings', 'Circle', 'ControllerSettings', 'ConvexPolygon', 'DifferentialDriveSpec', 'EventKind', 'FaultKind', 'FaultSpec', 'FeasibilityResult', 'FormationCertificateResult', 'FormationControl', 'GlobalReplanSettings', 'HeadingRule', 'HyperellipticPotential', 'IterationOrder', 'LaserScan', 'LaserSettings', 'LocalizationModel', 'LocalizationSettings', 'MAX_MAP_PIXELS', 'MapFileNotFoundError', 'NetRepulsion', 'NoPathError', 'Normalization', 'ObjectSpec', 'ObstacleModel', 'ObstacleSet', 'Obstacles', 'OccupancyGrid', 'OdometryDrift', 'OptimizerResult', 'OptimizerSettings', 'PlannerResult', 'PlannerSettings', 'PotentialParams', 'PreplannedPath', 'ProfileFile', 'ReplanRecord', 'RobotSpec', 'SafetyMode', 'SafetyRecord', 'SafetySettings', 'ScenarioError', 'ScenarioFile', 'Scene', 'Se2PlanResult', 'Se2PlannerSettings', 'Se2System', 'SimulationEvent', 'SimulationResult', 'SimulationSettings', 'SimulationState', 'Simulator', 'SpringPathOptimizer', 'Workspace', 'add_walls', 'arc_length', 'boundary_points', 'certify_formation', 'certify_path', 'declared_classes', 'feasibility_settings', 'feasibility_witness', 'fields', 'grid_from_ros_data', 'inflate', 'load_profile_file', 'load_ros_map', 'load_scenario_file', 'make_box', 'map_image_path', 'map_image_to_grid', 'map_metadata', 'map_pixel_values', 'merge_occupied_boxes', 'merge_occupied_cells', 'obstacle_model_names', 'occupied_boundary_points', 'optimize_batch', 'parse_profile_text', 'parse_scenario_text', 'path_headings', 'plan_path', 'plan_se2', 'polygon_signed_distance', 'rasterize', 'rasterize_obstacles', 'read_pgm', 'rectangle_circle_clearance', 'rectangle_point_clearance', 'rectangle_polygon_clearance', 'resample_polyline', 'run_batch', 'scenario_with_profile', 'se2_path_clearance', 'se2_planner_available', 'se2_settings_for', 'se2_system_clearance', 'se2_system_for', 'segment_free', 'simulate', 'to_obstacles', 'unwrap_angles']
+__all__: list[str] = ['AdaptiveAttempt', 'AdaptiveCandidate', 'AdaptiveSettings', 'BoxObstacle', 'CertificateResult', 'CertificateSettings', 'Circle', 'ControllerSettings', 'ConvexPolygon', 'DifferentialDriveSpec', 'EventKind', 'FaultKind', 'FaultSpec', 'FeasibilityResult', 'FormationCertificateResult', 'FormationControl', 'GlobalReplanSettings', 'HeadingRule', 'HyperellipticPotential', 'IterationOrder', 'LaserScan', 'LaserSettings', 'LatencyModel', 'LocalizationModel', 'LocalizationSettings', 'MAX_MAP_PIXELS', 'MapFileNotFoundError', 'NetRepulsion', 'NoPathError', 'Normalization', 'ObjectSpec', 'ObstacleModel', 'ObstacleSet', 'Obstacles', 'OccupancyGrid', 'OdometryDrift', 'OptimizerResult', 'OptimizerSettings', 'PlannerResult', 'PlannerSettings', 'PotentialParams', 'PreplannedPath', 'ProfileFile', 'ReplanRecord', 'RobotSpec', 'SafetyMode', 'SafetyRecord', 'SafetySettings', 'ScenarioError', 'ScenarioFile', 'Scene', 'Se2PlanResult', 'Se2PlannerSettings', 'Se2System', 'SimulationEvent', 'SimulationResult', 'SimulationSettings', 'SimulationState', 'Simulator', 'SpringPathOptimizer', 'Workspace', 'add_walls', 'arc_length', 'boundary_points', 'certify_formation', 'certify_path', 'declared_classes', 'feasibility_settings', 'feasibility_witness', 'fields', 'grid_from_ros_data', 'inflate', 'load_profile_file', 'load_ros_map', 'load_scenario_file', 'make_box', 'map_image_path', 'map_image_to_grid', 'map_metadata', 'map_pixel_values', 'merge_occupied_boxes', 'merge_occupied_cells', 'obstacle_model_names', 'occupied_boundary_points', 'optimize_batch', 'parse_profile_text', 'parse_scenario_text', 'path_headings', 'plan_path', 'plan_se2', 'polygon_signed_distance', 'rasterize', 'rasterize_obstacles', 'read_pgm', 'rectangle_circle_clearance', 'rectangle_point_clearance', 'rectangle_polygon_clearance', 'resample_polyline', 'run_batch', 'scenario_with_profile', 'se2_path_clearance', 'se2_planner_available', 'se2_settings_for', 'se2_system_clearance', 'se2_system_for', 'segment_free', 'sensed_points_along', 'simulate', 'to_obstacles', 'unwrap_angles']
 class Normalization:
     """
     How the summed push of the obstacle points is normalised.
@@ -1924,6 +1924,56 @@ class FormationControl:
     @property
     def value(self) -> int:
         ...
+class LatencyModel:
+    """
+    What a path correction costs in simulated time (docs/simulator.md).
+    
+    Members:
+    
+      none : a correction applies at once, in the control step it started
+    
+      modelled : the cost model (latency_* coefficients): deterministic
+    
+      measured : the correction's own wall time (not reproducible)
+    """
+    __members__: typing.ClassVar[dict[str, LatencyModel]]
+    measured: typing.ClassVar[LatencyModel]
+    modelled: typing.ClassVar[LatencyModel]
+    none: typing.ClassVar[LatencyModel]
+    @typing.overload
+    def __eq__(self, other: LatencyModel) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: LatencyModel) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
 class LocalizationSettings:
     """
     Odometry drift (random walk, std sigma*sqrt(distance); zero: exact) and map correction.
@@ -2099,6 +2149,54 @@ class ControllerSettings:
         """
     @kp.setter
     def kp(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def latency(self) -> LatencyModel:
+        """
+        what a correction costs in simulated time
+        """
+    @latency.setter
+    def latency(self, arg0: LatencyModel) -> None:
+        ...
+    @property
+    def latency_base(self) -> float:
+        """
+        modelled cost of every replan [s], >= 0
+        """
+    @latency_base.setter
+    def latency_base(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def latency_global_base(self) -> float:
+        """
+        modelled cost of every global SE(2) replan [s], >= 0
+        """
+    @latency_global_base.setter
+    def latency_global_base(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def latency_per_attempt(self) -> float:
+        """
+        modelled cost per optimiser attempt (adaptive) [s], >= 0
+        """
+    @latency_per_attempt.setter
+    def latency_per_attempt(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def latency_per_planner_iteration(self) -> float:
+        """
+        modelled cost per SE(2) planner iteration [s], >= 0
+        """
+    @latency_per_planner_iteration.setter
+    def latency_per_planner_iteration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def latency_per_work(self) -> float:
+        """
+        modelled cost per sweep x pose x obstacle point [s], >= 0
+        """
+    @latency_per_work.setter
+    def latency_per_work(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def lookahead(self) -> float:
@@ -2789,6 +2887,21 @@ class ReplanRecord:
         points with a push on the final path
         """
     @property
+    def applied_time(self) -> float:
+        """
+        when its path took over from the previous one [s]
+        """
+    @property
+    def attempts(self) -> int:
+        """
+        optimiser attempts (adaptive)
+        """
+    @property
+    def cost(self) -> float:
+        """
+        simulated time the correction was charged (controller.latency) [s]
+        """
+    @property
     def global_plan(self) -> bool:
         """
         this replan planned the remaining way globally in SE(2)
@@ -2797,6 +2910,11 @@ class ReplanRecord:
     def obstacle_points(self) -> int:
         """
         scan points given to the optimiser
+        """
+    @property
+    def planner_iterations(self) -> int:
+        """
+        SE(2) planner iterations of its global replans
         """
     @property
     def stop_parameter(self) -> float:
@@ -2827,6 +2945,11 @@ class ReplanRecord:
     def wall_time(self) -> float:
         """
         optimiser wall time [s]
+        """
+    @property
+    def work(self) -> float:
+        """
+        sum of sweeps x poses x obstacle points over its optimiser calls
         """
 class SafetyRecord:
     """
@@ -4387,6 +4510,10 @@ def se2_system_for(scene: Scene) -> Se2System:
 def segment_free(grid: OccupancyGrid, a: numpy.typing.ArrayLike, b: numpy.typing.ArrayLike, unknown_is_occupied: bool = True) -> bool:
     """
     True when every cell the segment a -> b [m] passes through (supercover) is in bounds and not blocked.
+    """
+def sensed_points_along(scene: Scene, object_poses: typing.Any, seed: typing.SupportsInt | typing.SupportsIndex, spacing: typing.SupportsFloat | typing.SupportsIndex = 0.02) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+    """
+    (M, 2) returns [m] of laser scans of both robots (robot 1 first) at each object pose (N, 3), cast like the simulator's lasers (true obstacles and walls, occlusion, range limit, the scene's laser noise and dropouts drawn from seed), thinned to one per spacing x spacing cell [m] (0: all).
     """
 def simulate(scene: Scene, callback: collections.abc.Callable[[SimulationState], typing.Any] | None = None) -> SimulationResult:
     """

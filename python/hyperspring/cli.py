@@ -85,14 +85,6 @@ def _positive(text: str) -> float:
     return value
 
 
-def _seed(text: str) -> int:
-    """--scan-seed: an integer in [0, 2**64)."""
-    value = int(text)
-    if not 0 <= value < 2 ** 64:
-        raise ValueError(text)
-    return value
-
-
 def _dpi(text: str) -> int:
     """--dpi: an integer in [20, 1200]."""
     value = int(text)
@@ -154,6 +146,15 @@ def _output_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--gif-size", type=int, default=GIF_SIZE, metavar="PX",
                    help=f"width and height of the GIF in pixels (default {GIF_SIZE}; --quick: {GIF_SIZE_QUICK})")
     _figure_options(p)
+
+
+def _sensing_options(o: argparse.ArgumentParser) -> None:
+    """``optimize``'s --sensing and --scan-seed."""
+    o.add_argument("--sensing", choices=SENSING_CHOICES, default="truth",
+                   help="obstacle points from the true boundaries (truth, default) or from simulated laser scans "
+                   "along the preplanned path (scans)")
+    o.add_argument("--scan-seed", type=_seed, default=None, metavar="N",
+                   help="seed of the scans' noise and dropouts (default: the scenario's seed)")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -222,11 +223,7 @@ def build_parser() -> argparse.ArgumentParser:
     o.add_argument("--method", choices=[m for m in METHODS if m != "se2_replan"], default=None, help="obstacle model")
     o.add_argument("--spacing", type=_positive, default=0.02, metavar="M",
                    help="spacing of the sampled boundary points [m] (default 0.02)")
-    o.add_argument("--sensing", choices=SENSING_CHOICES, default="truth",
-                   help="obstacle points from the true boundaries (truth, default) or from simulated laser scans "
-                   "along the preplanned path (scans)")
-    o.add_argument("--scan-seed", type=_seed, default=None, metavar="N",
-                   help="seed of the scans' noise and dropouts (default: the scenario's seed)")
+    _sensing_options(o)
     o.add_argument("--out", metavar="DIR", default=None, help="output folder (default: out/<name>-optimize-<method>)")
     ros_cli.add_optimize_args(o)
     _figure_options(o)
