@@ -12,7 +12,7 @@ modelled cost per correction and the median real-time factors, to benchmarks/res
 and a Markdown table beside it.
 
     .venv/bin/python benchmarks/correction_cost.py [--families doorway,clutter_aisle,slalom,corridor_turn,barn,map]
-        [--methods hyperelliptic,baseline,adaptive] [--scenes 4] [--out benchmarks/results/correction_cost.json]
+        [--methods hyperelliptic,baseline,adaptive,se2_replan] [--scenes 4] [--out benchmarks/results/correction_cost.json]
 """
 from __future__ import annotations
 
@@ -176,7 +176,7 @@ def markdown(result: Dict) -> str:
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--families", default="doorway,clutter_aisle,slalom,corridor_turn,barn,map")
-    ap.add_argument("--methods", default="hyperelliptic,baseline,adaptive")
+    ap.add_argument("--methods", default="hyperelliptic,baseline,adaptive,se2_replan")
     ap.add_argument("--scenes", type=int, default=4)
     ap.add_argument("--out", default=str(ROOT / "benchmarks" / "results" / "correction_cost.json"))
     a = ap.parse_args()

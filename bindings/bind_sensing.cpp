@@ -70,7 +70,7 @@ len(ranges) = (angle_max - angle_min) / angle_increment + 1. Bad values raise Va
 
   m.def(
       "sensed_points_along",
-      [](const Scene& scene, py::handle poses, std::uint64_t seed, double spacing) {
+      [](const Scene& scene, ArrayLike poses, std::uint64_t seed, double spacing) {
         const CArray a = to_array(poses, "object_poses");
         if (a.ndim() != 2 || a.shape(1) != 3) throw py::value_error("object_poses must be an (N, 3) array, got " + shape_string(a));
         const PoseMatrix p = Eigen::Map<const PoseMatrix>(a.data(), a.shape(0), 3);

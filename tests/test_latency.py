@@ -101,3 +101,19 @@ def test_ideal_and_realistic_give_different_chunk_settings(tmp_path):
     harness._write_chunk(tmp_path, [0], rows, ideal)
     with pytest.raises(ValueError, match="other settings: sensing 'ideal'"):
         harness._done_scenes(tmp_path, real)
+
+
+def test_a_replan_that_keeps_the_path_leaves_the_robots_where_they_are():
+    # se2_replan replans only when the way is blocked; its other replans keep the tracked path, and with
+    # latency charged that must not pull the carrot back to the path's start (the run still reaches).
+    sc = load_scenario(ROOT / "scenarios" / "doorway.yaml").with_overrides(quick=True)
+    runs = {}
+    for latency in ("modelled", "none"):
+        scene = sc.scene("se2_replan")
+        c = scene.controller
+        c.latency = getattr(_core.LatencyModel, latency)
+        scene.controller = c
+        runs[latency] = hs.Simulator(scene).run()
+    assert runs["none"].outcome == "reached"
+    assert runs["modelled"].outcome == "reached"
+    assert runs["modelled"].time < runs["none"].time + 5.0

@@ -4511,7 +4511,7 @@ def segment_free(grid: OccupancyGrid, a: numpy.typing.ArrayLike, b: numpy.typing
     """
     True when every cell the segment a -> b [m] passes through (supercover) is in bounds and not blocked.
     """
-def sensed_points_along(scene: Scene, object_poses: typing.Any, seed: typing.SupportsInt | typing.SupportsIndex, spacing: typing.SupportsFloat | typing.SupportsIndex = 0.02) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+def sensed_points_along(scene: Scene, object_poses: numpy.typing.ArrayLike, seed: typing.SupportsInt | typing.SupportsIndex, spacing: typing.SupportsFloat | typing.SupportsIndex = 0.02) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
     """
     (M, 2) returns [m] of laser scans of both robots (robot 1 first) at each object pose (N, 3), cast like the simulator's lasers (true obstacles and walls, occlusion, range limit, the scene's laser noise and dropouts drawn from seed), thinned to one per spacing x spacing cell [m] (0: all).
     """

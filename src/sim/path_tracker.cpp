@@ -28,6 +28,7 @@ void PathTracker::set_path(const PoseMatrix& poses, const RowMatrixX2d& P, const
   sigma_ = 0.0;
   holding_ = false;
   speed_fraction_ = 1.0;
+  ++path_version_;
 }
 
 double PathTracker::arc_to(double s) const {

@@ -22,6 +22,8 @@ class PathTracker {
 
   /// Tracks a new path from its start (σ = 0), at full speed to its end. `pre_index`: each point's preplanned index.
   void set_path(const PoseMatrix& poses, const RowMatrixX2d& P, const RowMatrixX2d& Q, const VectorXd& pre_index);
+  /// Counts set_path calls: tells whether a copy of the tracker was given a new path since.
+  long path_version() const { return path_version_; }
   /// Puts the carrot at path parameter `s` (clamped to the path): where a late correction takes over.
   void resume_at(double s) { sigma_ = std::clamp(s, 0.0, static_cast<double>(std::max<Eigen::Index>(poses_.rows() - 1, 0))); }
   /// Until the next set_path: the carrot moves at `speed_fraction` × cruise_speed and stops
@@ -74,6 +76,7 @@ class PathTracker {
   double limit_ = 0.0;       // the carrot's last parameter under the hold
   double unclear_ = 0.0;     // the hold's unclear parameter, clamped to the path
   double speed_fraction_ = 1.0;
+  long path_version_ = 0;
 };
 
 }  // namespace hyperspring::detail

@@ -365,11 +365,14 @@ void CorrectionLatency::start(Replanner& replanner, double time, const std::arra
 void CorrectionLatency::apply_if_due(double time, const Vector2d& robot1_believed, PathTracker& tracker,
                                      Recorder& recorder) {
   if (!pending_ || time < due_ - 1e-12) return;
-  // The new path starts at robot 1's believed pose of the start: look along it as far as the robot moved.
-  const double reach = (robot1_believed - from_).norm() + controller_.lookahead;
-  const double s = Replanner::anchor(*pending_, robot1_believed, reach);
-  tracker = *pending_;
-  tracker.resume_at(s);
+  // A replan that kept the path (se2_replan with the way clear) leaves the tracker as it is now.
+  if (pending_->path_version() != tracker.path_version()) {
+    // The new path starts at robot 1's believed pose of the start: look along it as far as the robot moved.
+    const double reach = (robot1_believed - from_).norm() + controller_.lookahead;
+    const double s = Replanner::anchor(*pending_, robot1_believed, reach);
+    tracker = *pending_;
+    tracker.resume_at(s);
+  }
   recorder.summary().replans_log.back().applied_time = time;
   pending_.reset();
 }
