@@ -70,7 +70,7 @@ def test_latency_none_is_the_default_and_a_bad_coefficient_is_named():
 
 def test_calibrated_coefficients_are_the_committed_fit():
     fit = json.loads((ROOT / "benchmarks" / "results" / "correction_cost.json").read_text())["fit"]
-    for method in ("hyperelliptic", "baseline", "adaptive"):
+    for method in ("hyperelliptic", "baseline", "adaptive", "se2_replan"):
         assert LATENCY_COEFFICIENTS[method] == fit[method], method
     assert GLOBAL_COEFFICIENTS == {k: fit["global"][k] for k in GLOBAL_COEFFICIENTS}
     scene = _doorway_scene("modelled")

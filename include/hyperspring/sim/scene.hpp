@@ -174,11 +174,11 @@ struct ControllerSettings {
   /// (over the optimiser's attempts) + latency_per_attempt · attempts, plus for each global SE(2)
   /// replan latency_global_base + latency_per_planner_iteration · planner iterations. Each ≥ 0.
   /// Defaults: hyperelliptic's fit (benchmarks/results/correction_cost.json).
-  double latency_base = 5e-4;
-  double latency_per_work = 2e-9;
+  double latency_base = 0.000533;
+  double latency_per_work = 1.66e-09;
   double latency_per_attempt = 0.0;
-  double latency_global_base = 5e-3;
-  double latency_per_planner_iteration = 2e-5;
+  double latency_global_base = 0.0293;
+  double latency_per_planner_iteration = 0.000244;
 };
 
 /// Physics rate, termination, drop thresholds.

@@ -35,14 +35,15 @@ REALISTIC_KEYS: Dict[tuple, Any] = {
 #: points) + per_attempt * attempts, plus global_base + per_planner_iteration * iterations per
 #: global SE(2) replan. tests/test_latency.py checks that they match the committed fit.
 LATENCY_COEFFICIENTS: Dict[str, Dict[str, float]] = {
-    "hyperelliptic": {"latency_base": 5e-4, "latency_per_work": 2e-9, "latency_per_attempt": 0.0},
-    "baseline": {"latency_base": 5e-4, "latency_per_work": 2e-9, "latency_per_attempt": 0.0},
-    "adaptive": {"latency_base": 5e-4, "latency_per_work": 2e-9, "latency_per_attempt": 0.0},
+    "hyperelliptic": {"latency_base": 0.000533, "latency_per_work": 1.66e-09, "latency_per_attempt": 0.0},
+    "baseline": {"latency_base": 0.000708, "latency_per_work": 9.69e-10, "latency_per_attempt": 0.0},
+    "adaptive": {"latency_base": 0.000552, "latency_per_work": 7.66e-08, "latency_per_attempt": 0.0},
+    "se2_replan": {"latency_base": 0.00144, "latency_per_work": 0.0, "latency_per_attempt": 0.0},
     "none": {"latency_base": 0.0, "latency_per_work": 0.0, "latency_per_attempt": 0.0},
-    "se2_replan": {"latency_base": 5e-4, "latency_per_work": 0.0, "latency_per_attempt": 0.0},
 }
 #: the global SE(2) replan's coefficients (the same planner for every method)
-GLOBAL_COEFFICIENTS: Dict[str, float] = {"latency_global_base": 5e-3, "latency_per_planner_iteration": 2e-5}
+GLOBAL_COEFFICIENTS: Dict[str, float] = {"latency_global_base": 0.0293,
+                                         "latency_per_planner_iteration": 0.000244}
 
 
 def check_sensing(sensing: str) -> str:
