@@ -57,3 +57,23 @@ def test_sensed_points_bad_input_is_named():
         _core.sensed_points_along(sc.scene(), np.zeros((2, 3)), 0, -1.0)
     with pytest.raises(ValueError, match="sensing"):
         optimize_scenario(sc, "hyperelliptic", sensing="lidar")
+
+
+def test_optimize_command_with_scanned_points(tmp_path, capsys):
+    import json
+    from pathlib import Path
+
+    from hyperspring import cli
+
+    scenario = str(Path(__file__).resolve().parents[1] / "scenarios" / "doorway.yaml")
+    rc = cli.main(["optimize", scenario, "--sensing", "scans", "--scan-seed", "7", "--out", str(tmp_path / "s")])
+    assert rc in (0, 1)  # 1: the optimised path collides (the exit code of `optimize`)
+    rep = json.loads((tmp_path / "s" / "certificate.json").read_text())
+    assert rep["sensing"] == "scans" and rep["obstacle_points"] > 0
+    import subprocess
+    import sys
+
+    for bad in (["--sensing", "lidar"], ["--scan-seed", "-1"]):
+        p = subprocess.run([sys.executable, "-m", "hyperspring", "optimize", scenario, *bad, "--out", str(tmp_path / "x")],
+                           capture_output=True, text=True)
+        assert p.returncode == 2 and bad[0] in p.stderr and "Traceback" not in p.stderr

@@ -82,9 +82,11 @@ def latency_coefficients(method: str) -> Dict[str, float]:
 
 def apply_latency_coefficients(scene, method: str) -> None:
     """Sets the method's calibrated coefficients on a ``Scene`` whose ``controller.latency`` is modelled
-    (a scene with latency none or measured is left as it is)."""
+    (a scene with latency none or measured is left as it is). A method the benchmark has not
+    calibrated (a registered plug-in) keeps the scene's own coefficients (the C++ defaults are
+    hyperelliptic's fit)."""
     c = scene.controller
-    if str(getattr(c.latency, "name", c.latency)) != "modelled":
+    if str(getattr(c.latency, "name", c.latency)) != "modelled" or method not in LATENCY_COEFFICIENTS:
         return
     for key, value in latency_coefficients(method).items():
         setattr(c, key, value)
