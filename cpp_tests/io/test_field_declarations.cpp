@@ -95,6 +95,7 @@ TEST(FieldDeclarations, SceneSectionsReadEveryDeclaredKey) {
   hs::fields::for_each_field<hs::ControllerSettings>([&](const auto& f) {
     if (std::string(f.name) == "formation") keys += "formation: relative, ";
     else if (std::string(f.name) == "warm_start") keys += "warm_start: false, ";
+    else if (std::string(f.name) == "latency") keys += "latency: modelled, ";
     else keys += std::string(f.name) + ": 2.0, ";
   });
   const std::string base = "format: hyperspring-scenario/1\nname: s\nobstacles: {}\nstart: [0, 0]\ngoal: [5, 0]\nrobots: {max_speed: 3.0}\nlocalization: {correction_rate: 1.0}\n";
@@ -103,6 +104,8 @@ TEST(FieldDeclarations, SceneSectionsReadEveryDeclaredKey) {
   EXPECT_EQ(sc.scene.controller.compliance, 2.0);
   EXPECT_EQ(sc.scene.controller.formation, hs::FormationControl::relative);
   EXPECT_FALSE(sc.scene.controller.warm_start);
+  EXPECT_EQ(sc.scene.controller.latency, hs::LatencyModel::modelled);
+  EXPECT_EQ(sc.scene.controller.latency_base, 2.0);
   EXPECT_THROW_MESSAGE(io::parse_scenario(base + "controller: {kpp: 1}\n", "s.yaml"), io::ScenarioError,
                        "s.yaml: controller.kpp: unknown key (did you mean 'kp'?)");
 }
