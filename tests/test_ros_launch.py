@@ -11,6 +11,7 @@ import pytest
 from ros_helpers import needs_ros2
 
 from hyperspring.ros import live
+from hyperspring.ros.recorder import LIVE_TOPICS
 from hyperspring.runs import run_scenario
 from hyperspring.scenario import load_scenario
 from hyperspring.shipped import resolve
@@ -43,16 +44,23 @@ def test_launch_matches_the_in_process_run_and_records_a_bag(tmp_path):
         reader = make_reader(f)
         summary = reader.get_summary()
         channels = {c.topic: c for c in summary.channels.values()}
-        counts = {channels_by_id.topic: n for channels_by_id, n in
-                  ((summary.channels[cid], n) for cid, n in summary.statistics.channel_message_counts.items())}
+        counts = {summary.channels[cid].topic: n for cid, n in summary.statistics.channel_message_counts.items()}
         clock = [m.log_time for _, _, m in reader.iter_messages(topics=["/clock"], log_time_order=False)]
-    # Every live topic is a channel of the bag with its QoS metadata.
-    for topic in ("/clock", "/map", "/robot1/scan", "/robot2/scan", "/robot1/odom", "/robot1/cmd_vel",
-                  "/object/plan", "/robot1/plan", "/hyperspring/markers", "/diagnostics", "/sim/truth"):
-        assert topic in channels, (topic, sorted(channels))
+    # Every live topic is a channel of the bag with its QoS metadata, and holds messages.
+    assert set(channels) == set(LIVE_TOPICS), sorted(channels)
     assert "durability: 1" in channels["/map"].metadata["offered_qos_profiles"]       # transient local
     assert "reliability: 2" in channels["/robot1/scan"].metadata["offered_qos_profiles"]  # best effort
-    # What it recorded is on simulated time from 2026 (not 1970), running forward. Not asserted: that
-    # messages are in the bag. The launch's recorder can miss part of a run or all of it (docs/ros.md,
-    # "Known limits"); the outcome and metrics above come from the simulator node.
-    assert clock == sorted(clock) and all(t >= live.SIM_EPOCH * 1_000_000_000 for t in clock), counts
+    assert counts.get("/map") == 1, counts  # the latched map
+    assert all(counts.get(t, 0) > 0 for t in LIVE_TOPICS), counts
+    # Everything the simulator published is in the bag (the recorder was matched before its first
+    # message and drained after its last): the simulator's log states what it published.
+    published = json.loads(next(line for line in logs.splitlines() if line.startswith("sim: published "))[15:])
+    for topic, n in published.items():
+        if "scan" not in topic:  # best effort: not resent when lost
+            assert counts.get(topic) == n, (topic, counts.get(topic), n)
+    # /clock on simulated time from 2026 (not 1970), running forward, covers the run tick by tick.
+    epoch = live.SIM_EPOCH * 1_000_000_000
+    assert clock == sorted(clock) and clock[0] == epoch, clock[:3]
+    assert abs((clock[-1] - epoch) * 1e-9 - met["time"]) < 1e-6, (clock[-1], met["time"])
+    dt = 1.0 / float(sc.controller["control_rate"])
+    assert len(set(clock)) == round(met["time"] / dt) + 1, (len(set(clock)), met["time"])

@@ -74,10 +74,20 @@ def add_commands(sub: Any) -> None:
     sm.add_argument("--step-timeout", type=_seconds, default=2.0, metavar="S",
                     help="lockstep: wait at most S wall seconds per period for commands and plans")
     sm.add_argument("--free-running", action="store_true", help="do not wait for commands and plans")
+    sm.add_argument("--wait-recorder", action="store_true",
+                    help="before the first period, wait for `hyperspring ros record` to be matched to every topic")
     ct = rs.add_parser("controller", help="path tracking and formation control to cmd_vel")
     _common(ct, method=False)
     ct.add_argument("--duration", type=_seconds, default=3600.0, metavar="S", help="stop after S wall seconds")
+    ct.add_argument("--lockstep", action="store_true", help="with `ros sim` in lockstep: answer a scan period's "
+                    "odometry once that period's plan arrived (as the in-process simulator replans, then tracks)")
     _ros_args(ct)
+    rc = rs.add_parser("record", help="record every topic of a launch to an MCAP bag (stops on SIGINT, then drains)")
+    rc.add_argument("bag", metavar="FILE.mcap", help="the bag to write (atomically: a temporary file renamed)")
+    rc.add_argument("--domain-id", type=_domain, default=None, metavar="N",
+                    help="ROS_DOMAIN_ID (default: the environment's, else one derived from the process id)")
+    rc.add_argument("--duration", type=_seconds, default=3600.0, metavar="S", help="stop after S wall seconds")
+    rc.add_argument("--counts", metavar="FILE.json", default=None, help="write the message count per topic")
     la = rs.add_parser("launch", help="planner + sim + controller as three processes, recorded to a bag")
     _common(la)
     la.add_argument("--out", metavar="DIR", default=None, help="output folder (default out/<name>-<method>-ros)")
@@ -124,7 +134,8 @@ def _sim(args: argparse.Namespace) -> int:
     sc = _scenario(args)
     try:
         st = run_sim(sc, _method(args, sc, sc.method), result_path=args.result, domain_id=args.domain_id,
-                     duration=args.duration, step_timeout=args.step_timeout, lockstep=not args.free_running)
+                     duration=args.duration, step_timeout=args.step_timeout, lockstep=not args.free_running,
+                     wait_recorder=args.wait_recorder)
     except RuntimeError as e:
         print(f"hyperspring ros sim: error: {e}", file=sys.stderr)
         return 1
@@ -136,8 +147,16 @@ def _sim(args: argparse.Namespace) -> int:
 def _controller(args: argparse.Namespace) -> int:
     from .controller_node import run_controller
 
-    n = run_controller(_scenario(args), domain_id=args.domain_id, duration=args.duration, ros_args=args.ros_args)
+    n = run_controller(_scenario(args), domain_id=args.domain_id, duration=args.duration, ros_args=args.ros_args,
+                       lockstep=args.lockstep)
     print(f"hyperspring ros controller: {n} command pairs sent", file=sys.stderr)
+    return 0
+
+
+def _record(args: argparse.Namespace) -> int:
+    from .recorder import run_recorder
+
+    run_recorder(args.bag, domain_id=args.domain_id, duration=args.duration, counts_path=args.counts)
     return 0
 
 
@@ -182,7 +201,7 @@ def _params(args: argparse.Namespace) -> int:
 
 
 _NODES: Dict[str, Callable[[argparse.Namespace], int]] = {
-    "planner": _planner, "sim": _sim, "controller": _controller, "launch": _launch, "params": _params}
+    "planner": _planner, "sim": _sim, "controller": _controller, "record": _record, "launch": _launch, "params": _params}
 
 
 def _ros(args: argparse.Namespace) -> int:

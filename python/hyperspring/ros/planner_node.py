@@ -287,6 +287,9 @@ class _Node:
         self.scan_msgs: List[Optional[Any]] = [None, None]
         self.stamp: Optional[Any] = None  # the newest scan's stamp: the plans carry it
         self.history: List[Dict[Any, np.ndarray]] = [{}, {}]
+        self.done: Optional[Tuple[int, int]] = None  # the stamp of the scans of the last correction
+        self.sent: List[Tuple[Any, Any]] = []        # what it published: (publisher, message)
+        self.waiting: Optional[List[Any]] = None     # both robots' scans, until their poses are in
 
     def _on_set(self, changes: List[Any]) -> Any:
         from rcl_interfaces.msg import SetParametersResult
@@ -303,19 +306,38 @@ class _Node:
     def _on_scan(self, i: int, msg: Any) -> None:
         self.scan_msgs[i] = msg
         self.core.scan_wall = time.monotonic()
-        msgs = [m for m in self.scan_msgs if m is not None]
-        if len(msgs) == 2:  # a new scan of each robot: correct
-            for r, m in enumerate(msgs):
-                pose = self.pose_at(r, m.header.stamp)
-                if pose is not None:
-                    self.core.scans[r] = live.scan_points(m, pose)
-            self.stamp = msg.header.stamp
-            self.scan_msgs = [None, None]
-            self._tick()
+        if all(m is not None for m in self.scan_msgs):  # a new scan of each robot: correct
+            force = self.waiting is not None  # newer scans while still waiting for poses: use the newest poses
+            self.waiting, self.scan_msgs = list(self.scan_msgs), [None, None]
+            self._try_correct(force)
 
-    def pose_at(self, i: int, t: Any) -> Optional[np.ndarray]:
-        """Robot i's pose at stamp t (the odometry of that stamp, else the newest)."""
-        return self.history[i].get((int(t.sec), int(t.nanosec)), self.core.robot[i])
+    @staticmethod
+    def _key(t: Any) -> Tuple[int, int]:
+        return int(t.sec), int(t.nanosec)
+
+    def _try_correct(self, force: bool = False) -> None:
+        """Corrects against the waiting scans once each robot's pose has caught up with its scan's
+        stamp (the odometry of that stamp when there is one: the simulator's poses of the scan)."""
+        msgs = self.waiting
+        if msgs is None:
+            return
+        keys = [self._key(m.header.stamp) for m in msgs]
+        if not force and any(not self.history[r] or max(self.history[r]) < keys[r] for r in (0, 1)):
+            return
+        self.waiting = None
+        if keys[0] == keys[1] == self.done:
+            for pub, out in self.sent:  # the same scans again (a repeated start state): the same answer
+                pub.publish(out)
+            return
+        newest = [self.core.robot[0], self.core.robot[1]]
+        for r, m in enumerate(msgs):
+            pose = self.history[r].get(keys[r], newest[r])
+            if pose is not None:
+                self.core.scans[r], self.core.robot[r] = live.scan_points(m, pose), pose
+        self.stamp = msgs[1].header.stamp
+        if self._tick():
+            self.done = keys[1]
+        self.core.robot = newest
 
     def _on_pose(self, i: int, msg: Any) -> None:
         if msg.header.frame_id.lstrip("/") != self.frame:
@@ -324,9 +346,10 @@ class _Node:
         pose = live.odometry_pose(msg)
         self.core.robot[i] = pose
         h = self.history[i]
-        h[(int(msg.header.stamp.sec), int(msg.header.stamp.nanosec))] = pose
+        h[self._key(msg.header.stamp)] = pose
         while len(h) > 50:
-            del h[next(iter(h))]
+            del h[min(h)]
+        self._try_correct()
 
     def _on_goal(self, msg: Any) -> None:
         grid = None
@@ -345,25 +368,28 @@ class _Node:
         except ValueError as e:
             self.node.get_logger().error(f"/plan ignored: {e}")
 
-    def _tick(self) -> None:
+    def _tick(self) -> bool:
+        """One correction, published; False when there was none."""
         if not self.core.ready():
-            return
+            return False
         try:
             out = self.core.correct()
         except ValueError as e:  # bad input (a path or scan the optimiser rejects): say so, keep serving
             self.node.get_logger().error(f"correction failed: {e}")
-            return
+            return False
         t = self.stamp if self.stamp is not None else self.node.get_clock().now().to_msg()
-        self.pub["/object/plan"].publish(live.path_message(out["object"], self.frame, t))
-        for key, topic in (("P", "/robot1/plan"), ("Q", "/robot2/plan")):
-            rows = np.column_stack([out[key], out["object"][:, 2]])
-            self.pub[topic].publish(live.path_message(rows, self.frame, t))
+        sent = [(self.pub[topic], live.path_message(np.column_stack([out[key], out["object"][:, 2]]), self.frame, t))
+                for key, topic in (("P", "/robot1/plan"), ("Q", "/robot2/plan"))]
+        sent.append((self.pub["/object/plan"], live.path_message(out["object"], self.frame, t)))
         fp = _footprint(self.core, self.frame, t)
         if fp is not None:
-            self.pub_footprint.publish(fp)
-        self.pub_markers.publish(_markers(self.core, out, self.frame, t))
-        self.pub_status.publish(_status(out, t))
+            sent.append((self.pub_footprint, fp))
+        sent += [(self.pub_markers, _markers(self.core, out, self.frame, t)), (self.pub_status, _status(out, t))]
+        for pub, m in sent:
+            pub.publish(m)
+        self.sent = sent
         self.plans += 1
+        return True
 
 
 def run_planner(sc: Scenario, method: str, *, params_file: Optional[str] = None, domain_id: Optional[int] = None,

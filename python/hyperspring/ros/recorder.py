@@ -3,14 +3,20 @@ installed interface packages, CDR messages as received, each channel's offered Q
 metadata, log times in simulated time from ``/clock``)."""
 from __future__ import annotations
 
+import json
+import math
 import os
+import signal
 import sys
+import threading
+import time
 from pathlib import Path
-from typing import Any, Dict, List, Set, Tuple
+from typing import Any, Dict, List, Optional, Set, Tuple
 
 from . import live
 
-__all__ = ["LIVE_TOPICS", "ros2msg_schema", "qos_metadata", "BagRecorder"]
+__all__ = ["LIVE_TOPICS", "READY_TOPIC", "RECORD_DEPTH", "ros2msg_schema", "qos_metadata", "record_qos", "BagRecorder",
+           "run_recorder"]
 
 #: every topic of a launch: name -> (ROS 2 type, QoS kind of live.qos)
 LIVE_TOPICS: Dict[str, Tuple[str, str]] = {
@@ -86,6 +92,21 @@ def qos_metadata(kind: str) -> str:
             "  avoid_ros_namespace_conventions: false\n")
 
 
+#: where the recorder says that every one of its subscriptions is matched (std_msgs/String, latched)
+READY_TOPIC = "/hyperspring/recorder_ready"
+#: history of each recording subscription: deep enough that a burst waits in the reader, not lost
+RECORD_DEPTH = 1000
+
+
+def record_qos(kind: str) -> Any:
+    """The recorder's QoS for a kind of topic: the publisher's reliability and durability (so a
+    reliable publisher resends what the recorder missed and a latched one hands over its sample),
+    keep last :data:`RECORD_DEPTH`."""
+    q = live.qos(kind)
+    q.depth = RECORD_DEPTH
+    return q
+
+
 class BagRecorder:
     """Subscribes to :data:`LIVE_TOPICS` (raw CDR) and writes them to an MCAP file (atomically)."""
 
@@ -101,8 +122,11 @@ class BagRecorder:
         self.writer.start(profile="ros2", library="hyperspring")
         self.channels: Dict[str, int] = {}
         self.counts: Dict[str, int] = {t: 0 for t in LIVE_TOPICS}
+        self.received = 0  # messages so far (all topics)
         self.clock_ns = live.SIM_EPOCH * 1_000_000_000
-        self.subs = []
+        self.lock = threading.Lock()
+        self.closed = False
+        self.subs: Dict[str, Any] = {}
         for topic, (ty, kind) in LIVE_TOPICS.items():
             pkg, _, name = ty.replace("/msg/", "/").partition("/")
             cls = getattr(import_module(f"{pkg}.msg"), name)
@@ -110,20 +134,93 @@ class BagRecorder:
             self.channels[topic] = self.writer.register_channel(
                 topic=topic, message_encoding="cdr", schema_id=schema,
                 metadata={"offered_qos_profiles": qos_metadata(kind)})
-            self.subs.append(node.create_subscription(cls, topic, lambda b, t=topic: self._on(t, b), live.qos(kind),
-                                                      raw=True))
+            self.subs[topic] = node.create_subscription(cls, topic, lambda b, t=topic: self._on(t, b),
+                                                        record_qos(kind), raw=True)
+
+    def unmatched(self) -> List[str]:
+        """The topics with no matched publisher yet."""
+        return [t for t, s in self.subs.items() if s.get_publisher_count() < 1]
 
     def _on(self, topic: str, data: bytes) -> None:
-        if topic == "/clock" and len(data) >= 12:  # CDR: 4-byte header, int32 sec, uint32 nanosec
-            sec = int.from_bytes(data[4:8], "little", signed=True)
-            self.clock_ns = max(self.clock_ns, sec * 1_000_000_000 + int.from_bytes(data[8:12], "little"))
-        self.writer.add_message(channel_id=self.channels[topic], log_time=self.clock_ns, data=bytes(data),
-                                publish_time=self.clock_ns, sequence=self.counts[topic])
-        self.counts[topic] += 1
+        with self.lock:
+            if self.closed:
+                return
+            if topic == "/clock" and len(data) >= 12:  # CDR: 4-byte header, int32 sec, uint32 nanosec
+                sec = int.from_bytes(data[4:8], "little", signed=True)
+                self.clock_ns = max(self.clock_ns, sec * 1_000_000_000 + int.from_bytes(data[8:12], "little"))
+            self.writer.add_message(channel_id=self.channels[topic], log_time=self.clock_ns, data=bytes(data),
+                                    publish_time=self.clock_ns, sequence=self.counts[topic])
+            self.counts[topic] += 1
+            self.received += 1
 
     def close(self) -> Dict[str, int]:
         """Finishes the file (renamed into place); returns the message count per topic."""
-        self.writer.finish()
-        self.file.close()
-        os.replace(self.tmp, self.path)
-        return dict(self.counts)
+        with self.lock:
+            self.closed = True
+            self.writer.finish()
+            self.file.close()
+            os.replace(self.tmp, self.path)
+            return dict(self.counts)
+
+
+def run_recorder(path: str, *, domain_id: Optional[int] = None, duration: float = 600.0,
+                 counts_path: Optional[str] = None, quiet: float = 0.5, drain: float = 5.0) -> Dict[str, int]:
+    """The recorder process (``hyperspring ros record``): records :data:`LIVE_TOPICS` to ``path``
+    until SIGINT / SIGTERM or ``duration`` wall seconds, then drains (keeps recording until no
+    message came for ``quiet`` s, at most ``drain`` s) and closes the bag.
+
+    Its executor spins in a thread of its own; once every subscription is matched to a
+    publisher it publishes a latched message on :data:`READY_TOPIC` (the simulator of a launch
+    waits for it before its first period). Returns the message count per topic (also written
+    as JSON to ``counts_path``, atomically, when given).
+    """
+    if not (duration > 0 and math.isfinite(duration)):
+        raise ValueError(f"--duration must be a finite number of seconds > 0, got {duration!r}")
+    if Path(path).suffix != ".mcap":
+        raise ValueError(f"the bag {path!r} must end in .mcap")
+    live.require_rclpy()
+    live.apply_discovery(domain_id)
+    import rclpy
+    from rclpy.executors import SingleThreadedExecutor
+    from rclpy.signals import SignalHandlerOptions
+    from std_msgs.msg import String
+
+    stop = threading.Event()
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, lambda *_: stop.set())
+    rclpy.init(args=[], signal_handler_options=SignalHandlerOptions.NO)
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    try:
+        node = rclpy.create_node("hyperspring_recorder")
+        rec = BagRecorder(node, path)
+        ready_pub = node.create_publisher(String, READY_TOPIC, live.qos("latched"))
+        executor = SingleThreadedExecutor()
+        executor.add_node(node)
+        spinner = threading.Thread(target=executor.spin, name="recorder-executor", daemon=True)
+        spinner.start()
+        end = time.monotonic() + duration
+        ready = False
+        while not stop.wait(0.02) and time.monotonic() < end:
+            if not ready and not rec.unmatched():
+                ready_pub.publish(String(data=f"recording {len(rec.subs)} topics"))
+                print(f"recorder: every topic matched, recording to {path}", file=sys.stderr, flush=True)
+                ready = True
+        last, quiet_since, drain_end = rec.received, time.monotonic(), time.monotonic() + drain
+        while time.monotonic() < drain_end and time.monotonic() - quiet_since < quiet:
+            time.sleep(0.05)
+            if rec.received != last:
+                last, quiet_since = rec.received, time.monotonic()
+        executor.shutdown(timeout_sec=2.0)
+        counts = rec.close()
+        if not ready:
+            print(f"recorder: never matched {', '.join(rec.unmatched())}", file=sys.stderr, flush=True)
+        node.destroy_node()
+    finally:
+        rclpy.try_shutdown()
+    if counts_path:
+        tmp = Path(counts_path).with_name(f".{Path(counts_path).name}.{os.getpid()}.tmp")
+        tmp.write_text(json.dumps(counts, indent=2))
+        os.replace(tmp, counts_path)
+    print(f"recorder: {sum(counts.values())} messages on {sum(1 for v in counts.values() if v)} topics",
+          file=sys.stderr, flush=True)
+    return counts

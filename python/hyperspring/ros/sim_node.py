@@ -11,10 +11,12 @@ wall-clock timeout, so the closed loop runs in simulated time at whatever speed 
 """
 from __future__ import annotations
 
+import json
 import math
+import sys
 import time
 from pathlib import Path
-from typing import Any, List, Optional
+from typing import Any, Dict, List, Optional
 
 import numpy as np
 
@@ -115,6 +117,29 @@ class _SimNode:
         for i in (0, 1):
             n.create_subscription(Twist, f"/robot{i + 1}/cmd_vel", lambda m, i=i: self._on_cmd(i, m), rel)
         n.create_subscription(Path, "/object/plan", self._on_plan, rel)
+        self.recorder_ready = False
+        self.published: Dict[str, int] = {}
+
+    def watch_recorder(self) -> None:
+        """Listens for the recorder's ready message (``hyperspring ros record``)."""
+        from std_msgs.msg import String
+
+        from .recorder import READY_TOPIC
+
+        def on_ready(_msg: Any) -> None:
+            self.recorder_ready = True
+
+        self.node.create_subscription(String, READY_TOPIC, on_ready, live.qos("latched"))
+
+    def publishers(self) -> Dict[str, Any]:
+        """Every publisher by topic."""
+        out = {"/clock": self.pub_clock, "/map": self.pub_map, "/sim/truth": self.pub_truth}
+        for i in (0, 1):
+            out[f"/robot{i + 1}/odom"], out[f"/robot{i + 1}/scan"] = self.pub_odom[i], self.pub_scan[i]
+        return out
+
+    def count(self, topic: str) -> None:
+        self.published[topic] = self.published.get(topic, 0) + 1
 
     def _on_cmd(self, i: int, msg: Any) -> None:
         yaw = float(self.last_pose[i][2])
@@ -138,14 +163,27 @@ class _SimNode:
         st = self.sim.state()
         t = self.stamp(float(st.time))
         self.pub_clock.publish(Clock(clock=t))
+        self.count("/clock")
         for i, key in enumerate(("robot1_believed", "robot2_believed")):
             self.last_pose[i] = np.asarray(getattr(st, key), dtype=float)
             self.pub_odom[i].publish(_odometry(self.last_pose[i], self.cmd[i], i, t))
+            self.count(f"/robot{i + 1}/odom")
         self.pub_truth.publish(_truth(st, t))
+        self.count("/sim/truth")
         if scans:
             period = self.replan_every * self.dt
             for i in (0, 1):
                 self.pub_scan[i].publish(_scan_message(self.sim.scan(i), i, period, t))
+                self.count(f"/robot{i + 1}/scan")
+
+    def flush(self, timeout: float = 5.0) -> None:
+        """Waits (up to ``timeout`` s) until every reliable subscriber acknowledged what was published."""
+        from rclpy.duration import Duration
+
+        end = time.monotonic() + timeout
+        for topic, pub in self.publishers().items():
+            if "scan" not in topic:  # best effort: nothing to acknowledge
+                pub.wait_for_all_acked(Duration(seconds=max(0.01, end - time.monotonic())))
 
 
 def _wait(node: Any, done: Any, timeout: float) -> bool:
@@ -162,9 +200,13 @@ def _wait(node: Any, done: Any, timeout: float) -> bool:
 
 def run_sim(sc: Scenario, method: str, *, result_path: Optional[str] = None, domain_id: Optional[int] = None,
             duration: float = 120.0, step_timeout: float = 2.0, lockstep: bool = True,
-            startup: float = 10.0) -> SimStats:
+            startup: float = 10.0, wait_recorder: bool = False) -> SimStats:
     """Runs the simulator node until the run finishes or ``duration`` wall seconds pass (then it
-    is stopped); writes the result (``runs.save_result``) to ``result_path`` when given."""
+    is stopped); writes the result (``runs.save_result``) to ``result_path`` when given.
+
+    ``wait_recorder``: before anything is published, wait (``startup`` s, else RuntimeError) until
+    the recorder says it is matched to every topic and each of this node's publishers is matched
+    to it too; at the end, wait until the reliable subscribers acknowledged the last messages."""
     for name, v in (("--duration", duration), ("--step-timeout", step_timeout), ("--startup", startup)):
         if not (v > 0 and math.isfinite(v)):
             raise ValueError(f"{name} must be a finite number of seconds > 0, got {v!r}")
@@ -181,7 +223,10 @@ def run_sim(sc: Scenario, method: str, *, result_path: Optional[str] = None, dom
     stats = SimStats()
     try:
         s = _SimNode(sc, method)
+        if wait_recorder:
+            _wait_recorder(s, startup)
         s.pub_map.publish(_grid_message(sc, 0.05, s.stamp(0.0)))
+        s.count("/map")
         t0 = time.monotonic()
         if lockstep:
             _start(s, startup)
@@ -197,6 +242,8 @@ def run_sim(sc: Scenario, method: str, *, result_path: Optional[str] = None, dom
         stats.wall, stats.plans = time.monotonic() - t0, s.plan_count
         if rclpy.ok():
             s.publish_state(scans=False)
+            s.flush()
+        print(f"sim: published {json.dumps(s.published, sort_keys=True)}", file=sys.stderr, flush=True)
         if result_path:
             saved = from_simulation(s.sim.result(), sc, method)
             saved.meta.update(transport="ros2", late_commands=stats.late_commands, late_plans=stats.late_plans)
@@ -206,6 +253,23 @@ def run_sim(sc: Scenario, method: str, *, result_path: Optional[str] = None, dom
     finally:
         rclpy.try_shutdown()
     return stats
+
+
+def _wait_recorder(s: _SimNode, startup: float) -> None:
+    """Waits until the recorder is ready and matched to each publisher (RuntimeError after ``startup`` s)."""
+    s.watch_recorder()
+    pubs = s.publishers()
+
+    def missing() -> List[str]:
+        # planner (with use_sim_time) + recorder on /clock, /map, scans; + controller on odometry
+        want = {"/clock": 2, "/map": 2, "/sim/truth": 1, "/robot1/odom": 3, "/robot2/odom": 3, "/robot1/scan": 2,
+                "/robot2/scan": 2}
+        out = [f"{t} ({p.get_subscription_count()} of {want[t]} subscribers)" for t, p in pubs.items()
+               if p.get_subscription_count() < want[t]]
+        return out + ([] if s.recorder_ready else ["the recorder's ready message"])
+
+    if not _wait(s.node, lambda: not missing(), startup):
+        raise RuntimeError(f"not matched within {startup:g} s: {', '.join(missing())}")
 
 
 def _start(s: _SimNode, startup: float) -> None:
