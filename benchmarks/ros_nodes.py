@@ -92,7 +92,7 @@ def in_process(scene: str, quick: bool) -> dict:
     ref = sim.run()
     wall_in = time.perf_counter() - t0
     return {"rtf_in_process": ref.time / wall_in, "reached_in_process": ref.reached_goal,
-            "collided_in_process": ref.collided, "min_clearance_in_process": ref.min_clearance, "time_in_process": ref.time}
+            "collided_in_process": ref.collided, "dropped_in_process": ref.dropped, "min_clearance_in_process": ref.min_clearance, "time_in_process": ref.time}
 
 
 def loop(scene: str, quick: bool, ref: dict) -> dict:
@@ -104,7 +104,7 @@ def loop(scene: str, quick: bool, ref: dict) -> dict:
         met = json.loads((Path(d) / "metrics.json").read_text()) if (Path(d) / "metrics.json").is_file() else {}
     return {"scene": scene, "rc": p.returncode, "sim_time": met.get("time"), "wall_ros": wall_ros,
             "rtf_ros": (met.get("time") or 0.0) / wall_ros, "reached_ros": met.get("reached_goal"),
-            "collided_ros": met.get("collided"), "min_clearance_ros": met.get("min_clearance"), **ref}
+            "collided_ros": met.get("collided"), "dropped_ros": met.get("dropped"), "min_clearance_ros": met.get("min_clearance"), **ref}
 
 
 def main() -> None:
@@ -124,12 +124,12 @@ def main() -> None:
              f"Planner node scan-to-plan latency, {a.scene}, {len(ms)} corrections of {a.reps}: "
              f"median {statistics.median(ms):.1f} ms, p99 {ms[min(len(ms) - 1, int(0.99 * len(ms)))]:.1f} ms, "
              f"min {ms[0]:.1f} ms, max {ms[-1]:.1f} ms", "",
-             "| scene | outcome ROS (reached, collided) | in process | sim time ROS / in process [s] | "
+             "| scene | outcome ROS (reached, collided, dropped) | in process | sim time ROS / in process [s] | "
              "min clearance ROS / in process [m] | RTF ROS | RTF in process |", "|---|---|---|---|---|---|---|"]
     for name in scenes:
         r = loop(name, a.quick, refs[name])
-        lines.append(f"| {name} | {r['reached_ros']}, {r['collided_ros']} | {r['reached_in_process']}, "
-                     f"{r['collided_in_process']} | {r['sim_time']} / {r['time_in_process']:.2f} | "
+        lines.append(f"| {name} | {r['reached_ros']}, {r['collided_ros']}, {r['dropped_ros']} | "
+                     f"{r['reached_in_process']}, {r['collided_in_process']}, {r['dropped_in_process']} | {r['sim_time']} / {r['time_in_process']:.2f} | "
                      f"{r['min_clearance_ros']} / {r['min_clearance_in_process']:.3f} | {r['rtf_ros']:.2f} | "
                      f"{r['rtf_in_process']:.1f} |")
     text = "\n".join(lines) + "\n"

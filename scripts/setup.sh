@@ -52,4 +52,9 @@ fi
 
 echo "[setup] building and installing the hyperspring Python package"
 quiet .venv/bin/python -m pip install -q --no-build-isolation --no-deps .
+# tf2_msgs (the ROS 2 nodes' live /tf) has no wheel: built once with the rosidl generator wheels into
+# .venv (about 30 s; skipped when installed). Without it the nodes run, with no /tf (docs/ros.md).
+if ! nice .venv/bin/python -m hyperspring.ros.tf2_build --build build/tf2_msgs; then
+  echo "[setup] warning: tf2_msgs could not be built (build/tf2_msgs/build.log): the ROS 2 nodes publish no /tf"
+fi
 .venv/bin/python -c "import hyperspring, sys; print('[setup] hyperspring', hyperspring.__version__, 'ready in', sys.prefix)"

@@ -18,9 +18,10 @@ from hyperspring.shipped import resolve
 
 pytestmark = needs_ros2
 
-#: the tolerances docs/ros.md states between a launch and the in-process run
-TIME_TOLERANCE = 0.30      # relative, on the simulated time to the goal (docs/ros.md: measured spread)
-CLEARANCE_TOLERANCE = 0.05  # [m], on the smallest object clearance
+#: the tolerances docs/ros.md states between a launch and the in-process run (measured on doorway,
+#: paper, depot: times 0.7 to 1.7 % shorter over DDS, clearances within 0.012 m)
+TIME_TOLERANCE = 0.05      # relative, on the simulated time to the goal
+CLEARANCE_TOLERANCE = 0.02  # [m], on the smallest object clearance
 
 
 def test_launch_matches_the_in_process_run_and_records_a_bag(tmp_path):
@@ -36,7 +37,7 @@ def test_launch_matches_the_in_process_run_and_records_a_bag(tmp_path):
     assert proc.returncode == (0 if ref.reached_goal and not ref.collided and not ref.dropped else 1), logs
     assert abs(met["time"] - ref.time) <= TIME_TOLERANCE * ref.time, (met["time"], ref.time)
     assert abs(met["min_clearance"] - ref.min_clearance) <= CLEARANCE_TOLERANCE, (met["min_clearance"], ref.min_clearance)
-    assert met["late_commands"] == 0, logs
+    assert met["late_commands"] == 0 and met["late_plans"] == 0, logs
 
     from mcap.reader import make_reader
 
@@ -64,3 +65,17 @@ def test_launch_matches_the_in_process_run_and_records_a_bag(tmp_path):
     assert abs((clock[-1] - epoch) * 1e-9 - met["time"]) < 1e-6, (clock[-1], met["time"])
     dt = 1.0 / float(sc.controller["control_rate"])
     assert len(set(clock)) == round(met["time"] / dt) + 1, (len(set(clock)), met["time"])
+    if "/tf" in LIVE_TOPICS:  # tf2_msgs built: live /tf with REP 105 frames, /tf_static with the lasers
+        from mcap_ros2.decoder import DecoderFactory
+
+        with open(out / "run.mcap", "rb") as f:
+            reader = make_reader(f, decoder_factories=[DecoderFactory()])
+            first = {}
+            for _, channel, _, msg in reader.iter_decoded_messages(topics=["/tf", "/tf_static"]):
+                first.setdefault(channel.topic, msg)
+        assert {(t.header.frame_id, t.child_frame_id) for t in first["/tf"].transforms} == {
+            ("map", "object"), ("map", "robot1/odom"), ("robot1/odom", "robot1/base_link"),
+            ("map", "robot2/odom"), ("robot2/odom", "robot2/base_link")}
+        assert {(t.header.frame_id, t.child_frame_id) for t in first["/tf_static"].transforms} == {
+            ("robot1/base_link", "robot1/laser"), ("robot2/base_link", "robot2/laser")}
+        assert counts["/tf"] == counts["/clock"] and counts["/tf_static"] == 1, counts

@@ -108,7 +108,7 @@ class _ControllerNode:
         self.dt_ns = int(round(tracker.dt * 1e9))
         c = sc.controller
         self.replan_every = max(1, round(float(c["control_rate"]) / float(c["replan_rate"])))
-        self.plan_wait = 1.0  # [s] wall: lockstep gives up waiting for a scan period's plan after this
+        self.plan_wait = 1.5  # [s] wall: lockstep gives up waiting for a scan period's plan after this
         self.commands = 0
         for i in (0, 1):
             n.create_subscription(Odometry, f"/robot{i + 1}/odom", lambda m, i=i: self._on_odom(i, m), rel)
@@ -193,7 +193,7 @@ def run_controller(sc: Scenario, *, domain_id: Optional[int] = None, duration: f
 
     ``lockstep`` (with ``hyperspring ros sim`` in lockstep): the odometry of a scan period (the
     simulator's replan steps, from the stamp) is answered once the planner's correction of that
-    stamp arrived (at most 1 s later), as the in-process simulator replans before it tracks."""
+    stamp arrived (at most 1.5 s later), as the in-process simulator replans before it tracks."""
     if not (duration > 0 and math.isfinite(duration)):
         raise ValueError(f"--duration must be a finite number of seconds > 0, got {duration!r}")
     live.require_rclpy()

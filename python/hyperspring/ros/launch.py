@@ -48,7 +48,8 @@ def _check_running(procs: Dict[str, "subprocess.Popen[bytes]"], out: Path) -> No
 
 
 def launch(scenario: str, method: str, out: Path, *, bag: Optional[str], domain_id: Optional[int] = None,
-           timeout: float = 300.0, quick: bool = False, step_timeout: float = 2.0) -> Dict[str, Any]:
+           timeout: float = 300.0, quick: bool = False, step_timeout: float = 2.0, poses: str = "odom",
+           startup: float = 30.0) -> Dict[str, Any]:
     """Runs the three nodes (and the recorder, when ``bag`` is given) until the simulator finishes
     (or ``timeout`` wall seconds pass).
 
@@ -79,12 +80,13 @@ def launch(scenario: str, method: str, out: Path, *, bag: Optional[str], domain_
             Path(bag).parent.mkdir(parents=True, exist_ok=True)
             procs["recorder"] = _spawn(["record", bag, "--domain-id", str(dom), "--duration", life, "--counts",
                                         str(counts_file)], env, out / "recorder.log")
-        procs["planner"] = _spawn(["planner", *common, *chosen, "--duration", life, "--use-sim-time"], env,
-                                  out / "planner.log")
+        procs["planner"] = _spawn(["planner", *common, *chosen, "--duration", life, "--use-sim-time", "--poses",
+                                   poses], env, out / "planner.log")
         procs["controller"] = _spawn(["controller", *common, "--duration", life, "--lockstep"], env,
                                      out / "controller.log")
         procs["sim"] = _spawn(["sim", *common, *chosen, "--duration", f"{timeout:g}", "--result", str(result),
-                               "--step-timeout", f"{step_timeout:g}"] + (["--wait-recorder"] if bag else []), env,
+                               "--step-timeout", f"{step_timeout:g}", "--startup", f"{startup:g}"]
+                              + (["--wait-recorder"] if bag else []), env,
                               out / "sim.log")
         end = t0 + timeout + 30.0
         while procs["sim"].poll() is None and time.monotonic() < end:

@@ -89,14 +89,15 @@ def check_discovery() -> None:
 #: the QoS of each kind of topic as (reliability, durability, depth) in ROS 2's numbering
 #: (reliability 1 reliable, 2 best effort; durability 1 transient local, 2 volatile; history keep last)
 QOS_SPEC: Dict[str, Tuple[int, int, int]] = {"sensor": (2, 2, 5), "latched": (1, 1, 1), "reliable": (1, 2, 10),
-                                             "clock": (1, 2, 1)}
+                                             "clock": (1, 2, 1), "tf": (1, 2, 100)}
 
 
 def qos(kind: str) -> Any:
     """The rclpy QoS profile of a kind of topic (:data:`QOS_SPEC`): ``sensor`` (scans: best effort,
     keep last 5, volatile, as ``qos_profile_sensor_data``), ``latched`` (/map, footprint: reliable,
     transient local, depth 1), ``reliable`` (plans, poses, commands, status: reliable, volatile,
-    keep last 10), ``clock`` (reliable, volatile, keep last 1)."""
+    keep last 10), ``clock`` (reliable, volatile, keep last 1), ``tf`` (/tf: reliable, volatile,
+    keep last 100, as tf2's broadcasters)."""
     from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
     if kind not in QOS_SPEC:

@@ -64,6 +64,10 @@ def add_commands(sub: Any) -> None:
     pl.add_argument("--duration", type=_seconds, default=3600.0, metavar="S", help="stop after S wall seconds")
     pl.add_argument("--frame", default="map", help="global frame of poses, scans' projection and plans (map)")
     pl.add_argument("--use-sim-time", action="store_true", help="stamp by /clock")
+    pl.add_argument("--poses", choices=("odom", "tf"), default="odom",
+                    help="the robots' poses from /robotN/odom (default) or from /tf (the base frames' chains to --frame)")
+    pl.add_argument("--base-frames", nargs=2, default=["robot1/base_link", "robot2/base_link"], metavar="FRAME",
+                    help="with --poses tf: the two robots' frames (robot1/base_link robot2/base_link)")
     pl.add_argument("--no-preplanned", action="store_true",
                     help="wait for /plan or /goal_pose instead of starting from the scenario's preplanned path")
     _ros_args(pl)
@@ -74,6 +78,8 @@ def add_commands(sub: Any) -> None:
     sm.add_argument("--step-timeout", type=_seconds, default=2.0, metavar="S",
                     help="lockstep: wait at most S wall seconds per period for commands and plans")
     sm.add_argument("--free-running", action="store_true", help="do not wait for commands and plans")
+    sm.add_argument("--startup", type=_seconds, default=10.0, metavar="S",
+                    help="lockstep: wait at most S wall seconds for the other nodes (and the recorder) at the start")
     sm.add_argument("--wait-recorder", action="store_true",
                     help="before the first period, wait for `hyperspring ros record` to be matched to every topic")
     ct = rs.add_parser("controller", help="path tracking and formation control to cmd_vel")
@@ -94,6 +100,7 @@ def add_commands(sub: Any) -> None:
     la.add_argument("--bag", metavar="FILE.mcap", default=None, help="record every topic (default DIR/run.mcap)")
     la.add_argument("--no-bag", action="store_true", help="do not record")
     la.add_argument("--timeout", type=_seconds, default=600.0, metavar="S", help="stop after S wall seconds")
+    la.add_argument("--poses", choices=("odom", "tf"), default="odom", help="the planner's pose source (see planner)")
     pa = rs.add_parser("params", help="print the planner's parameters as a Nav2-style params YAML")
     _common(pa)
 
@@ -123,7 +130,8 @@ def _planner(args: argparse.Namespace) -> int:
     sc = _scenario(args)
     n = run_planner(sc, _method(args, sc, "adaptive"), params_file=args.params_file, domain_id=args.domain_id,
                     duration=args.duration, frame=args.frame, use_sim_time=args.use_sim_time,
-                    preplanned=not args.no_preplanned, ros_args=args.ros_args)
+                    preplanned=not args.no_preplanned, ros_args=args.ros_args, poses=args.poses,
+                    base_frames=args.base_frames)
     print(f"hyperspring ros planner: {n} plans published", file=sys.stderr)
     return 0
 
@@ -135,7 +143,7 @@ def _sim(args: argparse.Namespace) -> int:
     try:
         st = run_sim(sc, _method(args, sc, sc.method), result_path=args.result, domain_id=args.domain_id,
                      duration=args.duration, step_timeout=args.step_timeout, lockstep=not args.free_running,
-                     wait_recorder=args.wait_recorder)
+                     wait_recorder=args.wait_recorder, startup=args.startup)
     except RuntimeError as e:
         print(f"hyperspring ros sim: error: {e}", file=sys.stderr)
         return 1
@@ -170,7 +178,8 @@ def _launch(args: argparse.Namespace) -> int:
     bag = None if args.no_bag else (args.bag or str(out / "run.mcap"))
     print(f"hyperspring ros launch: {sc.name!r} method {m} -> {out}/", file=sys.stderr)
     try:
-        info = launch(args.scenario, m, out, bag=bag, domain_id=args.domain_id, timeout=args.timeout, quick=args.quick)
+        info = launch(args.scenario, m, out, bag=bag, domain_id=args.domain_id, timeout=args.timeout, quick=args.quick,
+                      poses=args.poses)
     except RuntimeError as e:
         print(f"hyperspring ros launch: error: {e}", file=sys.stderr)
         return 1

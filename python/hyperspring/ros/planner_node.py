@@ -18,7 +18,7 @@ import numpy as np
 from .. import _core
 from ..correction import correct_path
 from ..scenario import Scenario
-from . import live, params
+from . import live, params, tf_live
 
 __all__ = ["PlannerCore", "planner_groups", "run_planner"]
 
@@ -258,7 +258,8 @@ def _status(out: Dict[str, Any], t: Any) -> Any:
 class _Node:
     """The rclpy node around a :class:`PlannerCore` (publishers, subscriptions, timer)."""
 
-    def __init__(self, core: PlannerCore, frame: str, params_list: List[params.Parameter]) -> None:
+    def __init__(self, core: PlannerCore, frame: str, params_list: List[params.Parameter], poses: str = "odom",
+                 base_frames: Sequence[str] = ("robot1/base_link", "robot2/base_link")) -> None:
         import rclpy.node
         from diagnostic_msgs.msg import DiagnosticArray
         from geometry_msgs.msg import PolygonStamped, PoseStamped
@@ -281,7 +282,14 @@ class _Node:
         for i in (0, 1):
             n.create_subscription(LaserScan, f"/robot{i + 1}/scan", lambda m, i=i: self._on_scan(i, m),
                                   live.qos("sensor"))
-            n.create_subscription(Odometry, f"/robot{i + 1}/odom", lambda m, i=i: self._on_pose(i, m), rel)
+            if poses == "odom":
+                n.create_subscription(Odometry, f"/robot{i + 1}/odom", lambda m, i=i: self._on_pose(i, m), rel)
+        self.tf = tf_live.TfPoses(frame)
+        self.base_frames = [f.lstrip("/") for f in base_frames]
+        if poses == "tf":
+            tf_type = tf_live.message_type()
+            n.create_subscription(tf_type, "/tf", self._on_tf, live.qos("tf"))
+            n.create_subscription(tf_type, "/tf_static", self._on_tf, live.qos("latched"))
         n.create_subscription(PoseStamped, "/goal_pose", self._on_goal, rel)
         n.create_subscription(Path, "/plan", self._on_plan, rel)
         self.scan_msgs: List[Optional[Any]] = [None, None]
@@ -343,10 +351,21 @@ class _Node:
         if msg.header.frame_id.lstrip("/") != self.frame:
             self.node.get_logger().warn(f"robot{i + 1} pose in frame {msg.header.frame_id!r}, expected {self.frame!r}")
             return
-        pose = live.odometry_pose(msg)
+        self._set_pose(i, live.odometry_pose(msg), self._key(msg.header.stamp))
+
+    def _on_tf(self, msg: Any) -> None:
+        """Robot poses from tf: each base frame's chain up to the global frame, at its own link's stamp."""
+        if not self.tf.add(msg):
+            return
+        for i, child in enumerate(self.base_frames):
+            got = self.tf.lookup(child)
+            if got is not None and (not self.history[i] or got[1] > max(self.history[i])):
+                self._set_pose(i, got[0], got[1])
+
+    def _set_pose(self, i: int, pose: np.ndarray, key: Tuple[int, int]) -> None:
         self.core.robot[i] = pose
         h = self.history[i]
-        h[self._key(msg.header.stamp)] = pose
+        h[key] = pose
         while len(h) > 50:
             del h[min(h)]
         self._try_correct()
@@ -394,8 +413,16 @@ class _Node:
 
 def run_planner(sc: Scenario, method: str, *, params_file: Optional[str] = None, domain_id: Optional[int] = None,
                 duration: float = 60.0, frame: str = "map", use_sim_time: bool = False,
-                preplanned: bool = True, ros_args: Sequence[str] = ()) -> int:
-    """Runs the planner node for ``duration`` wall seconds (then stops by itself); returns plans published."""
+                preplanned: bool = True, ros_args: Sequence[str] = (), poses: str = "odom",
+                base_frames: Sequence[str] = ("robot1/base_link", "robot2/base_link")) -> int:
+    """Runs the planner node for ``duration`` wall seconds (then stops by itself); returns plans published.
+
+    ``poses``: where the robots' poses come from, ``odom`` (``/robotN/odom`` in ``frame``) or ``tf``
+    (``/tf`` and ``/tf_static``: the chain from each of ``base_frames`` up to ``frame``)."""
+    if poses not in ("odom", "tf"):
+        raise ValueError(f"--poses must be odom or tf, got {poses!r}")
+    if len(base_frames) != 2 or not all(base_frames):
+        raise ValueError(f"--base-frames needs two frame names, got {list(base_frames)!r}")
     if not (duration > 0 and math.isfinite(duration)):
         raise ValueError(f"--duration must be a finite number of seconds > 0, got {duration!r}")
     groups = planner_groups(sc, method)
@@ -404,6 +431,8 @@ def run_planner(sc: Scenario, method: str, *, params_file: Optional[str] = None,
         params.apply_values(groups, params.load_params_file(params_file, "hyperspring_planner", plist))
         plist = params.settings_parameters(groups)
     live.require_rclpy()
+    if poses == "tf":
+        tf_live.message_type()  # ImportError naming the build step when tf2_msgs is missing
     live.apply_discovery(domain_id)
     import rclpy
     from rclpy.parameter import Parameter as RosParameter
@@ -413,7 +442,7 @@ def run_planner(sc: Scenario, method: str, *, params_file: Optional[str] = None,
         core.set_path(sc.preplanned().object_poses)
     rclpy.init(args=["hyperspring", "--ros-args", *ros_args] if ros_args else [])
     try:
-        node = _Node(core, frame, plist)
+        node = _Node(core, frame, plist, poses, base_frames)
         node.node.set_parameters([RosParameter("use_sim_time", value=use_sim_time)])
         live.spin_for(node.node, duration)
         node.node.destroy_node()

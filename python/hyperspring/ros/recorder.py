@@ -13,7 +13,7 @@ import time
 from pathlib import Path
 from typing import Any, Dict, List, Optional, Set, Tuple
 
-from . import live
+from . import live, tf_live
 
 __all__ = ["LIVE_TOPICS", "READY_TOPIC", "RECORD_DEPTH", "ros2msg_schema", "qos_metadata", "record_qos", "BagRecorder",
            "run_recorder"]
@@ -36,6 +36,8 @@ LIVE_TOPICS: Dict[str, Tuple[str, str]] = {
     "/hyperspring/markers": ("visualization_msgs/msg/MarkerArray", "reliable"),
     "/diagnostics": ("diagnostic_msgs/msg/DiagnosticArray", "reliable"),
 }
+if tf_live.available():  # built by python -m hyperspring.ros.tf2_build
+    LIVE_TOPICS.update({"/tf": ("tf2_msgs/msg/TFMessage", "tf"), "/tf_static": ("tf2_msgs/msg/TFMessage", "latched")})
 
 _PRIMITIVES = {"bool", "byte", "char", "float32", "float64", "int8", "uint8", "int16", "uint16", "int32", "uint32",
                "int64", "uint64", "string", "wstring"}

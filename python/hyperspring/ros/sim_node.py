@@ -23,7 +23,7 @@ import numpy as np
 from .. import _core
 from ..planning import rasterize
 from ..scenario import Scenario
-from . import live
+from . import live, tf_live
 
 __all__ = ["run_sim", "SimStats"]
 
@@ -110,6 +110,14 @@ class _SimNode:
         self.pub_odom = [n.create_publisher(Odometry, f"/robot{i + 1}/odom", rel) for i in (0, 1)]
         self.pub_scan = [n.create_publisher(LaserScan, f"/robot{i + 1}/scan", live.qos("sensor")) for i in (0, 1)]
         self.pub_truth = n.create_publisher(PoseArray, "/sim/truth", rel)
+        self.pub_tf: Optional[Any] = None
+        self.pub_tf_static: Optional[Any] = None
+        if tf_live.available():
+            tf_type = tf_live.message_type()
+            self.pub_tf = n.create_publisher(tf_type, "/tf", live.qos("tf"))
+            self.pub_tf_static = n.create_publisher(tf_type, "/tf_static", live.qos("latched"))
+        else:
+            n.get_logger().warn("tf2_msgs is not built (python -m hyperspring.ros.tf2_build): no /tf, /tf_static")
         self.cmd: List[np.ndarray] = [np.zeros(2), np.zeros(2)]  # world-frame support velocities [m/s]
         self.cmd_count = [0, 0]
         self.plan_count = 0
@@ -133,7 +141,9 @@ class _SimNode:
 
     def publishers(self) -> Dict[str, Any]:
         """Every publisher by topic."""
-        out = {"/clock": self.pub_clock, "/map": self.pub_map, "/sim/truth": self.pub_truth}
+        out: Dict[str, Any] = {"/clock": self.pub_clock, "/map": self.pub_map, "/sim/truth": self.pub_truth}
+        if self.pub_tf is not None:
+            out["/tf"], out["/tf_static"] = self.pub_tf, self.pub_tf_static
         for i in (0, 1):
             out[f"/robot{i + 1}/odom"], out[f"/robot{i + 1}/scan"] = self.pub_odom[i], self.pub_scan[i]
         return out
@@ -170,6 +180,9 @@ class _SimNode:
             self.count(f"/robot{i + 1}/odom")
         self.pub_truth.publish(_truth(st, t))
         self.count("/sim/truth")
+        if self.pub_tf is not None:
+            self.pub_tf.publish(tf_live.sim_transforms(st, t))
+            self.count("/tf")
         if scans:
             period = self.replan_every * self.dt
             for i in (0, 1):
@@ -227,6 +240,9 @@ def run_sim(sc: Scenario, method: str, *, result_path: Optional[str] = None, dom
             _wait_recorder(s, startup)
         s.pub_map.publish(_grid_message(sc, 0.05, s.stamp(0.0)))
         s.count("/map")
+        if s.pub_tf_static is not None:
+            s.pub_tf_static.publish(tf_live.static_transforms(s.stamp(0.0)))
+            s.count("/tf_static")
         t0 = time.monotonic()
         if lockstep:
             _start(s, startup)
@@ -261,9 +277,9 @@ def _wait_recorder(s: _SimNode, startup: float) -> None:
     pubs = s.publishers()
 
     def missing() -> List[str]:
-        # planner (with use_sim_time) + recorder on /clock, /map, scans; + controller on odometry
-        want = {"/clock": 2, "/map": 2, "/sim/truth": 1, "/robot1/odom": 3, "/robot2/odom": 3, "/robot1/scan": 2,
-                "/robot2/scan": 2}
+        # planner (with use_sim_time) + recorder on /clock, /map, scans; controller + recorder on odometry
+        want = {"/clock": 2, "/map": 2, "/sim/truth": 1, "/robot1/odom": 2, "/robot2/odom": 2, "/robot1/scan": 2,
+                "/robot2/scan": 2, "/tf": 1, "/tf_static": 1}
         out = [f"{t} ({p.get_subscription_count()} of {want[t]} subscribers)" for t, p in pubs.items()
                if p.get_subscription_count() < want[t]]
         return out + ([] if s.recorder_ready else ["the recorder's ready message"])
