@@ -56,3 +56,13 @@ def test_the_simulators_tf_gives_back_the_true_pose_and_odom_the_believed_one():
     laser, _ = poses.lookup("robot1/laser")
     np.testing.assert_allclose(laser, true1, atol=1e-9)  # the laser at base_link
     assert tf_live.TfPoses("odom").lookup("robot1/base_link") is None
+
+
+def test_the_recorder_subscribes_with_each_publishers_qos_and_a_deep_history():
+    from hyperspring.ros import live, recorder
+
+    for topic, (_, kind) in recorder.LIVE_TOPICS.items():
+        mine, theirs = recorder.record_qos(kind), live.qos(kind)
+        assert (mine.reliability, mine.durability) == (theirs.reliability, theirs.durability), topic
+        assert mine.depth == recorder.RECORD_DEPTH >= 1000
+    assert ("/tf" in recorder.LIVE_TOPICS) == tf_live.available()

@@ -1,4 +1,4 @@
-"""``hyperspring ros planner | sim | controller | launch | params``: the ROS 2 nodes on the command
+"""``hyperspring ros planner | sim | controller | record | launch | params``: the ROS 2 nodes on the command
 line (hooked into hyperspring.cli; docs/ros.md). Needs the ``ros2`` extra."""
 from __future__ import annotations
 

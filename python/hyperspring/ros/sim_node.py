@@ -24,6 +24,7 @@ from .. import _core
 from ..planning import rasterize
 from ..scenario import Scenario
 from . import live, tf_live
+from .recorder import READY_TOPIC
 
 __all__ = ["run_sim", "SimStats"]
 
@@ -131,8 +132,6 @@ class _SimNode:
     def watch_recorder(self) -> None:
         """Listens for the recorder's ready message (``hyperspring ros record``)."""
         from std_msgs.msg import String
-
-        from .recorder import READY_TOPIC
 
         def on_ready(_msg: Any) -> None:
             self.recorder_ready = True
