@@ -46,8 +46,9 @@ TOPICS: Dict[str, str] = {
     "/robot2/scan": "sensor_msgs/msg/LaserScan",
 }
 #: each topic's QoS kind (hyperspring.ros.live.qos; written as rosbag2's offered_qos_profiles)
-QOS_KIND: Dict[str, str] = {"/clock": "clock", "/tf_static": "latched", "/map": "latched", "/obstacles": "latched",
-                            "/object/footprint": "latched", "/robot1/scan": "sensor", "/robot2/scan": "sensor"}
+QOS_KIND: Dict[str, str] = {"/clock": "clock", "/tf": "tf", "/tf_static": "latched", "/map": "latched",
+                            "/obstacles": "latched", "/object/footprint": "latched", "/robot1/scan": "sensor",
+                            "/robot2/scan": "sensor"}
 MAP_FRAME = "map"
 
 
