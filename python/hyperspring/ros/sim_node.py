@@ -4,8 +4,9 @@ The simulator runs under external control (``Simulator.command_supports``: its o
 and tracker are off); the robots are driven by ``/robot1/cmd_vel`` and ``/robot2/cmd_vel``
 (geometry_msgs/Twist in each robot's ``base_link``: linear x, y [m/s]). Every control period
 it publishes ``/clock``, both robots' odometry (the believed poses: drift and map correction
-as the scenario sets them) and the true state (``/sim/truth``); at the replan rate both
-scans; once, the prior map (latched). In lockstep (the default) each period waits for a
+as the scenario sets them), the true state (``/sim/truth``) and ``/tf`` (REP 105, when
+tf2_msgs is built: :mod:`hyperspring.ros.tf_live`); at the replan rate both scans; once, the
+prior map and ``/tf_static`` (latched). In lockstep (the default) each period waits for a
 command from each robot, and each scan period for the planner's ``/object/plan``, up to a
 wall-clock timeout, so the closed loop runs in simulated time at whatever speed DDS allows.
 """
