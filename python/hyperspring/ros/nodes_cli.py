@@ -106,12 +106,13 @@ def add_commands(sub: Any) -> None:
 
 
 def _scenario(args: argparse.Namespace) -> Any:
+    from ..correction import CORRECTION_METHODS
     from ..scenario import load_scenario
     from ..shipped import resolve
 
     sc = load_scenario(resolve(args.scenario))
-    return sc.with_overrides(method=getattr(args, "method", None) if getattr(args, "method", None) in
-                             ("hyperelliptic", "baseline", "none", "adaptive") else None, quick=args.quick)
+    method = getattr(args, "method", None)  # a registered correcting method becomes the scenario's
+    return sc.with_overrides(method=method if method in CORRECTION_METHODS else None, quick=args.quick)
 
 
 def _method(args: argparse.Namespace, sc: Any, default: str) -> str:
