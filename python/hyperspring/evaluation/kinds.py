@@ -7,7 +7,7 @@ from __future__ import annotations
 from typing import Dict, Type
 
 from .generators import ClutterAisle, CorridorTurn, Doorway, DoorwayHall, Slalom, _Kind
-from .maps_kinds import Barn, MapKind
+from .maps_kinds import Barn, Building, MapKind
 
 __all__ = ["SceneKind", "register_kind", "registry"]
 
@@ -29,7 +29,8 @@ def register_kind(name: str, kind: Type[_Kind]) -> Type[_Kind]:
 
 
 for _name, _kind in (("doorway", Doorway), ("doorway_hall", DoorwayHall), ("corridor_turn", CorridorTurn),
-                     ("clutter_aisle", ClutterAisle), ("slalom", Slalom), ("map", MapKind), ("barn", Barn)):
+                     ("clutter_aisle", ClutterAisle), ("slalom", Slalom), ("map", MapKind), ("building", Building),
+                     ("barn", Barn)):
     register_kind(_name, _kind)
 
 

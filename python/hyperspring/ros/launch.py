@@ -13,6 +13,7 @@ import time
 from pathlib import Path
 from typing import Any, Dict, List, Optional
 
+from ..interrupts import track
 from . import live
 
 __all__ = ["launch"]
@@ -21,8 +22,8 @@ __all__ = ["launch"]
 def _spawn(args: List[str], env: Dict[str, str], log: Path) -> "subprocess.Popen[bytes]":
     f = open(log, "wb")
     try:
-        return subprocess.Popen([sys.executable, "-m", "hyperspring", "ros", *args], env=env, stdout=f,
-                                stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
+        return track(subprocess.Popen([sys.executable, "-m", "hyperspring", "ros", *args], env=env, stdout=f,
+                                      stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL))  # killed on Ctrl-C's exit
     finally:
         f.close()
 

@@ -351,7 +351,11 @@ class _Node:
         if msg.header.frame_id.lstrip("/") != self.frame:
             self.node.get_logger().warn(f"robot{i + 1} pose in frame {msg.header.frame_id!r}, expected {self.frame!r}")
             return
-        self._set_pose(i, live.odometry_pose(msg), self._key(msg.header.stamp))
+        pose = live.odometry_pose(msg)
+        if not np.all(np.isfinite(pose)):
+            self.node.get_logger().warn(f"robot{i + 1} pose ignored: not finite {pose.tolist()}")
+            return
+        self._set_pose(i, pose, self._key(msg.header.stamp))
 
     def _on_tf(self, msg: Any) -> None:
         """Robot poses from tf: each base frame's chain up to the global frame, at its own link's stamp."""
@@ -371,12 +375,15 @@ class _Node:
         self._try_correct()
 
     def _on_goal(self, msg: Any) -> None:
-        grid = None
-        if self.map_msg is not None:
-            info = self.map_msg.info
-            cells = np.asarray(self.map_msg.data, dtype=np.int8).reshape(info.height, info.width)
-            grid = _core.OccupancyGrid(cells, info.resolution, [info.origin.position.x, info.origin.position.y])
-        try:
+        try:  # a /map whose data does not fit its size, or a bad goal: say so, keep serving
+            grid = None
+            if self.map_msg is not None:
+                info = self.map_msg.info
+                cells = np.asarray(self.map_msg.data, dtype=np.int8)
+                if cells.size != int(info.width) * int(info.height):
+                    raise ValueError(f"/map has {cells.size} cells, its info says {info.width} x {info.height}")
+                grid = _core.OccupancyGrid(cells.reshape(info.height, info.width), info.resolution,
+                                           [info.origin.position.x, info.origin.position.y])
             self.core.set_goal(live.odometry_pose(msg), grid)
         except ValueError as e:
             self.node.get_logger().error(f"/goal_pose ignored: {e}")
