@@ -1,4 +1,4 @@
-"""``hyperspring ros planner | sim | controller | launch | params``: the ROS 2 nodes on the command
+"""``hyperspring ros planner | sim | controller | record | launch | params``: the ROS 2 nodes on the command
 line (hooked into hyperspring.cli; docs/ros.md). Needs the ``ros2`` extra."""
 from __future__ import annotations
 
@@ -64,6 +64,10 @@ def add_commands(sub: Any) -> None:
     pl.add_argument("--duration", type=_seconds, default=3600.0, metavar="S", help="stop after S wall seconds")
     pl.add_argument("--frame", default="map", help="global frame of poses, scans' projection and plans (map)")
     pl.add_argument("--use-sim-time", action="store_true", help="stamp by /clock")
+    pl.add_argument("--poses", choices=("odom", "tf"), default="odom",
+                    help="the robots' poses from /robotN/odom (default) or from /tf (the base frames' chains to --frame)")
+    pl.add_argument("--base-frames", nargs=2, default=["robot1/base_link", "robot2/base_link"], metavar="FRAME",
+                    help="with --poses tf: the two robots' frames (robot1/base_link robot2/base_link)")
     pl.add_argument("--no-preplanned", action="store_true",
                     help="wait for /plan or /goal_pose instead of starting from the scenario's preplanned path")
     _ros_args(pl)
@@ -74,27 +78,41 @@ def add_commands(sub: Any) -> None:
     sm.add_argument("--step-timeout", type=_seconds, default=2.0, metavar="S",
                     help="lockstep: wait at most S wall seconds per period for commands and plans")
     sm.add_argument("--free-running", action="store_true", help="do not wait for commands and plans")
+    sm.add_argument("--startup", type=_seconds, default=10.0, metavar="S",
+                    help="lockstep: wait at most S wall seconds for the other nodes (and the recorder) at the start")
+    sm.add_argument("--wait-recorder", action="store_true",
+                    help="before the first period, wait for `hyperspring ros record` to be matched to every topic")
     ct = rs.add_parser("controller", help="path tracking and formation control to cmd_vel")
     _common(ct, method=False)
     ct.add_argument("--duration", type=_seconds, default=3600.0, metavar="S", help="stop after S wall seconds")
+    ct.add_argument("--lockstep", action="store_true", help="with `ros sim` in lockstep: answer a scan period's "
+                    "odometry once that period's plan arrived (as the in-process simulator replans, then tracks)")
     _ros_args(ct)
+    rc = rs.add_parser("record", help="record every topic of a launch to an MCAP bag (stops on SIGINT, then drains)")
+    rc.add_argument("bag", metavar="FILE.mcap", help="the bag to write (atomically: a temporary file renamed)")
+    rc.add_argument("--domain-id", type=_domain, default=None, metavar="N",
+                    help="ROS_DOMAIN_ID (default: the environment's, else one derived from the process id)")
+    rc.add_argument("--duration", type=_seconds, default=3600.0, metavar="S", help="stop after S wall seconds")
+    rc.add_argument("--counts", metavar="FILE.json", default=None, help="write the message count per topic")
     la = rs.add_parser("launch", help="planner + sim + controller as three processes, recorded to a bag")
     _common(la)
     la.add_argument("--out", metavar="DIR", default=None, help="output folder (default out/<name>-<method>-ros)")
     la.add_argument("--bag", metavar="FILE.mcap", default=None, help="record every topic (default DIR/run.mcap)")
     la.add_argument("--no-bag", action="store_true", help="do not record")
     la.add_argument("--timeout", type=_seconds, default=600.0, metavar="S", help="stop after S wall seconds")
+    la.add_argument("--poses", choices=("odom", "tf"), default="odom", help="the planner's pose source (see planner)")
     pa = rs.add_parser("params", help="print the planner's parameters as a Nav2-style params YAML")
     _common(pa)
 
 
 def _scenario(args: argparse.Namespace) -> Any:
+    from ..correction import CORRECTION_METHODS
     from ..scenario import load_scenario
     from ..shipped import resolve
 
     sc = load_scenario(resolve(args.scenario))
-    return sc.with_overrides(method=getattr(args, "method", None) if getattr(args, "method", None) in
-                             ("hyperelliptic", "baseline", "none", "adaptive") else None, quick=args.quick)
+    method = getattr(args, "method", None)  # a registered correcting method becomes the scenario's
+    return sc.with_overrides(method=method if method in CORRECTION_METHODS else None, quick=args.quick)
 
 
 def _method(args: argparse.Namespace, sc: Any, default: str) -> str:
@@ -113,7 +131,8 @@ def _planner(args: argparse.Namespace) -> int:
     sc = _scenario(args)
     n = run_planner(sc, _method(args, sc, "adaptive"), params_file=args.params_file, domain_id=args.domain_id,
                     duration=args.duration, frame=args.frame, use_sim_time=args.use_sim_time,
-                    preplanned=not args.no_preplanned, ros_args=args.ros_args)
+                    preplanned=not args.no_preplanned, ros_args=args.ros_args, poses=args.poses,
+                    base_frames=args.base_frames)
     print(f"hyperspring ros planner: {n} plans published", file=sys.stderr)
     return 0
 
@@ -124,7 +143,8 @@ def _sim(args: argparse.Namespace) -> int:
     sc = _scenario(args)
     try:
         st = run_sim(sc, _method(args, sc, sc.method), result_path=args.result, domain_id=args.domain_id,
-                     duration=args.duration, step_timeout=args.step_timeout, lockstep=not args.free_running)
+                     duration=args.duration, step_timeout=args.step_timeout, lockstep=not args.free_running,
+                     wait_recorder=args.wait_recorder, startup=args.startup)
     except RuntimeError as e:
         print(f"hyperspring ros sim: error: {e}", file=sys.stderr)
         return 1
@@ -136,8 +156,16 @@ def _sim(args: argparse.Namespace) -> int:
 def _controller(args: argparse.Namespace) -> int:
     from .controller_node import run_controller
 
-    n = run_controller(_scenario(args), domain_id=args.domain_id, duration=args.duration, ros_args=args.ros_args)
+    n = run_controller(_scenario(args), domain_id=args.domain_id, duration=args.duration, ros_args=args.ros_args,
+                       lockstep=args.lockstep)
     print(f"hyperspring ros controller: {n} command pairs sent", file=sys.stderr)
+    return 0
+
+
+def _record(args: argparse.Namespace) -> int:
+    from .recorder import run_recorder
+
+    run_recorder(args.bag, domain_id=args.domain_id, duration=args.duration, counts_path=args.counts)
     return 0
 
 
@@ -151,7 +179,8 @@ def _launch(args: argparse.Namespace) -> int:
     bag = None if args.no_bag else (args.bag or str(out / "run.mcap"))
     print(f"hyperspring ros launch: {sc.name!r} method {m} -> {out}/", file=sys.stderr)
     try:
-        info = launch(args.scenario, m, out, bag=bag, domain_id=args.domain_id, timeout=args.timeout, quick=args.quick)
+        info = launch(args.scenario, m, out, bag=bag, domain_id=args.domain_id, timeout=args.timeout, quick=args.quick,
+                      poses=args.poses)
     except RuntimeError as e:
         print(f"hyperspring ros launch: error: {e}", file=sys.stderr)
         return 1
@@ -182,7 +211,7 @@ def _params(args: argparse.Namespace) -> int:
 
 
 _NODES: Dict[str, Callable[[argparse.Namespace], int]] = {
-    "planner": _planner, "sim": _sim, "controller": _controller, "launch": _launch, "params": _params}
+    "planner": _planner, "sim": _sim, "controller": _controller, "record": _record, "launch": _launch, "params": _params}
 
 
 def _ros(args: argparse.Namespace) -> int:

@@ -18,7 +18,7 @@ import numpy as np
 from .. import _core
 from ..correction import correct_path
 from ..scenario import Scenario
-from . import live, params
+from . import live, params, tf_live
 
 __all__ = ["PlannerCore", "planner_groups", "run_planner"]
 
@@ -258,7 +258,8 @@ def _status(out: Dict[str, Any], t: Any) -> Any:
 class _Node:
     """The rclpy node around a :class:`PlannerCore` (publishers, subscriptions, timer)."""
 
-    def __init__(self, core: PlannerCore, frame: str, params_list: List[params.Parameter]) -> None:
+    def __init__(self, core: PlannerCore, frame: str, params_list: List[params.Parameter], poses: str = "odom",
+                 base_frames: Sequence[str] = ("robot1/base_link", "robot2/base_link")) -> None:
         import rclpy.node
         from diagnostic_msgs.msg import DiagnosticArray
         from geometry_msgs.msg import PolygonStamped, PoseStamped
@@ -281,12 +282,22 @@ class _Node:
         for i in (0, 1):
             n.create_subscription(LaserScan, f"/robot{i + 1}/scan", lambda m, i=i: self._on_scan(i, m),
                                   live.qos("sensor"))
-            n.create_subscription(Odometry, f"/robot{i + 1}/odom", lambda m, i=i: self._on_pose(i, m), rel)
+            if poses == "odom":
+                n.create_subscription(Odometry, f"/robot{i + 1}/odom", lambda m, i=i: self._on_pose(i, m), rel)
+        self.tf = tf_live.TfPoses(frame)
+        self.base_frames = [f.lstrip("/") for f in base_frames]
+        if poses == "tf":
+            tf_type = tf_live.message_type()
+            n.create_subscription(tf_type, "/tf", self._on_tf, live.qos("tf"))
+            n.create_subscription(tf_type, "/tf_static", self._on_tf, live.qos("latched"))
         n.create_subscription(PoseStamped, "/goal_pose", self._on_goal, rel)
         n.create_subscription(Path, "/plan", self._on_plan, rel)
         self.scan_msgs: List[Optional[Any]] = [None, None]
         self.stamp: Optional[Any] = None  # the newest scan's stamp: the plans carry it
         self.history: List[Dict[Any, np.ndarray]] = [{}, {}]
+        self.done: Optional[Tuple[int, int]] = None  # the stamp of the scans of the last correction
+        self.sent: List[Tuple[Any, Any]] = []        # what it published: (publisher, message)
+        self.waiting: Optional[List[Any]] = None     # both robots' scans, until their poses are in
 
     def _on_set(self, changes: List[Any]) -> Any:
         from rcl_interfaces.msg import SetParametersResult
@@ -303,19 +314,38 @@ class _Node:
     def _on_scan(self, i: int, msg: Any) -> None:
         self.scan_msgs[i] = msg
         self.core.scan_wall = time.monotonic()
-        msgs = [m for m in self.scan_msgs if m is not None]
-        if len(msgs) == 2:  # a new scan of each robot: correct
-            for r, m in enumerate(msgs):
-                pose = self.pose_at(r, m.header.stamp)
-                if pose is not None:
-                    self.core.scans[r] = live.scan_points(m, pose)
-            self.stamp = msg.header.stamp
-            self.scan_msgs = [None, None]
-            self._tick()
+        if all(m is not None for m in self.scan_msgs):  # a new scan of each robot: correct
+            force = self.waiting is not None  # newer scans while still waiting for poses: use the newest poses
+            self.waiting, self.scan_msgs = list(self.scan_msgs), [None, None]
+            self._try_correct(force)
 
-    def pose_at(self, i: int, t: Any) -> Optional[np.ndarray]:
-        """Robot i's pose at stamp t (the odometry of that stamp, else the newest)."""
-        return self.history[i].get((int(t.sec), int(t.nanosec)), self.core.robot[i])
+    @staticmethod
+    def _key(t: Any) -> Tuple[int, int]:
+        return int(t.sec), int(t.nanosec)
+
+    def _try_correct(self, force: bool = False) -> None:
+        """Corrects against the waiting scans once each robot's pose has caught up with its scan's
+        stamp (the odometry of that stamp when there is one: the simulator's poses of the scan)."""
+        msgs = self.waiting
+        if msgs is None:
+            return
+        keys = [self._key(m.header.stamp) for m in msgs]
+        if not force and any(not self.history[r] or max(self.history[r]) < keys[r] for r in (0, 1)):
+            return
+        self.waiting = None
+        if keys[0] == keys[1] == self.done:
+            for pub, out in self.sent:  # the same scans again (a repeated start state): the same answer
+                pub.publish(out)
+            return
+        newest = [self.core.robot[0], self.core.robot[1]]
+        for r, m in enumerate(msgs):
+            pose = self.history[r].get(keys[r], newest[r])
+            if pose is not None:
+                self.core.scans[r], self.core.robot[r] = live.scan_points(m, pose), pose
+        self.stamp = msgs[1].header.stamp
+        if self._tick():
+            self.done = keys[1]
+        self.core.robot = newest
 
     def _on_pose(self, i: int, msg: Any) -> None:
         if msg.header.frame_id.lstrip("/") != self.frame:
@@ -325,11 +355,24 @@ class _Node:
         if not np.all(np.isfinite(pose)):
             self.node.get_logger().warn(f"robot{i + 1} pose ignored: not finite {pose.tolist()}")
             return
+        self._set_pose(i, pose, self._key(msg.header.stamp))
+
+    def _on_tf(self, msg: Any) -> None:
+        """Robot poses from tf: each base frame's chain up to the global frame, at its own link's stamp."""
+        if not self.tf.add(msg):
+            return
+        for i, child in enumerate(self.base_frames):
+            got = self.tf.lookup(child)
+            if got is not None and (not self.history[i] or got[1] > max(self.history[i])):
+                self._set_pose(i, got[0], got[1])
+
+    def _set_pose(self, i: int, pose: np.ndarray, key: Tuple[int, int]) -> None:
         self.core.robot[i] = pose
         h = self.history[i]
-        h[(int(msg.header.stamp.sec), int(msg.header.stamp.nanosec))] = pose
+        h[key] = pose
         while len(h) > 50:
-            del h[next(iter(h))]
+            del h[min(h)]
+        self._try_correct()
 
     def _on_goal(self, msg: Any) -> None:
         try:  # a /map whose data does not fit its size, or a bad goal: say so, keep serving
@@ -351,31 +394,42 @@ class _Node:
         except ValueError as e:
             self.node.get_logger().error(f"/plan ignored: {e}")
 
-    def _tick(self) -> None:
+    def _tick(self) -> bool:
+        """One correction, published; False when there was none."""
         if not self.core.ready():
-            return
+            return False
         try:
             out = self.core.correct()
         except ValueError as e:  # bad input (a path or scan the optimiser rejects): say so, keep serving
             self.node.get_logger().error(f"correction failed: {e}")
-            return
+            return False
         t = self.stamp if self.stamp is not None else self.node.get_clock().now().to_msg()
-        self.pub["/object/plan"].publish(live.path_message(out["object"], self.frame, t))
-        for key, topic in (("P", "/robot1/plan"), ("Q", "/robot2/plan")):
-            rows = np.column_stack([out[key], out["object"][:, 2]])
-            self.pub[topic].publish(live.path_message(rows, self.frame, t))
+        sent = [(self.pub[topic], live.path_message(np.column_stack([out[key], out["object"][:, 2]]), self.frame, t))
+                for key, topic in (("P", "/robot1/plan"), ("Q", "/robot2/plan"))]
+        sent.append((self.pub["/object/plan"], live.path_message(out["object"], self.frame, t)))
         fp = _footprint(self.core, self.frame, t)
         if fp is not None:
-            self.pub_footprint.publish(fp)
-        self.pub_markers.publish(_markers(self.core, out, self.frame, t))
-        self.pub_status.publish(_status(out, t))
+            sent.append((self.pub_footprint, fp))
+        sent += [(self.pub_markers, _markers(self.core, out, self.frame, t)), (self.pub_status, _status(out, t))]
+        for pub, m in sent:
+            pub.publish(m)
+        self.sent = sent
         self.plans += 1
+        return True
 
 
 def run_planner(sc: Scenario, method: str, *, params_file: Optional[str] = None, domain_id: Optional[int] = None,
                 duration: float = 60.0, frame: str = "map", use_sim_time: bool = False,
-                preplanned: bool = True, ros_args: Sequence[str] = ()) -> int:
-    """Runs the planner node for ``duration`` wall seconds (then stops by itself); returns plans published."""
+                preplanned: bool = True, ros_args: Sequence[str] = (), poses: str = "odom",
+                base_frames: Sequence[str] = ("robot1/base_link", "robot2/base_link")) -> int:
+    """Runs the planner node for ``duration`` wall seconds (then stops by itself); returns plans published.
+
+    ``poses``: where the robots' poses come from, ``odom`` (``/robotN/odom`` in ``frame``) or ``tf``
+    (``/tf`` and ``/tf_static``: the chain from each of ``base_frames`` up to ``frame``)."""
+    if poses not in ("odom", "tf"):
+        raise ValueError(f"--poses must be odom or tf, got {poses!r}")
+    if len(base_frames) != 2 or not all(base_frames):
+        raise ValueError(f"--base-frames needs two frame names, got {list(base_frames)!r}")
     if not (duration > 0 and math.isfinite(duration)):
         raise ValueError(f"--duration must be a finite number of seconds > 0, got {duration!r}")
     groups = planner_groups(sc, method)
@@ -384,6 +438,8 @@ def run_planner(sc: Scenario, method: str, *, params_file: Optional[str] = None,
         params.apply_values(groups, params.load_params_file(params_file, "hyperspring_planner", plist))
         plist = params.settings_parameters(groups)
     live.require_rclpy()
+    if poses == "tf":
+        tf_live.message_type()  # ImportError naming the build step when tf2_msgs is missing
     live.apply_discovery(domain_id)
     import rclpy
     from rclpy.parameter import Parameter as RosParameter
@@ -393,7 +449,7 @@ def run_planner(sc: Scenario, method: str, *, params_file: Optional[str] = None,
         core.set_path(sc.preplanned().object_poses)
     rclpy.init(args=["hyperspring", "--ros-args", *ros_args] if ros_args else [])
     try:
-        node = _Node(core, frame, plist)
+        node = _Node(core, frame, plist, poses, base_frames)
         node.node.set_parameters([RosParameter("use_sim_time", value=use_sim_time)])
         live.spin_for(node.node, duration)
         node.node.destroy_node()
