@@ -180,6 +180,7 @@ void bind_io(py::module_& m);
 void bind_profile(py::module_& m);  // bind_profile.cpp, called by bind_io
 void bind_se2(py::module_& m);
 void bind_faults(py::module_& m);
+void bind_movers(py::module_& m);
 void bind_fields(py::module_& m);  // fields(cls), declared_classes() (bind_fields.cpp)
 
 }  // namespace hyperspring::bindings

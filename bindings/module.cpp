@@ -23,5 +23,6 @@ PYBIND11_MODULE(_core, m) {
   hyperspring::bindings::bind_io(m);
   hyperspring::bindings::bind_se2(m);
   hyperspring::bindings::bind_faults(m);
+  hyperspring::bindings::bind_movers(m);
   hyperspring::bindings::bind_fields(m);
 }

@@ -33,6 +33,8 @@ void read_value(const Reader& r, const YAML::Node& v, const std::string& path, c
     *out = f.choices ? r.choice(v, path, *f.choices) : r.string(v, path, "a string");
   } else if constexpr (std::is_same_v<M, Vector2d>) {
     *out = r.vec2(v, path);
+  } else if constexpr (std::is_same_v<M, RowMatrixX2d>) {
+    *out = r.points(v, path, 1);
   } else if constexpr (fields::is_named_enum_v<M>) {
     const std::vector<std::string> names = fields::enum_names<M>();
     const bool on_off = std::find(names.begin(), names.end(), "on") != names.end();

@@ -24,7 +24,8 @@ namespace {
 const std::vector<std::string> kTopKeys = {"format", "name", "description", "seed", "workspace", "obstacles",
                                            "prior_map", "object", "supports", "robots", "start", "goal", "path",
                                            "method", "sensor", "localization", "controller", "simulation",
-                                           "expected", "quick", "realistic", "faults", "safety"};
+                                           "expected", "quick", "realistic", "faults", "safety",
+                                           "separation"};
 
 std::string strip(const std::string& s) {
   const auto a = s.find_first_not_of(" \t\n\r"), b = s.find_last_not_of(" \t\n\r");
@@ -277,6 +278,8 @@ Scenario parse_document(const Reader& r, const YAML::Node& raw) {
   read_realistic(r, cd["realistic"], &sc);
   read_faults(r, cd["faults"], &s.faults);
   read_safety(r, cd["safety"], &s.safety);
+  if (cd["obstacles"].IsMap()) read_movers(r, cd["obstacles"]["movers"], &s.movers);
+  read_separation(r, cd["separation"], &s.separation);
   validate_scenario(r, sc);
   return sc;
 }

@@ -158,6 +158,7 @@ void read_obstacle_set(const Reader& r, const YAML::Node& v, const std::string& 
                        std::vector<MapSource>* maps) {
   std::vector<std::string> keys = kKinds;
   keys.push_back("unknown_is_occupied");
+  if (path == "obstacles") keys.push_back("movers");  // the truth only: read by read_movers
   const YAML::Node d = r.mapping(v, path, keys);
   const YAML::Node& cd = d;
   for (const std::string& kind : kKinds) {

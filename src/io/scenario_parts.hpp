@@ -42,6 +42,9 @@ bool copy_adaptive_key(const AdaptiveSettings& from, const std::string& key, Ada
 /// `faults:` (a list) and `safety:` (scenario_faults.cpp).
 void read_faults(const Reader& r, const YAML::Node& v, std::vector<FaultSpec>* out);
 void read_safety(const Reader& r, const YAML::Node& v, SafetySettings* out);
+/// `obstacles.movers` (a list of MoverSpec) and the `separation:` section (scenario_movers.cpp).
+void read_movers(const Reader& r, const YAML::Node& v, std::vector<MoverSpec>* out);
+void read_separation(const Reader& r, const YAML::Node& v, SeparationSettings* out);
 
 /// An obstacle set (boxes, circles, polygons, maps, unknown_is_occupied); maps are loaded.
 void read_obstacle_set(const Reader& r, const YAML::Node& v, const std::string& path, ObstacleSet* out,

@@ -18,10 +18,14 @@
 #include <vector>
 
 #include "common/validation.hpp"
+#include "geometry/geometry_kernel.hpp"
+#include "sim/exact_shapes.hpp"
 
 namespace hyperspring::detail {
 
 namespace {
+
+using namespace exact;  // NOLINT: the adapter's own exact-shape helpers
 
 // Collision categories (Box2D filter bits).
 
@@ -29,8 +33,10 @@ constexpr std::uint16_t kObstacleBit = 0x0001;
 constexpr std::uint16_t kRobotBit = 0x0002;
 constexpr std::uint16_t kObjectBit = 0x0004;
 constexpr std::uint16_t kLaserBit = 0x0008;
+constexpr std::uint16_t kMoverBit = 0x0010;  // kinematic movers: push robots and the object only
 
 // Fixture user data: (index << 2) | kind.
+constexpr std::uintptr_t kKindMover = 0;        // a mover (its index), in either world
 constexpr std::uintptr_t kKindContact = 1;      // contact-only obstacle piece (inset)
 constexpr std::uintptr_t kKindLaserPiece = 2;   // exact polygon piece, laser only
 constexpr std::uintptr_t kKindLaserCircle = 3;  // exact obstacle circle, laser only
@@ -86,81 +92,6 @@ void check_float_polygon(const b2Vec2* pts, std::size_t n) {
                                 "the physics (float32: vertices > 2.5 mm apart, area > 2e-7 m^2)");
 }
 
-double cross(const Vector2d& a, const Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
-
-// Outward unit normal of the edge a → b of a counter-clockwise polygon.
-Vector2d outward_normal(const Vector2d& a, const Vector2d& b) {
-  const Vector2d e = b - a;
-  return Vector2d(e.y(), -e.x()).normalized();
-}
-
-// True if the vertices form a strictly convex counter-clockwise polygon whose
-// edges are all longer than `min_edge` [m] (what b2PolygonShape::Set needs).
-bool strictly_convex_ccw(const std::vector<Vector2d>& v, double min_edge) {
-  const std::size_t n = v.size();
-  if (n < 3) return false;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vector2d& a = v[i];
-    const Vector2d& b = v[(i + 1) % n];
-    const Vector2d& c = v[(i + 2) % n];
-    if ((b - a).norm() <= min_edge) return false;
-    if (cross(b - a, c - b) <= 1e-12) return false;
-  }
-  return true;
-}
-
-// Moves each edge j inward by offset[j] [m] and intersects neighbouring edges.
-// Returns an empty vector if the result is degenerate.
-std::vector<Vector2d> inset_polygon(const std::vector<Vector2d>& v, const std::vector<double>& offset) {
-  const std::size_t n = v.size();
-  std::vector<Vector2d> out(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t prev = (i + n - 1) % n;  // edge prev: v[prev] → v[i]; edge i: v[i] → v[i+1]
-    const Vector2d n0 = outward_normal(v[prev], v[i]);
-    const Vector2d n1 = outward_normal(v[i], v[(i + 1) % n]);
-    // Solve x·n0 = v_i·n0 − o_prev, x·n1 = v_i·n1 − o_i.
-    const double det = n0.x() * n1.y() - n0.y() * n1.x();
-    if (std::abs(det) < 1e-9) return {};
-    const double r0 = v[i].dot(n0) - offset[prev];
-    const double r1 = v[i].dot(n1) - offset[i];
-    out[i] = Vector2d((r0 * n1.y() - r1 * n0.y()) / det, (n0.x() * r1 - n1.x() * r0) / det);
-  }
-  return out;
-}
-
-// Exact ray–convex-polygon intersection (Cyrus–Beck) in double. Returns the
-// entry distance in [0, max_range] (0 if the origin is inside) or +inf.
-double ray_polygon(const std::vector<Vector2d>& v, const Vector2d& o, const Vector2d& d, double max_range) {
-  double t_enter = 0.0, t_exit = max_range;
-  const std::size_t n = v.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vector2d normal = outward_normal(v[i], v[(i + 1) % n]);
-    const double num = normal.dot(v[i] - o);  // > 0: origin on the inner side of this edge
-    const double den = normal.dot(d);
-    if (den == 0.0) {
-      if (num < 0.0) return std::numeric_limits<double>::infinity();
-      continue;
-    }
-    const double t = num / den;
-    if (den < 0.0) t_enter = std::max(t_enter, t);
-    else t_exit = std::min(t_exit, t);
-    if (t_enter > t_exit) return std::numeric_limits<double>::infinity();
-  }
-  return t_enter;
-}
-
-double ray_circle(const Circle& c, const Vector2d& o, const Vector2d& d, double max_range) {
-  const Vector2d m = o - c.center;
-  const double b = m.dot(d);
-  const double cc = m.squaredNorm() - c.radius * c.radius;
-  if (cc <= 0.0) return 0.0;
-  const double disc = b * b - cc;
-  if (disc < 0.0) return std::numeric_limits<double>::infinity();
-  const double t = -b - std::sqrt(disc);
-  if (t < 0.0 || t > max_range) return std::numeric_limits<double>::infinity();
-  return t;
-}
-
 }  // namespace
 
 struct Box2dWorld::Impl : public b2ContactListener {
@@ -177,6 +108,14 @@ struct Box2dWorld::Impl : public b2ContactListener {
   std::vector<std::vector<Vector2d>> laser_pieces;  // exact polygon pieces (≤ 8 vertices), double
   std::vector<Circle> laser_circles;
   ContactCounts counts;
+  struct Mover {
+    MoverShape shape;
+    b2Body* body = nullptr;   // kinematic, in the physics world
+    b2Body* laser = nullptr;  // in the laser world, placed at `pose` after each step
+    Pose2 pose = Pose2::Zero();  // exact, double
+  };
+  std::vector<Mover> movers;
+  std::vector<MoverContact> mover_contacts;
   // Re-centring (float precision for map coordinates of 1e5–5e6 m): Box2D's (0, 0) is
   // the world point `origin`, and its angles are the world's minus `angle0` (a multiple
   // of 2π). Both are zero for a start within kRecentreBeyond of (0, 0) and |θ| ≤ π, and
@@ -191,6 +130,10 @@ struct Box2dWorld::Impl : public b2ContactListener {
 
   void add_polygon(const ConvexPolygon& polygon);
   void add_circle(const Circle& circle);
+  void add_mover(const MoverShape& shape);
+  void place_laser_mover(Mover& m);
+  void mover_contact(b2Contact* contact, bool a_is_mover);
+  double ray_mover(std::size_t index, const Vector2d& o, const Vector2d& d, double max_range) const;
 
   // b2ContactListener
   void BeginContact(b2Contact* contact) override {
@@ -201,6 +144,7 @@ struct Box2dWorld::Impl : public b2ContactListener {
     else if (pair(kRobotBit, kObstacleBit)) ++counts.robot_obstacle;
     else if (pair(kObjectBit, kRobotBit)) ++counts.object_robot;
     else if (pair(kRobotBit, kRobotBit)) ++counts.robot_robot;
+    else if (a == kMoverBit || b == kMoverBit) mover_contact(contact, a == kMoverBit);
   }
 };
 
@@ -323,7 +267,7 @@ Box2dWorld::Box2dWorld(const WorldConfig& c) : impl_(std::make_unique<Impl>()) {
     fd.density = 1.0f;
     fd.friction = 0.3f;
     fd.filter.categoryBits = kObjectBit;
-    fd.filter.maskBits = kObstacleBit;  // never its own robots
+    fd.filter.maskBits = kObstacleBit | kMoverBit;  // never its own robots
     w.object->CreateFixture(&fd);
     b2MassData md;
     md.mass = static_cast<float>(c.object_mass);
@@ -351,7 +295,7 @@ Box2dWorld::Box2dWorld(const WorldConfig& c) : impl_(std::make_unique<Impl>()) {
     fd.density = static_cast<float>(c.robot_mass / (kPi * c.robot_radius * c.robot_radius));
     fd.friction = 0.3f;
     fd.filter.categoryBits = kRobotBit;
-    fd.filter.maskBits = kObstacleBit | kRobotBit;  // never the object
+    fd.filter.maskBits = kObstacleBit | kRobotBit | kMoverBit;  // never the object
     robot->CreateFixture(&fd);
     w.robots[static_cast<std::size_t>(i)] = robot;
 
@@ -360,6 +304,7 @@ Box2dWorld::Box2dWorld(const WorldConfig& c) : impl_(std::make_unique<Impl>()) {
     jd.collideConnected = false;
     w.joints[static_cast<std::size_t>(i)] = static_cast<b2RevoluteJoint*>(w.world.CreateJoint(&jd));
   }
+  for (const MoverShape& m : c.movers) w.add_mover(m);
 }
 
 Box2dWorld::~Box2dWorld() = default;
@@ -397,6 +342,7 @@ Pose2 Box2dWorld::object_pose() const {
 
 void Box2dWorld::step(double dt, int velocity_iterations, int position_iterations) {
   impl_->world.Step(static_cast<float>(dt), velocity_iterations, position_iterations);
+  for (Impl::Mover& m : impl_->movers) impl_->place_laser_mover(m);
 }
 
 double Box2dWorld::joint_force(int robot, double inv_dt) const {
@@ -427,6 +373,7 @@ double Box2dWorld::ray_cast(const Vector2d& origin, const Vector2d& direction, d
       double t;
       if (kind == kKindLaserPiece) t = ray_polygon(w->laser_pieces[index], o, d, max_range);
       else if (kind == kKindLaserCircle) t = ray_circle(w->laser_circles[index], o, d, max_range);
+      else if (kind == kKindMover) t = w->ray_mover(index, o, d, max_range);
       else return -1.0f;  // nothing else lives in the laser world; ignore and continue
       // Box2D saw a hit the double test missed (a grazing ray): keep Box2D's float answer.
       if (!std::isfinite(t)) t = static_cast<double>(fraction) * max_range;
@@ -446,5 +393,82 @@ double Box2dWorld::ray_cast(const Vector2d& origin, const Vector2d& direction, d
 }
 
 const ContactCounts& Box2dWorld::contacts() const { return impl_->counts; }
+
+// ---- movers ----
+
+void Box2dWorld::Impl::add_mover(const MoverShape& shape) {
+  Mover m;
+  m.shape = shape;
+  m.pose = shape.pose;
+  b2BodyDef bd;
+  bd.type = b2_kinematicBody;
+  bd.position = to_local(shape.pose.head<2>());
+  bd.angle = static_cast<float>(shape.pose.z() - angle0);
+  m.body = world.CreateBody(&bd);
+  m.laser = laser_world.CreateBody(&bd);
+  b2CircleShape disc;
+  disc.m_radius = static_cast<float>(shape.radius);
+  b2PolygonShape box;  // exact size: the skin adds ~1 cm to what Box2D collides with (conservative)
+  box.SetAsBox(static_cast<float>(shape.length / 2.0), static_cast<float>(shape.width / 2.0));
+  b2FixtureDef fd;
+  fd.shape = shape.disc ? static_cast<const b2Shape*>(&disc) : static_cast<const b2Shape*>(&box);
+  fd.friction = 0.3f;
+  fd.userData.pointer = (static_cast<std::uintptr_t>(movers.size()) << 2) | kKindMover;
+  fd.filter.categoryBits = kMoverBit;
+  fd.filter.maskBits = kRobotBit | kObjectBit;
+  m.body->CreateFixture(&fd);
+  fd.filter.categoryBits = kLaserBit;
+  fd.filter.maskBits = 0;
+  m.laser->CreateFixture(&fd);
+  movers.push_back(m);
+}
+
+void Box2dWorld::Impl::place_laser_mover(Mover& m) {
+  m.laser->SetTransform(to_local(m.pose.head<2>()), static_cast<float>(m.pose.z() - angle0));
+}
+
+void Box2dWorld::Impl::mover_contact(b2Contact* contact, bool a_is_mover) {
+  b2Fixture* mf = a_is_mover ? contact->GetFixtureA() : contact->GetFixtureB();
+  b2Fixture* of = a_is_mover ? contact->GetFixtureB() : contact->GetFixtureA();
+  MoverContact c;
+  c.mover = static_cast<int>(mf->GetUserData().pointer >> 2);
+  const b2Body* body = of->GetBody();
+  c.body = body == robots[0] ? 0 : body == robots[1] ? 1 : -1;
+  b2WorldManifold wm;
+  contact->GetWorldManifold(&wm);
+  // Box2D's normal points from fixture A to B: make it the formation's towards the mover.
+  const Vector2d n = from_b2(wm.normal);
+  c.normal = a_is_mover ? Vector2d(-n) : n;
+  if (c.normal.norm() < 0.5) c.normal = Vector2d::UnitX();
+  const b2Vec2 p = contact->GetManifold()->pointCount > 0 ? wm.points[0] : body->GetPosition();
+  c.point = to_world(p);
+  c.formation_velocity = from_b2(body->GetLinearVelocityFromWorldPoint(p));
+  c.mover_velocity = from_b2(mf->GetBody()->GetLinearVelocity());
+  mover_contacts.push_back(c);
+}
+
+double Box2dWorld::Impl::ray_mover(std::size_t index, const Vector2d& o, const Vector2d& d, double max_range) const {
+  const Mover& m = movers[index];
+  if (m.shape.disc) return ray_circle(Circle{m.pose.head<2>(), m.shape.radius}, o, d, max_range);
+  const ConvexPolygon box = make_box(m.pose.head<2>(), m.shape.length, m.shape.width, m.pose.z());
+  std::vector<Vector2d> v(static_cast<std::size_t>(box.vertices.rows()));
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = box.vertices.row(static_cast<Eigen::Index>(i)).transpose();
+  return ray_polygon(v, o, d, max_range);
+}
+
+void Box2dWorld::move_mover(std::size_t mover, const Pose2& next, double dt) {
+  Impl::Mover& m = impl_->movers.at(mover);
+  const Vector2d now = impl_->to_world(m.body->GetPosition());  // Box2D's float position: no drift from it
+  m.body->SetLinearVelocity(to_b2((next.head<2>() - now) / dt));
+  const double turn = wrap_angle(next.z() - impl_->world_angle(m.body->GetAngle()));
+  m.body->SetAngularVelocity(static_cast<float>(turn / dt));
+  m.pose = next;
+}
+
+std::vector<MoverContact> Box2dWorld::take_mover_contacts() {
+  std::vector<MoverContact> out;
+  out.swap(impl_->mover_contacts);
+  return out;
+}
 
 }  // namespace hyperspring::detail

@@ -3,17 +3,37 @@
 // box2d_world.cpp, the one file that includes <box2d/box2d.h>. Holds static
 // obstacles (contact shapes inset by Box2D's polygon skin, plus exact-geometry
 // fixtures that only the laser sees), the carried object and the two robots
-// joined to it by revolute joints at the supports.
+// joined to it by revolute joints at the supports, and the movers: kinematic discs and boxes
+// that push the robots and the object and that the laser sees at their exact double pose.
 #pragma once
 
 #include <array>
 #include <memory>
+#include <vector>
 
 #include "hyperspring/geometry/obstacles.hpp"
 #include "hyperspring/types.hpp"
 #include "sim/robot_world.hpp"
 
 namespace hyperspring::detail {
+
+/// A mover's shape and initial pose (people are discs, carts and forklifts boxes).
+struct MoverShape {
+  bool disc = true;
+  double radius = 0.25;              ///< disc [m]
+  double length = 1.2, width = 0.7;  ///< box, along and across its heading [m]
+  Pose2 pose = Pose2::Zero();        ///< initial centre and heading [m, rad]
+};
+
+/// A contact that began between a mover and the formation.
+struct MoverContact {
+  int mover = 0;
+  int body = -1;  ///< −1 the object, 0 or 1 a robot
+  Vector2d point = Vector2d::Zero();   ///< contact point [m]
+  Vector2d normal = Vector2d::UnitX(); ///< unit, from the formation's body towards the mover
+  Vector2d formation_velocity = Vector2d::Zero();  ///< the body's velocity at the point [m/s]
+  Vector2d mover_velocity = Vector2d::Zero();      ///< [m/s]
+};
 
 struct WorldConfig {
   Obstacles obstacles;  ///< exact polygons (any vertex count, convex CCW) and circles; points ignored
@@ -25,6 +45,7 @@ struct WorldConfig {
   /// sets an angular velocity too, e.g. differential_offset). The robots start at the
   /// object's heading either way.
   bool robot_fixed_rotation = true;
+  std::vector<MoverShape> movers;  ///< none: the world is exactly the one without movers
 };
 
 /// Counts of contacts that began, by pair of bodies (from the contact listener).
@@ -70,6 +91,12 @@ class Box2dWorld final : public RobotWorld {
   double ray_cast(const Vector2d& origin, const Vector2d& direction, double max_range) const;
 
   const ContactCounts& contacts() const;
+
+  /// Moves mover i over the next step of dt [s] to `next` (kinematic velocity); the laser sees
+  /// it at `next` exactly once the step is done.
+  void move_mover(std::size_t mover, const Pose2& next, double dt);
+  /// The mover contacts that began since the last call, in the order Box2D reported them.
+  std::vector<MoverContact> take_mover_contacts();
 
   /// Adds a static circle obstacle now (fault injection: an obstacle that appears).
   void add_circle(const Circle& circle);

@@ -25,6 +25,7 @@ enum class Stream : std::uint64_t {
   correction_robot1 = 6,  ///< the registration scans of map correction
   correction_robot2 = 7,
   relative_heading = 8,   ///< the supports' relative-heading measurement
+  movers = 9,             ///< the movers' motion models (one sub-stream per mover)
 };
 
 inline std::uint64_t splitmix64(std::uint64_t x) {

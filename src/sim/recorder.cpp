@@ -103,6 +103,8 @@ void Recorder::record(const SimulationState& st) {
   force_.push_back(st.joint_force);
   loc_rej_.push_back(static_cast<double>(st.localization_rejected));
   loc_std_.insert(loc_std_.end(), st.localization_std.begin(), st.localization_std.end());
+  if (movers_src_)
+    for (const Pose2& p : *movers_src_) pose(movers_, p);
 }
 
 void Recorder::decimate() {
@@ -116,6 +118,7 @@ void Recorder::decimate() {
   for (std::vector<double>* b : {&t_, &clear_, &rclear_, &form_, &force_, &loc_rej_}) keep_even(*b, 1);
   for (std::vector<double>* b : {&obj_true_, &obj_bel_, &obj_ref_, &r1t_, &r2t_, &r1b_, &r2b_}) keep_even(*b, 3);
   keep_even(loc_std_, 6);
+  if (movers_src_ && !movers_src_->empty()) keep_even(movers_, 3 * movers_src_->size());
   stride_ *= 2;
 }
 
@@ -135,6 +138,10 @@ void Recorder::add_event(const SimulationEvent& event) {
     case EventKind::global_replan: break;
     case EventKind::blocked: break;
     case EventKind::gave_up: break;
+    case EventKind::mover_hit: ++summary_.mover_hits; break;
+    case EventKind::mover_walk_in: ++summary_.mover_walk_ins; break;
+    case EventKind::protective_stop: ++summary_.protective_stops; break;
+    case EventKind::separation_resumed: break;
   }
 }
 
@@ -180,6 +187,8 @@ SimulationResult Recorder::result() const {
   r.formation_error = vec(form_);
   r.joint_force = vec(force_);
   r.collided = r.object_collided || r.robot_collided;
+  const Eigen::Index mover_rows = static_cast<Eigen::Index>(movers_.size() / 3);
+  r.movers = PoseMatrix(Eigen::Map<const PoseMatrix>(movers_.data(), mover_rows, 3));
   localization_series(r);
   return r;
 }
@@ -206,7 +215,9 @@ void classify_outcome(SimulationResult& r, bool finished, const std::string& rep
   EventKind last = EventKind::timeout;
   for (const SimulationEvent& e : r.events)
     if (e.kind != EventKind::global_replan && e.kind != EventKind::uncertified_slowdown &&
-        e.kind != EventKind::uncertified_stop && e.kind != EventKind::emergency_stop)
+        e.kind != EventKind::uncertified_stop && e.kind != EventKind::emergency_stop && e.kind != EventKind::mover_hit &&
+        e.kind != EventKind::mover_walk_in && e.kind != EventKind::protective_stop &&
+        e.kind != EventKind::separation_resumed)
       last = e.kind;
   r.outcome = last == EventKind::blocked ? "blocked" : "failed";
   const std::string unc = " (" + std::to_string(r.uncertified_replans) + " uncertified replans)";

@@ -36,6 +36,9 @@ class Recorder {
   /// The summary with the time series filled in (time, wall time and contacts are the caller's).
   SimulationResult result() const;
   std::size_t rows() const { return t_.size(); }
+  /// From now on each row also records these mover poses (SimulationResult::movers); the
+  /// vector must outlive the recorder and keep its size.
+  void record_movers(const std::vector<Pose2>* poses) { movers_src_ = poses; }
 
  private:
   void localization_series(SimulationResult& r) const;
@@ -45,6 +48,8 @@ class Recorder {
   SimulationResult summary_;
   std::vector<double> t_, obj_true_, obj_bel_, obj_ref_, r1t_, r2t_, r1b_, r2b_;
   std::vector<double> clear_, rclear_, form_, force_, loc_rej_, loc_std_;
+  const std::vector<Pose2>* movers_src_ = nullptr;
+  std::vector<double> movers_;  // 3M per row
   std::size_t max_rows_, calls_ = 0, stride_ = 1;
 };
 

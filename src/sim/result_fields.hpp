@@ -12,7 +12,7 @@ template <>
 struct EnumNames<EventKind> {
   static constexpr const char* name = "EventKind";
   static constexpr const char* doc = "What happened at a SimulationEvent.";
-  static constexpr std::array<EnumEntry<EventKind>, 13> entries{{
+  static constexpr std::array<EnumEntry<EventKind>, 17> entries{{
       {EventKind::object_collision, "object_collision", "object clearance fell to <= 0"},
       {EventKind::robot_collision, "robot_collision", "a robot's clearance fell to <= 0"},
       {EventKind::dropped, "dropped", "formation error or joint force past its threshold"},
@@ -29,6 +29,10 @@ struct EnumNames<EventKind> {
        "a global SE(2) replan on the sensed occupancy gave a new path (value: its length [m])"},
       {EventKind::blocked, "blocked", "the run ends: no certified way on in what was sensed (see outcome_reason)"},
       {EventKind::gave_up, "gave_up", "the run ends: global replanning could not get on (see outcome_reason)"},
+      {EventKind::mover_hit, "mover_hit", "the robots or the object moved into a mover (value: approach speed [m/s])"},
+      {EventKind::mover_walk_in, "mover_walk_in", "a mover walked into the formation, which stood or moved away"},
+      {EventKind::protective_stop, "protective_stop", "a mover inside the protective field stopped the robots"},
+      {EventKind::separation_resumed, "separation_resumed", "the protective field was clear long enough: on again"},
   }};
 };
 
@@ -141,7 +145,16 @@ struct Declared<SimulationResult> {
         field("outcome", &R::outcome, "", any, "'reached', 'blocked', 'failed' or 'running'"),
         field("outcome_reason", &R::outcome_reason, "", any, "why it was blocked or failed ('' when reached)"),
         field("global_replans", &R::global_replans, "", any, "global SE(2) replans that gave a new path"),
-        field("global_replan_wall_time", &R::global_replan_wall_time, "s", any, "wall time of every global SE(2) plan"));
+        field("global_replan_wall_time", &R::global_replan_wall_time, "s", any, "wall time of every global SE(2) plan"),
+        field("mover_hits", &R::mover_hits, "", any, "contacts with movers the robots or the object caused"),
+        field("mover_walk_ins", &R::mover_walk_ins, "", any, "contacts movers caused by walking into the formation"),
+        field("protective_stops", &R::protective_stops, "", any, "protective stops for a mover"),
+        field("gave_way", &R::gave_way, "", any, "times the carry slowed or stopped for a mover, from full speed"),
+        field("time_stopped", &R::time_stopped, "s", any, "time in a protective stop"),
+        field("min_mover_distance", &R::min_mover_distance, "m", any, "smallest mover distance to object or robots"),
+        field("min_person_distance", &R::min_person_distance, "m", any, "the same, people only"),
+        field("time_to_goal", &R::time_to_goal, "s", any, "when the goal was reached (inf: never)"),
+        field("movers", &R::movers, "m, rad", any, "(T*M, 3) movers' true poses; row t*M + j is mover j"));
   }
   static auto localization() {
     using R = SimulationResult;

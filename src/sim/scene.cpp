@@ -383,6 +383,7 @@ void detail::validate_scene(const Scene& scene, const SceneKeys& keys) {
   validate_closed_loop(scene, keys);
   validate_localization_and_formation(scene);
   validate_faults(scene);
+  validate_movers(scene);
   validate_replanning(scene);
 
   // ---- start and goal against the truth (exact geometry) ----

@@ -22,6 +22,8 @@ void validate_scene(const Scene& scene, const SceneKeys& keys);
 /// The rules for one obstacle set, named `name` ("obstacles", "prior_map.added").
 /// Faults and safety settings (fault_validation.cpp).
 void validate_faults(const Scene& scene);
+/// Movers and speed and separation monitoring (mover_validation.cpp).
+void validate_movers(const Scene& scene);
 void validate_obstacle_set(const ObstacleSet& set, const std::string& name);
 
 }  // namespace hyperspring::detail

@@ -9,6 +9,7 @@
 //   path_tracker     the carrot on the path and the support commands
 //   replanner        scans → SpringPathOptimizer → the corrected path
 //   clearance_monitor exact clearances, collision episodes, drops
+//   mover_system     people, carts, forklifts; contacts attributed; speed and separation
 //   recorder         time series, events, replans, the result and its hash
 #include "hyperspring/sim/simulator.hpp"
 
@@ -30,6 +31,7 @@
 #include "sim/laser_sensor.hpp"
 #include "sim/formation_control.hpp"
 #include "sim/localizer.hpp"
+#include "sim/mover_system.hpp"
 #include "sim/path_tracker.hpp"
 #include "sim/recorder.hpp"
 #include "sim/replanner.hpp"
@@ -79,6 +81,7 @@ struct Simulator::Impl {
   Timing tm;
   double C = 0.0;  // robot distance [m]
   std::unique_ptr<detail::RobotModel> robot;
+  detail::MoverSystem movers;  // none in the scene: never consulted
   std::unique_ptr<detail::Box2dWorld> world;
   detail::LaserSensor laser;
   std::unique_ptr<detail::Localizer> localizer;
@@ -140,7 +143,8 @@ struct Simulator::Impl {
 namespace {
 
 std::unique_ptr<detail::Box2dWorld> make_world(const Scene& scene, const Obstacles& truth,
-                                               const detail::RobotFootprint& footprint) {
+                                               const detail::RobotFootprint& footprint,
+                                               std::vector<detail::MoverShape> movers) {
   detail::WorldConfig wc;
   wc.obstacles = truth;
   wc.object_length = scene.object.length;
@@ -152,6 +156,7 @@ std::unique_ptr<detail::Box2dWorld> make_world(const Scene& scene, const Obstacl
   wc.robot_mass = footprint.mass;
   wc.robot_fixed_rotation = footprint.fixed_rotation;
   wc.object_pose = scene.start;
+  wc.movers = std::move(movers);
   return std::make_unique<detail::Box2dWorld>(wc);
 }
 
@@ -163,7 +168,8 @@ Simulator::Impl::Impl(const Scene& s)
       tm(timing(s)),
       C(s.object.s2 - s.object.s1),
       robot(detail::make_robot_model(s, s.robot.drive)),
-      world(make_world(s, truth, robot->footprint())),
+      movers(s, truth, robot->footprint().radius),
+      world(make_world(s, truth, robot->footprint(), movers.shapes())),
       laser(s.laser, s.seed),
       localizer(detail::make_localizer(s)),
       formation(s),
@@ -172,6 +178,7 @@ Simulator::Impl::Impl(const Scene& s)
       tracker(s, tm.dt),
       safety(s, tm.dt) {
   if (safety.active()) laser.set_fault_filter(&safety);
+  recorder.record_movers(&movers.poses());
   const PreplannedPath pre = scene.preplanned_path();
   replanner = std::make_unique<detail::Replanner>(scene, pre);
   VectorXd pre_index(pre.P.rows());
@@ -200,7 +207,8 @@ Simulator::Impl::Impl(const Scene& s)
 
 // Carrot and commands: feed-forward + P on the believed positions, through the robot model.
 void Simulator::Impl::control() {
-  if (safety.holding()) {  // emergency stop: no carrot, zero command (the model decelerates)
+  // Emergency or protective stop: no carrot, zero command (the model decelerates).
+  if (safety.holding() || movers.hold(time, tm.dt, recorder, world->object_pose().head<2>())) {
     detail::SupportCommand hold;
     hold.setpoint = {{believed[0].head<2>(), believed[1].head<2>()}};
     robot->command(hold, believed);
@@ -220,6 +228,7 @@ void Simulator::Impl::control() {
                                        tracker.hold_gap()});
   at_hold = tracker.at_hold();
   formation.comply(command, force, believed);
+  movers.scale(&command.velocity);  // speed and separation: the warning field
   if (safety.active()) safety.apply_wheels(time, &command.velocity);
   robot->command(command, believed);
 }
@@ -238,8 +247,10 @@ PeriodStats Simulator::Impl::physics_period() {
   for (int k = 0; k < tm.substeps; ++k) {
     robot->apply(*world, tm.dt_phys);
     const std::array<Vector2d, 2> v_set{{world->robot_velocity(0), world->robot_velocity(1)}};
+    if (movers.active()) movers.before_step(time, tm.dt_phys, *world);
     world->step(tm.dt_phys, m.velocity_iterations, m.position_iterations);
     time += tm.dt_phys;
+    if (movers.active()) movers.after_step(time, *world, recorder);
     if (sense) {
       for (int i = 0; i < 2; ++i)
         f_sum[static_cast<std::size_t>(i)] += mass * (world->robot_velocity(i) - v_set[static_cast<std::size_t>(i)]) / tm.dt_phys;
@@ -476,6 +487,7 @@ SimulationResult Simulator::result() const {
   }
   detail::report_localization(*s.localizer, r);
   r.safety_log = s.safety.log();
+  s.movers.report(r);
   detail::classify_outcome(r, s.finished, s.replanner->reason(), s.scene.controller);
   return r;
 }

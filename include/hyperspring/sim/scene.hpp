@@ -13,6 +13,7 @@
 #include "hyperspring/method/hyperelliptic_potential.hpp"
 #include "hyperspring/sim/faults.hpp"
 #include "hyperspring/sim/laser_scan.hpp"
+#include "hyperspring/sim/movers.hpp"
 #include "hyperspring/geometry/obstacles.hpp"
 #include "hyperspring/planning/occupancy_grid.hpp"
 #include "hyperspring/geometry/path_utils.hpp"
@@ -232,6 +233,9 @@ struct Scene {
   /// Faults injected into the closed loop (faults.hpp); empty: none.
   std::vector<FaultSpec> faults;
   SafetySettings safety;  ///< the safety monitor (on by default only when faults are listed)
+  /// People, carts and forklifts that move (movers.hpp): in the truth only, never on the prior map.
+  std::vector<MoverSpec> movers;
+  SeparationSettings separation;  ///< speed and separation monitoring (only with movers)
   GlobalReplanSettings replanning;  ///< global SE(2) replanning in the closed loop
 
   /// Throws std::invalid_argument naming the first bad field.

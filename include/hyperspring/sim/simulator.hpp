@@ -59,6 +59,17 @@ enum class EventKind {
   blocked,
   /// The run ends: global replanning could not get the robots on (outcome_reason says why).
   gave_up,
+  /// A contact with a mover that the robots or the object caused: the touching body moved towards
+  /// the mover (robot: 0, 1, or −1 the object; value: that approach speed [m/s]; docs/movers.md).
+  mover_hit,
+  /// A contact a mover caused: it walked into a formation that stood or moved away (value: the
+  /// formation body's approach speed, ≤ 0.02 m/s).
+  mover_walk_in,
+  /// Speed and separation monitoring: a mover inside the protective field stopped the robots
+  /// (value: its distance [m]).
+  protective_stop,
+  /// The protective field has been clear for separation.resume_after: the robots go on (value: the distance [m]).
+  separation_resumed,
 };
 
 struct SimulationEvent {
@@ -152,6 +163,18 @@ struct SimulationResult {
   int global_replans = 0;      ///< global SE(2) replans that gave a new path
   double global_replan_wall_time = 0.0;  ///< wall time of every global SE(2) plan, successful or not [s]
   long object_robot_contacts = 0;  ///< Box2D contacts between the object and its robots (filtered: 0)
+  // ---- movers (docs/movers.md; not part of hash(), the events are) ----
+  int mover_hits = 0;       ///< contacts with movers the robots or the object caused (mover_hit events)
+  int mover_walk_ins = 0;   ///< contacts movers caused by walking into the formation (mover_walk_in events)
+  int protective_stops = 0; ///< protective_stop events
+  int gave_way = 0;         ///< times the carry slowed (warning field) or stopped for a mover, from full speed
+  double time_stopped = 0.0;  ///< time in a protective stop [s]
+  /// Smallest distance of any mover's exact shape to the object or a robot [m] (+inf: no movers).
+  double min_mover_distance = std::numeric_limits<double>::infinity();
+  double min_person_distance = std::numeric_limits<double>::infinity();  ///< of the people only [m]
+  double time_to_goal = std::numeric_limits<double>::infinity();  ///< when the goal was reached [s] (+inf: never)
+  /// (T·M)×3: the M movers' true poses (x, y, θ) at each recorded step; row t·M + j is mover j at t.
+  PoseMatrix movers = PoseMatrix(0, 3);
   double wall_time = 0.0;          ///< [s] (not part of hash())
   double optimizer_wall_time = 0.0;///< total over replans [s]
   double real_time_factor = 0.0;   ///< time / wall_time

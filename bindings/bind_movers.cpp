@@ -1,0 +1,30 @@
+// Movers: MoverKind, MoverSpec, SeparationSettings, Scene.movers / Scene.separation, and the
+// motion models' registry (motion_models()). What a run reports about them is declared in
+// sim/result_fields.hpp.
+#include "common.hpp"
+#include "declared.hpp"
+#include "hyperspring/sim/movers.hpp"
+#include "hyperspring/sim/simulator.hpp"
+#include "sim/mover_fields.hpp"
+#include "sim/mover_models.hpp"
+
+namespace hyperspring::bindings {
+
+void bind_movers(py::module_& m) {
+  bind_enum<MoverKind>(m);
+  bind_declared<MoverSpec>(m, "One moving obstacle (a scenario file's obstacles.movers entry; docs/movers.md).");
+  bind_declared<SeparationSettings>(m, "Speed and separation monitoring around the formation (docs/movers.md).");
+  auto scene = py::reinterpret_borrow<py::class_<Scene>>(m.attr("Scene"));
+  scene.HS_RW(Scene, movers, "list of MoverSpec, in the truth only (a copy: assign a new list to change it)")
+      .HS_RW(Scene, separation, "SeparationSettings");
+  m.def(
+      "motion_models",
+      [] {
+        std::vector<std::pair<std::string, std::string>> out;
+        for (const detail::MotionModelEntry& e : detail::motion_model_registry()) out.emplace_back(e.name, e.doc);
+        return out;
+      },
+      "The movers' motion models a MoverSpec.model may name: (name, description) pairs, in registration order.");
+}
+
+}  // namespace hyperspring::bindings
