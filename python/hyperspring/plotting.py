@@ -380,9 +380,33 @@ def _formation_scale(ax: "Axes", errors: Sequence[np.ndarray], threshold: Option
 
 
 # --------------------------------------------------------------------------- animation
+def _mover_patches(ax: "Axes", scene: "Scene") -> List[Any]:
+    """One patch per mover (people discs, carts and forklifts boxes), placed by _place_movers."""
+    patches: List[Any] = []
+    for k, m in enumerate(scene.movers):
+        person = m.kind.name == "person"
+        p = CirclePatch((0.0, 0.0), m.radius, fc="tab:purple", ec="k", alpha=0.7, zorder=6) if person else \
+            PolygonPatch(rectangle_corners((0.0, 0.0, 0.0), m.length, m.width), closed=True, fc="tab:orange",
+                         ec="k", alpha=0.7, zorder=6)
+        if k == 0:
+            p.set_label("movers")
+        ax.add_patch(p)
+        patches.append(p)
+    return patches
+
+
+def _place_movers(patches: List[Any], scene: "Scene", poses: np.ndarray) -> None:
+    """Moves each mover's patch to its pose (poses: M×3)."""
+    for p, m, pose in zip(patches, scene.movers, poses):
+        if m.kind.name == "person":
+            p.center = (float(pose[0]), float(pose[1]))
+        else:
+            p.set_xy(rectangle_corners(pose, m.length, m.width))
+
+
 def animate_run(path: PathLike, scenario: SceneLike, result: "ResultLike", *, method: str = "",
                 max_frames: int = 120, fps: int = 10, size: int = 640) -> Path:
-    """An animated GIF of a simulated run: robots, object, laser hits, current pathway points.
+    """An animated GIF of a simulated run: robots, object, movers, laser hits, current pathway points.
 
     ``size``: the GIF's width and height [px] (the legend and labels scale with it; at the
     default 640 px they are set in 8-point type on a 6.4-inch figure at 100 dpi).
@@ -421,6 +445,9 @@ def animate_run(path: PathLike, scenario: SceneLike, result: "ResultLike", *, me
     rob = [CirclePatch((float(r[0, 0]), float(r[0, 1])), rad, fc="0.2", ec="k", zorder=6) for r in (r1, r2)]
     for c in rob:
         ax.add_patch(c)
+    movers = _mover_patches(ax, scene)
+    mover_poses = np.asarray(getattr(result, "movers", np.zeros((0, 3)))).reshape(len(t), len(movers), 3) \
+        if movers else np.zeros((len(t), 0, 3))
     (hits,) = ax.plot([], [], ".", color="tab:red", ms=2, label="laser hits", zorder=4)
     (pp,) = ax.plot([], [], "o-", color="tab:green", ms=2.5, lw=0.8, label="current pathway points (P)", zorder=7)
     (qq,) = ax.plot([], [], "o-", color="tab:olive", ms=2.5, lw=0.8, label="current pathway points (Q)", zorder=7)
@@ -440,6 +467,7 @@ def animate_run(path: PathLike, scenario: SceneLike, result: "ResultLike", *, me
             body.set_facecolor("tab:red" if clr[i] <= 0 else style["color"])
             rob[0].center = tuple(r1[i, :2])
             rob[1].center = tuple(r2[i, :2])
+            _place_movers(movers, scene, mover_poses[i])
             trail.set_data(obj[: i + 1, 0], obj[: i + 1, 1])
             k = np.searchsorted(replan_t, t[i], side="right") - 1
             if k >= 0:

@@ -3,15 +3,16 @@ results and events, fault injection and the feasibility oracle (C++ ``hypersprin
 from ._core import (BoxObstacle, ControllerSettings, DifferentialDriveSpec, EventKind, FaultKind, FaultSpec,
                     GlobalReplanSettings,
                     FeasibilityResult, FormationControl, LaserScan, LaserSettings, LocalizationModel,
-                    LocalizationSettings, ObjectSpec, ObstacleSet, OdometryDrift, PreplannedPath, ReplanRecord,
-                    RobotSpec, SafetyMode, SafetyRecord, SafetySettings, Scene, SimulationEvent, SimulationResult,
+                    LocalizationSettings, MoverKind, MoverSpec, ObjectSpec, ObstacleSet, OdometryDrift, PreplannedPath, ReplanRecord,
+                    RobotSpec, SafetyMode, SafetyRecord, SafetySettings, Scene, SeparationSettings, SimulationEvent,
+                    SimulationResult,
                     SimulationSettings, SimulationState, Simulator, Workspace, add_walls, boundary_points,
-                    feasibility_settings, feasibility_witness, run_batch, se2_settings_for, se2_system_for, simulate)
+                    feasibility_settings, feasibility_witness, motion_models, run_batch, se2_settings_for, se2_system_for, simulate)
 
 __all__ = ["BoxObstacle", "ControllerSettings", "DifferentialDriveSpec", "EventKind", "FaultKind", "FaultSpec",
            "GlobalReplanSettings",
            "FeasibilityResult", "FormationControl", "LaserScan", "LaserSettings", "LocalizationModel",
-           "LocalizationSettings", "ObjectSpec", "ObstacleSet", "OdometryDrift", "PreplannedPath", "ReplanRecord",
-           "RobotSpec", "SafetyMode", "SafetyRecord", "SafetySettings", "Scene", "SimulationEvent", "SimulationResult",
+           "LocalizationSettings", "MoverKind", "MoverSpec", "ObjectSpec", "ObstacleSet", "OdometryDrift", "PreplannedPath", "ReplanRecord",
+           "RobotSpec", "SafetyMode", "SafetyRecord", "SafetySettings", "Scene", "SeparationSettings", "SimulationEvent", "SimulationResult",
            "SimulationSettings", "SimulationState", "Simulator", "Workspace", "add_walls", "boundary_points",
-           "feasibility_settings", "feasibility_witness", "run_batch", "se2_settings_for", "se2_system_for", "simulate"]
+           "feasibility_settings", "feasibility_witness", "motion_models", "run_batch", "se2_settings_for", "se2_system_for", "simulate"]

@@ -33,7 +33,8 @@ CLOSED_LOOP_ONLY = ("se2_replan",)  # replanning methods: nothing to run once in
 NONDETERMINISTIC = ("wall_time",)
 COLUMNS = ("family", "mode", "scene", "method", "seed", "success", "failure", "min_clearance", "time", "path_length",
            "replans", "wall_time", "feasible", "witness", "witness_clearance", "preplanned_clearance", "hit_x",
-           "hit_y", "error", "robot_clearance", "formation_success")        # the only columns that differ between otherwise identical runs
+           "hit_y", "error", "robot_clearance", "formation_success", "mover_hits", "mover_walk_ins",
+           "min_person_distance", "min_mover_distance", "time_stopped", "time_to_goal", "gave_way")        # the only columns that differ between otherwise identical runs
 
 
 def _path_length(xy: np.ndarray) -> float:
@@ -65,7 +66,10 @@ def _run_closed_loop(sc, method: str) -> Dict[str, Any]:
     hit = np.asarray(hits[0], dtype=float) if hits else np.full(2, np.nan)
     return {"success": ok, "failure": failure, "min_clearance": float(res.min_clearance), "time": float(res.time),
             "path_length": float(res.path_length), "replans": int(res.replans), "hit_x": float(hit[0]),
-            "hit_y": float(hit[1])}
+            "hit_y": float(hit[1]), "mover_hits": int(res.mover_hits), "mover_walk_ins": int(res.mover_walk_ins),
+            "min_person_distance": float(res.min_person_distance), "min_mover_distance": float(res.min_mover_distance),
+            "time_stopped": float(res.time_stopped), "time_to_goal": float(res.time_to_goal),
+            "gave_way": int(res.gave_way)}
 
 
 def evaluate_scene(fam: Family, index: int, methods: Sequence[str], mode: str, seed: int,

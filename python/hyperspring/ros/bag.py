@@ -264,11 +264,18 @@ def _odometry_msg(t: float, robot: int, believed: Sequence[float]) -> Dict[str, 
 
 
 def _state_markers(sc: "Scenario", t: float, obj: Sequence[float], r1: Sequence[float],
-                   r2: Sequence[float]) -> Dict[str, Any]:
+                   r2: Sequence[float], movers: Sequence[Any] = (), mover_poses: Any = ()) -> Dict[str, Any]:
+    """The object, both robots and the movers (people: cylinders, carts and forklifts: boxes) at t."""
     L, H, d = sc.object["length"], sc.object["width"], 2.0 * float(sc.robots["radius"])
-    return {"markers": [_marker(0, CUBE, t, obj, (L, H, 0.1), (0.9, 0.6, 0.1, 0.8), ns="object"),
-                        _marker(1, CYLINDER, t, r1, (d, d, 0.2), (0.2, 0.4, 0.9, 0.9), ns="robot1"),
-                        _marker(2, CYLINDER, t, r2, (d, d, 0.2), (0.2, 0.4, 0.9, 0.9), ns="robot2")]}
+    out = [_marker(0, CUBE, t, obj, (L, H, 0.1), (0.9, 0.6, 0.1, 0.8), ns="object"),
+           _marker(1, CYLINDER, t, r1, (d, d, 0.2), (0.2, 0.4, 0.9, 0.9), ns="robot1"),
+           _marker(2, CYLINDER, t, r2, (d, d, 0.2), (0.2, 0.4, 0.9, 0.9), ns="robot2")]
+    for j, (m, pose) in enumerate(zip(movers, mover_poses)):
+        if m.kind.name == "person":
+            out.append(_marker(j, CYLINDER, t, pose, (2 * m.radius, 2 * m.radius, 1.7), (0.6, 0.2, 0.7, 0.9), ns="movers"))
+        else:
+            out.append(_marker(j, CUBE, t, pose, (m.length, m.width, 1.0), (0.95, 0.5, 0.1, 0.9), ns="movers"))
+    return {"markers": out}
 
 
 def _write_series(put: Any, sc: "Scenario", result: "ResultLike", scans: Sequence[Any], rate: float,
@@ -281,6 +288,8 @@ def _write_series(put: Any, sc: "Scenario", result: "ResultLike", scans: Sequenc
         keep = np.unique(np.concatenate([np.searchsorted(t, np.arange(t[0], t[-1], 1.0 / rate)), [len(t) - 1]]))
         obj, r1, r2, b1, b2 = (np.asarray(getattr(result, k), dtype=float) for k in (
             "object_true", "robot1_true", "robot2_true", "robot1_believed", "robot2_believed"))
+        movers = list(sc.scene().movers)
+        mp = np.asarray(getattr(result, "movers", np.zeros((0, 3))), dtype=float).reshape(len(t), len(movers), 3)
         for i in keep:
             ti = float(t[i])
             events.append((ti, 0, "/clock", {"clock": stamp(ti)}))
@@ -293,7 +302,7 @@ def _write_series(put: Any, sc: "Scenario", result: "ResultLike", scans: Sequenc
                                                  "poses": [_pose(*p) for p in (obj[i], r1[i], r2[i])]}))
             events.append((ti, 2, "/object/footprint",
                            {"header": _header(ti, MAP_FRAME), "polygon": {"points": _object_corners(sc, obj[i])}}))
-            events.append((ti, 2, "/hyperspring/markers", _state_markers(sc, ti, obj[i], r1[i], r2[i])))
+            events.append((ti, 2, "/hyperspring/markers", _state_markers(sc, ti, obj[i], r1[i], r2[i], movers, mp[i])))
     for s in scans:
         robot = int(s.robot) + 1
         events.append((float(s.time), 1, "/tf", {"transforms": _robot_tf(float(s.time), robot, s.pose_true,
