@@ -4,7 +4,7 @@
 //                      reflected off the workspace's bounds and the true obstacles
 //   social_force       the waypoint route as the goal of a Helbing walker: relaxation towards the
 //                      desired velocity plus exponential repulsion of the object, both robots and
-//                      the true obstacles
+//                      the true obstacles; the formation's also steers it round (sidestep)
 #include "sim/mover_models.hpp"
 
 #include <algorithm>
@@ -33,6 +33,8 @@ class Route {
     while (next_ < points_.size() && (points_[next_] - p).norm() <= reach) advance();
     return next_ < points_.size() ? &points_[next_] : nullptr;
   }
+  /// Gives up the point being walked to: on to the next one.
+  void skip() { advance(); }
 
  private:
   void advance() {
@@ -130,6 +132,11 @@ Vector2d rectangle_nearest(const Pose2& pose, double length, double width, const
   return pose.head<2>() + Vector2d(c * lx - s * ly, s * lx + c * ly);
 }
 
+/// A social_force walker takes no step towards anything closer than this [m].
+constexpr double kKeepOff = 0.05;
+/// ... and gives up its point after being held up beside the formation this long [s].
+constexpr double kGiveUp = 2.0;
+
 class SocialForceModel final : public MotionModel {
  public:
   explicit SocialForceModel(const MoverSpec& s)
@@ -141,18 +148,43 @@ class SocialForceModel final : public MotionModel {
     const Vector2d* goal = route_.target(p, std::max(0.2, radius_));
     const Vector2d desired = goal ? Vector2d(speed_ * (*goal - p).normalized()) : Vector2d::Zero();
     Vector2d accel = (desired - v_) / tau_;
+    // The formation pushes the walker away and, as much again, round it on the side that keeps
+    // it going (its right when head-on): a walker that only backs off would stand in front of a
+    // stopped formation for ever.
+    const Vector2d ahead = desired.norm() > 0.0 ? Vector2d(desired.normalized()) : Vector2d::Zero();
+    std::vector<Vector2d> touching;  // normals of what is within kKeepOff: no step towards it
     const auto push = [&](double clearance, const Vector2d& from) {
       const Vector2d d = p - from;
-      if (d.norm() > 1e-12) accel += a_ * std::exp(-std::max(clearance, 0.0) / b_) * d.normalized();
+      if (d.norm() <= 1e-12) return;
+      const Vector2d n = d.normalized();
+      Vector2d round(-n.y(), n.x());
+      if (round.dot(ahead + 1e-3 * Vector2d(ahead.y(), -ahead.x())) < 0.0) round = -round;
+      accel += a_ * std::exp(-std::max(clearance, 0.0) / b_) * (n + round);
+      if (clearance < kKeepOff) touching.push_back(n);
     };
-    push((p - rectangle_nearest(view.object, view.length, view.width, p)).norm() - radius_,
-         rectangle_nearest(view.object, view.length, view.width, p));
+    const Vector2d on_object = rectangle_nearest(view.object, view.length, view.width, p);
+    const double object_clearance = (p - on_object).norm() - radius_;
+    const bool near_formation = object_clearance < 1.0;
+    push(object_clearance, on_object);
     for (const Vector2d& r : view.robots) push((p - r).norm() - radius_ - view.robot_radius, r);
     const Nearest n = nearest_static(p, radius_, view);
-    if (std::isfinite(n.clearance)) accel += a_ * std::exp(-std::max(n.clearance, 0.0) / b_) * n.normal;
+    if (std::isfinite(n.clearance)) {
+      accel += a_ * std::exp(-std::max(n.clearance, 0.0) / b_) * n.normal;
+      if (n.clearance < kKeepOff) touching.push_back(n.normal);
+    }
     v_ += dt * accel;
     const double cap = 1.3 * speed_;  // a walker hurries a little to get round, no more
     if (v_.norm() > cap) v_ *= cap / v_.norm();
+    for (const Vector2d& t : touching)  // a walker does not walk into what it touches
+      if (v_.dot(t) < 0.0) v_ -= v_.dot(t) * t;
+    // Held up by the formation (slower than a fifth of its speed beside it for kGiveUp): it
+    // turns to its next point, as a person who cannot get by goes another way.
+    const bool held = goal && v_.norm() < 0.2 * speed_ && near_formation;
+    stuck_for_ = held ? stuck_for_ + dt : 0.0;
+    if (stuck_for_ >= kGiveUp) {
+      route_.skip();
+      stuck_for_ = 0.0;
+    }
     return v_;
   }
 
@@ -160,6 +192,7 @@ class SocialForceModel final : public MotionModel {
   Route route_;
   double speed_, start_time_, tau_, a_, b_, radius_;
   Vector2d v_ = Vector2d::Zero();
+  double stuck_for_ = 0.0;  // [s]
 };
 
 std::unique_ptr<MotionModel> make_waypoints(const MoverSpec& s, std::uint64_t) {
