@@ -1,12 +1,11 @@
-// Movers: MoverKind, MoverSpec, SeparationSettings, Scene.movers / Scene.separation, and the
-// motion models' registry (motion_models()). What a run reports about them is declared in
-// sim/result_fields.hpp.
+// Movers: MoverKind, MoverSpec, SeparationSettings, Scene.movers / Scene.separation (the motion
+// models are listed by registered("motion_model"), bind_registry.cpp). What a run reports
+// about them is declared in sim/result_fields.hpp.
 #include "common.hpp"
 #include "declared.hpp"
 #include "hyperspring/sim/movers.hpp"
 #include "hyperspring/sim/simulator.hpp"
 #include "sim/mover_fields.hpp"
-#include "sim/mover_models.hpp"
 
 namespace hyperspring::bindings {
 
@@ -17,14 +16,6 @@ void bind_movers(py::module_& m) {
   auto scene = py::reinterpret_borrow<py::class_<Scene>>(m.attr("Scene"));
   scene.HS_RW(Scene, movers, "list of MoverSpec, in the truth only (a copy: assign a new list to change it)")
       .HS_RW(Scene, separation, "SeparationSettings");
-  m.def(
-      "motion_models",
-      [] {
-        std::vector<std::pair<std::string, std::string>> out;
-        for (const detail::MotionModelEntry& e : detail::motion_model_registry()) out.emplace_back(e.name, e.doc);
-        return out;
-      },
-      "The movers' motion models a MoverSpec.model may name: (name, description) pairs, in registration order.");
 }
 
 }  // namespace hyperspring::bindings

@@ -182,6 +182,7 @@ void bind_se2(py::module_& m);
 void bind_faults(py::module_& m);
 void bind_movers(py::module_& m);
 void bind_fields(py::module_& m);  // fields(cls), declared_classes() (bind_fields.cpp)
+void bind_registry(py::module_& m);  // registered(kind) (bind_registry.cpp)
 
 }  // namespace hyperspring::bindings
 

@@ -25,4 +25,5 @@ PYBIND11_MODULE(_core, m) {
   hyperspring::bindings::bind_faults(m);
   hyperspring::bindings::bind_movers(m);
   hyperspring::bindings::bind_fields(m);
+  hyperspring::bindings::bind_registry(m);
 }

@@ -23,9 +23,10 @@ RAW = {"format": "hyperspring-scenario/1", "name": "movers", "seed": 3,
        "start": [0, 0, 0], "goal": [5, 0, 0], "sensor": {"laser": {"beams": 360, "angle_increment": "1deg"}}}
 
 
-def test_motion_models_are_listed_by_name():
-    names = [n for n, _ in hs.sim.motion_models()]
+def test_motion_models_are_registered_by_name():
+    names = [e["name"] for e in hs.io.registered("motion_model")]
     assert names == ["waypoints", "constant_velocity", "social_force"]
+    assert "motion_model" in str(pytest.raises(ValueError, hs.io.registered, "motion_models").value)
 
 
 def test_a_scenario_with_a_person_runs_and_reports_the_mover_fields():

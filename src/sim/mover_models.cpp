@@ -207,29 +207,32 @@ std::unique_ptr<MotionModel> make_social_force(const MoverSpec& s, std::uint64_t
 
 }  // namespace
 
-const std::vector<MotionModelEntry>& motion_model_registry() {
-  static const std::vector<MotionModelEntry> registry = {
-      {"waypoints", "start, the waypoints (and back, with loop) at speed", &make_waypoints},
-      {"constant_velocity", "straight at speed, a random turn every turn_interval, reflected off obstacles",
-       &make_constant_velocity},
-      {"social_force", "a Helbing walker along the waypoints, repelled by the formation and obstacles",
-       &make_social_force},
-  };
+namespace {
+
+Registry<MotionModelEntry>& motion_models() {
+  static Registry<MotionModelEntry> registry = [] {
+    Registry<MotionModelEntry> r("motion model");
+    r.add({"waypoints", "start, the waypoints (and back, with loop) at speed", &make_waypoints});
+    r.add({"constant_velocity", "straight at speed, a random turn every turn_interval, reflected off obstacles",
+           &make_constant_velocity});
+    r.add({"social_force", "a Helbing walker along the waypoints, repelled by the formation and obstacles",
+           &make_social_force});
+    return r;
+  }();
   return registry;
 }
 
-std::vector<std::string> motion_model_names() {
-  std::vector<std::string> out;
-  for (const MotionModelEntry& e : motion_model_registry()) out.emplace_back(e.name);
-  return out;
+}  // namespace
+
+const Registry<MotionModelEntry>& motion_model_registry() { return motion_models(); }
+
+const MotionModelEntry& register_motion_model(MotionModelEntry entry) {
+  if (!entry.make) throw std::invalid_argument("motion model '" + entry.name + "': make is required");
+  return motion_models().add(std::move(entry));
 }
 
 const MotionModelEntry& find_motion_model(const std::string& name, const std::string& key) {
-  for (const MotionModelEntry& e : motion_model_registry())
-    if (name == e.name) return e;
-  std::string names;
-  for (const std::string& n : motion_model_names()) names += (names.empty() ? "" : ", ") + n;
-  throw std::invalid_argument(key + " must be one of " + names + ", got '" + name + "'");
+  return motion_models().get(name, key);
 }
 
 double mover_bound_radius(const MoverSpec& s) {

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "common/registry.hpp"
 #include "hyperspring/geometry/obstacles.hpp"
 #include "hyperspring/sim/movers.hpp"
 #include "hyperspring/types.hpp"
@@ -47,17 +48,18 @@ class MotionModel {
 };
 
 struct MotionModelEntry {
-  const char* name;  ///< what MoverSpec::model names
-  const char* doc;   ///< one line
+  std::string name;  ///< what MoverSpec::model names
+  std::string doc;   ///< one line
   std::unique_ptr<MotionModel> (*make)(const MoverSpec& spec, std::uint64_t seed);
 };
 
-/// Every registered motion model, in registration order.
-const std::vector<MotionModelEntry>& motion_model_registry();
+/// Every registered motion model, in registration order (the built-ins first).
+const Registry<MotionModelEntry>& motion_model_registry();
+/// Adds a motion model (a plug-in: one line in its own file); std::invalid_argument for an
+/// empty or taken name or no `make`.
+const MotionModelEntry& register_motion_model(MotionModelEntry entry);
 /// The entry named `name`; throws std::invalid_argument naming `key` and listing the names.
 const MotionModelEntry& find_motion_model(const std::string& name, const std::string& key = "model");
-/// The names, in registration order.
-std::vector<std::string> motion_model_names();
 
 /// Half the diagonal of a box mover, the radius of a person [m].
 double mover_bound_radius(const MoverSpec& spec);
