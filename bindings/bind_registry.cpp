@@ -6,6 +6,7 @@
 #include "hyperspring/io/scenario.hpp"
 #include "method/model_registry.hpp"
 #include "planning/se2_fields.hpp"
+#include "sim/localizer_registry.hpp"
 #include "sim/mover_models.hpp"
 #include "sim/robot_model.hpp"
 #include "sim/scene_fields.hpp"
@@ -53,9 +54,9 @@ py::list registered(const std::string& kind) {
   } else if (kind == "motion_model") {
     for (const detail::MotionModelEntry& e : detail::motion_model_registry().entries()) out.append(entry(e.name, e.doc));
   } else if (kind == "localizer") {
-    for (const auto& e : fields::EnumNames<LocalizationModel>::entries) out.append(entry(e.name, e.doc));
+    for (const detail::LocalizerInfo& e : detail::localizer_infos().entries()) out.append(entry(e.name, e.doc));
   } else if (kind == "se2_planner") {
-    for (const std::string& name : fields::kSe2Planners) out.append(entry(name, ""));
+    for (const std::string& name : detail::se2_planner_names()) out.append(entry(name, ""));
   } else {
     throw py::value_error("registered: kind must be one of obstacle_model, method, robot_model, motion_model, "
                           "localizer, se2_planner, got '" + kind + "'");
