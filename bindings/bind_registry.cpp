@@ -7,6 +7,7 @@
 #include "method/model_registry.hpp"
 #include "planning/se2_fields.hpp"
 #include "sim/localizer_registry.hpp"
+#include "sim/mover_models.hpp"
 #include "sim/robot_model.hpp"
 #include "sim/scene_fields.hpp"
 
@@ -50,13 +51,15 @@ py::list registered(const std::string& kind) {
   if (kind == "method") return methods();
   if (kind == "robot_model") {
     for (const detail::RobotModelEntry& e : detail::robot_model_registry().entries()) out.append(entry(e.name, e.doc));
+  } else if (kind == "motion_model") {
+    for (const detail::MotionModelEntry& e : detail::motion_model_registry().entries()) out.append(entry(e.name, e.doc));
   } else if (kind == "localizer") {
     for (const detail::LocalizerInfo& e : detail::localizer_infos().entries()) out.append(entry(e.name, e.doc));
   } else if (kind == "se2_planner") {
     for (const std::string& name : detail::se2_planner_names()) out.append(entry(name, ""));
   } else {
-    throw py::value_error("registered: kind must be one of obstacle_model, method, robot_model, localizer, "
-                          "se2_planner, got '" + kind + "'");
+    throw py::value_error("registered: kind must be one of obstacle_model, method, robot_model, motion_model, "
+                          "localizer, se2_planner, got '" + kind + "'");
   }
   return out;
 }
@@ -67,7 +70,7 @@ void bind_registry(py::module_& m) {
   m.def("registered", &registered, py::arg("kind"),
         R"doc(The registered entries of one C++ extension point, in registration order.
 
-kind : {"obstacle_model", "method", "robot_model", "localizer", "se2_planner"}
+kind : {"obstacle_model", "method", "robot_model", "motion_model", "localizer", "se2_planner"}
 
 Each entry is a dict with name and doc. Obstacle models add builtin (False for a plug-in)
 and parameters (the model_parameters keys it reads); methods (as scenario files and the CLI

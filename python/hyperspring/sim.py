@@ -3,8 +3,9 @@ results and events, fault injection and the feasibility oracle (C++ ``hypersprin
 from ._core import (BoxObstacle, ControllerSettings, DifferentialDriveSpec, EventKind, FaultKind, FaultSpec,
                     GlobalReplanSettings,
                     FeasibilityResult, FormationControl, LaserScan, LaserSettings, LatencyModel,
-                    LocalizationSettings, ObjectSpec, ObstacleSet, OdometryDrift, PreplannedPath, ReplanRecord,
-                    RobotSpec, SafetyMode, SafetyRecord, SafetySettings, Scene, SimulationEvent, SimulationResult,
+                    LocalizationSettings, MoverKind, MoverSpec, ObjectSpec, ObstacleSet, OdometryDrift, PreplannedPath,
+                    ReplanRecord, RobotSpec, SafetyMode, SafetyRecord, SafetySettings, Scene, SeparationSettings,
+                    SimulationEvent, SimulationResult,
                     SimulationSettings, SimulationState, Simulator, Workspace, add_walls, boundary_points,
                     feasibility_settings, feasibility_witness, run_batch, se2_settings_for, se2_system_for,
                     sensed_points_along, simulate)
@@ -12,8 +13,9 @@ from ._core import (BoxObstacle, ControllerSettings, DifferentialDriveSpec, Even
 __all__ = ["BoxObstacle", "ControllerSettings", "DifferentialDriveSpec", "EventKind", "FaultKind", "FaultSpec",
            "GlobalReplanSettings",
            "FeasibilityResult", "FormationControl", "LaserScan", "LaserSettings", "LatencyModel",
-           "LocalizationSettings", "ObjectSpec", "ObstacleSet", "OdometryDrift", "PreplannedPath", "ReplanRecord",
-           "RobotSpec", "SafetyMode", "SafetyRecord", "SafetySettings", "Scene", "SimulationEvent", "SimulationResult",
+           "LocalizationSettings", "MoverKind", "MoverSpec", "ObjectSpec", "ObstacleSet", "OdometryDrift",
+           "PreplannedPath", "ReplanRecord", "RobotSpec", "SafetyMode", "SafetyRecord", "SafetySettings", "Scene",
+           "SeparationSettings", "SimulationEvent", "SimulationResult",
            "SimulationSettings", "SimulationState", "Simulator", "Workspace", "add_walls", "boundary_points",
            "feasibility_settings", "feasibility_witness", "run_batch", "se2_settings_for", "se2_system_for",
            "sensed_points_along", "simulate"]

@@ -35,12 +35,13 @@ METHODS = ("none", "baseline", "hyperelliptic")
 OPTIONAL_METHODS = tuple(m["name"] for m in _core.registered("method") if m["name"] not in METHODS)
 # Replanning methods: nothing to run once in optimize mode.
 CLOSED_LOOP_ONLY = tuple(m["name"] for m in _core.registered("method") if m["replans"])
-NONDETERMINISTIC = ("wall_time", "oracle_wall_time")
+NONDETERMINISTIC = ("wall_time", "oracle_wall_time")  # the only columns that differ between otherwise identical runs
 ORACLE_BUDGET = OracleBudget()  # the feasibility oracle's budget (docs/evaluation.md, "Feasibility oracle")
 COLUMNS = ("family", "mode", "scene", "method", "seed", "success", "failure", "min_clearance", "time", "path_length",
            "replans", "wall_time", "feasible", "oracle", "outcome", "outcome_reason", "object_collided",
            "robot_collided", "witness", "witness_clearance", "preplanned_clearance", "hit_x",
-           "hit_y", "error", "robot_clearance", "formation_success")        # the only columns that differ between otherwise identical runs
+           "hit_y", "error", "robot_clearance", "formation_success", "mover_hits", "mover_walk_ins",
+           "min_person_distance", "min_mover_distance", "time_stopped", "time_to_goal", "gave_way")
 
 
 def _path_length(xy: np.ndarray) -> float:
@@ -78,7 +79,10 @@ def _run_closed_loop(sc, method: str, sensing: str = DEFAULT_SENSING) -> Dict[st
             "object_collided": bool(res.object_collided), "robot_collided": bool(res.robot_collided),
             "min_clearance": float(res.min_clearance), "time": float(res.time),
             "path_length": float(res.path_length), "replans": int(res.replans), "hit_x": float(hit[0]),
-            "hit_y": float(hit[1])}
+            "hit_y": float(hit[1]), "mover_hits": int(res.mover_hits), "mover_walk_ins": int(res.mover_walk_ins),
+            "min_person_distance": float(res.min_person_distance), "min_mover_distance": float(res.min_mover_distance),
+            "time_stopped": float(res.time_stopped), "time_to_goal": float(res.time_to_goal),
+            "gave_way": int(res.gave_way)}
 
 
 def evaluate_scene(fam: Family, index: int, methods: Sequence[str], mode: str, seed: int,

@@ -8,6 +8,7 @@ from typing import Dict, Type
 
 from .generators import ClutterAisle, CorridorTurn, Doorway, DoorwayHall, Slalom, _Kind
 from .maps_kinds import Barn, Building, MapKind
+from .mover_kinds import AislePeople, DoorwayCrossing, WarehouseTraffic
 
 __all__ = ["SceneKind", "register_kind", "registry"]
 
@@ -30,7 +31,8 @@ def register_kind(name: str, kind: Type[_Kind]) -> Type[_Kind]:
 
 for _name, _kind in (("doorway", Doorway), ("doorway_hall", DoorwayHall), ("corridor_turn", CorridorTurn),
                      ("clutter_aisle", ClutterAisle), ("slalom", Slalom), ("map", MapKind), ("building", Building),
-                     ("barn", Barn)):
+                     ("barn", Barn), ("aisle_people", AislePeople), ("doorway_crossing", DoorwayCrossing),
+                     ("warehouse_traffic", WarehouseTraffic)):
     register_kind(_name, _kind)
 
 
