@@ -1,16 +1,12 @@
-// The closed loop: physics (Box2D via the private adapter) at the physics rate,
-// control at the control rate, scans + path correction at the replan rate, all
-// in simulated time. This file only orchestrates the parts, each a file of its own:
-//   box2d_world      the Box2D adapter (the only place Box2D and floats are seen)
-//   robot_model      how a robot drives (plug-in seam: omni_disc_robot, differential_offset_robot)
-//   laser_sensor     scans with noise and dropouts (lasers' random streams)
-//   localizer        believed poses: odometry drift, map correction (localisation seam)
-//   formation_control robot 2 from measured relative geometry, compliance
-//   path_tracker     the carrot on the path and the support commands
-//   replanner        scans → SpringPathOptimizer → the corrected path
-//   clearance_monitor exact clearances, collision episodes, drops
-//   mover_system     people, carts, forklifts; contacts attributed; speed and separation
-//   recorder         time series, events, replans, the result and its hash
+// The closed loop: physics (Box2D via the private adapter) at the physics rate, control at the
+// control rate, scans + path correction at the replan rate, all in simulated time. This file only
+// orchestrates the parts, each a file of its own: box2d_world (the Box2D adapter, the only place
+// Box2D and floats are seen), robot_model (how a robot drives), laser_sensor (scans with noise and
+// dropouts), localizer (believed poses), formation_control (robot 2 from measured relative
+// geometry), path_tracker (the carrot and the support commands), replanner (scans → correction →
+// the corrected path), clearance_monitor (exact clearances, collisions, drops), mover_system
+// (people, carts, forklifts; contacts attributed; speed and separation) and recorder (time
+// series, events, replans, the result and its hash).
 #include "hyperspring/sim/simulator.hpp"
 
 #include <algorithm>
