@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AdaptiveAttempt', 'AdaptiveCandidate', 'AdaptiveSettings', 'BoxObstacle', 'CertificateResult', 'CertificateSettings', 'Circle', 'ControllerSettings', 'ConvexPolygon', 'DifferentialDriveSpec', 'EventKind', 'FaultKind', 'FaultSpec', 'FeasibilityResult', 'FormationCertificateResult', 'FormationControl', 'GlobalReplanSettings', 'HeadingRule', 'HyperellipticPotential', 'IterationOrder', 'LaserScan', 'LaserSettings', 'LocalizationSettings', 'MAX_MAP_PIXELS', 'MapFileNotFoundError', 'NetRepulsion', 'NoPathError', 'Normalization', 'ObjectSpec', 'ObstacleModel', 'ObstacleSet', 'Obstacles', 'OccupancyGrid', 'OdometryDrift', 'OptimizerResult', 'OptimizerSettings', 'PlannerResult', 'PlannerSettings', 'PotentialParams', 'PreplannedPath', 'ProfileFile', 'ReplanRecord', 'RobotSpec', 'SafetyMode', 'SafetyRecord', 'SafetySettings', 'ScenarioError', 'ScenarioFile', 'Scene', 'Se2PlanResult', 'Se2PlannerSettings', 'Se2System', 'SimulationEvent', 'SimulationResult', 'SimulationSettings', 'SimulationState', 'Simulator', 'SpringPathOptimizer', 'Workspace', 'add_walls', 'arc_length', 'boundary_points', 'certify_formation', 'certify_path', 'declared_classes', 'feasibility_settings', 'feasibility_witness', 'fields', 'grid_from_ros_data', 'inflate', 'load_profile_file', 'load_ros_map', 'load_scenario_file', 'make_box', 'map_image_path', 'map_image_to_grid', 'map_metadata', 'map_pixel_values', 'merge_occupied_boxes', 'merge_occupied_cells', 'obstacle_model_names', 'occupied_boundary_points', 'optimize_batch', 'parse_profile_text', 'parse_scenario_text', 'path_headings', 'plan_path', 'plan_se2', 'polygon_signed_distance', 'rasterize', 'rasterize_obstacles', 'read_pgm', 'rectangle_circle_clearance', 'rectangle_point_clearance', 'rectangle_polygon_clearance', 'registered', 'resample_polyline', 'run_batch', 'scenario_with_profile', 'se2_path_clearance', 'se2_planner_available', 'se2_settings_for', 'se2_system_clearance', 'se2_system_for', 'segment_free', 'simulate', 'to_obstacles', 'unwrap_angles']
+__all__: list[str] = ['AdaptiveAttempt', 'AdaptiveCandidate', 'AdaptiveSettings', 'BoxObstacle', 'CertificateResult', 'CertificateSettings', 'Circle', 'ControllerSettings', 'ConvexPolygon', 'DifferentialDriveSpec', 'EventKind', 'FaultKind', 'FaultSpec', 'FeasibilityResult', 'FormationCertificateResult', 'FormationControl', 'GlobalReplanSettings', 'HeadingRule', 'HyperellipticPotential', 'IterationOrder', 'LaserScan', 'LaserSettings', 'LatencyModel', 'LocalizationSettings', 'MAX_MAP_PIXELS', 'MapFileNotFoundError', 'MoverKind', 'MoverSpec', 'NetRepulsion', 'NoPathError', 'Normalization', 'ObjectSpec', 'ObstacleModel', 'ObstacleSet', 'Obstacles', 'OccupancyGrid', 'OdometryDrift', 'OptimizerResult', 'OptimizerSettings', 'PlannerResult', 'PlannerSettings', 'PotentialParams', 'PreplannedPath', 'ProfileFile', 'ReplanRecord', 'RobotSpec', 'SafetyMode', 'SafetyRecord', 'SafetySettings', 'ScenarioError', 'ScenarioFile', 'Scene', 'Se2PlanResult', 'Se2PlannerSettings', 'Se2System', 'SeparationSettings', 'SimulationEvent', 'SimulationResult', 'SimulationSettings', 'SimulationState', 'Simulator', 'SpringPathOptimizer', 'Workspace', 'add_walls', 'arc_length', 'boundary_points', 'certify_formation', 'certify_path', 'declared_classes', 'feasibility_settings', 'feasibility_witness', 'fields', 'grid_from_ros_data', 'inflate', 'load_profile_file', 'load_ros_map', 'load_scenario_file', 'make_box', 'map_image_path', 'map_image_to_grid', 'map_metadata', 'map_pixel_values', 'merge_occupied_boxes', 'merge_occupied_cells', 'obstacle_model_names', 'occupied_boundary_points', 'optimize_batch', 'parse_profile_text', 'parse_scenario_text', 'path_headings', 'plan_path', 'plan_se2', 'polygon_signed_distance', 'rasterize', 'rasterize_obstacles', 'read_pgm', 'rectangle_circle_clearance', 'rectangle_point_clearance', 'rectangle_polygon_clearance', 'registered', 'resample_polyline', 'run_batch', 'scenario_with_profile', 'se2_path_clearance', 'se2_planner_available', 'se2_settings_for', 'se2_system_clearance', 'se2_system_for', 'segment_free', 'sensed_points_along', 'simulate', 'to_obstacles', 'unwrap_angles']
 class Normalization:
     """
     How the summed push of the obstacle points is normalised.
@@ -1879,6 +1879,56 @@ class FormationControl:
     @property
     def value(self) -> int:
         ...
+class LatencyModel:
+    """
+    What a path correction costs in simulated time (docs/simulator.md).
+    
+    Members:
+    
+      none : a correction applies at once, in the control step it started
+    
+      modelled : the cost model (latency_* coefficients): deterministic
+    
+      measured : the correction's own wall time (not reproducible)
+    """
+    __members__: typing.ClassVar[dict[str, LatencyModel]]
+    measured: typing.ClassVar[LatencyModel]
+    modelled: typing.ClassVar[LatencyModel]
+    none: typing.ClassVar[LatencyModel]
+    @typing.overload
+    def __eq__(self, other: LatencyModel) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: LatencyModel) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
 class LocalizationSettings:
     """
     Odometry drift (random walk, std sigma*sqrt(distance); zero: exact) and map correction.
@@ -2054,6 +2104,54 @@ class ControllerSettings:
         """
     @kp.setter
     def kp(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def latency(self) -> LatencyModel:
+        """
+        what a correction costs in simulated time
+        """
+    @latency.setter
+    def latency(self, arg0: LatencyModel) -> None:
+        ...
+    @property
+    def latency_base(self) -> float:
+        """
+        modelled cost of every replan [s], >= 0
+        """
+    @latency_base.setter
+    def latency_base(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def latency_global_base(self) -> float:
+        """
+        modelled cost of every global SE(2) replan [s], >= 0
+        """
+    @latency_global_base.setter
+    def latency_global_base(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def latency_per_attempt(self) -> float:
+        """
+        modelled cost per optimiser attempt (adaptive) [s], >= 0
+        """
+    @latency_per_attempt.setter
+    def latency_per_attempt(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def latency_per_planner_iteration(self) -> float:
+        """
+        modelled cost per SE(2) planner iteration [s], >= 0
+        """
+    @latency_per_planner_iteration.setter
+    def latency_per_planner_iteration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def latency_per_work(self) -> float:
+        """
+        modelled cost per sweep x pose x obstacle point [s], >= 0
+        """
+    @latency_per_work.setter
+    def latency_per_work(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def lookahead(self) -> float:
@@ -2299,6 +2397,14 @@ class Scene:
     def method(self, arg1: ObstacleModel) -> None:
         ...
     @property
+    def movers(self) -> list[MoverSpec]:
+        """
+        list of MoverSpec, in the truth only (a copy: assign a new list to change it)
+        """
+    @movers.setter
+    def movers(self, arg0: collections.abc.Sequence[MoverSpec]) -> None:
+        ...
+    @property
     def object(self) -> ObjectSpec:
         """
         ObjectSpec
@@ -2385,6 +2491,14 @@ class Scene:
         """
     @seed.setter
     def seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def separation(self) -> SeparationSettings:
+        """
+        SeparationSettings
+        """
+    @separation.setter
+    def separation(self, arg0: SeparationSettings) -> None:
         ...
     @property
     def simulation(self) -> SimulationSettings:
@@ -2550,6 +2664,14 @@ class EventKind:
       blocked : the run ends: no certified way on in what was sensed (see outcome_reason)
     
       gave_up : the run ends: global replanning could not get on (see outcome_reason)
+    
+      mover_hit : the robots or the object moved into a mover (value: approach speed [m/s])
+    
+      mover_walk_in : a mover walked into the formation, which stood or moved away
+    
+      protective_stop : a mover inside the protective field stopped the robots
+    
+      separation_resumed : the protective field was clear long enough: on again
     """
     __members__: typing.ClassVar[dict[str, EventKind]]
     aborted: typing.ClassVar[EventKind]
@@ -2559,8 +2681,12 @@ class EventKind:
     gave_up: typing.ClassVar[EventKind]
     global_replan: typing.ClassVar[EventKind]
     goal_reached: typing.ClassVar[EventKind]
+    mover_hit: typing.ClassVar[EventKind]
+    mover_walk_in: typing.ClassVar[EventKind]
     object_collision: typing.ClassVar[EventKind]
+    protective_stop: typing.ClassVar[EventKind]
     robot_collision: typing.ClassVar[EventKind]
+    separation_resumed: typing.ClassVar[EventKind]
     stopped: typing.ClassVar[EventKind]
     timeout: typing.ClassVar[EventKind]
     uncertified_slowdown: typing.ClassVar[EventKind]
@@ -2744,6 +2870,21 @@ class ReplanRecord:
         points with a push on the final path
         """
     @property
+    def applied_time(self) -> float:
+        """
+        when its path took over from the previous one [s]
+        """
+    @property
+    def attempts(self) -> int:
+        """
+        optimiser attempts (adaptive)
+        """
+    @property
+    def cost(self) -> float:
+        """
+        simulated time the correction was charged (controller.latency) [s]
+        """
+    @property
     def global_plan(self) -> bool:
         """
         this replan planned the remaining way globally in SE(2)
@@ -2752,6 +2893,11 @@ class ReplanRecord:
     def obstacle_points(self) -> int:
         """
         scan points given to the optimiser
+        """
+    @property
+    def planner_iterations(self) -> int:
+        """
+        SE(2) planner iterations of its global replans
         """
     @property
     def stop_parameter(self) -> float:
@@ -2782,6 +2928,11 @@ class ReplanRecord:
     def wall_time(self) -> float:
         """
         optimiser wall time [s]
+        """
+    @property
+    def work(self) -> float:
+        """
+        sum of sweeps x poses x obstacle points over its optimiser calls
         """
 class SafetyRecord:
     """
@@ -2885,6 +3036,11 @@ class SimulationResult:
         (T,) largest | |r1 - r2| - C | in each period [m]
         """
     @property
+    def gave_way(self) -> int:
+        """
+        times the carry slowed or stopped for a mover, from full speed
+        """
+    @property
     def global_replan_wall_time(self) -> float:
         """
         wall time of every global SE(2) plan [s]
@@ -2927,7 +3083,7 @@ class SimulationResult:
     @property
     def localization_laser_odometry(self) -> int:
         """
-        ekf: scan-to-scan motions fused
+        ekf: scan-to-keyframe motions fused
         """
     @property
     def localization_model(self) -> str:
@@ -2990,9 +3146,34 @@ class SimulationResult:
         smallest exact object clearance of the run [m]
         """
     @property
+    def min_mover_distance(self) -> float:
+        """
+        smallest mover distance to object or robots [m]
+        """
+    @property
+    def min_person_distance(self) -> float:
+        """
+        the same, people only [m]
+        """
+    @property
     def min_robot_clearance(self) -> float:
         """
         smallest exact robot clearance of the run [m]
+        """
+    @property
+    def mover_hits(self) -> int:
+        """
+        contacts with movers the robots or the object caused
+        """
+    @property
+    def mover_walk_ins(self) -> int:
+        """
+        contacts movers caused by walking into the formation
+        """
+    @property
+    def movers(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
+        """
+        (T*M, 3) movers' true poses; row t*M + j is mover j [m, rad]
         """
     @property
     def object_believed(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
@@ -3058,6 +3239,11 @@ class SimulationResult:
     def preplanned_clearance_true(self) -> float:
         """
         certified clearance of the preplanned path, truth [m]
+        """
+    @property
+    def protective_stops(self) -> int:
+        """
+        protective stops for a mover
         """
     @property
     def reached_goal(self) -> bool:
@@ -3148,6 +3334,16 @@ class SimulationResult:
     def time(self) -> float:
         """
         simulated duration [s]
+        """
+    @property
+    def time_stopped(self) -> float:
+        """
+        time in a protective stop [s]
+        """
+    @property
+    def time_to_goal(self) -> float:
+        """
+        when the goal was reached (inf: never) [s]
         """
     @property
     def timed_out(self) -> bool:
@@ -3928,6 +4124,248 @@ class SafetySettings:
     @resume_after.setter
     def resume_after(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+class MoverKind:
+    """
+    What a mover is (docs/movers.md).
+    
+    Members:
+    
+      person : a disc of `radius`
+    
+      cart : a box `length` x `width` along its heading
+    
+      forklift : a box `length` x `width` along its heading
+    """
+    __members__: typing.ClassVar[dict[str, MoverKind]]
+    cart: typing.ClassVar[MoverKind]
+    forklift: typing.ClassVar[MoverKind]
+    person: typing.ClassVar[MoverKind]
+    @typing.overload
+    def __eq__(self, other: MoverKind) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: MoverKind) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class MoverSpec:
+    """
+    One moving obstacle (a scenario file's obstacles.movers entry; docs/movers.md).
+    """
+    def __init__(self, **kwargs) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def heading(self) -> float:
+        """
+        initial heading [rad]
+        """
+    @heading.setter
+    def heading(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def kind(self) -> MoverKind:
+        """
+        person, cart or forklift
+        """
+    @kind.setter
+    def kind(self, arg0: MoverKind) -> None:
+        ...
+    @property
+    def length(self) -> float:
+        """
+        cart, forklift: box length along the heading [m], > 0
+        """
+    @length.setter
+    def length(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def loop(self) -> bool:
+        """
+        after the last waypoint back to start and round again
+        """
+    @loop.setter
+    def loop(self, arg0: bool) -> None:
+        ...
+    @property
+    def model(self) -> str:
+        """
+        motion model: waypoints, constant_velocity or social_force
+        """
+    @model.setter
+    def model(self, arg0: str) -> None:
+        ...
+    @property
+    def radius(self) -> float:
+        """
+        person: disc radius [m], > 0
+        """
+    @radius.setter
+    def radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def relaxation_time(self) -> float:
+        """
+        social_force: tau [s], > 0
+        """
+    @relaxation_time.setter
+    def relaxation_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def repulsion(self) -> float:
+        """
+        social_force: A, repulsion of the formation [m/s^2], >= 0
+        """
+    @repulsion.setter
+    def repulsion(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def repulsion_range(self) -> float:
+        """
+        social_force: B, its decay length [m], > 0
+        """
+    @repulsion_range.setter
+    def repulsion_range(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def speed(self) -> float:
+        """
+        walking or driving speed [m/s], in [0, 10]
+        """
+    @speed.setter
+    def speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def start(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        (2,) position at t = 0 [m]
+        """
+    @start.setter
+    def start(self, arg1: numpy.typing.ArrayLike) -> None:
+        ...
+    @property
+    def start_time(self) -> float:
+        """
+        stands at start until then [s], >= 0
+        """
+    @start_time.setter
+    def start_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def turn_interval(self) -> float:
+        """
+        constant_velocity: a random turn every this long [s], > 0
+        """
+    @turn_interval.setter
+    def turn_interval(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def turn_std(self) -> float:
+        """
+        constant_velocity: std of each turn [rad], >= 0
+        """
+    @turn_std.setter
+    def turn_std(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def waypoints(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        """
+        (K, 2) points visited after start (waypoints, social_force) [m]
+        """
+    @waypoints.setter
+    def waypoints(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 2]"]) -> None:
+        ...
+    @property
+    def width(self) -> float:
+        """
+        cart, forklift: box width [m], > 0
+        """
+    @width.setter
+    def width(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class SeparationSettings:
+    """
+    Speed and separation monitoring around the formation (docs/movers.md).
+    """
+    def __init__(self, **kwargs) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def enabled(self) -> bool:
+        """
+        monitor when the scene has movers
+        """
+    @enabled.setter
+    def enabled(self, arg0: bool) -> None:
+        ...
+    @property
+    def min_speed_fraction(self) -> float:
+        """
+        smallest speed scale outside the protective field, in [0, 1]
+        """
+    @min_speed_fraction.setter
+    def min_speed_fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def protective_distance(self) -> float:
+        """
+        protective stop at or below this [m], > 0
+        """
+    @protective_distance.setter
+    def protective_distance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def resume_after(self) -> float:
+        """
+        ... for this long [s], >= 0
+        """
+    @resume_after.setter
+    def resume_after(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def resume_margin(self) -> float:
+        """
+        resume beyond protective_distance + this [m], >= 0
+        """
+    @resume_margin.setter
+    def resume_margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def warning_distance(self) -> float:
+        """
+        speed scales down below this [m], > 0; > protective_distance
+        """
+    @warning_distance.setter
+    def warning_distance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
 def _view_address(points: numpy.typing.ArrayLike) -> int:
     """
     Address of the data the core sees for `points` (testing aid: equals the array's own address when no copy is made).
@@ -4283,7 +4721,7 @@ def registered(kind: str) -> list:
     """
     The registered entries of one C++ extension point, in registration order.
     
-    kind : {"obstacle_model", "method", "robot_model", "localizer", "se2_planner"}
+    kind : {"obstacle_model", "method", "robot_model", "motion_model", "localizer", "se2_planner"}
     
     Each entry is a dict with name and doc. Obstacle models add builtin (False for a plug-in)
     and parameters (the model_parameters keys it reads); methods (as scenario files and the CLI
@@ -4354,6 +4792,10 @@ def se2_system_for(scene: Scene) -> Se2System:
 def segment_free(grid: OccupancyGrid, a: numpy.typing.ArrayLike, b: numpy.typing.ArrayLike, unknown_is_occupied: bool = True) -> bool:
     """
     True when every cell the segment a -> b [m] passes through (supercover) is in bounds and not blocked.
+    """
+def sensed_points_along(scene: Scene, object_poses: numpy.typing.ArrayLike, seed: typing.SupportsInt | typing.SupportsIndex, spacing: typing.SupportsFloat | typing.SupportsIndex = 0.02) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+    """
+    (M, 2) returns [m] of laser scans of both robots (robot 1 first) at each object pose (N, 3), cast like the simulator's lasers (true obstacles and walls, occlusion, range limit, the scene's laser noise and dropouts drawn from seed), thinned to one per spacing x spacing cell [m] (0: all).
     """
 def simulate(scene: Scene, callback: collections.abc.Callable[[SimulationState], typing.Any] | None = None) -> SimulationResult:
     """
