@@ -105,6 +105,8 @@ def _node(published: List[Any]) -> Any:
     node.pub_footprint = node.pub_markers = node.pub_status = _Publisher(published)
     node.map_msg, node.plans = None, 0
     node.scan_msgs, node.stamp, node.history = [None, None], None, [{}, {}]
+    node.done, node.sent, node.waiting = None, [], None
+    node.base_frames = ["robot1/base_link", "robot2/base_link"]
     return node
 
 

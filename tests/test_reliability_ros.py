@@ -9,6 +9,7 @@ import sys
 from pathlib import Path
 
 import pytest
+import yaml
 
 pytest.importorskip("rclpy", reason="the ROS node tests need the ros2 extra (pip install 'hyperspring[ros2]')")
 pytest.importorskip("nav_msgs.msg", reason="the ROS node tests need the ros2 extra (pip install 'hyperspring[ros2]')")
@@ -98,6 +99,21 @@ def test_params_file_that_is_a_device_is_refused(known):
         params.load_params_file("/dev/zero", "hyperspring_planner", known)
 
 
-def test_every_parameter_round_trips_through_a_params_file(known):
-    values = params.load_params_file(str(CORPUS / "ros_params" / "all_parameters.yaml"), "hyperspring_planner", known)
+def _params_text(known) -> str:
+    tree: dict = {}
+    for q in known:
+        group, field = q.name.split(".", 1)
+        tree.setdefault(group, {})[field] = q.value
+    return yaml.safe_dump({"hyperspring_planner": {"ros__parameters": tree}}, sort_keys=False)
+
+
+def test_the_corpus_params_file_names_every_parameter(known):
+    # The fuzzer's seed: regenerate it with the text below when a settings field is added.
+    assert (CORPUS / "ros_params" / "all_parameters.yaml").read_text() == _params_text(known)
+
+
+def test_every_parameter_round_trips_through_a_params_file(known, tmp_path):
+    path = tmp_path / "all_parameters.yaml"
+    path.write_text(_params_text(known))
+    values = params.load_params_file(str(path), "hyperspring_planner", known)
     assert set(values) == {q.name for q in known}

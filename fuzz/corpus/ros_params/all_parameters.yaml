@@ -22,34 +22,33 @@ hyperspring_planner:
       tolerance: 1.0e-06
       baseline_radius: 0.6
       baseline_k: 0.05
-      adaptive:
-        robot_radius: 0.2
-        clearance_margin: 0.02
-        check_tolerance: 0.01
-        time_budget: 5.0
-        max_attempts: 24
-        check_every: 30
-        adapt_coefficients: true
-        B_min: 0.02
-        B_max: 0.08
-        intrusion_scale: 0.15
-        clutter_d_min: 0.8
-        iterations_max: 120
-        proximity_weighting: true
-        proximity_power: 2.0
-        lateral_push: true
-        bending: true
-        bending_k: 0.3
-        heading_exploration: true
-        shift_step: 0.25
-        rotate_step: 0.35
-        lattice: true
-        lattice_offset: 0.6
-        lattice_step: 0.05
-        lattice_turn: 0.6
-        lattice_turn_step: 0.1
-        uncertified_speed_fraction: 0.3
-        uncertified_stop_distance: 0.1
+      adaptive.robot_radius: 0.2
+      adaptive.clearance_margin: 0.02
+      adaptive.check_tolerance: 0.01
+      adaptive.time_budget: 5.0
+      adaptive.max_attempts: 24
+      adaptive.check_every: 30
+      adaptive.adapt_coefficients: true
+      adaptive.B_min: 0.02
+      adaptive.B_max: 0.08
+      adaptive.intrusion_scale: 0.15
+      adaptive.clutter_d_min: 0.8
+      adaptive.iterations_max: 120
+      adaptive.proximity_weighting: true
+      adaptive.proximity_power: 2.0
+      adaptive.lateral_push: true
+      adaptive.bending: true
+      adaptive.bending_k: 0.3
+      adaptive.heading_exploration: true
+      adaptive.shift_step: 0.25
+      adaptive.rotate_step: 0.35
+      adaptive.lattice: true
+      adaptive.lattice_offset: 0.6
+      adaptive.lattice_step: 0.05
+      adaptive.lattice_turn: 0.6
+      adaptive.lattice_turn_step: 0.1
+      adaptive.uncertified_speed_fraction: 0.3
+      adaptive.uncertified_stop_distance: 0.1
     controller:
       control_rate: 20.0
       replan_rate: 1.0
@@ -64,3 +63,9 @@ hyperspring_planner:
       formation: automatic
       relative_heading_noise: 0.002
       compliance: 0.0001
+      latency: none
+      latency_base: 0.000533
+      latency_per_work: 1.66e-09
+      latency_per_attempt: 0.0
+      latency_global_base: 0.0293
+      latency_per_planner_iteration: 0.000244
