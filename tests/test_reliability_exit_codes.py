@@ -55,7 +55,9 @@ def test_every_command_has_a_row_with_130():
     rows = table()
     missing = [c for c in parser_commands() if c not in rows]
     assert not missing, f"commands without a row in the exit-code table: {missing}"
-    assert all(130 in codes and 2 in codes for name, codes in rows.items() if name != "version"), rows
+    # version reads no input; ros record stops on SIGINT by design (a launch ends it so) and exits 0.
+    assert all(130 in codes and 2 in codes for name, codes in rows.items() if name not in ("version", "ros record")), rows
+    assert 2 in rows["ros record"] and 130 not in rows["ros record"]
 
 
 DOORWAY_NONE_CLEAR = "  none: {optimize_collision_free: false, collided: false, reached_goal: true}\n"

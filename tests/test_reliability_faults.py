@@ -123,7 +123,7 @@ def _children(pid: int):
 TUNE = textwrap.dedent("""
     import sys
     from hyperspring.tuning import tune
-    s = tune({ci!r}, method="baseline", trials=4, n_train=4, n_test=2, seed=4, out=sys.argv[1], workers=1,
+    s = tune({ci!r}, method="baseline", trials=4, n_train=12, n_test=2, seed=4, out=sys.argv[1], workers=1,
              study="faults", prune_fraction=1.0, progress=False)
 """)
 
@@ -178,7 +178,7 @@ def test_worker_killed_mid_tune_study_keeps_the_clean_result(tmp_path):
             if not workers or not _running(tmp_path / "killed"):
                 continue
             seen = seen or time.monotonic()
-            if time.monotonic() - seen > 1.0:  # started, and a trial's scenes are running
+            if time.monotonic() - seen > 0.3:  # started, and a trial's scenes are running
                 assert _completed(tmp_path / "killed") < 4, "killed in the middle of the study"
                 os.kill(workers[0], signal.SIGKILL)
                 killed = True
