@@ -16,6 +16,16 @@
 
 namespace hyperspring::detail {
 
+namespace {
+
+/// Distance [m] from p to the segment a→b (len2 = |b − a|²); *f gets the nearest point's fraction in [0, 1].
+double segment_distance(const Vector2d& a, const Vector2d& b, double len2, const Vector2d& p, double* f) {
+  *f = len2 > 0.0 ? std::clamp((p - a).dot(b - a) / len2, 0.0, 1.0) : 0.0;
+  return (a + *f * (b - a) - p).norm();
+}
+
+}  // namespace
+
 double preplanned_arc(const VectorXd& arc, double x) {
   const Eigen::Index n = arc.size();
   if (x <= 0.0) return 0.0;
@@ -94,8 +104,8 @@ double Replanner::locate(const PathTracker& tracker, const Vector2d& p) {
   for (Eigen::Index j = j_lo; j <= j_hi; ++j) {
     const Vector2d a = path_P.row(j).transpose(), b = path_P.row(j + 1).transpose();
     const double len2 = (b - a).squaredNorm();
-    const double f = len2 > 0.0 ? std::clamp((p - a).dot(b - a) / len2, 0.0, 1.0) : 0.0;
-    const double d = (a + f * (b - a) - p).norm();
+    double f = 0.0;
+    const double d = segment_distance(a, b, len2, p, &f);
     if (d < best) {
       best = d;
       s_robot = static_cast<double>(j) + f;
@@ -111,8 +121,8 @@ double Replanner::anchor(const PathTracker& tracker, const Vector2d& p, double r
   for (Eigen::Index j = 0; j + 1 < m && walked <= reach; ++j) {
     const Vector2d a = path_P.row(j).transpose(), b = path_P.row(j + 1).transpose();
     const double len2 = (b - a).squaredNorm();
-    const double f = len2 > 0.0 ? std::clamp((p - a).dot(b - a) / len2, 0.0, 1.0) : 0.0;
-    const double d = (a + f * (b - a) - p).norm();
+    double f = 0.0;
+    const double d = segment_distance(a, b, len2, p, &f);
     if (d < best) {
       best = d;
       s_best = static_cast<double>(j) + f;

@@ -33,31 +33,40 @@ struct Beams {
   bool linked(int i, int j, double link) const { return j >= 0 && valid[static_cast<std::size_t>(j)] && (p[static_cast<std::size_t>(i)] - p[static_cast<std::size_t>(j)]).norm() <= link; }
 };
 
+/// Adds to `pts` the returns from beam i towards side s that continue its surface within `radius` of p_i.
+void walk_surface(const Beams& b, int i, int s, const ScanMatchSettings& st, double radius, std::vector<Vector2d>* pts) {
+  int last = i;
+  for (int k = 1; k <= 2 * kReach; ++k) {
+    const int j = b.at(i + s * k);
+    if (j == i || !b.linked(last, j, st.link)) break;
+    if ((b.p[static_cast<std::size_t>(j)] - b.p[static_cast<std::size_t>(i)]).norm() > radius) break;
+    pts->push_back(b.p[static_cast<std::size_t>(j)]);
+    last = j;
+  }
+}
+
+/// The mean and principal axes (unit normal, unit tangent) of `pts`: false unless they are flat.
+bool flat_axes(const std::vector<Vector2d>& pts, Vector2d* mean, Vector2d* normal, Vector2d* tangent) {
+  Vector2d m = Vector2d::Zero();
+  for (const Vector2d& q : pts) m += q;
+  m /= static_cast<double>(pts.size());
+  Eigen::Matrix2d C = Eigen::Matrix2d::Zero();
+  for (const Vector2d& q : pts) C.noalias() += (q - m) * (q - m).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(C);
+  if (!(eig.eigenvalues()[0] <= kFlatness * eig.eigenvalues()[1]) || eig.eigenvalues()[1] <= 0.0) return false;
+  *mean = m;
+  *normal = eig.eigenvectors().col(0);
+  *tangent = eig.eigenvectors().col(1);
+  return true;
+}
+
 /// Principal axes of the returns around beam i on its surface: false if too few or not flat.
 bool fit_surface(const Beams& b, int i, const ScanMatchSettings& st, double radius, Vector2d* normal,
                  Vector2d* tangent) {
   std::vector<Vector2d> pts{b.p[static_cast<std::size_t>(i)]};
-  for (int s : {-1, 1}) {
-    int last = i;
-    for (int k = 1; k <= 2 * kReach; ++k) {
-      const int j = b.at(i + s * k);
-      if (j == i || !b.linked(last, j, st.link)) break;
-      if ((b.p[static_cast<std::size_t>(j)] - b.p[static_cast<std::size_t>(i)]).norm() > radius) break;
-      pts.push_back(b.p[static_cast<std::size_t>(j)]);
-      last = j;
-    }
-  }
-  if (pts.size() < 3) return false;
-  Vector2d mean = Vector2d::Zero();
-  for (const Vector2d& q : pts) mean += q;
-  mean /= static_cast<double>(pts.size());
-  Eigen::Matrix2d C = Eigen::Matrix2d::Zero();
-  for (const Vector2d& q : pts) C.noalias() += (q - mean) * (q - mean).transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(C);
-  if (!(eig.eigenvalues()[0] <= kFlatness * eig.eigenvalues()[1]) || eig.eigenvalues()[1] <= 0.0) return false;
-  *normal = eig.eigenvectors().col(0);
-  *tangent = eig.eigenvectors().col(1);
-  return true;
+  for (int s : {-1, 1}) walk_surface(b, i, s, st, radius, &pts);
+  Vector2d mean;
+  return pts.size() >= 3 && flat_axes(pts, &mean, normal, tangent);
 }
 
 /// Whether beam i ends its surface (unit normal `normal`) on side s in front of free space, well
@@ -82,25 +91,9 @@ bool is_edge(const Beams& b, int i, int s, const Vector2d& normal, const ScanMat
 bool fit_side(const Beams& b, int i, int s, const ScanMatchSettings& st, double radius, Vector2d* mean,
               Vector2d* tangent) {
   std::vector<Vector2d> pts{b.p[static_cast<std::size_t>(i)]};
-  int last = i;
-  for (int k = 1; k <= 2 * kReach; ++k) {
-    const int j = b.at(i + s * k);
-    if (j == i || !b.linked(last, j, st.link)) break;
-    if ((b.p[static_cast<std::size_t>(j)] - b.p[static_cast<std::size_t>(i)]).norm() > radius) break;
-    pts.push_back(b.p[static_cast<std::size_t>(j)]);
-    last = j;
-  }
-  if (pts.size() < 4) return false;
-  Vector2d m = Vector2d::Zero();
-  for (const Vector2d& q : pts) m += q;
-  m /= static_cast<double>(pts.size());
-  Eigen::Matrix2d C = Eigen::Matrix2d::Zero();
-  for (const Vector2d& q : pts) C.noalias() += (q - m) * (q - m).transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(C);
-  if (!(eig.eigenvalues()[0] <= kFlatness * eig.eigenvalues()[1]) || eig.eigenvalues()[1] <= 0.0) return false;
-  *mean = m;
-  *tangent = eig.eigenvectors().col(1);
-  return true;
+  walk_surface(b, i, s, st, radius, &pts);
+  Vector2d normal;
+  return pts.size() >= 4 && flat_axes(pts, mean, &normal, tangent);
 }
 
 /// Where two flat surfaces meet at beam i at more than 45° (a jamb's front corner, a box's
