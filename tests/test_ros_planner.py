@@ -150,7 +150,8 @@ rclpy.init()
 n = rclpy.create_node("topics_probe")
 end = time.monotonic() + 15
 names = set()
-while time.monotonic() < end and "/tb1/scan" not in names:
+wanted = {"/tb1/scan", "/object_path", "/robot2/scan"}  # discovery brings a node's topics one by one
+while time.monotonic() < end and not wanted <= names:
     rclpy.spin_once(n, timeout_sec=0.2)
     names = {t for t, _ in n.get_topic_names_and_types()}
 print(" ".join(sorted(names)))
