@@ -1,7 +1,8 @@
 """Closed-loop real-time factor with each localiser, side by side in one run: the shipped
 scenes under their `realistic` overrides (drift 0.03 m/sqrt(m), 0.015 rad/sqrt(m), 2 cm laser
 noise), localization.model map_correction and ekf, REPS runs each, interleaved. Prints and
-writes the median real-time factor (simulated / wall seconds), its spread and the ratio.
+writes the median real-time factor (simulated / wall seconds), its spread and the ratio, and the
+same by CPU time (simulated / process CPU seconds), which a loaded machine disturbs less.
 
     .venv/bin/python benchmarks/localization_rtf.py [--method adaptive] [--reps 3] [--quick]
         [--out benchmarks/results/localization_rtf.md]
@@ -29,9 +30,9 @@ def run_once(name: str, method: str, model: str, quick: bool):
     loc.model = model
     s.localization = loc
     sim = hs.Simulator(s)
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     result = sim.run()
-    return result, time.perf_counter() - t0  # the whole run, the Simulator's setup excluded
+    return result, time.perf_counter() - t0, time.process_time() - c0  # the whole run, the setup excluded
 
 
 def main() -> int:
@@ -41,20 +42,26 @@ def main() -> int:
     ap.add_argument("--quick", action="store_true", help="the scenes' quick overrides")
     ap.add_argument("--out", default=str(ROOT / "benchmarks" / "results" / "localization_rtf.md"))
     a = ap.parse_args()
-    rows = ["| scene | localiser | reached goal | real-time factor, median (min–max) | ekf / map_correction |",
-            "|---|---|---|---:|---:|"]
+    rows = ["| scene | localiser | reached goal | real-time factor, median (min–max) | ekf / map_correction | "
+            "real-time factor by CPU time, median | ekf / map_correction (CPU) |",
+            "|---|---|---|---:|---:|---:|---:|"]
     for name in SCENES:
         factors = {m: [] for m in MODELS}
+        cpu = {m: [] for m in MODELS}
         reached = {}
         for _ in range(a.reps):
             for m in MODELS:  # interleaved: both see the same load
-                r, wall = run_once(name, a.method, m, a.quick)
+                r, wall, used = run_once(name, a.method, m, a.quick)
                 factors[m].append(r.time / wall)
+                cpu[m].append(r.time / max(used, 1e-9))
                 reached[m] = r.reached_goal
         med = {m: statistics.median(f) for m, f in factors.items()}
+        cmed = {m: statistics.median(f) for m, f in cpu.items()}
         for m in MODELS:
             ratio = f"{med['ekf'] / med['map_correction']:.2f}" if m == "ekf" else ""
-            rows.append(f"| {name} | {m} | {reached[m]} | {med[m]:.0f}× ({min(factors[m]):.0f}–{max(factors[m]):.0f}) | {ratio} |")
+            cratio = f"{cmed['ekf'] / cmed['map_correction']:.2f}" if m == "ekf" else ""
+            rows.append(f"| {name} | {m} | {reached[m]} | {med[m]:.0f}× ({min(factors[m]):.0f}–{max(factors[m]):.0f}) | {ratio} | "
+                        f"{cmed[m]:.0f}× | {cratio} |")
             print(rows[-1], flush=True)
     load = os.getloadavg()[0]
     text = ("# Closed-loop real-time factor by localiser (`python benchmarks/localization_rtf.py`)\n\n"

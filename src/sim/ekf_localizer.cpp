@@ -6,8 +6,9 @@
 //   1. laser odometry: registers it against its keyframe scan (scan_matcher.hpp: surfaces
 //      point-to-line, edges such as door jambs point-to-point) and updates the EKF
 //      through the keyframe's clone (pose_filter.hpp), gated;
-//   2. map update: registers every correction_beam_stride-th beam against the prior map
-//      (map_matcher.hpp, Cauchy weights) and updates the EKF per eigen-direction of the
+//   2. map update: registers every return of it against the prior map (map_matcher.hpp, Huber
+//      weights, each return paired only with map surfaces facing its own surface's way) and
+//      updates the EKF per eigen-direction of the
 //      fit's information, gating each direction by its Mahalanobis distance against the
 //      covariance the laser odometry has tightened: a map registration that disagrees
 //      with the laser odometry beyond both covariances is the map's error. Directions the
@@ -40,6 +41,10 @@ constexpr double kKeepOverlap = 0.5;
 constexpr double kKeyframeDistance = 3.0;
 /// The map registration's kernel: Huber (false) or Cauchy (true).
 constexpr bool kMapCauchy = false;
+/// A map registration pairs a return only with map points whose normal agrees with the return's
+/// surface normal within 45°: the real wall continuing where the prior map has a (misplaced)
+/// door's opening never pairs with the mapped jamb's end face, which would pull along the wall.
+const double kMapNormalAgreement = std::cos(kPi / 4.0);
 /// A keyframe's error along a direction its returns do not observe [m² or rad²]: as good as unknown.
 constexpr double kUnobservedVariance = 1.0;
 
@@ -53,37 +58,57 @@ PoseFilterSettings filter_settings(const LocalizationSettings& l) {
   return f;
 }
 
-/// The registration scan of every `stride`-th beam from the true `pose`, in beam order, with the
-/// laser's dropouts and noise drawn from `rng` (the draw order of registration_scan).
-RangeScan range_scan(const Box2dWorld& world, const LaserSettings& laser, int stride, const Pose2& pose,
-                     std::mt19937_64& rng) {
-  RangeScan out;
-  out.angle_min = laser.angle_min;
-  out.angle_increment = stride * laser.angle_increment;
-  const int n = (laser.beams + stride - 1) / stride;
-  out.full_turn = n * out.angle_increment >= kTwoPi - 0.5 * out.angle_increment;
-  out.range.assign(static_cast<std::size_t>(n), std::numeric_limits<double>::quiet_NaN());
-  for (int k = 0; k < n; ++k) {
-    const double a = laser.angle_min + k * out.angle_increment;
-    const Vector2d dir(std::cos(pose.z() + a), std::sin(pose.z() + a));
+/// The sensor-frame unit directions of every `stride`-th beam of `laser`.
+std::vector<Vector2d> beam_units(const LaserSettings& laser, int stride) {
+  std::vector<Vector2d> out;
+  for (int k = 0; k < (laser.beams + stride - 1) / stride; ++k) {
+    const double a = laser.angle_min + k * stride * laser.angle_increment;
+    out.emplace_back(std::cos(a), std::sin(a));
+  }
+  return out;
+}
+
+/// The registration scan (into *out) of the beams `units` (every `stride`-th beam) from the true
+/// `pose`, in beam order, with the laser's dropouts and noise drawn from `rng` (the draw order of
+/// registration_scan).
+void range_scan(const Box2dWorld& world, const LaserSettings& laser, int stride, const std::vector<Vector2d>& units,
+                const Pose2& pose, std::mt19937_64& rng, RangeScan* out) {
+  out->angle_min = laser.angle_min;
+  out->angle_increment = stride * laser.angle_increment;
+  const std::size_t n = units.size();
+  out->full_turn = static_cast<double>(n) * out->angle_increment >= kTwoPi - 0.5 * out->angle_increment;
+  out->range.assign(n, std::numeric_limits<double>::quiet_NaN());
+  out->unit = units;
+  const double c = std::cos(pose.z()), s = std::sin(pose.z());
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vector2d& u = units[k];
+    const Vector2d dir(c * u.x() - s * u.y(), s * u.x() + c * u.y());
     double r = world.ray_cast(pose.head<2>(), dir, laser.range_max);
     if (laser.dropout_probability > 0.0 && uniform01(rng) < laser.dropout_probability) continue;
     if (!std::isfinite(r)) continue;
     if (laser.noise_std > 0.0) r += laser.noise_std * standard_normal(rng);
     if (r > laser.range_max || r < laser.range_min) continue;
-    out.range[static_cast<std::size_t>(k)] = r;
+    out->range[k] = r;
   }
-  return out;
 }
 
-/// Every `every`-th return of `scan` in the sensor frame (the map registration's input).
-std::vector<Vector2d> subsample(const RangeScan& scan, int every) {
-  std::vector<Vector2d> out;
-  for (std::size_t k = 0; k < scan.range.size(); k += static_cast<std::size_t>(every)) {
-    const double r = scan.range[k], a = scan.angle_min + static_cast<double>(k) * scan.angle_increment;
-    if (std::isfinite(r)) out.emplace_back(r * std::cos(a), r * std::sin(a));
+/// The map registration's input: every `every`-th return of `scan` in the sensor frame, with its
+/// surface normal from `features` (the scan's features, one per return; empty: no normals); the
+/// scan carries its beams' unit directions.
+void subsample(const RangeScan& scan, const ScanFeatures& features, int every, std::vector<Vector2d>* points,
+               std::vector<Vector2d>* normals) {
+  points->clear();
+  normals->clear();
+  std::size_t j = 0;  // index of beam k's return among the returns
+  for (std::size_t k = 0; k < scan.range.size(); ++k) {
+    const double r = scan.range[k];
+    if (!std::isfinite(r)) continue;
+    if (k % static_cast<std::size_t>(every) == 0) {
+      points->push_back(r * scan.unit[k]);
+      normals->push_back(j < features.normals.size() ? features.normals[j] : Vector2d::Zero());
+    }
+    ++j;
   }
-  return out;
 }
 
 class EkfLocalizer final : public Localizer {
@@ -100,8 +125,10 @@ class EkfLocalizer final : public Localizer {
     const LocalizationSettings& l = scene.localization;
     every_ = std::max(1L, std::lround(scene.controller.control_rate / l.correction_rate));
     scan_stride_ = std::max(1, static_cast<int>(std::lround(kOdometrySpacing / laser_.angle_increment)));
-    map_every_ = std::max(1, static_cast<int>(std::lround(static_cast<double>(l.correction_beam_stride) / scan_stride_)));
-    if (!laser_odometry_) scan_stride_ = l.correction_beam_stride, map_every_ = 1;  // the map registration's beams only
+    // The map registration uses every return of the registration scan (beams about 1° apart): past
+    // a wall, correction_beam_stride-th beams alone leave too few returns to register at all.
+    if (!laser_odometry_) scan_stride_ = l.correction_beam_stride;  // the map registration's beams only
+    units_ = beam_units(laser_, scan_stride_);
     match_.min_points = l.correction_min_points;
     match_.max_distance = l.correction_max_distance;
     match_.min_inlier_fraction = l.correction_min_inlier_fraction;
@@ -109,6 +136,7 @@ class EkfLocalizer final : public Localizer {
     // the map says along every direction it constrains, and the filter's gate decides.
     match_.huber = std::max(0.02, 3.0 * laser_.noise_std);
     match_.cauchy = kMapCauchy;
+    match_.normal_agreement = kMapNormalAgreement;
     scan_match_.max_distance = l.correction_max_distance;
     scan_match_.kernel = match_.huber;
     scan_match_.range_max = laser_.range_max;
@@ -138,14 +166,16 @@ class EkfLocalizer final : public Localizer {
     bool changed = false;
     for (int i = 0; i < 2; ++i) {
       const std::size_t ii = static_cast<std::size_t>(i);
-      const RangeScan scan = range_scan(world, laser_, scan_stride_, truth[ii], rng_[ii]);
+      range_scan(world, laser_, scan_stride_, units_, truth[ii], rng_[ii], &scan_);
+      const RangeScan& scan = scan_;
       ScanFeatures features;
       bool keep = false;
       if (laser_odometry_) {
         features = extract_features(scan, scan_match_);
         changed |= keyframe_odometry(i, features, truth[ii], &keep);
       }
-      changed |= map_update(i, subsample(scan, map_every_), truth[ii], rejected);
+      subsample(scan, features, map_every_, &map_points_, &map_normals_);
+      changed |= map_update(i, truth[ii], rejected);
       const Pose2 now = believed(i, truth[ii]);
       if (laser_odometry_ && (!keep || (now.head<2>() - keyframe_[ii].reference_pose().head<2>()).norm() > kKeyframeDistance))
         new_keyframe(i, features, now);
@@ -185,10 +215,10 @@ class EkfLocalizer final : public Localizer {
   }
 
   /// Registration of robot i against the prior map and the EKF update; true if the belief moved.
-  bool map_update(int i, const std::vector<Vector2d>& local, const Pose2& truth, int* rejected) {
+  bool map_update(int i, const Pose2& truth, int* rejected) {
     const std::size_t ii = static_cast<std::size_t>(i);
     const Pose2 guess = believed(i, truth);
-    const MatchResult m = matcher_.match(local, guess, match_);
+    const MatchResult m = matcher_.match(map_points_, guess, match_, &map_normals_);
     switch (m.status) {
       case MatchStatus::accepted: break;
       case MatchStatus::few_points: ++stats_.rejected_few_points; ++*rejected; return false;
@@ -219,10 +249,13 @@ class EkfLocalizer final : public Localizer {
   bool laser_odometry_ = true;
   long every_ = 1;
   int scan_stride_ = 1;  // laser beams per registration-scan beam
-  int map_every_ = 1;    // registration-scan beams per map-registration return
+  int map_every_ = 1;    // registration-scan beams per map-registration return (every one)
   double noise2_ = 0.0;
   MatchSettings match_;
   ScanMatchSettings scan_match_;
+  std::vector<Vector2d> map_points_, map_normals_;  // the map registration's input, reused
+  std::vector<Vector2d> units_;                     // the registration beams' directions (sensor frame)
+  RangeScan scan_;                                  // the last registration scan, reused
   LocalizationStats stats_;
 };
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include <Eigen/Eigenvalues>
 
@@ -127,6 +128,11 @@ void MapMatcher::insert(std::size_t item, const Vector2d& lo, const Vector2d& hi
 }
 
 bool MapMatcher::nearest(const Vector2d& q, Vector2d* point, Vector2d* normal) const {
+  return nearest(q, point, normal, Vector2d::Zero(), -2.0);
+}
+
+bool MapMatcher::nearest(const Vector2d& q, Vector2d* point, Vector2d* normal, const Vector2d& facing,
+                         double agreement) const {
   if (buckets_.empty()) return false;
   const double fx = std::floor((q.x() - origin_.x()) / cell_size_), fy = std::floor((q.y() - origin_.y()) / cell_size_);
   if (!(fx >= 0.0 && fy >= 0.0 && fx < static_cast<double>(nx_) && fy < static_cast<double>(ny_))) return false;
@@ -148,6 +154,7 @@ bool MapMatcher::nearest(const Vector2d& q, Vector2d* point, Vector2d* normal) c
       n = rn > 0.0 ? Vector2d(r / rn) : Vector2d(1.0, 0.0);
       m = c.center + c.radius * n;
     }
+    if (agreement >= -1.0 && n.dot(facing) < agreement) continue;
     const double d2 = (q - m).squaredNorm();
     if (d2 <= best) {
       best = d2;
@@ -159,7 +166,10 @@ bool MapMatcher::nearest(const Vector2d& q, Vector2d* point, Vector2d* normal) c
   return found;
 }
 
-MatchResult MapMatcher::match(const std::vector<Vector2d>& local, const Pose2& guess, const MatchSettings& s) const {
+MatchResult MapMatcher::match(const std::vector<Vector2d>& local, const Pose2& guess, const MatchSettings& s,
+                              const std::vector<Vector2d>* normals) const {
+  if (normals && normals->size() != local.size())
+    throw std::invalid_argument("MapMatcher::match: one normal per return needed");
   MatchResult out;
   out.pose = guess;
   out.valid = static_cast<int>(local.size());
@@ -170,11 +180,15 @@ MatchResult MapMatcher::match(const std::vector<Vector2d>& local, const Pose2& g
     Eigen::Vector3d g = Eigen::Vector3d::Zero();
     int matched = 0;
     double sum2 = 0.0, wsum = 0.0, wsum2 = 0.0;
-    for (const Vector2d& p : local) {
+    for (std::size_t k = 0; k < local.size(); ++k) {
+      const Vector2d& p = local[k];
       const Vector2d rp(c * p.x() - sn * p.y(), sn * p.x() + c * p.y());
       const Vector2d q = x.head<2>() + rp;
       Vector2d m, n;
-      if (!nearest(q, &m, &n)) continue;
+      const Vector2d* pn = normals ? &(*normals)[k] : nullptr;
+      const bool check = pn && s.normal_agreement >= -1.0 && pn->squaredNorm() > 0.0;
+      const Vector2d facing = check ? Vector2d(c * pn->x() - sn * pn->y(), sn * pn->x() + c * pn->y()) : Vector2d::Zero();
+      if (!nearest(q, &m, &n, facing, check ? s.normal_agreement : -2.0)) continue;
       const double r = n.dot(q - m);
       const double w = s.cauchy ? 1.0 / (1.0 + (r / s.huber) * (r / s.huber))
                                 : std::abs(r) <= s.huber ? 1.0 : s.huber / std::abs(r);

@@ -35,6 +35,10 @@ struct MatchSettings {
   /// Cauchy weights w = 1 / (1 + (r/c)²) instead of Huber's: a return far from the map (a
   /// misplaced door's jamb) loses its pull instead of keeping a constant one.
   bool cauchy = false;
+  /// With the returns' surface normals given (match's `normals`): a return pairs only with map
+  /// points whose outward normal agrees with its own within this cosine (a front face never with
+  /// a jamb's end face); a return without a normal (zero) pairs with any. Below −1: off.
+  double normal_agreement = -2.0;
 };
 
 struct MatchResult {
@@ -60,9 +64,14 @@ class MapMatcher {
 
   /// Closest map point to q within max_distance, and the map's outward unit normal there.
   bool nearest(const Vector2d& q, Vector2d* point, Vector2d* normal) const;
+  /// The same among the map points whose normal n has n·`facing` ≥ `agreement`.
+  bool nearest(const Vector2d& q, Vector2d* point, Vector2d* normal, const Vector2d& facing, double agreement) const;
 
-  /// Registers returns given in the sensor frame (x forward) starting from `guess`.
-  MatchResult match(const std::vector<Vector2d>& local, const Pose2& guess, const MatchSettings& settings) const;
+  /// Registers returns given in the sensor frame (x forward) starting from `guess`; `normals`
+  /// (optional, sensor frame, one per return, unit or zero) restrict the pairs as
+  /// settings.normal_agreement says.
+  MatchResult match(const std::vector<Vector2d>& local, const Pose2& guess, const MatchSettings& settings,
+                    const std::vector<Vector2d>* normals = nullptr) const;
 
  private:
   struct Segment {

@@ -2,6 +2,7 @@
 #include "sim/scan_matcher.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -19,7 +20,21 @@ const double kAgree = std::cos(45.0 * kPi / 180.0);  // paired normals or edge t
 constexpr double kOffSurface = 0.1;
 constexpr double kCornerNear = 0.08;  // a corner's intersection lies this close to its return [m]  // a farther return this close to an edge's surface line continues it [m]
 
+/// Cells of the reference grid [m]: about the beam spacing at 2 m, so that a search usually ends
+/// within the ring around the query's cell.
+constexpr double kCell = 0.05;
+
 Vector2d rotate(double c, double s, const Vector2d& p) { return Vector2d(c * p.x() - s * p.y(), s * p.x() + c * p.y()); }
+
+/// The returns of one surface fit: at most the return and 2·kReach beams on each side.
+struct Points {
+  std::array<Vector2d, 4 * kReach + 1> p;
+  std::size_t n = 0;
+  void push_back(const Vector2d& q) { p[n++] = q; }
+  std::size_t size() const { return n; }
+  const Vector2d* begin() const { return p.data(); }
+  const Vector2d* end() const { return p.data() + n; }
+};
 
 struct Beams {
   const RangeScan& scan;
@@ -34,7 +49,7 @@ struct Beams {
 };
 
 /// Adds to `pts` the returns from beam i towards side s that continue its surface within `radius` of p_i.
-void walk_surface(const Beams& b, int i, int s, const ScanMatchSettings& st, double radius, std::vector<Vector2d>* pts) {
+void walk_surface(const Beams& b, int i, int s, const ScanMatchSettings& st, double radius, Points* pts) {
   int last = i;
   for (int k = 1; k <= 2 * kReach; ++k) {
     const int j = b.at(i + s * k);
@@ -46,7 +61,7 @@ void walk_surface(const Beams& b, int i, int s, const ScanMatchSettings& st, dou
 }
 
 /// The mean and principal axes (unit normal, unit tangent) of `pts`: false unless they are flat.
-bool flat_axes(const std::vector<Vector2d>& pts, Vector2d* mean, Vector2d* normal, Vector2d* tangent) {
+bool flat_axes(const Points& pts, Vector2d* mean, Vector2d* normal, Vector2d* tangent) {
   Vector2d m = Vector2d::Zero();
   for (const Vector2d& q : pts) m += q;
   m /= static_cast<double>(pts.size());
@@ -63,7 +78,8 @@ bool flat_axes(const std::vector<Vector2d>& pts, Vector2d* mean, Vector2d* norma
 /// Principal axes of the returns around beam i on its surface: false if too few or not flat.
 bool fit_surface(const Beams& b, int i, const ScanMatchSettings& st, double radius, Vector2d* normal,
                  Vector2d* tangent) {
-  std::vector<Vector2d> pts{b.p[static_cast<std::size_t>(i)]};
+  Points pts;
+  pts.push_back(b.p[static_cast<std::size_t>(i)]);
   for (int s : {-1, 1}) walk_surface(b, i, s, st, radius, &pts);
   Vector2d mean;
   return pts.size() >= 3 && flat_axes(pts, &mean, normal, tangent);
@@ -90,7 +106,8 @@ bool is_edge(const Beams& b, int i, int s, const Vector2d& normal, const ScanMat
 /// within `radius` of p_i): its mean and unit tangent.
 bool fit_side(const Beams& b, int i, int s, const ScanMatchSettings& st, double radius, Vector2d* mean,
               Vector2d* tangent) {
-  std::vector<Vector2d> pts{b.p[static_cast<std::size_t>(i)]};
+  Points pts;
+  pts.push_back(b.p[static_cast<std::size_t>(i)]);
   walk_surface(b, i, s, st, radius, &pts);
   Vector2d normal;
   return pts.size() >= 4 && flat_axes(pts, mean, &normal, tangent);
@@ -129,11 +146,18 @@ ScanFeatures extract_features(const RangeScan& scan, const ScanMatchSettings& st
   Beams b{scan, {}, {}, static_cast<int>(scan.range.size())};
   b.p.resize(scan.range.size(), Vector2d::Zero());
   b.valid.resize(scan.range.size(), 0);
+  const bool table = scan.unit.size() == scan.range.size();
   for (int i = 0; i < b.n; ++i) {
-    const double r = scan.range[static_cast<std::size_t>(i)], a = scan.angle_min + i * scan.angle_increment;
+    const std::size_t ii = static_cast<std::size_t>(i);
+    const double r = scan.range[ii];
     if (!std::isfinite(r)) continue;
-    b.valid[static_cast<std::size_t>(i)] = 1;
-    b.p[static_cast<std::size_t>(i)] = Vector2d(r * std::cos(a), r * std::sin(a));
+    b.valid[ii] = 1;
+    if (table) {
+      b.p[ii] = r * scan.unit[ii];
+    } else {
+      const double a = scan.angle_min + i * scan.angle_increment;
+      b.p[ii] = Vector2d(r * std::cos(a), r * std::sin(a));
+    }
   }
   ScanFeatures out;
   std::size_t corner_at = std::numeric_limits<std::size_t>::max();  // the last corner feature …
@@ -195,7 +219,6 @@ void ScanToScan::set_reference(const ScanFeatures& scan, const Pose2& pose, cons
   tangents_.clear();
   edges_.clear();
   corners_.clear();
-  cells_.clear();
   const double c = std::cos(pose.z()), s = std::sin(pose.z());
   for (std::size_t k = 0; k < scan.points.size(); ++k) {
     if (scan.normals[k].squaredNorm() == 0.0 && scan.edges[k].squaredNorm() == 0.0 && !scan.corners[k]) continue;
@@ -205,35 +228,76 @@ void ScanToScan::set_reference(const ScanFeatures& scan, const Pose2& pose, cons
     normals_.push_back(rotate(c, s, scan.normals[k]));
     tangents_.push_back(rotate(c, s, scan.edges[k]));
   }
+  cell_start_.clear();
+  cell_points_.clear();
+  nx_ = ny_ = 0;
   if (points_.empty()) return;
   Vector2d lo = points_[0], hi = points_[0];
   for (const Vector2d& p : points_) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-  cell_ = std::max(st.link, st.max_distance);  // the gate lies within the 3 × 3 cells
   origin_ = lo;
-  nx_ = static_cast<long>((hi.x() - lo.x()) / cell_) + 1;
-  ny_ = static_cast<long>((hi.y() - lo.y()) / cell_) + 1;
-  cells_.assign(static_cast<std::size_t>(nx_ * ny_), {});
-  for (std::size_t k = 0; k < points_.size(); ++k) {
-    if (normals_[k].squaredNorm() == 0.0) continue;  // only surfaces take point-to-line pairs
-    const long ix = static_cast<long>((points_[k].x() - lo.x()) / cell_);
-    const long iy = static_cast<long>((points_[k].y() - lo.y()) / cell_);
-    cells_[static_cast<std::size_t>(iy * nx_ + ix)].push_back(k);
-  }
+  nx_ = static_cast<long>((hi.x() - lo.x()) / kCell) + 1;
+  ny_ = static_cast<long>((hi.y() - lo.y()) / kCell) + 1;
+  const auto cell_of = [&](const Vector2d& p) {
+    return static_cast<std::size_t>(static_cast<long>((p.y() - lo.y()) / kCell) * nx_ +
+                                    static_cast<long>((p.x() - lo.x()) / kCell));
+  };
+  cell_start_.assign(static_cast<std::size_t>(nx_ * ny_) + 1, 0);
+  for (std::size_t k = 0; k < points_.size(); ++k)  // only surfaces take point-to-line pairs
+    if (normals_[k].squaredNorm() > 0.0) ++cell_start_[cell_of(points_[k]) + 1];
+  for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
+  cell_points_.resize(cell_start_.back());
+  std::vector<std::size_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t k = 0; k < points_.size(); ++k)
+    if (normals_[k].squaredNorm() > 0.0) cell_points_[fill[cell_of(points_[k])]++] = k;
+  // A point within the gate of a reference point lies within ceil(gate / kCell) cells of its cell.
+  near_gate_ = st.max_distance;
+  const long reach = static_cast<long>(std::ceil(near_gate_ / kCell));
+  near_.assign(static_cast<std::size_t>(nx_ * ny_), 0);
+  for (long iy = 0; iy < ny_; ++iy)
+    for (long ix = 0; ix < nx_; ++ix) {
+      const std::size_t c = static_cast<std::size_t>(iy * nx_ + ix);
+      if (cell_start_[c] == cell_start_[c + 1]) continue;
+      for (long jy = std::max(0L, iy - reach); jy <= std::min(ny_ - 1, iy + reach); ++jy)
+        for (long jx = std::max(0L, ix - reach); jx <= std::min(nx_ - 1, ix + reach); ++jx)
+          near_[static_cast<std::size_t>(jy * nx_ + jx)] = 1;
+    }
 }
 
 std::size_t ScanToScan::nearest(const Vector2d& q, const Vector2d& normal, double gate2) const {
-  const double fx = std::floor((q.x() - origin_.x()) / cell_), fy = std::floor((q.y() - origin_.y()) / cell_);
   std::size_t best_k = points_.size();
-  if (!(fx >= -1.0 && fy >= -1.0 && fx <= static_cast<double>(nx_) && fy <= static_cast<double>(ny_))) return best_k;
+  if (nx_ == 0) return best_k;
+  const double fx = std::floor((q.x() - origin_.x()) / kCell), fy = std::floor((q.y() - origin_.y()) / kCell);
+  const double reach = std::sqrt(gate2) / kCell + 1.0;  // rings beyond this lie outside the gate
+  if (!(fx >= -reach && fy >= -reach && fx <= static_cast<double>(nx_) + reach && fy <= static_cast<double>(ny_) + reach))
+    return best_k;
   const long cx = static_cast<long>(fx), cy = static_cast<long>(fy);
+  const bool inside = cx >= 0 && cy >= 0 && cx < nx_ && cy < ny_;
+  if (inside && gate2 <= near_gate_ * near_gate_ && !near_[static_cast<std::size_t>(cy * nx_ + cx)]) return best_k;
   double best = gate2;
-  for (long iy = std::max(0L, cy - 1); iy <= std::min(ny_ - 1, cy + 1); ++iy)
-    for (long ix = std::max(0L, cx - 1); ix <= std::min(nx_ - 1, cx + 1); ++ix)
-      for (std::size_t k : cells_[static_cast<std::size_t>(iy * nx_ + ix)]) {
-        const double d2 = (points_[k] - q).squaredNorm();
-        if (normals_[k].dot(normal) < kAgree) continue;  // another face, or a surface seen from its other side
-        if (d2 < best || (d2 == best && k < best_k)) best = d2, best_k = k;
+  const auto visit = [&](long ix, long iy) {
+    const std::size_t c = static_cast<std::size_t>(iy * nx_ + ix);
+    for (std::size_t at = cell_start_[c]; at < cell_start_[c + 1]; ++at) {
+      const std::size_t k = cell_points_[at];
+      const double d2 = (points_[k] - q).squaredNorm();
+      if (d2 > best || (d2 == best && k > best_k)) continue;
+      if (normals_[k].dot(normal) < kAgree) continue;  // another face, or a surface seen from its other side
+      best = d2, best_k = k;
+    }
+  };
+  for (long ring = 0;; ++ring) {
+    // Every point of ring `ring` lies at least (ring − 1)·kCell from q.
+    const double near = std::max(0.0, static_cast<double>(ring - 1) * kCell);
+    if (near * near > best) break;
+    for (long iy = std::max(0L, cy - ring); iy <= std::min(ny_ - 1, cy + ring); ++iy) {
+      const bool edge_row = iy == cy - ring || iy == cy + ring;
+      if (edge_row) {
+        for (long ix = std::max(0L, cx - ring); ix <= std::min(nx_ - 1, cx + ring); ++ix) visit(ix, iy);
+      } else {
+        if (cx - ring >= 0 && cx - ring < nx_) visit(cx - ring, iy);
+        if (ring > 0 && cx + ring >= 0 && cx + ring < nx_) visit(cx + ring, iy);
       }
+    }
+  }
   return best_k;
 }
 
@@ -273,6 +337,30 @@ struct Normal {
 
 }  // namespace
 
+void ScanToScan::pair_up(const ScanFeatures& scan, const Pose2& x, double gate2, std::vector<Pair>* pairs) const {
+  const double c = std::cos(x.z()), sn = std::sin(x.z());
+  pairs->assign(scan.points.size(), Pair{points_.size(), 0});
+  for (std::size_t k = 0; k < scan.points.size(); ++k) {
+    const Vector2d q = x.head<2>() + rotate(c, sn, scan.points[k]);
+    Pair& p = (*pairs)[k];
+    if (scan.edges[k].squaredNorm() > 0.0) {
+      p.j = nearest_edge(q, rotate(c, sn, scan.edges[k]), gate2);
+      if (p.j < points_.size()) {
+        p.kind = 1;
+        continue;
+      }
+    }
+    if (scan.corners[k]) {
+      p.j = nearest_corner(q, gate2);
+      p.kind = p.j < points_.size() ? 2 : 0;
+      continue;
+    }
+    if (scan.normals[k].squaredNorm() == 0.0) continue;
+    p.j = nearest(q, rotate(c, sn, scan.normals[k]), gate2);
+    p.kind = p.j < points_.size() ? 3 : 0;
+  }
+}
+
 ScanMatch ScanToScan::match(const ScanFeatures& scan, const Pose2& guess, const ScanMatchSettings& st) const {
   ScanMatch out;
   out.pose = guess;
@@ -280,43 +368,40 @@ ScanMatch ScanToScan::match(const ScanFeatures& scan, const Pose2& guess, const 
   Pose2 x = guess;
   const double gate2 = st.max_distance * st.max_distance;
   const double k2 = st.kernel * st.kernel;
-  bool converged = false;
+  int usable = 0;
+  for (std::size_t k = 0; k < scan.points.size(); ++k)
+    usable += scan.normals[k].squaredNorm() > 0.0 || scan.edges[k].squaredNorm() > 0.0 || scan.corners[k];
+  std::vector<Pair> pairs;
+  bool converged = false, repair = true;
   for (int it = 0; it < st.iterations && !converged; ++it) {
+    // The pairs are searched again while the pose still moves by more than 1 mm or 1 mrad a step:
+    // closer than that they no longer change, and the last steps only settle the fit.
+    if (repair) pair_up(scan, x, gate2, &pairs);
     const double c = std::cos(x.z()), sn = std::sin(x.z());
     Normal ne;
-    int matched = 0, edges = 0, usable = 0;
+    int matched = 0, edges = 0;
     for (std::size_t k = 0; k < scan.points.size(); ++k) {
-      usable += scan.normals[k].squaredNorm() > 0.0 || scan.edges[k].squaredNorm() > 0.0 || scan.corners[k];
+      const Pair& p = pairs[k];
+      if (p.kind == 0) continue;
       const Vector2d rp = rotate(c, sn, scan.points[k]);
       const Vector2d q = x.head<2>() + rp;
-      if (scan.edges[k].squaredNorm() > 0.0) {
-        const std::size_t j = nearest_edge(q, rotate(c, sn, scan.edges[k]), gate2);
-        if (j < points_.size()) {  // an edge pair: the offset along the reference edge's tangent
-          const Vector2d& t = tangents_[j];
-          const double r = t.dot(q - points_[j]);
-          ne.add(Eigen::Vector3d(t.x(), t.y(), t.dot(Vector2d(-rp.y(), rp.x()))), r, 1.0 / (1.0 + r * r / k2));
-          ++matched, ++edges;
-          continue;
-        }
-      }
-      if (scan.corners[k]) {  // a corner pair: point-to-point, both axes
-        const std::size_t j = nearest_corner(q, gate2);
-        if (j < points_.size()) {
-          const Vector2d d = q - points_[j];
-          const double w = 1.0 / (1.0 + d.squaredNorm() / k2);
-          ne.add(Eigen::Vector3d(1.0, 0.0, -rp.y()), d.x(), w);
-          ne.add(Eigen::Vector3d(0.0, 1.0, rp.x()), d.y(), w);
-          ++matched, ++edges;
-        }
-        continue;
-      }
-      if (scan.normals[k].squaredNorm() == 0.0) continue;
-      const std::size_t j = nearest(q, rotate(c, sn, scan.normals[k]), gate2);
-      if (j == points_.size()) continue;
-      const Vector2d& n = normals_[j];
-      const double r = n.dot(q - points_[j]);
-      ne.add(Eigen::Vector3d(n.x(), n.y(), n.dot(Vector2d(-rp.y(), rp.x()))), r, 1.0 / (1.0 + r * r / k2));
       ++matched;
+      if (p.kind == 1) {  // an edge pair: the offset along the reference edge's tangent
+        const Vector2d& t = tangents_[p.j];
+        const double r = t.dot(q - points_[p.j]);
+        ne.add(Eigen::Vector3d(t.x(), t.y(), t.dot(Vector2d(-rp.y(), rp.x()))), r, 1.0 / (1.0 + r * r / k2));
+        ++edges;
+      } else if (p.kind == 2) {  // a corner pair: point-to-point, both axes
+        const Vector2d d = q - points_[p.j];
+        const double w = 1.0 / (1.0 + d.squaredNorm() / k2);
+        ne.add(Eigen::Vector3d(1.0, 0.0, -rp.y()), d.x(), w);
+        ne.add(Eigen::Vector3d(0.0, 1.0, rp.x()), d.y(), w);
+        ++edges;
+      } else {  // a surface pair: point-to-line
+        const Vector2d& n = normals_[p.j];
+        const double r = n.dot(q - points_[p.j]);
+        ne.add(Eigen::Vector3d(n.x(), n.y(), n.dot(Vector2d(-rp.y(), rp.x()))), r, 1.0 / (1.0 + r * r / k2));
+      }
     }
     out.matched = matched;
     out.edges = edges;
@@ -330,7 +415,8 @@ ScanMatch ScanToScan::match(const ScanFeatures& scan, const Pose2& guess, const 
     for (int k = 0; k < 3; ++k)
       if (eig.eigenvalues()[k] >= floor) step -= (eig.eigenvectors().col(k).dot(ne.g) / eig.eigenvalues()[k]) * eig.eigenvectors().col(k);
     x += step;
-    converged = step.head<2>().norm() < 1e-5 && std::abs(step.z()) < 1e-5;
+    converged = step.head<2>().norm() < 1e-4 && std::abs(step.z()) < 1e-4;  // 0.1 mm, 0.1 mrad
+    repair = step.head<2>().norm() > 1e-3 || std::abs(step.z()) > 1e-3;
   }
   out.ok = (x.head<2>() - guess.head<2>()).norm() <= st.max_distance;
   if (out.ok) out.pose = x;

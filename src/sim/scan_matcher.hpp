@@ -48,6 +48,9 @@ struct RangeScan {
   double angle_increment = 0.0;  ///< [rad]
   bool full_turn = false;        ///< the last beam neighbours the first
   std::vector<double> range;     ///< per beam [m]; NaN where the beam returned nothing
+  /// Optional: each beam's unit direction in the sensor frame (cos, sin of its angle), one per
+  /// beam, so that the features need no trigonometry; empty: computed from the angles.
+  std::vector<Vector2d> unit;
 };
 
 /// Returns of a scan with their surfaces and edges, in the sensor frame.
@@ -89,16 +92,28 @@ class ScanToScan {
   std::size_t nearest_edge(const Vector2d& q, const Vector2d& tangent, double gate2) const;
   /// Index of the reference corner nearest q within the gate.
   std::size_t nearest_corner(const Vector2d& q, double gate2) const;
+  /// A return of the current scan and its reference partner (index, or points_.size() if none).
+  struct Pair {
+    std::size_t j;
+    char kind;  // 0 none, 1 edge (along the tangent), 2 corner (both axes), 3 surface (along the normal)
+  };
+  /// Pairs every return of `scan` placed at `x` with its reference partner.
+  void pair_up(const ScanFeatures& scan, const Pose2& x, double gate2, std::vector<Pair>* pairs) const;
 
   Pose2 pose_ = Pose2::Zero();
   std::vector<Vector2d> points_, normals_, tangents_;  // world frame
   std::vector<std::size_t> edges_, corners_;           // indices of the edges and corners
-  // Uniform grid over the reference points (cells of max(link, gate)): a return's
-  // candidates are the 3 × 3 cells around it.
+  // Fine uniform grid over the reference surface points, cells of kCell, in compressed rows:
+  // cell c holds cell_points_[cell_start_[c] … cell_start_[c + 1]). A search visits rings of cells
+  // around the query outward and stops once no farther ring can hold a nearer point, so it finds
+  // exactly the nearest point within the gate while visiting a few cells.
   Vector2d origin_ = Vector2d::Zero();
-  double cell_ = 0.3;
   long nx_ = 0, ny_ = 0;
-  std::vector<std::vector<std::size_t>> cells_;
+  std::vector<std::size_t> cell_start_, cell_points_;
+  // Cells within `near_gate_` of some reference surface point: a return in any other cell has no
+  // pair and is answered without a search.
+  std::vector<char> near_;
+  double near_gate_ = 0.0;
 };
 
 }  // namespace hyperspring::detail
