@@ -87,7 +87,7 @@ def test_doorway_misplaced_family_scenes():
         assert s.workspace.upper[1] - 0.0 > s.laser.range_max and s.goal[0] == pytest.approx(3.0 + gs.params["goal_after"])
 
 
-SCENE = 6   # a doorway_misplaced scene (development seed) where the three differ
+SCENE = 21   # a doorway_misplaced scene (development seed) where the three differ
 
 
 def _doorway_misplaced_run(index: int, model: str, gating: bool = True):
