@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "hyperspring/sim/simulator.hpp"
+#include "sim/map_matcher.hpp"
 #include "sim/pose_filter.hpp"
 #include "sim/scan_matcher.hpp"
 #include "sim_test_scenes.hpp"
@@ -294,4 +295,63 @@ TEST(EkfLocalization, TheBelievedCovarianceIsReported) {
   for (Eigen::Index k = 1; k < T; ++k) EXPECT_GE(r.localization_std(k, 0), r.localization_std(k - 1, 0));
   EXPECT_NEAR(r.final_localization_covariance(0, 0), r.localization_std(T - 1, 0) * r.localization_std(T - 1, 0), 1e-9);
   EXPECT_GT(r.final_localization_covariance(5, 2), 0.0);  // robot 2's θ variance
+}
+
+namespace {
+
+/// The wall of wall(true) as the prior map has it: the door `shift` [m] along the wall (y).
+hs::Obstacles mapped_wall(double shift) {
+  hs::Obstacles o;
+  const double lo = -0.2 + shift, hi = 0.8 + shift;  // the mapped opening
+  o.polygons = {hs::make_box(hs::Vector2d(2.1, 0.5 * (lo - 6.0)), 0.2, lo + 6.0),
+                hs::make_box(hs::Vector2d(2.1, 0.5 * (hi + 6.0)), 0.2, 6.0 - hi)};
+  return o;
+}
+
+/// The returns of `scan` in the sensor frame, 1 cm short and long in turn (the laser's noise,
+/// deterministic: half the returns lie behind the surface they hit), and their surface normals
+/// (extract_features' of the exact scan).
+void returns_and_normals(const hd::RangeScan& scan, const hd::ScanFeatures& f, std::vector<hs::Vector2d>* points,
+                         std::vector<hs::Vector2d>* normals) {
+  std::size_t j = 0;
+  for (std::size_t k = 0; k < scan.range.size(); ++k) {
+    const double r = scan.range[k] + (k % 2 ? 0.01 : -0.01), a = scan.angle_min + static_cast<double>(k) * scan.angle_increment;
+    if (!std::isfinite(r)) continue;
+    points->emplace_back(r * std::cos(a), r * std::sin(a));
+    normals->push_back(f.normals[j++]);
+  }
+}
+
+}  // namespace
+
+TEST(MapMatcher, ReturnsPairOnlyWithMapSurfacesFacingTheirWaySoAMisplacedJambDoesNotPullAlongTheWall) {
+  hd::ScanMatchSettings st;
+  const hs::Pose2 truth(1.0, 0.3, 0.0);  // 1 m before the wall, facing the door
+  const hd::RangeScan scan = cast(wall(true), truth);
+  std::vector<hs::Vector2d> points, normals;
+  returns_and_normals(scan, hd::extract_features(scan, st), &points, &normals);
+  const hd::MapMatcher map(mapped_wall(-0.4), 0.25);  // the prior map's door 0.4 m off along the wall
+  hd::MatchSettings ms;
+  ms.min_points = 10;
+  ms.huber = 0.06;
+  // Without normals the real wall where the map has its opening pairs with the mapped jamb's end
+  // face (a return behind the front face's line is nearer the end face's interior than the front
+  // face's end): the fit, started at the true pose, slides along the wall (here beyond the gate,
+  // so that the registration is refused as a map mismatch).
+  const hd::MatchResult plain = map.match(points, truth, ms);
+  EXPECT_TRUE(plain.status != hd::MatchStatus::accepted || std::abs(plain.pose.y() - truth.y()) > 0.02);
+  // With normals no return pairs across a 90° turn of the surface: the fit stays at the true pose.
+  ms.normal_agreement = std::cos(hs::kPi / 4.0);
+  const hd::MatchResult faced = map.match(points, truth, ms, &normals);
+  ASSERT_EQ(faced.status, hd::MatchStatus::accepted);
+  EXPECT_LT(std::abs(faced.pose.y() - truth.y()), 0.005);
+  EXPECT_LT(std::abs(faced.pose.x() - truth.x()), 0.005);
+  // Off (the default), the normals change nothing: map_correction's registration stays as it was.
+  ms.normal_agreement = -2.0;
+  const hd::MatchResult off = map.match(points, truth, ms, &normals);
+  EXPECT_EQ(off.pose, plain.pose);
+  EXPECT_EQ(off.matched, plain.matched);
+  // One normal per return, or a clear error.
+  normals.pop_back();
+  EXPECT_THROW(map.match(points, truth, ms, &normals), std::invalid_argument);
 }
