@@ -9,6 +9,7 @@
 #include "cancellation.hpp"
 #include "declared.hpp"
 #include "geometry/certificate_fields.hpp"
+#include "geometry/path_fields.hpp"
 #include "shape_hints.hpp"  // and common.hpp
 #include "hyperspring/geometry/collision_certificate.hpp"
 #include "hyperspring/geometry/obstacles.hpp"
@@ -386,9 +387,7 @@ ValueError
 
 void bind_path_lengths(py::module_& m) {
   // ---- path helpers --------------------------------------------------------------
-  py::enum_<HeadingRule>(m, "HeadingRule", "How path_headings derives headings.")
-      .value("tangent", HeadingRule::tangent, "direction of the path (central differences): the object travels lengthwise")
-      .value("interpolate", HeadingRule::interpolate, "start heading to goal heading, linear in arc length");
+  bind_enum<HeadingRule>(m);
 
   m.def(
       "arc_length",

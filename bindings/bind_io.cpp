@@ -50,7 +50,7 @@ returns the complete, validated Scene. hyperspring.scenario.Scenario wraps this.
       .def_readonly("source", &io::Scenario::source, "file name used in messages")
       .def_readonly("base_dir", &io::Scenario::base_dir, "folder relative paths are resolved against")
       .def_readonly("scene", &io::Scenario::scene, "the Scene as read (file waypoints; default method's model)")
-      .def_property_readonly("method", [](const io::Scenario& s) { return io::method_name(s.method); })
+      .def_readonly("method", &io::Scenario::method, "method.default")
       .def_readonly("profile_file", &io::Scenario::profile_file, "method.profile's file ('' if none)")
       .def_readonly("path_spacing", &io::Scenario::path_spacing, "path.spacing [m] between pathway points (0: path.points)")
       .def_property_readonly("planner",
@@ -104,9 +104,8 @@ returns the complete, validated Scene. hyperspring.scenario.Scenario wraps this.
       .def(
           "build_scene",
           [](const io::Scenario& s, const std::string& method, bool quick, OptionalArrayLike waypoints, bool realistic) {
-            const io::Method m = io::parse_method(method);
-            if (waypoints.is_none()) return s.build_scene(m, quick, s.waypoints(), realistic);
-            return s.build_scene(m, quick, to_rows(waypoints, "waypoints"), realistic);
+            if (waypoints.is_none()) return s.build_scene(method, quick, s.waypoints(), realistic);
+            return s.build_scene(method, quick, to_rows(waypoints, "waypoints"), realistic);
           },
           py::arg("method"), py::arg("quick") = false, py::arg("waypoints") = py::none(), py::arg("realistic") = false,
           "The complete, validated Scene for `method` (waypoints: given, or waypoints()).");

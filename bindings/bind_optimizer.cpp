@@ -82,8 +82,9 @@ void bind_optimizer(py::module_& m) {
 
   py::class_<OptimizerSettings> settings(m, "OptimizerSettings", R"doc(
 Settings of SpringPathOptimizer. Defaults are the paper's where it gives them (k = 3, 30
-iterations); the model chooses the method: hyperelliptic (default), compression_spring
-(baseline), none or adaptive.
+iterations); the model chooses the method, by registered name: hyperelliptic (default),
+compression_spring (baseline), none, adaptive or a plug-in's (obstacle_model_names()); a
+built-in may also be given as its ObstacleModel value.
 )doc");
   bind_settings_fields(settings);
 

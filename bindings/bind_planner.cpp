@@ -5,9 +5,10 @@
 #include <optional>
 #include <string>
 
-#include "common.hpp"
+#include "declared.hpp"
 #include "hyperspring/planning/global_planner.hpp"
 #include "hyperspring/planning/occupancy_grid.hpp"
+#include "planning/planner_fields.hpp"
 
 namespace hyperspring::bindings {
 
@@ -190,35 +191,8 @@ void bind_planner_types(py::module_& m) {
   // HeadingRule is registered by bind_geometry (path_utils), which runs first.
   py::register_exception<NoPathError>(m, "NoPathError", PyExc_RuntimeError);
 
-  py::class_<PlannerSettings>(m, "PlannerSettings", "Settings of plan_path; every field is a keyword.")
-      .def(py::init([](const py::kwargs& kw) {
-        PlannerSettings s = from_kwargs<PlannerSettings>(kw, "PlannerSettings");
-        s.validate();
-        return s;
-      }))
-      // Deliberately parallel to OccupancyGrid.resolution above: a checked setter per field.
-      .def_property(
-          "clearance", [](const PlannerSettings& s) { return s.clearance; },
-          [](PlannerSettings& s, double v) {
-            require_non_negative("clearance", v);
-            s.clearance = v;
-          },
-          "inflation radius around blocked cells [m], >= 0")
-      .def_readwrite("unknown_is_occupied", &PlannerSettings::unknown_is_occupied, "treat unknown cells as obstacles")
-      .def_readwrite("diagonal", &PlannerSettings::diagonal, "8-connected (True) or 4-connected search")
-      .def_readwrite("shortcut", &PlannerSettings::shortcut, "line-of-sight shortcutting of the grid path")
-      .def_property(
-          "points", [](const PlannerSettings& s) { return s.points; },
-          [](PlannerSettings& s, Eigen::Index v) {
-            if (v < 2) throw py::value_error("points must be >= 2, got " + std::to_string(v));
-            s.points = v;
-          },
-          "N, points of the resampled path, >= 2")
-      .def_readwrite("heading_rule", &PlannerSettings::heading_rule, "how headings are derived")
-      .def("__repr__", [](const PlannerSettings& s) {
-        return fields_repr(s, "PlannerSettings",
-                           {"clearance", "unknown_is_occupied", "diagonal", "shortcut", "points", "heading_rule"});
-      });
+  // Checked setters, like OccupancyGrid.resolution above: a bad value is refused when set.
+  bind_declared<PlannerSettings>(m, "Settings of plan_path; every field is a keyword.", true);
 
   // Deliberately parallel to CertificateResult (bind_geometry.cpp) and HyperellipticPotential's
   // read-only properties (bind_potential.cpp): result fields bound one per line.

@@ -61,7 +61,7 @@ records by name ({"train": {"n", "successes", "rate", "ci95"}, "test": ..., ...}
       .def_readonly("file", &io::CoefficientProfile::file, "absolute path ('' when parsed from text)")
       .def_readonly("name", &io::CoefficientProfile::name)
       .def_readonly("description", &io::CoefficientProfile::description)
-      .def_property_readonly("method", [](const io::CoefficientProfile& p) { return io::method_name(p.method); })
+      .def_readonly("method", &io::CoefficientProfile::method)
       .def_readonly("keys", &io::CoefficientProfile::keys, "the coefficients given, as 'potential.n', ...")
       .def_property_readonly("coefficients", &coefficients_dict)
       .def_property_readonly("tuned_on", [](const io::CoefficientProfile& p) { return tuned_dict(p.tuned_on); })

@@ -36,10 +36,10 @@ py::list obstacle_models() {
 py::list methods() {
   py::list out;
   for (const io::MethodInfo& m : io::method_table()) {
-    py::dict d = entry(m.name, detail::find_model(obstacle_model_name(m.model)).doc);
-    d["model"] = obstacle_model_name(m.model);
+    py::dict d = entry(m.name, detail::find_model(m.model).doc);
+    d["model"] = m.model;
     d["sections"] = py::cast(m.sections);
-    d["replans"] = m.method == io::Method::se2_replan;
+    d["replans"] = m.replans;
     out.append(d);
   }
   return out;

@@ -125,7 +125,8 @@ heading_rule : HeadingRule
 potential : PotentialParams
     n, B, d_max, d_min, normalization (the object gives L, H, s1, s2).
 optimizer : OptimizerSettings
-    optimizer.model: hyperelliptic, compression_spring or none (track the preplanned path).
+    optimizer.model: a registered obstacle model's name: hyperelliptic, compression_spring,
+    none (track the preplanned path), adaptive or a plug-in's.
 laser, localization, controller, simulation : settings
 seed : int
     Seeds every random draw.
@@ -151,7 +152,7 @@ seed : int
       .HS_RW(Scene, optimizer, "OptimizerSettings (model chooses the method)")
       .def_property(
           "method", [](const Scene& s) { return s.optimizer.model; },
-          [](Scene& s, ObstacleModel model) { s.optimizer.model = model; }, "alias of optimizer.model")
+          [](Scene& s, ModelChoice model) { s.optimizer.model = std::move(model); }, "alias of optimizer.model")
       .HS_RW(Scene, laser, "LaserSettings")
       .HS_RW(Scene, localization, "LocalizationSettings")
       .HS_RW(Scene, controller, "ControllerSettings")

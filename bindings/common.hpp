@@ -12,6 +12,7 @@
 
 #include <string>
 
+#include "hyperspring/method/spring_path_optimizer.hpp"
 #include "hyperspring/types.hpp"
 #include "common/validation.hpp"
 
@@ -190,5 +191,23 @@ namespace pybind11::detail {
 template <class Hint>
 struct handle_type_name<hyperspring::bindings::Hinted<Hint>> {
   static constexpr auto name = Hint::name;
+};
+
+/// An obstacle model choice: a registered model's name from Python (a str, or an ObstacleModel
+/// value for a built-in); to Python, its name.
+template <>
+struct type_caster<hyperspring::ModelChoice> {
+  PYBIND11_TYPE_CASTER(hyperspring::ModelChoice, const_name("str"));
+  bool load(handle src, bool convert) {
+    if (isinstance<str>(src)) {
+      value = src.cast<std::string>();
+      return true;
+    }
+    make_caster<hyperspring::ObstacleModel> builtin;
+    if (!builtin.load(src, convert)) return false;
+    value = cast_op<hyperspring::ObstacleModel&>(builtin);
+    return true;
+  }
+  static handle cast(const hyperspring::ModelChoice& m, return_value_policy, handle) { return str(m.name()).release(); }
 };
 }  // namespace pybind11::detail

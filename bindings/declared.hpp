@@ -9,6 +9,7 @@
 #include <type_traits>
 
 #include "common.hpp"
+#include "common/field_checks.hpp"
 #include "common/fields.hpp"
 
 namespace hyperspring::bindings {
@@ -98,9 +99,10 @@ std::string declared_repr(const T& value) {
   return s + ")";
 }
 
-/// Adds the declared fields of T as properties of `cls` and lists them for fields(cls).
+/// Adds the declared fields of T as properties of `cls` and lists them for fields(cls). With
+/// `checked`, a numeric field's setter refuses a value outside its declared range.
 template <class T, class... Options>
-void def_declared_fields(py::class_<T, Options...>& cls, bool writable = true) {
+void def_declared_fields(py::class_<T, Options...>& cls, bool writable = true, bool checked = false) {
   fields::for_each_field<T>([&](const auto& f) {
     using M = typename std::decay_t<decltype(f)>::Type;
     const std::string doc = field_docstring(f);
@@ -117,6 +119,20 @@ void def_declared_fields(py::class_<T, Options...>& cls, bool writable = true) {
             doc.c_str());
       else
         cls.def_property_readonly(f.name, [member](const T& o) { return o.*member; }, doc.c_str());
+    } else if constexpr (std::is_arithmetic_v<M> && !std::is_same_v<M, bool>) {
+      if (writable && checked)
+        cls.def_property(
+            f.name, [member = f.member](const T& o) { return o.*member; },
+            [f](T& o, M v) {  // ValueError "<name> must be <range>, got <v>" (common/field_checks.hpp)
+              if constexpr (std::is_integral_v<M>) fields::check_integer(f.name, v, f.bounds);
+              else fields::check_number(f.name, v, f.bounds);
+              o.*(f.member) = v;
+            },
+            doc.c_str());
+      else if (writable)
+        cls.def_readwrite(f.name, f.member, doc.c_str());
+      else
+        cls.def_readonly(f.name, f.member, doc.c_str());
     } else if (writable) {
       cls.def_readwrite(f.name, f.member, doc.c_str());
     } else {
@@ -133,10 +149,10 @@ void def_declared_fields(py::class_<T, Options...>& cls, bool writable = true) {
 
 /// A settings class: keyword constructor, a property per declared field, a repr of them all.
 template <class T>
-py::class_<T> bind_declared(py::module_& m, const char* doc) {
+py::class_<T> bind_declared(py::module_& m, const char* doc, bool checked = false) {
   py::class_<T> cls(m, fields::Declared<T>::name, doc);
   cls.def(py::init([](const py::kwargs& kw) { return from_kwargs<T>(kw, fields::Declared<T>::name); }));
-  def_declared_fields(cls);
+  def_declared_fields(cls, true, checked);
   cls.def("__repr__", [](const T& v) { return declared_repr(v); });
   return cls;
 }

@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
   Scene scene;
   try {
     scenario = io::load_scenario(path);
-    scene = scenario.build_scene(io::Method::hyperelliptic);
+    scene = scenario.build_scene("hyperelliptic");
   } catch (const io::ScenarioError& e) {
     std::fprintf(stderr, "example_doorway: %s\n", e.what());
     return 2;

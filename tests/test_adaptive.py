@@ -34,7 +34,7 @@ def test_correct_path_adaptive_reports_its_attempts_and_certifies():
     obstacles.points = pts
     cert = hs.geometry.certify_formation(r.object_poses, L, H, -0.75, 0.75, 0.2, obstacles)
     assert cert.collision_free
-    assert s.model == hs.ObstacleModel.hyperelliptic  # the caller's settings are not modified
+    assert s.model == "hyperelliptic"  # the caller's settings are not modified
     h = hs.correct_path(pot, P, theta, pts, method="hyperelliptic")
     assert len(h.attempts) == 0 and h.certified_attempt == -1
 
@@ -70,6 +70,6 @@ def test_adaptive_is_a_scenario_method():
     sc = load_scenario("scenarios/doorway.yaml").with_overrides(method="adaptive")
     assert sc.method == "adaptive"
     s = sc.optimizer_settings()
-    assert s.model == hs.ObstacleModel.adaptive
+    assert s.model == "adaptive"
     assert s.adaptive.robot_radius == pytest.approx(sc.robots["radius"])
-    assert sc.scene().optimizer.model == hs.ObstacleModel.adaptive
+    assert sc.scene().optimizer.model == "adaptive"

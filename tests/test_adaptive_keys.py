@@ -47,7 +47,7 @@ def test_scenario_section_reaches_settings_and_scene(tmp_path):
     assert "robot_radius" not in sc.adaptive
     assert sc.adaptive["B_min"] == hs.AdaptiveSettings().B_min          # not given: the C++ default
     s = sc.optimizer_settings()
-    assert s.model == hs.ObstacleModel.adaptive
+    assert s.model == "adaptive"
     assert (s.adaptive.max_attempts, s.adaptive.B_max, s.adaptive.lattice) == (5, 0.1, False)
     assert s.adaptive.robot_radius == sc.robots["radius"]
     scene = sc.with_overrides(quick=True).scene()

@@ -27,7 +27,7 @@ DOORWAY = ROOT / "scenarios" / "doorway.yaml"
 def open_scene(**kw):
     """Open 12 x 6 m field, no walls; the object goes 3 m along +x with no correction."""
     s = hs.Scene(workspace=hs.Workspace(lower=(-3.0, -3.0), upper=(9.0, 3.0), walls=False),
-                 start=(0.0, 0.0, 0.0), goal=(3.0, 0.0, 0.0), method=hs.ObstacleModel.none,
+                 start=(0.0, 0.0, 0.0), goal=(3.0, 0.0, 0.0), method="none",
                  laser=hs.sim.LaserSettings(beams=360, angle_increment=2 * math.pi / 360))
     for k, v in kw.items():
         setattr(s, k, v)
@@ -288,7 +288,7 @@ obs = np.column_stack([0.05 * np.arange(n), 0.5 + 0.2 * rng.standard_normal(n)])
 def long_scene():
     # ~7000 s simulated: seconds of wall time even on an idle machine (the signal comes at 0.3 s)
     s = hs.Scene(workspace=hs.Workspace(lower=(-3.0, -3.0), upper=(3000.0, 3.0), walls=False),
-                 start=(0.0, 0.0, 0.0), goal=(2900.0, 0.0, 0.0), method=hs.ObstacleModel.none)
+                 start=(0.0, 0.0, 0.0), goal=(2900.0, 0.0, 0.0), method="none")
     s.simulation.timeout = 30000.0
     return s
 print("ready", flush=True)

@@ -18,7 +18,8 @@ ROOT = Path(__file__).resolve().parents[1]
 SETTINGS = [_core.Workspace, _core.ObjectSpec, _core.DifferentialDriveSpec, _core.RobotSpec, _core.LaserSettings,
             _core.LocalizationSettings, _core.ControllerSettings, _core.SimulationSettings, _core.PotentialParams,
             _core.OptimizerSettings, _core.AdaptiveSettings, _core.AdaptiveCandidate, _core.FaultSpec,
-            _core.SafetySettings, _core.Se2System, _core.Se2PlannerSettings, _core.CertificateSettings]
+            _core.SafetySettings, _core.Se2System, _core.Se2PlannerSettings, _core.CertificateSettings,
+            _core.PlannerSettings]
 
 
 @pytest.mark.parametrize("cls", SETTINGS)
@@ -115,7 +116,7 @@ def test_save_load_restores_every_declared_result_field(tmp_path):
 def test_optimizer_result_round_trips_every_declared_field(tmp_path):
     pot = hs.HyperellipticPotential(2.0, 0.5, robot_distance=1.5)
     P = np.array([[0.0, 0.0], [1.0, 0.1], [2.0, 0.0], [3.0, 0.0]])
-    settings = hs.OptimizerSettings(model=hs.ObstacleModel.adaptive)
+    settings = hs.OptimizerSettings(model="adaptive")
     settings.adaptive.robot_radius = 0.2
     res = hs.SpringPathOptimizer(pot, settings).optimize(P, np.zeros(4), np.array([[1.5, 0.4], [2.5, -0.3]]))
     assert len(res.attempts) > 0

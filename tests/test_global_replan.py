@@ -52,7 +52,7 @@ def kinds(result):
 
 
 def test_adaptive_takes_the_other_aisle():
-    r = hs.sim.simulate(aisles(hs.ObstacleModel.adaptive, [LOWER_PALLET]))
+    r = hs.sim.simulate(aisles("adaptive", [LOWER_PALLET]))
     assert r.outcome == "reached", r.outcome_reason
     assert r.reached_goal and not r.collided and r.min_clearance > 0 and r.min_robot_clearance > 0
     assert r.global_replans >= 1 and hs.sim.EventKind.global_replan in kinds(r)
@@ -63,14 +63,14 @@ def test_adaptive_takes_the_other_aisle():
 
 
 def test_without_global_replanning_it_waits_until_the_timeout():
-    r = hs.sim.simulate(aisles(hs.ObstacleModel.adaptive, [LOWER_PALLET], timeout=30.0, replanning=False))
+    r = hs.sim.simulate(aisles("adaptive", [LOWER_PALLET], timeout=30.0, replanning=False))
     assert not r.reached_goal and not r.collided
     assert r.timed_out and r.outcome == "failed" and "timed out" in r.outcome_reason
     assert r.uncertified_replans > 0 and r.global_replans == 0
 
 
 def test_no_way_at_all_ends_blocked_quickly():
-    scene = aisles(hs.ObstacleModel.adaptive, [LOWER_PALLET, UPPER_PALLET])
+    scene = aisles("adaptive", [LOWER_PALLET, UPPER_PALLET])
     r = hs.sim.simulate(scene)
     assert r.outcome == "blocked" and not r.reached_goal and not r.collided
     assert "no path on the sensed map" in r.outcome_reason
@@ -89,7 +89,7 @@ def test_se2_replan_runs_and_is_judged_on_the_truth():
 
 
 def _se2_scene(pallets):
-    s = aisles(hs.ObstacleModel.none, pallets)
+    s = aisles("none", pallets)
     s.replanning.every_replan = True
     return s
 
@@ -98,12 +98,12 @@ def test_se2_replan_is_a_scenario_method():
     assert "se2_replan" in METHODS
     sc = load_scenario("doorway")
     scene = sc.scene("se2_replan")
-    assert scene.replanning.every_replan and scene.optimizer.model == hs.ObstacleModel.none
+    assert scene.replanning.every_replan and scene.optimizer.model == "none"
     assert not sc.scene("adaptive").replanning.every_replan
 
 
 def test_bad_replanning_settings_are_named():
-    s = aisles(hs.ObstacleModel.adaptive, [LOWER_PALLET])
+    s = aisles("adaptive", [LOWER_PALLET])
     s.replanning.max_replans = 0
     with pytest.raises(ValueError, match="replanning.max_replans"):
         s.validate()

@@ -33,8 +33,6 @@ def cpp(geometry, obstacles, P, theta, *, n=10.0, normalization="active", **sett
     kw = dict(settings)
     if "order" in kw:
         kw["order"] = getattr(hs.method.IterationOrder, kw["order"])
-    if "model" in kw:
-        kw["model"] = getattr(hs.ObstacleModel, kw["model"])
     return hs.SpringPathOptimizer(pot, hs.OptimizerSettings(**kw)).optimize(P, theta, obstacles)
 
 

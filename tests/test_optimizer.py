@@ -31,7 +31,7 @@ def random_path(rng, n):
 @given(
     seed=st.integers(0, 2**31),
     n=st.integers(2, 40),
-    model=st.sampled_from([hs.ObstacleModel.hyperelliptic, hs.ObstacleModel.compression_spring, hs.ObstacleModel.none]),
+    model=st.sampled_from(["hyperelliptic", "compression_spring", "none"]),
     order=st.sampled_from([hs.method.IterationOrder.sweep_major, hs.method.IterationOrder.point_major]),
     m=st.integers(0, 300),
 )
@@ -101,12 +101,12 @@ def test_hessian_safeguards(case):
 def test_models_differ_and_none_ignores_obstacles():
     P = np.c_[np.linspace(0, 6, 15), np.zeros(15)]
     obs = np.array([[3.0, 0.4], [3.5, -0.45], [2.0, 0.3]])
-    none = make_opt(model=hs.ObstacleModel.none).optimize(P, np.zeros(15), obs)
+    none = make_opt(model="none").optimize(P, np.zeros(15), obs)
     np.testing.assert_allclose(none.P, P, atol=1e-12)
     # model none has no push, so its diagnostics report none (they used to be the potential's)
     assert math.isinf(none.smallest_distance) and none.active_points == 0 and not none.repulsion.any()
     hyper = make_opt().optimize(P, np.zeros(15), obs)
-    base = make_opt(model=hs.ObstacleModel.compression_spring).optimize(P, np.zeros(15), obs)
+    base = make_opt(model="compression_spring").optimize(P, np.zeros(15), obs)
     assert np.abs(hyper.P - P).max() > 1e-3
     assert np.abs(base.P - hyper.P).max() > 1e-4
 

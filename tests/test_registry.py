@@ -58,14 +58,17 @@ def test_methods_name_their_model_and_sections_and_python_derives_its_lists():
 def test_every_method_builds_the_optimizer_settings_of_its_model():
     sc = scenario.load_scenario(ROOT / "scenarios" / "paper.yaml")
     for m in hs.io.registered("method"):
-        assert sc.optimizer_settings(m["name"]).model.name == m["model"], m["name"]
+        assert sc.optimizer_settings(m["name"]).model == m["model"], m["name"]
 
 
 def test_a_scenario_selects_an_obstacle_model_by_name_and_rejects_an_unknown_one():
     text = (ROOT / "scenarios" / "paper.yaml").read_text()
     assert "optimizer: {k: 3.0," in text
-    sc = hs.io.parse_scenario_text(text.replace("optimizer: {k: 3.0,", "optimizer: {model_name: none, k: 3.0,"))
-    assert sc.scene.optimizer.model_name == "none"
+    sc = hs.io.parse_scenario_text(text.replace("default: hyperelliptic", "default: none"))
+    assert sc.method == "none" and sc.scene.optimizer.model == "none"
+    # The former key of the model's selector still loads: the method whose model it names.
+    old = hs.io.parse_scenario_text(text.replace("optimizer: {k: 3.0,", "optimizer: {model_name: compression_spring, k: 3.0,"))
+    assert old.method == "baseline" and old.scene.optimizer.model == "compression_spring"
     with pytest.raises(ValueError, match="model_name.*hyperelliptic, compression_spring"):
         hs.io.parse_scenario_text(text.replace("optimizer: {k: 3.0,", "optimizer: {model_name: nope, k: 3.0,"))
 

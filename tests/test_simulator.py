@@ -16,7 +16,7 @@ def open_scene(**kw):
         workspace=hs.Workspace(lower=(-3.0, -3.0), upper=(9.0, 3.0), walls=False),
         start=(0.0, 0.0, 0.0),
         goal=(3.0, 0.0, 0.0),
-        method=hs.ObstacleModel.none,
+        method="none",
         laser=hs.sim.LaserSettings(beams=360, angle_increment=2 * math.pi / 360),
     )
     for k, v in kw.items():
@@ -54,8 +54,8 @@ def test_scene_fields_are_read_write_and_keywords():
     assert s.object.length == 2.5
     s.object.length = 2.2  # nested settings are references
     assert s.object.length == 2.2
-    s.method = hs.ObstacleModel.compression_spring
-    assert s.optimizer.model == hs.ObstacleModel.compression_spring
+    s.method = "compression_spring"
+    assert s.optimizer.model == "compression_spring"
     s.waypoints = [[1.0, 1.0], [2.0, 3.0]]
     assert s.waypoints.shape == (2, 2) and s.waypoints.dtype == np.float64
     np.testing.assert_array_equal(s.start, [0.0, 0.0, 0.0])
@@ -135,7 +135,7 @@ def test_noise_and_dropouts_follow_the_settings():
     base = dict(
         workspace=hs.Workspace(lower=(-2.2, -2.2), upper=(2.2, 2.2), walls=True),
         goal=(1.0, 0.0, 0.0),
-        method=hs.ObstacleModel.none,
+        method="none",
     )
     exact = hs.Simulator(hs.Scene(**base))
     noisy = hs.Simulator(hs.Scene(laser=hs.sim.LaserSettings(noise_std=0.01), **base))
@@ -187,14 +187,14 @@ def test_formation_offset_drops_the_object():
 
 def test_doorway_none_collides_hyperelliptic_passes():
     none = doorway_scene(0.4, 0.0)
-    none.method = hs.ObstacleModel.none
+    none.method = "none"
     r0 = hs.sim.simulate(none)
     assert r0.preplanned_clearance_prior > 0.0 >= r0.preplanned_clearance_true
     assert r0.clearance.min() <= 0.0 and r0.collided and not r0.reached_goal
     assert any(e.kind == hs.sim.EventKind.object_collision for e in r0.events)
 
     he = doorway_scene(0.4, 0.0)
-    he.method = hs.ObstacleModel.hyperelliptic
+    he.method = "hyperelliptic"
     r1 = hs.Simulator(he).run()
     assert r1.clearance.min() > 0.0 and r1.min_robot_clearance > 0.0
     assert r1.reached_goal and not r1.collided and not r1.dropped
@@ -270,9 +270,9 @@ def test_run_releases_the_gil():
 
 def test_cold_start_replans_from_the_preplanned_points():
     warm = doorway_scene(0.4, 0.0)
-    warm.method = hs.ObstacleModel.hyperelliptic
+    warm.method = "hyperelliptic"
     cold = doorway_scene(0.4, 0.0)
-    cold.method = hs.ObstacleModel.hyperelliptic
+    cold.method = "hyperelliptic"
     cold.controller.warm_start = False
     assert warm.controller.warm_start and not cold.controller.warm_start
     rw, rc = hs.sim.simulate(warm), hs.sim.simulate(cold)

@@ -37,7 +37,7 @@ def kinds(result):
 
 
 def test_adaptive_stops_short_and_times_out_and_reports_it():
-    r = hs.sim.simulate(blocked_corridor(hs.ObstacleModel.adaptive))
+    r = hs.sim.simulate(blocked_corridor("adaptive"))
     assert not r.collided and r.min_clearance > 0 and r.min_robot_clearance > 0
     assert r.timed_out and not r.reached_goal
     assert hs.sim.EventKind.uncertified_slowdown in kinds(r)
@@ -52,7 +52,7 @@ def test_adaptive_stops_short_and_times_out_and_reports_it():
 
 
 def test_with_global_replanning_it_ends_blocked_and_says_why():
-    scene = blocked_corridor(hs.ObstacleModel.adaptive)
+    scene = blocked_corridor("adaptive")
     scene.replanning.enabled = True
     r = hs.sim.simulate(scene)
     assert r.outcome == "blocked" and "no path on the sensed map" in r.outcome_reason
@@ -60,7 +60,7 @@ def test_with_global_replanning_it_ends_blocked_and_says_why():
 
 
 def test_hyperelliptic_drives_into_it_unchanged():
-    r = hs.sim.simulate(blocked_corridor(hs.ObstacleModel.hyperelliptic))
+    r = hs.sim.simulate(blocked_corridor("hyperelliptic"))
     assert r.collided
     assert r.uncertified_replans == 0 and r.uncertified_stops == 0
     assert not any(rec.uncertified for rec in r.replans_log)
@@ -71,7 +71,7 @@ def test_hyperelliptic_drives_into_it_unchanged():
                                           ("uncertified_stop_distance", -0.1),
                                           ("uncertified_stop_distance", math.nan)])
 def test_bad_settings_raise_value_error_naming_the_field(field, value):
-    s = blocked_corridor(hs.ObstacleModel.adaptive)
+    s = blocked_corridor("adaptive")
     opt = s.optimizer
     adaptive = opt.adaptive
     setattr(adaptive, field, value)

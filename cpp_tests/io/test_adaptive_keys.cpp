@@ -11,6 +11,7 @@
 
 #include "hyperspring/io/profile.hpp"
 #include "hyperspring/io/scenario.hpp"
+#include "method/model_registry.hpp"
 #include "test_utils.hpp"
 
 namespace hs = hyperspring;
@@ -40,7 +41,7 @@ TEST(AdaptiveKeys, ScenarioSectionSetsEveryTypeOfKey) {
       "method:\n  default: adaptive\n  adaptive: {max_attempts: 7, time_budget: 1.5, B_max: 0.1, lattice: false,"
       " bending_k: 0.5, iterations_max: 150, proximity_weighting: false, rotate_step: 20deg}\n"));
   const hs::AdaptiveSettings& a = sc.scene.optimizer.adaptive;
-  EXPECT_EQ(sc.method, io::Method::adaptive);
+  EXPECT_EQ(sc.method, "adaptive");
   EXPECT_EQ(a.max_attempts, 7);
   EXPECT_DOUBLE_EQ(a.time_budget, 1.5);
   EXPECT_DOUBLE_EQ(a.B_max, 0.1);
@@ -51,7 +52,7 @@ TEST(AdaptiveKeys, ScenarioSectionSetsEveryTypeOfKey) {
   EXPECT_NEAR(a.rotate_step, 20.0 * hs::kPi / 180.0, 1e-12);  // the angles take degrees strings as poses do
   EXPECT_DOUBLE_EQ(a.robot_radius, 0.15);              // from robots.radius
   EXPECT_DOUBLE_EQ(a.B_min, hs::AdaptiveSettings{}.B_min);  // a key not given keeps the C++ default
-  const hs::Scene built = sc.build_scene(io::Method::adaptive, true);  // the quick settings carry them too
+  const hs::Scene built = sc.build_scene("adaptive", true);  // the quick settings carry them too
   EXPECT_EQ(built.optimizer.adaptive.max_attempts, 7);
   EXPECT_EQ(built.optimizer.model, hs::ObstacleModel::adaptive);
 }
@@ -91,8 +92,8 @@ TEST(AdaptiveKeys, ProfileSectionRoundTripsIntoAScenario) {
     EXPECT_DOUBLE_EQ(a.shift_step, 0.4);     // the scenario's own key the profile does not set
     EXPECT_DOUBLE_EQ(a.robot_radius, 0.15);  // never from a profile
   }
-  EXPECT_EQ(sc.method, io::Method::adaptive);
-  EXPECT_DOUBLE_EQ(sc.build_scene(io::Method::adaptive).optimizer.adaptive.B_max, 0.12);
+  EXPECT_EQ(sc.method, "adaptive");
+  EXPECT_DOUBLE_EQ(sc.build_scene("adaptive").optimizer.adaptive.B_max, 0.12);
 }
 
 TEST(AdaptiveKeys, ProfileErrorsNameTheKeyPath) {
@@ -112,7 +113,7 @@ TEST(AdaptiveKeys, ScenarioMethodProfileSetsAdaptiveKeysOnce) {
   std::ofstream(dir / "p.yaml", std::ios::binary) << profile("adaptive", "{adaptive: {B_max: 0.1, lattice: false}}");
   const io::Scenario sc =
       io::parse_scenario(scenario("method: {profile: p.yaml, adaptive: {shift_step: 0.3}}\n"), "s.yaml", dir.string());
-  EXPECT_EQ(sc.method, io::Method::adaptive);
+  EXPECT_EQ(sc.method, "adaptive");
   EXPECT_DOUBLE_EQ(sc.scene.optimizer.adaptive.B_max, 0.1);
   EXPECT_FALSE(sc.scene.optimizer.adaptive.lattice);
   EXPECT_DOUBLE_EQ(sc.scene.optimizer.adaptive.shift_step, 0.3);
@@ -157,15 +158,15 @@ TEST(AdaptiveKeys, ProfilesListFillsTheCandidates) {
 }
 
 TEST(AdaptiveKeys, MethodNamesComeFromOneTable) {
-  const std::vector<std::string>& names = io::method_names();
+  const std::vector<std::string> names = io::method_names();
   ASSERT_EQ(names.size(), io::method_table().size());
   for (const io::MethodInfo& m : io::method_table()) {
-    EXPECT_EQ(io::parse_method(m.name), m.method);
-    EXPECT_STREQ(io::method_name(m.method), m.name);
-    EXPECT_EQ(io::obstacle_model(m.method), m.model);
+    EXPECT_EQ(io::method_info(m.name).model, m.model);
+    EXPECT_NO_THROW(hyperspring::detail::find_model(m.model)) << m.name;  // every method's model is registered
   }
-  EXPECT_SCENARIO_ERROR(io::parse_method("adaptiv"), "method: expected one of hyperelliptic, baseline, none, adaptive, "
-                                                     "se2_replan, got 'adaptiv'");
+  EXPECT_SCENARIO_ERROR(io::method_info("adaptiv"), "method: expected one of hyperelliptic, baseline, none, adaptive, "
+                                                    "se2_replan");
+  EXPECT_SCENARIO_ERROR(io::method_info("adaptiv"), "got 'adaptiv'");
   EXPECT_SCENARIO_ERROR(io::parse_scenario(scenario("method: {default: adaptiv}\n"), "bad.yaml"),
                         "bad.yaml: method.default: expected one of hyperelliptic, baseline, none, adaptive, se2_replan");
 }

@@ -60,7 +60,7 @@ std::string scenario_with(const std::string& method) {
 
 TEST(Profile, ReadsCoefficientsAndRecords) {
   const io::CoefficientProfile p = io::parse_profile(kProfile, "p.yaml");
-  EXPECT_EQ(p.method, io::Method::hyperelliptic);
+  EXPECT_EQ(p.method, "hyperelliptic");
   EXPECT_DOUBLE_EQ(p.potential.n, 6.0);
   EXPECT_DOUBLE_EQ(p.potential.d_min, 1.4);
   EXPECT_EQ(p.potential.normalization, hyperspring::Normalization::sum);
@@ -95,9 +95,9 @@ TEST(Profile, ScenarioMethodProfileAppliesItsCoefficients) {
   const io::Scenario sc = io::load_scenario(d.write("s.yaml", scenario_with("method: {profile: t.yaml}\n")));
   EXPECT_DOUBLE_EQ(sc.scene.potential.B, 0.03);
   EXPECT_DOUBLE_EQ(sc.scene.optimizer.k, 2.5);
-  EXPECT_EQ(sc.method, io::Method::hyperelliptic);
+  EXPECT_EQ(sc.method, "hyperelliptic");
   EXPECT_EQ(fs::path(sc.profile_file).filename(), "t.yaml");
-  const hyperspring::Scene scene = sc.build_scene(io::Method::hyperelliptic);
+  const hyperspring::Scene scene = sc.build_scene("hyperelliptic");
   EXPECT_EQ(scene.optimizer.iterations, 40);
   EXPECT_DOUBLE_EQ(scene.potential_params().n, 6.0);
 }
@@ -129,7 +129,7 @@ TEST(Profile, ScenarioRefusesAKeyGivenTwiceAndAnotherMethod) {
 TEST(Profile, WithProfileReplacesTheScenariosCoefficients) {
   const io::Scenario base = io::parse_scenario(scenario_with("method: {default: baseline, optimizer: {k: 7}}\n"));
   const io::Scenario sc = io::with_profile(base, io::parse_profile(kProfile, "p.yaml"));
-  EXPECT_EQ(sc.method, io::Method::hyperelliptic);
+  EXPECT_EQ(sc.method, "hyperelliptic");
   EXPECT_DOUBLE_EQ(sc.scene.optimizer.k, 2.5);
   EXPECT_DOUBLE_EQ(sc.quick.optimizer.k, 2.5);
   EXPECT_DOUBLE_EQ(base.scene.optimizer.k, 7.0);

@@ -113,11 +113,10 @@ TEST(ReliabilityLoader, MethodAsAPlainNameLoads) {
   for (const std::string name : {"hyperelliptic", "baseline", "none"}) {
     const std::string given = text.substr(0, at) + "\nmethod: " + name + text.substr(end);
     const io::Scenario sc = io::parse_scenario(given, "m.yaml", kScenarios);
-    EXPECT_EQ(io::method_name(sc.method), name);
+    EXPECT_EQ(sc.method, name);
   }
   // And a file without a method section at all still loads (the default method).
-  EXPECT_EQ(io::method_name(io::parse_scenario(text.substr(0, at) + text.substr(end), "no.yaml", kScenarios).method),
-            std::string("hyperelliptic"));
+  EXPECT_EQ(io::parse_scenario(text.substr(0, at) + text.substr(end), "no.yaml", kScenarios).method, "hyperelliptic");
 }
 
 TEST(ReliabilityLoader, CrOnlyAndCrlfLineBreaksLoad) {

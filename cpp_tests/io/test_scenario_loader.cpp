@@ -44,9 +44,9 @@ TEST(ScenarioLoader, EveryShippedFileLoadsAndBuilds) {
     EXPECT_EQ(sc.name, name);
     EXPECT_EQ(sc.source, std::string(name) + ".yaml");
     EXPECT_EQ(sc.expected.size(), 3u) << name;
-    for (io::Method m : {io::Method::hyperelliptic, io::Method::baseline, io::Method::none}) {
+    for (const char* m : {"hyperelliptic", "baseline", "none"}) {
       const hs::Scene s = sc.build_scene(m, true);
-      EXPECT_EQ(s.optimizer.model, io::obstacle_model(m));
+      EXPECT_EQ(s.optimizer.model.name(), io::method_info(m).model);
       EXPECT_NO_THROW(s.validate());
     }
   }
@@ -219,8 +219,9 @@ TEST(ScenarioLoader, BadMapIsNamed) {
 }
 
 TEST(ScenarioLoader, MethodNames) {
-  EXPECT_EQ(io::parse_method("baseline"), io::Method::baseline);
-  EXPECT_EQ(io::obstacle_model(io::Method::baseline), hs::ObstacleModel::compression_spring);
-  EXPECT_STREQ(io::method_name(io::Method::none), "none");
-  EXPECT_THROW(io::parse_method("magic"), io::ScenarioError);
+  EXPECT_EQ(io::method_info("baseline").model, "compression_spring");
+  EXPECT_EQ(io::method_for_model("compression_spring").name, "baseline");
+  EXPECT_TRUE(io::method_info("se2_replan").replans);
+  EXPECT_THROW(io::method_info("magic"), io::ScenarioError);
+  EXPECT_THROW(io::method_for_model("magic"), io::ScenarioError);
 }

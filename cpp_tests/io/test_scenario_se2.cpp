@@ -56,7 +56,7 @@ TEST(ScenarioSe2, PathPlannerSe2GivesPosesWithHeadings) {
   ASSERT_TRUE(sc.planner.has_value());
   EXPECT_EQ(sc.planner->type, "se2");
   EXPECT_EQ(sc.planner->se2.seed, 2u);
-  const hs::Scene scene = sc.build_scene(io::Method::hyperelliptic);
+  const hs::Scene scene = sc.build_scene("hyperelliptic");
   ASSERT_EQ(scene.path_poses.rows(), 30);
   const hs::PreplannedPath pre = scene.preplanned_path();
   EXPECT_EQ(pre.object_poses, scene.path_poses);

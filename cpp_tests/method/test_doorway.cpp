@@ -18,7 +18,7 @@ namespace {
 
 const Scene& doorway() {
   static const Scene scene =
-      io::load_scenario(std::string(HYPERSPRING_SCENARIO_DIR) + "/doorway.yaml").build_scene(io::Method::hyperelliptic);
+      io::load_scenario(std::string(HYPERSPRING_SCENARIO_DIR) + "/doorway.yaml").build_scene("hyperelliptic");
   return scene;
 }
 

@@ -75,19 +75,22 @@ TEST(ObstacleModelRegistry, APluginNeedsNoEnumValueAndListsItsParameters) {
   EXPECT_TRUE(builtin.parameters.empty());
 }
 
-TEST(ObstacleModelRegistry, ModelNameSelectsByNameAndOverridesTheEnum) {
+TEST(ObstacleModelRegistry, TheModelIsSelectedByNameOrByItsEnumValue) {
   RowMatrixX2d obs(1, 2);
   obs << 0.0, 0.3;
   OptimizerSettings s;  // model = hyperelliptic
-  s.model_name = "none";
+  s.model = "none";
   EXPECT_EQ(selected_model_name(s), "none");
   const OptimizerResult r = SpringPathOptimizer(kObject, s).optimize(two_points(), VectorXd::Zero(2), obs);
   EXPECT_EQ(r.active_points, 0);  // none's diagnostics, not the potential's
-  s.model_name = "potential";
+  s.model = "potential";
   EXPECT_INVALID(validate(s), "model must be one of hyperelliptic, compression_spring, none, adaptive");
   EXPECT_INVALID(validate(s), "got 'potential'");
-  s.model_name.clear();
+  s.model = ObstacleModel::hyperelliptic;
   EXPECT_EQ(selected_model_name(s), "hyperelliptic");
+  for (ObstacleModel m : {ObstacleModel::hyperelliptic, ObstacleModel::compression_spring, ObstacleModel::none,
+                          ObstacleModel::adaptive})
+    EXPECT_EQ(ModelChoice(m).name(), obstacle_model_name(m));  // the header's names are the registry's
 }
 
 TEST(ObstacleModelRegistry, ModelParametersMustBeTheSelectedModels) {

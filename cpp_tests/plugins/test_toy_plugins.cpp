@@ -53,11 +53,19 @@ TEST(PluginObstacleModel, IsRegisteredAfterTheBuiltInsAndNotTwice) {
   EXPECT_INVALID(hd::register_obstacle_model(e), "'toy_shift' is already registered");
 }
 
-TEST(PluginObstacleModel, IsSelectedByNameFromAScenarioAndRuns) {
-  const io::Scenario sc = io::parse_scenario(
-      paper_with("optimizer: {k: 3.0,", "optimizer: {model_name: toy_shift, k: 3.0,"), "toy.yaml", kDir);
-  const hs::Scene scene = sc.build_scene(true);
+TEST(PluginObstacleModel, IsAMethodSelectedByNameFromAScenarioAndRuns) {
+  const io::Scenario sc =
+      io::parse_scenario(paper_with("default: hyperelliptic", "default: toy_shift"), "toy.yaml", kDir);
+  EXPECT_EQ(sc.method, "toy_shift");
+  ASSERT_TRUE(listed(io::method_names(), "toy_shift"));
+  EXPECT_EQ(io::method_info("toy_shift").model, "toy_shift");
+  const hs::Scene scene = sc.build_scene(sc.method, true);
   EXPECT_EQ(hs::selected_model_name(scene.optimizer), "toy_shift");
+  // The former key of the model's selector, method.optimizer.model_name, still selects it.
+  const io::Scenario old = io::parse_scenario(
+      paper_with("optimizer: {k: 3.0,", "optimizer: {model_name: toy_shift, k: 3.0,"), "toy.yaml", kDir);
+  EXPECT_EQ(old.method, "toy_shift");
+  EXPECT_EQ(old.build_scene(old.method, true).optimizer.model, scene.optimizer.model);
   hs::OptimizerSettings s = scene.optimizer;
   s.model_parameters["gain"] = 0.02;
   hs::RowMatrixX2d P(3, 2);
@@ -70,16 +78,18 @@ TEST(PluginObstacleModel, IsSelectedByNameFromAScenarioAndRuns) {
   EXPECT_GT(toys::toy_obstacle_pushes, before);
   EXPECT_GT(r.P(1, 1), 0.0);  // pushed along +y, the direction no built-in would take here
   // A misspelt name is an error that lists the plug-in with the built-ins.
+  EXPECT_THROW_MESSAGE(io::parse_scenario(paper_with("default: hyperelliptic", "default: toy_shfit"), "toy.yaml", kDir),
+                       io::ScenarioError, "toy_shift");
   EXPECT_THROW_MESSAGE(io::parse_scenario(paper_with("optimizer: {k: 3.0,", "optimizer: {model_name: toy_shfit, k: 3.0,"),
                                           "toy.yaml", kDir),
-                       io::ScenarioError, "toy_shift");
+                       io::ScenarioError, "method.optimizer.model_name: expected one of");
 }
 
 TEST(PluginRobotModel, IsSelectedByNameFromAScenarioAndDrivesTheRun) {
   ASSERT_TRUE(listed(hd::robot_model_names(), "toy_omni"));
   const io::Scenario sc = io::parse_scenario(
       paper_with("max_acceleration: 1.0}", "max_acceleration: 1.0, drive: toy_omni}"), "toy.yaml", kDir);
-  hs::Scene scene = sc.build_scene(true);
+  hs::Scene scene = sc.build_scene(sc.method, true);
   EXPECT_EQ(scene.robot.drive, "toy_omni");
   scene.simulation.timeout = 0.5;
   const long before = toys::toy_robot_steps;
@@ -100,7 +110,7 @@ TEST(PluginLocalizer, IsSelectedByNameFromAScenarioAndLocalisesTheRun) {
   const std::string drifting = "localization: {drift_xy: 0.03, drift_theta: 0.015, model: toy_counting}";
   const io::Scenario sc =
       io::parse_scenario(paper_with("localization: {drift_xy: 0.0, drift_theta: 0.0}", drifting), "toy.yaml", kDir);
-  hs::Scene scene = sc.build_scene(true);
+  hs::Scene scene = sc.build_scene(sc.method, true);
   EXPECT_EQ(scene.localization.model, "toy_counting");
   scene.simulation.timeout = 0.5;
   const long before = toys::toy_localizer_advances;

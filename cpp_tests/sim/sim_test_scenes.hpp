@@ -29,7 +29,7 @@ inline Scene open_scene() {
 /// 0.2 m thick, across the workspace y in [-1, 5]; a 1.0 m door at y in [1.9, 2.9]; the
 /// prior map puts it 0.40 m lower, on the straight preplanned path y = 2 m), hyperelliptic.
 inline Scene doorway_scene() {
-  return io::load_scenario(std::string(HYPERSPRING_SCENARIO_DIR) + "/doorway.yaml").build_scene(io::Method::hyperelliptic);
+  return io::load_scenario(std::string(HYPERSPRING_SCENARIO_DIR) + "/doorway.yaml").build_scene("hyperelliptic");
 }
 
 /// The file's wall with its door re-cut: `door_width` wide, centred `door_truth` above the path

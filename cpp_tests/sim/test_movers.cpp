@@ -194,7 +194,7 @@ goal: [5, 0, 0]
 )";
 
 TEST(MoverFiles, AreReadIntoTheTruthOnly) {
-  const Scene s = io::parse_scenario(kMoverFile).build_scene(io::Method::none);
+  const Scene s = io::parse_scenario(kMoverFile).build_scene("none");
   ASSERT_EQ(s.movers.size(), 2u);
   EXPECT_EQ(s.movers[0].model, "social_force");
   EXPECT_EQ(s.movers[1].kind, MoverKind::forklift);

@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
   const char* path = argc > 1 ? argv[1] : HYPERSPRING_EXAMPLE_SCENARIO;
   Scene scene;
   try {
-    scene = io::load_scenario(path).build_scene(io::Method::hyperelliptic);
+    scene = io::load_scenario(path).build_scene("hyperelliptic");
   } catch (const io::ScenarioError& e) {
     std::fprintf(stderr, "example_simulate_doorway: %s\n", e.what());
     return 2;

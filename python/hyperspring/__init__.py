@@ -14,11 +14,12 @@ _interrupts.install_early()  # the command line only: Ctrl-C during the imports 
 
 from . import _core, geometry, io, maps, method, planning, sim  # noqa: E402
 from ._core import (AdaptiveSettings, CertificateResult, CertificateSettings, Circle, ConvexPolygon,
-                    HyperellipticPotential, ObstacleModel, ObstacleSet, Obstacles, OccupancyGrid, OptimizerResult,
+                    HyperellipticPotential, ObstacleSet, Obstacles, OccupancyGrid, OptimizerResult,
                     OptimizerSettings, PlannerSettings, PotentialParams, ScenarioError, Scene, Se2PlannerSettings,
                     SimulationResult, Simulator, SpringPathOptimizer, Workspace, certify_path, make_box, plan_path,
                     plan_se2)
 from .correction import correct_path
+from .figures import plot_result
 from .optimize import OptimizeOutcome, optimize_scenario
 from .runs import run_scenario
 from .scenario import Scenario, load_scenario, parse_scenario
@@ -26,10 +27,9 @@ from .scenario import Scenario, load_scenario, parse_scenario
 __version__: str = _core.__version__
 
 __all__ = ["AdaptiveSettings", "CertificateResult", "CertificateSettings", "Circle", "ConvexPolygon",
-           "HyperellipticPotential", "ObstacleModel", "ObstacleSet", "Obstacles", "OccupancyGrid", "OptimizeOutcome",
+           "HyperellipticPotential", "ObstacleSet", "Obstacles", "OccupancyGrid", "OptimizeOutcome",
            "OptimizerResult", "OptimizerSettings", "PlannerSettings", "PotentialParams", "Scenario", "ScenarioError",
            "Scene", "Se2PlannerSettings", "SimulationResult", "Simulator", "SpringPathOptimizer", "Workspace",
            "__version__", "certify_path", "correct_path", "geometry", "io", "load_scenario", "make_box", "maps",
-           "method", "optimize_scenario", "parse_scenario", "plan_path", "plan_se2", "planning", "run_scenario",
-           "sim", "plot_result"]
-from .figures import plot_result as plot_result  # noqa: E402
+           "method", "optimize_scenario", "parse_scenario", "plan_path", "plan_se2", "plot_result", "planning",
+           "run_scenario", "sim"]

@@ -37,6 +37,6 @@ def correct_path(potential, P, theta, points, method: str = "adaptive", settings
     if model not in names:
         raise ValueError(f"method must be one of {', '.join(list(CORRECTION_METHODS) + [n for n in names if n not in CORRECTION_METHODS.values()])}, got {method!r}")
     s = _copy_settings(settings) if settings is not None else _core.OptimizerSettings()
-    s.model_name = model
+    s.model = model
     return _core.SpringPathOptimizer(potential, s).optimize(P, theta, points, rest_lengths_p=rest_lengths_p,
                                                             rest_lengths_q=rest_lengths_q)

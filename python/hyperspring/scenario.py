@@ -232,7 +232,7 @@ class Scenario:
         ``adaptive`` settings are the file's ``method.adaptive`` (or a profile's), robot_radius = robots.radius."""
         settings = self._file.quick_scene_settings()[1] if self._quick else self._file.scene.optimizer
         out = _core.OptimizerSettings(**{k: getattr(settings, k) for k in _fields(settings)})
-        out.model = getattr(_core.ObstacleModel, _METHOD_MODELS[method or self.method])
+        out.model = _METHOD_MODELS[method or self.method]
         out.adaptive.robot_radius = float(self.robots["radius"])  # the adaptive self-check's discs
         return out
 

@@ -30,8 +30,8 @@ void read_profiles(const Reader& r, const YAML::Node& v, const std::string& path
     } catch (const ScenarioError& e) {
       r.fail_message(p, e.what());
     }
-    if (prof.method != Method::hyperelliptic)
-      r.fail_message(p, given + " is a " + method_name(prof.method) +
+    if (prof.method != "hyperelliptic")
+      r.fail_message(p, given + " is a " + prof.method +
                             " profile; adaptive.profiles takes hyperelliptic profiles (potential and spring coefficients)");
     AdaptiveCandidate c;
     c.name = prof.name.empty() ? given : prof.name;

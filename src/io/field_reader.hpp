@@ -25,8 +25,8 @@ template <class T, class M>
 void read_value(const Reader& r, const YAML::Node& v, const std::string& path, const fields::Field<T, M>& f, M* out) {
   if constexpr (std::is_same_v<M, bool>) {
     *out = r.boolean(v, path);
-  } else if constexpr (std::is_same_v<M, int>) {
-    *out = r.integer(v, path);
+  } else if constexpr (std::is_integral_v<M>) {  // an unsigned one from 0
+    *out = static_cast<M>(std::is_unsigned_v<M> ? r.integer(v, path, 0) : r.integer(v, path));
   } else if constexpr (std::is_same_v<M, double>) {
     *out = f.angle ? r.angle(v, path) : r.number(v, path);
   } else if constexpr (std::is_same_v<M, std::string>) {
@@ -66,6 +66,15 @@ void read_section(const Reader& r, const YAML::Node& v, const std::string& path,
     read_value(r, cd[f.name], join(path, f.name), f, &(out->*f.member));
     if (given) given->emplace_back(f.name);
   });
+}
+
+/// The entries of mapping `v` but `keys` (a section's keys that are no field of its struct).
+inline YAML::Node without_keys(const YAML::Node& v, const std::vector<std::string>& keys) {
+  if (!v || !v.IsMap()) return v;
+  YAML::Node rest(YAML::NodeType::Map);
+  for (const auto& kv : v)
+    if (std::find(keys.begin(), keys.end(), kv.first.Scalar()) == keys.end()) rest[kv.first] = kv.second;
+  return rest;
 }
 
 }  // namespace hyperspring::io::detail

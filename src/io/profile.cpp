@@ -38,11 +38,11 @@ std::vector<std::string> all_sections() {
 
 void read_coefficients(const Reader& r, const YAML::Node& v, CoefficientProfile* p) {
   const YAML::Node d = r.mapping(v, "coefficients", all_sections());
-  const std::vector<std::string>& allowed = method_info(p->method).sections;
+  const std::vector<std::string> allowed = method_info(p->method).sections;
   for (const auto& kv : d) {
     const std::string sec = kv.first.Scalar();
     if (std::find(allowed.begin(), allowed.end(), sec) == allowed.end())
-      r.fail_message("coefficients." + sec, std::string("is not a coefficient of method ") + method_name(p->method));
+      r.fail_message("coefficients." + sec, "is not a coefficient of method " + p->method);
     if (sec == "potential") read_potential(r, kv.second, "coefficients.potential", &p->potential);
     if (sec == "optimizer") read_optimizer(r, kv.second, "coefficients.optimizer", &p->optimizer);
     if (sec == "baseline") read_baseline(r, kv.second, "coefficients.baseline", &p->optimizer);
@@ -141,7 +141,7 @@ CoefficientProfile parse_document(const Reader& r, const YAML::Node& raw) {
   if (cd["name"]) p.name = r.string(cd["name"], "name", "a string");
   if (cd["description"] && kind_of(cd["description"]) != ScalarKind::null)
     p.description = r.string(cd["description"], "description", "a string");
-  p.method = parse_method(r.choice(cd["method"], "method", method_names()));
+  p.method = r.choice(cd["method"], "method", method_names());
   read_coefficients(r, cd["coefficients"], &p);
   validate_coefficients(r, p);
   read_tuned_on(r, cd["tuned_on"], &p.tuned_on);
@@ -217,7 +217,7 @@ Scenario with_profile(const Scenario& scenario, const CoefficientProfile& profil
     restore.apply(&out.quick.optimizer);
   }
   out.method = profile.method;
-  out.scene.optimizer.model = obstacle_model(profile.method);
+  out.scene.optimizer.model = method_info(profile.method).model;
   out.profile_file = profile.file.empty() ? profile.source : profile.file;
   return out;
 }

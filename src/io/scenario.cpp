@@ -9,6 +9,7 @@
 #include "hyperspring/geometry/path_utils.hpp"
 #include "hyperspring/sim/feasibility.hpp"
 #include "io/yaml_reader.hpp"
+#include "method/model_registry.hpp"
 
 namespace hyperspring::io {
 namespace {
@@ -30,43 +31,38 @@ RowMatrixX2d centre_polyline(const Scene& s) {
 
 }  // namespace
 
-const std::vector<MethodInfo>& method_table() {
-  static const std::vector<MethodInfo> table = {
-      {Method::hyperelliptic, "hyperelliptic", ObstacleModel::hyperelliptic, {"potential", "optimizer"}},
-      {Method::baseline, "baseline", ObstacleModel::compression_spring, {"baseline", "optimizer"}},
-      {Method::none, "none", ObstacleModel::none, {"optimizer"}},
-      {Method::adaptive, "adaptive", ObstacleModel::adaptive, {"potential", "optimizer", "adaptive"}},
-      {Method::se2_replan, "se2_replan", ObstacleModel::none, {"optimizer"}},
+std::vector<MethodInfo> method_table() {
+  std::vector<MethodInfo> table = {
+      {"hyperelliptic", "hyperelliptic", {"potential", "optimizer"}},
+      {"baseline", "compression_spring", {"baseline", "optimizer"}},
+      {"none", "none", {"optimizer"}},
+      {"adaptive", "adaptive", {"potential", "optimizer", "adaptive"}},
+      {"se2_replan", "none", {"optimizer"}, true},
   };
+  for (const hyperspring::detail::ModelEntry& e : hyperspring::detail::model_registry().entries())
+    if (!e.id) table.push_back({e.name, e.name, {"optimizer"}});  // a plug-in model is a method of its own name
   return table;
 }
 
-const std::vector<std::string>& method_names() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> out;
-    for (const MethodInfo& m : method_table()) out.emplace_back(m.name);
-    return out;
-  }();
-  return names;
+std::vector<std::string> method_names() {
+  std::vector<std::string> out;
+  for (const MethodInfo& m : method_table()) out.push_back(m.name);
+  return out;
 }
 
-const MethodInfo& method_info(Method m) {
-  for (const MethodInfo& row : method_table())
-    if (row.method == m) return row;
-  throw ScenarioError("method: no row in method_table() for method value " + std::to_string(static_cast<int>(m)));
-}
-
-const char* method_name(Method m) { return method_info(m).name; }
-
-Method parse_method(const std::string& name) {
-  for (const MethodInfo& row : method_table())
-    if (name == row.name) return row.method;
+MethodInfo method_info(const std::string& name) {
+  for (MethodInfo& row : method_table())
+    if (name == row.name) return row;
   std::string list;
   for (const std::string& n : method_names()) list += (list.empty() ? "" : ", ") + n;
   throw ScenarioError("method: expected one of " + list + ", got '" + name + "'");
 }
 
-ObstacleModel obstacle_model(Method m) { return method_info(m).model; }
+MethodInfo method_for_model(const std::string& model) {
+  for (MethodInfo& row : method_table())
+    if (model == row.model) return row;
+  throw ScenarioError("model: expected one of " + hyperspring::detail::model_registry().listed() + ", got '" + model + "'");
+}
 
 OccupancyGrid Scenario::planner_grid() const {
   if (!planner) throw ScenarioError(source + ": path.planner: the scenario has no planner");
@@ -115,7 +111,9 @@ RowMatrixX2d Scenario::waypoints() const {
   }
 }
 
-Scene Scenario::build_scene(Method m, bool quick_settings, const RowMatrixX2d& via, bool realistic_settings) const {
+Scene Scenario::build_scene(const std::string& m, bool quick_settings, const RowMatrixX2d& via,
+                            bool realistic_settings) const {
+  const MethodInfo info = method_info(m);
   Scene s = scene;
   if (quick_settings) {
     s.laser = quick.laser;
@@ -127,8 +125,8 @@ Scene Scenario::build_scene(Method m, bool quick_settings, const RowMatrixX2d& v
     s.laser = quick_settings ? realistic.quick_laser : realistic.laser;
     s.localization = realistic.localization;
   }
-  s.optimizer.model = obstacle_model(m);
-  s.replanning.every_replan = m == Method::se2_replan;
+  s.optimizer.model = info.model;
+  s.replanning.every_replan = info.replans;
   s.waypoints = via;
   if (planner && planner->type == "se2") s.path_poses = se2_path();  // the poses, headings included
   try {

@@ -11,7 +11,11 @@
 #include "hyperspring/io/profile.hpp"
 #include "hyperspring/io/scenario.hpp"
 #include "io/scenario_parts.hpp"
+#include "common/field_checks.hpp"
+#include "io/field_reader.hpp"
 #include "io/yaml_limits.hpp"
+#include "method/model_registry.hpp"
+#include "planning/planner_fields.hpp"
 #include "planning/se2_fields.hpp"
 #include "sim/scene_validation.hpp"
 
@@ -52,19 +56,28 @@ void read_supports(const Reader& r, const YAML::Node& v, ObjectSpec* obj) {
   }
 }
 
-// path.planner with type se2 (the A* keys do not apply; the others are the A* planner's error).
-void read_se2_planner(const Reader& r, const YAML::Node& cp, Se2PlannerSettings* s) {
-  for (const char* key : {"clearance", "resolution", "diagonal", "shortcut", "unknown_is_occupied"})
-    if (cp[key]) r.fail_message(std::string("path.planner.") + key, "applies to type astar, not se2");
-  if (cp["planner"]) s->planner = r.choice(cp["planner"], "path.planner.planner", hyperspring::detail::se2_planner_names());
-  if (cp["margin"]) s->margin = r.number(cp["margin"], "path.planner.margin", Range::non_negative());
-  if (cp["iterations"]) s->iterations = r.integer(cp["iterations"], "path.planner.iterations", 1);
-  if (cp["seed"]) s->seed = static_cast<std::uint64_t>(r.integer(cp["seed"], "path.planner.seed", 0));
-  if (cp["range"]) s->range = r.number(cp["range"], "path.planner.range", Range::non_negative());
-  if (cp["motion_tolerance"])
-    s->motion_tolerance = r.number(cp["motion_tolerance"], "path.planner.motion_tolerance", Range::positive());
-  if (cp["simplify"]) s->simplify = r.boolean(cp["simplify"], "path.planner.simplify");
-  if (cp["time_limit"]) s->time_limit = r.number(cp["time_limit"], "path.planner.time_limit", Range::non_negative());
+// The keys of path.planner that are a planner type's declared fields (PlannerSettings for astar,
+// Se2PlannerSettings for se2), beside `type` and the raster's `resolution`.
+template <class T>
+std::vector<std::string> section_keys() {
+  std::vector<std::string> out;
+  fields::for_each_field<T>([&](const auto& f) {
+    if (f.in_section()) out.emplace_back(f.name);
+  });
+  return out;
+}
+
+// path.planner of one type: a key of the other type only is an error naming the type it applies to.
+template <class T>
+void read_planner(const Reader& r, const YAML::Node& cp, const std::string& type, const std::string& other,
+                  const std::vector<std::string>& other_keys, T* out) {
+  const std::vector<std::string> own = section_keys<T>();
+  for (const std::string& key : other_keys)
+    if (cp[key] && std::find(own.begin(), own.end(), key) == own.end())
+      r.fail_message("path.planner." + key, "applies to type " + other + ", not " + type);
+  std::vector<std::string> rest = other_keys;
+  rest.insert(rest.end(), {"type", "resolution"});
+  read_section(r, without_keys(cp, rest), "path.planner", out);
 }
 
 void read_path(const Reader& r, const YAML::Node& v, Scenario* sc) {
@@ -75,8 +88,8 @@ void read_path(const Reader& r, const YAML::Node& v, Scenario* sc) {
     r.fail_message("path.spacing", "give either path.points or path.spacing, not both");
   if (cd["spacing"]) sc->path_spacing = r.number(cd["spacing"], "path.spacing", Range::positive());
   if (cd["heading_rule"])
-    sc->scene.heading_rule = r.choice(cd["heading_rule"], "path.heading_rule", {"interpolate", "tangent"}) == "tangent"
-                                 ? HeadingRule::tangent : HeadingRule::interpolate;
+    fields::enum_from_name(r.choice(cd["heading_rule"], "path.heading_rule", fields::enum_names<HeadingRule>()),
+                           &sc->scene.heading_rule);
   if (cd["waypoints"] && cd["planner"])
     r.fail_message("path.planner", "give either path.waypoints or path.planner, not both");
   if (cd["waypoints"] && kind_of(cd["waypoints"]) != ScalarKind::null &&
@@ -84,29 +97,26 @@ void read_path(const Reader& r, const YAML::Node& v, Scenario* sc) {
       !(kind_of(cd["waypoints"]) == ScalarKind::boolean && !as_bool(cd["waypoints"])))
     sc->scene.waypoints = r.points(cd["waypoints"], "path.waypoints", 0);
   if (!cd["planner"]) return;
-  const YAML::Node p = r.mapping(cd["planner"], "path.planner",
-                                 {"type", "clearance", "resolution", "diagonal", "shortcut", "unknown_is_occupied",
-                                  "planner", "margin", "iterations", "seed", "range", "motion_tolerance", "simplify",
-                                  "time_limit"},
-                                 {"type"});
+  const std::vector<std::string> astar = section_keys<PlannerSettings>(), se2 = section_keys<Se2PlannerSettings>();
+  std::vector<std::string> keys = {"type", "resolution"};
+  keys.insert(keys.end(), astar.begin(), astar.end());
+  for (const std::string& k : se2)
+    if (std::find(keys.begin(), keys.end(), k) == keys.end()) keys.push_back(k);
+  const YAML::Node p = r.mapping(cd["planner"], "path.planner", keys, {"type"});
   const YAML::Node& cp = p;
   PathPlannerSpec spec;
   spec.type = r.choice(cp["type"], "path.planner.type", {"astar", "se2"});
   if (spec.type == "se2") {
     if (cd["spacing"])
       r.fail_message("path.spacing", "applies to waypoints and the astar planner; se2 gives path.points poses");
-    read_se2_planner(r, cp, &spec.se2);
+    if (cp["resolution"]) r.fail_message("path.planner.resolution", "applies to type astar, not se2");
+    read_planner(r, cp, "se2", "astar", astar, &spec.se2);
     sc->planner = spec;
     return;
   }
-  PlannerSettings& s = spec.settings;
-  if (cp["clearance"]) s.clearance = r.number(cp["clearance"], "path.planner.clearance");
   // The raster cell size is the planner section's own (no settings struct validates it before rasterize).
   if (cp["resolution"]) spec.resolution = r.number(cp["resolution"], "path.planner.resolution", Range::positive());
-  if (cp["diagonal"]) s.diagonal = r.boolean(cp["diagonal"], "path.planner.diagonal");
-  if (cp["shortcut"]) s.shortcut = r.boolean(cp["shortcut"], "path.planner.shortcut");
-  if (cp["unknown_is_occupied"])
-    s.unknown_is_occupied = r.boolean(cp["unknown_is_occupied"], "path.planner.unknown_is_occupied");
+  read_planner(r, cp, "astar", "se2", se2, &spec.settings);
   sc->planner = spec;
   if (!cd["points"] && !cd["spacing"]) sc->path_spacing = 8.0 / 30.0;  // the paper's 30 points on 8 m
 }
@@ -123,9 +133,9 @@ void read_method_profile(const Reader& r, const YAML::Node& cd, Scenario* sc) {
   } catch (const ScenarioError& e) {
     r.fail_message("method.profile", e.what());
   }
-  if (cd["default"] && parse_method(cd["default"].Scalar()) != profile.method)
-    r.fail_message("method.default", std::string("is ") + cd["default"].Scalar() + " but the profile " + given +
-                                         " is for " + method_name(profile.method));
+  if (cd["default"] && cd["default"].Scalar() != profile.method)
+    r.fail_message("method.default", "is " + cd["default"].Scalar() + " but the profile " + given + " is for " +
+                                         profile.method);
   for (const std::string& key : profile.keys) {
     const std::string sec = key.substr(0, key.find('.')), field = key.substr(key.find('.') + 1);
     const YAML::Node section = cd[sec];
@@ -137,6 +147,16 @@ void read_method_profile(const Reader& r, const YAML::Node& cd, Scenario* sc) {
   sc->profile_file = profile.file;
 }
 
+// `method.optimizer.model_name`, the former key of the model's selector, names an obstacle model:
+// the method whose model it is becomes the default (over method.default, as it did). Returns the
+// section without it.
+YAML::Node without_model_name(const Reader& r, const YAML::Node& v, Scenario* sc) {
+  if (!v || !v.IsMap() || !v["model_name"]) return v;
+  const std::vector<std::string>& models = hyperspring::detail::model_registry().names();
+  sc->method = method_for_model(r.choice(v["model_name"], "method.optimizer.model_name", models)).name;
+  return without_keys(v, {"model_name"});
+}
+
 void read_method(const Reader& r, const YAML::Node& v, Scenario* sc) {
   // `method: NAME` is `method: {default: NAME}`: a fresh mapping (assigning to a YAML::Node
   // that shares `v` would rewrite `v` itself into a mapping that contains itself).
@@ -146,15 +166,15 @@ void read_method(const Reader& r, const YAML::Node& v, Scenario* sc) {
   const YAML::Node d =
       r.mapping(m, "method", {"default", "potential", "optimizer", "baseline", "adaptive", "profile"});
   const YAML::Node& cd = d;
-  if (cd["default"]) sc->method = parse_method(r.choice(cd["default"], "method.default", method_names()));
+  if (cd["default"]) sc->method = r.choice(cd["default"], "method.default", method_names());
   PotentialParams& p = sc->scene.potential;
   read_potential(r, cd["potential"], "method.potential", &p);
-  read_optimizer(r, cd["optimizer"], "method.optimizer", &sc->scene.optimizer);
+  read_optimizer(r, without_model_name(r, cd["optimizer"], sc), "method.optimizer", &sc->scene.optimizer);
   read_baseline(r, cd["baseline"], "method.baseline", &sc->scene.optimizer);
   read_adaptive(r, cd["adaptive"], "method.adaptive", &sc->scene.optimizer.adaptive, nullptr, true);
   sc->scene.optimizer.adaptive.robot_radius = sc->scene.robot.radius;  // the self-check's discs (robots.radius)
   if (cd["profile"]) read_method_profile(r, cd, sc);
-  sc->scene.optimizer.model = obstacle_model(sc->method);
+  sc->scene.optimizer.model = method_info(sc->method).model;
 }
 
 void read_expected(const Reader& r, const YAML::Node& v, Scenario* sc) {
@@ -223,6 +243,7 @@ void validate_scenario(const Reader& r, const Scenario& sc) {
     PlannerSettings settings = sc.planner->settings;
     settings.points = sc.scene.path_points;
     validated(r, "path.planner.", [&] { settings.validate(); });
+    validated(r, "path.planner.", [&] { fields::check_bounds(sc.planner->se2, ""); });  // its declared ranges
   }
   const QuickOverrides& q = sc.quick;
   if (q.keys.empty()) return;

@@ -209,7 +209,6 @@ struct AdaptiveRun {
     }
     const HyperellipticPotential pot(pp);
     s.iterations = iterations;
-    s.model_name.clear();
     s.model = ObstacleModel::adaptive;
     const std::optional<VectorXd> none;
     const OptimizeCall c{pot, s, start.P, start.theta, call.obstacles, own_rest ? none : call.rest_p,

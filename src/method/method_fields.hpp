@@ -8,7 +8,7 @@
 #include "hyperspring/method/spring_path_optimizer.hpp"
 
 namespace hyperspring::detail {
-/// The registered obstacle models' names (method/model_registry.cpp): model_name's allowed values.
+/// The registered obstacle models' names (method/model_registry.cpp): model's allowed values.
 const std::vector<std::string>& obstacle_model_names_ref();
 }  // namespace hyperspring::detail
 
@@ -64,9 +64,8 @@ struct Declared<OptimizerSettings> {
         field("k", &O::k, "", positive, "spring constant (Eq. 6); U = k/2 (l - l0)^2 [m^2]"),
         field("iterations", &O::iterations, "", closed(1, kMaxOptimizerIterations), "Newton iterations per pathway point"),
         field("order", &O::order, "", any, "how the iterations are ordered"),
-        field("model", &O::model, "", any, "the obstacle model (the method)").from_key("method.default"),
-        field("model_name", &O::model_name, "", any,
-              "a registered obstacle model by name, plug-ins included; overrides the method's model when set")
+        field("model", &O::model, "", any, "the obstacle model, by registered name (plug-ins included)")
+            .from_key("method.default")
             .one_of(&hyperspring::detail::obstacle_model_names_ref()),
         field("model_parameters", &O::model_parameters, "", any,
               "coefficients of a plug-in model, by name; built-in models take none")

@@ -48,7 +48,7 @@ const ModelEntry& find_model(ObstacleModel id) {
 }
 
 const ModelEntry& selected_model(const OptimizerSettings& settings) {
-  return settings.model_name.empty() ? find_model(settings.model) : find_model(settings.model_name);
+  return find_model(settings.model.name());
 }
 
 }  // namespace detail
@@ -59,7 +59,7 @@ const char* obstacle_model_name(ObstacleModel model) { return detail::find_model
 
 ObstacleModel obstacle_model_from_name(const std::string& name) {
   const detail::ModelEntry& m = detail::find_model(name);
-  if (!m.id) throw_invalid("model '" + name + "' is a plug-in without an ObstacleModel value; select it by model_name");
+  if (!m.id) throw_invalid("model '" + name + "' is a plug-in without an ObstacleModel value");
   return *m.id;
 }
 

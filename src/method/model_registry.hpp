@@ -33,7 +33,7 @@ const ModelEntry& register_obstacle_model(ModelEntry entry);
 const ModelEntry& find_model(const std::string& name);
 /// The entry of an enum value; throws std::invalid_argument listing the names.
 const ModelEntry& find_model(ObstacleModel id);
-/// The entry `settings` select (model_name if set, else model).
+/// The entry `settings` select (settings.model).
 const ModelEntry& selected_model(const OptimizerSettings& settings);
 
 /// M::kParameters if the model declares it (a list of names), else none.

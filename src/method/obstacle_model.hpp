@@ -5,7 +5,7 @@
 //
 //   static constexpr const char* kName;      // registry key, e.g. "hyperelliptic"
 //   static constexpr ObstacleModel kId;      // optional: the public enum value it answers to
-//                                            // (a plug-in without one is selected by model_name)
+//                                            // (a plug-in without one is selected by its name)
 //   static constexpr const char* kParameters[] = {"gain", ...};
 //                                            // optional: the model_parameters keys it reads
 //   static constexpr bool kPushes;           // false: the driver skips the push step

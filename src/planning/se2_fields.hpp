@@ -40,9 +40,9 @@ struct Declared<Se2PlannerSettings> {
         field("goal_tolerance", &S::goal_tolerance, "m", positive, "the goal is reached within this"),
         field("seed", &S::seed, "", any, "seeds samplers, planner and simplifier"),
         field("simplify", &S::simplify, "", any, "OMPL simplification (seeded)"),
-        field("points", &S::points, "", at_least(2), "output poses"),
-        field("lower", &S::lower, "m", any, "(2,) lower bound of the object's centre"),
-        field("upper", &S::upper, "m", any, "(2,) upper bound of the object's centre"));
+        field("points", &S::points, "", at_least(2), "output poses").from_key("path.points"),
+        field("lower", &S::lower, "m", any, "(2,) lower bound of the object's centre").from_key("workspace.lower"),
+        field("upper", &S::upper, "m", any, "(2,) upper bound of the object's centre").from_key("workspace.upper"));
   }
 };
 

@@ -40,7 +40,7 @@ struct CoefficientProfile {
   std::string source;   ///< file name used in messages
   std::string file;     ///< absolute path ("" when parsed from text)
   std::string name, description;
-  Method method = Method::hyperelliptic;
+  std::string method = "hyperelliptic";  ///< a method_names() entry
   /// The coefficients, filled into the C++ defaults; `keys` lists those the file gives, as
   /// "potential.n", "optimizer.k", "baseline.radius", "adaptive.B_max" (only these are applied;
   /// the adaptive ones are optimizer.adaptive's fields).

@@ -27,31 +27,26 @@ class ScenarioError : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
-/// The path methods a scenario names: the paper's, the compression-spring baseline, none,
-/// the adaptive correction, and se2_replan (no correction: an SE(2) replan of the
-/// carried system on the sensed occupancy whenever the tracked path is blocked).
-enum class Method { hyperelliptic, baseline, none, adaptive, se2_replan };
-
-/// One row per method, the one place a method is described (scenario.cpp): adding a method
-/// is its enum value and its row; the loaders' choice lists, the names and the models follow.
+/// A path method as scenario files, profiles and the CLI name it. The built-in ones: the
+/// paper's (hyperelliptic), the compression-spring baseline, none, the adaptive correction and
+/// se2_replan (no correction: an SE(2) replan of the carried system on the sensed occupancy
+/// whenever the tracked path is blocked); then every registered plug-in obstacle model, by its
+/// own name, with its model.
 struct MethodInfo {
-  Method method;
-  const char* name;                   ///< as scenario files, profiles and the CLI write it
-  ObstacleModel model;                ///< the optimiser's obstacle model
+  std::string name;                   ///< as scenario files, profiles and the CLI write it
+  std::string model;                  ///< the optimiser's obstacle model (a registered name)
   std::vector<std::string> sections;  ///< the `method:` coefficient sections a profile for it may give
+  bool replans = false;               ///< replanning.every_replan (se2_replan)
 };
-/// Every method, in the order messages list them.
-const std::vector<MethodInfo>& method_table();
+/// Every method, in the order messages list them (the built-ins, then the plug-in models).
+std::vector<MethodInfo> method_table();
 /// The methods' names, in method_table() order.
-const std::vector<std::string>& method_names();
-/// The row of `m`.
-const MethodInfo& method_info(Method m);
-const char* method_name(Method m);
-/// A method_names() entry to its Method; throws ScenarioError listing the names otherwise.
-Method parse_method(const std::string& name);
-/// hyperelliptic → ObstacleModel::hyperelliptic, baseline → compression_spring, none → none,
-/// adaptive → adaptive.
-ObstacleModel obstacle_model(Method m);
+std::vector<std::string> method_names();
+/// The row named `name`; throws ScenarioError listing the names otherwise.
+MethodInfo method_info(const std::string& name);
+/// The first method whose model is `model` (hyperelliptic, baseline for compression_spring, a
+/// plug-in's own); throws ScenarioError listing the models otherwise.
+MethodInfo method_for_model(const std::string& model);
 
 /// The outcome the scenario's author claims for one method (asserted by the tests).
 struct Expected {
@@ -105,7 +100,7 @@ struct Scenario {
   /// Everything else. scene.waypoints holds the file's waypoints (empty with a planner:
   /// see waypoints()); scene.optimizer.model is the default method's model.
   Scene scene;
-  Method method = Method::hyperelliptic;  ///< method.default
+  std::string method = "hyperelliptic";  ///< method.default (a method_names() entry)
   std::string profile_file;  ///< method.profile's absolute path, or the CLI's --profile ("" if none)
   std::optional<PathPlannerSpec> planner;
   double path_spacing = 0.0;  ///< path.spacing [m]; > 0: build_scene sets scene.path_points from the path's length
@@ -123,16 +118,12 @@ struct Scenario {
   /// The SE(2) planner's object poses on the prior map (type se2 only; path.points × 3).
   /// Throws ScenarioError when it finds none within its budget.
   PoseMatrix se2_path() const;
-  /// The complete Scene for `method`, with the planner's waypoints and, with `quick`, the quick
-  /// overrides applied; validated (a ScenarioError "<file>: scene: ..." when Scene::validate fails).
-  Scene build_scene(Method method, bool quick = false) const { return build_scene(method, quick, waypoints()); }
-  Scene build_scene(bool quick = false) const { return build_scene(method, quick); }
-  /// The same with given waypoints (e.g. a cached waypoints() result).
-  Scene build_scene(Method method, bool quick, const RowMatrixX2d& waypoints) const {
-    return build_scene(method, quick, waypoints, false);
-  }
-  /// The same with, when `realistic`, the realistic overrides applied.
-  Scene build_scene(Method method, bool quick, const RowMatrixX2d& waypoints, bool realistic) const;
+  /// The complete Scene for `method` (a method_names() entry), with the planner's waypoints
+  /// (or `waypoints` when given), with `quick` the quick overrides and with `realistic` the
+  /// realistic ones applied; validated (a ScenarioError "<file>: scene: ..." when
+  /// Scene::validate fails).
+  Scene build_scene(const std::string& method, bool quick = false) const { return build_scene(method, quick, waypoints()); }
+  Scene build_scene(const std::string& method, bool quick, const RowMatrixX2d& waypoints, bool realistic = false) const;
 };
 
 /// Reads and validates a scenario file (maps relative to it). Throws ScenarioError.

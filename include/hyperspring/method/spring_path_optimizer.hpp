@@ -12,6 +12,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "hyperspring/method/adaptive_settings.hpp"
@@ -28,6 +29,25 @@ enum class ObstacleModel {
   adaptive,            ///< adapted coefficients, self-check, escalation (AdaptiveSettings)
 };
 
+/// The obstacle model a settings object selects: a registered model's name
+/// (obstacle_model_names(), plug-ins included). A built-in may be given by its enum value.
+class ModelChoice {
+ public:
+  ModelChoice() : ModelChoice(ObstacleModel::hyperelliptic) {}
+  ModelChoice(ObstacleModel model)  // NOLINT(google-explicit-constructor): a built-in by value
+      : name_(kBuiltinNames[static_cast<int>(model)]) {}
+  ModelChoice(std::string name) : name_(std::move(name)) {}  // NOLINT(google-explicit-constructor)
+  ModelChoice(const char* name) : name_(name) {}             // NOLINT(google-explicit-constructor)
+  const std::string& name() const { return name_; }
+  friend bool operator==(const ModelChoice& a, const ModelChoice& b) { return a.name_ == b.name_; }
+  friend bool operator!=(const ModelChoice& a, const ModelChoice& b) { return a.name_ != b.name_; }
+
+ private:
+  /// The registry names of the ObstacleModel values, in enum order (each model's kName).
+  static constexpr const char* kBuiltinNames[] = {"hyperelliptic", "compression_spring", "none", "adaptive"};
+  std::string name_;
+};
+
 /// "30 pathway points, 30 iterations per pathway point" read two ways.
 enum class IterationOrder {
   point_major,  ///< all iterations on point i, then on point i + 1
@@ -41,7 +61,8 @@ struct OptimizerSettings {
   double k = 3.0;              ///< spring constant k_i (Eq. 6), > 0. Non-dimensional: U = ½k(l − l0)² [m²]
   int iterations = 30;         ///< Newton iterations per pathway point (Sec. IV-A), in [1, kMaxOptimizerIterations]
   IterationOrder order = IterationOrder::sweep_major;
-  ObstacleModel model = ObstacleModel::hyperelliptic;
+  /// The obstacle model, by registered name (plug-ins included); files give it as method.default.
+  ModelChoice model = ObstacleModel::hyperelliptic;
   /// Levenberg term added to the 2×2 spring Hessian, relative to k (λ = levenberg·k), > 0.
   double levenberg = 1e-3;
   double max_step = 0.05;      ///< bound on |ΔP| of one update [m], > 0
@@ -52,9 +73,6 @@ struct OptimizerSettings {
   /// (non-dimensional: push = k_c(r0 − r) [m]) ≥ 0.
   double baseline_radius = 0.6;
   double baseline_k = 0.05;
-  /// Selects a registered obstacle model by name (obstacle_model_names()); when set it
-  /// overrides `model`. A plug-in model without an enum value is reachable only this way.
-  std::string model_name;
   /// Coefficients of a plug-in model, by name; each model lists the names it accepts and
   /// validates their values. The built-in models take none (their fields are above).
   std::map<std::string, double> model_parameters;
@@ -125,9 +143,9 @@ std::vector<std::string> obstacle_model_names();
 /// The registry name of an enum value ("hyperelliptic" for ObstacleModel::hyperelliptic).
 const char* obstacle_model_name(ObstacleModel model);
 /// The enum value of a registered name; throws std::invalid_argument listing the names,
-/// or naming the model when it is a plug-in without an enum value (select it by model_name).
+/// or naming the model when it is a plug-in without an enum value.
 ObstacleModel obstacle_model_from_name(const std::string& name);
-/// The registry name of the model `settings` select: model_name if set, else model's name.
+/// The registry name of the model `settings` select (settings.model.name()).
 std::string selected_model_name(const OptimizerSettings& settings);
 
 }  // namespace hyperspring

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Dict, List, Mapping, Optional, Tuple
 
+from .. import _core
 from ..yaml_limits import load_file
 
 __all__ = ["Parameter", "settings_parameters", "load_params_file", "apply_values", "declare_all"]
@@ -166,6 +167,13 @@ def _check_value(q: Parameter, v: Any, where: str) -> None:
             raise ValueError(f"{where}: {v!r} is outside [{q.lo}, {q.hi}] ({q.description})")
 
 
+def _choices(cls: type, field: str) -> List[str]:
+    """The allowed values of a declared string field (none for other fields and classes)."""
+    if cls not in _core.declared_classes():
+        return []
+    return next((list(f.get("choices", [])) for f in _core.fields(cls) if f["name"] == field), [])
+
+
 def apply_values(groups: Mapping[str, Any], values: Mapping[str, Any]) -> None:
     """Writes ``{"GROUP.FIELD": value}`` into the settings objects of :func:`settings_parameters`."""
     for name, v in values.items():
@@ -187,6 +195,9 @@ def apply_values(groups: Mapping[str, Any], values: Mapping[str, Any]) -> None:
             if v not in members:
                 raise ValueError(f"{name}: expected one of {', '.join(members)}, got {v!r}")
             v = members[v]
+        choices = _choices(type(obj), field)
+        if choices and v not in choices:  # a registered name (e.g. optimizer.model)
+            raise ValueError(f"{name}: expected one of {', '.join(choices)}, got {v!r}")
         setattr(obj, field, type(current)(v) if isinstance(current, float) else v)
 
 
