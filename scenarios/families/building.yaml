@@ -2,8 +2,8 @@ format: hyperspring-family/1
 name: building
 kind: building
 description: >
-  Real building occupancy maps (nav2's warehouse and depot, scenarios/maps,
-  Apache-2.0): start and goal poses of a 1.6 x 0.4 m object on free space, the
+  Real building occupancy maps (scenarios/maps: nav2's warehouse and depot,
+  Apache-2.0; AWS RoboMaker's small warehouse and bookstore, MIT-0): start and goal poses of a 1.6 x 0.4 m object on free space, the
   goal 4-12 m away and connected for the object's width; one or two pallets or
   carts on the way that the prior map does not have; A* on the prior map.
   Any ROS map YAML can be named under data.maps (docs/evaluation.md, building).
@@ -12,8 +12,10 @@ data:
   maps:
     warehouse: ../maps/warehouse/map.yaml
     depot: ../maps/depot/map.yaml
+    aws_small_warehouse: ../maps/aws_small_warehouse/map.yaml
+    aws_bookstore: ../maps/aws_bookstore/map.yaml
 parameters:
-  map: {choice: [warehouse, depot]}
+  map: {choice: [warehouse, depot, aws_small_warehouse, aws_bookstore]}
   pallets: {integer: [1, 2]}
   pallet_length: {uniform: [0.8, 1.2]}
   pallet_width: {uniform: [0.6, 0.8]}

@@ -4,8 +4,11 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
+from typing import Union
 
+from .families import Family, family_with_maps, load_family, parse_family
 from .harness import METHODS, MODES, OPTIONAL_METHODS, evaluate
+from .maps_kinds import find_map_files
 from .seeds import ROLES
 from .sensing import DEFAULT_SENSING
 from ..profile import load_profile
@@ -43,6 +46,10 @@ def add_commands(sub) -> None:
     e.add_argument("--no-progress", action="store_true", help="no progress bar")
     e.add_argument("--profile", metavar="FILE", default=None,
                    help="run the scenes with a coefficient profile (docs/tuning.md); --methods must be its method")
+    e.add_argument("--maps", metavar="PATH", default=None,
+                   help="map and building kinds: run on your own ROS maps instead of the family's (a map YAML, or a "
+                   "folder: every *.yaml in it and one folder down with image and resolution keys; "
+                   "docs/evaluation.md, Your own building)")
     e.add_argument("--ideal", action="store_true",
                    help="ideal sensing for comparison: no drift, no laser noise, the true obstacle boundaries in "
                    "optimize mode, corrections free in the closed loop (default: realistic, docs/evaluation.md)")
@@ -70,8 +77,15 @@ def cmd_evaluate(args) -> int:
     methods = [m.strip() for m in args.methods.split(",") if m.strip()]
     if args.profile and args.methods == ",".join(METHODS):   # --methods not given: the profile's method
         methods = [load_profile(args.profile).method]
+    target: Union[Path, Family] = family
+    if args.maps is not None:
+        fam = load_family(family)
+        maps = find_map_files(args.maps)
+        target = parse_family(family_with_maps(fam.raw, maps), source=f"{fam.source} with --maps {args.maps}",
+                              base_dir=fam.base_dir)
+        print(f"hyperspring evaluate: maps {', '.join(f'{k} ({v})' for k, v in maps.items())}", file=sys.stderr)
     try:
-        s = evaluate(family, methods=methods, n=args.n, seed=args.seed, mode=args.mode, out=args.out,
+        s = evaluate(target, methods=methods, n=args.n, seed=args.seed, mode=args.mode, out=args.out,
                      workers=args.workers, scheduler=args.scheduler, chunk_size=args.chunk_size,
                      progress=not args.no_progress, profile=args.profile, seed_role=args.seed_role,
                      sensing=sensing)

@@ -27,9 +27,10 @@ from ..yaml_limits import short_repr
 
 FORMAT = "hyperspring-family/1"
 TOP_KEYS = ("format", "name", "kind", "description", "seed", "parameters", "data", "scenario")
+MAP_KINDS = ("map", "building")      # the kinds whose data are ROS maps (data.maps), so --maps applies
 SCENARIO_KEYS = ("method", "sensor", "localization", "controller", "simulation", "quick", "path")
 
-__all__ = ["FORMAT", "FamilyError", "Family", "Distribution", "family_with_profile", "load_family", "parse_family",
+__all__ = ["FORMAT", "FamilyError", "Family", "Distribution", "family_with_maps", "family_with_profile", "load_family", "parse_family",
            "scene_seed"]
 
 
@@ -201,6 +202,18 @@ def _check_scenario_section(fam: Family) -> None:
 def list_params(fam: Family) -> List[str]:
     """The family's parameter names in order."""
     return list(fam.parameters)
+
+
+def family_with_maps(raw: Dict[str, Any], maps: Dict[str, str]) -> Dict[str, Any]:
+    """The family document on other maps (``hyperspring evaluate --maps``): ``data.maps`` replaced by ``maps``
+    (name: absolute map YAML path) and the parameter ``map`` drawn uniformly from them."""
+    if raw.get("kind") not in MAP_KINDS:
+        raise FamilyError(f"--maps: applies to the kinds {', '.join(MAP_KINDS)}; this family's kind is {raw.get('kind')!r}")
+    out = copy.deepcopy(raw)
+    out["data"] = {"maps": dict(maps)}
+    params = out.get("parameters") or {}
+    out["parameters"] = dict(params, map={"choice": list(maps)})
+    return out
 
 
 def family_with_profile(raw: Dict[str, Any], profile) -> Dict[str, Any]:

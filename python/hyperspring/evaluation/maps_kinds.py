@@ -14,9 +14,12 @@ from typing import Any, Dict, List
 
 import numpy as np
 
+import yaml
+
 from .. import _core
+from .. import yaml_limits as bounded_yaml
 from ..maps import load_ros_map
-from ..safe_io import read_json
+from ..safe_io import read_json, read_text
 from ..yaml_limits import short_repr
 from .params import FamilyError, ParamSpec
 from .generators import SCENARIO_FORMAT, _Kind, _base_raw, _box, _object_specs, _scene
@@ -78,9 +81,52 @@ def _map_info(path: str):
     return cells, float(g.resolution), np.asarray(g.origin, dtype=float), exact
 
 
+def _map_entry(path: str) -> Dict[str, Any]:
+    """The scenario's `obstacles.maps` entry of a map file: the file itself when its image is a PGM (the
+    scenario loader reads those), else the grid Python decoded, inline (a ROS OccupancyGrid)."""
+    if Path(_core.map_image_path(path)).suffix.lower() == ".pgm":
+        return {"file": path}
+    g = _grid(path)
+    cells = np.asarray(g.cells)
+    return {"grid": {"width": int(cells.shape[1]), "height": int(cells.shape[0]), "resolution": float(g.resolution),
+                     "origin": [float(v) for v in np.asarray(g.origin)[:2]] + [0.0],
+                     "data": cells.astype(int).ravel().tolist()}}
+
+
+def find_map_files(path) -> Dict[str, str]:
+    """The ROS map YAMLs a user names: ``path`` itself (a map YAML) or, for a folder, every ``*.yaml`` in it
+    and one folder down that has the map keys ``image`` and ``resolution`` (named by the file's stem, or by
+    its folder for ``<name>/map.yaml``). FamilyError when there is none or two share a name."""
+    p = Path(path)
+    if not p.exists():
+        raise FamilyError(f"--maps: '{p}' does not exist")
+    files = [p] if p.is_file() else sorted([*p.glob("*.yaml"), *p.glob("*/*.yaml"), *p.glob("*.yml"), *p.glob("*/*.yml")])
+    out: Dict[str, str] = {}
+    for f in files:
+        try:
+            doc = bounded_yaml.safe_load(read_text(f, "map file"))
+        except (ValueError, yaml.YAMLError) as e:
+            if p.is_file():
+                raise FamilyError(f"--maps: '{f}' is not readable YAML: {e}") from None
+            continue
+        if not (isinstance(doc, dict) and "image" in doc and "resolution" in doc):
+            if p.is_file():
+                raise FamilyError(f"--maps: '{f}' is not a ROS map YAML (no image and resolution keys)")
+            continue
+        name = f.parent.name if f.stem == "map" and f.parent != p else f.stem
+        if name in out:
+            raise FamilyError(f"--maps: two maps named {name!r} ('{out[name]}', '{f}'); rename one")
+        out[name] = str(f.resolve())
+    if not out:
+        raise FamilyError(f"--maps: no ROS map YAML (keys image, resolution) in '{p}' or its subfolders")
+    return out
+
+
 def _free_pose(rng, info, L, H, clearance, near=None, dist=(0.0, 1e9)):
     cells, res, origin, exact = info
     free = np.argwhere(cells == 0)
+    if not len(free):
+        raise FamilyError("map: the map has no free cell")
     xy = origin + (free[:, ::-1] + 0.5) * res
     if near is not None:
         d = np.linalg.norm(xy - near, axis=1)
@@ -123,6 +169,12 @@ class MapKind(_Kind):
             p = (base_dir / str(f)).resolve()
             if not p.is_file():
                 raise FamilyError(f"{source}: data.maps.{name}: map file '{p}' does not exist")
+            try:                                # read once here, so a bad map fails at load time, naming itself
+                cells = np.asarray(_grid(str(p)).cells)
+            except (ValueError, OSError) as e:
+                raise FamilyError(f"{source}: data.maps.{name}: not a usable ROS map: {e}") from None
+            if not (cells == 0).any():
+                raise FamilyError(f"{source}: data.maps.{name}: map '{p}' has no free cell")
             out[name] = str(p)
         return {"maps": out}
 
@@ -163,7 +215,7 @@ class MapKind(_Kind):
         upper = origin + np.array(cells.shape[::-1]) * res
         raw = _base_raw(fam, index, seed, params,
                         workspace={"lower": origin.tolist(), "upper": upper.tolist(), "walls": False},
-                        obstacles={"maps": [{"file": mfile}], "boxes": boxes, "unknown_is_occupied": False},
+                        obstacles={"maps": [_map_entry(mfile)], "boxes": boxes, "unknown_is_occupied": False},
                         start=start.tolist(), goal=goal.tolist(),
                         path=_preplanned(params, seed))
         if prior:
@@ -226,7 +278,7 @@ class Building(_Kind):
         upper = origin + np.array(cells.shape[::-1]) * res
         raw = _base_raw(fam, index, seed, params,
                         workspace={"lower": origin.tolist(), "upper": upper.tolist(), "walls": False},
-                        obstacles={"maps": [{"file": mfile}], "boxes": pallets, "unknown_is_occupied": True},
+                        obstacles={"maps": [_map_entry(mfile)], "boxes": pallets, "unknown_is_occupied": True},
                         start=start.tolist(), goal=goal.tolist(), path=_preplanned(params, seed))
         if pallets:
             raw["prior_map"] = {"missing": {"boxes": list(range(len(pallets)))}}
@@ -311,4 +363,4 @@ class Barn(_Kind):
         return _scene(fam, index, seed, params, raw, path_fallbacks=_planner_paths(params))
 
 
-__all__ = ["MapKind", "Building", "Barn", "SCENARIO_FORMAT"]
+__all__ = ["MapKind", "Building", "Barn", "SCENARIO_FORMAT", "find_map_files"]

@@ -143,7 +143,7 @@ class _Grid:
         s, g = self._cell(self.start, res, heads), self._cell(self.goal, res, heads)
         # Centres whose disc of radius min(L, H)/2 − δ holds a point inside an obstacle are blocked at
         # every heading: a carry's centre stays in the start's 8-connected component of the others.
-        disc = self._kernel(0.0, res, -delta, pad, disc_only=True)
+        disc = self._kernel(0.0, res, margin - delta, pad, disc_only=True)
         free2 = ~_hits(inside, disc)[pad:pad + rows, pad:pad + cols]
         lab2, _ = ndimage.label(free2, structure=np.ones((3, 3), bool))
         if not lab2[s[1:]] or lab2[s[1:]] != lab2[g[1:]]:
@@ -159,7 +159,7 @@ class _Grid:
         clear = np.zeros((heads, wr, wc), bool)
         for k in range(heads):
             th = 2 * math.pi * k / heads
-            blocked[k] = _hits(win_in, self._kernel(th, res, -delta, pad))[pad:pad + wr, pad:pad + wc] | outside
+            blocked[k] = _hits(win_in, self._blocked_kernel(th, res, heads, margin, pad))[pad:pad + wr, pad:pad + wc] | outside
             clear[k] = ~_hits(win_near, self._kernel(th, res, grow, pad))[pad:pad + wr, pad:pad + wc]
         ws, wg = (s[0], s[1] - r0, s[2] - c0), (g[0], g[1] - r0, g[2] - c0)
         states = int(heads * wr * wc)
@@ -242,6 +242,34 @@ class _Grid:
         hit = test(np.ascontiguousarray(p))
         mask[rr.ravel()[hit], cc.ravel()[hit]] = True
 
+    def _blocked_kernel(self, th: float, res: float, heads: int, margin: float, pad: int) -> np.ndarray:
+        """Grid offsets q (from the cell's centre position) within ``margin`` of the system at EVERY pose of the
+        cell (position within res/2 in x and y, heading within π/heads of ``th``): an obstacle point there blocks
+        the cell. A translation moves q by at most res·√2/2, so q must lie within m' = margin − res·√2/2 of
+        the system at every heading of the cell. Rotations are taken exactly per part: the rectangle's body
+        coordinates |x|, |y| of q are maximised over the heading interval separately (the box conditions are
+        separable; for m' > 0 the rounded box is replaced by the union of the boxes grown along x or along y),
+        each disc by the largest distance of q from the arc its centre sweeps. The union of the parts'
+        intersections lies inside the intersection of the union: sound."""
+        s = self.system
+        a = math.pi / heads
+        m = margin - res * math.sqrt(0.5)
+        k = np.arange(-pad, pad + 1) * res
+        x, y = np.meshgrid(k, k)
+        r, psi = np.hypot(x, y), np.arctan2(y, x) - th       # q in polar body coordinates at heading th
+        bx, by = r * _max_abs(np.cos, psi, a), r * _max_abs(np.sin, psi, a)
+        hl, hw = s.length / 2, s.width / 2
+        if m <= 0:
+            inside = (bx < hl + m) & (by < hw + m)
+        else:
+            inside = ((bx < hl + m) & (by < hw)) | ((bx < hl) & (by < hw + m))
+        for sup in (s.s1, s.s2):
+            # distance² to the disc centre at body angle 0 (sup > 0) or π (sup < 0), largest over the interval
+            rel = psi if sup >= 0 else psi + math.pi
+            far = r * r + sup * sup - 2.0 * r * abs(sup) * _min_cos(rel, a)
+            inside |= np.sqrt(np.maximum(far, 0.0)) < s.robot_radius + m
+        return inside
+
     def _kernel(self, th: float, res: float, offset: float, pad: int, disc_only: bool = False) -> np.ndarray:
         """Grid offsets inside the system at heading ``th`` grown by ``offset`` (< 0: shrunk), (2·pad+1)²;
         ``disc_only``: inside the disc of radius min(L, H)/2 + offset about the centre (in every heading's system)."""
@@ -261,6 +289,21 @@ class _Grid:
         for sup in (s.s1, s.s2):
             inside |= np.hypot(bx - sup, by) <= s.robot_radius + offset
         return inside
+
+
+def _max_abs(f, psi: np.ndarray, a: float) -> np.ndarray:
+    """max |f(u)| over u in [psi − a, psi + a] for f = cos or sin (a < π/2): 1 where the interval holds a peak."""
+    peak = 0.0 if f is np.cos else math.pi / 2
+    k = np.floor((psi + a - peak) / math.pi)                  # the last peak at or before psi + a
+    holds = peak + k * math.pi >= psi - a
+    return np.where(holds, 1.0, np.maximum(np.abs(f(psi - a)), np.abs(f(psi + a))))
+
+
+def _min_cos(psi: np.ndarray, a: float) -> np.ndarray:
+    """min cos(u) over u in [psi − a, psi + a] (a < π/2): −1 where the interval holds an odd multiple of π."""
+    k = np.floor((psi + a - math.pi) / (2 * math.pi))
+    holds = math.pi + k * 2 * math.pi >= psi - a
+    return np.where(holds, -1.0, np.minimum(np.cos(psi - a), np.cos(psi + a)))
 
 
 def _hits(mask: np.ndarray, kernel: np.ndarray) -> np.ndarray:
