@@ -178,7 +178,7 @@ def cost_estimate(results: Dict[str, Dict[str, Any]], targets: Dict[str, int], w
         hours = per_scene * targets[fam] / 3600.0
         total += hours
         lines.append(f"| {fam} | {measured} | {per_scene:.1f} | {targets[fam]} | {hours:.1f} |")
-    lines.append(f"| all | | | | **{total:.1f}** (≈ {total / max(workers, 1):.1f} h wall on {workers} cores) |")
+    lines.append(f"| all | | | | **{total:.1f}** (≈ {total / max(workers, 1):.1f} h elapsed with {workers} worker{'s' if workers != 1 else ''}) |")
     return lines
 
 

@@ -102,4 +102,4 @@ def test_tables_headline_and_cost_from_results():
     assert "| doorway | 4 (2, 1) | 100.0 % [34.2, 100.0] (2/2) | 50.0 % [15.0, 85.0] (2/4) |" in head
     cost = "\n".join(pt.cost_estimate(frames, {"doorway": 1000}, workers=2))
     # per scene: 4 methods x 2 s + 4 s oracle, twice (both sensings) = 24 s; x 1000 scenes = 6.7 CPU hours
-    assert "| doorway | 4 | 24.0 | 1000 | 6.7 |" in cost and "**6.7** (≈ 3.3 h wall on 2 cores)" in cost
+    assert "| doorway | 4 | 24.0 | 1000 | 6.7 |" in cost and "**6.7** (≈ 3.3 h elapsed with 2 workers)" in cost

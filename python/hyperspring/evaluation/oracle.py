@@ -53,7 +53,7 @@ class OracleBudget:
     resolution: float = 0.05         # centre cell of the SE(2) grid [m]
     headings: int = 72               # heading cells over 2π
     max_states: int = 60_000_000     # largest grid (cells); a larger first level is gridded coarser
-    refine: int = 1                  # times the grid is halved in both when undecided (within max_states)
+    refine: int = 2                  # times the grid is halved in both when undecided (within max_states)
 
     def describe(self) -> str:
         return (f"RRT-Connect {self.iterations} iterations; SE(2) grid {self.resolution:g} m x "
