@@ -101,7 +101,9 @@ def test_copy_keeps_layout_and_loads(tmp_path):
 def test_scenarios_command(tmp_path, capsys):
     assert cli.main(["scenarios"]) == 0
     out = capsys.readouterr().out
-    assert "doorway" in out and "families/barn" in out and "maps: maps/depot, maps/turtlebot3_world" in out
+    maps_line = next(line for line in out.splitlines() if line.startswith("maps: "))
+    assert "doorway" in out and "families/barn" in out and {"maps/depot", "maps/turtlebot3_world"} <= set(
+        maps_line[len("maps: "):].split(", "))
     assert cli.main(["scenarios", "show", "doorway"]) == 0
     assert yaml.safe_load(capsys.readouterr().out)["name"] == "doorway"
     assert cli.main(["scenarios", "copy", "families/map", str(tmp_path)]) == 0
