@@ -170,7 +170,7 @@ def test_cli_evaluate_usage_errors(tmp_path, capsys):
 
 
 def test_help_lists_every_option(capsys):
-    for cmd, opts in (("evaluate", ["--methods", "--n", "--seed", "--seed-role", "--mode", "--out", "--workers", "--scheduler",
+    for cmd, opts in (("evaluate", ["--methods", "--n", "--seed", "--seed-role", "--mode", "--out", "--workers", "--scheduler", "--maps",
                                     "--chunk-size", "--no-progress"]),
                       ("report", ["--gallery-method", "--no-plots"])):
         with pytest.raises(SystemExit) as e:
