@@ -2,7 +2,7 @@
 
 A scene is **feasible** when a carry exists from its start to its goal whose rectangle and robot
 discs keep at least ``margin`` from the TRUE obstacles (the object's centre inside the
-workspace), **infeasible** when no carry exists that does not penetrate them, and
+workspace), **infeasible** when no carry keeps that margin (proved), and
 **undecided** when the oracle's budget shows neither. Two independent arguments, both on the
 true geometry:
 
@@ -11,14 +11,16 @@ true geometry:
 2. A grid over SE(2) (centre cells ``resolution`` apart on the workspace, ``headings`` heading
    cells). Over a cell, no point of the carried system moves more than
    δ = resolution·√2/2 + R·π/headings from where it is at the cell's centre pose (R: the
-   system's largest distance from its centre). A cell is *blocked* when the system shrunk by δ
-   at the centre pose contains a point inside an obstacle (so every pose of the cell collides);
-   centres whose disc of radius min(L, H)/2 − δ holds such a point are blocked at every
+   system's largest distance from its centre). A cell is *blocked* when a point inside an
+   obstacle lies within ``margin`` of the system at every pose of the cell (exact in the rotation,
+   ``_Grid._blocked_kernel``), so no pose of the cell keeps the margin;
+   centres whose disc of radius min(L, H)/2 + margin − δ holds such a point are blocked at every
    heading, so the grid is cut to the bounding box of the start's 8-connected component of the
-   other centres (a goal outside it: infeasible). A continuous carry passes through cells that touch one another (26-neighbours, heading
-   periodic), none blocked: start and goal cells in different components of the unblocked
-   cells prove **infeasible**. A cell centre is *clear* when the system there, grown by
-   margin + ε + resolution·√2/2 with ε = max(resolution/2, R·π/headings), holds no grid point
+   other centres (a goal outside it: infeasible). A continuous carry that keeps the margin passes
+   through cells that touch one another (26-neighbours, heading periodic), none blocked: start and
+   goal cells in different components of the unblocked cells prove **infeasible**. A cell centre
+   is *clear* when the system there, grown by margin + ε + resolution·√2/2 with
+   ε = max(resolution/2, R·π/headings), holds no grid point
    whose cell an obstacle comes near (``rasterize_obstacles``: within half a cell diagonal):
    the straight move to a neighbouring centre (one coordinate changes) then keeps ``margin``.
    Start and goal cells in one component of clear centres (6-neighbours), with the moves from
