@@ -165,3 +165,14 @@ def test_the_oracles_blocked_cells_are_sound(res, heads):
             poses += [(rng.uniform(-res / 2, res / 2), rng.uniform(-res / 2, res / 2), th + rng.uniform(-a, a))
                       for _ in range(12)]
             assert max(_system_distance(sysm, q, p) for p in poses) < margin
+
+
+def test_large_maps_take_the_distance_transform_and_draw_the_same_poses(tmp_path, monkeypatch):
+    from hyperspring.evaluation import maps_kinds
+    y = _odd_map(tmp_path, ".pgm")
+    fam = _family({"odd": y}, tmp_path, length=1.2, width=0.4, distance={"uniform": [3.0, 5.0]}, pallets=1)
+    brute = [fam.scene(i).raw for i in range(2)]
+    monkeypatch.setattr(maps_kinds, "BRUTE_FORCE_CELLS", 0)          # every map counts as large now
+    fast = [fam.scene(i).raw for i in range(2)]
+    for a, b in zip(brute, fast):
+        assert a["start"] == b["start"] and a["goal"] == b["goal"] and a["obstacles"] == b["obstacles"]

@@ -20,6 +20,7 @@ from .. import _core
 from .. import yaml_limits as bounded_yaml
 from ..maps import load_ros_map
 from ..safe_io import read_json, read_text
+from .._optional import optional_module
 from ..yaml_limits import short_repr
 from .params import FamilyError, ParamSpec
 from .generators import SCENARIO_FORMAT, _Kind, _base_raw, _box, _object_specs, _scene
@@ -122,6 +123,11 @@ def find_map_files(path) -> Dict[str, str]:
     return out
 
 
+#: Above this many occupied and unknown cells the free-pose pre-check reads one distance transform of the
+#: map instead of measuring each draw against every such cell (the same test up to rounding at exact ties).
+BRUTE_FORCE_CELLS = 2_000_000
+
+
 def _free_pose(rng, info, L, H, clearance, near=None, dist=(0.0, 1e9)):
     cells, res, origin, exact = info
     free = np.argwhere(cells == 0)
@@ -132,10 +138,19 @@ def _free_pose(rng, info, L, H, clearance, near=None, dist=(0.0, 1e9)):
         d = np.linalg.norm(xy - near, axis=1)
         band = (d >= dist[0]) & (d <= dist[1])
         xy = xy[band] if band.any() else xy[d >= np.quantile(d, 0.9)]   # small map: the farthest tenth
-    occupied = origin + (np.argwhere(cells != 0)[:, ::-1] + 0.5) * res
+    blocked = np.argwhere(cells != 0)
+    occupied = origin + (blocked[:, ::-1] + 0.5) * res
+    room = None
+    if len(blocked) > BRUTE_FORCE_CELLS:   # a large map (or large unknown areas): one distance transform
+        room = optional_module("scipy.ndimage").distance_transform_edt(cells == 0) * res
     for _ in range(150 if len(xy) else 0):
         p = xy[int(rng.integers(len(xy)))]
-        if len(occupied) and np.min(np.sum((occupied - p) ** 2, axis=1)) < (H / 2 + clearance) ** 2:
+        if room is not None:
+            c, r = np.floor((p - origin) / res).astype(int)
+            near = room[r, c] < H / 2 + clearance
+        else:
+            near = bool(len(occupied)) and np.min(np.sum((occupied - p) ** 2, axis=1)) < (H / 2 + clearance) ** 2
+        if near:
             continue   # an occupied or unknown cell within H/2 + clearance: no heading fits (cheap pre-check)
         th0 = rng.uniform(-math.pi, math.pi)
         for k in range(8):   # the drawn heading first, then turned by 22.5 deg steps
