@@ -3,15 +3,18 @@ large unknown areas, a rotated origin refused), ``evaluate --maps`` on a user's 
 oracle's blocked-cell test being sound."""
 from __future__ import annotations
 
+import json
 import math
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 import pytest
 
 import hyperspring._core as core
 from hyperspring import cli
 from hyperspring.evaluation import FamilyError, parse_family
+from hyperspring.evaluation import maps_kinds
 from hyperspring.evaluation.families import family_with_maps
 from hyperspring.evaluation.maps_kinds import find_map_files
 from hyperspring.evaluation.oracle import _Grid
@@ -168,7 +171,6 @@ def test_the_oracles_blocked_cells_are_sound(res, heads):
 
 
 def test_large_maps_take_the_distance_transform_and_draw_the_same_poses(tmp_path, monkeypatch):
-    from hyperspring.evaluation import maps_kinds
     y = _odd_map(tmp_path, ".pgm")
     fam = _family({"odd": y}, tmp_path, length=1.2, width=0.4, distance={"uniform": [3.0, 5.0]}, pallets=1)
     brute = [fam.scene(i).raw for i in range(2)]
@@ -176,3 +178,17 @@ def test_large_maps_take_the_distance_transform_and_draw_the_same_poses(tmp_path
     fast = [fam.scene(i).raw for i in range(2)]
     for a, b in zip(brute, fast):
         assert a["start"] == b["start"] and a["goal"] == b["goal"] and a["obstacles"] == b["obstacles"]
+
+
+def test_evaluate_runs_the_building_family_on_a_users_maps(tmp_path, capsys):
+    maps = tmp_path / "maps"
+    (maps / "odd").mkdir(parents=True)
+    _odd_map(maps / "odd", ".pgm").rename(maps / "odd" / "map.yaml")
+    out = tmp_path / "out"
+    assert cli.main(["evaluate", "building", "--maps", str(maps), "--methods", "none", "--n", "2", "--seed", "5",
+                     "--workers", "1", "--no-progress", "--out", str(out)]) == 0
+    assert "maps odd (" in capsys.readouterr().err
+    run = json.loads((out / "run.json").read_text())
+    assert run["family_file_raw"]["data"]["maps"] == {"odd": str((maps / "odd" / "map.yaml").resolve())}
+    df = pd.read_parquet(out / "results.parquet")
+    assert set(df["param_map"]) == {"odd"} and len(df) == 2 and df["oracle"].notna().all()
