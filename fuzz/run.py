@@ -4,6 +4,7 @@
     python fuzz/run.py                      # every target, 10 s each
     python fuzz/run.py --time 60 optimizer  # one target for a minute
     python fuzz/run.py --replay             # only re-run the committed corpus (no fuzzing)
+    python fuzz/run.py --until 3600         # the long run: each target to 1 CPU-hour (fuzz/campaign.py)
 
 Each target (fuzz/targets.py) runs in a child process under atheris/libFuzzer with the
 committed seed corpus fuzz/corpus/<target>/ (read only; new inputs go to a scratch folder
@@ -51,6 +52,7 @@ def replay(names) -> int:
 
 
 def main() -> int:
+    import campaign
     import targets
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("targets", nargs="*", help=f"targets (default all): {', '.join(targets.TARGETS)}")
@@ -60,11 +62,21 @@ def main() -> int:
     p.add_argument("--grow", action="store_true", help="add new coverage-increasing inputs to the committed corpus")
     p.add_argument("--replay", action="store_true", help="run the committed corpus once, without fuzzing")
     p.add_argument("--seed", type=int, default=1, help="libFuzzer seed (default 1: reproducible starts)")
+    p.add_argument("--cpu-seconds", type=float, help="campaign: this many CPU seconds more per target, "
+                   "added to the ledger fuzz/campaign.json (fuzz/campaign.py)")
+    p.add_argument("--until", type=float, help="campaign: bring each target's CPU seconds in the ledger up to this")
+    p.add_argument("--segment", type=float, default=600.0, help="campaign: CPU seconds between ledger updates")
+    p.add_argument("--ledger", action="store_true", help="print the campaign ledger's table and exit")
     a = p.parse_args()
     names = a.targets or list(targets.TARGETS)
     unknown = [n for n in names if n not in targets.TARGETS]
     if unknown:
         p.error(f"unknown target(s) {', '.join(unknown)}; known: {', '.join(targets.TARGETS)}")
+    if a.ledger:
+        print(campaign.table(campaign.load_ledger(), a.until))
+        return 0
+    if a.cpu_seconds is not None or a.until is not None:
+        return campaign.campaign(names, a.cpu_seconds, a.until, a.segment, a.timeout, a.rss_mb, a.seed)
     if a.replay:
         failed = replay(names)
         print(f"fuzz replay: {len(names) - min(failed, len(names))} passed, {min(failed, len(names))} failed")

@@ -161,3 +161,105 @@ def test_ctrl_c_at_several_moments_exits_130_at_once_with_one_line(command, tmp_
             report.append(f"{where}: " + "; ".join(bad) + "\n" + "\n".join(s["err"].splitlines()[-12:]))
     assert interrupted >= 3, report  # the samples must reach into the work, not only its start
     assert not [r for r in report if "finished before" not in r], "\n".join(report)
+
+
+#: samples of the stress variant per command (``HYPERSPRING_INTERRUPT_SAMPLES`` raises it for a long run)
+STRESS = int(os.environ.get("HYPERSPRING_INTERRUPT_SAMPLES", "0")) or None
+
+
+@pytest.mark.parametrize("command, samples, lo, hi", [("run", 10, 0.1, 1.0), ("tune", 6, 0.5, 3.0)])
+def test_ctrl_c_to_the_group_at_many_moments(command, samples, lo, hi, tmp_path, result):
+    """The stress variant: group SIGINT (as a terminal sends it) at evenly spread moments in [lo, hi].
+
+    Each moment is a fresh process, so the signal lands in a different place each time: an import
+    (``import logging`` inside matplotlib's, an extension module's initialisation), the physics,
+    a Dask worker process still importing Dask. Before the fixes these gave, once in tens of runs,
+    ``Fatal Python error: PyThreadState_Get`` with exit -6 (``run``: the interpreter's finalisation
+    after an interrupt that an import had turned into an ImportError), a handler that itself failed
+    on a half-imported ``logging`` (no watchdog, the command went on), and a worker's traceback
+    (``tune``: the worker took the group's SIGINT while importing ``distributed``).
+    """
+    _needs(command)
+    samples = STRESS or samples
+    report, interrupted = [], 0
+    for k in range(samples):
+        delay = lo + (hi - lo) * k / max(1, samples - 1)
+        s = _sample(_argv(command, tmp_path / f"o{k}", result), tmp_path, delay, True)
+        if s["finished"]:
+            continue
+        interrupted += 1
+        bad = _problems(s)
+        if bad:
+            report.append(f"group SIGINT at {delay:.2f} s: " + "; ".join(bad) + "\n" + "\n".join(s["err"].splitlines()[-12:]))
+    assert interrupted >= samples // 2, f"only {interrupted} of {samples} samples were still running"
+    assert not report, "\n".join(report)
+
+
+def test_threads_started_deaf_block_sigint_and_pass_it_on_to_their_processes():
+    """children_start_deaf: a thread started inside has SIGINT blocked, and so has a process it spawns
+    (the mask survives exec); the calling thread and threads started afterwards are untouched."""
+    from hyperspring.interrupts import children_start_deaf
+
+    def blocked_here(into: list) -> None:
+        into.append(signal.SIGINT in signal.pthread_sigmask(signal.SIG_BLOCK, []))
+        status = subprocess.run([sys.executable, "-c", "print(open('/proc/self/status').read())"],
+                                capture_output=True, text=True, check=True).stdout
+        mask = next(int(ln.split()[1], 16) for ln in status.splitlines() if ln.startswith("SigBlk:"))
+        into.append(bool(mask >> (signal.SIGINT - 1) & 1))
+
+    inside: list = []
+    after: list = []
+    with children_start_deaf():
+        t = __import__("threading").Thread(target=blocked_here, args=(inside,))
+        t.start()
+        t.join()
+        assert signal.SIGINT not in signal.pthread_sigmask(signal.SIG_BLOCK, [])  # this thread still hears it
+    t = __import__("threading").Thread(target=blocked_here, args=(after,))
+    t.start()
+    t.join()
+    assert inside == [True, True]
+    assert after == [False, False]
+
+
+def test_a_ctrl_c_turned_into_an_import_error_still_ends_the_command(monkeypatch):
+    """An extension module's initialisation turns a KeyboardInterrupt into ImportError ("initialization
+    failed"); after Ctrl-C that must not read as "matplotlib is not installed" and let the command go on."""
+    import importlib
+
+    from hyperspring import _optional, interrupts
+
+    def broken(name):
+        raise ImportError("initialization failed")
+
+    monkeypatch.setattr(importlib, "import_module", broken)
+    assert _optional.missing_plot_modules() == ["matplotlib", "Pillow"]  # no Ctrl-C: simply missing
+    monkeypatch.setitem(interrupts._state, "hit", True)
+    with pytest.raises(KeyboardInterrupt):
+        _optional.missing_plot_modules()
+
+
+HALF_IMPORTED_LOGGING = """
+import os, signal, sys, time, types
+from hyperspring import interrupts
+interrupts.install()
+sys.modules["logging"] = types.ModuleType("logging")  # as while ``import logging`` runs its first lines
+try:
+    os.kill(os.getpid(), signal.SIGINT)
+    for _ in range(1000):
+        pass
+except KeyboardInterrupt:
+    print("KeyboardInterrupt", flush=True)
+time.sleep(20)
+print("still running", flush=True)
+"""
+
+
+def test_ctrl_c_while_logging_is_half_imported_raises_keyboard_interrupt_and_ends_in_the_grace():
+    """Ctrl-C during ``import logging`` (matplotlib's, the first in ``run``) used to make the handler fail
+    with AttributeError (no ``getLogger`` yet) before it started its watchdog: the command went on."""
+    t0 = time.monotonic()
+    p = subprocess.run([sys.executable, "-c", HALF_IMPORTED_LOGGING], capture_output=True, text=True, timeout=60)
+    took = time.monotonic() - t0
+    assert p.stdout.split() == ["KeyboardInterrupt"], p.stdout + p.stderr
+    assert p.returncode == 130 and "Traceback" not in p.stderr, p.stderr
+    assert took < 15, f"{took:.1f} s: the watchdog did not end it"

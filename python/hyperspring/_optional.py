@@ -18,6 +18,8 @@ import importlib
 from types import ModuleType
 from typing import Dict, List, Optional
 
+from .interrupts import interrupted
+
 PLOT_MODULES = ("matplotlib", "PIL")
 PLOT_HINT = "pip install 'hyperspring[plot]'"
 #: the extra of pyproject.toml that installs each optional top-level module
@@ -43,6 +45,8 @@ def missing_plot_modules() -> List[str]:
         try:
             importlib.import_module(name)
         except ImportError:
+            if interrupted():  # Ctrl-C broke the import (an extension's init turns it into ImportError)
+                raise KeyboardInterrupt from None
             missing.append("Pillow" if name == "PIL" else name)
     return missing
 

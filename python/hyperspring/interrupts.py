@@ -15,15 +15,16 @@ study's trials left running are recovered by the next ``tune`` of the same study
 """
 from __future__ import annotations
 
+import contextlib
 import os
 import signal
 import sys
 import threading
 import functools
-from typing import Any, Callable, Optional, Tuple, TypeVar, cast
+from typing import Any, Callable, Iterator, Optional, Tuple, TypeVar, cast
 
 __all__ = ["GRACE", "EXIT_INTERRUPTED", "install", "install_early", "is_command_line", "restore", "interrupted",
-           "exit_now", "guarded", "track"]
+           "exit_now", "guarded", "track", "children_start_deaf"]
 _F = TypeVar("_F", bound=Callable[..., int])
 
 #: seconds the command's own clean-up may take after Ctrl-C before the process ends
@@ -43,6 +44,35 @@ def track(process: Any) -> Any:
     """Ends ``process`` (a ``subprocess.Popen``) with this one when Ctrl-C's watchdog ends it; returns it."""
     _state["processes"] = [p for p in _state["processes"] if p.poll() is None] + [process]
     return process
+
+
+@contextlib.contextmanager
+def children_start_deaf() -> Iterator[None]:
+    """Threads started inside this block, and the threads and processes they start, have SIGINT blocked.
+
+    Ctrl-C in a terminal reaches the whole process group. A worker process (a Dask nanny's, spawned
+    by one of the cluster's threads) that took it while still importing would print a traceback
+    before its own start-up code could ignore it. Spawned from a thread with SIGINT blocked, it
+    starts with SIGINT blocked (the mask survives ``exec``): the signal stays pending until the
+    worker's start-up hook (:mod:`hyperspring.evaluation.worker_init`) ignores it and unblocks it,
+    which discards it. The command's main thread keeps SIGINT unblocked, so this process still
+    answers it at once. (CPython's own resource tracker is started the same way.)
+    """
+    if not hasattr(signal, "pthread_sigmask"):
+        yield
+        return
+    previous = threading.gettrace()
+
+    def first_call(frame: Any, event: Any, arg: Any) -> Any:  # runs in the new thread, before its run()
+        signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+        sys.settrace(previous)  # the tracer that was asked for (coverage), if any, from here on
+        return previous(frame, event, arg) if previous is not None else None
+
+    threading.settrace(first_call)
+    try:
+        yield
+    finally:
+        threading.settrace(previous)
 
 
 def _kill_children() -> None:
@@ -91,19 +121,23 @@ def _handler(signum: int, frame: Any) -> None:
     if _state["hit"]:
         exit_now()
     _state["hit"] = True
+    # the watchdog first: whatever follows (or the command) may fail, the process still ends in GRACE
+    timer = threading.Timer(GRACE, exit_now)
+    timer.daemon = True
+    timer.start()
     try:
         os.write(2, (("\n" if sys.stderr.isatty() else "") + str(_state["message"]) + "\n").encode())
     except OSError:
         pass
     # no shutdown noise after the one line; logging is not imported here (it would add 50 ms to the
-    # start of every command, before install_early): without it nothing can log
+    # start of every command, before install_early): without it nothing can log. A Ctrl-C during
+    # ``import logging`` finds it partially initialised (no getLogger yet): then it is left alone.
     logging = sys.modules.get("logging")
-    if logging is not None:
+    try:
         for name in ("distributed", "tornado", "asyncio", "optuna"):
-            logging.getLogger(name).setLevel(logging.CRITICAL + 1)
-    timer = threading.Timer(GRACE, exit_now)
-    timer.daemon = True
-    timer.start()
+            logging.getLogger(name).setLevel(logging.CRITICAL + 1)  # type: ignore[union-attr]
+    except Exception:  # noqa: BLE001 - absent or half-imported: nothing has logged through it yet
+        pass
     raise KeyboardInterrupt
 
 
@@ -131,6 +165,7 @@ def install_early() -> bool:
     """
     if threading.current_thread() is not threading.main_thread() or not is_command_line(sys.argv[0] if sys.argv else ""):
         return False
+    _state["command_line"] = True
     if signal.getsignal(signal.SIGINT) is not signal.default_int_handler:
         return False
     signal.signal(signal.SIGINT, _early)
@@ -184,16 +219,23 @@ def guarded(command: _F) -> _F:
         previous = install()
         try:
             code = command(*args, **kwargs)
-            return EXIT_INTERRUPTED if interrupted() else code  # a Ctrl-C the command caught still ends it so
+            code = EXIT_INTERRUPTED if interrupted() else code  # a Ctrl-C the command caught still ends it so
         except KeyboardInterrupt:
             if not interrupted():  # raised by something else than the handler (which printed its line)
                 print("hyperspring: interrupted", file=sys.stderr)
-            return EXIT_INTERRUPTED
+            code = EXIT_INTERRUPTED
         except Exception:  # noqa: BLE001 - after Ctrl-C, what it broke (an import, a close) is not news
-            if interrupted():
-                return EXIT_INTERRUPTED
-            raise
+            if not interrupted():
+                raise
+            code = EXIT_INTERRUPTED
         finally:
             restore(previous)
+        if interrupted() and _state.get("command_line"):
+            # the command line after Ctrl-C: the streams flushed, then the end -- no interpreter
+            # finalisation, which would tear down what the interrupt left half built (an extension
+            # module whose import it broke, a Dask cluster closing, daemon threads) and once ended
+            # in "Fatal Python error: PyThreadState_Get" (SIGABRT) instead of exit 130
+            exit_now(code)
+        return code
 
     return cast(_F, run)

@@ -28,6 +28,7 @@ from .oracle import OracleBudget, classify
 from .seeds import check_seed_role
 from .witness import truth_of
 from .._optional import optional_module
+from ..interrupts import children_start_deaf
 
 MODES = ("optimize", "closed_loop")
 METHODS = ("none", "baseline", "hyperelliptic")
@@ -263,9 +264,10 @@ def dask_client(workers: Optional[int], scheduler: Optional[str]):
     if scheduler:
         return Client(scheduler), None
     n = workers or os.cpu_count() or 1
-    cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0",
-                           silence_logs=40, preload=["hyperspring.evaluation.worker_init"])  # workers ignore Ctrl-C
-    return Client(cluster), cluster
+    with children_start_deaf():  # the workers start with Ctrl-C blocked, then ignore it (worker_init)
+        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0",
+                               silence_logs=40, preload=["hyperspring.evaluation.worker_init"])
+        return Client(cluster), cluster
 
 
 def evaluate(family, *, methods: Sequence[str] = METHODS, n: int = 100, seed: Optional[int] = None,

@@ -3,7 +3,10 @@
 Ctrl-C in a terminal reaches the whole process group, the workers too; a worker that took it
 would print Dask's shutdown tracebacks. The command itself answers Ctrl-C
 (:mod:`hyperspring.interrupts`) and the workers end with it (Dask ends a worker process whose
-parent is gone), so the workers ignore SIGINT.
+parent is gone), so the workers ignore SIGINT. Until this hook runs -- while the worker process
+starts and imports Dask -- SIGINT is blocked: the cluster's threads that spawn the workers have it
+blocked (:func:`hyperspring.interrupts.children_start_deaf`) and a spawned process inherits that.
+Here it is ignored first and then unblocked, which discards one that came in the meantime.
 """
 from __future__ import annotations
 
@@ -12,8 +15,9 @@ from typing import Any
 
 
 def dask_setup(worker: Any) -> None:
-    """Dask's preload hook: SIGINT ignored in this worker process."""
+    """Dask's preload hook: SIGINT ignored in this worker process (and no longer blocked)."""
     try:
         signal.signal(signal.SIGINT, signal.SIG_IGN)
-    except ValueError:  # not the process's main thread: nothing to change here
-        pass
+    except ValueError:  # not the process's main thread: it stays blocked, which keeps it away too
+        return
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
