@@ -6,6 +6,7 @@ from __future__ import annotations
 import errno
 import json
 import os
+import re
 from pathlib import Path
 
 import numpy as np
@@ -167,3 +168,51 @@ def test_tune_with_unwritable_storage_names_it_and_exits_2(tmp_path, capsys):
     err = capsys.readouterr().err
     assert rc == cli.EXIT_USAGE, err
     assert f"study storage {storage}: cannot be read or written" in err and "Traceback" not in err
+
+
+#: writes that need no rename: into a folder the writer has just created for itself (a scratch
+#: copy of a result's embedded files, a ROS package's build folder) or a log it appends to
+SCRATCH_WRITES = {("result_files.py", "target.write_bytes(content)"), ("result_files.py", "path.write_text(scenario_text)"),
+                  ("ros/tf2_build.py", '(src / name).write_text(text)'), ("ros/tf2_build.py", 'log.write_text("")'),
+                  ("ros/tf2_build.py", 'with open(log, "ab") as f:'), ("ros/launch.py", 'f = open(log, "wb")')}
+DIRECT_WRITE = re.compile(r"\.write_text\(|\.write_bytes\(|\.savefig\(|np\.savez|np\.savetxt\(|\.to_parquet\(|\.to_csv\(|"
+                          r"open\([^)]*['\"][wa]b?['\"]")
+#: a write counts as atomic when the lines around it name a temporary file that is then renamed
+ATOMIC_HINT = re.compile(r"atomic_path|tmp|NamedTemporaryFile")
+
+
+def test_every_write_of_the_package_goes_through_a_temporary_file_and_a_rename():
+    """A result, summary, metrics file, figure or table appears complete or not at all: each write in
+    python/hyperspring/ is to a temporary name (safe_io.atomic_path, save_figure, atomic_write_*) or
+    into a scratch folder of its own. (ros launch's metrics.json, optimize's path.csv and the report
+    and tuning figures used to be written in place.)"""
+    pkg = ROOT / "python" / "hyperspring"
+    offenders = []
+    for f in sorted(pkg.rglob("*.py")):
+        if f.name == "safe_io.py":
+            continue
+        lines = f.read_text().splitlines()
+        for k, line in enumerate(lines):
+            code = line.split("#")[0]
+            if not DIRECT_WRITE.search(code):
+                continue
+            rel = f.relative_to(pkg).as_posix()
+            if (rel, code.strip()) in SCRATCH_WRITES or ATOMIC_HINT.search("\n".join(lines[max(0, k - 3):k + 2])):
+                continue
+            offenders.append(f"{rel}:{k + 1}: {line.strip()}")
+    assert not offenders, "written in place (no temporary file + rename):\n" + "\n".join(offenders)
+
+
+def test_save_figure_writes_beside_and_renames(tmp_path):
+    written = []
+
+    class Fig:
+        def savefig(self, path, **kw):
+            written.append((Path(path), kw))
+            Path(path).write_bytes(b"\x89PNG fake")
+
+    out = safe_io.save_figure(Fig(), tmp_path / "history.png", dpi=100)
+    assert out == tmp_path / "history.png" and out.read_bytes() == b"\x89PNG fake"
+    (tmp, kw), = written
+    assert tmp.parent == tmp_path and tmp.name != "history.png" and tmp.suffix == ".png" and kw == {"dpi": 100}
+    assert [p.name for p in tmp_path.iterdir()] == ["history.png"]

@@ -48,7 +48,7 @@ from .tuning import cli as tuning_cli
 from .tuning.cli import COMMANDS as tuning_commands
 from .tuning.report import tune_report
 from ._optional import optional_module
-from .safe_io import atomic_write_text, safe_name  # safe_name: a scenario's name as one path component
+from .safe_io import atomic_path, atomic_write_text, safe_name  # safe_name: a scenario's name as one path component
 
 EPILOG = """exit codes:
   0  success (the run reached its goal without collision or drop; optimize: path certified collision-free;
@@ -433,8 +433,9 @@ def cmd_optimize(args: argparse.Namespace) -> int:
                               seed=args.scan_seed)
     c0, c1 = r.certificate_preplanned, r.certificate
     header = "x,y,theta,p_x,p_y,q_x,q_y"
-    np.savetxt(out / "path.csv", np.column_stack([r.optimized, r.P, r.Q]), delimiter=",", header=header,
-               comments="# ", fmt="%.9g")
+    with atomic_path(out / "path.csv") as tmp:  # complete or absent, never truncated
+        np.savetxt(tmp, np.column_stack([r.optimized, r.P, r.Q]), delimiter=",", header=header,
+                   comments="# ", fmt="%.9g")
     res = r.result
     report = {"scenario": sc.name, "method": m, "obstacle_points": int(len(r.points)),
               "sensing": "points file" if points is not None else args.sensing,

@@ -14,6 +14,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from .safe_io import save_figure  # noqa: E402
+
 
 def plot_localization_error(result, path: Union[str, Path], goal_tolerance: Optional[float] = None,
                             title: str = "localisation error") -> Path:
@@ -40,6 +42,6 @@ def plot_localization_error(result, path: Union[str, Path], goal_tolerance: Opti
     fig.tight_layout()
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
+    save_figure(fig, path, dpi=110)
     plt.close(fig)
     return path

@@ -27,7 +27,7 @@ PathLike = Union[str, "os.PathLike[str]"]
 MAX_TEXT_BYTES = 256 * 1024 * 1024
 
 __all__ = ["MAX_TEXT_BYTES", "atomic_path", "atomic_write_text", "atomic_write_bytes", "regular_file_problem",
-           "read_text", "read_json", "safe_name"]
+           "read_text", "read_json", "safe_name", "save_figure"]
 
 
 @contextlib.contextmanager
@@ -64,6 +64,13 @@ def atomic_write_bytes(path: PathLike, data: bytes) -> Path:
 def atomic_write_text(path: PathLike, text: str) -> Path:
     """Write ``text`` (UTF-8) to ``path`` atomically (temporary file + rename); returns the path."""
     return atomic_write_bytes(path, text.encode("utf-8"))
+
+
+def save_figure(fig: Any, path: PathLike, **savefig: Any) -> Path:
+    """``fig.savefig`` to ``path`` atomically (the format from ``path``'s suffix, which the temporary name keeps)."""
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, **savefig)
+    return Path(path)
 
 
 def regular_file_problem(path: PathLike) -> str:

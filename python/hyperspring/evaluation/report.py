@@ -6,7 +6,7 @@ from typing import List
 
 import numpy as np
 
-from ..safe_io import atomic_write_text, read_json
+from ..safe_io import atomic_write_text, read_json, save_figure
 from .stats import feasible_mask, bins, oracle_counts, outcome_counts, param_columns, rate, wilson
 from .. import _core
 from ..optimize import optimize_scenario
@@ -108,7 +108,7 @@ def _finish(fig, ax, title: str, path: Path) -> Path:
     ax.set_title(title, fontsize=10)
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(path, dpi=100)
+    save_figure(fig, path, dpi=100)
     plt.close(fig)
     return path
 
@@ -149,7 +149,7 @@ def gallery(df, run: dict, path: Path, method: str, count: int = 6) -> Path:
         ax.set_axis_on()
         _draw_failure(ax, fam, r, run, method, optimize_scenario)
     fig.tight_layout()
-    fig.savefig(path, dpi=80)
+    save_figure(fig, path, dpi=80)
     plt.close(fig)
     return path
 

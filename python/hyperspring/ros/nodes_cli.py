@@ -9,6 +9,8 @@ import sys
 from pathlib import Path
 from typing import Any, Callable, Dict
 
+from ..safe_io import atomic_write_text
+
 __all__ = ["add_commands", "COMMANDS"]
 
 
@@ -188,7 +190,7 @@ def _launch(args: argparse.Namespace) -> int:
     met = metrics(res, sc, m)
     met.update(transport="ros2", domain_id=info["domain_id"], launch_wall_time=info["wall"],
                late_commands=res.meta.get("late_commands"), late_plans=res.meta.get("late_plans"))
-    (out / "metrics.json").write_text(json.dumps({"scenario": sc.name, "method": m, "seed": sc.seed, **met}, indent=2))
+    atomic_write_text(out / "metrics.json", json.dumps({"scenario": sc.name, "method": m, "seed": sc.seed, **met}, indent=2))
     if info["bag"] is not None:
         print(f"ROS 2 bag: {bag} ({sum(info['bag'].values())} messages on "
               f"{sum(1 for v in info['bag'].values() if v)} topics)", file=sys.stderr)

@@ -10,7 +10,7 @@ from typing import Any, Dict, List
 
 from ..evaluation.report import format_rate
 from .._optional import optional_module
-from ..safe_io import atomic_write_text, read_json
+from ..safe_io import atomic_write_text, read_json, save_figure
 
 
 def _flat(section: Dict[str, Dict[str, Any]]) -> Dict[str, Any]:
@@ -71,7 +71,7 @@ def _plots(study, out: Path) -> List[str]:
     ax.set_ylim(-0.02, 1.02)
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(out / "history.png", dpi=100)
+    save_figure(fig, out / "history.png", dpi=100)
     plt.close(fig)
     md.append("![optimisation history](history.png)")
     if done:
@@ -84,7 +84,7 @@ def _plots(study, out: Path) -> List[str]:
         ax.set_ylabel("training success rate (maximise)")
         ax.legend(fontsize=8)
         fig.tight_layout()
-        fig.savefig(out / "pareto.png", dpi=100)
+        save_figure(fig, out / "pareto.png", dpi=100)
         plt.close(fig)
         md.append("![Pareto front](pareto.png)")
     md += _importance_plot(study, done, out)
@@ -113,7 +113,7 @@ def _importance_plot(study, done, out: Path) -> List[str]:
     ax.barh(names, [imp[n] for n in names])
     ax.set_xlabel("importance for the training success rate (PED-ANOVA)")
     fig.tight_layout()
-    fig.savefig(out / "importances.png", dpi=100)
+    save_figure(fig, out / "importances.png", dpi=100)
     plt.close(fig)
     return ["![parameter importances](importances.png)"]
 
