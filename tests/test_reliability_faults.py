@@ -243,16 +243,35 @@ def _busy(out: Path) -> bool:
         return False
 
 
-def test_ctrl_c_inside_a_destructor_still_exits_130(tmp_path):
-    script = textwrap.dedent("""
-        import os, signal, sys, time
-        from hyperspring import interrupts
-        interrupts.install()
+SWALLOWED = {  # where Python swallows the handler's KeyboardInterrupt ("Exception ignored in ...")
+    "destructor": """
         class Held:
             def __del__(self):
                 os.kill(os.getpid(), signal.SIGINT)
                 time.sleep(0.05)        # the handler's KeyboardInterrupt lands here and is swallowed
         Held()
+    """,
+    "weakref callback": """
+        import weakref
+        class Held:
+            pass
+        def gone(ref):
+            os.kill(os.getpid(), signal.SIGINT)
+            time.sleep(0.05)
+        held = Held()
+        ref = weakref.ref(held, gone)
+        del held
+    """,
+}
+
+
+@pytest.mark.parametrize("where", list(SWALLOWED))
+def test_ctrl_c_inside_a_destructor_still_exits_130(tmp_path, where):
+    script = textwrap.dedent("""
+        import os, signal, sys, time
+        from hyperspring import interrupts
+        interrupts.install()
+    """) + textwrap.dedent(SWALLOWED[where]) + textwrap.dedent("""
         print("still running", flush=True)
         time.sleep(20)
         print("finished", flush=True)
@@ -263,3 +282,39 @@ def test_ctrl_c_inside_a_destructor_still_exits_130(tmp_path):
     assert "finished" not in done.stdout and "Traceback" not in done.stderr and "Exception ignored" not in done.stderr
     assert done.stderr.count("interrupted") == 1
     assert time.monotonic() - t0 < 10
+
+
+def _complete_trials(out: Path) -> int:
+    import sqlite3
+
+    try:
+        with sqlite3.connect(f"file:{out / 'study.db'}?mode=ro", uri=True, timeout=0.1) as db:
+            return db.execute("select count(*) from trials where state = 'COMPLETE'").fetchone()[0]
+    except sqlite3.Error:
+        return 0
+
+
+@pytest.mark.parametrize("command", ["evaluate", "tune"])
+def test_ctrl_c_near_the_end_exits_130_at_once(tmp_path, command):
+    """Ctrl-C near the end used to take 4.5-10.6 s: ``tune`` in the held-out wait (every trial done, the
+    test split running), ``evaluate`` in its last chunk and ``cluster.close``. Now within 1 s too."""
+    out = tmp_path / "o"
+    if command == "evaluate":
+        argv = [sys.executable, "-m", "hyperspring", "evaluate", str(CI), "--n", str(N), "--workers", "2",
+                "--chunk-size", "1", "--out", str(out), "--no-progress"]
+
+        def ready():  # the last chunk running or done: what remains is it, the summary, the cluster's close
+            return (out / "chunks").is_dir() and len(list((out / "chunks").glob("chunk_*.parquet"))) >= N - 1
+    else:
+        pytest.importorskip("optuna", reason="hyperspring tune needs optuna (requirements-dev.txt)")
+        argv = [sys.executable, "-m", "hyperspring", "tune", str(CI), "--method", "baseline", "--trials", "2",
+                "--n-train", "2", "--n-test", "6", "--workers", "2", "--out", str(out), "--no-progress"]
+
+        def ready():  # every trial complete: the held-out split is being evaluated
+            return _complete_trials(out) >= 2
+    code, err, took = _interrupt_group(argv, ready, tmp_path)
+    lines = [ln for ln in err.splitlines() if ln.strip()]
+    assert code == 130, err
+    assert "Traceback" not in err, err
+    assert len([ln for ln in lines if "interrupted" in ln]) == 1 and len(lines) <= 2, err
+    assert took < 1.5, f"{took:.2f} s"  # 1 s promised; slack for a loaded machine
