@@ -26,6 +26,8 @@ from typing import Dict, List
 
 import pytest
 
+from hyperspring import interrupts
+
 if not Path("/proc/self/status").is_file():
     pytest.skip("the samples are timed from /proc/PID/status (Linux)", allow_module_level=True)
 
@@ -263,3 +265,49 @@ def test_ctrl_c_while_logging_is_half_imported_raises_keyboard_interrupt_and_end
     assert p.stdout.split() == ["KeyboardInterrupt"], p.stdout + p.stderr
     assert p.returncode == 130 and "Traceback" not in p.stderr, p.stderr
     assert took < 15, f"{took:.1f} s: the watchdog did not end it"
+
+
+INSIDE_AN_EXTENSION_INIT = """
+import os, runpy, signal, sys
+fired = []
+
+def profile(frame, event, arg):  # Ctrl-C while matplotlib.ft2font's (pybind11) initialisation builds its enums
+    if not fired and "matplotlib.ft2font" in sys.modules and frame.f_globals.get("__name__") == "enum":
+        fired.append(1)
+        sys.setprofile(None)
+        os.write(2, b"signal sent inside matplotlib.ft2font's initialisation\\n")
+        os.kill(os.getpid(), signal.SIGINT)
+
+sys.argv = ["hyperspring", "run", "doorway", "--out", sys.argv[1]]
+import hyperspring._optional as optional
+plain = optional.missing_plot_modules
+
+def missing_plot_modules():
+    sys.setprofile(profile)
+    try:
+        return plain()
+    finally:
+        sys.setprofile(None)
+
+optional.missing_plot_modules = missing_plot_modules
+runpy.run_module("hyperspring", run_name="__main__", alter_sys=True)
+"""
+
+
+def test_ctrl_c_inside_an_extension_modules_initialisation_exits_130_without_an_abort(tmp_path):
+    """The ``run`` defect seen once in CI, made deterministic: SIGINT while matplotlib's ft2font module
+    initialises (``run`` asks whether figures can be drawn). pybind11 turns the KeyboardInterrupt into
+    ``ImportError: initialization failed``; the command took that for "matplotlib is not installed" and
+    went on, and at the exit the C++ static map of ft2font's half-built module (Python objects) was
+    destroyed after the interpreter had finalised: ``Fatal Python error: PyThreadState_Get`` and SIGABRT.
+    Now the ImportError after Ctrl-C is the interrupt, and the command line ends with a flushed
+    ``os._exit(130)``, which runs no C++ static destructor."""
+    pytest.importorskip("matplotlib", reason="the case is an interrupt inside matplotlib's extension module")
+    p = subprocess.run([sys.executable, "-c", INSIDE_AN_EXTENSION_INIT, str(tmp_path / "o")], cwd=tmp_path,
+                       capture_output=True, text=True, timeout=300)
+    if "signal sent inside" not in p.stderr:
+        pytest.skip("this matplotlib's ft2font does not call Python's enum module while it initialises")
+    lines = [ln for ln in p.stderr.splitlines() if ln.strip() and "signal sent inside" not in ln]
+    assert p.returncode == 130, p.stderr
+    assert lines == [interrupts.MESSAGE], p.stderr
+    assert not (tmp_path / "o" / "result.npz").exists()  # the run did not go on
