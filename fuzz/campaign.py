@@ -32,6 +32,8 @@ import time
 from pathlib import Path
 from typing import Dict, List, Optional
 
+import hyperspring as hs
+
 FUZZ = Path(__file__).resolve().parent
 ROOT = FUZZ.parent
 LEDGER = FUZZ / "campaign.json"
@@ -137,8 +139,7 @@ def run_segment(name: str, budget: float, timeout: int, rss_mb: int, seed: int) 
 
 
 def record(ledger: Dict, name: str, seg: Dict) -> None:
-    import hyperspring as hs
-
+    """Add one segment's CPU time, executions and findings to the target's ledger entry."""
     e = _entry(ledger, name)
     now = _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
     e["cpu_seconds"] = round(e["cpu_seconds"] + seg["cpu"], 1)
@@ -181,16 +182,20 @@ def campaign(names: List[str], per_target: Optional[float], until: Optional[floa
                 break
         if _Stop.requested:
             break
-    print(table(load_ledger(), until))
+    print(table(load_ledger(), names, until))
     return 1 if failed else 0
 
 
-def table(ledger: Dict, goal: Optional[float] = None) -> str:
-    """The ledger as a Markdown table (docs/reliability.md shows it)."""
+def table(ledger: Dict, names: List[str], goal: Optional[float] = None) -> str:
+    """The ledger as a Markdown table, one row per target in ``names`` (docs/reliability.md shows it)."""
     goal = goal or 3600.0
     rows = ["| target | CPU time | of the 1 CPU-hour goal | executions | corpus files | coverage (edges / features) "
             "| crashes | hangs | last run |", "| --- | ---: | ---: | ---: | ---: | --- | ---: | ---: | --- |"]
-    for name, e in ledger["targets"].items():
+    for name in names:
+        e = ledger["targets"].get(name)
+        if e is None:
+            rows.append(f"| `{name}` | 0 | 0 % | 0 | – | – | – | – | not started |")
+            continue
         rows.append(f"| `{name}` | {e['cpu_seconds'] / 60:.1f} min | {min(100.0, 100 * e['cpu_seconds'] / goal):.0f} % "
                     f"| {e['executions']:,} | {e['corpus_files']} | {e['coverage'] or '?'} | {e['crashes']} "
                     f"| {e['hangs']} | {e['last_run']} |".replace(",", " "))

@@ -73,7 +73,7 @@ def main() -> int:
     if unknown:
         p.error(f"unknown target(s) {', '.join(unknown)}; known: {', '.join(targets.TARGETS)}")
     if a.ledger:
-        print(campaign.table(campaign.load_ledger(), a.until))
+        print(campaign.table(campaign.load_ledger(), names, a.until))
         return 0
     if a.cpu_seconds is not None or a.until is not None:
         return campaign.campaign(names, a.cpu_seconds, a.until, a.segment, a.timeout, a.rss_mb, a.seed)
