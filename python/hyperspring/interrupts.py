@@ -7,7 +7,10 @@ A watchdog then ends the process with exit code 130 after :data:`GRACE` seconds 
 is still running: a Dask cluster closing, a held-out wait, a ``KeyboardInterrupt`` that
 landed in a ``Future.__del__`` or a weakref callback (where Python swallows it) or in an
 import. Before it exits it kills the worker processes this process started, so nothing
-is left running. A second Ctrl-C exits at once.
+is left running. A second Ctrl-C exits at once. Once the interrupted command has returned,
+the command line ends with the streams flushed and ``os._exit`` (no interpreter finalisation,
+which would tear down what the interrupt left half built), and the worker processes it starts
+(:func:`children_start_deaf`) take no part in Ctrl-C.
 
 Nothing a resume trusts is lost by the hard exit: every result, chunk, summary, run file
 and bag is written to a temporary file and renamed (:mod:`hyperspring.safe_io`), and a
