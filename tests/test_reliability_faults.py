@@ -303,8 +303,8 @@ def test_ctrl_c_near_the_end_exits_130_at_once(tmp_path, command):
         argv = [sys.executable, "-m", "hyperspring", "evaluate", str(CI), "--n", str(N), "--workers", "2",
                 "--chunk-size", "1", "--out", str(out), "--no-progress"]
 
-        def ready():  # the last chunk running or done: what remains is it, the summary, the cluster's close
-            return (out / "chunks").is_dir() and len(list((out / "chunks").glob("chunk_*.parquet"))) >= N - 1
+        def ready():  # the last chunks running (one per worker): then the table, the summary, the cluster's close
+            return (out / "chunks").is_dir() and len(list((out / "chunks").glob("chunk_*.parquet"))) >= N - 2
     else:
         pytest.importorskip("optuna", reason="hyperspring tune needs optuna (requirements-dev.txt)")
         argv = [sys.executable, "-m", "hyperspring", "tune", str(CI), "--method", "baseline", "--trials", "2",
