@@ -123,6 +123,7 @@ def run_segment(name: str, budget: float, timeout: int, rss_mb: int, seed: int) 
     for d in (corpus, findings, logs):
         d.mkdir(parents=True, exist_ok=True)
     before = set(findings.iterdir())
+    started = _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
     args = [f"-max_total_time={int(budget * 50) + 600}", f"-timeout={timeout}", f"-rss_limit_mb={rss_mb}",
             f"-seed={seed}", "-print_final_stats=1", f"-artifact_prefix={findings}/", "-max_len=8192"]
     cmd = [sys.executable, str(FUZZ / "run.py"), "--child", name, *args, str(corpus), str(FUZZ / "corpus" / name)]
@@ -133,7 +134,7 @@ def run_segment(name: str, budget: float, timeout: int, rss_mb: int, seed: int) 
     text = log_path.read_text(errors="replace")
     new = sorted(str(p.relative_to(ROOT)) for p in set(findings.iterdir()) - before)
     ok = code == 0 and not new
-    return {"cpu": cpu, "code": code, "ok": ok, "new_findings": new, "stopped": interrupted,
+    return {"cpu": cpu, "code": code, "ok": ok, "new_findings": new, "stopped": interrupted, "started": started,
             "hang": any(Path(f).name.startswith("timeout-") for f in new),
             "corpus_files": sum(1 for _ in corpus.iterdir()), **_stats(text)}
 
@@ -147,7 +148,7 @@ def record(ledger: Dict, name: str, seg: Dict) -> None:
     e["segments"] += 1
     e["corpus_files"] = seg["corpus_files"]
     e["coverage"] = seg["coverage"] or e["coverage"]
-    e["first_run"] = e["first_run"] or now
+    e["first_run"] = e["first_run"] or seg.get("started", now)
     e["last_run"] = now
     e["version"] = str(hs.__version__)
     e["source_digest"] = source_digest()
