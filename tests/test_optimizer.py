@@ -166,14 +166,16 @@ def test_settings_share_one_style_keywords_defaults_repr():
             cls(bogus=1)
 
 
-def test_model_name_selects_a_registered_model_and_parameters_are_checked():
+def test_the_model_is_selected_by_registered_name_and_parameters_are_checked():
     pot = hs.HyperellipticPotential(2.0, 0.5, robot_distance=1.5)
     P = np.array([[0.0, 0.0], [2.5, 0.0], [5.0, 0.0]])
     obs = np.array([[2.5, 0.3]])
-    by_name = hs.SpringPathOptimizer(pot, hs.OptimizerSettings(model_name="none")).optimize(P, np.zeros(3), obs)
+    by_name = hs.SpringPathOptimizer(pot, hs.OptimizerSettings(model="none")).optimize(P, np.zeros(3), obs)
     assert by_name.active_points == 0
     assert "none" in hs.method.obstacle_model_names()
+    assert hs.OptimizerSettings(model=hs.method.ObstacleModel.adaptive).model == "adaptive"  # a built-in's value
+    assert "model_name" not in {f["name"] for f in hs._core.fields(hs.OptimizerSettings)}  # one selector
     with pytest.raises(ValueError, match="model must be one of hyperelliptic, compression_spring, none"):
-        hs.OptimizerSettings(model_name="potential")
+        hs.OptimizerSettings(model="potential")
     with pytest.raises(ValueError, match="'gain' is not a parameter of model hyperelliptic"):
         hs.OptimizerSettings(model_parameters={"gain": 1.0})
