@@ -14,8 +14,8 @@ import sys
 from pathlib import Path
 from typing import Callable, Dict, List, Sequence, TypeVar
 
-_HERE = Path(__file__).resolve().parent
-_REPO = _HERE.parent.parent  # python/hyperspring -> the checkout's root (source-tree use only)
+from .shipped import package_folder
+
 _SUFFIXES = (".py", ".cpp", ".txt")
 _Parser = TypeVar("_Parser", bound=argparse.ArgumentParser)
 
@@ -24,11 +24,7 @@ __all__ = ["examples_root", "examples", "describe", "copy_examples", "add_comman
 
 def examples_root() -> Path:
     """The folder of the shipped examples (installed package data, else the checkout's ``examples/``)."""
-    for root in (_HERE / "examples", _REPO / "examples"):
-        if (root / "doorway.py").is_file():
-            return root
-    raise FileNotFoundError(f"no examples: neither {_HERE / 'examples'} nor {_REPO / 'examples'} holds doorway.py "
-                            "(a broken installation?)")
+    return package_folder("examples", "doorway.py", "examples")
 
 
 def examples() -> List[Path]:

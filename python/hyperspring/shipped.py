@@ -38,21 +38,24 @@ __all__ = ["FORMATS", "Shipped", "scenarios_root", "docs_root", "shipped", "reso
            "format_doc", "add_commands", "cmd_scenarios"]
 
 
+def package_folder(name: str, marker: str, what: str) -> Path:
+    """The shipped folder ``name`` (installed package data, else the checkout's ``name/``): the first
+    that holds ``marker``; FileNotFoundError naming both otherwise (``what``: the folder's contents)."""
+    for root in (_HERE / name, _REPO / name):
+        if (root / marker).is_file():
+            return root
+    raise FileNotFoundError(f"no {what}: neither {_HERE / name} nor {_REPO / name} holds {marker} "
+                            "(a broken installation?)")
+
+
 def scenarios_root() -> Path:
     """The folder of the shipped scenarios (installed package data, else the checkout's ``scenarios/``)."""
-    for root in (_HERE / "scenarios", _REPO / "scenarios"):
-        if (root / "doorway.yaml").is_file():
-            return root
-    raise FileNotFoundError(f"no shipped scenarios: neither {_HERE / 'scenarios'} nor {_REPO / 'scenarios'} "
-                            "holds doorway.yaml (a broken installation?)")
+    return package_folder("scenarios", "doorway.yaml", "shipped scenarios")
 
 
 def docs_root() -> Path:
     """The folder of the shipped format documents (installed package data, else the checkout's ``docs/``)."""
-    for root in (_HERE / "docs", _REPO / "docs"):
-        if (root / FORMATS["scenario"]).is_file():
-            return root
-    raise FileNotFoundError(f"no format documents: neither {_HERE / 'docs'} nor {_REPO / 'docs'} holds scenarios.md")
+    return package_folder("docs", FORMATS["scenario"], "format documents")
 
 
 @dataclass(frozen=True)
