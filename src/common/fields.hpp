@@ -97,14 +97,6 @@ void for_each_field(F&& f) {
   std::apply([&](const auto&... each) { (f(each), ...); }, Declared<T>::fields());
 }
 
-/// The declared field names of T.
-template <class T>
-std::vector<std::string> field_names() {
-  std::vector<std::string> out;
-  for_each_field<T>([&](const auto& f) { out.emplace_back(f.name); });
-  return out;
-}
-
 // ---- enumerations ----
 
 template <class E>
