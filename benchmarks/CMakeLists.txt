@@ -14,6 +14,11 @@ add_executable(result_fingerprint result_fingerprint.cpp)
 target_link_libraries(result_fingerprint PRIVATE hyperspring_private)
 hyperspring_warnings(result_fingerprint)
 
+# Not a Google Benchmark: the mover tracker's cost per step (median, p99).
+add_executable(bench_mover_tracker bench_mover_tracker.cpp)
+target_link_libraries(bench_mover_tracker PRIVATE hyperspring_private)
+hyperspring_warnings(bench_mover_tracker)
+
 # Not a benchmark either: the timer that ab_compare.sh builds per revision (built
 # here too so that it keeps compiling).
 add_executable(optimize_timer optimize_timer.cpp)

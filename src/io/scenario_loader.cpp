@@ -26,7 +26,7 @@ const std::vector<std::string> kTopKeys = {"format", "name", "description", "see
                                            "prior_map", "object", "supports", "robots", "start", "goal", "path",
                                            "method", "sensor", "localization", "controller", "simulation",
                                            "expected", "quick", "realistic", "faults", "safety",
-                                           "separation"};
+                                           "separation", "mover_tracking"};
 
 std::string strip(const std::string& s) {
   const auto a = s.find_first_not_of(" \t\n\r"), b = s.find_last_not_of(" \t\n\r");
@@ -281,6 +281,7 @@ Scenario parse_document(const Reader& r, const YAML::Node& raw) {
   read_safety(r, cd["safety"], &s.safety);
   if (cd["obstacles"].IsMap()) read_movers(r, cd["obstacles"]["movers"], &s.movers);
   read_separation(r, cd["separation"], &s.separation);
+  read_mover_tracking(r, cd["mover_tracking"], &s.mover_tracking);
   validate_scenario(r, sc);
   return sc;
 }

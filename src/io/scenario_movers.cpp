@@ -1,4 +1,4 @@
-// The scenario file's `obstacles.movers:` list and `separation:` section (movers.hpp,
+// The scenario file's `obstacles.movers:` list and `separation:` and `mover_tracking:` sections (movers.hpp,
 // docs/movers.md). Keys and types are checked here, from the fields' declarations; the
 // ranges and the motion model's name are Scene::validate's (mover_validation.cpp), with the
 // same key paths.
@@ -25,6 +25,10 @@ void read_movers(const Reader& r, const YAML::Node& v, std::vector<MoverSpec>* o
 
 void read_separation(const Reader& r, const YAML::Node& v, SeparationSettings* out) {
   read_section(r, v, "separation", out);
+}
+
+void read_mover_tracking(const Reader& r, const YAML::Node& v, MoverTrackingSettings* out) {
+  read_section(r, v, "mover_tracking", out);
 }
 
 }  // namespace hyperspring::io::detail

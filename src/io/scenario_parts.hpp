@@ -45,6 +45,7 @@ void read_safety(const Reader& r, const YAML::Node& v, SafetySettings* out);
 /// `obstacles.movers` (a list of MoverSpec) and the `separation:` section (scenario_movers.cpp).
 void read_movers(const Reader& r, const YAML::Node& v, std::vector<MoverSpec>* out);
 void read_separation(const Reader& r, const YAML::Node& v, SeparationSettings* out);
+void read_mover_tracking(const Reader& r, const YAML::Node& v, MoverTrackingSettings* out);
 
 /// An obstacle set (boxes, circles, polygons, maps, unknown_is_occupied); maps are loaded.
 void read_obstacle_set(const Reader& r, const YAML::Node& v, const std::string& path, ObstacleSet* out,

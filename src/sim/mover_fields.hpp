@@ -60,4 +60,34 @@ struct Declared<SeparationSettings> {
   }
 };
 
+template <>
+struct Declared<MoverTrackingSettings> {
+  static constexpr const char* name = "MoverTrackingSettings";
+  static auto fields() {
+    using T = MoverTrackingSettings;
+    return std::make_tuple(
+        field("enabled", &T::enabled, "", any, "track when the scene has movers and the method corrects the path"),
+        field("rate", &T::rate, "Hz", positive, "tracker scans per second (the replans' scans count too)"),
+        field("map_tolerance", &T::map_tolerance, "m", positive, "a return this close to the prior map is explained"),
+        field("cluster_distance", &T::cluster_distance, "m", positive, "returns closer than this are one cluster"),
+        field("min_points", &T::min_points, "", at_least(1), "a cluster has at least this many returns"),
+        field("max_extent", &T::max_extent, "m", positive, "wider clusters are structure, not movers"),
+        field("gate", &T::gate, "", positive, "association gate: Mahalanobis distance cluster to track"),
+        field("confirm_hits", &T::confirm_hits, "", at_least(1), "a track is born after this many associated scans"),
+        field("drop_misses", &T::drop_misses, "", at_least(1), "dropped after this many scans in a row without one"),
+        field("acceleration_std", &T::acceleration_std, "m/s^2", positive, "the filter's white-noise acceleration"),
+        field("measurement_std", &T::measurement_std, "m", positive, "a cluster centre's error"),
+        field("initial_speed_std", &T::initial_speed_std, "m/s", positive, "a new track's velocity uncertainty"),
+        field("min_travel", &T::min_travel, "m", positive, "a track is a mover once it moved this far"),
+        field("horizon", &T::horizon, "s", non_negative, "predictions reach this far ahead of the replan"),
+        field("inflation_sigmas", &T::inflation_sigmas, "", non_negative,
+              "a predicted disc grows by this many position std"),
+        field("approach_time", &T::approach_time, "s", non_negative, "replan when a time to closest approach is below"),
+        field("approach_distance", &T::approach_distance, "m", non_negative,
+              "... and that approach nearer than this to the object's centre"),
+        field("retrigger_interval", &T::retrigger_interval, "s", non_negative,
+              "no triggered replan sooner than this after the last"));
+  }
+};
+
 }  // namespace hyperspring::fields

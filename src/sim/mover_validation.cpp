@@ -68,6 +68,7 @@ void validate_movers(const Scene& scene) {
   if (!(s.warning_distance > s.protective_distance))
     throw_invalid("separation.warning_distance must be > separation.protective_distance (" +
                   format_value(s.protective_distance) + " m), got " + format_value(s.warning_distance));
+  fields::check_bounds(scene.mover_tracking, "mover_tracking.");
 }
 
 }  // namespace hyperspring::detail

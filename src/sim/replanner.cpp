@@ -80,6 +80,7 @@ Replanner::Replanner(const Scene& scene, const PreplannedPath& preplanned)
   scan_points_.resize(2 * scene.laser.beams, 2);
   if (every_replan_ || (scene.replanning.enabled && scene.optimizer.model == ObstacleModel::adaptive))
     sensed_.emplace(scene);
+  if (!scene.movers.empty() && scene.mover_tracking.enabled && optimizer_) movers_.emplace(scene);
   rebase(preplanned);
 }
 
@@ -222,6 +223,7 @@ OptimizerResult Replanner::correct(const PathTracker& tracker, const std::array<
   count_ = 0;
   cells_.clear();
   for (const LaserScan& scan : scans) gather(scan, *path);
+  if (movers_) count_ = movers_->predict(path->P, path->theta, cull_radius_, &scan_points_, count_);
   OptimizerResult out = optimizer_->optimize(path->P, path->theta, scan_points_.topRows(count_), path->l0p, path->l0q);
   charge(out, path->P.rows(), count_);
   return out;
@@ -233,8 +235,9 @@ double Replanner::replan(double time, const std::array<Pose2, 2>& pose_true, con
   const bool stopped = tracker.at_hold();  // standing before an unclear pose since an earlier replan
   cost_ = controller_.latency_base;
   counts_ = ReplanRecord{};
-  const std::array<LaserScan, 2> scans{{laser.scan(world, 0, time, pose_true[0], pose_believed[0]),
-                                        laser.scan(world, 1, time, pose_true[1], pose_believed[1])}};
+  std::array<LaserScan, 2> scans{{laser.scan(world, 0, time, pose_true[0], pose_believed[0]),
+                                  laser.scan(world, 1, time, pose_true[1], pose_believed[1])}};
+  if (movers_) movers_->filter(time, pose_believed, &scans, recorder);  // moving returns out, tracks on
   if (sensed_)
     for (const LaserScan& scan : scans) sensed_->add(scan);
   ReplanRecord rec;

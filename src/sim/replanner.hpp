@@ -20,6 +20,7 @@
 #include "sim/box2d_world.hpp"
 #include "sim/global_replan.hpp"
 #include "sim/laser_sensor.hpp"
+#include "sim/mover_tracking.hpp"
 #include "sim/path_tracker.hpp"
 #include "sim/recorder.hpp"
 
@@ -65,6 +66,13 @@ class Replanner {
   /// simulated time the correction is charged (controller.latency; 0 with none) [s].
   double replan(double time, const std::array<Pose2, 2>& pose_true, const std::array<Pose2, 2>& pose_believed,
               const Box2dWorld& world, LaserSensor& laser, PathTracker& tracker, Recorder& recorder);
+
+  /// Between replans: the mover tracker's step (mover_tracking.hpp); true when a new or approaching
+  /// mover asks for a replan now. False without movers or tracking.
+  bool track(double time, const std::array<Pose2, 2>& pose_true, const std::array<Pose2, 2>& pose_believed,
+             const Box2dWorld& world, LaserSensor& laser) {
+    return movers_ && movers_->step(time, pose_true, pose_believed, world, laser);
+  }
 
   /// Robot 1's believed position projected onto the tracked path near the carrot, as a path parameter.
   static double locate(const PathTracker& tracker, const Vector2d& p);
@@ -112,6 +120,7 @@ class Replanner {
   PreplannedPath pre_;
   VectorXd arc_P_, arc_Q_;  // cumulative segment lengths of the preplanned P and Q [m]
   std::optional<SpringPathOptimizer> optimizer_;
+  std::optional<MoverTracking> movers_;  // with movers and mover_tracking.enabled only
   double cull_radius_ = 0.0;  // scan points farther than this from every remaining pose are dropped [m]
   RowMatrixX2d scan_points_;  // scratch, 2 scans' worth (no allocation per beam)
   Eigen::Index count_ = 0;

@@ -159,6 +159,8 @@ struct Declared<SimulationResult> {
         field("min_mover_distance", &R::min_mover_distance, "m", any, "smallest mover distance to object or robots"),
         field("min_person_distance", &R::min_person_distance, "m", any, "the same, people only"),
         field("time_to_goal", &R::time_to_goal, "s", any, "when the goal was reached (inf: never)"),
+        field("mover_tracks", &R::mover_tracks, "", any, "tracks the mover tracker saw move"),
+        field("tracker_replans", &R::tracker_replans, "", any, "replans a new or approaching mover track asked for"),
         field("movers", &R::movers, "m, rad", any, "(T*M, 3) movers' true poses; row t*M + j is mover j"));
   }
   static auto localization() {

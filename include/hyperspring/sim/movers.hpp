@@ -53,4 +53,29 @@ struct SeparationSettings {
   double min_speed_fraction = 0.1;  ///< the scale never goes below this outside the protective field, in [0, 1]
 };
 
+/// Tracking of the movers from the scans (docs/movers.md, "Tracking and prediction"): returns
+/// the prior map does not explain are clustered, each cluster kept as a constant-velocity
+/// Kalman track; the tracks that move are removed from the correction's scans and given to it as
+/// predicted discs at each remaining pose's planned time, and a new or approaching one replans.
+struct MoverTrackingSettings {
+  bool enabled = true;               ///< track when the scene has movers and the method corrects the path
+  double rate = 10.0;                ///< tracker scans per second (the replans' scans count too) [Hz], > 0
+  double map_tolerance = 0.15;       ///< a return this close to the prior map or the walls is explained [m], > 0
+  double cluster_distance = 0.35;    ///< returns closer than this are one cluster [m], > 0
+  int min_points = 2;                ///< a cluster has at least this many returns, ≥ 1
+  double max_extent = 3.0;           ///< wider clusters are structure, not movers [m], > 0
+  double gate = 3.0;                 ///< association gate: Mahalanobis distance of a cluster to a track, > 0
+  int confirm_hits = 3;              ///< a track is born after this many associated scans, ≥ 1
+  int drop_misses = 5;               ///< and dropped after this many scans in a row without one, ≥ 1
+  double acceleration_std = 1.5;     ///< the filter's white-noise acceleration [m/s²], > 0
+  double measurement_std = 0.08;     ///< a cluster centre's error [m], > 0
+  double initial_speed_std = 1.5;    ///< a new track's velocity uncertainty [m/s], > 0
+  double min_travel = 0.4;           ///< a track is a mover once it moved this far from where it was born [m], > 0
+  double horizon = 4.0;              ///< predictions reach this far ahead of the replan [s], ≥ 0
+  double inflation_sigmas = 2.0;     ///< a predicted disc grows by this many position standard deviations, ≥ 0
+  double approach_time = 3.0;        ///< replan when a mover's time to closest approach is below this [s], ≥ 0
+  double approach_distance = 1.5;    ///< ... and that approach nearer than this to the object's centre [m], ≥ 0
+  double retrigger_interval = 0.5;   ///< no triggered replan sooner than this after the last replan [s], ≥ 0
+};
+
 }  // namespace hyperspring

@@ -252,6 +252,7 @@ struct Scene {
   /// People, carts and forklifts that move (movers.hpp): in the truth only, never on the prior map.
   std::vector<MoverSpec> movers;
   SeparationSettings separation;  ///< speed and separation monitoring (only with movers)
+  MoverTrackingSettings mover_tracking;  ///< tracking and prediction of the movers (only with movers)
   GlobalReplanSettings replanning;  ///< global SE(2) replanning in the closed loop
 
   /// Throws std::invalid_argument naming the first bad field.

@@ -182,6 +182,8 @@ struct SimulationResult {
   double min_mover_distance = std::numeric_limits<double>::infinity();
   double min_person_distance = std::numeric_limits<double>::infinity();  ///< of the people only [m]
   double time_to_goal = std::numeric_limits<double>::infinity();  ///< when the goal was reached [s] (+inf: never)
+  int mover_tracks = 0;     ///< tracks the mover tracker saw move (mover_tracking)
+  int tracker_replans = 0;  ///< replans a new or approaching mover track asked for, besides the clock
   /// (T·M)×3: the M movers' true poses (x, y, θ) at each recorded step; row t·M + j is mover j at t.
   PoseMatrix movers = PoseMatrix(0, 3);
   double wall_time = 0.0;          ///< [s] (not part of hash())
