@@ -1,7 +1,8 @@
 // The mover tracker's cost per step (docs/movers.md, "Tracking and prediction"): 10 people
 // walking at constant velocity in a 20 m × 12 m hall with a mapped box, both robots' scans
 // (720 beams each, 1 cm noise) cast beforehand; each step times MoverTracker::update on them and
-// the prediction of the tracks at 20 poses ahead. Prints the median and the 99th percentile.
+// the prediction of the tracks at 20 poses ahead. Prints the median and the 99th percentile (wall
+// clock and, for the update, this thread's CPU time, which a shared machine's preemption leaves out).
 //
 //     build/cpp/benchmarks/bench_mover_tracker [steps=600] [people=10]
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <random>
 #include <vector>
 
@@ -51,6 +53,13 @@ ScanPoints scan(const Vector2d& sensor, const std::vector<Vector2d>& people, std
   return s;
 }
 
+/// This thread's CPU time [s]: on a shared machine the wall clock also counts time spent preempted.
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 double percentile(std::vector<double> v, double q) {
   std::sort(v.begin(), v.end());
   const std::size_t i = std::min(v.size() - 1, static_cast<std::size_t>(std::floor(q * static_cast<double>(v.size()))));
@@ -80,7 +89,7 @@ int main(int argc, char** argv) {
   walls.polygons.push_back(hyperspring::make_box(Vector2d(-0.05, 6.0), 0.1, 12.2));
   walls.polygons.push_back(hyperspring::make_box(Vector2d(20.05, 6.0), 0.1, 12.2));
   MoverTracker tracker(hyperspring::MoverTrackingSettings{}, walls, Vector2d(-1.0, -1.0), Vector2d(21.0, 13.0));
-  std::vector<double> update_s, predict_s;
+  std::vector<double> update_s, update_cpu, predict_s;
   double sink = 0.0;
   for (int k = 0; k < steps; ++k) {
     const double t = 0.1 * k;
@@ -94,9 +103,11 @@ int main(int argc, char** argv) {
       people.push_back(p);
     }
     const std::vector<ScanPoints> scans{scan(Vector2d(6.0, 6.0), people, rng), scan(Vector2d(8.0, 6.0), people, rng)};
+    const double c0 = cpu_seconds();
     const auto t0 = std::chrono::steady_clock::now();
     tracker.update(t, scans);
     const auto t1 = std::chrono::steady_clock::now();
+    update_cpu.push_back(cpu_seconds() - c0);
     for (const MoverTrack& tr : tracker.tracks())
       for (int i = 0; i < 20 && tr.moving; ++i) sink += tr.predict(0.2 * i).x() + tr.position_std(0.2 * i, 1.5);
     const auto t2 = std::chrono::steady_clock::now();
@@ -107,7 +118,10 @@ int main(int argc, char** argv) {
   for (const MoverTrack& tr : tracker.tracks()) moving += tr.moving;
   std::printf("people %d, steps %d, 2 x 720 beams per step; tracks alive %zu (moving %d), movers seen %d\n", count,
               steps, tracker.tracks().size(), moving, tracker.movers_seen());
-  std::printf("update  median %.1f us  p99 %.1f us\n", 1e6 * percentile(update_s, 0.5), 1e6 * percentile(update_s, 0.99));
+  std::printf("update  median %.1f us  p99 %.1f us  (wall)\n", 1e6 * percentile(update_s, 0.5),
+              1e6 * percentile(update_s, 0.99));
+  std::printf("update  median %.1f us  p99 %.1f us  (thread CPU time)\n", 1e6 * percentile(update_cpu, 0.5),
+              1e6 * percentile(update_cpu, 0.99));
   std::printf("predict median %.1f us  p99 %.1f us  (20 poses per moving track)\n", 1e6 * percentile(predict_s, 0.5),
               1e6 * percentile(predict_s, 0.99));
   return sink == 12345.678 ? 1 : 0;
