@@ -82,6 +82,7 @@ struct Declared<MoverTrackingSettings> {
         field("horizon", &T::horizon, "s", non_negative, "predictions reach this far ahead of the replan"),
         field("inflation_sigmas", &T::inflation_sigmas, "", non_negative,
               "a predicted disc grows by this many position std"),
+        field("max_inflation", &T::max_inflation, "m", non_negative, "... by at most this much"),
         field("approach_time", &T::approach_time, "s", non_negative, "replan when a time to closest approach is below"),
         field("approach_distance", &T::approach_distance, "m", non_negative,
               "... and that approach nearer than this to the object's centre"),

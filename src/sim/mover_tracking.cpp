@@ -109,7 +109,8 @@ Eigen::Index MoverTracking::predict(const RowMatrixX2d& P, const VectorXd& theta
     for (Eigen::Index i = 0; i < n && times[static_cast<std::size_t>(i)] <= s.horizon; ++i) {
       const double dt = tracker_.last_time() - t.time + times[static_cast<std::size_t>(i)];
       const Vector2d c = t.predict(dt);
-      const double radius = t.radius + s.inflation_sigmas * t.position_std(dt, s.acceleration_std);
+      const double grow = std::min(s.max_inflation, s.inflation_sigmas * t.position_std(dt, s.acceleration_std));
+      const double radius = t.radius + grow;
       if ((c - centres[static_cast<std::size_t>(i)]).norm() > reach + radius) continue;
       if ((c - last).norm() < 0.5 * t.radius) continue;  // nearly the disc added for the pose before
       last = c;

@@ -67,12 +67,13 @@ struct MoverTrackingSettings {
   double gate = 3.0;                 ///< association gate: Mahalanobis distance of a cluster to a track, > 0
   int confirm_hits = 3;              ///< a track is born after this many associated scans, ≥ 1
   int drop_misses = 5;               ///< and dropped after this many scans in a row without one, ≥ 1
-  double acceleration_std = 1.5;     ///< the filter's white-noise acceleration [m/s²], > 0
+  double acceleration_std = 1.0;     ///< the filter's white-noise acceleration [m/s²], > 0
   double measurement_std = 0.08;     ///< a cluster centre's error [m], > 0
   double initial_speed_std = 1.5;    ///< a new track's velocity uncertainty [m/s], > 0
   double min_travel = 0.4;           ///< a track is a mover once it moved this far from where it was born [m], > 0
-  double horizon = 4.0;              ///< predictions reach this far ahead of the replan [s], ≥ 0
-  double inflation_sigmas = 2.0;     ///< a predicted disc grows by this many position standard deviations, ≥ 0
+  double horizon = 3.0;              ///< predictions reach this far ahead of the replan [s], ≥ 0
+  double inflation_sigmas = 1.0;     ///< a predicted disc grows by this many position standard deviations, ≥ 0
+  double max_inflation = 0.3;        ///< ... by at most this much [m], ≥ 0
   double approach_time = 3.0;        ///< replan when a mover's time to closest approach is below this [s], ≥ 0
   double approach_distance = 1.5;    ///< ... and that approach nearer than this to the object's centre [m], ≥ 0
   double retrigger_interval = 0.5;   ///< no triggered replan sooner than this after the last replan [s], ≥ 0
