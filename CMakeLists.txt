@@ -107,7 +107,7 @@ list(FILTER HYPERSPRING_SOURCES EXCLUDE REGEX "/src/io/")
 # The simulator component: the files that own or read the Box2D world (robot models see it
 # only through sim/robot_world.hpp, so that they and the scene validation stay in the core).
 set(HYPERSPRING_SIMULATOR_SOURCES)
-foreach(name box2d_world simulator laser_sensor replanner localizer map_correction_localizer ekf_localizer clearance_monitor
+foreach(name box2d_world laser_index simulator laser_sensor replanner localizer map_correction_localizer ekf_localizer clearance_monitor
         run_batch safety_system safety_monitor mover_system path_scans)
   list(APPEND HYPERSPRING_SIMULATOR_SOURCES ${PROJECT_SOURCE_DIR}/src/sim/${name}.cpp)
 endforeach()

@@ -1,4 +1,4 @@
-// The Box2D world adapter: the single translation unit that includes Box2D. It
+// The Box2D world adapter: with its laser index (laser_index.cpp), the only code that includes Box2D. It
 // converts double ↔ float at the boundary and keeps Box2D's polygon skin out of
 // every number the rest of the library sees:
 //  - contact fixtures of polygons are inset by b2_polygonRadius along their
@@ -20,6 +20,8 @@
 #include "common/validation.hpp"
 #include "geometry/geometry_kernel.hpp"
 #include "sim/exact_shapes.hpp"
+#include "sim/laser_index.hpp"
+#include "sim/world_limits.hpp"
 
 namespace hyperspring::detail {
 
@@ -43,32 +45,6 @@ constexpr std::uintptr_t kKindLaserCircle = 3;  // exact obstacle circle, laser 
 
 b2Vec2 to_b2(const Vector2d& v) { return b2Vec2(static_cast<float>(v.x()), static_cast<float>(v.y())); }
 Vector2d from_b2(const b2Vec2& v) { return Vector2d(static_cast<double>(v.x), static_cast<double>(v.y)); }
-
-// Physics limits (docs/reliability.md, "Limits"): Box2D works in float32, so the
-// world is re-centred on the object's start when that is farther than kRecentreBeyond
-// from (0, 0), and no shape may lie farther than kPhysicsExtent from Box2D's origin
-// (float spacing there ~1 mm). Masses and inertias must stay well inside float range.
-constexpr double kRecentreBeyond = 1000.0;  // [m]
-constexpr double kPhysicsExtent = 1e4;      // [m]
-constexpr double kMinMass = 1e-6, kMaxMass = 1e12;  // [kg]
-
-void check_range(const char* what, double value, double lo, double hi) {
-  if (!(value >= lo && value <= hi))
-    throw std::invalid_argument(std::string(what) + " must be in [" + format_value(lo) + ", " + format_value(hi) +
-                                "] for the physics (float32), got " + format_value(value));
-}
-
-// Everything Box2D would assert on or silently replace (a float mass of 0 becomes 1 kg).
-void check_physics_config(const WorldConfig& c) {
-  check_range("object mass [kg]", c.object_mass, kMinMass, kMaxMass);
-  check_range("robot mass [kg]", c.robot_mass, kMinMass, kMaxMass);
-  check_range("object length [m]", c.object_length, 0.01, kPhysicsExtent);
-  check_range("object width [m]", c.object_width, 0.01, kPhysicsExtent);
-  check_range("robot radius [m]", c.robot_radius, 0.005, kPhysicsExtent);
-  const double inertia = c.object_mass * (c.object_length * c.object_length + c.object_width * c.object_width) / 12.0;
-  check_range("object inertia [kg m^2]", inertia, 1e-12, 1e30);
-  if (!std::isfinite(c.object_pose.z())) throw std::invalid_argument("object heading must be finite");
-}
 
 // b2PolygonShape::Set asserts when float rounding leaves fewer than 3 vertices after
 // its welding (closer than linearSlop/2) or a near-zero area; reject that first.
@@ -107,6 +83,8 @@ struct Box2dWorld::Impl : public b2ContactListener {
   std::array<b2RevoluteJoint*, 2> joints{{nullptr, nullptr}};
   std::vector<std::vector<Vector2d>> laser_pieces;  // exact polygon pieces (≤ 8 vertices), double
   std::vector<Circle> laser_circles;
+  std::vector<b2Fixture*> laser_statics;  // the laser world's obstacle fixtures, in creation order
+  mutable LaserIndex laser_index;         // built at the first cast (and again after add_circle)
   ContactCounts counts;
   struct Mover {
     MoverShape shape;
@@ -134,6 +112,9 @@ struct Box2dWorld::Impl : public b2ContactListener {
   void place_laser_mover(Mover& m);
   void mover_contact(b2Contact* contact, bool a_is_mover);
   double ray_mover(std::size_t index, const Vector2d& o, const Vector2d& d, double max_range) const;
+  double hit_distance(b2Fixture* fixture, float fraction, const Vector2d& o, const Vector2d& d,
+                      double max_range) const;
+  double tree_cast(const b2Vec2& a, const b2Vec2& b, const Vector2d& o, const Vector2d& d, double max_range) const;
 
   // b2ContactListener
   void BeginContact(b2Contact* contact) override {
@@ -201,7 +182,7 @@ void Box2dWorld::Impl::add_polygon(const ConvexPolygon& polygon) {
         fd.filter.categoryBits = kLaserBit;
         fd.filter.maskBits = 0;  // collides with nothing; found only by ray casts
         fd.userData.pointer = (static_cast<std::uintptr_t>(laser_pieces.size()) << 2) | kKindLaserPiece;
-        laser_body->CreateFixture(&fd);
+        laser_statics.push_back(laser_body->CreateFixture(&fd));
       }
     }
     laser_pieces.push_back(piece);
@@ -223,8 +204,9 @@ void Box2dWorld::Impl::add_circle(const Circle& circle) {
   fd.filter.categoryBits = kLaserBit;
   fd.filter.maskBits = 0;
   fd.userData.pointer = (static_cast<std::uintptr_t>(laser_circles.size()) << 2) | kKindLaserCircle;
-  laser_body->CreateFixture(&fd);
+  laser_statics.push_back(laser_body->CreateFixture(&fd));
   laser_circles.push_back(circle);
+  laser_index.invalidate();
 }
 
 void Box2dWorld::add_circle(const Circle& circle) { impl_->add_circle(circle); }
@@ -360,36 +342,68 @@ void Box2dWorld::detach() {
 
 bool Box2dWorld::attached() const { return impl_->joints[0] != nullptr; }
 
+// What the laser callback makes of a fixture Box2D's float test hit at `fraction`: the hit
+// recomputed in double on the exact shape, or Box2D's float answer for a grazing ray that the
+// double test missed.
+double Box2dWorld::Impl::hit_distance(b2Fixture* fixture, float fraction, const Vector2d& o, const Vector2d& d,
+                                      double max_range) const {
+  const std::uintptr_t u = fixture->GetUserData().pointer;
+  const std::uintptr_t kind = u & 3u;
+  const std::size_t index = static_cast<std::size_t>(u >> 2);
+  double t = std::numeric_limits<double>::infinity();
+  if (kind == kKindLaserPiece) t = ray_polygon(laser_pieces[index], o, d, max_range);
+  else if (kind == kKindLaserCircle) t = ray_circle(laser_circles[index], o, d, max_range);
+  else if (kind == kKindMover) t = ray_mover(index, o, d, max_range);
+  if (!std::isfinite(t)) t = static_cast<double>(fraction) * max_range;
+  return t;
+}
+
 double Box2dWorld::ray_cast(const Vector2d& origin, const Vector2d& direction, double max_range) const {
+  const Impl& w = *impl_;
+  const b2Vec2 a = w.to_local(origin), b = w.to_local(origin + max_range * direction);
+  if (!((b - a).LengthSquared() > 0.0f)) return std::numeric_limits<double>::infinity();  // shorter than float resolution
+  if (!w.laser_index.built()) {
+    std::vector<b2Fixture*> movers;
+    for (const Impl::Mover& m : w.movers) movers.push_back(m.laser->GetFixtureList());
+    w.laser_index.build(w.laser_statics, movers);
+  }
+  double best = 0.0;
+  const LaserIndex::HitDistance hit = [&](b2Fixture* f, float fraction) {
+    return w.hit_distance(f, fraction, origin, direction, max_range);
+  };
+  if (!w.laser_index.cast(a, b, max_range, hit, &best)) return w.tree_cast(a, b, origin, direction, max_range);
+  return best <= max_range ? best : std::numeric_limits<double>::infinity();
+}
+
+double Box2dWorld::ray_cast_tree(const Vector2d& origin, const Vector2d& direction, double max_range) const {
+  const b2Vec2 a = impl_->to_local(origin), b = impl_->to_local(origin + max_range * direction);
+  if (!((b - a).LengthSquared() > 0.0f)) return std::numeric_limits<double>::infinity();
+  return impl_->tree_cast(a, b, origin, direction, max_range);
+}
+
+double Box2dWorld::Impl::tree_cast(const b2Vec2& a, const b2Vec2& b, const Vector2d& o, const Vector2d& d,
+                                   double max_range) const {
   struct Callback : public b2RayCastCallback {
     const Impl* w = nullptr;
     Vector2d o, d;
     double max_range = 0.0;
     double best = std::numeric_limits<double>::infinity();
     float ReportFixture(b2Fixture* fixture, const b2Vec2& /*point*/, const b2Vec2& /*normal*/, float fraction) override {
-      const std::uintptr_t u = fixture->GetUserData().pointer;
-      const std::uintptr_t kind = u & 3u;
-      const std::size_t index = static_cast<std::size_t>(u >> 2);
-      double t;
-      if (kind == kKindLaserPiece) t = ray_polygon(w->laser_pieces[index], o, d, max_range);
-      else if (kind == kKindLaserCircle) t = ray_circle(w->laser_circles[index], o, d, max_range);
-      else if (kind == kKindMover) t = w->ray_mover(index, o, d, max_range);
-      else return -1.0f;  // nothing else lives in the laser world; ignore and continue
-      // Box2D saw a hit the double test missed (a grazing ray): keep Box2D's float answer.
-      if (!std::isfinite(t)) t = static_cast<double>(fraction) * max_range;
-      best = std::min(best, t);
+      if ((fixture->GetUserData().pointer & 3u) == kKindContact) return -1.0f;  // not in the laser world; ignore
+      best = std::min(best, w->hit_distance(fixture, fraction, o, d, max_range));
       return fraction;  // clip: only closer fixtures are reported from now on
     }
   } cb;
-  cb.w = impl_.get();
-  cb.o = origin;
-  cb.d = direction;
+  cb.w = this;
+  cb.o = o;
+  cb.d = d;
   cb.max_range = max_range;
-  const Vector2d end = origin + max_range * direction;
-  const b2Vec2 a = impl_->to_local(origin), b = impl_->to_local(end);
-  if (!((b - a).LengthSquared() > 0.0f)) return std::numeric_limits<double>::infinity();  // shorter than float resolution
-  impl_->laser_world.RayCast(&cb, a, b);
+  laser_world.RayCast(&cb, a, b);
   return cb.best <= max_range ? cb.best : std::numeric_limits<double>::infinity();
+}
+
+std::array<std::size_t, 2> Box2dWorld::ray_cast_counts() const {
+  return {{impl_->laser_index.answered(), impl_->laser_index.deferred()}};
 }
 
 const ContactCounts& Box2dWorld::contacts() const { return impl_->counts; }

@@ -1,6 +1,7 @@
 // Private adapter around a Box2D world: the only code that knows Box2D. Everything
 // here is double in metres; the conversion to Box2D's float happens inside
-// box2d_world.cpp, the one file that includes <box2d/box2d.h>. Holds static
+// box2d_world.cpp and its laser index (laser_index.cpp), the only files that include
+// <box2d/box2d.h>. Holds static
 // obstacles (contact shapes inset by Box2D's polygon skin, plus exact-geometry
 // fixtures that only the laser sees), the carried object and the two robots
 // joined to it by revolute joints at the supports, and the movers: kinematic discs and boxes
@@ -88,7 +89,14 @@ class Box2dWorld final : public RobotWorld {
   /// Distance from `origin` along the unit `direction` to the closest obstacle
   /// within max_range [m], or +inf. Box2D finds the fixture; the hit is then
   /// recomputed in double on the exact shape. Robots and the object are never hit.
+  /// The static obstacles are indexed once (laser_index.hpp); the answer is always the one
+  /// Box2D's own tree walk gives (ray_cast_tree), bit for bit.
   double ray_cast(const Vector2d& origin, const Vector2d& direction, double max_range) const;
+  /// The same cast through Box2D's tree walk only (the reference that ray_cast equals).
+  double ray_cast_tree(const Vector2d& origin, const Vector2d& direction, double max_range) const;
+  /// Casts of ray_cast answered by the index and casts it left to the tree walk, since the last
+  /// change of the static obstacles.
+  std::array<std::size_t, 2> ray_cast_counts() const;
 
   const ContactCounts& contacts() const;
 

@@ -1,6 +1,7 @@
 // Exact clearances of the object and the robots, collision episodes and drops.
 #include "sim/clearance_monitor.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -11,6 +12,8 @@ namespace hyperspring::detail {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr std::size_t kGridFrom = 16;  // polygons from which the bounding circles are gridded
+constexpr double kSlack = 1e-6;        // [m] above rounding: the grid names a superset
 }  // namespace
 
 ClearanceMonitor::ClearanceMonitor(const Obstacles& truth, double length, double width, double robot_radius)
@@ -25,6 +28,29 @@ ClearanceMonitor::ClearanceMonitor(const Obstacles& truth, double length, double
     polygon_bounds_.push_back(b);
   }
   for (const Circle& c : truth_.circles) circle_bounds_.push_back(Bound{c.center, c.radius});
+  if (polygon_bounds_.size() >= kGridFrom) {
+    std::vector<SegmentGrid::Box> boxes;
+    Vector2d lo = Vector2d::Constant(kInf), hi = -lo;
+    for (const Bound& b : polygon_bounds_) {
+      boxes.push_back({b.center.array() - b.radius, b.center.array() + b.radius});
+      lo = lo.cwiseMin(boxes.back().lo);
+      hi = hi.cwiseMax(boxes.back().hi);
+    }
+    const double area = std::max((hi - lo).prod(), 1e-6);
+    bounds_grid_.build(boxes, std::clamp(std::sqrt(area / static_cast<double>(boxes.size())), 0.25, 4.0));
+  }
+}
+
+bool ClearanceMonitor::gather(const Vector2d& p, double reach) const {
+  if (bounds_grid_.empty() || !std::isfinite(reach)) return false;
+  const double half = std::max(reach, 0.0) + kSlack;
+  const double span = 2.0 * half / bounds_grid_.cell_size() + 2.0;
+  if (span * span > 0.5 * static_cast<double>(polygon_bounds_.size())) return false;  // about all of them
+  candidates_.clear();
+  bounds_grid_.for_each_in(p.array() - half, p.array() + half,
+                           [&](std::size_t k) { candidates_.push_back(static_cast<std::uint32_t>(k)); });
+  std::sort(candidates_.begin(), candidates_.end());
+  return true;
 }
 
 bool ClearanceMonitor::polygon_may_beat(std::size_t k, const Pose2& pose, double best) const {
@@ -49,7 +75,12 @@ double ClearanceMonitor::object_clearance(const Pose2& pose, Vector2d* witness) 
     }
   };
   if (last_closest_polygon_ < polygon_bounds_.size()) try_polygon(last_closest_polygon_);
-  for (std::size_t k = 0; k < polygon_bounds_.size(); ++k) try_polygon(k);
+  // The others in index order; with the grid only those whose bounding circle could beat `best`.
+  if (gather(pose.head<2>(), best + object_radius_)) {
+    for (const std::uint32_t k : candidates_) try_polygon(k);
+  } else {
+    for (std::size_t k = 0; k < polygon_bounds_.size(); ++k) try_polygon(k);
+  }
   for (std::size_t k = 0; k < circle_bounds_.size(); ++k) {
     const Bound& b = circle_bounds_[k];
     if ((pose.head<2>() - b.center).norm() - object_radius_ - b.radius >= best) continue;
@@ -78,10 +109,23 @@ double ClearanceMonitor::robot_clearance(const Vector2d& center, Vector2d* witne
   // disc_clearance, with the polygons' bounding circles skipping the far ones.
   double best = kInf;
   Vector2d q = Vector2d::Zero();
-  for (std::size_t k = 0; k < polygon_bounds_.size(); ++k) {
+  const auto try_polygon = [&](std::size_t k) {
     const Bound& b = polygon_bounds_[k];
-    if ((center - b.center).norm() - r - b.radius >= best) continue;
+    if ((center - b.center).norm() - r - b.radius >= best) return;
+    const double before = best;
     keep_closest(point_polygon_signed_distance(center, truth_.polygons[k].vertices, &q) - r, q, &best, witness);
+    if (best < before) last_robot_polygon_ = k;
+  };
+  // With the grid: only the polygons whose bounding circle comes closer than the last closest
+  // one's clearance (plus slack), tried in index order from +inf as below; every other polygon
+  // would be skipped by the bounding-circle test once one of those has set `best`.
+  const double hint = last_robot_polygon_ < polygon_bounds_.size()
+                          ? point_polygon_signed_distance(center, truth_.polygons[last_robot_polygon_].vertices, nullptr) - r
+                          : kInf;
+  if (polygon_bounds_.size() >= kGridFrom && gather(center, hint + kSlack + r)) {
+    for (const std::uint32_t k : candidates_) try_polygon(k);
+  } else {
+    for (std::size_t k = 0; k < polygon_bounds_.size(); ++k) try_polygon(k);
   }
   for (const Circle& c : truth_.circles) keep_closest(disc_circle_clearance(center, r, c, &q), q, &best, witness);
   return best;

@@ -14,6 +14,7 @@
 #include "hyperspring/types.hpp"
 #include "sim/box2d_world.hpp"
 #include "sim/recorder.hpp"
+#include "sim/segment_grid.hpp"
 
 namespace hyperspring::detail {
 
@@ -61,11 +62,20 @@ class ClearanceMonitor {
     double radius = 0.0;
   };
   bool polygon_may_beat(std::size_t k, const Pose2& pose, double best) const;
+  /// With the grid: in candidates_, ascending, every polygon whose bounding circle comes within
+  /// `reach` of `p` (and a few more); false when the grid would not save work (then try all).
+  bool gather(const Vector2d& p, double reach) const;
 
   Obstacles truth_;
   std::vector<Bound> polygon_bounds_, circle_bounds_;
   double length_, width_, object_radius_, robot_radius_;
   std::size_t last_closest_polygon_ = 0;
+  // The polygons' bounding circles in a grid (many polygons only), to try only those that could
+  // beat the clearance of the last closest one: the same evaluations in the same order as trying
+  // all, minus those the bounding-circle test would skip anyway.
+  SegmentGrid bounds_grid_;
+  mutable std::vector<std::uint32_t> candidates_;
+  mutable std::size_t last_robot_polygon_ = 0;
   bool object_in_collision_ = false;
   std::array<bool, 2> robot_in_collision_{{false, false}};
 };
