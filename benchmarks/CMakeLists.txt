@@ -20,6 +20,12 @@ add_executable(optimize_timer optimize_timer.cpp)
 target_link_libraries(optimize_timer PRIVATE hyperspring_private)
 hyperspring_warnings(optimize_timer)
 
+# Not a benchmark either: the laser cast's index against Box2D's tree walk on the shipped scenes
+# (time per beam, and that every answer is the same).
+add_executable(laser_cast_timer laser_cast_timer.cpp)
+target_link_libraries(laser_cast_timer PRIVATE hyperspring_private hyperspring_io)
+hyperspring_warnings(laser_cast_timer)
+
 # The pinned determinism test: result_fingerprint's last line against its golden value in
 # tests/golden/fingerprints.txt. The value is pinned for the Release build without
 # sanitizers (another optimisation level or instrumentation may round differently).

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "sim/box2d_world.hpp"
+#include "sim/laser_index.hpp"
 #include "sim/segment_grid.hpp"
 #include "sim/sim_test_utils.hpp"
 
@@ -41,7 +42,7 @@ bool segment_meets(const hs::Vector2d& a, const hs::Vector2d& b, const hd::Segme
 hd::WorldConfig cluttered() {
   hd::WorldConfig cfg;
   auto& polys = cfg.obstacles.polygons;
-  for (int i = 0; i < 40; ++i) polys.push_back(hs::testing::axis_box(-3.0 + 0.05 * i, 2.0, -2.95 + 0.05 * i, 2.05));
+  for (int i = 0; i < 80; ++i) polys.push_back(hs::testing::axis_box(-3.0 + 0.05 * i, 2.0, -2.95 + 0.05 * i, 2.05));
   polys.push_back(hs::testing::axis_box(1.0, -2.0, 2.0, -1.5));
   polys.push_back(hs::testing::axis_box(1.5, -2.0, 2.5, -1.5));  // same faces at y = -2 and -1.5
   polys.push_back(hs::testing::axis_box(2.5, -2.0, 3.0, -1.0));  // touches the previous at x = 2.5
@@ -156,6 +157,7 @@ TEST(SegmentGrid, CapsTheCellCountWithLargerCells) {
 
 TEST(LaserIndex, CastsEqualBox2dsTreeWalkBitForBit) {
   const hd::WorldConfig cfg = cluttered();
+  ASSERT_GE(cfg.obstacles.polygons.size(), hd::LaserIndex::kWorthFrom);  // the index, not the tree alone
   hd::Box2dWorld world(cfg);
   std::vector<hs::Vector2d> marks = landmarks(cfg);
   std::mt19937_64 rng(11);

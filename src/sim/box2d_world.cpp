@@ -362,6 +362,9 @@ double Box2dWorld::ray_cast(const Vector2d& origin, const Vector2d& direction, d
   const Impl& w = *impl_;
   const b2Vec2 a = w.to_local(origin), b = w.to_local(origin + max_range * direction);
   if (!((b - a).LengthSquared() > 0.0f)) return std::numeric_limits<double>::infinity();  // shorter than float resolution
+  // Box2D's tree is as quick for a handful of fixtures (a room's walls); the index pays from many
+  // (a map's boxes: benchmarks/laser_cast_timer.cpp).
+  if (w.laser_statics.size() < LaserIndex::kWorthFrom) return w.tree_cast(a, b, origin, direction, max_range);
   if (!w.laser_index.built()) {
     std::vector<b2Fixture*> movers;
     for (const Impl::Mover& m : w.movers) movers.push_back(m.laser->GetFixtureList());

@@ -24,26 +24,35 @@ namespace {
 constexpr double kBoxMargin = 0.05;   // [m] around each fixture's float AABB in the grid
 constexpr double kStopMargin = 0.02;  // [m] past the nearest hit before the walk stops
 constexpr double kGrazeTolerance = 1e-5;  // [m per m of coordinate] far above float rounding
-// Does the segment a→b pass a vertex of the polygon fixture f closer than float rounding could
-// matter? There Box2D's float test can hit with a tighter clip and miss with the full one (its
-// exit and entry fractions a rounding apart), which only the tree walk's order decides.
-bool grazes(const b2Fixture* f, const b2Vec2& a, const b2Vec2& b) {
-  if (f->GetType() != b2Shape::e_polygon) return false;  // a circle's test is monotone in the clip
-  const b2PolygonShape* p = static_cast<const b2PolygonShape*>(f->GetShape());
-  const b2Transform& xf = f->GetBody()->GetTransform();
-  const Vector2d a0(a.x, a.y), d(static_cast<double>(b.x) - a.x, static_cast<double>(b.y) - a.y);
-  const double len = d.norm();
-  const double tol = kGrazeTolerance * (1.0 + std::max({std::abs(a0.x()), std::abs(a0.y()), std::abs(a0.x() + d.x()),
-                                                        std::abs(a0.y() + d.y())}));
-  for (int32 i = 0; i < p->m_count; ++i) {
-    const b2Vec2 v = b2Mul(xf, p->m_vertices[i]);
-    const Vector2d r = Vector2d(v.x, v.y) - a0;
-    const double along = r.dot(d) / len;
-    if (along < -tol || along > len + tol) continue;
-    if (std::abs(r.x() * d.y() - r.y() * d.x()) / len <= tol) return true;
+// Does the segment a→b pass a vertex of a polygon fixture, up to the fraction `upto`, closer than
+// float rounding could matter? There Box2D's float test can hit with a tighter clip and miss with
+// the full one (its exit and entry fractions a rounding apart), which only the tree walk's order
+// decides.
+struct Graze {
+  Vector2d a0, u;
+  double len, upto_m, tol;
+  Graze(const b2Vec2& a, const b2Vec2& b, double upto) : a0(a.x, a.y) {
+    const Vector2d d(static_cast<double>(b.x) - a.x, static_cast<double>(b.y) - a.y);
+    len = d.norm();
+    u = d / len;
+    upto_m = upto * len;
+    tol = kGrazeTolerance * (1.0 + std::max({std::abs(a0.x()), std::abs(a0.y()), std::abs(a0.x() + d.x()),
+                                             std::abs(a0.y() + d.y())}));
   }
-  return false;
-}
+  bool grazes(const b2Fixture* f) const {
+    if (f->GetType() != b2Shape::e_polygon) return false;
+    const b2PolygonShape* p = static_cast<const b2PolygonShape*>(f->GetShape());
+    const b2Transform& xf = f->GetBody()->GetTransform();
+    for (int32 i = 0; i < p->m_count; ++i) {
+      const b2Vec2 v = b2Mul(xf, p->m_vertices[i]);
+      const Vector2d r = Vector2d(v.x, v.y) - a0;
+      const double along = r.dot(u);
+      if (along < -tol || along > upto_m + tol) continue;
+      if (std::abs(r.x() * u.y() - r.y() * u.x()) <= tol) return true;
+    }
+    return false;
+  }
+};
 
 }  // namespace
 
@@ -74,58 +83,57 @@ void LaserIndex::build(const std::vector<b2Fixture*>& statics, const std::vector
 }
 
 bool LaserIndex::cast(const b2Vec2& a, const b2Vec2& b, double range, const HitDistance& distance, double* out) const {
-  constexpr float kNoHit = std::numeric_limits<float>::infinity();
   b2RayCastInput in;
   in.p1 = a;
   in.p2 = b;
   in.maxFraction = 1.0f;
-  float f_min = kNoHit;
-  int n_min = 0;
-  b2Fixture* x = nullptr;
-  double t_x = std::numeric_limits<double>::infinity(), t_min = t_x;
-  bool grazed = false;
+  hits_.clear();
+  misses_.clear();
+  float f_min = std::numeric_limits<float>::infinity();
   const auto test = [&](b2Fixture* f) {
     b2RayCastOutput o;
     if (!f->RayCast(&o, in, 0)) {
-      grazed = grazed || grazes(f, a, b);
+      if (f->GetType() == b2Shape::e_polygon) misses_.push_back(f);  // a circle's test is monotone in the clip
       return;
     }
-    const double t = distance(f, o.fraction);
-    t_min = std::min(t_min, t);
-    if (o.fraction < f_min) {
-      f_min = o.fraction;
-      n_min = 1;
-      x = f;
-      t_x = t;
-    } else if (o.fraction == f_min) {
-      ++n_min;
-    }
+    hits_.push_back({f, o.fraction});
+    f_min = std::min(f_min, o.fraction);
   };
   for (b2Fixture* f : movers_) test(f);
   const double margin = kStopMargin / range;
-  grid_.walk(
-      Vector2d(a.x, a.y), Vector2d(b.x, b.y),
-      [&](double s) { return !(s > std::max(static_cast<double>(f_min), t_min / range) + margin); },
-      [&](std::size_t i) { test(statics_[i]); });
-  if (grazed || (x != nullptr && grazes(x, a, b))) {  // a vertex at rounding distance from the beam
-    ++deferred_;
-    return false;
-  }
-  if (n_min == 0) {
+  grid_.walk(Vector2d(a.x, a.y), Vector2d(b.x, b.y), [&](double s) { return !(s > static_cast<double>(f_min) + margin); },
+             [&](std::size_t i) { test(statics_[i]); });
+  if (hits_.empty()) {  // the first report meets the full clip: Box2D reports nothing either
     ++answered_;
     *out = std::numeric_limits<double>::infinity();
     return true;
   }
-  if (n_min == 1 && t_x <= t_min) {
-    b2RayCastInput tight = in;
-    tight.maxFraction = std::nextafter(f_min, 2.0f);  // the tightest clip X can meet before its report
-    b2RayCastOutput o;
-    if (x->RayCast(&o, tight, 0) && o.fraction == f_min) {
-      ++answered_;
-      *out = t_x;
-      return true;
+  // X: the one hit at the smallest fraction, which must also be the nearest exactly. A hit whose
+  // fraction lies farther than the margin beyond X's distance cannot be nearer exactly.
+  b2Fixture* x = nullptr;
+  for (const Hit& h : hits_)
+    if (h.fraction == f_min) {
+      if (x != nullptr) return defer();
+      x = h.fixture;
     }
-  }
+  const double t_x = distance(x, f_min);
+  for (const Hit& h : hits_)
+    if (h.fixture != x && static_cast<double>(h.fraction) * range <= t_x + kStopMargin && distance(h.fixture, h.fraction) < t_x)
+      return defer();
+  b2RayCastInput tight = in;
+  tight.maxFraction = std::nextafter(f_min, 2.0f);  // the tightest clip X can meet before its report
+  b2RayCastOutput o;
+  if (!(x->RayCast(&o, tight, 0) && o.fraction == f_min)) return defer();
+  const Graze g(a, b, (t_x + kStopMargin) / range);
+  if (g.grazes(x)) return defer();
+  for (const b2Fixture* f : misses_)
+    if (g.grazes(f)) return defer();
+  ++answered_;
+  *out = t_x;
+  return true;
+}
+
+bool LaserIndex::defer() const {
   ++deferred_;
   return false;
 }

@@ -21,6 +21,9 @@ namespace hyperspring::detail {
 
 class LaserIndex {
  public:
+  /// Static fixtures from which the index is worth its walk over Box2D's tree.
+  static constexpr std::size_t kWorthFrom = 64;
+
   /// Distance [m] of a fixture that Box2D's float test hit at `fraction` (what b2World::RayCast's
   /// callback computes: the exact double hit, or Box2D's float answer for a grazing beam).
   using HitDistance = std::function<double(b2Fixture*, float fraction)>;
@@ -41,7 +44,14 @@ class LaserIndex {
   std::size_t deferred() const { return deferred_; }
 
  private:
+  bool defer() const;
+  struct Hit {
+    b2Fixture* fixture;
+    float fraction;
+  };
   SegmentGrid grid_;
+  mutable std::vector<Hit> hits_;             // the cast's hits with the full clip
+  mutable std::vector<b2Fixture*> misses_;    // and the polygons it tested and missed
   std::vector<b2Fixture*> statics_, movers_;
   bool built_ = false;
   mutable std::size_t answered_ = 0, deferred_ = 0;
