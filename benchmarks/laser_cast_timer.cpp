@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "laser_cast_timer: ROUNDS must be >= 1, got %s\n", argv[1]);
     return 2;
   }
-  std::printf("| scene | fixtures | beams | tree walk [ns/beam] | index [ns/beam] | speed-up | left to the tree | differences |\n");
+  std::printf("| scene | obstacles | beams | tree walk [ns/beam] | index [ns/beam] | speed-up | left to the tree | differences |\n");
   std::printf("|---|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const char* name : {"paper", "doorway", "depot", "corridor_turn", "slalom"}) {
     const io::Scenario sc = io::load_scenario(dir + "/" + name + ".yaml");
@@ -80,10 +80,12 @@ int main(int argc, char** argv) {
     long differ = 0;
     for (std::size_t i = 0; i < fast.size(); ++i) differ += !(fast[i] == tree[i] || (std::isinf(fast[i]) && std::isinf(tree[i])));
     const std::array<std::size_t, 2> c = world.ray_cast_counts();
-    std::printf("| %s | %zu | %zu | %.0f | %.0f | %.2f | %.2f %% | %ld |\n", name,
+    char left[64] = "all (few fixtures)";
+    if (c[0] + c[1] > 0)
+      std::snprintf(left, sizeof left, "%.2f %%", 100.0 * static_cast<double>(c[1]) / static_cast<double>(c[0] + c[1]));
+    std::printf("| %s | %zu | %zu | %.0f | %.0f | %.2f | %s | %ld |\n", name,
                 cfg.obstacles.polygons.size() + cfg.obstacles.circles.size(), b.origin.size(), median(t_tree),
-                median(t_fast), median(t_tree) / median(t_fast), 100.0 * static_cast<double>(c[1]) / static_cast<double>(c[0] + c[1]),
-                differ);
+                median(t_fast), median(t_tree) / median(t_fast), left, differ);
   }
   return 0;
 }
