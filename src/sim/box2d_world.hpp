@@ -90,7 +90,8 @@ class Box2dWorld final : public RobotWorld {
   /// within max_range [m], or +inf. Box2D finds the fixture; the hit is then
   /// recomputed in double on the exact shape. Robots and the object are never hit.
   /// The static obstacles are indexed once (laser_index.hpp); the answer is always the one
-  /// Box2D's own tree walk gives (ray_cast_tree), bit for bit.
+  /// Box2D's own tree walk gives (ray_cast_tree), bit for bit. The index keeps scratch state:
+  /// one thread at a time per world (as the Simulator's use guard ensures).
   double ray_cast(const Vector2d& origin, const Vector2d& direction, double max_range) const;
   /// The same cast through Box2D's tree walk only (the reference that ray_cast equals).
   double ray_cast_tree(const Vector2d& origin, const Vector2d& direction, double max_range) const;
