@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
   std::printf("|---|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const char* name : {"paper", "doorway", "depot", "corridor_turn", "slalom"}) {
     const io::Scenario sc = io::load_scenario(dir + "/" + name + ".yaml");
-    const Scene s = sc.build_scene(io::Method::adaptive, false, sc.waypoints(), true);
+    const Scene s = sc.build_scene("adaptive", false, sc.waypoints(), true);
     detail::WorldConfig cfg;
     cfg.obstacles = s.true_obstacles();
     cfg.object_pose = s.start;
