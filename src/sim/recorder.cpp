@@ -142,6 +142,7 @@ void Recorder::add_event(const SimulationEvent& event) {
     case EventKind::mover_walk_in: ++summary_.mover_walk_ins; break;
     case EventKind::protective_stop: ++summary_.protective_stops; break;
     case EventKind::separation_resumed: break;
+    case EventKind::guard_stop: break;
   }
 }
 
@@ -217,7 +218,7 @@ void classify_outcome(SimulationResult& r, bool finished, const std::string& rep
     if (e.kind != EventKind::global_replan && e.kind != EventKind::uncertified_slowdown &&
         e.kind != EventKind::uncertified_stop && e.kind != EventKind::emergency_stop && e.kind != EventKind::mover_hit &&
         e.kind != EventKind::mover_walk_in && e.kind != EventKind::protective_stop &&
-        e.kind != EventKind::separation_resumed)
+        e.kind != EventKind::separation_resumed && e.kind != EventKind::guard_stop)
       last = e.kind;
   r.outcome = last == EventKind::blocked ? "blocked" : "failed";
   const std::string unc = " (" + std::to_string(r.uncertified_replans) + " uncertified replans)";

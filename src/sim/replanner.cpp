@@ -80,6 +80,7 @@ Replanner::Replanner(const Scene& scene, const PreplannedPath& preplanned)
   scan_points_.resize(2 * scene.laser.beams, 2);
   if (every_replan_ || (scene.replanning.enabled && scene.optimizer.model == ObstacleModel::adaptive))
     sensed_.emplace(scene);
+  guarded_ = every_replan_ || scene.optimizer.model == ObstacleModel::adaptive;
   rebase(preplanned);
 }
 
@@ -228,7 +229,8 @@ OptimizerResult Replanner::correct(const PathTracker& tracker, const std::array<
 }
 
 double Replanner::replan(double time, const std::array<Pose2, 2>& pose_true, const std::array<Pose2, 2>& pose_believed,
-                       const Box2dWorld& world, LaserSensor& laser, PathTracker& tracker, Recorder& recorder) {
+                         const Box2dWorld& world, LaserSensor& laser, PathTracker& tracker, Recorder& recorder,
+                         PathTracker* live) {
   const auto wall0 = std::chrono::steady_clock::now();
   const bool stopped = tracker.at_hold();  // standing before an unclear pose since an earlier replan
   cost_ = controller_.latency_base;
@@ -237,6 +239,9 @@ double Replanner::replan(double time, const std::array<Pose2, 2>& pose_true, con
                                         laser.scan(world, 1, time, pose_true[1], pose_believed[1])}};
   if (sensed_)
     for (const LaserScan& scan : scans) sensed_->add(scan);
+  guard_scans_ = scans;
+  guard_time_ = correction_time_ = time;
+  if (live) guard(time, &pose_believed, pose_believed[0].head<2>(), *live, recorder);
   ReplanRecord rec;
   rec.time = time;
   if (every_replan_) {
@@ -325,12 +330,99 @@ void Replanner::replan_se2(double time, const std::array<Pose2, 2>& pose_believe
     clear = field.sweep(tracker.poses().row(i).transpose(), tracker.poses().row(i + 1).transpose(), 0.5 * tol, tol,
                         nullptr, nullptr);
   if (!clear && plan_global(time, pose_believed, tracker, recorder)) rec->global_plan = true;
+  if (clear && tracker.holding()) {  // the collision guard stopped the robots, the way is clear again: go on
+    const PathTracker held = tracker;
+    RowMatrixX2d Q(held.poses().rows(), 2);
+    for (Eigen::Index i = 0; i < Q.rows(); ++i) Q.row(i) = support_position(held.poses().row(i).transpose(), s2_).transpose();
+    tracker.set_path(held.poses(), held.P(), Q, held.pre_index());
+    tracker.resume_at(locate(held, pose_believed[0].head<2>()));
+  }
   const PoseMatrix& poses = tracker.poses();
   rec->P = tracker.P();
   rec->Q.resize(poses.rows(), 2);
   for (Eigen::Index i = 0; i < poses.rows(); ++i) rec->Q.row(i) = support_position(poses.row(i).transpose(), s2_).transpose();
   rec->theta = poses.col(2);
   rec->obstacle_points = static_cast<int>(sensed_->cells());
+}
+
+void Replanner::scan_and_guard(double time, const std::array<Pose2, 2>& pose_true,
+                               const std::array<Pose2, 2>& pose_believed, const Box2dWorld& world, LaserSensor& laser,
+                               PathTracker& live, Recorder& recorder) {
+  if (!guarded_) return;
+  guard_scans_ = {laser.scan(world, 0, time, pose_true[0], pose_believed[0]),
+                  laser.scan(world, 1, time, pose_true[1], pose_believed[1])};
+  guard_time_ = time;
+  if (sensed_)
+    for (const LaserScan& scan : guard_scans_) sensed_->add(scan);
+  guard(time, &pose_believed, pose_believed[0].head<2>(), live, recorder);
+}
+
+void Replanner::reguard(double time, const Vector2d& robot1, PathTracker& live, Recorder& recorder) {
+  if (guarded_ && guard_time_ > correction_time_) guard(time, nullptr, robot1, live, recorder);
+}
+
+double Replanner::guard_unclear(const PathTracker& live, double s, const std::array<Pose2, 2>* believed) {
+  // The poses ahead: the believed object pose (if given), the path's pose at s, its points after s.
+  const PoseMatrix& path = live.poses();
+  const Eigen::Index m = path.rows(), j1 = std::min<Eigen::Index>(m - 1, static_cast<Eigen::Index>(std::floor(s)) + 1);
+  const Eigen::Index lead = believed ? 2 : 1, n = lead + (m - j1);
+  PoseMatrix poses(n, 3);
+  VectorXd param(n);
+  if (believed) {
+    const Vector2d p1 = (*believed)[0].head<2>(), p2 = (*believed)[1].head<2>();
+    const Pose2 here = live.reference_pose(s);
+    Pose2 b = object_pose_from_support(p1, formation_heading(p1, p2), s1_);
+    b.z() = here.z() + wrap_angle(b.z() - here.z());
+    poses.row(0) = b.transpose();
+    param[0] = s;
+  }
+  poses.row(lead - 1) = live.reference_pose(s).transpose();
+  param[lead - 1] = s;
+  for (Eigen::Index i = lead; i < n; ++i) {
+    poses.row(i) = path.row(j1 + i - lead);
+    param[i] = static_cast<double>(j1 + i - lead);
+  }
+  double u = std::numeric_limits<double>::infinity();  // in rows of `poses`
+  if (every_replan_) {
+    const double tol = std::max(scene_->replanning.margin, 0.005);
+    const Se2Clearance field(sensed_->obstacles(), se2_system_for(*scene_), scene_->workspace.lower,
+                             scene_->workspace.upper);
+    for (Eigen::Index i = 0; i + 1 < n && !std::isfinite(u); ++i) {
+      double last = 0.0;
+      if (!field.sweep(poses.row(i).transpose(), poses.row(i + 1).transpose(), 0.5 * tol, tol, &last, nullptr))
+        u = static_cast<double>(i) + last;
+    }
+  } else {
+    RemainingPath near{RowMatrixX2d(n, 2), poses.col(2), VectorXd(), VectorXd(), VectorXd()};
+    for (Eigen::Index i = 0; i < n; ++i)
+      near.P.row(i) = support_position(poses.row(i).transpose(), s1_).transpose();
+    count_ = 0;
+    cells_.clear();
+    for (const LaserScan& scan : guard_scans_) gather(scan, near);
+    Obstacles sensed;
+    sensed.points = scan_points_.topRows(count_);
+    CertificateSettings cs;
+    cs.corner_tolerance = adaptive_.check_tolerance;
+    u = first_unclear_parameter(poses, L_, H_, s1_, s2_, adaptive_.robot_radius, sensed, cs,
+                                controller_.point_spacing > 0.0 ? controller_.point_spacing : 0.02);
+  }
+  if (!std::isfinite(u)) return u;
+  const Eigen::Index k = std::min<Eigen::Index>(n - 2, static_cast<Eigen::Index>(std::floor(u)));
+  return param[k] + (u - static_cast<double>(k)) * (param[k + 1] - param[k]);
+}
+
+bool Replanner::guard(double time, const std::array<Pose2, 2>* believed, const Vector2d& robot1, PathTracker& live,
+                      Recorder& recorder) {
+  if (!guarded_ || live.poses().rows() < 2) return false;
+  const double s = locate(live, robot1);
+  const double unclear = guard_unclear(live, s, believed);
+  if (!std::isfinite(unclear)) return false;
+  live.hold_before(unclear, adaptive_.uncertified_stop_distance, adaptive_.uncertified_speed_fraction);
+  // Never ahead of the robot: a carrot past the stop comes back to where robot 1 is.
+  if (live.sigma() > live.hold_limit()) live.resume_at(std::max(s, live.hold_limit()));
+  const Pose2 here = live.reference_pose(s);
+  recorder.add_event(SimulationEvent{time, EventKind::guard_stop, here.head<2>(), -1, unclear});
+  return true;
 }
 
 void Replanner::end_run(ReplanVerdict verdict, const std::string& reason) {
@@ -367,9 +459,14 @@ void CorrectionLatency::start(Replanner& replanner, double time, const std::arra
     replanner.replan(time, pose_true, pose_believed, world, laser, tracker, recorder);
     return;
   }
+  if (pending_) {  // a correction is under way: the robots' path is only guarded
+    replanner.scan_and_guard(time, pose_true, pose_believed, world, laser, tracker, recorder);
+    return;
+  }
+  replanner_ = &replanner;
   pending_.emplace(tracker);
   from_ = pose_believed[0].head<2>();
-  due_ = time + replanner.replan(time, pose_true, pose_believed, world, laser, *pending_, recorder);
+  due_ = time + replanner.replan(time, pose_true, pose_believed, world, laser, *pending_, recorder, &tracker);
 }
 
 void CorrectionLatency::apply_if_due(double time, const Vector2d& robot1_believed, PathTracker& tracker,
@@ -382,6 +479,7 @@ void CorrectionLatency::apply_if_due(double time, const Vector2d& robot1_believe
     const double s = Replanner::anchor(*pending_, robot1_believed, reach);
     tracker = *pending_;
     tracker.resume_at(s);
+    replanner_->reguard(time, robot1_believed, tracker, recorder);  // scans newer than the correction's
   }
   recorder.summary().replans_log.back().applied_time = time;
   pending_.reset();

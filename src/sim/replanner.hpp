@@ -63,8 +63,24 @@ class Replanner {
   /// One replan at `time` (robots' true and believed poses as now): scans with both
   /// lasers, corrects the remaining path, hands it to the tracker, records it. Returns the
   /// simulated time the correction is charged (controller.latency; 0 with none) [s].
+  /// `live` (with latency): the tracker the robots follow while the correction is under way; the
+  /// collision guard checks it against the new scans at once (guard()).
   double replan(double time, const std::array<Pose2, 2>& pose_true, const std::array<Pose2, 2>& pose_believed,
-              const Box2dWorld& world, LaserSensor& laser, PathTracker& tracker, Recorder& recorder);
+              const Box2dWorld& world, LaserSensor& laser, PathTracker& tracker, Recorder& recorder,
+              PathTracker* live = nullptr);
+  /// While a correction is under way: scans with both lasers (adding them to the sensed map) and
+  /// guards `live` with them; no correction.
+  void scan_and_guard(double time, const std::array<Pose2, 2>& pose_true, const std::array<Pose2, 2>& pose_believed,
+                      const Box2dWorld& world, LaserSensor& laser, PathTracker& live, Recorder& recorder);
+  /// The collision guard (docs/simulator.md, "Collision guard"; `adaptive` and `se2_replan` only):
+  /// checks the path `live` from robot 1's believed pose on against `scans` (adaptive: the returns,
+  /// formation certificate > 0; se2_replan: the sensed map, the SE(2) planner's motion check) and,
+  /// where it first is not clear, stops the carrot short of it at once (never ahead of the robot).
+  /// `believed` (may be null): the believed poses, whose object pose is checked first. True if it stopped.
+  bool guard(double time, const std::array<Pose2, 2>* believed, const Vector2d& robot1, PathTracker& live,
+             Recorder& recorder);
+  /// After a late correction took over: guards its path with the newest scans if they came after its start.
+  void reguard(double time, const Vector2d& robot1, PathTracker& live, Recorder& recorder);
 
   /// Robot 1's believed position projected onto the tracked path near the carrot, as a path parameter.
   static double locate(const PathTracker& tracker, const Vector2d& p);
@@ -94,6 +110,8 @@ class Replanner {
   OptimizerResult correct(const PathTracker& tracker, const std::array<Pose2, 2>& pose_believed,
                           const std::array<LaserScan, 2>& scans, RemainingPath* path);
   void end_run(ReplanVerdict verdict, const std::string& reason);
+  /// The guard's first unclear parameter of `live` from robot parameter s on (+inf: clear).
+  double guard_unclear(const PathTracker& live, double s, const std::array<Pose2, 2>* believed);
   /// Adds one optimiser call's modelled cost (controller.latency_*) to cost_.
   void charge(const OptimizerResult& out, Eigen::Index poses, Eigen::Index points);
   void rebase(const PreplannedPath& path);  ///< the path the rest lengths and cold starts come from
@@ -118,17 +136,23 @@ class Replanner {
   std::unordered_set<std::int64_t> cells_;
   double cost_ = 0.0;  // the modelled cost of the replan under way [s]
   ReplanRecord counts_;  // its work, attempts and planner iterations (the cost model's counts)
+  bool guarded_ = false;  // adaptive and se2_replan: the collision guard runs
+  std::array<LaserScan, 2> guard_scans_;  // the newest scans
+  double guard_time_ = -1.0;      // when they were taken [s] (< 0: none yet)
+  double correction_time_ = 0.0;  // the start of the last correction [s]
 };
 
 /// The correction under way when it costs simulated time (controller.latency; docs/simulator.md,
 /// "Correction latency"): it works on the scans and believed poses of its start on a copy of the
 /// tracker while the robots keep tracking the previous path; the copy takes over at the first
-/// control step at or after start + cost, its carrot re-anchored where robot 1 then is.
+/// control step at or after start + cost, its carrot re-anchored where robot 1 then is. Replans
+/// due while it is under way only scan and guard the path being followed (Replanner::guard).
 class CorrectionLatency {
  public:
   explicit CorrectionLatency(const ControllerSettings& controller) : controller_(controller) {}
   bool busy() const { return pending_.has_value(); }
   /// Starts a replan at `time` (Replanner::replan); with latency none its path applies at once.
+  /// While one is under way: Replanner::scan_and_guard on `tracker` instead.
   void start(Replanner& replanner, double time, const std::array<Pose2, 2>& pose_true,
              const std::array<Pose2, 2>& pose_believed, const Box2dWorld& world, LaserSensor& laser,
              PathTracker& tracker, Recorder& recorder);
@@ -137,6 +161,7 @@ class CorrectionLatency {
 
  private:
   ControllerSettings controller_;
+  Replanner* replanner_ = nullptr;  // the replanner of the correction under way
   std::optional<PathTracker> pending_;
   double due_ = 0.0;                     // start + cost [s]
   Vector2d from_ = Vector2d::Zero();     // robot 1's believed position at the start [m]

@@ -12,7 +12,7 @@ template <>
 struct EnumNames<EventKind> {
   static constexpr const char* name = "EventKind";
   static constexpr const char* doc = "What happened at a SimulationEvent.";
-  static constexpr std::array<EnumEntry<EventKind>, 17> entries{{
+  static constexpr std::array<EnumEntry<EventKind>, 18> entries{{
       {EventKind::object_collision, "object_collision", "object clearance fell to <= 0"},
       {EventKind::robot_collision, "robot_collision", "a robot's clearance fell to <= 0"},
       {EventKind::dropped, "dropped", "formation error or joint force past its threshold"},
@@ -33,6 +33,8 @@ struct EnumNames<EventKind> {
       {EventKind::mover_walk_in, "mover_walk_in", "a mover walked into the formation, which stood or moved away"},
       {EventKind::protective_stop, "protective_stop", "a mover inside the protective field stopped the robots"},
       {EventKind::separation_resumed, "separation_resumed", "the protective field was clear long enough: on again"},
+      {EventKind::guard_stop, "guard_stop",
+       "the newest scans put the followed path in contact during a correction: the robots stop short of it"},
   }};
 };
 

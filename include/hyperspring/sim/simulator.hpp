@@ -70,6 +70,10 @@ enum class EventKind {
   protective_stop,
   /// The protective field has been clear for separation.resume_after: the robots go on (value: the distance [m]).
   separation_resumed,
+  /// `adaptive` and `se2_replan` with correction latency: the newest scans put the path the robots
+  /// follow in contact while a correction is under way; the carrot stops short of the first unclear
+  /// pose at once (value: the path parameter of that pose; docs/simulator.md, "Collision guard").
+  guard_stop,
 };
 
 struct SimulationEvent {
