@@ -2672,6 +2672,8 @@ class EventKind:
       protective_stop : a mover inside the protective field stopped the robots
     
       separation_resumed : the protective field was clear long enough: on again
+    
+      guard_stop : the newest scans put the followed path in contact during a correction: the robots stop short of it
     """
     __members__: typing.ClassVar[dict[str, EventKind]]
     aborted: typing.ClassVar[EventKind]
@@ -2681,6 +2683,7 @@ class EventKind:
     gave_up: typing.ClassVar[EventKind]
     global_replan: typing.ClassVar[EventKind]
     goal_reached: typing.ClassVar[EventKind]
+    guard_stop: typing.ClassVar[EventKind]
     mover_hit: typing.ClassVar[EventKind]
     mover_walk_in: typing.ClassVar[EventKind]
     object_collision: typing.ClassVar[EventKind]
