@@ -1,6 +1,7 @@
 """``report``: success tables (Wilson 95 %), per-parameter breakdowns, plots and a gallery of the worst failures."""
 from __future__ import annotations
 
+import re
 from pathlib import Path
 from typing import List
 
@@ -38,6 +39,38 @@ def success_table(df) -> List[str]:
         lines.append(f"| {m} | {format_rate(rate(g['success']))} | {format_rate(rate(_feasible(g)['success']))} | "
                      f"{o['reached']} / {o['blocked']} / {o['failed']}{err} | {_collisions(o)} | {fails} | {g['min_clearance'].median():+.3f} |")
     return lines
+
+
+_NUMBER = re.compile(r"(?<!E\()(?<![A-Za-z])[-+]?\d+(?:\.\d+)?(?:e[-+]?\d+)?")  # not the 2 of SE(2)
+
+
+def outcome_reasons(df) -> List[str]:
+    """Why each run that did not reach was blocked or failed, per method: the runs' ``outcome_reason``
+    with their numbers replaced by #, most frequent first (a run without a reason: "(no reason given)")."""
+    lines = ["| method | outcome | why | runs |", "|---|---|---|---:|"]
+    if "outcome" not in df:
+        return lines + ["| — | — | results written before outcomes were recorded | — |"]
+    for m, g in df.groupby("method", sort=True):
+        bad = g[g["outcome"].fillna("").astype(str) != "reached"]
+        why = bad["outcome_reason"].fillna("").astype(str) if "outcome_reason" in bad else bad["outcome"].map(str).map(_empty)
+        err = bad["error"].fillna("").astype(str) if "error" in bad else why.map(_empty)
+        why = why.where(why != "", err).map(lambda w: _NUMBER.sub("#", w) if w else "(no reason given)")
+        out = bad["outcome"].fillna("").astype(str).replace("", "error")
+        for (o, w), n in _count(zip(out, why)):
+            lines.append(f"| {m} | {o} | {w} | {n} |")
+    return lines
+
+
+def _empty(_: str) -> str:
+    return ""
+
+
+def _count(pairs) -> List[tuple]:
+    """((outcome, why), count) most frequent first, then by outcome and why."""
+    counts: dict = {}
+    for p in pairs:
+        counts[p] = counts.get(p, 0) + 1
+    return sorted(counts.items(), key=lambda kv: (-kv[1], kv[0]))
 
 
 def _collisions(o) -> str:
@@ -183,6 +216,7 @@ def report(folder, *, gallery_method: str = "hyperelliptic", gallery_count: int 
           oracle_line(df, run.get("oracle_budget", "")) + " Success with Wilson 95 % intervals over all scenes "
           "and over the feasible ones.", ""]
     md += success_table(df)
+    md += ["", "### why not reached", ""] + outcome_reasons(df)
     cols = param_columns(df)
     for c in cols:
         md += ["", f"### by {c[6:]}", ""] + breakdown(df, c)
