@@ -65,3 +65,28 @@ def test_clutter_aisle_scenes_that_collided_under_latency_no_longer_do(method, i
     assert not res.collided
     assert any(e.kind == _core.EventKind.guard_stop for e in res.events)
     assert res.outcome in ("reached", "blocked", "failed") and (res.outcome == "reached" or res.outcome_reason)
+
+
+def _corridor_turn_16(margin=None):
+    fam = load_family(ROOT / "scenarios" / "families" / "corridor_turn.yaml")
+    gs = fam.scene(16, 101)
+    if margin is not None:
+        gs.raw.setdefault("method", {}).setdefault("adaptive", {})["clearance_margin"] = margin
+    apply_sensing(gs.raw, "realistic")
+    scene = gs.scenario().scene("adaptive")
+    apply_latency_coefficients(scene, "adaptive")
+    return scene
+
+
+def test_realistic_sensing_certifies_adaptive_with_a_margin_that_covers_tracking_error():
+    # corridor_turn, development seed 101, scene 16: every correction certified (> 0.02 m on the scan), yet the
+    # object's far end swung 5 cm off the certified path in the turn and touched a cabinet. With the realistic
+    # setting's 0.04 m margin the same scene is reached without contact; a family file's own margin is kept.
+    assert _corridor_turn_16().optimizer.adaptive.clearance_margin == pytest.approx(0.04)
+    tight = hs.Simulator(_corridor_turn_16(margin=0.02)).run()
+    assert tight.collided and all(not r.uncertified for r in tight.replans_log)
+    res = hs.Simulator(_corridor_turn_16()).run()
+    assert not res.collided and res.outcome == "reached"
+    ideal: dict = {}
+    apply_sensing(ideal, "ideal")
+    assert "method" not in ideal

@@ -8,7 +8,11 @@ Realistic is the world a user meets (docs/evaluation.md, "Realistic sensing"):
   pose (occlusion, range limit, noise: :func:`hyperspring.optimize.optimize_scenario` with
   ``sensing="scans"``) instead of the true boundaries;
 - in the closed loop, each correction charged its modelled cost in simulated time
-  (``controller.latency: modelled`` with the method's calibrated coefficients, below).
+  (``controller.latency: modelled`` with the method's calibrated coefficients, below);
+- ``adaptive`` certifies with a clearance margin of 0.04 m instead of 0.02 m
+  (``method.adaptive.clearance_margin``): the believed pose is off by about 1 cm (σ) and the
+  controller's tracking error at the object's far end reaches 2-5 cm in turns, which a 2 cm margin
+  does not cover (development seed 101: the corridor_turn collisions it removes, docs/evaluation.md).
 
 A family file that sets one of these keys itself (in ``scenario:`` or as a ``drift_xy`` /
 ``drift_theta`` / ``laser_noise`` parameter) keeps its own value. Ideal is what evaluations ran
@@ -28,6 +32,7 @@ REALISTIC_KEYS: Dict[tuple, Any] = {
     ("localization", "drift_theta"): 0.015,
     ("sensor", "laser", "noise_std"): 0.02,
     ("controller", "latency"): "modelled",
+    ("method", "adaptive", "clearance_margin"): 0.04,
 }
 
 #: The correction cost model's coefficients per method [s], fitted by benchmarks/correction_cost.py
