@@ -316,11 +316,19 @@ bool Replanner::plan_global(double time, const std::array<Pose2, 2>& pose_believ
 
 void Replanner::replan_se2(double time, const std::array<Pose2, 2>& pose_believed, PathTracker& tracker,
                            Recorder& recorder, ReplanRecord* rec) {
-  // The remaining way, from the believed pose through the tracked poses ahead of robot 1, with the
-  // planner's motion check (guard_unclear): a path that a late takeover left beside the robots is unclear too.
+  // The remaining way: the tracked poses from the segment robot 1 is on.
   const Eigen::Index m = tracker.poses().rows();
-  const double s_robot = std::min(static_cast<double>(m - 1), locate(tracker, pose_believed[0].head<2>()));
-  const bool clear = m < 2 || !std::isfinite(guard_unclear(tracker, s_robot, &pose_believed));
+  const Eigen::Index j = std::min<Eigen::Index>(
+      m - 1, static_cast<Eigen::Index>(std::floor(locate(tracker, pose_believed[0].head<2>()))));
+  // The planner's motion check on each remaining segment (steps of at least `margin`, clearance
+  // kept ≥ margin/2 at every checked pose, so the motion between them stays clear).
+  const double tol = std::max(scene_->replanning.margin, 0.005);
+  const Se2Clearance field(sensed_->obstacles(), se2_system_for(*scene_), scene_->workspace.lower,
+                           scene_->workspace.upper);
+  bool clear = true;
+  for (Eigen::Index i = j; i + 1 < m && clear; ++i)
+    clear = field.sweep(tracker.poses().row(i).transpose(), tracker.poses().row(i + 1).transpose(), 0.5 * tol, tol,
+                        nullptr, nullptr);
   if (!clear && plan_global(time, pose_believed, tracker, recorder)) rec->global_plan = true;
   if (clear && tracker.holding()) {  // the collision guard stopped the robots, the way is clear again: go on
     const PathTracker held = tracker;
@@ -349,8 +357,8 @@ void Replanner::scan_and_guard(double time, const std::array<Pose2, 2>& pose_tru
   guard(time, &pose_believed, pose_believed[0].head<2>(), live, recorder);
 }
 
-void Replanner::reguard(double time, const std::array<Pose2, 2>& believed, PathTracker& live, Recorder& recorder) {
-  if (guarded_ && guard_time_ >= 0.0) guard(time, &believed, believed[0].head<2>(), live, recorder);
+void Replanner::reguard(double time, const Vector2d& robot1, PathTracker& live, Recorder& recorder) {
+  if (guarded_ && guard_time_ > correction_time_) guard(time, nullptr, robot1, live, recorder);
 }
 
 double Replanner::guard_unclear(const PathTracker& live, double s, const std::array<Pose2, 2>* believed) {
@@ -461,9 +469,8 @@ void CorrectionLatency::start(Replanner& replanner, double time, const std::arra
   due_ = time + replanner.replan(time, pose_true, pose_believed, world, laser, *pending_, recorder, &tracker);
 }
 
-void CorrectionLatency::apply_if_due(double time, const std::array<Pose2, 2>& believed, PathTracker& tracker,
+void CorrectionLatency::apply_if_due(double time, const Vector2d& robot1_believed, PathTracker& tracker,
                                      Recorder& recorder) {
-  const Vector2d robot1_believed = believed[0].head<2>();
   if (!pending_ || time < due_ - 1e-12) return;
   // A replan that kept the path (se2_replan with the way clear) leaves the tracker as it is now.
   if (pending_->path_version() != tracker.path_version()) {
@@ -472,7 +479,7 @@ void CorrectionLatency::apply_if_due(double time, const std::array<Pose2, 2>& be
     const double s = Replanner::anchor(*pending_, robot1_believed, reach);
     tracker = *pending_;
     tracker.resume_at(s);
-    replanner_->reguard(time, believed, tracker, recorder);  // from where the robots are now
+    replanner_->reguard(time, robot1_believed, tracker, recorder);  // scans newer than the correction's
   }
   recorder.summary().replans_log.back().applied_time = time;
   pending_.reset();

@@ -79,9 +79,8 @@ class Replanner {
   /// `believed` (may be null): the believed poses, whose object pose is checked first. True if it stopped.
   bool guard(double time, const std::array<Pose2, 2>* believed, const Vector2d& robot1, PathTracker& live,
              Recorder& recorder);
-  /// After a late correction took over: guards its path, from where the robots now are (`believed`),
-  /// with the newest scans (the path starts where robot 1 was when the correction started).
-  void reguard(double time, const std::array<Pose2, 2>& believed, PathTracker& live, Recorder& recorder);
+  /// After a late correction took over: guards its path with the newest scans if they came after its start.
+  void reguard(double time, const Vector2d& robot1, PathTracker& live, Recorder& recorder);
 
   /// Robot 1's believed position projected onto the tracked path near the carrot, as a path parameter.
   static double locate(const PathTracker& tracker, const Vector2d& p);
@@ -158,7 +157,7 @@ class CorrectionLatency {
              const std::array<Pose2, 2>& pose_believed, const Box2dWorld& world, LaserSensor& laser,
              PathTracker& tracker, Recorder& recorder);
   /// At control step `time`: a due correction's path takes over `tracker` (its record's applied_time set).
-  void apply_if_due(double time, const std::array<Pose2, 2>& believed, PathTracker& tracker, Recorder& recorder);
+  void apply_if_due(double time, const Vector2d& robot1_believed, PathTracker& tracker, Recorder& recorder);
 
  private:
   ControllerSettings controller_;

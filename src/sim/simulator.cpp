@@ -398,7 +398,7 @@ bool Simulator::step() {
   // scan and guard the path being followed; with latency its path takes over once its cost has elapsed).
   if (!s.external && s.replanner->enabled() && s.steps % s.tm.replan_every == 0)
     s.latency.start(*s.replanner, s.time, s.robots_true(), s.robots_believed(), *s.world, s.laser, s.tracker, s.recorder);
-  s.latency.apply_if_due(s.time, s.robots_believed(), s.tracker, s.recorder);
+  s.latency.apply_if_due(s.time, s.believed[0].head<2>(), s.tracker, s.recorder);
   // Global replanning found no way on, or gave up: the run ends here (outcome_reason says why).
   if (!s.latency.busy() && s.replanner->verdict() != detail::ReplanVerdict::none) {
     s.finish(s.replanner->verdict() == detail::ReplanVerdict::blocked ? EventKind::blocked : EventKind::gave_up,
