@@ -1031,8 +1031,9 @@ class IterationOrder:
 class OptimizerSettings:
     """
     Settings of SpringPathOptimizer. Defaults are the paper's where it gives them (k = 3, 30
-    iterations); the model chooses the method: hyperelliptic (default), compression_spring
-    (baseline), none or adaptive.
+    iterations); the model chooses the method, by registered name: hyperelliptic (default),
+    compression_spring (baseline), none, adaptive or a plug-in's (obstacle_model_names()); a
+    built-in may also be given as its ObstacleModel value.
     """
     def __init__(self, **kwargs) -> None:
         ...
@@ -1103,20 +1104,12 @@ class OptimizerSettings:
     def max_step(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def model(self) -> ObstacleModel:
+    def model(self) -> str:
         """
-        the obstacle model (the method)
+        the obstacle model, by registered name (plug-ins included): 'hyperelliptic', 'compression_spring', 'none', 'adaptive'
         """
     @model.setter
-    def model(self, arg0: ObstacleModel) -> None:
-        ...
-    @property
-    def model_name(self) -> str:
-        """
-        a registered obstacle model by name, plug-ins included; overrides the method's model when set: 'hyperelliptic', 'compression_spring', 'none', 'adaptive'
-        """
-    @model_name.setter
-    def model_name(self, arg0: str) -> None:
+    def model(self, arg0: str) -> None:
         ...
     @property
     def model_parameters(self) -> dict[str, float]:
@@ -2307,7 +2300,8 @@ class Scene:
     potential : PotentialParams
         n, B, d_max, d_min, normalization (the object gives L, H, s1, s2).
     optimizer : OptimizerSettings
-        optimizer.model: hyperelliptic, compression_spring or none (track the preplanned path).
+        optimizer.model: a registered obstacle model's name: hyperelliptic, compression_spring,
+        none (track the preplanned path), adaptive or a plug-in's.
     laser, localization, controller, simulation : settings
     seed : int
         Seeds every random draw.
@@ -2389,12 +2383,12 @@ class Scene:
     def localization(self, arg0: LocalizationSettings) -> None:
         ...
     @property
-    def method(self) -> ObstacleModel:
+    def method(self) -> str:
         """
         alias of optimizer.model
         """
     @method.setter
-    def method(self, arg1: ObstacleModel) -> None:
+    def method(self, arg1: str) -> None:
         ...
     @property
     def movers(self) -> list[MoverSpec]:
@@ -3543,7 +3537,9 @@ class ScenarioFile:
         ...
     @property
     def method(self) -> str:
-        ...
+        """
+        method.default
+        """
     @property
     def name(self) -> str:
         ...
