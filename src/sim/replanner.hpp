@@ -20,6 +20,7 @@
 #include "sim/box2d_world.hpp"
 #include "sim/global_replan.hpp"
 #include "sim/laser_sensor.hpp"
+#include "sim/mover_tracking.hpp"
 #include "sim/path_tracker.hpp"
 #include "sim/recorder.hpp"
 
@@ -82,6 +83,13 @@ class Replanner {
   /// After a late correction took over: guards its path with the newest scans if they came after its start.
   void reguard(double time, const Vector2d& robot1, PathTracker& live, Recorder& recorder);
 
+  /// Between replans: the mover tracker's step (mover_tracking.hpp); true when a new or approaching
+  /// mover asks for a replan now. False without movers or tracking.
+  bool track(double time, const std::array<Pose2, 2>& pose_true, const std::array<Pose2, 2>& pose_believed,
+             const Box2dWorld& world, LaserSensor& laser) {
+    return movers_ && movers_->step(time, pose_true, pose_believed, world, laser);
+  }
+
   /// Robot 1's believed position projected onto the tracked path near the carrot, as a path parameter.
   static double locate(const PathTracker& tracker, const Vector2d& p);
   /// Where a corrected path that applies late takes over: the path parameter nearest to `p` among
@@ -130,6 +138,7 @@ class Replanner {
   PreplannedPath pre_;
   VectorXd arc_P_, arc_Q_;  // cumulative segment lengths of the preplanned P and Q [m]
   std::optional<SpringPathOptimizer> optimizer_;
+  std::optional<MoverTracking> movers_;  // with movers and mover_tracking.enabled only
   double cull_radius_ = 0.0;  // scan points farther than this from every remaining pose are dropped [m]
   RowMatrixX2d scan_points_;  // scratch, 2 scans' worth (no allocation per beam)
   Eigen::Index count_ = 0;
