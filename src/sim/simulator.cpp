@@ -394,10 +394,8 @@ bool Simulator::step() {
   // 0. Localisation: map correction when due (the model decides its rate).
   if (s.localizer->correct(s.steps, *s.world, s.robots_true(), &s.st.localization_rejected)) s.refresh_believed();
 
-  // 1. Scan and correct at the replan rate or when a mover track asks (while a correction is under way,
-  // replan ticks only scan and guard the path being followed; with latency its path takes over once its cost has elapsed).
-  if (!s.external && s.replanner->enabled() &&
-      (s.steps % s.tm.replan_every == 0 ||
+  // 1. Scan and correct at the replan rate or when a mover track asks (during a correction, ticks only scan and guard).
+  if (!s.external && s.replanner->enabled() && (s.steps % s.tm.replan_every == 0 ||
        (!s.latency.busy() && s.replanner->track(s.time, s.robots_true(), s.robots_believed(), *s.world, s.laser))))
     s.latency.start(*s.replanner, s.time, s.robots_true(), s.robots_believed(), *s.world, s.laser, s.tracker, s.recorder);
   s.latency.apply_if_due(s.time, s.believed[0].head<2>(), s.tracker, s.recorder);
