@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AdaptiveAttempt', 'AdaptiveCandidate', 'AdaptiveSettings', 'BoxObstacle', 'CertificateResult', 'CertificateSettings', 'Circle', 'ControllerSettings', 'ConvexPolygon', 'DifferentialDriveSpec', 'EventKind', 'FaultKind', 'FaultSpec', 'FeasibilityResult', 'FormationCertificateResult', 'FormationControl', 'GlobalReplanSettings', 'HeadingRule', 'HyperellipticPotential', 'IterationOrder', 'LaserScan', 'LaserSettings', 'LatencyModel', 'LocalizationSettings', 'MAX_MAP_PIXELS', 'MapFileNotFoundError', 'MoverKind', 'MoverSpec', 'NetRepulsion', 'NoPathError', 'Normalization', 'ObjectSpec', 'ObstacleModel', 'ObstacleSet', 'Obstacles', 'OccupancyGrid', 'OdometryDrift', 'OptimizerResult', 'OptimizerSettings', 'PlannerResult', 'PlannerSettings', 'PotentialParams', 'PreplannedPath', 'ProfileFile', 'ReplanRecord', 'RobotSpec', 'SafetyMode', 'SafetyRecord', 'SafetySettings', 'ScenarioError', 'ScenarioFile', 'Scene', 'Se2PlanResult', 'Se2PlannerSettings', 'Se2System', 'SeparationSettings', 'SimulationEvent', 'SimulationResult', 'SimulationSettings', 'SimulationState', 'Simulator', 'SpringPathOptimizer', 'Workspace', 'add_walls', 'arc_length', 'boundary_points', 'certify_formation', 'certify_path', 'declared_classes', 'feasibility_settings', 'feasibility_witness', 'fields', 'grid_from_ros_data', 'inflate', 'load_profile_file', 'load_ros_map', 'load_scenario_file', 'make_box', 'map_image_path', 'map_image_to_grid', 'map_metadata', 'map_pixel_values', 'merge_occupied_boxes', 'merge_occupied_cells', 'obstacle_model_names', 'occupied_boundary_points', 'optimize_batch', 'parse_profile_text', 'parse_scenario_text', 'path_headings', 'plan_path', 'plan_se2', 'polygon_signed_distance', 'rasterize', 'rasterize_obstacles', 'read_pgm', 'rectangle_circle_clearance', 'rectangle_point_clearance', 'rectangle_polygon_clearance', 'registered', 'resample_polyline', 'run_batch', 'scenario_with_profile', 'se2_path_clearance', 'se2_planner_available', 'se2_settings_for', 'se2_system_clearance', 'se2_system_for', 'segment_free', 'sensed_points_along', 'simulate', 'to_obstacles', 'unwrap_angles']
+__all__: list[str] = ['AdaptiveAttempt', 'AdaptiveCandidate', 'AdaptiveSettings', 'BoxObstacle', 'CertificateResult', 'CertificateSettings', 'Circle', 'ControllerSettings', 'ConvexPolygon', 'DifferentialDriveSpec', 'EventKind', 'FaultKind', 'FaultSpec', 'FeasibilityResult', 'FormationCertificateResult', 'FormationControl', 'GlobalReplanSettings', 'HeadingRule', 'HyperellipticPotential', 'IterationOrder', 'LaserScan', 'LaserSettings', 'LatencyModel', 'LocalizationSettings', 'MAX_MAP_PIXELS', 'MapFileNotFoundError', 'MoverKind', 'MoverSpec', 'MoverTrackingSettings', 'NetRepulsion', 'NoPathError', 'Normalization', 'ObjectSpec', 'ObstacleModel', 'ObstacleSet', 'Obstacles', 'OccupancyGrid', 'OdometryDrift', 'OptimizerResult', 'OptimizerSettings', 'PlannerResult', 'PlannerSettings', 'PotentialParams', 'PreplannedPath', 'ProfileFile', 'ReplanRecord', 'RobotSpec', 'SafetyMode', 'SafetyRecord', 'SafetySettings', 'ScenarioError', 'ScenarioFile', 'Scene', 'Se2PlanResult', 'Se2PlannerSettings', 'Se2System', 'SeparationSettings', 'SimulationEvent', 'SimulationResult', 'SimulationSettings', 'SimulationState', 'Simulator', 'SpringPathOptimizer', 'Workspace', 'add_walls', 'arc_length', 'boundary_points', 'certify_formation', 'certify_path', 'declared_classes', 'feasibility_settings', 'feasibility_witness', 'fields', 'grid_from_ros_data', 'inflate', 'load_profile_file', 'load_ros_map', 'load_scenario_file', 'make_box', 'map_image_path', 'map_image_to_grid', 'map_metadata', 'map_pixel_values', 'merge_occupied_boxes', 'merge_occupied_cells', 'obstacle_model_names', 'occupied_boundary_points', 'optimize_batch', 'parse_profile_text', 'parse_scenario_text', 'path_headings', 'plan_path', 'plan_se2', 'polygon_signed_distance', 'rasterize', 'rasterize_obstacles', 'read_pgm', 'rectangle_circle_clearance', 'rectangle_point_clearance', 'rectangle_polygon_clearance', 'registered', 'resample_polyline', 'run_batch', 'scenario_with_profile', 'se2_path_clearance', 'se2_planner_available', 'se2_settings_for', 'se2_system_clearance', 'se2_system_for', 'segment_free', 'sensed_points_along', 'simulate', 'to_obstacles', 'unwrap_angles']
 class Normalization:
     """
     How the summed push of the obstacle points is normalised.
@@ -2391,6 +2391,14 @@ class Scene:
     def method(self, arg1: str) -> None:
         ...
     @property
+    def mover_tracking(self) -> MoverTrackingSettings:
+        """
+        MoverTrackingSettings
+        """
+    @mover_tracking.setter
+    def mover_tracking(self, arg0: MoverTrackingSettings) -> None:
+        ...
+    @property
     def movers(self) -> list[MoverSpec]:
         """
         list of MoverSpec, in the truth only (a copy: assign a new list to change it)
@@ -3163,6 +3171,11 @@ class SimulationResult:
         contacts with movers the robots or the object caused
         """
     @property
+    def mover_tracks(self) -> int:
+        """
+        tracks the mover tracker saw move
+        """
+    @property
     def mover_walk_ins(self) -> int:
         """
         contacts movers caused by walking into the formation
@@ -3346,6 +3359,11 @@ class SimulationResult:
     def timed_out(self) -> bool:
         """
         simulated time ran out
+        """
+    @property
+    def tracker_replans(self) -> int:
+        """
+        replans a new or approaching mover track asked for
         """
     @property
     def uncertified_replans(self) -> int:
@@ -4364,6 +4382,166 @@ class SeparationSettings:
         """
     @warning_distance.setter
     def warning_distance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class MoverTrackingSettings:
+    """
+    Tracking and prediction of the movers from the scans (docs/movers.md).
+    """
+    def __init__(self, **kwargs) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def acceleration_std(self) -> float:
+        """
+        the filter's white-noise acceleration [m/s^2], > 0
+        """
+    @acceleration_std.setter
+    def acceleration_std(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def approach_distance(self) -> float:
+        """
+        ... and that approach nearer than this to the object's centre [m], >= 0
+        """
+    @approach_distance.setter
+    def approach_distance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def approach_time(self) -> float:
+        """
+        replan when a time to closest approach is below [s], >= 0
+        """
+    @approach_time.setter
+    def approach_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def cluster_distance(self) -> float:
+        """
+        returns closer than this are one cluster [m], > 0
+        """
+    @cluster_distance.setter
+    def cluster_distance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def confirm_hits(self) -> int:
+        """
+        a track is born after this many associated scans, >= 1
+        """
+    @confirm_hits.setter
+    def confirm_hits(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def drop_misses(self) -> int:
+        """
+        dropped after this many scans in a row without one, >= 1
+        """
+    @drop_misses.setter
+    def drop_misses(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def enabled(self) -> bool:
+        """
+        track when the scene has movers and the method corrects the path
+        """
+    @enabled.setter
+    def enabled(self, arg0: bool) -> None:
+        ...
+    @property
+    def gate(self) -> float:
+        """
+        association gate: Mahalanobis distance cluster to track, > 0
+        """
+    @gate.setter
+    def gate(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def horizon(self) -> float:
+        """
+        predictions reach this far ahead of the replan [s], >= 0
+        """
+    @horizon.setter
+    def horizon(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def inflation_sigmas(self) -> float:
+        """
+        a predicted disc grows by this many position std, >= 0
+        """
+    @inflation_sigmas.setter
+    def inflation_sigmas(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def initial_speed_std(self) -> float:
+        """
+        a new track's velocity uncertainty [m/s], > 0
+        """
+    @initial_speed_std.setter
+    def initial_speed_std(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def map_tolerance(self) -> float:
+        """
+        a return this close to the prior map is explained [m], > 0
+        """
+    @map_tolerance.setter
+    def map_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_extent(self) -> float:
+        """
+        wider clusters are structure, not movers [m], > 0
+        """
+    @max_extent.setter
+    def max_extent(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_inflation(self) -> float:
+        """
+        ... by at most this much [m], >= 0
+        """
+    @max_inflation.setter
+    def max_inflation(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def measurement_std(self) -> float:
+        """
+        a cluster centre's error [m], > 0
+        """
+    @measurement_std.setter
+    def measurement_std(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_points(self) -> int:
+        """
+        a cluster has at least this many returns, >= 1
+        """
+    @min_points.setter
+    def min_points(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_travel(self) -> float:
+        """
+        a track is a mover once it moved this far [m], > 0
+        """
+    @min_travel.setter
+    def min_travel(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def rate(self) -> float:
+        """
+        tracker scans per second (the replans' scans count too) [Hz], > 0
+        """
+    @rate.setter
+    def rate(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def retrigger_interval(self) -> float:
+        """
+        no triggered replan sooner than this after the last [s], >= 0
+        """
+    @retrigger_interval.setter
+    def retrigger_interval(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 def _view_address(points: numpy.typing.ArrayLike) -> int:
     """
