@@ -15,7 +15,6 @@ hyperspring_planner:
       iterations: 30
       order: sweep_major
       model: hyperelliptic
-      model_name: ''
       levenberg: 0.001
       max_step: 0.05
       max_dtheta: 0.1

@@ -195,8 +195,7 @@ def apply_values(groups: Mapping[str, Any], values: Mapping[str, Any]) -> None:
             if v not in members:
                 raise ValueError(f"{name}: expected one of {', '.join(members)}, got {v!r}")
             v = members[v]
-        choices = _choices(type(obj), field)
-        if choices and v not in choices:  # a registered name (e.g. optimizer.model)
+        elif (choices := _choices(type(obj), field)) and v not in choices:  # a registered name (optimizer.model)
             raise ValueError(f"{name}: expected one of {', '.join(choices)}, got {v!r}")
         setattr(obj, field, type(current)(v) if isinstance(current, float) else v)
 
