@@ -7,9 +7,10 @@ A watchdog then ends the process with exit code 130 after :data:`GRACE` seconds 
 is still running: a Dask cluster closing, a held-out wait, a ``KeyboardInterrupt`` that
 landed in a ``Future.__del__`` or a weakref callback (where Python swallows it) or in an
 import. Before it exits it kills the worker processes this process started, so nothing
-is left running. A second Ctrl-C exits at once. Once the interrupted command has returned,
-the command line ends with the streams flushed and ``os._exit`` (no interpreter finalisation,
-which would tear down what the interrupt left half built), and the worker processes it starts
+is left running. A second Ctrl-C exits at once. Once the command has returned, the command
+line waits for its threads and runs the exit callbacks with the handler still installed, then
+ends with the streams flushed and ``os._exit`` (no interpreter finalisation, in which a late
+Ctrl-C would be lost and which would tear down what an interrupt left half built), and the worker processes it starts
 (:func:`children_start_deaf`) take no part in Ctrl-C.
 
 Nothing a resume trusts is lost by the hard exit: every result, chunk, summary, run file
@@ -18,6 +19,7 @@ study's trials left running are recovered by the next ``tune`` of the same study
 """
 from __future__ import annotations
 
+import atexit
 import contextlib
 import os
 import signal
@@ -106,6 +108,15 @@ def exit_now(code: int = EXIT_INTERRUPTED) -> None:
         except (OSError, ValueError, AttributeError):
             pass
     os._exit(code)
+
+
+def _finish() -> None:
+    """What the interpreter's exit does before its finalisation: wait for the non-daemon threads,
+    then run the exit callbacks (temporary folders, worker pools, logging)."""
+    shutdown = getattr(threading, "_shutdown", None)
+    if shutdown is not None:
+        shutdown()
+    atexit._run_exitfuncs()
 
 
 def _quiet_unraisable(hook: Any) -> Any:
@@ -232,13 +243,22 @@ def guarded(command: _F) -> _F:
                 raise
             code = EXIT_INTERRUPTED
         finally:
-            restore(previous)
-        if interrupted() and _state.get("command_line"):
-            # the command line after Ctrl-C: the streams flushed, then the end -- no interpreter
-            # finalisation, which would tear down what the interrupt left half built (an extension
-            # module whose import it broke, a Dask cluster closing, daemon threads) and once ended
-            # in "Fatal Python error: PyThreadState_Get" (SIGABRT) instead of exit 130
-            exit_now(code)
+            if not _state.get("command_line"):
+                restore(previous)
+        if _state.get("command_line"):
+            # the command line ends here, with the handlers still installed: a Ctrl-C while it waits
+            # for its threads or runs the exit callbacks is still one line and exit 130. Then the
+            # streams are flushed and the process ends without the interpreter's finalisation, in
+            # which a late Ctrl-C was lost (exit 0, or the default action) and which after Ctrl-C
+            # would tear down what the interrupt left half built (an extension module whose import
+            # it broke, a Dask cluster closing) and once ended in "Fatal Python error:
+            # PyThreadState_Get" (SIGABRT) instead of exit 130
+            if not interrupted():
+                try:
+                    _finish()
+                except KeyboardInterrupt:
+                    pass
+            exit_now(EXIT_INTERRUPTED if interrupted() else code)
         return code
 
     return cast(_F, run)
