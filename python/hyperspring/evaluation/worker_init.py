@@ -10,6 +10,7 @@ Here it is ignored first and then unblocked, which discards one that came in the
 """
 from __future__ import annotations
 
+import logging
 import signal
 from typing import Any
 
@@ -21,3 +22,10 @@ def dask_setup(worker: Any) -> None:
     except ValueError:  # not the process's main thread: it stays blocked, which keeps it away too
         return
     signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
+    # the command that started this worker closes its scheduler when it ends (or on Ctrl-C) and then
+    # ends the worker: a heartbeat that meets the closed scheduler in between is not news
+    logging.getLogger("distributed.worker").addFilter(_ignore_heartbeat_after_close)
+
+
+def _ignore_heartbeat_after_close(record: logging.LogRecord) -> bool:
+    return not str(record.msg).startswith("Failed to communicate with scheduler during heartbeat")
